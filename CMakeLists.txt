@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(dampsel VERSION 0.1.0 LANGUAGES CXX)
+
+option(DAMPSEL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DAMPSEL_BUILD_BENCHMARKS "Build the Google Benchmark programs (not run by CI)" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Every dependency comes from Debian 12 packages (see tools/install-deps.sh).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(LAPACK REQUIRED)
+find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
+find_path(LAPACKE_INCLUDE_DIR lapacke.h REQUIRED)
+find_library(LAPACKE_LIBRARY NAMES lapacke REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+
+add_subdirectory(src)
+
+if(DAMPSEL_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(DAMPSEL_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,50 @@
+#include "cli/common.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace dampsel::cli {
+
+std::string FormatComplex(std::complex<double> z, int precision) {
+  const double tiny = 1e-9 * std::max(1.0, std::abs(z));
+  if (std::abs(z.imag()) <= tiny) return ToText(z.real(), precision);
+  return ToText(z.real(), precision) + (z.imag() < 0 ? " - " : " + ") +
+         ToText(std::abs(z.imag()), precision) + "j";
+}
+
+void PrintTable(std::ostream& os, const std::vector<std::string>& header,
+                const std::vector<std::vector<std::string>>& rows) {
+  std::vector<std::size_t> width(header.size());
+  for (std::size_t c = 0; c < header.size(); ++c) width[c] = header[c].size();
+  for (const auto& r : rows) {
+    for (std::size_t c = 0; c < r.size() && c < width.size(); ++c) width[c] = std::max(width[c], r[c].size());
+  }
+  auto line = [&](const std::vector<std::string>& cells) {
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      os << (c ? "  " : "") << std::left << std::setw(static_cast<int>(c + 1 < cells.size() ? width[c] : 0)) << cells[c];
+    }
+    os << '\n';
+  };
+  line(header);
+  std::vector<std::string> rule;
+  for (std::size_t w : width) rule.emplace_back(w, '-');
+  line(rule);
+  for (const auto& r : rows) line(r);
+}
+
+CLI::Option* Finite(CLI::Option* opt) {
+  return opt->check(CLI::Validator(
+      [](std::string& in) -> std::string {
+        std::istringstream is(in);
+        double v = 0.0;
+        is >> v;
+        if (is.fail() || !is.eof()) return "'" + in + "' is not a number";
+        if (!std::isfinite(v)) return "'" + in + "' is not finite";
+        return {};
+      },
+      "FINITE"));
+}
+
+}  // namespace dampsel::cli

@@ -1,0 +1,34 @@
+// Shared pieces of the command layer: exit codes, number formatting and the
+// registry that main() dispatches through.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <complex>
+#include <functional>
+#include <ostream>
+#include <string>
+
+#include "common/text.h"
+
+namespace dampsel::cli {
+
+/// Exit codes: 0 success, 1 runtime error, 2 usage or input error.
+enum ExitCode : int { kExitOk = 0, kExitRuntimeError = 1, kExitUsageError = 2 };
+
+/// A subcommand: its CLI11 App and the function that runs it after parsing.
+struct Command {
+  CLI::App* app;
+  std::function<int(std::ostream&)> run;
+};
+
+/// "−39.6514" or "−0.617 + 7.326j".
+std::string FormatComplex(std::complex<double> z, int precision = 6);
+
+/// Writes a plain-text table with aligned columns.
+void PrintTable(std::ostream& os, const std::vector<std::string>& header,
+                const std::vector<std::vector<std::string>>& rows);
+
+/// Adds the validator that rejects NaN and ±inf for a floating-point option.
+CLI::Option* Finite(CLI::Option* opt);
+
+}  // namespace dampsel::cli

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "cli/common.h"
+#include "cli/vehicle_options.h"
+
+namespace dampsel::cli {
+
+/// `dampsel design`: the H2 impedance controller for a reference.
+struct DesignOptions {
+  VehicleOptions vehicle;
+  double damping_scale = 1.0;
+  double stiffness_scale = 1.0;
+  std::vector<double> sensitivity_at_rad_s{1, 10, 50, 100, 200, 500, 1000};
+  /// Weights as "NUM/DEN", comma-separated coefficients in descending powers
+  /// of s; the defaults are the paper's eqs. (27)–(28). "none" drops W2/W3.
+  std::string w1 = "1000/0.01,1";
+  std::string w2 = "none";
+  std::string w3 = "0.01,1/1";
+  bool json = false;
+};
+
+Command SetupDesign(CLI::App& parent, DesignOptions* options);
+int RunDesign(const DesignOptions& options, std::ostream& out);
+
+}  // namespace dampsel::cli

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "cli/common.h"
+#include "cli/vehicle_options.h"
+#include "sim/closed_loop.h"
+
+namespace dampsel::cli {
+
+/// `dampsel simulate`: the paper's step test for one reference.
+struct SimulateOptions {
+  VehicleOptions vehicle;
+  double damping_scale = 1.0;
+  double stiffness_scale = 1.0;
+  sim::StepOptions step;
+  std::string csv_path;
+  bool json = false;
+};
+
+Command SetupSimulate(CLI::App& parent, SimulateOptions* options);
+int RunSimulate(const SimulateOptions& options, std::ostream& out);
+
+/// The exact CSV header of `simulate --csv`.
+inline constexpr const char* kSimulateCsvHeader = "t_s,zr_m,rel_m,acc_mps2,fc_N,rel_ref_m,acc_ref_mps2";
+
+}  // namespace dampsel::cli

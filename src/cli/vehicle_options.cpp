@@ -1,0 +1,102 @@
+#include "cli/vehicle_options.h"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include "cli/common.h"
+
+namespace dampsel::cli {
+namespace {
+
+std::string FlagName(const char* field) {
+  std::string s = field;
+  for (char& c : s) c = c == '_' ? '-' : c;
+  return "--" + s;
+}
+
+// Line number of the first line that assigns `key` (for messages).
+int LineOf(const std::string& path, const std::string& key) {
+  std::ifstream in(path);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first != std::string::npos && line.compare(first, key.size(), key) == 0) {
+      const auto rest = line.find_first_not_of(" \t", first + key.size());
+      if (rest != std::string::npos && line[rest] == '=') return n;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+void AddVehicleOptions(CLI::App* app, VehicleOptions* options) {
+  app->add_option("--vehicle", options->file, "Vehicle file (TOML, keys as the flags below with '_'; see schemas/vehicle.md)")
+      ->check(CLI::ExistingFile)
+      ->group("Vehicle");
+  options->given.clear();
+  for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f) {
+    CLI::Option* opt = app->add_option(FlagName(f->name), options->flags.*(f->member), f->description)
+                           ->group("Vehicle");
+    options->given.push_back(Finite(opt));
+  }
+}
+
+model::QuarterCar ReadVehicleFile(const std::string& path, model::QuarterCar car) {
+  std::vector<CLI::ConfigItem> items;
+  try {
+    items = CLI::ConfigTOML().from_file(path);
+  } catch (const CLI::Error& e) {
+    throw std::invalid_argument("vehicle file " + path + ": " + e.what());
+  }
+  for (const CLI::ConfigItem& item : items) {
+    if (item.name == "++" || item.name == "--") continue;  // section markers
+    const std::string where = path + ":" + std::to_string(LineOf(path, item.name));
+    if (!(item.parents.empty() || (item.parents.size() == 1 && item.parents[0] == "vehicle"))) {
+      throw std::invalid_argument(where + ": unknown table '" + item.fullname() + "' (expected [vehicle] or none)");
+    }
+    const model::QuarterCarField* field = nullptr;
+    for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f) {
+      if (item.name == f->name) field = f;
+    }
+    if (field == nullptr) throw std::invalid_argument(where + ": unknown key '" + item.name + "'");
+    if (item.inputs.size() != 1) throw std::invalid_argument(where + ": " + item.name + " must be one number");
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item.inputs[0], &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.inputs[0].size()) {
+      throw std::invalid_argument(where + ": " + item.name + " = '" + item.inputs[0] + "' is not a number");
+    }
+    car.*(field->member) = v;
+    try {
+      car.Validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(where + ": " + e.what());
+    }
+  }
+  return car;
+}
+
+model::QuarterCar ResolveVehicle(const VehicleOptions& options) {
+  model::QuarterCar car;
+  if (!options.file.empty()) car = ReadVehicleFile(options.file, car);
+  std::size_t i = 0;
+  for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f, ++i) {
+    if (i >= options.given.size() || options.given[i]->count() == 0) continue;
+    car.*(f->member) = options.flags.*(f->member);
+    try {
+      car.Validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(FlagName(f->name) + ": " + e.what());
+    }
+  }
+  car.Validate();
+  return car;
+}
+
+}  // namespace dampsel::cli

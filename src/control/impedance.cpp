@@ -1,0 +1,83 @@
+#include "control/impedance.h"
+
+#include <cmath>
+
+#include "common/text.h"
+#include <stdexcept>
+
+namespace dampsel::control {
+
+void ImpedanceReference::Validate() const {
+  if (!std::isfinite(damping_Nspm) || damping_Nspm <= 0.0) {
+    throw std::invalid_argument("reference damping B̄ must be finite and > 0, got " + ToText(damping_Nspm) +
+                                " N·s/m");
+  }
+  if (!std::isfinite(stiffness_Npm) || stiffness_Npm <= 0.0) {
+    throw std::invalid_argument("reference stiffness K̄ must be finite and > 0, got " + ToText(stiffness_Npm) +
+                                " N/m");
+  }
+}
+
+ImpedanceReference ImpedanceReference::Scaled(const model::QuarterCar& car, double damping_scale,
+                                              double stiffness_scale) {
+  if (!std::isfinite(damping_scale) || damping_scale <= 0.0) {
+    throw std::invalid_argument("damping scale must be finite and > 0, got " + ToText(damping_scale));
+  }
+  if (!std::isfinite(stiffness_scale) || stiffness_scale <= 0.0) {
+    throw std::invalid_argument("stiffness scale must be finite and > 0, got " + ToText(stiffness_scale));
+  }
+  return {damping_scale * car.suspension_damping_Nspm, stiffness_scale * car.suspension_stiffness_Npm};
+}
+
+StateSpace ReferenceImpedance(const ImpedanceReference& ref) {
+  ref.Validate();
+  // B̄·ẋ + K̄·x = f  ⇒  ẋ = −(K̄/B̄)·x + f/B̄, rel_ref = x   (eq. 23)
+  return {Eigen::MatrixXd::Constant(1, 1, -ref.stiffness_Npm / ref.damping_Nspm),
+          Eigen::MatrixXd::Constant(1, 1, 1.0 / ref.damping_Nspm), Eigen::MatrixXd::Constant(1, 1, 1.0),
+          Eigen::MatrixXd::Zero(1, 1)};
+}
+
+StateSpace DesignPlant(const model::QuarterCar& car, const ImpedanceReference& ref) {
+  const StateSpace h = model::PlantModel(car);
+  const StateSpace p1 = Subsystem(h, {model::kRel}, {model::kActuator});
+  const StateSpace p2 = Subsystem(h, {model::kPassiveForce}, {model::kActuator});
+  const StateSpace i1 = ReferenceImpedance(ref);
+  // eq. (24): PP = P1 − P2·I1 − I1
+  const StateSpace pp = Parallel(Parallel(p1, Scaled(Series(p2, i1), -1.0)), Scaled(i1, -1.0));
+  return MinimalRealization(pp);
+}
+
+StateSpace DisturbancePath(const model::QuarterCar& car, const ImpedanceReference& ref) {
+  const StateSpace h = model::PlantModel(car);
+  const StateSpace r1 = Subsystem(h, {model::kRel}, {model::kRoad});
+  const StateSpace r2 = Subsystem(h, {model::kPassiveForce}, {model::kRoad});
+  // eq. (25): RR = R2·I1 − R1
+  return MinimalRealization(Parallel(Series(r2, ReferenceImpedance(ref)), Scaled(r1, -1.0)));
+}
+
+MixedSensitivityWeights PaperWeights() {
+  MixedSensitivityWeights w;
+  w.w1 = Rational{{1e3}, {0.01, 1.0}};  // eq. (27)
+  w.w3 = Rational{{0.01, 1.0}, {1.0}};  // eq. (28): W3⁻¹ = 1/(0.01s + 1)
+  return w;
+}
+
+ImpedanceDesign DesignImpedanceController(const model::QuarterCar& car, const ImpedanceReference& ref,
+                                          const MixedSensitivityWeights& weights, const H2Options& options) {
+  ImpedanceDesign d;
+  d.reference = ref;
+  d.design_plant = DesignPlant(car, ref);
+  // With G = PP and y = w − PP·u = −e in the augmented plant, u = K·y is
+  // F_c = −K·e, so the H2 controller K is the paper's F(s).
+  d.synthesis = MixedSensitivityH2(d.design_plant, weights, options);
+  return d;
+}
+
+std::complex<double> Sensitivity(const ImpedanceDesign& design, double omega_rad_s) {
+  const std::complex<double> s(0.0, omega_rad_s);
+  const std::complex<double> loop =
+      Evaluate(design.design_plant, s)(0, 0) * Evaluate(design.synthesis.controller, s)(0, 0);
+  return 1.0 / (1.0 + loop);
+}
+
+}  // namespace dampsel::control

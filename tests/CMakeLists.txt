@@ -1,0 +1,19 @@
+include(GoogleTest)
+
+# One test executable per area of src/.
+function(dampsel_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE dampsel_cli GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE DAMPSEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+dampsel_add_test(model_test model/quarter_car_test.cpp)
+dampsel_add_test(control_test
+  control/state_space_test.cpp
+  control/rational_test.cpp
+  control/h2_synthesis_test.cpp
+  control/impedance_test.cpp)
+dampsel_add_test(sim_test sim/discretize_test.cpp sim/closed_loop_test.cpp)
+dampsel_add_test(report_test report/paper_test.cpp report/json_test.cpp)
+dampsel_add_test(cli_test cli/cli_test.cpp)

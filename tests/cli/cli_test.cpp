@@ -1,0 +1,128 @@
+#include "cli/app.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli/common.h"
+
+namespace dampsel::cli {
+namespace {
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result Invoke(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = Main(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::string TempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("dampsel_cli_test_" + name)).string();
+}
+
+void ExpectUsageError(const std::vector<std::string>& args, const std::string& words) {
+  const Result r = Invoke(args);
+  EXPECT_EQ(r.code, kExitUsageError) << r.out << r.err;
+  EXPECT_NE(r.err.find(words), std::string::npos) << "stderr: " << r.err;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos);
+}
+
+TEST(Cli, DesignJsonHasTheDocumentedKeys) {
+  const Result r = Invoke({"design", "--json", "--sensitivity-at", "200"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  for (const char* key : {"\"controller_poles\":", "\"controller_zeros\":", "\"controller_gain\":",
+                          "\"closed_loop_h2_norm\":", "\"sensitivity_db\":[[200,"}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+  }
+}
+
+TEST(Cli, SimulateWritesTheExactCsvHeaderAndSummary) {
+  const std::string csv = TempPath("sim.csv");
+  const Result r = Invoke({"simulate", "--damping-scale", "0.5", "--stiffness-scale", "1", "--step", "0.01",
+                        "--duration", "0.5", "--dt", "1e-3", "--csv", csv, "--json"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  for (const char* key : {"\"peak_fc_N\":78.0", "\"rel_match_error\":", "\"acc_match_error\":"}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+  }
+  std::ifstream f(csv);
+  std::string header;
+  std::getline(f, header);
+  EXPECT_EQ(header, "t_s,zr_m,rel_m,acc_mps2,fc_N,rel_ref_m,acc_ref_mps2");
+  int lines = 0;
+  for (std::string line; std::getline(f, line);) ++lines;
+  EXPECT_EQ(lines, 501);
+  std::remove(csv.c_str());
+}
+
+TEST(Cli, PaperPrintsTheReproductionTable) {
+  const Result r = Invoke({"paper"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("controller zero"), std::string::npos);
+  EXPECT_NE(r.out.find("-39.65"), std::string::npos);
+  EXPECT_NE(r.out.find("78.067"), std::string::npos);
+}
+
+TEST(Cli, HelpAndVersionSucceed) {
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"--help"}, {"--version"}, {"design", "--help"}, {"simulate", "--help"}, {"paper", "--help"}}) {
+    const Result r = Invoke(args);
+    EXPECT_EQ(r.code, kExitOk) << args[0];
+    EXPECT_FALSE(r.out.empty());
+  }
+}
+
+TEST(Cli, VehicleFileAndFlagsOverrideInThatOrder) {
+  const std::string path = TempPath("car.toml");
+  std::ofstream(path) << "# a heavier body\n[vehicle]\nsprung_mass_kg = 300\ntyre_stiffness_Npm = 150000\n";
+  const Result file_only = Invoke({"design", "--json", "--vehicle", path});
+  ASSERT_EQ(file_only.code, kExitOk) << file_only.err;
+  const Result both = Invoke({"design", "--json", "--vehicle", path, "--suspension-stiffness-Npm", "20000"});
+  ASSERT_EQ(both.code, kExitOk) << both.err;
+  EXPECT_NE(both.out.find("\"reference_stiffness_Npm\":20000"), std::string::npos) << both.out;
+  std::remove(path.c_str());
+}
+
+TEST(Cli, BadVehicleFileNamesFileAndLine) {
+  const std::string path = TempPath("bad.toml");
+  std::ofstream(path) << "sprung_mass_kg = 243\n\nunsprung_mass_kg = -4\n";
+  ExpectUsageError({"simulate", "--vehicle", path}, path + ":3: unsprung_mass_kg must be > 0");
+  std::ofstream(path) << "sprung_mass_kg = 243\nwheelbase_m = 2.7\n";
+  ExpectUsageError({"simulate", "--vehicle", path}, path + ":2: unknown key 'wheelbase_m'");
+  std::ofstream(path) << "sprung_mass_kg = heavy\n";
+  ExpectUsageError({"simulate", "--vehicle", path}, path + ":1: sprung_mass_kg = 'heavy' is not a number");
+  std::remove(path.c_str());
+  ExpectUsageError({"simulate", "--vehicle", TempPath("does_not_exist.toml")}, "--vehicle");
+}
+
+TEST(Cli, EachBadInputGetsOneClearMessage) {
+  ExpectUsageError({"simulate", "--sprung-mass-kg", "0"}, "--sprung-mass-kg: sprung_mass_kg must be > 0");
+  ExpectUsageError({"simulate", "--unsprung-mass-kg", "-40"}, "unsprung_mass_kg must be > 0");
+  ExpectUsageError({"design", "--suspension-stiffness-Npm", "-1"}, "suspension_stiffness_Npm must be > 0");
+  ExpectUsageError({"simulate", "--tyre-stiffness-Npm", "nan"}, "'nan' is not a number");
+  ExpectUsageError({"simulate", "--step", "inf"}, "'inf' is not a number");
+  ExpectUsageError({"simulate", "--dt", "0"}, "time step dt must be finite and > 0");
+  ExpectUsageError({"simulate", "--dt", "-1e-3"}, "time step dt must be finite and > 0");
+  ExpectUsageError({"simulate", "--duration", "0"}, "duration must be finite and > 0");
+  ExpectUsageError({"simulate", "--damping-scale", "0"}, "damping scale must be finite and > 0");
+  ExpectUsageError({"simulate", "--bogus"}, "--bogus");
+  ExpectUsageError({"frobnicate"}, "unknown command 'frobnicate'");
+  ExpectUsageError({}, "A subcommand is required");
+  ExpectUsageError({"design", "--w1", "1/1"}, "W1 = (1)/(1) must be strictly proper");
+  ExpectUsageError({"design", "--w1", "1/1,0"}, "(C2, A) is not detectable");
+  ExpectUsageError({"design", "--w3", "none"}, "give W2, W3 or both");
+  ExpectUsageError({"design", "--w3", "1,0,0/1"}, "W3");
+  ExpectUsageError({"design", "--w2", "0/1", "--w3", "none"}, "D12 must have full column rank");
+  ExpectUsageError({"design", "--w1", "abc/1"}, "--w1 numerator: 'abc' is not a finite number");
+  ExpectUsageError({"design", "--sensitivity-at", "-5"}, "--sensitivity-at");
+  ExpectUsageError({"simulate", "--csv", "/nonexistent-dir/x.csv"}, "--csv: cannot open");
+}
+
+}  // namespace
+}  // namespace dampsel::cli
