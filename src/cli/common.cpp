@@ -29,6 +29,7 @@ void PrintTable(std::ostream& os, const std::vector<std::string>& header,
   };
   line(header);
   std::vector<std::string> rule;
+  rule.reserve(width.size());
   for (std::size_t w : width) rule.emplace_back(w, '-');
   line(rule);
   for (const auto& r : rows) line(r);

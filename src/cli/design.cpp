@@ -159,6 +159,7 @@ int RunDesign(const DesignOptions& o, std::ostream& out) {
   out << "\nDC gain F(0) [N/m]: " << ToText(dc, 8);
   out << "\nClosed-loop H2 norm ‖[W1·S; W2·F·S; W3·T]‖₂: " << ToText(s.closed_loop_h2_norm, 8) << "\n\n";
   std::vector<std::vector<std::string>> rows;
+  rows.reserve(sens.size());
   for (const auto& [w, db] : sens) rows.push_back({ToText(w), ToText(db, 6)});
   PrintTable(out, {"omega_rad_s", "|S| dB"}, rows);
   return kExitOk;

@@ -20,7 +20,7 @@ H2Summary Fail(H2Termination t, std::string message) {
 int Rank(const MatrixXd& m, double rel_tol) {
   if (m.size() == 0) return 0;
   Eigen::JacobiSVD<MatrixXd> svd(m);
-  const Eigen::VectorXd sv = svd.singularValues();
+  const Eigen::VectorXd& sv = svd.singularValues();
   int r = 0;
   for (Eigen::Index i = 0; i < sv.size(); ++i) r += sv(i) > rel_tol * std::max(1.0, sv(0)) ? 1 : 0;
   return r;

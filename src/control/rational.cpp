@@ -81,7 +81,7 @@ StateSpace Realize(const Rational& w) {
                MatrixXd::Constant(1, 1, q.back())};
   // Controllable canonical form of r(s)/den(s), den monic after scaling.
   for (int i = 0; i < n; ++i) {
-    s.a(0, i) = -den[static_cast<std::size_t>(i + 1)] / den[0];
+    s.a(0, i) = -den[static_cast<std::size_t>(i) + 1] / den[0];
     if (i + 1 < n) s.a(i + 1, i) = 1.0;
     // r has n coefficients (descending); state i multiplies s^(n-1-i).
     const std::size_t ri = static_cast<std::size_t>(i) + r.size() - static_cast<std::size_t>(n);

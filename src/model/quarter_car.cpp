@@ -54,12 +54,12 @@ control::StateSpace PlantModel(const QuarterCar& car) {
   const SecondOrderForm f = MatricesOf(car);
   const Eigen::Matrix2d minv = f.m.inverse();
   // ẋ = M⁻¹ξ₂ + M⁻¹N·u ;  ξ̇₂ = −K·x − B·ẋ + L·u
-  const Eigen::Matrix2d vel_xi = minv, vel_u = minv * f.n;
+  const Eigen::Matrix2d vel_u = minv * f.n;
   control::StateSpace s;
   s.a = MatrixXd::Zero(4, 4);
-  s.a.topRightCorner(2, 2) = vel_xi;
+  s.a.topRightCorner(2, 2) = minv;
   s.a.bottomLeftCorner(2, 2) = -f.k;
-  s.a.bottomRightCorner(2, 2) = -f.b * vel_xi;
+  s.a.bottomRightCorner(2, 2) = -f.b * minv;
   s.b.resize(4, 2);
   s.b << vel_u, f.l - f.b * vel_u;
   // Outputs as rows over [x; ξ₂] and u.
@@ -69,7 +69,7 @@ control::StateSpace PlantModel(const QuarterCar& car) {
   // rel
   s.c.block(kRel, 0, 1, 2) = diff;
   // rel̇ = [1 −1]·ẋ
-  s.c.block(kRelVelocity, 2, 1, 2) = diff * vel_xi;
+  s.c.block(kRelVelocity, 2, 1, 2) = diff * minv;
   s.d.row(kRelVelocity) = diff * vel_u;
   // f_r = Ks·rel + Bs·rel̇
   const double ks = car.suspension_stiffness_Npm, bs = car.suspension_damping_Nspm;
