@@ -18,17 +18,59 @@ target_link_libraries(dampsel_core
   PRIVATE ${SLICOT_LIBRARY} ${LAPACKE_LIBRARY} ${LAPACK_LIBRARIES} gfortran)
 target_include_directories(dampsel_core PRIVATE ${LAPACKE_INCLUDE_DIR})
 
+# Damper curves and the catalogue. Only catalogue/ includes sqlite3.h.
+set(MIGRATIONS_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/migrations.cpp)
+file(GLOB MIGRATION_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schemas/migrations/*.sql)
+add_custom_command(
+  OUTPUT ${MIGRATIONS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/schemas/migrations -DOUT=${MIGRATIONS_CPP}
+          -P ${PROJECT_SOURCE_DIR}/schemas/embed_migrations.cmake
+  DEPENDS ${MIGRATION_FILES} ${PROJECT_SOURCE_DIR}/schemas/embed_migrations.cmake
+  COMMENT "Embedding schema migrations")
+add_library(dampsel_catalogue
+  damper/curve.cpp
+  catalogue/curve_file.cpp
+  catalogue/database.cpp
+  catalogue/catalogue.cpp
+  catalogue/build.cpp
+  ${MIGRATIONS_CPP}
+)
+target_include_directories(dampsel_catalogue PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(dampsel_catalogue PUBLIC cxx_std_20)
+target_link_libraries(dampsel_catalogue
+  PUBLIC Eigen3::Eigen
+  PRIVATE SQLite::SQLite3 OpenSSL::Crypto nlohmann_json::nlohmann_json Ceres::ceres)
+
 # The command layer is a library so that tests can call Run(options) without argv.
 add_library(dampsel_cli
   cli/app.cpp
+  cli/catalogue_access.cpp
   cli/common.cpp
+  cli/db.cpp
+  cli/import.cpp
+  cli/list.cpp
+  cli/show.cpp
   cli/vehicle_options.cpp
   cli/design.cpp
   cli/simulate.cpp
   cli/paper.cpp
 )
-target_link_libraries(dampsel_cli PUBLIC dampsel_core CLI11::CLI11)
-target_compile_definitions(dampsel_cli PUBLIC DAMPSEL_VERSION="${PROJECT_VERSION}")
+target_link_libraries(dampsel_cli PUBLIC dampsel_core dampsel_catalogue CLI11::CLI11)
+set(DAMPSEL_SHIPPED_CATALOGUE ${PROJECT_BINARY_DIR}/db/dampsel.sqlite)
+target_compile_definitions(dampsel_cli PUBLIC DAMPSEL_VERSION="${PROJECT_VERSION}"
+                                       PRIVATE DAMPSEL_SHIPPED_CATALOGUE="${DAMPSEL_SHIPPED_CATALOGUE}")
 
 add_executable(dampsel cli/main.cpp)
 target_link_libraries(dampsel PRIVATE dampsel_cli)
+
+# The shipped catalogue, rebuilt from db/ whenever its data, its manifest or
+# dampsel change. SOURCE_DATE_EPOCH pins the import times (reproducible).
+file(GLOB_RECURSE CATALOGUE_DATA CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/db/data/*)
+add_custom_command(
+  OUTPUT ${DAMPSEL_SHIPPED_CATALOGUE}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/db
+  COMMAND ${CMAKE_COMMAND} -E env SOURCE_DATE_EPOCH=1765670400
+          $<TARGET_FILE:dampsel> db build --manifest ${PROJECT_SOURCE_DIR}/db/catalogue.json --out ${DAMPSEL_SHIPPED_CATALOGUE}
+  DEPENDS dampsel ${PROJECT_SOURCE_DIR}/db/catalogue.json ${CATALOGUE_DATA}
+  COMMENT "Building the shipped damper catalogue from db/")
+add_custom_target(catalogue ALL DEPENDS ${DAMPSEL_SHIPPED_CATALOGUE})

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libceres-dev libnlopt-cxx-dev libsqlite3-dev sqlite3 libcli11-dev
   libslicot-dev liblapacke-dev liblapack-dev libblas-dev gfortran
-  libgtest-dev libgmock-dev libbenchmark-dev
+  nlohmann-json3-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev
 )
 
 missing=()

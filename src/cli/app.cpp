@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "cli/catalogue_commands.h"
 #include "cli/common.h"
 #include "cli/design.h"
 #include "cli/paper.h"
@@ -18,12 +19,21 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   DesignOptions design;
   SimulateOptions simulate;
   PaperOptions paper;
-  const std::vector<Command> commands = {SetupDesign(app, &design), SetupSimulate(app, &simulate),
-                                         SetupPaper(app, &paper)};
-  if (!args.empty() && !args[0].empty() && args[0][0] != '-' && std::none_of(commands.begin(), commands.end(),
-                                                                          [&](const Command& c) { return c.app->check_name(args[0]); })) {
+  ImportCurvesOptions import_curves;
+  ListOptions list;
+  ShowOptions show;
+  DbOptions db_check, db_build, db_init;
+  std::vector<Command> commands = {SetupDesign(app, &design), SetupSimulate(app, &simulate), SetupPaper(app, &paper),
+                                   SetupList(app, &list), SetupShow(app, &show)};
+  CLI::App* import = app.add_subcommand("import", "Import curves into a catalogue");
+  import->require_subcommand(1);
+  commands.push_back(SetupImportCurves(*import, &import_curves));
+  for (Command& c : SetupDb(app, &db_check, &db_build, &db_init)) commands.push_back(std::move(c));
+  const std::vector<std::string> top = {"design", "simulate", "paper", "list", "show", "import", "db"};
+  if (!args.empty() && !args[0].empty() && args[0][0] != '-' &&
+      std::find(top.begin(), top.end(), args[0]) == top.end()) {
     err << "dampsel: error: unknown command '" << args[0] << "' (expected one of:";
-    for (const Command& c : commands) err << ' ' << c.app->get_name();
+    for (const std::string& c : top) err << ' ' << c;
     err << ")\n";
     return kExitUsageError;
   }

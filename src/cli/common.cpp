@@ -14,16 +14,26 @@ std::string FormatComplex(std::complex<double> z, int precision) {
          ToText(std::abs(z.imag()), precision) + "j";
 }
 
+namespace {
+
+// Display width of UTF-8 text: continuation bytes take no column.
+std::size_t Width(const std::string& s) {
+  return static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+}
+
+}  // namespace
+
 void PrintTable(std::ostream& os, const std::vector<std::string>& header,
                 const std::vector<std::vector<std::string>>& rows) {
   std::vector<std::size_t> width(header.size());
-  for (std::size_t c = 0; c < header.size(); ++c) width[c] = header[c].size();
+  for (std::size_t c = 0; c < header.size(); ++c) width[c] = Width(header[c]);
   for (const auto& r : rows) {
-    for (std::size_t c = 0; c < r.size() && c < width.size(); ++c) width[c] = std::max(width[c], r[c].size());
+    for (std::size_t c = 0; c < r.size() && c < width.size(); ++c) width[c] = std::max(width[c], Width(r[c]));
   }
   auto line = [&](const std::vector<std::string>& cells) {
     for (std::size_t c = 0; c < cells.size(); ++c) {
-      os << (c ? "  " : "") << std::left << std::setw(static_cast<int>(c + 1 < cells.size() ? width[c] : 0)) << cells[c];
+      os << (c ? "  " : "") << cells[c];
+      if (c + 1 < cells.size()) os << std::string(width[c] - Width(cells[c]), ' ');
     }
     os << '\n';
   };

@@ -1,0 +1,115 @@
+#include "catalogue/build.h"
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+namespace dampsel::catalogue {
+namespace {
+
+using nlohmann::json;
+
+std::string Str(const json& j, const char* key, const std::string& where, bool required = true) {
+  if (!j.contains(key)) {
+    if (required) throw std::invalid_argument(where + ": '" + key + "' is required");
+    return "";
+  }
+  if (!j[key].is_string()) throw std::invalid_argument(where + ": '" + key + "' must be a string");
+  return j[key].get<std::string>();
+}
+
+DamperInfo DamperFromManifest(const json& d, const std::string& where) {
+  DamperInfo info;
+  info.make = Str(d, "make", where);
+  info.model = Str(d, "model", where);
+  info.valving = Str(d, "valving", where, false);
+  info.adjustable = d.value("adjustable", false);
+  info.kind = Str(d, "kind", where);
+  info.source_repository = Str(d, "source_repository", where, false);
+  info.source_commit = Str(d, "source_commit", where, false);
+  info.licence = Str(d, "licence", where);
+  info.notes = Str(d, "notes", where, false);
+  for (const auto& a : d.value("adjusters", json::array())) {
+    info.adjusters.push_back({Str(a, "name", where), Str(a, "unit", where), Str(a, "meaning", where)});
+  }
+  for (const auto& n : d.value("label_adjusters", json::array())) info.label_adjusters.push_back(n.get<std::string>());
+  info.Validate();
+  return info;
+}
+
+}  // namespace
+
+BuildReport BuildFromManifest(Database& db, const std::string& manifest_path) {
+  std::ifstream in(manifest_path);
+  if (!in) throw std::invalid_argument(manifest_path + ": cannot open the manifest");
+  json m;
+  try {
+    m = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw std::invalid_argument(manifest_path + ": not valid JSON: " + e.what());
+  }
+  if (m.value("format", "") != "dampsel-catalogue-manifest/1") {
+    throw std::invalid_argument(manifest_path + ": format must be \"dampsel-catalogue-manifest/1\"");
+  }
+  const std::filesystem::path base = std::filesystem::path(manifest_path).parent_path();
+  BuildReport report;
+  for (std::size_t i = 0; i < m["dampers"].size(); ++i) {
+    const json& d = m["dampers"][i];
+    const std::string where = manifest_path + ": /dampers/" + std::to_string(i);
+    const DamperInfo info = DamperFromManifest(d, where);
+    for (std::size_t k = 0; k < d["files"].size(); ++k) {
+      const json& f = d["files"][k];
+      const std::string fwhere = where + "/files/" + std::to_string(k);
+      CurveFileOptions o;
+      o.format = CurveFormatFromString(Str(f, "format", fwhere));
+      o.velocity_to_mps = VelocityUnitToMps(Str(f, "velocity_unit", fwhere));
+      o.force_to_N = ForceUnitToN(Str(f, "force_unit", fwhere));
+      o.setting = Str(f, "setting", fwhere, false);
+      o.positive_velocity_is_extension = Str(f, "positive_velocity", fwhere, false) != "compression";
+      std::string repairs;
+      for (const auto& r : f.value("repairs", json::array())) {
+        o.repairs.insert(RepairRuleFromString(r.get<std::string>()));
+        if (!repairs.empty()) repairs += ',';
+        repairs += r.get<std::string>();
+      }
+      // Paths are stored relative to db/ so that the catalogue does not
+      // depend on where the repository was checked out.
+      const std::string rel = Str(f, "path", fwhere);
+      ParsedCurveFile parsed = ReadCurveFile((base / rel).string(), o);
+      parsed.path = rel;
+      DamperInfo file_info = info;
+      file_info.source_path = Str(f, "source_path", fwhere, false);
+      std::ostringstream options;
+      options << "format=" << Str(f, "format", fwhere) << " velocity_unit=" << Str(f, "velocity_unit", fwhere)
+              << " force_unit=" << Str(f, "force_unit", fwhere) << " repairs=" << repairs;
+      ImportRequest req{&parsed, Sha256OfFile((base / rel).string()), options.str(), file_info, true};
+      const ImportSummary s = ImportCurves(db, req);
+      report.settings += s.settings_added;
+      report.points += s.points_added;
+      report.repairs += static_cast<int>(parsed.repairs.size());
+      report.cross_checks.insert(report.cross_checks.end(), s.cross_checks.begin(), s.cross_checks.end());
+      ++report.files;
+    }
+    ++report.dampers;
+  }
+  return report;
+}
+
+BuildReport BuildCatalogueFile(const std::string& manifest_path, const std::string& out_path) {
+  const std::string tmp = out_path + ".tmp";
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(tmp + suffix);
+  BuildReport r;
+  {
+    Database db = Database::Open(tmp);
+    r = BuildFromManifest(db, manifest_path);
+    db.Exec("PRAGMA wal_checkpoint(TRUNCATE)");
+    db.Exec("PRAGMA journal_mode = DELETE");
+  }
+  for (const char* suffix : {"-wal", "-shm"}) std::filesystem::remove(out_path + suffix);
+  std::filesystem::rename(tmp, out_path);
+  return r;
+}
+
+}  // namespace dampsel::catalogue

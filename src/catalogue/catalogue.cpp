@@ -1,0 +1,361 @@
+#include "catalogue/catalogue.h"
+
+#include <openssl/evp.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "catalogue/migrations.h"
+#include "common/text.h"
+
+namespace dampsel::catalogue {
+namespace {
+
+constexpr const char* kKinds[] = {"digitized_chart", "dyno_measurement", "vehicle_model_table", "manufacturer_qc", "user"};
+
+// SOURCE_DATE_EPOCH (reproducible-builds.org) pins the time for the shipped
+// catalogue, so that the same inputs give the same file.
+std::string NowUtc() {
+  std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) t = static_cast<std::time_t>(std::strtoll(epoch, nullptr, 10));
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::map<std::string, double> AdjustersFromLabel(const DamperInfo& d, const ParsedSetting& s) {
+  std::map<std::string, double> out = s.adjusters;
+  if (d.label_adjusters.empty() || !out.empty()) return out;
+  std::stringstream ss(s.label);
+  std::string part;
+  std::size_t i = 0;
+  while (std::getline(ss, part, '-')) {
+    if (i >= d.label_adjusters.size()) break;
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(part, &used);
+      if (used != part.size()) throw std::invalid_argument(part);
+      out[d.label_adjusters[i]] = v;
+    } catch (const std::exception&) {
+      throw std::invalid_argument("setting label '" + s.label + "': '" + part + "' is not a value of adjuster " +
+                                  d.label_adjusters[i]);
+    }
+    ++i;
+  }
+  if (i != d.label_adjusters.size()) {
+    throw std::invalid_argument("setting label '" + s.label + "' must give " + std::to_string(d.label_adjusters.size()) +
+                                " adjuster values separated by '-'");
+  }
+  return out;
+}
+
+int64_t InsertImportRecord(Database& db, const ImportRequest& r) {
+  db.Prepare("INSERT INTO import_record(file_name, sha256, imported_at, importer_version, format, options) "
+             "VALUES (?, ?, ?, ?, ?, ?)")
+      .Bind(1, r.parsed->path)
+      .Bind(2, r.sha256)
+      .Bind(3, NowUtc())
+      .Bind(4, kImporterVersion)
+      .Bind(5, ToString(r.parsed->format))
+      .Bind(6, r.options_text)
+      .Run();
+  const int64_t id = db.LastInsertRowId();
+  Statement log = db.Prepare("INSERT INTO repair_log(import_id, seq, rule, detail) VALUES (?, ?, ?, ?)");
+  int seq = 0;
+  for (const RepairNote& n : r.parsed->repairs) {
+    log.Bind(1, id).Bind(2, seq++).Bind(3, ToString(n.rule)).Bind(4, n.detail).Run();
+  }
+  return id;
+}
+
+std::optional<int64_t> ImportWithHash(Database& db, const std::string& sha) {
+  Statement s = db.Prepare("SELECT id FROM import_record WHERE sha256 = ?");
+  s.Bind(1, sha);
+  if (s.Step()) return s.ColumnInt(0);
+  return std::nullopt;
+}
+
+DamperId EnsureDamper(Database& db, const DamperInfo& d) {
+  if (auto id = FindDamperByName(db, d.make, d.model, d.valving)) return *id;
+  db.Prepare("INSERT INTO damper(make, model, valving, adjustable, stroke_m, kind, source_repository, source_commit, "
+             "source_path, licence, notes) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
+      .Bind(1, d.make).Bind(2, d.model).Bind(3, d.valving).Bind(4, d.adjustable ? 1 : 0).Bind(5, d.stroke_m)
+      .Bind(6, d.kind).Bind(7, d.source_repository).Bind(8, d.source_commit).Bind(9, d.source_path)
+      .Bind(10, d.licence).Bind(11, d.notes)
+      .Run();
+  const DamperId id{db.LastInsertRowId()};
+  Statement a = db.Prepare("INSERT INTO adjuster(damper_id, name, unit, meaning) VALUES (?, ?, ?, ?)");
+  for (const AdjusterInfo& x : d.adjusters) a.Bind(1, id.value).Bind(2, x.name).Bind(3, x.unit).Bind(4, x.meaning).Run();
+  return id;
+}
+
+ParsedBranch LoadBranch(Database& db, SettingId s, damper::BranchKind kind) {
+  Statement q = db.Prepare("SELECT abs(velocity_mps), abs(force_N) FROM curve_point WHERE setting_id = ? AND branch = ? "
+                           "ORDER BY abs(velocity_mps)");
+  q.Bind(1, s.value).Bind(2, damper::ToString(kind));
+  ParsedBranch b;
+  while (q.Step()) {
+    b.speed_mps.push_back(q.ColumnDouble(0));
+    b.force_N.push_back(q.ColumnDouble(1));
+  }
+  return b;
+}
+
+}  // namespace
+
+void DamperInfo::Validate() const {
+  if (make.empty()) throw std::invalid_argument("damper make is required (--make)");
+  if (model.empty()) throw std::invalid_argument("damper model is required (--model)");
+  if (std::none_of(std::begin(kKinds), std::end(kKinds), [&](const char* k) { return kind == k; })) {
+    throw std::invalid_argument("damper kind '" + kind + "' is not one of digitized_chart, dyno_measurement, "
+                                "vehicle_model_table, manufacturer_qc, user");
+  }
+  if (stroke_m && !(*stroke_m > 0 && std::isfinite(*stroke_m))) throw std::invalid_argument("stroke_m must be > 0");
+}
+
+std::string Sha256OfFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(path + ": cannot open the file");
+  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
+  if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1) throw std::runtime_error("OpenSSL SHA-256 init failed");
+  std::array<char, 1 << 16> buf{};
+  while (in) {
+    in.read(buf.data(), buf.size());
+    if (in.gcount() > 0 && EVP_DigestUpdate(ctx.get(), buf.data(), static_cast<std::size_t>(in.gcount())) != 1) {
+      throw std::runtime_error("OpenSSL SHA-256 update failed");
+    }
+  }
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  if (EVP_DigestFinal_ex(ctx.get(), md, &len) != 1) throw std::runtime_error("OpenSSL SHA-256 final failed");
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (unsigned int i = 0; i < len; ++i) {
+    out += hex[md[i] >> 4];
+    out += hex[md[i] & 0xF];
+  }
+  return out;
+}
+
+const char* ToString(ImportOutcome o) {
+  switch (o) {
+    case ImportOutcome::kImported: return "imported";
+    case ImportOutcome::kAlreadyImported: return "already_imported";
+    case ImportOutcome::kDryRun: return "dry_run";
+  }
+  return "?";
+}
+
+namespace {
+
+CrossCheckRow Compare(const std::string& label, damper::BranchKind kind, const ParsedBranch& other,
+                      const damper::Branch& stored) {
+  CrossCheckRow row{label, damper::ToString(kind)};
+  double sum2 = 0.0;
+  const double fmax = *std::max_element(stored.force_N().begin(), stored.force_N().end());
+  for (std::size_t i = 0; i < other.speed_mps.size(); ++i) {
+    const double v = other.speed_mps[i];
+    if (v < stored.speed_mps().front() || v > stored.max_speed_mps()) continue;
+    const double fr = stored.At(v).force_N, d = std::abs(other.force_N[i] - fr);
+    ++row.points;
+    sum2 += d * d;
+    row.max_diff_N = std::max(row.max_diff_N, d);
+    // Relative differences only where the force is at least 10 % of the
+    // branch maximum: near zero a digitizer's pixel is a large percentage.
+    if (fr >= 0.1 * fmax) row.max_diff_pct = std::max(row.max_diff_pct, 100.0 * d / fr);
+  }
+  if (row.points > 0) row.rms_diff_N = std::sqrt(sum2 / row.points);
+  return row;
+}
+
+}  // namespace
+
+ImportSummary ImportCurves(Database& db, const ImportRequest& r, bool dry_run) {
+  r.damper.Validate();
+  ImportSummary sum;
+  Transaction t(db);
+  if (auto existing = ImportWithHash(db, r.sha256)) {
+    sum.outcome = ImportOutcome::kAlreadyImported;
+    sum.import_id = *existing;
+    return sum;  // rolled back: nothing was written
+  }
+  sum.import_id = InsertImportRecord(db, r);
+  sum.damper = EnsureDamper(db, r.damper);
+  Statement find = db.Prepare("SELECT id FROM setting WHERE damper_id = ? AND label = ?");
+  Statement add_setting = db.Prepare("INSERT INTO setting(damper_id, label, import_id) VALUES (?, ?, ?)");
+  Statement add_adj = db.Prepare("INSERT INTO setting_adjuster(setting_id, name, value) VALUES (?, ?, ?)");
+  Statement add_point = db.Prepare("INSERT INTO curve_point(setting_id, branch, velocity_mps, force_N) VALUES (?, ?, ?, ?)");
+  Statement add_check = db.Prepare("INSERT INTO cross_check(setting_id, import_id, source, branch, points, max_diff_N, "
+                                   "max_diff_pct, rms_diff_N) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+  for (const ParsedSetting& s : r.parsed->settings) {
+    find.Bind(1, sum.damper.value).Bind(2, s.label);
+    int64_t sid = 0;
+    const bool found = find.Step();
+    if (found) sid = find.ColumnInt(0);
+    find.Reset();
+    if (!found) {
+      add_setting.Bind(1, sum.damper.value).Bind(2, s.label).Bind(3, sum.import_id).Run();
+      sid = db.LastInsertRowId();
+      for (const auto& [name, value] : AdjustersFromLabel(r.damper, s)) add_adj.Bind(1, sid).Bind(2, name).Bind(3, value).Run();
+      ++sum.settings_added;
+    }
+    for (const auto kind : {damper::BranchKind::kCompression, damper::BranchKind::kRebound}) {
+      const ParsedBranch& b = kind == damper::BranchKind::kCompression ? s.compression : s.rebound;
+      if (b.empty()) continue;
+      const ParsedBranch stored = LoadBranch(db, SettingId{sid}, kind);
+      if (!stored.empty()) {
+        if (!r.cross_check_duplicates) {
+          throw std::invalid_argument(r.parsed->path + ": setting '" + s.label + "' of " + r.damper.make + " " +
+                                      r.damper.model + " already has a " + damper::ToString(kind) + " branch");
+        }
+        const CrossCheckRow row = Compare(s.label, kind, b, damper::Branch(stored.speed_mps, stored.force_N));
+        if (row.points == 0) continue;
+        add_check.Bind(1, sid).Bind(2, sum.import_id).Bind(3, r.parsed->path + " (" + s.label + ")").Bind(4, row.branch)
+            .Bind(5, row.points).Bind(6, row.max_diff_N).Bind(7, row.max_diff_pct).Bind(8, row.rms_diff_N).Run();
+        sum.cross_checks.push_back(row);
+        continue;
+      }
+      const double sign = kind == damper::BranchKind::kCompression ? -1.0 : 1.0;
+      for (std::size_t i = 0; i < b.speed_mps.size(); ++i) {
+        add_point.Bind(1, sid).Bind(2, damper::ToString(kind)).Bind(3, sign * b.speed_mps[i]).Bind(4, sign * b.force_N[i]).Run();
+      }
+      sum.points_added += static_cast<int>(b.speed_mps.size());
+      ++sum.branches_added;
+    }
+  }
+  if (dry_run) {
+    sum.outcome = ImportOutcome::kDryRun;
+    return sum;  // the transaction rolls back
+  }
+  t.Commit();
+  return sum;
+}
+
+namespace {
+
+constexpr const char* kDamperColumns =
+    "d.id, d.make, d.model, d.valving, d.adjustable, d.stroke_m, d.kind, d.source_repository, d.source_commit, "
+    "d.source_path, d.licence, d.notes, "
+    "(SELECT count(*) FROM setting s WHERE s.damper_id = d.id), "
+    "(SELECT count(*) FROM curve_point p JOIN setting s ON s.id = p.setting_id WHERE s.damper_id = d.id)";
+
+DamperRow ReadDamper(Statement& q, Database& db) {
+  DamperRow r;
+  r.id.value = q.ColumnInt(0);
+  r.info.make = q.ColumnText(1);
+  r.info.model = q.ColumnText(2);
+  r.info.valving = q.ColumnText(3);
+  r.info.adjustable = q.ColumnInt(4) != 0;
+  if (!q.ColumnIsNull(5)) r.info.stroke_m = q.ColumnDouble(5);
+  r.info.kind = q.ColumnText(6);
+  r.info.source_repository = q.ColumnText(7);
+  r.info.source_commit = q.ColumnText(8);
+  r.info.source_path = q.ColumnText(9);
+  r.info.licence = q.ColumnText(10);
+  r.info.notes = q.ColumnText(11);
+  r.settings = static_cast<int>(q.ColumnInt(12));
+  r.points = static_cast<int>(q.ColumnInt(13));
+  (void)db;
+  return r;
+}
+
+}  // namespace
+
+std::vector<DamperRow> ListDampers(Database& db, const ListFilter& f) {
+  std::string sql = std::string("SELECT ") + kDamperColumns + " FROM damper d WHERE 1";
+  if (f.make) sql += " AND d.make = ?1";
+  if (f.adjustable_only) sql += " AND d.adjustable = 1";
+  sql += " ORDER BY d.id";
+  Statement q = db.Prepare(sql);
+  if (f.make) q.Bind(1, *f.make);
+  std::vector<DamperRow> out;
+  while (q.Step()) out.push_back(ReadDamper(q, db));
+  return out;
+}
+
+std::optional<DamperRow> FindDamper(Database& db, DamperId id) {
+  Statement q = db.Prepare(std::string("SELECT ") + kDamperColumns + " FROM damper d WHERE d.id = ?");
+  q.Bind(1, id.value);
+  if (!q.Step()) return std::nullopt;
+  DamperRow r = ReadDamper(q, db);
+  Statement a = db.Prepare("SELECT name, unit, meaning FROM adjuster WHERE damper_id = ? ORDER BY name");
+  a.Bind(1, id.value);
+  while (a.Step()) r.info.adjusters.push_back({a.ColumnText(0), a.ColumnText(1), a.ColumnText(2)});
+  return r;
+}
+
+std::optional<DamperId> FindDamperByName(Database& db, const std::string& make, const std::string& model,
+                                         const std::string& valving) {
+  Statement q = db.Prepare("SELECT id FROM damper WHERE make = ? AND model = ? AND valving = ?");
+  q.Bind(1, make).Bind(2, model).Bind(3, valving);
+  if (q.Step()) return DamperId{q.ColumnInt(0)};
+  return std::nullopt;
+}
+
+damper::Curve SettingRow::ToCurve() const {
+  if (!complete()) throw std::invalid_argument("setting '" + label + "' lacks a " + (compression.empty() ? "compression" : "rebound") + " branch");
+  return {damper::Branch(compression.speed_mps, compression.force_N), damper::Branch(rebound.speed_mps, rebound.force_N)};
+}
+
+std::vector<SettingRow> LoadSettings(Database& db, DamperId damper) {
+  Statement q = db.Prepare("SELECT s.id, s.label, coalesce(i.file_name, '') FROM setting s "
+                           "LEFT JOIN import_record i ON i.id = s.import_id WHERE s.damper_id = ? ORDER BY s.id");
+  q.Bind(1, damper.value);
+  std::vector<SettingRow> out;
+  while (q.Step()) out.push_back({SettingId{q.ColumnInt(0)}, q.ColumnText(1), {}, {}, {}, q.ColumnText(2)});
+  Statement a = db.Prepare("SELECT name, value FROM setting_adjuster WHERE setting_id = ?");
+  for (SettingRow& s : out) {
+    a.Bind(1, s.id.value);
+    while (a.Step()) s.adjusters[a.ColumnText(0)] = a.ColumnDouble(1);
+    a.Reset();
+    s.compression = LoadBranch(db, s.id, damper::BranchKind::kCompression);
+    s.rebound = LoadBranch(db, s.id, damper::BranchKind::kRebound);
+  }
+  return out;
+}
+
+std::vector<StoredCrossCheck> LoadCrossChecks(Database& db, DamperId damper) {
+  Statement q = db.Prepare("SELECT s.label, c.source, c.branch, c.points, c.max_diff_N, c.max_diff_pct, c.rms_diff_N "
+                           "FROM cross_check c JOIN setting s ON s.id = c.setting_id WHERE s.damper_id = ? ORDER BY c.id");
+  q.Bind(1, damper.value);
+  std::vector<StoredCrossCheck> out;
+  while (q.Step()) {
+    out.push_back({q.ColumnText(0), q.ColumnText(1), q.ColumnText(2), static_cast<int>(q.ColumnInt(3)), q.ColumnDouble(4),
+                   q.ColumnDouble(5), q.ColumnDouble(6)});
+  }
+  return out;
+}
+
+std::vector<RepairLogRow> LoadRepairs(Database& db, DamperId damper) {
+  Statement q = db.Prepare(
+      "SELECT i.file_name, r.rule, r.detail FROM repair_log r JOIN import_record i ON i.id = r.import_id "
+      "WHERE i.id IN (SELECT import_id FROM setting WHERE damper_id = ?1 "
+      "UNION SELECT c.import_id FROM cross_check c JOIN setting s ON s.id = c.setting_id WHERE s.damper_id = ?1) "
+      "ORDER BY r.import_id, r.seq");
+  q.Bind(1, damper.value);
+  std::vector<RepairLogRow> out;
+  while (q.Step()) out.push_back({q.ColumnText(0), q.ColumnText(1), q.ColumnText(2)});
+  return out;
+}
+
+CheckReport CheckDatabase(Database& db) {
+  CheckReport r;
+  Statement ic = db.Prepare("PRAGMA integrity_check");
+  while (ic.Step()) r.integrity += (r.integrity.empty() ? "" : "; ") + ic.ColumnText(0);
+  Statement fk = db.Prepare("PRAGMA foreign_key_check");
+  while (fk.Step()) r.foreign_key_violations.push_back(fk.ColumnText(0) + " row " + std::to_string(fk.ColumnInt(1)) + " → " + fk.ColumnText(2));
+  r.schema_version = db.UserVersion();
+  r.latest_schema_version = static_cast<int>(Migrations().size());
+  return r;
+}
+
+}  // namespace dampsel::catalogue

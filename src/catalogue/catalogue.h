@@ -1,0 +1,134 @@
+// Catalogue operations on top of Database: importing parsed curve files (one
+// transaction per file; a failure leaves the database unchanged), recording
+// cross-checks between independent digitizations, and the queries behind
+// `list`, `show` and `db check`.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "catalogue/curve_file.h"
+#include "catalogue/database.h"
+#include "damper/curve.h"
+
+namespace dampsel::catalogue {
+
+inline constexpr const char* kImporterVersion = "dampsel-import/1";
+
+/// Strong ids for catalogue rows.
+struct DamperId {
+  int64_t value = 0;
+};
+struct SettingId {
+  int64_t value = 0;
+};
+
+struct AdjusterInfo {
+  std::string name, unit, meaning;
+};
+
+struct DamperInfo {
+  std::string make, model, valving;
+  bool adjustable = false;
+  std::optional<double> stroke_m;
+  std::string kind = "user";  // digitized_chart | dyno_measurement | vehicle_model_table | manufacturer_qc | user
+  std::string source_repository, source_commit, source_path, licence, notes;
+  std::vector<AdjusterInfo> adjusters;
+  /// Names of the adjusters encoded in a setting label "a-b-…" (e.g. LS, HS
+  /// for Öhlins "0-4.3"); empty: labels carry no adjuster values.
+  std::vector<std::string> label_adjusters;
+  /// Throws std::invalid_argument naming a missing or bad field.
+  void Validate() const;
+};
+
+/// SHA-256 of a file's bytes, lowercase hex (OpenSSL).
+std::string Sha256OfFile(const std::string& path);
+
+struct ImportRequest {
+  const ParsedCurveFile* parsed = nullptr;
+  std::string sha256;
+  std::string options_text;  // what the import was told (units, repairs)
+  DamperInfo damper;
+  /// A branch the damper already has: false → error; true → keep the stored
+  /// curve and record this file as an independent digitization of it.
+  bool cross_check_duplicates = false;
+};
+
+/// One branch of a second digitization against the stored curve: the
+/// differences at the second source's points inside the stored speed range.
+struct CrossCheckRow {
+  std::string setting, branch;
+  int points = 0;
+  double max_diff_N = 0, max_diff_pct = 0, rms_diff_N = 0;
+};
+
+enum class ImportOutcome { kImported, kAlreadyImported, kDryRun };
+const char* ToString(ImportOutcome o);
+struct ImportSummary {
+  ImportOutcome outcome = ImportOutcome::kImported;
+  int64_t import_id = 0;
+  DamperId damper;
+  int settings_added = 0, branches_added = 0, points_added = 0;
+  std::vector<CrossCheckRow> cross_checks;
+};
+
+/// Imports every setting of the file into the damper (created if new), in
+/// one transaction: on any error nothing is written. A file that gives only
+/// one branch of a setting completes an existing setting that lacks it. The
+/// same bytes (sha256) are never imported twice. With dry_run, everything is
+/// checked and then rolled back.
+ImportSummary ImportCurves(Database& db, const ImportRequest& request, bool dry_run = false);
+
+struct DamperRow {
+  DamperId id;
+  DamperInfo info;
+  int settings = 0;
+  int points = 0;
+};
+struct ListFilter {
+  std::optional<std::string> make;
+  bool adjustable_only = false;
+};
+std::vector<DamperRow> ListDampers(Database& db, const ListFilter& filter = {});
+std::optional<DamperRow> FindDamper(Database& db, DamperId id);
+std::optional<DamperId> FindDamperByName(Database& db, const std::string& make, const std::string& model,
+                                         const std::string& valving);
+
+struct SettingRow {
+  SettingId id;
+  std::string label;
+  std::map<std::string, double> adjusters;
+  ParsedBranch compression, rebound;  // magnitudes, SI
+  std::string source_file;            // the import it came from
+  bool complete() const { return !compression.empty() && !rebound.empty(); }
+  /// Throws std::invalid_argument unless both branches exist.
+  damper::Curve ToCurve() const;
+};
+std::vector<SettingRow> LoadSettings(Database& db, DamperId damper);
+
+struct StoredCrossCheck {
+  std::string setting, source, branch;
+  int points;
+  double max_diff_N, max_diff_pct, rms_diff_N;
+};
+std::vector<StoredCrossCheck> LoadCrossChecks(Database& db, DamperId damper);
+
+struct RepairLogRow {
+  std::string file_name, rule, detail;
+};
+std::vector<RepairLogRow> LoadRepairs(Database& db, DamperId damper);
+
+/// PRAGMA integrity_check and foreign_key_check, and the schema version.
+struct CheckReport {
+  std::string integrity;               // "ok" when sound
+  std::vector<std::string> foreign_key_violations;
+  int schema_version = 0;
+  int latest_schema_version = 0;
+  bool ok() const { return integrity == "ok" && foreign_key_violations.empty() && schema_version == latest_schema_version; }
+};
+CheckReport CheckDatabase(Database& db);
+
+}  // namespace dampsel::catalogue

@@ -1,0 +1,569 @@
+#include "catalogue/curve_file.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/text.h"
+
+namespace dampsel::catalogue {
+namespace {
+
+struct Table {
+  CurveFormat format;
+  const char* name;
+};
+constexpr Table kFormats[] = {{CurveFormat::kAuto, "auto"},
+                              {CurveFormat::kTwoColumn, "two-column"},
+                              {CurveFormat::kWide, "wide"},
+                              {CurveFormat::kLong, "long"},
+                              {CurveFormat::kJson, "json"}};
+
+struct RuleName {
+  RepairRule rule;
+  const char* name;
+};
+constexpr RuleName kRules[] = {{RepairRule::kSort, "sort"},
+                               {RepairRule::kMergeDuplicates, "merge-duplicates"},
+                               {RepairRule::kDropNonpositiveSpeed, "drop-nonpositive-speed"},
+                               {RepairRule::kDropZeroForce, "drop-zero-force"},
+                               {RepairRule::kDropWrongSign, "drop-wrong-sign"},
+                               {RepairRule::kExcludeWrongSignBranch, "exclude-wrong-sign-branch"},
+                               {RepairRule::kDropExtrapolated, "drop-extrapolated"},
+                               {RepairRule::kDropOrigin, "drop-origin"}};
+
+// A point as read: speed magnitude (may be <= 0 before repairs), force
+// magnitude signed so that > 0 is the sign its branch expects.
+struct RawPoint {
+  double speed_mps;
+  double force_N;
+  int line;
+  int column;
+};
+
+struct RawSetting {
+  std::string label;
+  std::map<std::string, double> adjusters;
+  std::vector<RawPoint> compression, rebound;
+  bool compression_declared = false, rebound_declared = false;
+};
+
+class Context {
+ public:
+  Context(std::string path, const CurveFileOptions& options) : path_(std::move(path)), options_(options) {}
+  [[noreturn]] void Fail(int line, int column, const std::string& what) const {
+    std::string where = path_;
+    if (line > 0) where += ":" + std::to_string(line);
+    if (column > 0) where += ":" + std::to_string(column);
+    throw std::invalid_argument(where + ": " + what);
+  }
+  bool Enabled(RepairRule r) const { return options_.repairs.count(r) > 0; }
+  void Note(RepairRule r, const std::string& detail) { notes_.push_back({r, detail}); }
+  const CurveFileOptions& options() const { return options_; }
+  std::vector<RepairNote>& notes() { return notes_; }
+
+ private:
+  std::string path_;
+  const CurveFileOptions& options_;
+  std::vector<RepairNote> notes_;
+};
+
+std::string Trim(std::string s) {
+  auto not_space = [](unsigned char c) { return !std::isspace(c) && c != '"'; };
+  s.erase(s.begin(), std::find_if(s.begin(), s.end(), not_space));
+  s.erase(std::find_if(s.rbegin(), s.rend(), not_space).base(), s.end());
+  return s;
+}
+
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) f.push_back(Trim(cell));
+  if (!line.empty() && line.back() == ',') f.emplace_back();
+  return f;
+}
+
+std::optional<double> ToNumber(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  const char* b = s.data() + (s[0] == '+' ? 1 : 0);
+  double v = 0.0;
+  const auto res = std::from_chars(b, s.data() + s.size(), v);
+  if (res.ec != std::errc() || res.ptr != s.data() + s.size()) return std::nullopt;
+  return v;
+}
+
+double Number(const Context& ctx, const std::string& cell, int line, int column, const std::string& name) {
+  const auto v = ToNumber(cell);
+  if (!v) ctx.Fail(line, column, "column '" + name + "': '" + cell + "' is not a number");
+  if (!std::isfinite(*v)) ctx.Fail(line, column, "column '" + name + "': '" + cell + "' is not finite");
+  return *v;
+}
+
+std::string Lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Lines with their numbers, without comments (#) and blank lines.
+std::vector<std::pair<int, std::string>> DataLines(const std::string& text) {
+  std::vector<std::pair<int, std::string>> out;
+  std::stringstream ss(text);
+  std::string line;
+  for (int n = 1; std::getline(ss, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::string t = Trim(line);
+    if (t.empty() || t[0] == '#') continue;
+    out.emplace_back(n, line);
+  }
+  return out;
+}
+
+CurveFormat Detect(const std::vector<std::pair<int, std::string>>& lines, const std::string& text) {
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == '{') return CurveFormat::kJson;
+  if (lines.empty()) return CurveFormat::kTwoColumn;
+  const std::vector<std::string> f = SplitCsv(lines[0].second);
+  bool numeric = !f.empty();
+  for (const auto& c : f) numeric = numeric && ToNumber(c).has_value();
+  if (numeric) return CurveFormat::kTwoColumn;
+  if (lines[0].second.find("V-C") != std::string::npos) return CurveFormat::kWide;
+  return CurveFormat::kLong;
+}
+
+// ---- two-column: "speed, signed force" rows, compression force > 0 ----------
+void ParseTwoColumn(Context& ctx, const std::vector<std::pair<int, std::string>>& lines, std::vector<RawSetting>& out) {
+  RawSetting s;
+  s.label = ctx.options().setting;
+  const double kv = ctx.options().velocity_to_mps, kf = ctx.options().force_to_N;
+  for (const auto& [n, line] : lines) {
+    const auto f = SplitCsv(line);
+    if (f.size() != 2) {
+      ctx.Fail(n, 0, "expected 2 columns (velocity, force) for format two-column, found " + std::to_string(f.size()));
+    }
+    const double v = Number(ctx, f[0], n, 1, "velocity") * kv, force = Number(ctx, f[1], n, 2, "force") * kf;
+    if (force == 0.0) {
+      if (!ctx.Enabled(RepairRule::kDropZeroForce)) {
+        ctx.Fail(n, 2, "force 0 does not say which branch the point belongs to (repair rule drop-zero-force)");
+      }
+      ctx.Note(RepairRule::kDropZeroForce, "line " + std::to_string(n) + ": v = " + ToText(v) + " m/s");
+      continue;
+    }
+    (force > 0 ? s.compression : s.rebound).push_back({v, std::abs(force), n, 1});
+  }
+  out.push_back(std::move(s));
+}
+
+// ---- wide: "(S) V-C,(S) C,(S) V-R,(S) R" groups, ragged columns -------------
+void ParseWide(Context& ctx, const std::vector<std::pair<int, std::string>>& lines, std::vector<RawSetting>& out) {
+  const auto header = SplitCsv(lines[0].second);
+  const int hline = lines[0].first;
+  if (header.size() % 2 != 0) ctx.Fail(hline, 0, "wide format needs velocity/force column pairs");
+  std::map<std::string, std::size_t> index;  // setting label → out index
+  struct Pair {
+    std::size_t setting;
+    bool compression;
+    std::string name;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t j = 0; j < header.size(); j += 2) {
+    const std::string& vname = header[j];
+    const std::string& fname = header[j + 1];
+    const auto close = vname.find(')');
+    if (vname.empty() || vname[0] != '(' || close == std::string::npos) {
+      ctx.Fail(hline, static_cast<int>(j) + 1, "wide header '" + vname + "' is not '(setting) V-C' or '(setting) V-R'");
+    }
+    const std::string label = Trim(vname.substr(1, close - 1)), kind = Trim(vname.substr(close + 1));
+    if (kind != "V-C" && kind != "V-R") {
+      ctx.Fail(hline, static_cast<int>(j) + 1, "wide header '" + vname + "' must end in V-C or V-R");
+    }
+    const bool comp = kind == "V-C";
+    if (fname != "(" + label + ") " + (comp ? "C" : "R")) {
+      ctx.Fail(hline, static_cast<int>(j) + 2, "wide header '" + fname + "' must be '(" + label + ") " + (comp ? "C" : "R") + "'");
+    }
+    if (!index.count(label)) {
+      index[label] = out.size();
+      out.push_back(RawSetting{label, {}, {}, {}, false, false});
+    }
+    RawSetting& s = out[index[label]];
+    (comp ? s.compression_declared : s.rebound_declared) = true;
+    pairs.push_back({index[label], comp, fname});
+  }
+  const double kv = ctx.options().velocity_to_mps, kf = ctx.options().force_to_N;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const auto& [n, line] = lines[i];
+    const auto f = SplitCsv(line);
+    if (f.size() > header.size()) ctx.Fail(n, static_cast<int>(header.size()) + 1, "more cells than header columns");
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const std::size_t j = 2 * p;
+      const std::string vc = j < f.size() ? f[j] : "", fc = j + 1 < f.size() ? f[j + 1] : "";
+      if (vc.empty() && fc.empty()) continue;  // ragged column
+      if (vc.empty() || fc.empty()) {
+        ctx.Fail(n, static_cast<int>(vc.empty() ? j : j + 1) + 1, "column '" + header[vc.empty() ? j : j + 1] +
+                                                                      "' is blank while its pair has a value");
+      }
+      const double v = Number(ctx, vc, n, static_cast<int>(j) + 1, header[j]) * kv;
+      const double force = Number(ctx, fc, n, static_cast<int>(j) + 2, header[j + 1]) * kf;
+      RawSetting& s = out[pairs[p].setting];
+      // Compression forces are positive, rebound forces negative in this layout.
+      (pairs[p].compression ? s.compression : s.rebound)
+          .push_back({v, pairs[p].compression ? force : -force, n, static_cast<int>(j) + 2});
+    }
+  }
+}
+
+// ---- long: one row per point with signed velocity --------------------------
+double UnitFromName(const std::string& lname, bool velocity, double fallback) {
+  if (velocity) {
+    if (lname.find("mmps") != std::string::npos || lname.find("mm/s") != std::string::npos) return 1e-3;
+    if (lname.find("inps") != std::string::npos || lname.find("in/s") != std::string::npos) return 0.0254;
+    if (lname.find("mps") != std::string::npos || lname.find("m/s") != std::string::npos) return 1.0;
+  } else {
+    if (lname.find("lbf") != std::string::npos) return 4.4482216152605;
+    if (lname.find("_n") != std::string::npos || lname.find("(n)") != std::string::npos) return 1.0;
+  }
+  return fallback;
+}
+
+void ParseLong(Context& ctx, const std::vector<std::pair<int, std::string>>& lines, std::vector<RawSetting>& out) {
+  auto header = SplitCsv(lines[0].second);
+  while (!header.empty() && header.back().empty()) header.pop_back();
+  const int hline = lines[0].first;
+  int iv = -1, iforce = -1, iset = -1, ibranch = -1, iextra = -1;
+  for (int j = 0; j < static_cast<int>(header.size()); ++j) {
+    const std::string l = Lower(header[static_cast<std::size_t>(j)]);
+    if (l.rfind("velocity", 0) == 0 || l.rfind("speed", 0) == 0 || l == "v") iv = j;
+    else if (l.rfind("force", 0) == 0 || l == "f") iforce = j;
+    else if (l == "setting" || l == "table" || l == "axle" || l == "label") iset = j;
+    else if (l == "branch" || l == "direction") ibranch = j;
+    else if (l == "extrapolated") iextra = j;
+  }
+  if (iv < 0 || iforce < 0) {
+    ctx.Fail(hline, 0, "long format needs a velocity column and a force column in the header, got '" + lines[0].second + "'");
+  }
+  const double kv = UnitFromName(Lower(header[static_cast<std::size_t>(iv)]), true, ctx.options().velocity_to_mps);
+  const double kf = UnitFromName(Lower(header[static_cast<std::size_t>(iforce)]), false, ctx.options().force_to_N);
+  const bool pos_ext = ctx.options().positive_velocity_is_extension;
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const auto& [n, line] = lines[i];
+    auto f = SplitCsv(line);
+    while (f.size() > header.size() && f.back().empty()) f.pop_back();
+    if (f.size() != header.size()) {
+      ctx.Fail(n, 0, "expected " + std::to_string(header.size()) + " cells as in the header, found " + std::to_string(f.size()));
+    }
+    const std::string label = iset >= 0 ? f[static_cast<std::size_t>(iset)] : ctx.options().setting;
+    if (!index.count(label)) {
+      index[label] = out.size();
+      out.push_back(RawSetting{label, {}, {}, {}, false, false});
+    }
+    RawSetting& s = out[index[label]];
+    const double v = Number(ctx, f[static_cast<std::size_t>(iv)], n, iv + 1, header[static_cast<std::size_t>(iv)]) * kv;
+    const double force =
+        Number(ctx, f[static_cast<std::size_t>(iforce)], n, iforce + 1, header[static_cast<std::size_t>(iforce)]) * kf;
+    if (iextra >= 0 && f[static_cast<std::size_t>(iextra)] == "1") {
+      if (!ctx.Enabled(RepairRule::kDropExtrapolated)) {
+        ctx.Fail(n, iextra + 1, "row is flagged extrapolated (repair rule drop-extrapolated)");
+      }
+      ctx.Note(RepairRule::kDropExtrapolated, label + ": line " + std::to_string(n) + " v = " + ToText(v) + " m/s");
+      continue;
+    }
+    const std::string declared = ibranch >= 0 ? Lower(f[static_cast<std::size_t>(ibranch)]) : "";
+    if (v == 0.0 || declared == "anchor") {
+      if (v != 0.0 || force != 0.0) ctx.Fail(n, iv + 1, "an anchor row must be (0, 0)");
+      if (!ctx.Enabled(RepairRule::kDropOrigin)) {
+        ctx.Fail(n, iv + 1, "velocity 0 belongs to no branch (repair rule drop-origin for (0, 0) anchors)");
+      }
+      ctx.Note(RepairRule::kDropOrigin, label + ": line " + std::to_string(n));
+      continue;
+    }
+    const bool rebound = (v > 0) == pos_ext;
+    if (!declared.empty() && declared != (rebound ? "rebound" : "compression")) {
+      ctx.Fail(n, ibranch + 1, "branch '" + declared + "' contradicts the velocity sign (" +
+                                   (rebound ? "rebound" : "compression") + ")");
+    }
+    // The force carries the sign of the velocity in the file's own convention.
+    (rebound ? s.rebound : s.compression).push_back({std::abs(v), (force > 0) == (v > 0) ? std::abs(force) : -std::abs(force),
+                                                     n, iforce + 1});
+  }
+  // Rows run in order of signed velocity, so the branch on the negative side
+  // arrives with falling speeds: turn it round (an unordered file still fails).
+  for (RawSetting& s : out) std::reverse(pos_ext ? s.compression.begin() : s.rebound.begin(),
+                                         pos_ext ? s.compression.end() : s.rebound.end());
+}
+
+// ---- json: schemas/curves-json.md ------------------------------------------
+void ParseJson(Context& ctx, const std::string& text, ParsedDamper& damper, std::vector<RawSetting>& out) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    const std::size_t at = std::min<std::size_t>(e.byte, text.size());
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+    ctx.Fail(line, 0, std::string("not valid JSON: ") + e.what());
+  }
+  auto fail = [&](const std::string& pointer, const std::string& what) { ctx.Fail(0, 0, pointer + ": " + what); };
+  if (!j.is_object() || j.value("format", "") != "dampsel-curves/1") fail("/format", "must be \"dampsel-curves/1\"");
+  if (j.contains("damper")) {
+    const auto& d = j["damper"];
+    if (!d.is_object()) fail("/damper", "must be an object");
+    auto str = [&](const char* k, std::optional<std::string>& dst) {
+      if (!d.contains(k)) return;
+      if (!d[k].is_string()) fail(std::string("/damper/") + k, "must be a string");
+      dst = d[k].get<std::string>();
+    };
+    str("make", damper.make);
+    str("model", damper.model);
+    str("valving", damper.valving);
+    str("kind", damper.kind);
+    if (d.contains("adjustable")) {
+      if (!d["adjustable"].is_boolean()) fail("/damper/adjustable", "must be true or false");
+      damper.adjustable = d["adjustable"].get<bool>();
+    }
+    if (d.contains("stroke_m")) {
+      if (!d["stroke_m"].is_number() || !(d["stroke_m"].get<double>() > 0)) fail("/damper/stroke_m", "must be a number > 0");
+      damper.stroke_m = d["stroke_m"].get<double>();
+    }
+  }
+  if (!j.contains("settings") || !j["settings"].is_array() || j["settings"].empty()) {
+    fail("/settings", "must be a non-empty array");
+  }
+  for (std::size_t i = 0; i < j["settings"].size(); ++i) {
+    const auto& s = j["settings"][i];
+    const std::string at = "/settings/" + std::to_string(i);
+    if (!s.is_object() || !s.contains("label") || !s["label"].is_string()) fail(at + "/label", "must be a string");
+    RawSetting raw{s["label"].get<std::string>(), {}, {}, {}, true, true};
+    if (s.contains("adjusters")) {
+      if (!s["adjusters"].is_object()) fail(at + "/adjusters", "must be an object of numbers");
+      for (const auto& [k, v] : s["adjusters"].items()) {
+        if (!v.is_number()) fail(at + "/adjusters/" + k, "must be a number");
+        raw.adjusters[k] = v.get<double>();
+      }
+    }
+    for (const char* b : {"compression", "rebound"}) {
+      const bool comp = std::string(b) == "compression";
+      if (!s.contains(b) || !s[b].is_array()) fail(at + "/" + b, "must be an array of [velocity_mps, force_N]");
+      for (std::size_t k = 0; k < s[b].size(); ++k) {
+        const auto& p = s[b][k];
+        const std::string pat = at + "/" + b + "/" + std::to_string(k);
+        if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
+          fail(pat, "must be [velocity_mps, force_N]");
+        }
+        const double v = p[0].get<double>(), f = p[1].get<double>();
+        if (!std::isfinite(v) || !std::isfinite(f)) fail(pat, "must be finite");
+        // Signed by dampsel's convention: compression v < 0, F < 0.
+        if (comp ? v >= 0 : v <= 0) fail(pat, std::string("a ") + b + " velocity must be " + (comp ? "< 0" : "> 0"));
+        (comp ? raw.compression : raw.rebound)
+            .push_back({std::abs(v), (f < 0) == comp ? std::abs(f) : -std::abs(f), 0, static_cast<int>(k)});
+      }
+    }
+    // Points run in order of signed velocity, as in the long format.
+    std::reverse(raw.compression.begin(), raw.compression.end());
+    out.push_back(std::move(raw));
+  }
+}
+
+// ---- checks and repairs common to every format ------------------------------
+ParsedBranch Finish(Context& ctx, const std::string& label, const char* branch, std::vector<RawPoint> pts) {
+  const std::string who = "setting '" + label + "' " + branch;
+  auto drop = [&](RepairRule rule, auto pred, const std::string& what) {
+    std::string detail;
+    std::size_t count = 0;
+    for (const RawPoint& p : pts) {
+      if (pred(p)) {
+        ++count;
+        if (count <= 8) detail += (detail.empty() ? "" : "; ") + ToText(p.speed_mps) + " m/s " + ToText(p.force_N) + " N";
+      }
+    }
+    if (count == 0) return;
+    ctx.Note(rule, who + ": dropped " + std::to_string(count) + " " + what + " (" + detail + (count > 8 ? "; …" : "") + ")");
+    pts.erase(std::remove_if(pts.begin(), pts.end(), pred), pts.end());
+  };
+  // Speeds: > 0.
+  auto nonpositive = [](const RawPoint& p) { return p.speed_mps <= 0.0; };
+  if (std::any_of(pts.begin(), pts.end(), nonpositive)) {
+    if (!ctx.Enabled(RepairRule::kDropNonpositiveSpeed)) {
+      const RawPoint& p = *std::find_if(pts.begin(), pts.end(), nonpositive);
+      ctx.Fail(p.line, p.column - (p.column > 1 ? 1 : 0), who + ": speed " + ToText(p.speed_mps) +
+                                                              " m/s must be > 0 (repair rule drop-nonpositive-speed)");
+    }
+    drop(RepairRule::kDropNonpositiveSpeed, nonpositive, "points at speed <= 0");
+  }
+  // Signs: the force must have its branch's sign.
+  auto wrong = [](const RawPoint& p) { return p.force_N < 0.0; };
+  const auto nwrong = static_cast<std::size_t>(std::count_if(pts.begin(), pts.end(), wrong));
+  if (nwrong > 0) {
+    if (2 * nwrong > pts.size() && ctx.Enabled(RepairRule::kExcludeWrongSignBranch)) {
+      ctx.Note(RepairRule::kExcludeWrongSignBranch,
+               who + ": excluded, " + std::to_string(nwrong) + " of " + std::to_string(pts.size()) + " points have the wrong sign");
+      return {};
+    }
+    if (!ctx.Enabled(RepairRule::kDropWrongSign)) {
+      const RawPoint& p = *std::find_if(pts.begin(), pts.end(), wrong);
+      ctx.Fail(p.line, p.column, who + ": force has the wrong sign for this branch (" + std::to_string(nwrong) + " of " +
+                                     std::to_string(pts.size()) + " points; repair rules drop-wrong-sign, exclude-wrong-sign-branch)");
+    }
+    drop(RepairRule::kDropWrongSign, wrong, "points with the wrong sign");
+  }
+  // Plausibility for the unit given.
+  for (const RawPoint& p : pts) {
+    if (p.speed_mps > kMaxPlausibleSpeed_mps) {
+      ctx.Fail(p.line, p.column > 1 ? p.column - 1 : p.column,
+               who + ": speed " + ToText(p.speed_mps) + " m/s is impossible for a damper (> 20 m/s); check --velocity-unit");
+    }
+    if (p.force_N > kMaxPlausibleForce_N) {
+      ctx.Fail(p.line, p.column, who + ": force " + ToText(p.force_N) + " N is impossible for a damper (> 200 kN); check --force-unit");
+    }
+  }
+  // Order.
+  auto increasing = [&] {
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+      if (!(pts[i].speed_mps > pts[i - 1].speed_mps)) return i;
+    }
+    return std::size_t{0};
+  };
+  if (std::size_t bad = increasing(); bad != 0) {
+    if (pts[bad].speed_mps < pts[bad - 1].speed_mps) {
+      if (!ctx.Enabled(RepairRule::kSort)) {
+        ctx.Fail(pts[bad].line, pts[bad].column > 1 ? pts[bad].column - 1 : 1,
+                 who + ": velocities are not increasing (" + ToText(pts[bad - 1].speed_mps) + " then " +
+                     ToText(pts[bad].speed_mps) + " m/s; repair rule sort)");
+      }
+      std::stable_sort(pts.begin(), pts.end(), [](const RawPoint& a, const RawPoint& b) { return a.speed_mps < b.speed_mps; });
+      ctx.Note(RepairRule::kSort, who + ": sorted " + std::to_string(pts.size()) + " points by speed");
+    }
+    if (std::size_t dup = increasing(); dup != 0) {
+      if (!ctx.Enabled(RepairRule::kMergeDuplicates)) {
+        ctx.Fail(pts[dup].line, pts[dup].column > 1 ? pts[dup].column - 1 : 1,
+                 who + ": duplicate velocity " + ToText(pts[dup].speed_mps) + " m/s (repair rule merge-duplicates)");
+      }
+      std::vector<RawPoint> merged;
+      std::size_t merges = 0;
+      for (std::size_t i = 0; i < pts.size();) {
+        std::size_t k = i;
+        double sum = 0.0;
+        while (k < pts.size() && pts[k].speed_mps == pts[i].speed_mps) sum += pts[k++].force_N;
+        merges += k - i - 1;
+        merged.push_back({pts[i].speed_mps, sum / static_cast<double>(k - i), pts[i].line, pts[i].column});
+        i = k;
+      }
+      pts = std::move(merged);
+      ctx.Note(RepairRule::kMergeDuplicates, who + ": merged " + std::to_string(merges) + " duplicate-speed points");
+    }
+  }
+  ParsedBranch b;
+  for (const RawPoint& p : pts) {
+    b.speed_mps.push_back(p.speed_mps);
+    b.force_N.push_back(p.force_N);
+  }
+  return b;
+}
+
+}  // namespace
+
+const char* ToString(CurveFormat f) {
+  for (const auto& t : kFormats) {
+    if (t.format == f) return t.name;
+  }
+  return "?";
+}
+
+CurveFormat CurveFormatFromString(const std::string& s) {
+  for (const auto& t : kFormats) {
+    if (s == t.name) return t.format;
+  }
+  throw std::invalid_argument("--format must be auto, two-column, wide, long or json, got '" + s + "'");
+}
+
+const char* ToString(RepairRule r) {
+  for (const auto& t : kRules) {
+    if (t.rule == r) return t.name;
+  }
+  return "?";
+}
+
+RepairRule RepairRuleFromString(const std::string& s) {
+  for (const auto& t : kRules) {
+    if (s == t.name) return t.rule;
+  }
+  std::string all;
+  for (const auto& t : kRules) all += std::string(all.empty() ? "" : ", ") + t.name;
+  throw std::invalid_argument("unknown repair rule '" + s + "' (known: " + all + ")");
+}
+
+std::vector<std::string> AllRepairRuleNames() {
+  std::vector<std::string> out;
+  for (const auto& t : kRules) out.emplace_back(t.name);
+  return out;
+}
+
+double VelocityUnitToMps(const std::string& unit) {
+  if (unit == "m/s") return 1.0;
+  if (unit == "mm/s") return 1e-3;
+  if (unit == "in/s") return 0.0254;
+  throw std::invalid_argument("--velocity-unit must be m/s, mm/s or in/s, got '" + unit + "'");
+}
+
+double ForceUnitToN(const std::string& unit) {
+  if (unit == "N") return 1.0;
+  if (unit == "lbf") return 4.4482216152605;
+  throw std::invalid_argument("--force-unit must be N or lbf, got '" + unit + "'");
+}
+
+ParsedCurveFile ParseCurveFile(const std::string& path, const std::string& text, const CurveFileOptions& options) {
+  Context ctx(path, options);
+  const auto lines = DataLines(text);
+  const CurveFormat detected = Detect(lines, text);
+  const CurveFormat format = options.format == CurveFormat::kAuto ? detected : options.format;
+  if (format != detected) {
+    ctx.Fail(lines.empty() ? 1 : lines[0].first, 0,
+             std::string("the file is not in format ") + ToString(format) + " (it looks like " + ToString(detected) + ")");
+  }
+  ParsedCurveFile out;
+  out.path = path;
+  out.format = format;
+  std::vector<RawSetting> raw;
+  if (format == CurveFormat::kJson) {
+    ParseJson(ctx, text, out.damper, raw);
+  } else {
+    if (lines.empty() || (format != CurveFormat::kTwoColumn && lines.size() < 2)) ctx.Fail(0, 0, "the file holds no data");
+    if (format == CurveFormat::kTwoColumn) ParseTwoColumn(ctx, lines, raw);
+    if (format == CurveFormat::kWide) ParseWide(ctx, lines, raw);
+    if (format == CurveFormat::kLong) ParseLong(ctx, lines, raw);
+  }
+  for (RawSetting& r : raw) {
+    if (r.label.empty()) ctx.Fail(0, 0, "the file does not name its setting: give --setting");
+    ParsedSetting s;
+    s.label = r.label;
+    s.adjusters = r.adjusters;
+    const bool had_c = !r.compression.empty(), had_r = !r.rebound.empty();
+    if ((r.compression_declared && !had_c) || (r.rebound_declared && !had_r)) {
+      ctx.Fail(0, 0, "setting '" + r.label + "': the " + (had_c ? "rebound" : "compression") + " branch is empty");
+    }
+    s.compression = Finish(ctx, r.label, "compression", std::move(r.compression));
+    s.rebound = Finish(ctx, r.label, "rebound", std::move(r.rebound));
+    if (s.compression.empty() && s.rebound.empty()) ctx.Fail(0, 0, "setting '" + r.label + "' has no points");
+    if ((had_c && s.compression.empty() && !ctx.Enabled(RepairRule::kExcludeWrongSignBranch)) ||
+        (had_r && s.rebound.empty() && !ctx.Enabled(RepairRule::kExcludeWrongSignBranch))) {
+      ctx.Fail(0, 0, "setting '" + r.label + "': a branch lost every point to repairs");
+    }
+    out.settings.push_back(std::move(s));
+  }
+  out.repairs = std::move(ctx.notes());
+  return out;
+}
+
+ParsedCurveFile ReadCurveFile(const std::string& path, const CurveFileOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(path + ": cannot open the file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ParseCurveFile(path, ss.str(), options);
+}
+
+}  // namespace dampsel::catalogue

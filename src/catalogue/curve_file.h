@@ -1,0 +1,93 @@
+// Parsers for damper curve files: the layouts found in the shared data and a
+// documented JSON format (schemas/curves-json.md). Parsing is strict: every
+// rule a file breaks is an error naming file:line:column. Known defects of
+// real files are handled only by the named repair rules below, which the
+// caller enables explicitly; every repair applied is recorded.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace dampsel::catalogue {
+
+enum class CurveFormat { kAuto, kTwoColumn, kWide, kLong, kJson };
+const char* ToString(CurveFormat f);
+CurveFormat CurveFormatFromString(const std::string& s);  // throws std::invalid_argument
+
+enum class RepairRule {
+  kSort,                    // sort a branch by speed (auto-trace digitizer output, descending columns)
+  kMergeDuplicates,         // average the forces of points at the same speed
+  kDropNonpositiveSpeed,    // drop points at speed <= 0 (digitizer origin points)
+  kDropZeroForce,           // drop F = 0 points in sign-coded files (branch undecidable)
+  kDropWrongSign,           // drop points whose force sign contradicts their branch
+  kExcludeWrongSignBranch,  // drop a branch if more than half its points have the wrong sign
+  kDropExtrapolated,        // drop rows flagged extrapolated=1
+  kDropOrigin,              // drop (0, 0) anchor rows
+};
+const char* ToString(RepairRule r);
+RepairRule RepairRuleFromString(const std::string& s);  // throws std::invalid_argument
+std::vector<std::string> AllRepairRuleNames();
+
+struct CurveFileOptions {
+  CurveFormat format = CurveFormat::kAuto;
+  double velocity_to_mps = 1.0;  // from --velocity-unit: mm/s 1e-3, in/s 0.0254, m/s 1
+  double force_to_N = 1.0;       // from --force-unit: N 1, lbf 4.4482216152605
+  /// Long format: which sign of the velocity column is extension.
+  bool positive_velocity_is_extension = true;
+  /// Setting label for files that do not name one (two-column).
+  std::string setting;
+  std::set<RepairRule> repairs;
+};
+/// "mm/s" | "in/s" | "m/s" → factor to m/s; "N" | "lbf" → factor to N.
+double VelocityUnitToMps(const std::string& unit);
+double ForceUnitToN(const std::string& unit);
+
+/// A repair that was applied, for the import record.
+struct RepairNote {
+  RepairRule rule;
+  std::string detail;  // which setting/branch, how many points, which values
+};
+
+/// One branch as magnitudes (speed > 0 increasing, force >= 0), in SI units.
+struct ParsedBranch {
+  std::vector<double> speed_mps, force_N;
+  bool empty() const { return speed_mps.empty(); }
+};
+
+struct ParsedSetting {
+  std::string label;
+  std::map<std::string, double> adjusters;  // JSON only
+  ParsedBranch compression, rebound;
+};
+
+/// Damper metadata, from the JSON format only (other formats take it from
+/// the command line or the catalogue manifest).
+struct ParsedDamper {
+  std::optional<std::string> make, model, valving, kind;
+  std::optional<bool> adjustable;
+  std::optional<double> stroke_m;
+};
+
+struct ParsedCurveFile {
+  std::string path;
+  CurveFormat format = CurveFormat::kAuto;  // the format actually read
+  ParsedDamper damper;
+  std::vector<ParsedSetting> settings;
+  std::vector<RepairNote> repairs;
+};
+
+/// Parses `text` (the contents of `path`). Throws std::invalid_argument with
+/// "path:line:column: ..." for every broken rule.
+ParsedCurveFile ParseCurveFile(const std::string& path, const std::string& text, const CurveFileOptions& options);
+
+/// Reads and parses a file. Throws std::invalid_argument if unreadable.
+ParsedCurveFile ReadCurveFile(const std::string& path, const CurveFileOptions& options);
+
+/// Largest plausible magnitudes for a damper: 20 m/s, 200 kN.
+inline constexpr double kMaxPlausibleSpeed_mps = 20.0;
+inline constexpr double kMaxPlausibleForce_N = 2e5;
+
+}  // namespace dampsel::catalogue

@@ -1,0 +1,151 @@
+#include "catalogue/database.h"
+
+#include <sqlite3.h>
+
+#include <stdexcept>
+
+#include "catalogue/migrations.h"
+
+namespace dampsel::catalogue {
+namespace {
+
+[[noreturn]] void Fail(sqlite3* db, const std::string& call, const std::string& detail) {
+  throw std::runtime_error("SQLite " + call + " failed: " + (db ? sqlite3_errmsg(db) : "out of memory") +
+                           (detail.empty() ? "" : " [" + detail + "]"));
+}
+
+void Check(sqlite3* db, int rc, const char* call, const std::string& detail) {
+  if (rc != SQLITE_OK) Fail(db, call, detail);
+}
+
+}  // namespace
+
+Database Database::OpenRaw(const std::string& path, bool create) {
+  sqlite3* db = nullptr;
+  const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0);
+  const int rc = sqlite3_open_v2(path.c_str(), &db, flags, nullptr);
+  if (rc != SQLITE_OK) {
+    const std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
+    sqlite3_close(db);
+    throw std::runtime_error("cannot open database '" + path + "': " + msg);
+  }
+  Database d(db, path);
+  Check(db, sqlite3_busy_timeout(db, 5000), "sqlite3_busy_timeout", path);
+  d.Exec("PRAGMA foreign_keys = ON");
+  if (path != ":memory:") d.Exec("PRAGMA journal_mode = WAL");
+  return d;
+}
+
+Database Database::Open(const std::string& path, bool create) {
+  Database d = OpenRaw(path, create);
+  d.Migrate();
+  return d;
+}
+
+void Database::Migrate() {
+  const auto& migrations = Migrations();
+  const int current = UserVersion();
+  if (current > static_cast<int>(migrations.size())) {
+    throw std::runtime_error("database '" + path_ + "' has schema version " + std::to_string(current) +
+                             ", newer than this dampsel (" + std::to_string(migrations.size()) + ")");
+  }
+  if (current == static_cast<int>(migrations.size())) return;
+  Transaction t(*this);
+  for (std::size_t i = static_cast<std::size_t>(current); i < migrations.size(); ++i) {
+    Exec(migrations[i].sql);
+    Exec("PRAGMA user_version = " + std::to_string(i + 1));
+  }
+  t.Commit();
+}
+
+Database::Database(Database&& o) noexcept : db_(o.db_), path_(std::move(o.path_)) { o.db_ = nullptr; }
+Database& Database::operator=(Database&& o) noexcept {
+  std::swap(db_, o.db_);
+  std::swap(path_, o.path_);
+  return *this;
+}
+Database::~Database() { sqlite3_close_v2(db_); }
+
+void Database::Exec(const std::string& sql) {
+  char* err = nullptr;
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+    const std::string msg = err ? err : "unknown error";
+    sqlite3_free(err);
+    throw std::runtime_error("SQLite exec failed: " + msg + " [" + sql.substr(0, 80) + "]");
+  }
+}
+
+Statement Database::Prepare(const std::string& sql) {
+  sqlite3_stmt* stmt = nullptr;
+  Check(db_, sqlite3_prepare_v2(db_, sql.c_str(), -1, &stmt, nullptr), "sqlite3_prepare_v2", sql);
+  return Statement(db_, stmt, sql);
+}
+
+int Database::UserVersion() {
+  Statement s = Prepare("PRAGMA user_version");
+  s.Step();
+  return static_cast<int>(s.ColumnInt(0));
+}
+
+int64_t Database::LastInsertRowId() const { return sqlite3_last_insert_rowid(db_); }
+
+Statement::Statement(Statement&& o) noexcept : db_(o.db_), stmt_(o.stmt_), sql_(std::move(o.sql_)) { o.stmt_ = nullptr; }
+Statement::~Statement() { sqlite3_finalize(stmt_); }
+
+Statement& Statement::Bind(int i, double v) {
+  Check(db_, sqlite3_bind_double(stmt_, i, v), "sqlite3_bind_double", sql_);
+  return *this;
+}
+Statement& Statement::Bind(int i, int64_t v) {
+  Check(db_, sqlite3_bind_int64(stmt_, i, v), "sqlite3_bind_int64", sql_);
+  return *this;
+}
+Statement& Statement::Bind(int i, const std::string& v) {
+  Check(db_, sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT), "sqlite3_bind_text", sql_);
+  return *this;
+}
+Statement& Statement::BindNull(int i) {
+  Check(db_, sqlite3_bind_null(stmt_, i), "sqlite3_bind_null", sql_);
+  return *this;
+}
+
+bool Statement::Step() {
+  const int rc = sqlite3_step(stmt_);
+  if (rc == SQLITE_ROW) return true;
+  if (rc == SQLITE_DONE) return false;
+  Fail(db_, "sqlite3_step", sql_);
+}
+
+void Statement::Run() {
+  if (Step()) throw std::logic_error("statement returned a row: " + sql_);
+  Reset();
+}
+
+void Statement::Reset() {
+  sqlite3_reset(stmt_);
+  sqlite3_clear_bindings(stmt_);
+}
+
+double Statement::ColumnDouble(int i) const { return sqlite3_column_double(stmt_, i); }
+int64_t Statement::ColumnInt(int i) const { return sqlite3_column_int64(stmt_, i); }
+std::string Statement::ColumnText(int i) const {
+  const auto* p = sqlite3_column_text(stmt_, i);
+  return p ? std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(sqlite3_column_bytes(stmt_, i))) : "";
+}
+bool Statement::ColumnIsNull(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
+
+Transaction::Transaction(Database& db) : db_(db) { db_.Exec("BEGIN IMMEDIATE"); }
+Transaction::~Transaction() {
+  if (!done_) {
+    try {
+      db_.Exec("ROLLBACK");
+    } catch (...) {  // nothing more to do in a destructor
+    }
+  }
+}
+void Transaction::Commit() {
+  db_.Exec("COMMIT");
+  done_ = true;
+}
+
+}  // namespace dampsel::catalogue

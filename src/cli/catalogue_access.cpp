@@ -1,0 +1,34 @@
+#include "cli/catalogue_access.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+#include "cli/catalogue_commands.h"
+
+namespace dampsel::cli {
+
+std::string DefaultCatalogue() {
+  if (const char* env = std::getenv("DAMPSEL_DB"); env != nullptr && *env != '\0') return env;
+  return DAMPSEL_SHIPPED_CATALOGUE;
+}
+
+catalogue::Database OpenCatalogueForReading(const std::string& path) {
+  if (path != ":memory:" && !std::filesystem::exists(path)) {
+    throw std::invalid_argument("--db: no catalogue at '" + path + "' (build the project for the shipped one, or give --db)");
+  }
+  return catalogue::Database::Open(path, /*create=*/false);
+}
+
+catalogue::Database OpenCatalogueForWriting(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path) &&
+      std::filesystem::equivalent(path, DAMPSEL_SHIPPED_CATALOGUE, ec)) {
+    throw std::invalid_argument("--db: the shipped catalogue '" + path +
+                                "' is rebuilt from db/ by the build; import into your own catalogue with --db PATH "
+                                "(`dampsel db init --db PATH` starts it as a copy of the shipped one)");
+  }
+  return catalogue::Database::Open(path, /*create=*/true);
+}
+
+}  // namespace dampsel::cli

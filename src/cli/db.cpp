@@ -1,0 +1,57 @@
+#include <chrono>
+#include <filesystem>
+#include <stdexcept>
+
+#include "catalogue/build.h"
+#include "catalogue/catalogue.h"
+#include "cli/catalogue_access.h"
+#include "cli/catalogue_commands.h"
+
+namespace dampsel::cli {
+
+std::vector<Command> SetupDb(CLI::App& parent, DbOptions* check, DbOptions* build, DbOptions* init) {
+  CLI::App* db = parent.add_subcommand("db", "Catalogue maintenance");
+  db->require_subcommand(1);
+  CLI::App* c = db->add_subcommand("check", "integrity_check, foreign_key_check and the schema version");
+  c->add_option("--db", check->db, "Catalogue (default: the shipped one)");
+  CLI::App* b = db->add_subcommand("build", "Build a catalogue from a manifest (the build runs this for db/)");
+  b->add_option("--manifest", build->manifest, "Manifest (JSON, see schemas/catalogue-manifest.md)")
+      ->check(CLI::ExistingFile)
+      ->capture_default_str();
+  b->add_option("--out", build->out, "Catalogue file to write (replaced)")->required();
+  CLI::App* i = db->add_subcommand("init", "Start your own catalogue as a copy of the shipped one");
+  i->add_option("--db", init->db, "New catalogue file")->required();
+  return {{c, [check](std::ostream& out) { return RunDbCheck(*check, out); }},
+          {b, [build](std::ostream& out) { return RunDbBuild(*build, out); }},
+          {i, [init](std::ostream& out) { return RunDbInit(*init, out); }}};
+}
+
+int RunDbCheck(const DbOptions& o, std::ostream& out) {
+  catalogue::Database db = catalogue::Database::OpenRaw(o.db.empty() ? DefaultCatalogue() : o.db, false);
+  const catalogue::CheckReport r = catalogue::CheckDatabase(db);
+  out << "integrity_check: " << r.integrity << "\nforeign_key_check: "
+      << (r.foreign_key_violations.empty() ? "ok" : std::to_string(r.foreign_key_violations.size()) + " violations") << '\n';
+  for (const auto& v : r.foreign_key_violations) out << "  " << v << '\n';
+  out << "schema version: " << r.schema_version << " (this dampsel: " << r.latest_schema_version << ")\n";
+  return r.ok() ? kExitOk : kExitRuntimeError;
+}
+
+int RunDbBuild(const DbOptions& o, std::ostream& out) {
+  const auto start = std::chrono::steady_clock::now();
+  const catalogue::BuildReport r = catalogue::BuildCatalogueFile(o.manifest, o.out);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out << o.out << ": " << r.dampers << " dampers, " << r.settings << " settings, " << r.points << " points from " << r.files
+      << " files; " << r.repairs << " repairs logged; " << r.cross_checks.size() << " cross-checked branches ("
+      << ToText(ms, 3) << " ms)\n";
+  return kExitOk;
+}
+
+int RunDbInit(const DbOptions& o, std::ostream& out) {
+  if (std::filesystem::exists(o.db)) throw std::invalid_argument("--db: '" + o.db + "' exists already");
+  catalogue::Database shipped = OpenCatalogueForReading(DefaultCatalogue());
+  shipped.Prepare("VACUUM INTO ?").Bind(1, o.db).Run();
+  out << "created " << o.db << " from " << DefaultCatalogue() << '\n';
+  return kExitOk;
+}
+
+}  // namespace dampsel::cli

@@ -1,0 +1,107 @@
+#include <set>
+#include <stdexcept>
+
+#include "catalogue/catalogue.h"
+#include "cli/catalogue_access.h"
+#include "cli/catalogue_commands.h"
+#include "report/json.h"
+
+namespace dampsel::cli {
+
+Command SetupImportCurves(CLI::App& import, ImportCurvesOptions* o) {
+  CLI::App* app = import.add_subcommand("curves", "Import damper force-velocity curves (one transaction per file)");
+  app->add_option("files", o->files, "Curve files (two-column, wide, long or JSON; see schemas/curve-files.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app->add_option("--db", o->db, "Catalogue to import into (created if missing); not the shipped one");
+  app->add_option("--format", o->format, "auto | two-column | wide | long | json")->capture_default_str();
+  app->add_option("--velocity-unit", o->velocity_unit, "m/s | mm/s | in/s (long files may name it in the header)")
+      ->capture_default_str();
+  app->add_option("--force-unit", o->force_unit, "N | lbf")->capture_default_str();
+  app->add_option("--positive-velocity", o->positive_velocity, "long files: the sign that is extension or compression")
+      ->check(CLI::IsMember({"extension", "compression"}))
+      ->capture_default_str();
+  app->add_option("--make", o->make, "Damper make (JSON files carry their own)");
+  app->add_option("--model", o->model, "Damper model");
+  app->add_option("--valving", o->valving, "Valving or part number");
+  app->add_option("--setting", o->setting, "Setting label for files that do not name one");
+  app->add_option("--label-adjusters", o->label_adjusters, "Adjuster names encoded in labels 'a-b' (e.g. LS HS)");
+  app->add_option("--kind", o->kind, "digitized_chart | dyno_measurement | vehicle_model_table | manufacturer_qc | user")
+      ->capture_default_str();
+  app->add_option("--licence", o->licence, "Licence of the data")->capture_default_str();
+  app->add_flag("--adjustable", o->adjustable, "The damper has adjusters");
+  app->add_option("--repair", o->repairs, "Enable a named repair rule (logged; see schemas/curve-files.md)")
+      ->check(CLI::IsMember(catalogue::AllRepairRuleNames()));
+  app->add_flag("--cross-check-duplicates", o->cross_check_duplicates,
+                "Record branches the damper already has as a cross-check instead of failing");
+  app->add_flag("--dry-run", o->dry_run, "Check everything, write nothing");
+  app->add_flag("--json", o->json, "Print the result as JSON");
+  return {app, [o](std::ostream& out) { return RunImportCurves(*o, out); }};
+}
+
+int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
+  catalogue::CurveFileOptions fo;
+  fo.format = catalogue::CurveFormatFromString(o.format);
+  fo.velocity_to_mps = catalogue::VelocityUnitToMps(o.velocity_unit);
+  fo.force_to_N = catalogue::ForceUnitToN(o.force_unit);
+  fo.positive_velocity_is_extension = o.positive_velocity == "extension";
+  fo.setting = o.setting;
+  for (const std::string& r : o.repairs) fo.repairs.insert(catalogue::RepairRuleFromString(r));
+  std::string options = "format=" + o.format;
+  options += " velocity_unit=" + o.velocity_unit;
+  options += " force_unit=" + o.force_unit;
+  options += " positive_velocity=" + o.positive_velocity;
+  for (const std::string& r : o.repairs) options += " repair=" + r;
+
+  catalogue::Database db = OpenCatalogueForWriting(o.db.empty() ? DefaultCatalogue() : o.db);
+  report::JsonWriter j(out);
+  if (o.json) j.BeginObject().Key("files").BeginArray();
+  int status = kExitOk;
+  for (const std::string& path : o.files) {
+    // Parse and import each file on its own: a bad file changes nothing and
+    // the message names it; files before it stay imported.
+    const catalogue::ParsedCurveFile parsed = catalogue::ReadCurveFile(path, fo);
+    catalogue::DamperInfo info;
+    info.make = parsed.damper.make.value_or(o.make);
+    info.model = parsed.damper.model.value_or(o.model);
+    info.valving = parsed.damper.valving.value_or(o.valving);
+    info.adjustable = parsed.damper.adjustable.value_or(o.adjustable);
+    info.stroke_m = parsed.damper.stroke_m;
+    info.kind = parsed.damper.kind.value_or(o.kind);
+    info.licence = o.licence;
+    info.source_path = path;
+    info.label_adjusters = o.label_adjusters;
+    const catalogue::ImportRequest req{&parsed, catalogue::Sha256OfFile(path), options, info, o.cross_check_duplicates};
+    const catalogue::ImportSummary s = catalogue::ImportCurves(db, req, o.dry_run);
+    if (o.json) {
+      j.BeginObject();
+      j.Key("file").Value(path);
+      j.Key("outcome").Value(catalogue::ToString(s.outcome));
+      j.Key("damper_id").Value(static_cast<double>(s.damper.value));
+      j.Key("settings_added").Value(s.settings_added);
+      j.Key("points_added").Value(s.points_added);
+      j.Key("repairs_applied").Value(static_cast<int>(parsed.repairs.size()));
+      j.Key("cross_checks").Value(static_cast<int>(s.cross_checks.size()));
+      j.EndObject();
+      continue;
+    }
+    if (s.outcome == catalogue::ImportOutcome::kAlreadyImported) {
+      out << path << ": already imported (same SHA-256, import #" << s.import_id << "); nothing changed\n";
+      continue;
+    }
+    out << path << ": " << (s.outcome == catalogue::ImportOutcome::kDryRun ? "dry run, would add " : "added ")
+        << s.settings_added << " settings, " << s.branches_added << " branches, " << s.points_added << " points to damper "
+        << s.damper.value << " (" << info.make << " " << info.model << ")";
+    if (!parsed.repairs.empty()) out << "; " << parsed.repairs.size() << " repairs applied";
+    if (!s.cross_checks.empty()) out << "; " << s.cross_checks.size() << " branches cross-checked";
+    out << '\n';
+    for (const auto& r : parsed.repairs) out << "  repair " << catalogue::ToString(r.rule) << ": " << r.detail << '\n';
+  }
+  if (o.json) {
+    j.EndArray().EndObject();
+    out << '\n';
+  }
+  return status;
+}
+
+}  // namespace dampsel::cli

@@ -1,0 +1,67 @@
+#include "catalogue/catalogue.h"
+#include "cli/catalogue_access.h"
+#include "cli/catalogue_commands.h"
+#include "report/json.h"
+
+namespace dampsel::cli {
+
+Command SetupList(CLI::App& parent, ListOptions* o) {
+  CLI::App* app = parent.add_subcommand("list", "List the catalogue's dampers with their provenance");
+  app->add_option("--db", o->db, "Catalogue (default: the shipped one)");
+  app->add_option("--make", o->make, "Only this make");
+  app->add_flag("--adjustable", o->adjustable, "Only adjustable dampers");
+  auto* json = app->add_flag("--json", o->json, "JSON output");
+  app->add_flag("--csv", o->csv, "CSV output")->excludes(json);
+  return {app, [o](std::ostream& out) { return RunList(*o, out); }};
+}
+
+int RunList(const ListOptions& o, std::ostream& out) {
+  catalogue::Database db = OpenCatalogueForReading(o.db.empty() ? DefaultCatalogue() : o.db);
+  catalogue::ListFilter f;
+  if (!o.make.empty()) f.make = o.make;
+  f.adjustable_only = o.adjustable;
+  const auto rows = catalogue::ListDampers(db, f);
+  if (o.json) {
+    report::JsonWriter j(out);
+    j.BeginObject().Key("dampers").BeginArray();
+    for (const auto& r : rows) {
+      j.BeginObject();
+      j.Key("id").Value(static_cast<double>(r.id.value));
+      j.Key("make").Value(r.info.make);
+      j.Key("model").Value(r.info.model);
+      j.Key("valving").Value(r.info.valving);
+      j.Key("adjustable").Value(r.info.adjustable);
+      j.Key("kind").Value(r.info.kind);
+      j.Key("settings").Value(r.settings);
+      j.Key("points").Value(r.points);
+      j.Key("source_repository").Value(r.info.source_repository);
+      j.Key("source_commit").Value(r.info.source_commit);
+      j.Key("licence").Value(r.info.licence);
+      j.EndObject();
+    }
+    j.EndArray().EndObject();
+    out << '\n';
+    return kExitOk;
+  }
+  if (o.csv) {
+    out << "id,make,model,valving,adjustable,kind,settings,points,source_repository,source_commit\n";
+    auto q = [](const std::string& s) { return "\"" + s + "\""; };
+    for (const auto& r : rows) {
+      out << r.id.value << ',' << q(r.info.make) << ',' << q(r.info.model) << ',' << q(r.info.valving) << ','
+          << (r.info.adjustable ? 1 : 0) << ',' << r.info.kind << ',' << r.settings << ',' << r.points << ','
+          << q(r.info.source_repository) << ',' << r.info.source_commit << '\n';
+    }
+    return kExitOk;
+  }
+  std::vector<std::vector<std::string>> table;
+  table.reserve(rows.size());
+  for (const auto& r : rows) {
+    table.push_back({std::to_string(r.id.value), r.info.make, r.info.model, r.info.valving,
+                     r.info.adjustable ? "yes" : "no", r.info.kind, std::to_string(r.settings),
+                     std::to_string(r.points), r.info.source_repository + " @ " + r.info.source_commit.substr(0, 10)});
+  }
+  PrintTable(out, {"id", "make", "model", "valving", "adjustable", "kind", "settings", "points", "source"}, table);
+  return kExitOk;
+}
+
+}  // namespace dampsel::cli

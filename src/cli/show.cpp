@@ -1,0 +1,167 @@
+#include <stdexcept>
+
+#include "catalogue/catalogue.h"
+#include "cli/catalogue_access.h"
+#include "cli/catalogue_commands.h"
+#include "damper/curve.h"
+#include "report/json.h"
+
+namespace dampsel::cli {
+namespace {
+
+void JsonBranch(report::JsonWriter& j, const catalogue::ParsedBranch& b, double sign) {
+  j.BeginArray();
+  for (std::size_t i = 0; i < b.speed_mps.size(); ++i) j.Pair(sign * b.speed_mps[i], sign * b.force_N[i]);
+  j.EndArray();
+}
+
+void JsonFigures(report::JsonWriter& j, const damper::BranchFigures& f) {
+  j.BeginObject();
+  j.Key("low_speed_damping_Nspm").Value(f.low_speed_damping_Nspm);
+  j.Key("high_speed_damping_Nspm").Value(f.high_speed_damping_Nspm);
+  j.Key("knee_speed_mps").Value(f.knee_speed_mps);
+  j.Key("knee_force_N").Value(f.knee_force_N);
+  j.EndObject();
+}
+
+std::string Adjusters(const catalogue::SettingRow& s) {
+  std::string a;
+  for (const auto& [k, v] : s.adjusters) a += (a.empty() ? "" : " ") + k + "=" + ToText(v);
+  return a;
+}
+
+}  // namespace
+
+Command SetupShow(CLI::App& parent, ShowOptions* o) {
+  CLI::App* app = parent.add_subcommand("show", "Show a damper: provenance, settings, derived figures, points");
+  app->add_option("id", o->id, "Damper id (see dampsel list)")->required();
+  app->add_option("--db", o->db, "Catalogue (default: the shipped one)");
+  app->add_option("--setting", o->setting, "Only this setting, with its points");
+  auto* json = app->add_flag("--json", o->json, "JSON output (all points)");
+  app->add_flag("--csv", o->csv, "CSV of the points: setting,branch,velocity_mps,force_N")->excludes(json);
+  return {app, [o](std::ostream& out) { return RunShow(*o, out); }};
+}
+
+int RunShow(const ShowOptions& o, std::ostream& out) {
+  catalogue::Database db = OpenCatalogueForReading(o.db.empty() ? DefaultCatalogue() : o.db);
+  const auto damper = catalogue::FindDamper(db, catalogue::DamperId{o.id});
+  if (!damper) throw std::invalid_argument("show: no damper with id " + std::to_string(o.id) + " (see dampsel list)");
+  std::vector<catalogue::SettingRow> settings = catalogue::LoadSettings(db, damper->id);
+  if (!o.setting.empty()) {
+    std::erase_if(settings, [&](const auto& s) { return s.label != o.setting; });
+    if (settings.empty()) throw std::invalid_argument("--setting: damper " + std::to_string(o.id) + " has no setting '" + o.setting + "'");
+  }
+  const auto& info = damper->info;
+  if (o.csv) {
+    out << "setting,branch,velocity_mps,force_N\n";
+    for (const auto& s : settings) {
+      for (std::size_t i = 0; i < s.compression.speed_mps.size(); ++i)
+        out << s.label << ",compression," << report::FormatNumber(-s.compression.speed_mps[i]) << ','
+            << report::FormatNumber(-s.compression.force_N[i]) << '\n';
+      for (std::size_t i = 0; i < s.rebound.speed_mps.size(); ++i)
+        out << s.label << ",rebound," << report::FormatNumber(s.rebound.speed_mps[i]) << ','
+            << report::FormatNumber(s.rebound.force_N[i]) << '\n';
+    }
+    return kExitOk;
+  }
+  const auto checks = catalogue::LoadCrossChecks(db, damper->id);
+  const auto repairs = catalogue::LoadRepairs(db, damper->id);
+  if (o.json) {
+    report::JsonWriter j(out);
+    j.BeginObject();
+    j.Key("id").Value(static_cast<double>(o.id));
+    j.Key("make").Value(info.make);
+    j.Key("model").Value(info.model);
+    j.Key("valving").Value(info.valving);
+    j.Key("adjustable").Value(info.adjustable);
+    j.Key("kind").Value(info.kind);
+    j.Key("source_repository").Value(info.source_repository);
+    j.Key("source_commit").Value(info.source_commit);
+    j.Key("licence").Value(info.licence);
+    j.Key("notes").Value(info.notes);
+    j.Key("settings").BeginArray();
+    for (const auto& s : settings) {
+      j.BeginObject();
+      j.Key("label").Value(s.label);
+      j.Key("adjusters").BeginObject();
+      for (const auto& [k, v] : s.adjusters) j.Key(k).Value(v);
+      j.EndObject();
+      j.Key("compression");
+      JsonBranch(j, s.compression, -1.0);
+      j.Key("rebound");
+      JsonBranch(j, s.rebound, 1.0);
+      if (s.complete()) {
+        const damper::CurveFigures f = damper::ComputeFigures(s.ToCurve());
+        j.Key("figures").BeginObject();
+        j.Key("compression");
+        JsonFigures(j, f.compression);
+        j.Key("rebound");
+        JsonFigures(j, f.rebound);
+        j.Key("rebound_to_compression").BeginArray();
+        for (std::size_t i = 0; i < f.speeds_mps.size(); ++i) j.Pair(f.speeds_mps[i], f.rebound_to_compression[i]);
+        j.EndArray();
+        j.EndObject();
+      }
+      j.EndObject();
+    }
+    j.EndArray();
+    j.Key("cross_checks").BeginArray();
+    for (const auto& c : checks) {
+      j.BeginObject().Key("setting").Value(c.setting).Key("source").Value(c.source).Key("branch").Value(c.branch);
+      j.Key("points").Value(c.points).Key("max_diff_N").Value(c.max_diff_N).Key("max_diff_pct").Value(c.max_diff_pct);
+      j.Key("rms_diff_N").Value(c.rms_diff_N).EndObject();
+    }
+    j.EndArray();
+    j.Key("repairs").BeginArray();
+    for (const auto& r : repairs) j.BeginObject().Key("file").Value(r.file_name).Key("rule").Value(r.rule).Key("detail").Value(r.detail).EndObject();
+    j.EndArray();
+    j.EndObject();
+    out << '\n';
+    return kExitOk;
+  }
+  out << "Damper " << o.id << ": " << info.make << " " << info.model << (info.valving.empty() ? "" : " " + info.valving)
+      << (info.adjustable ? " (adjustable)" : "") << "\n  kind: " << info.kind
+      << "\n  source: " << info.source_repository << " @ " << info.source_commit << "\n  licence: " << info.licence
+      << "\n  notes: " << info.notes << '\n';
+  for (const auto& a : info.adjusters) out << "  adjuster " << a.name << " [" << a.unit << "]: " << a.meaning << '\n';
+  out << "\nSettings (force carries the sign of the velocity; figures from the measured points):\n";
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& s : settings) {
+    std::vector<std::string> row{s.label, Adjusters(s), std::to_string(s.compression.speed_mps.size()) + "/" +
+                                                            std::to_string(s.rebound.speed_mps.size())};
+    if (s.complete()) {
+      const damper::CurveFigures f = damper::ComputeFigures(s.ToCurve());
+      row.insert(row.end(), {ToText(f.compression.low_speed_damping_Nspm, 5), ToText(f.compression.high_speed_damping_Nspm, 4),
+                             ToText(f.compression.knee_speed_mps, 3), ToText(f.rebound.low_speed_damping_Nspm, 5),
+                             ToText(f.rebound.high_speed_damping_Nspm, 4), ToText(f.rebound.knee_speed_mps, 3),
+                             ToText(f.rebound_to_compression[1], 3)});
+    } else {
+      row.insert(row.end(), {"incomplete", "", "", "", "", "", ""});
+    }
+    rows.push_back(row);
+  }
+  PrintTable(out, {"setting", "adjusters", "points C/R", "C low [N·s/m]", "C high", "C knee [m/s]", "R low [N·s/m]",
+                   "R high", "R knee [m/s]", "R/C @0.1 m/s"},
+             rows);
+  if (!o.setting.empty()) {
+    const auto& s = settings.front();
+    out << "\nPoints of setting " << s.label << " (velocity_mps, force_N):\n";
+    for (std::size_t i = s.compression.speed_mps.size(); i-- > 0;)
+      out << "  " << ToText(-s.compression.speed_mps[i]) << "  " << ToText(-s.compression.force_N[i]) << '\n';
+    for (std::size_t i = 0; i < s.rebound.speed_mps.size(); ++i)
+      out << "  " << ToText(s.rebound.speed_mps[i]) << "  " << ToText(s.rebound.force_N[i]) << '\n';
+  }
+  if (!checks.empty()) {
+    out << "\nCross-checks against independent digitizations:\n";
+    std::vector<std::vector<std::string>> c;
+    for (const auto& x : checks) {
+      c.push_back({x.setting, x.branch, x.source, std::to_string(x.points), ToText(x.max_diff_N, 4), ToText(x.max_diff_pct, 3),
+                   ToText(x.rms_diff_N, 4)});
+    }
+    PrintTable(out, {"setting", "branch", "other source", "points", "max diff [N]", "at [%]", "rms [N]"}, c);
+  }
+  if (!repairs.empty()) out << "\n" << repairs.size() << " repair-rule applications logged (--json lists them)\n";
+  return kExitOk;
+}
+
+}  // namespace dampsel::cli

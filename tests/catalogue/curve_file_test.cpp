@@ -1,0 +1,111 @@
+#include "catalogue/curve_file.h"
+
+#include <gtest/gtest.h>
+
+namespace dampsel::catalogue {
+namespace {
+
+CurveFileOptions Mm(std::set<RepairRule> repairs = {}) {
+  CurveFileOptions o;
+  o.velocity_to_mps = 1e-3;
+  o.setting = std::string("s");
+  o.repairs = std::move(repairs);
+  return o;
+}
+
+void ExpectError(const std::string& text, const CurveFileOptions& o, const std::string& words) {
+  try {
+    ParseCurveFile("f.csv", text, o);
+    FAIL() << "expected an error containing: " << words;
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+  }
+}
+
+TEST(CurveFile, TwoColumnInterleavedBranchesBySign) {
+  const auto f = ParseCurveFile("f.csv", "10, 50\n10, -40\n20, 90\n20, -70\n", Mm());
+  EXPECT_EQ(f.format, CurveFormat::kTwoColumn);
+  ASSERT_EQ(f.settings.size(), 1u);
+  EXPECT_EQ(f.settings[0].compression.speed_mps, (std::vector<double>{0.01, 0.02}));
+  EXPECT_EQ(f.settings[0].rebound.force_N, (std::vector<double>{40.0, 70.0}));
+}
+
+TEST(CurveFile, WideRaggedColumns) {
+  const std::string text =
+      "(0-1) V-C,(0-1) C,(0-1) V-R,(0-1) R\n"
+      "10,50,10,-40\n"
+      "20,90,,\n";
+  const auto f = ParseCurveFile("w.csv", text, Mm());
+  EXPECT_EQ(f.format, CurveFormat::kWide);
+  EXPECT_EQ(f.settings[0].label, "0-1");
+  EXPECT_EQ(f.settings[0].compression.speed_mps.size(), 2u);
+  EXPECT_EQ(f.settings[0].rebound.speed_mps.size(), 1u);
+}
+
+TEST(CurveFile, LongTableInOtherUnitsOneBranch) {
+  // in/s and lbf named in the header; compression positive as in HyperMu.
+  CurveFileOptions o;
+  o.positive_velocity_is_extension = false;
+  const auto f = ParseCurveFile("l.csv", "setting,velocity_inps,force_lbf\nsoft,5,100\nsoft,10,150\n", o);
+  EXPECT_EQ(f.format, CurveFormat::kLong);
+  ASSERT_EQ(f.settings[0].compression.speed_mps.size(), 2u);
+  EXPECT_NEAR(f.settings[0].compression.speed_mps[0], 0.127, 1e-12);
+  EXPECT_NEAR(f.settings[0].compression.force_N[1], 150 * 4.4482216152605, 1e-9);
+  EXPECT_TRUE(f.settings[0].rebound.empty());
+}
+
+TEST(CurveFile, JsonFormat) {
+  const std::string text = R"({"format": "dampsel-curves/1",
+    "damper": {"make": "Acme", "model": "R1", "adjustable": true},
+    "settings": [{"label": "3", "adjusters": {"clicks": 3},
+                  "compression": [[-0.1, -300], [-0.05, -200]],
+                  "rebound": [[0.05, 250], [0.1, 400]]}]})";
+  const auto f = ParseCurveFile("c.json", text, CurveFileOptions{});
+  EXPECT_EQ(f.format, CurveFormat::kJson);
+  EXPECT_EQ(*f.damper.make, "Acme");
+  EXPECT_EQ(f.settings[0].adjusters.at("clicks"), 3.0);
+  EXPECT_EQ(f.settings[0].compression.speed_mps, (std::vector<double>{0.05, 0.1}));
+}
+
+TEST(CurveFile, EachBadInputClassNamesFileLineAndColumn) {
+  ExpectError("10, 50\n20, abc\n", Mm(), "f.csv:2:2: column 'force': 'abc' is not a number");
+  ExpectError("10, 50\n20, nan\n", Mm(), "f.csv:2:2: column 'force': 'nan' is not finite");
+  ExpectError("(a) V-C,(a) C,(a) V-R,(a) R\n10,50,10,-40\n20,90,20,45\n", Mm(), "f.csv:3:4: setting 'a' rebound: force has the wrong sign");
+  ExpectError("10, 50\n5, 60\n", Mm(), "f.csv:2:1: setting 's' compression: velocities are not increasing");
+  ExpectError("10, 50\n10, 60\n", Mm({RepairRule::kSort}), "duplicate velocity");
+  ExpectError("(a) V-C,(a) C,(a) V-R,(a) R\n10,50,,\n", Mm(), "setting 'a': the rebound branch is empty");
+  CurveFileOptions metres = Mm();
+  metres.velocity_to_mps = 1.0;
+  ExpectError("254, 716\n", metres, "f.csv:1:1: setting 's' compression: speed 254 m/s is impossible for a damper");
+  ExpectError("10, 5e6\n", Mm(), "force 5e+06 N is impossible");
+  CurveFileOptions wide = Mm();
+  wide.format = CurveFormat::kWide;
+  ExpectError("10, 50\n", wide, "f.csv:1: the file is not in format wide (it looks like two-column)");
+  ExpectError("10, 50, 3\n", Mm(), "f.csv:1: expected 2 columns");
+  ExpectError("{\"format\": \"dampsel-curves/1\", \"settings\": [}", CurveFileOptions{}, "f.csv:1: not valid JSON");
+  ExpectError(R"({"format": "dampsel-curves/1", "settings": [{"label": "x", "compression": [[0.1, 5]], "rebound": []}]})",
+              CurveFileOptions{}, "/settings/0/compression/0: a compression velocity must be < 0");
+}
+
+TEST(CurveFile, RepairsAreExplicitAndRecorded) {
+  const std::string text = "(a) V-C,(a) C,(a) V-R,(a) R\n0,7,0.2,5.7\n10,50,10,-40\n20,90,20,-80\n";
+  ExpectError(text, Mm(), "speed 0 m/s must be > 0 (repair rule drop-nonpositive-speed)");
+  const auto f = ParseCurveFile("f.csv", text, Mm({RepairRule::kDropNonpositiveSpeed, RepairRule::kDropWrongSign}));
+  EXPECT_EQ(f.settings[0].compression.speed_mps.size(), 2u);
+  EXPECT_EQ(f.settings[0].rebound.speed_mps.size(), 2u);
+  ASSERT_EQ(f.repairs.size(), 2u);
+  EXPECT_EQ(f.repairs[0].rule, RepairRule::kDropNonpositiveSpeed);
+  EXPECT_EQ(f.repairs[1].rule, RepairRule::kDropWrongSign);
+  EXPECT_NE(f.repairs[1].detail.find("5.7 N"), std::string::npos) << f.repairs[1].detail;
+}
+
+TEST(CurveFile, UnitAndRuleNamesRoundTrip) {
+  for (const std::string& name : AllRepairRuleNames()) EXPECT_EQ(ToString(RepairRuleFromString(name)), name);
+  EXPECT_THROW(RepairRuleFromString("fix-everything"), std::invalid_argument);
+  EXPECT_THROW(VelocityUnitToMps("km/h"), std::invalid_argument);
+  EXPECT_THROW(ForceUnitToN("kgf"), std::invalid_argument);
+  EXPECT_THROW(CurveFormatFromString("xlsx"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dampsel::catalogue

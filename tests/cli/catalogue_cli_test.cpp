@@ -1,0 +1,172 @@
+// The catalogue commands end to end: list, show, db check, and import with
+// every class of bad input leaving the database exactly as it was.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "catalogue/catalogue.h"
+#include "cli/app.h"
+#include "cli/catalogue_commands.h"
+#include "cli/common.h"
+
+namespace dampsel::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result Invoke(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = Main(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+class CatalogueCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("dampsel_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    db_ = (dir_ / "mine.sqlite").string();
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string Write(const std::string& name, const std::string& text) {
+    const std::string p = (dir_ / name).string();
+    std::ofstream(p) << text;
+    return p;
+  }
+
+  // SHA-256 of a canonical dump of every table (schema and rows).
+  std::string ContentHash() {
+    catalogue::Database db = catalogue::Database::OpenRaw(db_, false);
+    const std::string dump = (dir_ / "dump.txt").string();
+    std::ofstream out(dump);
+    std::vector<std::string> tables;
+    for (auto q = db.Prepare("SELECT name, sql FROM sqlite_master ORDER BY name"); q.Step();) {
+      out << q.ColumnText(0) << ": " << q.ColumnText(1) << '\n';
+      if (q.ColumnText(1).rfind("CREATE TABLE", 0) == 0) tables.push_back(q.ColumnText(0));
+    }
+    for (const std::string& t : tables) {
+      std::string cols;
+      for (auto q = db.Prepare("SELECT name FROM pragma_table_info('" + t + "')"); q.Step();) {
+        cols += (cols.empty() ? "quote(" : " || ',' || quote(") + q.ColumnText(0) + ")";
+      }
+      for (auto q = db.Prepare("SELECT " + cols + " FROM " + t + " ORDER BY 1"); q.Step();) out << t << ' ' << q.ColumnText(0) << '\n';
+    }
+    out << "user_version " << db.UserVersion() << '\n';
+    out.close();
+    return catalogue::Sha256OfFile(dump);
+  }
+
+  fs::path dir_;
+  std::string db_;
+};
+
+const char* kGoodJson = R"({"format": "dampsel-curves/1",
+  "damper": {"make": "Acme", "model": "R1", "adjustable": true, "kind": "dyno_measurement"},
+  "settings": [{"label": "3", "adjusters": {"clicks": 3},
+                "compression": [[-0.1, -300], [-0.05, -200]],
+                "rebound": [[0.05, 250], [0.1, 400]]}]})";
+
+TEST_F(CatalogueCli, ListShowAndCheckTheShippedCatalogue) {
+  const Result list = Invoke({"list"});
+  ASSERT_EQ(list.code, kExitOk) << list.err;
+  EXPECT_NE(list.out.find("c12/r12"), std::string::npos);
+  EXPECT_NE(list.out.find("orion-miller/University-of-Guelph-Projects"), std::string::npos);
+  EXPECT_NE(list.out.find("projectchrono/chrono"), std::string::npos);
+  const Result csv = Invoke({"list", "--adjustable", "--csv"});
+  EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 3);  // header + 2 Öhlins
+  const Result show = Invoke({"show", "1", "--setting", "0-4.3", "--json"});
+  ASSERT_EQ(show.code, kExitOk) << show.err;
+  for (const char* key : {"\"settings\":", "\"figures\":", "\"cross_checks\":", "\"repairs\":", "\"low_speed_damping_Nspm\":"}) {
+    EXPECT_NE(show.out.find(key), std::string::npos) << key;
+  }
+  EXPECT_EQ(Invoke({"db", "check"}).code, kExitOk);
+  const Result missing = Invoke({"show", "999"});
+  EXPECT_EQ(missing.code, kExitUsageError);
+  EXPECT_NE(missing.err.find("no damper with id 999"), std::string::npos);
+}
+
+TEST_F(CatalogueCli, ImportThenReimportIsDetectedByHash) {
+  const std::string f = Write("acme.json", kGoodJson);
+  const Result first = Invoke({"import", "curves", f, "--db", db_});
+  ASSERT_EQ(first.code, kExitOk) << first.err;
+  EXPECT_NE(first.out.find("added 1 settings, 2 branches, 4 points"), std::string::npos) << first.out;
+  const std::string before = ContentHash();
+  const Result again = Invoke({"import", "curves", f, "--db", db_});
+  EXPECT_EQ(again.code, kExitOk);
+  EXPECT_NE(again.out.find("already imported"), std::string::npos) << again.out;
+  EXPECT_EQ(ContentHash(), before);
+  const Result shown = Invoke({"list", "--db", db_, "--json"});
+  EXPECT_NE(shown.out.find("\"make\":\"Acme\""), std::string::npos) << shown.out;
+}
+
+TEST_F(CatalogueCli, OneFilePerBranchCompletesASetting) {
+  const std::string c = Write("c.csv", "velocity_inps,force_lbf\n-10,-50\n-5,-30\n");
+  const std::string r = Write("r.csv", "velocity_inps,force_lbf\n5,40\n10,70\n");
+  for (const auto& f : {c, r}) {
+    const Result res = Invoke({"import", "curves", f, "--db", db_, "--make", "Acme", "--model", "L", "--setting", "std"});
+    ASSERT_EQ(res.code, kExitOk) << res.err;
+  }
+  catalogue::Database db = catalogue::Database::Open(db_);
+  const auto settings = catalogue::LoadSettings(db, catalogue::ListDampers(db)[0].id);
+  ASSERT_EQ(settings.size(), 1u);
+  EXPECT_TRUE(settings[0].complete());
+  EXPECT_NEAR(settings[0].rebound.speed_mps[0], 0.127, 1e-12);
+}
+
+TEST_F(CatalogueCli, EveryBadInputLeavesTheDatabaseUnchanged) {
+  ASSERT_EQ(Invoke({"import", "curves", Write("acme.json", kGoodJson), "--db", db_}).code, kExitOk);
+  const std::string before = ContentHash();
+  struct Case {
+    std::string name, text;
+    std::vector<std::string> extra;
+    std::string words;
+  };
+  const std::vector<Case> cases = {
+      {"nonnumeric.csv", "10, 50\n20, abc\n", {"--velocity-unit", "mm/s"}, "nonnumeric.csv:2:2: column 'force': 'abc' is not a number"},
+      {"nan.csv", "10, 50\n20, NaN\n", {"--velocity-unit", "mm/s"}, "nan.csv:2:2:"},
+      {"sign.csv", "(a) V-C,(a) C,(a) V-R,(a) R\n10,50,10,-40\n20,90,20,45\n", {"--velocity-unit", "mm/s"}, "sign.csv:3:4:"},
+      {"order.csv", "10, 50\n5, 60\n", {"--velocity-unit", "mm/s"}, "order.csv:2:1: setting 's' compression: velocities are not increasing"},
+      {"dup.csv", "10, 50\n10, 60\n", {"--velocity-unit", "mm/s", "--repair", "sort"}, "duplicate velocity"},
+      {"empty.csv", "(a) V-C,(a) C,(a) V-R,(a) R\n10,50,,\n", {"--velocity-unit", "mm/s"}, "the rebound branch is empty"},
+      {"units.csv", "254, 716\n", {}, "units.csv:1:1: setting 's' compression: speed 254 m/s is impossible"},
+      {"format.csv", "10, 50\n", {"--format", "wide"}, "is not in format wide"},
+      // The second setting clashes with the stored one: the first must roll back too.
+      {"clash.json",
+       R"({"format": "dampsel-curves/1", "damper": {"make": "Acme", "model": "R1"}, "settings": [
+          {"label": "4", "compression": [[-0.1, -310]], "rebound": [[0.1, 410]]},
+          {"label": "3", "compression": [[-0.1, -300]], "rebound": [[0.1, 400]]}]})",
+       {},
+       "setting '3' of Acme R1 already has a compression branch"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = {"import", "curves", Write(c.name, c.text), "--db", db_, "--make", "Acme", "--model", "R1",
+                                     "--setting", "s"};
+    args.insert(args.end(), c.extra.begin(), c.extra.end());
+    const Result r = Invoke(args);
+    EXPECT_EQ(r.code, kExitUsageError) << c.name << ": " << r.out;
+    EXPECT_NE(r.err.find(c.words), std::string::npos) << c.name << ": " << r.err;
+    EXPECT_EQ(ContentHash(), before) << c.name;
+  }
+}
+
+TEST_F(CatalogueCli, DryRunWritesNothingAndTheShippedCatalogueIsNotWritten) {
+  const Result dry = Invoke({"import", "curves", Write("acme.json", kGoodJson), "--db", db_, "--dry-run"});
+  ASSERT_EQ(dry.code, kExitOk) << dry.err;
+  EXPECT_NE(dry.out.find("dry run, would add 1 settings"), std::string::npos) << dry.out;
+  EXPECT_TRUE(Invoke({"list", "--db", db_, "--csv"}).out.find("Acme") == std::string::npos);
+  const Result shipped = Invoke({"import", "curves", Write("b.json", kGoodJson), "--db", DefaultCatalogue()});
+  EXPECT_EQ(shipped.code, kExitUsageError);
+  EXPECT_NE(shipped.err.find("is rebuilt from db/ by the build"), std::string::npos) << shipped.err;
+}
+
+}  // namespace
+}  // namespace dampsel::cli
