@@ -29,6 +29,7 @@ add_custom_command(
   COMMENT "Embedding schema migrations")
 add_library(dampsel_catalogue
   damper/curve.cpp
+  damper/fit.cpp
   catalogue/curve_file.cpp
   catalogue/database.cpp
   catalogue/catalogue.cpp

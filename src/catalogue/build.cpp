@@ -1,5 +1,7 @@
 #include "catalogue/build.h"
 
+#include "damper/fit.h"
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -93,6 +95,19 @@ BuildReport BuildFromManifest(Database& db, const std::string& manifest_path) {
       ++report.files;
     }
     ++report.dampers;
+  }
+  // Parametric fits of every stored branch, with their residuals.
+  for (const DamperRow& d : ListDampers(db)) {
+    for (const SettingRow& s : LoadSettings(db, d.id)) {
+      for (const auto kind : {damper::BranchKind::kCompression, damper::BranchKind::kRebound}) {
+        const ParsedBranch& b = kind == damper::BranchKind::kCompression ? s.compression : s.rebound;
+        if (b.speed_mps.size() < 3) continue;
+        for (const auto model : {damper::FitModel::kBilinear, damper::FitModel::kDigressive}) {
+          StoreFit(db, s.id, kind, damper::FitBranch(b.speed_mps, b.force_N, model));
+          ++report.fits;
+        }
+      }
+    }
   }
   return report;
 }

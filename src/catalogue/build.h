@@ -13,7 +13,7 @@
 namespace dampsel::catalogue {
 
 struct BuildReport {
-  int dampers = 0, settings = 0, points = 0, files = 0, repairs = 0;
+  int dampers = 0, settings = 0, points = 0, files = 0, repairs = 0, fits = 0;
   std::vector<CrossCheckRow> cross_checks;
 };
 

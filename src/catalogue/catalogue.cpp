@@ -2,6 +2,8 @@
 
 #include <openssl/evp.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -320,6 +322,26 @@ std::vector<SettingRow> LoadSettings(Database& db, DamperId damper) {
     s.compression = LoadBranch(db, s.id, damper::BranchKind::kCompression);
     s.rebound = LoadBranch(db, s.id, damper::BranchKind::kRebound);
   }
+  return out;
+}
+
+void StoreFit(Database& db, SettingId setting, damper::BranchKind branch, const damper::FitSummary& fit) {
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& [name, value] : fit.parameters) params[name] = value;
+  db.Prepare("INSERT OR REPLACE INTO curve_fit(setting_id, branch, model, parameters, rms_residual_N, termination) "
+             "VALUES (?, ?, ?, ?, ?, ?)")
+      .Bind(1, setting.value).Bind(2, damper::ToString(branch)).Bind(3, damper::ToString(fit.model))
+      .Bind(4, params.dump()).Bind(5, fit.rms_residual_N).Bind(6, fit.termination)
+      .Run();
+}
+
+std::vector<StoredFit> LoadFits(Database& db, DamperId damper) {
+  Statement q = db.Prepare("SELECT s.label, f.branch, f.model, f.parameters, f.rms_residual_N, f.termination "
+                           "FROM curve_fit f JOIN setting s ON s.id = f.setting_id WHERE s.damper_id = ? "
+                           "ORDER BY s.id, f.branch, f.model");
+  q.Bind(1, damper.value);
+  std::vector<StoredFit> out;
+  while (q.Step()) out.push_back({q.ColumnText(0), q.ColumnText(1), q.ColumnText(2), q.ColumnText(3), q.ColumnDouble(4), q.ColumnText(5)});
   return out;
 }
 

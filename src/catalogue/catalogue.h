@@ -13,6 +13,7 @@
 #include "catalogue/curve_file.h"
 #include "catalogue/database.h"
 #include "damper/curve.h"
+#include "damper/fit.h"
 
 namespace dampsel::catalogue {
 
@@ -108,6 +109,15 @@ struct SettingRow {
   damper::Curve ToCurve() const;
 };
 std::vector<SettingRow> LoadSettings(Database& db, DamperId damper);
+
+/// Stores (replacing) a parametric fit of one branch.
+void StoreFit(Database& db, SettingId setting, damper::BranchKind branch, const damper::FitSummary& fit);
+struct StoredFit {
+  std::string setting, branch, model, parameters;
+  double rms_residual_N;
+  std::string termination;
+};
+std::vector<StoredFit> LoadFits(Database& db, DamperId damper);
 
 struct StoredCrossCheck {
   std::string setting, source, branch;

@@ -41,7 +41,7 @@ int RunDbBuild(const DbOptions& o, std::ostream& out) {
   const catalogue::BuildReport r = catalogue::BuildCatalogueFile(o.manifest, o.out);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   out << o.out << ": " << r.dampers << " dampers, " << r.settings << " settings, " << r.points << " points from " << r.files
-      << " files; " << r.repairs << " repairs logged; " << r.cross_checks.size() << " cross-checked branches ("
+      << " files; " << r.repairs << " repairs logged; " << r.fits << " parametric fits; " << r.cross_checks.size() << " cross-checked branches ("
       << ToText(ms, 3) << " ms)\n";
   return kExitOk;
 }

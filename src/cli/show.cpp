@@ -65,6 +65,8 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     return kExitOk;
   }
   const auto checks = catalogue::LoadCrossChecks(db, damper->id);
+  auto fits = catalogue::LoadFits(db, damper->id);
+  if (!o.setting.empty()) std::erase_if(fits, [&](const auto& f) { return f.setting != o.setting; });
   const auto repairs = catalogue::LoadRepairs(db, damper->id);
   if (o.json) {
     report::JsonWriter j(out);
@@ -110,6 +112,13 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
       j.BeginObject().Key("setting").Value(c.setting).Key("source").Value(c.source).Key("branch").Value(c.branch);
       j.Key("points").Value(c.points).Key("max_diff_N").Value(c.max_diff_N).Key("max_diff_pct").Value(c.max_diff_pct);
       j.Key("rms_diff_N").Value(c.rms_diff_N).EndObject();
+    }
+    j.EndArray();
+    j.Key("fits").BeginArray();
+    for (const auto& f : fits) {
+      j.BeginObject().Key("setting").Value(f.setting).Key("branch").Value(f.branch).Key("model").Value(f.model);
+      j.Key("parameters").Value(f.parameters).Key("rms_residual_N").Value(f.rms_residual_N);
+      j.Key("termination").Value(f.termination).EndObject();
     }
     j.EndArray();
     j.Key("repairs").BeginArray();
@@ -159,6 +168,13 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
                    ToText(x.rms_diff_N, 4)});
     }
     PrintTable(out, {"setting", "branch", "other source", "points", "max diff [N]", "at [%]", "rms [N]"}, c);
+  }
+  if (!fits.empty()) {
+    out << "\nParametric fits (Ceres; parameters in SI units):\n";
+    std::vector<std::vector<std::string>> t;
+    t.reserve(fits.size());
+    for (const auto& f : fits) t.push_back({f.setting, f.branch, f.model, f.parameters, ToText(f.rms_residual_N, 4), f.termination});
+    PrintTable(out, {"setting", "branch", "model", "parameters", "rms residual [N]", "termination"}, t);
   }
   if (!repairs.empty()) out << "\n" << repairs.size() << " repair-rule applications logged (--json lists them)\n";
   return kExitOk;

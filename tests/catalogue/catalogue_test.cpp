@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -92,6 +93,19 @@ TEST(Catalogue, KnownDefectsAreRepairedByNamedRulesAndLogged) {
   EXPECT_TRUE(rules.count("sort"));                 // auto-trace interleaving, DSD_12_LS (25-4.3) V-R
   EXPECT_TRUE(rules.count("drop-extrapolated"));    // FEDA ±5 m/s end points
   EXPECT_TRUE(rules.count("drop-nonpositive-speed"));
+}
+
+TEST(Catalogue, EveryBranchHasBothParametricFitsStored) {
+  Database db = Shipped();
+  int fits = 0;
+  for (const auto& d : ListDampers(db)) {
+    for (const StoredFit& f : LoadFits(db, d.id)) {
+      ++fits;
+      EXPECT_TRUE(std::isfinite(f.rms_residual_N));
+      EXPECT_NE(f.termination, "FAILURE") << f.setting << " " << f.branch << " " << f.model;
+    }
+  }
+  EXPECT_EQ(fits, 24 * 2 * 2);
 }
 
 TEST(Catalogue, MigratesAVersionOneDatabaseKeepingItsData) {
