@@ -28,6 +28,7 @@ add_custom_command(
   DEPENDS ${MIGRATION_FILES} ${PROJECT_SOURCE_DIR}/schemas/embed_migrations.cmake
   COMMENT "Embedding schema migrations")
 add_library(dampsel_catalogue
+  damper/adjustable.cpp
   damper/curve.cpp
   damper/fit.cpp
   catalogue/curve_file.cpp

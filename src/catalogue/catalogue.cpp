@@ -345,6 +345,14 @@ std::vector<StoredFit> LoadFits(Database& db, DamperId damper) {
   return out;
 }
 
+std::vector<damper::MeasuredSetting> MeasuredSettings(Database& db, DamperId damper) {
+  std::vector<damper::MeasuredSetting> out;
+  for (const SettingRow& s : LoadSettings(db, damper)) {
+    if (s.complete()) out.push_back({s.label, s.adjusters, s.ToCurve()});
+  }
+  return out;
+}
+
 std::vector<StoredCrossCheck> LoadCrossChecks(Database& db, DamperId damper) {
   Statement q = db.Prepare("SELECT s.label, c.source, c.branch, c.points, c.max_diff_N, c.max_diff_pct, c.rms_diff_N "
                            "FROM cross_check c JOIN setting s ON s.id = c.setting_id WHERE s.damper_id = ? ORDER BY c.id");

@@ -12,6 +12,7 @@
 
 #include "catalogue/curve_file.h"
 #include "catalogue/database.h"
+#include "damper/adjustable.h"
 #include "damper/curve.h"
 #include "damper/fit.h"
 
@@ -118,6 +119,9 @@ struct StoredFit {
   std::string termination;
 };
 std::vector<StoredFit> LoadFits(Database& db, DamperId damper);
+
+/// The complete settings of a damper as curves with their adjuster values.
+std::vector<damper::MeasuredSetting> MeasuredSettings(Database& db, DamperId damper);
 
 struct StoredCrossCheck {
   std::string setting, source, branch;

@@ -38,6 +38,7 @@ struct ShowOptions {
   std::string db;
   int64_t id = 0;
   std::string setting;
+  std::string at;  // NAME=VALUE,… for an interpolated curve
   bool json = false, csv = false;
 };
 struct DbOptions {

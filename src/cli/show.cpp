@@ -1,3 +1,5 @@
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "catalogue/catalogue.h"
@@ -30,6 +32,41 @@ std::string Adjusters(const catalogue::SettingRow& s) {
   return a;
 }
 
+damper::AdjusterPosition ParsePosition(const std::string& text) {
+  damper::AdjusterPosition p;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto eq = item.find('=');
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      if (eq == std::string::npos) throw std::invalid_argument(item);
+      v = std::stod(item.substr(eq + 1), &used);
+    } catch (const std::exception&) {
+      throw std::invalid_argument("--at: expected NAME=VALUE[,NAME=VALUE…], got '" + item + "'");
+    }
+    if (used != item.size() - eq - 1 || !std::isfinite(v)) throw std::invalid_argument("--at: '" + item + "' is not NAME=number");
+    p[item.substr(0, eq)] = v;
+  }
+  return p;
+}
+
+int PrintAt(catalogue::Database& db, const catalogue::DamperRow& d, const ShowOptions& o, std::ostream& out) {
+  if (!d.info.adjustable) throw std::invalid_argument("--at: damper " + std::to_string(o.id) + " is not adjustable");
+  const damper::AdjustableDamper adj(catalogue::MeasuredSettings(db, d.id));
+  const damper::Curve c = adj.At(ParsePosition(o.at));
+  out << d.info.make << " " << d.info.model << " " << d.info.valving << " at " << o.at
+      << " (interpolated between measured settings; * = extrapolated)\n";
+  std::vector<std::vector<std::string>> t;
+  for (double v : {0.01, 0.025, 0.05, 0.1, 0.15, 0.2, 0.25}) {
+    const auto fc = c.At(-v), fr = c.At(v);
+    t.push_back({ToText(v), ToText(-fc.force_N, 5) + (fc.extrapolated ? "*" : ""), ToText(fr.force_N, 5) + (fr.extrapolated ? "*" : "")});
+  }
+  PrintTable(out, {"speed [m/s]", "compression |F| [N]", "rebound F [N]"}, t);
+  return kExitOk;
+}
+
 }  // namespace
 
 Command SetupShow(CLI::App& parent, ShowOptions* o) {
@@ -37,6 +74,7 @@ Command SetupShow(CLI::App& parent, ShowOptions* o) {
   app->add_option("id", o->id, "Damper id (see dampsel list)")->required();
   app->add_option("--db", o->db, "Catalogue (default: the shipped one)");
   app->add_option("--setting", o->setting, "Only this setting, with its points");
+  app->add_option("--at", o->at, "Interpolated curve at an adjuster position, e.g. LS=3,HS=4.3 (adjustable dampers)");
   auto* json = app->add_flag("--json", o->json, "JSON output (all points)");
   app->add_flag("--csv", o->csv, "CSV of the points: setting,branch,velocity_mps,force_N")->excludes(json);
   return {app, [o](std::ostream& out) { return RunShow(*o, out); }};
@@ -52,6 +90,7 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     if (settings.empty()) throw std::invalid_argument("--setting: damper " + std::to_string(o.id) + " has no setting '" + o.setting + "'");
   }
   const auto& info = damper->info;
+  if (!o.at.empty()) return PrintAt(db, *damper, o, out);
   if (o.csv) {
     out << "setting,branch,velocity_mps,force_N\n";
     for (const auto& s : settings) {
@@ -175,6 +214,15 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     t.reserve(fits.size());
     for (const auto& f : fits) t.push_back({f.setting, f.branch, f.model, f.parameters, ToText(f.rms_residual_N, 4), f.termination});
     PrintTable(out, {"setting", "branch", "model", "parameters", "rms residual [N]", "termination"}, t);
+  }
+  if (info.adjustable && o.setting.empty()) {
+    const auto measured = catalogue::MeasuredSettings(db, damper->id);
+    out << "\nAdjuster interpolation, leave-one-out (each inner sweep setting predicted from the others):\n";
+    std::vector<std::vector<std::string>> t;
+    for (const auto& r : damper::LeaveOneOut(measured)) {
+      t.push_back({r.label, r.adjuster, ToText(r.max_error_N, 4), ToText(r.rms_error_N, 4), ToText(r.max_error_pct, 3)});
+    }
+    PrintTable(out, {"setting", "sweep", "max error [N]", "rms [N]", "max [%]"}, t);
   }
   if (!repairs.empty()) out << "\n" << repairs.size() << " repair-rule applications logged (--json lists them)\n";
   return kExitOk;

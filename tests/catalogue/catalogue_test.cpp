@@ -108,6 +108,33 @@ TEST(Catalogue, EveryBranchHasBothParametricFitsStored) {
   EXPECT_EQ(fits, 24 * 2 * 2);
 }
 
+// Leave-one-out on the real charts, measured on the shipped data (dampsel
+// show 1, 2): worst rms 32.4 N (c12/r12 2-4.3, the steepest LS step) and
+// 24.9 N (DSD 11 2-4.3); the bounds below sit just above them.
+TEST(Catalogue, AdjusterInterpolationLeaveOneOutOnRealCharts) {
+  Database db = Shipped();
+  for (const char* model : {"TTX25", "TTX25 MkII"}) {
+    const auto d = ListDampers(db, {std::string("Öhlins"), true});
+    for (const auto& row : d) {
+      if (row.info.model != model) continue;
+      const auto rows = damper::LeaveOneOut(MeasuredSettings(db, row.id));
+      EXPECT_EQ(rows.size(), 8u) << model;  // HS 1, 2, 3 and LS 2, 4, 6, 10, 15
+      for (const auto& r : rows) {
+        EXPECT_LT(r.rms_error_N, 35.0) << model << " " << r.label;
+        EXPECT_LT(r.max_error_N, 60.0) << model << " " << r.label;
+      }
+      // Along the LS sweep more clicks open the valve: less force at 0.1 m/s.
+      const damper::AdjustableDamper adj(MeasuredSettings(db, row.id));
+      double prev = INFINITY;
+      for (double ls = 0.0; ls <= 25.0; ls += 0.5) {
+        const double f = adj.At({{"HS", 4.3}, {"LS", ls}}).At(0.1).force_N;
+        EXPECT_LE(f, prev + 1e-9) << model << " LS " << ls;
+        prev = f;
+      }
+    }
+  }
+}
+
 TEST(Catalogue, MigratesAVersionOneDatabaseKeepingItsData) {
   const std::string path = (std::filesystem::temp_directory_path() / "dampsel_migrate_test.sqlite").string();
   std::filesystem::remove(path);
