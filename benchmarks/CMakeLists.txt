@@ -5,3 +5,7 @@ function(dampsel_add_benchmark name)
 endfunction()
 
 dampsel_add_benchmark(control_benchmark control_benchmark.cpp)
+
+dampsel_add_benchmark(catalogue_benchmark catalogue_benchmark.cpp)
+target_link_libraries(catalogue_benchmark PRIVATE dampsel_cli dampsel_catalogue)
+target_compile_definitions(catalogue_benchmark PRIVATE DAMPSEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

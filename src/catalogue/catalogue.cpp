@@ -101,9 +101,13 @@ DamperId EnsureDamper(Database& db, const DamperInfo& d) {
 }
 
 ParsedBranch LoadBranch(Database& db, SettingId s, damper::BranchKind kind) {
-  Statement q = db.Prepare("SELECT abs(velocity_mps), abs(force_N) FROM curve_point WHERE setting_id = ? AND branch = ? "
-                           "ORDER BY abs(velocity_mps)");
-  q.Bind(1, s.value).Bind(2, damper::ToString(kind));
+  // Compression velocities are negative: descending order is rising speed.
+  Statement q = db.Prepare(kind == damper::BranchKind::kCompression
+                               ? "SELECT -velocity_mps, -force_N FROM curve_point WHERE setting_id = ? AND branch = "
+                                 "'compression' ORDER BY velocity_mps DESC"
+                               : "SELECT velocity_mps, force_N FROM curve_point WHERE setting_id = ? AND branch = "
+                                 "'rebound' ORDER BY velocity_mps");
+  q.Bind(1, s.value);
   ParsedBranch b;
   while (q.Step()) {
     b.speed_mps.push_back(q.ColumnDouble(0));
@@ -314,13 +318,28 @@ std::vector<SettingRow> LoadSettings(Database& db, DamperId damper) {
   q.Bind(1, damper.value);
   std::vector<SettingRow> out;
   while (q.Step()) out.push_back({SettingId{q.ColumnInt(0)}, q.ColumnText(1), {}, {}, {}, q.ColumnText(2)});
-  Statement a = db.Prepare("SELECT name, value FROM setting_adjuster WHERE setting_id = ?");
-  for (SettingRow& s : out) {
-    a.Bind(1, s.id.value);
-    while (a.Step()) s.adjusters[a.ColumnText(0)] = a.ColumnDouble(1);
-    a.Reset();
-    s.compression = LoadBranch(db, s.id, damper::BranchKind::kCompression);
-    s.rebound = LoadBranch(db, s.id, damper::BranchKind::kRebound);
+  std::map<int64_t, SettingRow*> by_id;
+  for (SettingRow& s : out) by_id[s.id.value] = &s;
+  Statement a = db.Prepare("SELECT a.setting_id, a.name, a.value FROM setting_adjuster a JOIN setting s ON s.id = a.setting_id "
+                           "WHERE s.damper_id = ?");
+  a.Bind(1, damper.value);
+  while (a.Step()) by_id.at(a.ColumnInt(0))->adjusters[a.ColumnText(1)] = a.ColumnDouble(2);
+  // All points in one pass over the primary key (setting, branch, velocity).
+  // IN (subquery) lets SQLite walk the primary key in order (a JOIN here
+  // makes it sort the rows in a temporary B-tree).
+  Statement p = db.Prepare("SELECT setting_id, branch = 'compression', velocity_mps, force_N FROM curve_point "
+                           "WHERE setting_id IN (SELECT id FROM setting WHERE damper_id = ?) "
+                           "ORDER BY setting_id, branch, velocity_mps");
+  p.Bind(1, damper.value);
+  while (p.Step()) {
+    SettingRow& s = *by_id.at(p.ColumnInt(0));
+    ParsedBranch& b = p.ColumnInt(1) != 0 ? s.compression : s.rebound;
+    b.speed_mps.push_back(std::abs(p.ColumnDouble(2)));
+    b.force_N.push_back(std::abs(p.ColumnDouble(3)));
+  }
+  for (SettingRow& s : out) {  // compression arrived from the fastest point down
+    std::reverse(s.compression.speed_mps.begin(), s.compression.speed_mps.end());
+    std::reverse(s.compression.force_N.begin(), s.compression.force_N.end());
   }
   return out;
 }
@@ -346,8 +365,12 @@ std::vector<StoredFit> LoadFits(Database& db, DamperId damper) {
 }
 
 std::vector<damper::MeasuredSetting> MeasuredSettings(Database& db, DamperId damper) {
+  return MeasuredSettings(LoadSettings(db, damper));
+}
+
+std::vector<damper::MeasuredSetting> MeasuredSettings(const std::vector<SettingRow>& settings) {
   std::vector<damper::MeasuredSetting> out;
-  for (const SettingRow& s : LoadSettings(db, damper)) {
+  for (const SettingRow& s : settings) {
     if (s.complete()) out.push_back({s.label, s.adjusters, s.ToCurve()});
   }
   return out;

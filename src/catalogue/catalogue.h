@@ -122,6 +122,7 @@ std::vector<StoredFit> LoadFits(Database& db, DamperId damper);
 
 /// The complete settings of a damper as curves with their adjuster values.
 std::vector<damper::MeasuredSetting> MeasuredSettings(Database& db, DamperId damper);
+std::vector<damper::MeasuredSetting> MeasuredSettings(const std::vector<SettingRow>& settings);
 
 struct StoredCrossCheck {
   std::string setting, source, branch;

@@ -39,6 +39,7 @@ struct ShowOptions {
   int64_t id = 0;
   std::string setting;
   std::string at;  // NAME=VALUE,… for an interpolated curve
+  bool validate = false;
   bool json = false, csv = false;
 };
 struct DbOptions {

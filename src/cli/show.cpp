@@ -74,6 +74,7 @@ Command SetupShow(CLI::App& parent, ShowOptions* o) {
   app->add_option("id", o->id, "Damper id (see dampsel list)")->required();
   app->add_option("--db", o->db, "Catalogue (default: the shipped one)");
   app->add_option("--setting", o->setting, "Only this setting, with its points");
+  app->add_flag("--validate", o->validate, "Leave-one-out check of the adjuster interpolation (adjustable dampers)");
   app->add_option("--at", o->at, "Interpolated curve at an adjuster position, e.g. LS=3,HS=4.3 (adjustable dampers)");
   auto* json = app->add_flag("--json", o->json, "JSON output (all points)");
   app->add_flag("--csv", o->csv, "CSV of the points: setting,branch,velocity_mps,force_N")->excludes(json);
@@ -215,8 +216,8 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     for (const auto& f : fits) t.push_back({f.setting, f.branch, f.model, f.parameters, ToText(f.rms_residual_N, 4), f.termination});
     PrintTable(out, {"setting", "branch", "model", "parameters", "rms residual [N]", "termination"}, t);
   }
-  if (info.adjustable && o.setting.empty()) {
-    const auto measured = catalogue::MeasuredSettings(db, damper->id);
+  if (o.validate && info.adjustable && o.setting.empty()) {
+    const auto measured = catalogue::MeasuredSettings(settings);
     out << "\nAdjuster interpolation, leave-one-out (each inner sweep setting predicted from the others):\n";
     std::vector<std::vector<std::string>> t;
     for (const auto& r : damper::LeaveOneOut(measured)) {

@@ -72,33 +72,27 @@ AdjustableDamper::AdjustableDamper(std::vector<MeasuredSetting> settings, int gr
   for (const auto& [name, v] : first) {
     Sweep sw;
     AdjusterRange range{name, INFINITY, -INFINITY, {}};
+    std::vector<std::vector<double>> comp(comp_grid_.size()), reb(reb_grid_.size());  // [grid][setting]
     for (std::size_t i : SweepThrough(settings_, base_, name)) {
       const double a = settings_[i].position.at(name);
       sw.values.push_back(a);
       range.measured.push_back(a);
       range.min = std::min(range.min, a);
       range.max = std::max(range.max, a);
-      std::vector<double> c, r;
-      for (double g : comp_grid_) c.push_back(settings_[i].curve.compression.At(g).force_N);
-      for (double g : reb_grid_) r.push_back(settings_[i].curve.rebound.At(g).force_N);
-      sw.comp.push_back(std::move(c));
-      sw.reb.push_back(std::move(r));
+      for (std::size_t g = 0; g < comp_grid_.size(); ++g) comp[g].push_back(settings_[i].curve.compression.At(comp_grid_[g]).force_N);
+      for (std::size_t g = 0; g < reb_grid_.size(); ++g) reb[g].push_back(settings_[i].curve.rebound.At(reb_grid_[g]).force_N);
     }
+    for (auto& y : comp) sw.comp.emplace_back(sw.values, std::move(y));
+    for (auto& y : reb) sw.reb.emplace_back(sw.values, std::move(y));
     sweeps_.push_back(std::move(sw));
     ranges_.push_back(std::move(range));
   }
 }
 
-std::vector<double> AdjustableDamper::Along(const Sweep& s, double value, bool compression) const {
-  const auto& table = compression ? s.comp : s.reb;
-  const std::size_t n = table.front().size();
-  std::vector<double> out(n);
-  for (std::size_t g = 0; g < n; ++g) {
-    std::vector<double> y;
-    y.reserve(table.size());
-    for (const auto& row : table) y.push_back(row[g]);
-    out[g] = Pchip(s.values, y)(value);
-  }
+std::vector<double> AdjustableDamper::Along(const std::vector<Pchip>& per_speed, double value) {
+  std::vector<double> out;
+  out.reserve(per_speed.size());
+  for (const Pchip& p : per_speed) out.push_back(p(value));
   return out;
 }
 
@@ -119,7 +113,7 @@ Curve AdjustableDamper::At(const AdjusterPosition& position) const {
   for (double g : reb_grid_) base_r.push_back(settings_[base_].curve.rebound.At(g).force_N);
   for (std::size_t k = 0; k < sweeps_.size(); ++k) {
     const double value = position.at(ranges_[k].name);
-    const std::vector<double> c = Along(sweeps_[k], value, true), r = Along(sweeps_[k], value, false);
+    const std::vector<double> c = Along(sweeps_[k].comp, value), r = Along(sweeps_[k].reb, value);
     for (std::size_t g = 0; g < nc; ++g) comp[g] += c[g] - base_c[g];
     for (std::size_t g = 0; g < nr; ++g) reb[g] += r[g] - base_r[g];
   }

@@ -54,10 +54,10 @@ class AdjustableDamper {
 
  private:
   struct Sweep {
-    std::vector<double> values;                  // adjuster values, ascending
-    std::vector<std::vector<double>> comp, reb;  // [setting][grid] forces
+    std::vector<double> values;        // adjuster values, ascending
+    std::vector<Pchip> comp, reb;      // per grid speed: force against the adjuster value
   };
-  std::vector<double> Along(const Sweep& s, double value, bool compression) const;
+  static std::vector<double> Along(const std::vector<Pchip>& per_speed, double value);
 
   std::vector<MeasuredSetting> settings_;
   std::size_t base_ = 0;

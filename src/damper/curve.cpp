@@ -108,39 +108,46 @@ double EquivalentDamping(const Curve& curve, double v) {
 
 namespace {
 
-// Bilinear through the origin, split after knot k: least-squares slopes
-// c1 on [0, v_k] (through 0) and c2 after it (through (v_k, c1·v_k)).
 BranchFigures Figures(const Branch& b) {
   const auto& v = b.speed_mps();
   const auto& f = b.force_N();
-  const std::size_t n = v.size();
-  BranchFigures best{0, 0, v.back(), f.back()};
-  if (n == 1) {
-    best.low_speed_damping_Nspm = best.high_speed_damping_Nspm = f[0] / v[0];
-    return best;
-  }
-  double best_sse = INFINITY;
-  for (std::size_t k = 0; k + 1 < n; ++k) {
-    double sxx = 0, sxy = 0;
-    for (std::size_t i = 0; i <= k; ++i) sxx += v[i] * v[i], sxy += v[i] * f[i];
-    const double c1 = sxy / sxx, fk = c1 * v[k];
-    double uxx = 0, uxy = 0;
-    for (std::size_t i = k + 1; i < n; ++i) uxx += (v[i] - v[k]) * (v[i] - v[k]), uxy += (v[i] - v[k]) * (f[i] - fk);
-    const double c2 = uxx > 0 ? uxy / uxx : 0.0;
-    double sse = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double model = i <= k ? c1 * v[i] : fk + c2 * (v[i] - v[k]);
-      sse += (f[i] - model) * (f[i] - model);
-    }
-    if (sse < best_sse) {
-      best_sse = sse;
-      best = {c1, c2, v[k], fk};
-    }
-  }
-  return best;
+  if (v.size() == 1) return {f[0] / v[0], f[0] / v[0], v[0], f[0]};
+  const KneeSplit k = BestKneeSplit(v, f);
+  return {k.c_low_Nspm, k.c_high_Nspm, v[k.knee_index], k.c_low_Nspm * v[k.knee_index]};
 }
 
 }  // namespace
+
+KneeSplit BestKneeSplit(const std::vector<double>& v, const std::vector<double>& f) {
+  const std::size_t n = v.size();
+  if (n < 2 || f.size() != n) throw std::invalid_argument("knee split: need at least two points");
+  // Suffix sums over i > k of v, v², f, f², v·f.
+  std::vector<double> sv(n + 1, 0.0), svv(n + 1, 0.0), sf(n + 1, 0.0), sff(n + 1, 0.0), svf(n + 1, 0.0);
+  for (std::size_t i = n; i-- > 0;) {
+    sv[i] = sv[i + 1] + v[i];
+    svv[i] = svv[i + 1] + v[i] * v[i];
+    sf[i] = sf[i + 1] + f[i];
+    sff[i] = sff[i + 1] + f[i] * f[i];
+    svf[i] = svf[i + 1] + v[i] * f[i];
+  }
+  KneeSplit best{0, 0.0, 0.0, INFINITY};
+  double pvv = 0.0, pvf = 0.0, pff = 0.0;  // prefix sums over i <= k
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    pvv += v[k] * v[k];
+    pvf += v[k] * f[k];
+    pff += f[k] * f[k];
+    const double c1 = pvf / pvv, fk = c1 * v[k], vk = v[k];
+    const double m = static_cast<double>(n - k - 1);
+    // With u = v − vk and g = f − fk over i > k:
+    const double suu = svv[k + 1] - 2 * vk * sv[k + 1] + m * vk * vk;
+    const double sug = svf[k + 1] - fk * sv[k + 1] - vk * sf[k + 1] + m * vk * fk;
+    const double sgg = sff[k + 1] - 2 * fk * sf[k + 1] + m * fk * fk;
+    const double c2 = suu > 0 ? std::max(0.0, sug / suu) : 0.0;
+    const double sse = (pff - 2 * c1 * pvf + c1 * c1 * pvv) + (sgg - 2 * c2 * sug + c2 * c2 * suu);
+    if (sse < best.sse_N2) best = {k, c1, c2, sse};
+  }
+  return best;
+}
 
 CurveFigures ComputeFigures(const Curve& curve, const std::vector<double>& ratio_speeds_mps) {
   CurveFigures out{Figures(curve.compression), Figures(curve.rebound), ratio_speeds_mps, {}};

@@ -87,6 +87,15 @@ struct CurveFigures {
   std::vector<double> rebound_to_compression;
 };
 
+/// The least-squares bilinear fit through the origin that breaks at one of
+/// the measured speeds: slope c_low up to speed[knee_index], then c_high
+/// (clamped at >= 0). O(n) by prefix sums. Needs at least two points.
+struct KneeSplit {
+  std::size_t knee_index;
+  double c_low_Nspm, c_high_Nspm, sse_N2;
+};
+KneeSplit BestKneeSplit(const std::vector<double>& speed_mps, const std::vector<double>& force_N);
+
 /// Knee by the two-segment (bilinear through the origin) least-squares split
 /// over the measured points; the ratios at `ratio_speeds_mps`.
 CurveFigures ComputeFigures(const Curve& curve, const std::vector<double>& ratio_speeds_mps = {0.05, 0.1, 0.25});

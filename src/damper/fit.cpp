@@ -1,5 +1,7 @@
 #include "damper/fit.h"
 
+#include "damper/curve.h"
+
 #include <ceres/ceres.h>
 
 #include <algorithm>
@@ -62,21 +64,11 @@ FitSummary FitBranch(const std::vector<double>& v, const std::vector<double>& f,
   double p[3] = {0.0, 0.0, 0.0};
   const std::size_t n = v.size();
   if (model == FitModel::kBilinear) {
-    // Start from the best split at a knot (cheap and always inside the range).
-    double best = INFINITY;
-    for (std::size_t k = 1; k + 1 < n; ++k) {
-      double sxx = 0, sxy = 0, uxx = 0, uxy = 0;
-      for (std::size_t i = 0; i <= k; ++i) sxx += v[i] * v[i], sxy += v[i] * f[i];
-      const double c1 = sxy / sxx;
-      for (std::size_t i = k + 1; i < n; ++i) uxx += (v[i] - v[k]) * (v[i] - v[k]), uxy += (v[i] - v[k]) * (f[i] - c1 * v[k]);
-      const double c2 = std::max(0.0, uxy / uxx);
-      double sse = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        const double m = i <= k ? c1 * v[i] : c1 * v[k] + c2 * (v[i] - v[k]);
-        sse += (m - f[i]) * (m - f[i]);
-      }
-      if (sse < best) best = sse, p[0] = c1, p[1] = c2, p[2] = v[k];
-    }
+    // Start from the best split at a measured speed (inside the range).
+    const KneeSplit split = BestKneeSplit(v, f);
+    p[0] = split.c_low_Nspm;
+    p[1] = split.c_high_Nspm;
+    p[2] = v[split.knee_index];
     for (std::size_t i = 0; i < n; ++i) {
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BilinearResidual, 1, 3>(new BilinearResidual{v[i], f[i]}),
                                nullptr, p);
