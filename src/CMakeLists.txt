@@ -30,8 +30,10 @@ add_custom_command(
 add_library(dampsel_catalogue
   damper/adjustable.cpp
   damper/curve.cpp
+  damper/dyno.cpp
   damper/fit.cpp
   catalogue/curve_file.cpp
+  catalogue/dyno_file.cpp
   catalogue/database.cpp
   catalogue/catalogue.cpp
   catalogue/build.cpp
@@ -40,8 +42,8 @@ add_library(dampsel_catalogue
 target_include_directories(dampsel_catalogue PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(dampsel_catalogue PUBLIC cxx_std_20)
 target_link_libraries(dampsel_catalogue
-  PUBLIC Eigen3::Eigen
-  PRIVATE SQLite::SQLite3 OpenSSL::Crypto nlohmann_json::nlohmann_json Ceres::ceres)
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE SQLite::SQLite3 OpenSSL::Crypto Ceres::ceres)
 
 # The command layer is a library so that tests can call Run(options) without argv.
 add_library(dampsel_cli

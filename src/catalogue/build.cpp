@@ -1,9 +1,12 @@
 #include "catalogue/build.h"
 
+#include "catalogue/dyno_file.h"
 #include "damper/fit.h"
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -41,6 +44,27 @@ DamperInfo DamperFromManifest(const json& d, const std::string& where) {
   return info;
 }
 
+void ImportDynoEntry(Database& db, const std::filesystem::path& base, const json& f, const std::string& where,
+                     DamperInfo info, BuildReport& report) {
+  const std::string rel = Str(f, "path", where);
+  info.source_path = Str(f, "source_path", where, false);
+  std::map<std::string, double> adjusters;
+  // Bind the objects first: items() of a temporary would dangle in the loop.
+  const json adjusters_json = f.value("adjusters", json::object()), metadata_json = f.value("metadata", json::object());
+  for (const auto& [k, v] : adjusters_json.items()) adjusters[k] = v.get<double>();
+  std::optional<double> psi;
+  if (f.contains("gas_pressure_psi")) psi = f["gas_pressure_psi"].get<double>();
+  damper::DynoOptions po;
+  po.cutoff_hz = f.value("cutoff_hz", po.cutoff_hz);
+  DynoImportRequest r = PrepareDynoImport((base / rel).string(), {}, po, info, Str(f, "setting", where), adjusters, psi);
+  r.path = rel;
+  for (const auto& [k, v] : metadata_json.items()) r.metadata[k] = v;
+  const ImportSummary s = ImportDyno(db, r);
+  report.settings += s.settings_added;
+  report.points += s.points_added;
+  ++report.files;
+}
+
 }  // namespace
 
 BuildReport BuildFromManifest(Database& db, const std::string& manifest_path) {
@@ -64,6 +88,10 @@ BuildReport BuildFromManifest(Database& db, const std::string& manifest_path) {
     for (std::size_t k = 0; k < d["files"].size(); ++k) {
       const json& f = d["files"][k];
       const std::string fwhere = where + "/files/" + std::to_string(k);
+      if (Str(f, "format", fwhere) == "dyno") {
+        ImportDynoEntry(db, base, f, fwhere, info, report);
+        continue;
+      }
       CurveFileOptions o;
       o.format = CurveFormatFromString(Str(f, "format", fwhere));
       o.velocity_to_mps = VelocityUnitToMps(Str(f, "velocity_unit", fwhere));

@@ -60,23 +60,35 @@ std::map<std::string, double> AdjustersFromLabel(const DamperInfo& d, const Pars
   return out;
 }
 
-int64_t InsertImportRecord(Database& db, const ImportRequest& r) {
+int64_t InsertImportRecord(Database& db, const std::string& path, const std::string& sha256, const std::string& format,
+                           const std::string& options, const std::vector<RepairNote>& repairs) {
   db.Prepare("INSERT INTO import_record(file_name, sha256, imported_at, importer_version, format, options) "
              "VALUES (?, ?, ?, ?, ?, ?)")
-      .Bind(1, r.parsed->path)
-      .Bind(2, r.sha256)
+      .Bind(1, path)
+      .Bind(2, sha256)
       .Bind(3, NowUtc())
       .Bind(4, kImporterVersion)
-      .Bind(5, ToString(r.parsed->format))
-      .Bind(6, r.options_text)
+      .Bind(5, format)
+      .Bind(6, options)
       .Run();
   const int64_t id = db.LastInsertRowId();
   Statement log = db.Prepare("INSERT INTO repair_log(import_id, seq, rule, detail) VALUES (?, ?, ?, ?)");
   int seq = 0;
-  for (const RepairNote& n : r.parsed->repairs) {
-    log.Bind(1, id).Bind(2, seq++).Bind(3, ToString(n.rule)).Bind(4, n.detail).Run();
-  }
+  for (const RepairNote& n : repairs) log.Bind(1, id).Bind(2, seq++).Bind(3, ToString(n.rule)).Bind(4, n.detail).Run();
   return id;
+}
+
+int64_t InsertImportRecord(Database& db, const ImportRequest& r) {
+  return InsertImportRecord(db, r.parsed->path, r.sha256, ToString(r.parsed->format), r.options_text, r.parsed->repairs);
+}
+
+// Stores a branch given as magnitudes with the sign convention of the schema.
+void InsertBranch(Statement& add_point, int64_t setting, damper::BranchKind kind, const std::vector<double>& speed,
+                  const std::vector<double>& force) {
+  const double sign = kind == damper::BranchKind::kCompression ? -1.0 : 1.0;
+  for (std::size_t i = 0; i < speed.size(); ++i) {
+    add_point.Bind(1, setting).Bind(2, damper::ToString(kind)).Bind(3, sign * speed[i]).Bind(4, sign * force[i]).Run();
+  }
 }
 
 std::optional<int64_t> ImportWithHash(Database& db, const std::string& sha) {
@@ -230,10 +242,7 @@ ImportSummary ImportCurves(Database& db, const ImportRequest& r, bool dry_run) {
         sum.cross_checks.push_back(row);
         continue;
       }
-      const double sign = kind == damper::BranchKind::kCompression ? -1.0 : 1.0;
-      for (std::size_t i = 0; i < b.speed_mps.size(); ++i) {
-        add_point.Bind(1, sid).Bind(2, damper::ToString(kind)).Bind(3, sign * b.speed_mps[i]).Bind(4, sign * b.force_N[i]).Run();
-      }
+      InsertBranch(add_point, sid, kind, b.speed_mps, b.force_N);
       sum.points_added += static_cast<int>(b.speed_mps.size());
       ++sum.branches_added;
     }
@@ -244,6 +253,82 @@ ImportSummary ImportCurves(Database& db, const ImportRequest& r, bool dry_run) {
   }
   t.Commit();
   return sum;
+}
+
+ImportSummary ImportDyno(Database& db, const DynoImportRequest& r, bool dry_run) {
+  r.damper.Validate();
+  if (r.setting.empty()) throw std::invalid_argument(r.path + ": the run needs a setting label (--setting)");
+  const damper::DynoResult& d = r.result;
+  if (d.binned_compression.size() < 2 || d.binned_rebound.size() < 2) {
+    throw std::invalid_argument(r.path + ": the run gives fewer than two speed bins in a branch");
+  }
+  ImportSummary sum;
+  Transaction t(db);
+  if (auto existing = ImportWithHash(db, r.sha256)) {
+    sum.outcome = ImportOutcome::kAlreadyImported;
+    sum.import_id = *existing;
+    return sum;
+  }
+  sum.import_id = InsertImportRecord(db, r.path, r.sha256, "dyno", r.options_text, {});
+  sum.damper = EnsureDamper(db, r.damper);
+  if (Statement q = db.Prepare("SELECT 1 FROM setting WHERE damper_id = ? AND label = ?"); q.Bind(1, sum.damper.value).Bind(2, r.setting).Step()) {
+    throw std::invalid_argument(r.path + ": damper " + r.damper.make + " " + r.damper.model + " already has a setting '" + r.setting + "'");
+  }
+  db.Prepare("INSERT INTO setting(damper_id, label, import_id) VALUES (?, ?, ?)").Bind(1, sum.damper.value).Bind(2, r.setting).Bind(3, sum.import_id).Run();
+  const int64_t sid = db.LastInsertRowId();
+  Statement add_adj = db.Prepare("INSERT INTO setting_adjuster(setting_id, name, value) VALUES (?, ?, ?)");
+  for (const auto& [name, value] : r.adjusters) add_adj.Bind(1, sid).Bind(2, name).Bind(3, value).Run();
+  Statement add_point = db.Prepare("INSERT INTO curve_point(setting_id, branch, velocity_mps, force_N) VALUES (?, ?, ?, ?)");
+  for (const auto kind : {damper::BranchKind::kCompression, damper::BranchKind::kRebound}) {
+    const auto& pts = kind == damper::BranchKind::kCompression ? d.binned_compression : d.binned_rebound;
+    std::vector<double> v, f;
+    for (const auto& p : pts) v.push_back(p.speed_mps), f.push_back(p.force_N);
+    InsertBranch(add_point, sid, kind, v, f);
+    sum.points_added += static_cast<int>(v.size());
+    ++sum.branches_added;
+  }
+  nlohmann::json meta = r.metadata;
+  meta["force_reversed"] = d.force_reversed;
+  meta["gas_force_pulls"] = d.gas_force_pulls;
+  meta["gas_force_removed_N"] = d.gas_force_N;
+  meta["half_cycles_trimmed"] = d.half_cycles_trimmed;
+  for (const auto& [key, pts] : {std::pair{"peak_compression", &d.peak_compression}, std::pair{"peak_rebound", &d.peak_rebound}}) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& p : *pts) a.push_back({p.speed_mps, p.force_N});
+    meta[key] = a;
+  }
+  db.Prepare("INSERT INTO dyno_run(setting_id, import_id, sample_rate_hz, duration_s, cycles, peak_speed_mps, gas_pressure_psi, "
+             "temperature_min_C, temperature_max_C, metadata) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
+      .Bind(1, sid).Bind(2, sum.import_id).Bind(3, d.sample_rate_hz).Bind(4, d.duration_s).Bind(5, d.half_cycles_used / 2)
+      .Bind(6, d.peak_speed_mps).Bind(7, r.gas_pressure_psi)
+      .Bind(8, d.has_temperature ? std::optional<double>(d.temperature_min_C) : std::nullopt)
+      .Bind(9, d.has_temperature ? std::optional<double>(d.temperature_max_C) : std::nullopt)
+      .Bind(10, meta.dump())
+      .Run();
+  sum.settings_added = 1;
+  if (dry_run) {
+    sum.outcome = ImportOutcome::kDryRun;
+    return sum;
+  }
+  t.Commit();
+  return sum;
+}
+
+std::vector<StoredDynoRun> LoadDynoRuns(Database& db, DamperId damper) {
+  Statement q = db.Prepare("SELECT s.label, r.sample_rate_hz, r.duration_s, r.cycles, r.peak_speed_mps, r.gas_pressure_psi, "
+                           "r.temperature_min_C, r.temperature_max_C, r.metadata FROM dyno_run r JOIN setting s ON s.id = r.setting_id "
+                           "WHERE s.damper_id = ? ORDER BY r.id");
+  q.Bind(1, damper.value);
+  std::vector<StoredDynoRun> out;
+  while (q.Step()) {
+    StoredDynoRun r{q.ColumnText(0), q.ColumnDouble(1), q.ColumnDouble(2), static_cast<int>(q.ColumnInt(3)), q.ColumnDouble(4),
+                    std::nullopt, std::nullopt, std::nullopt, q.ColumnText(8)};
+    if (!q.ColumnIsNull(5)) r.gas_pressure_psi = q.ColumnDouble(5);
+    if (!q.ColumnIsNull(6)) r.temperature_min_C = q.ColumnDouble(6);
+    if (!q.ColumnIsNull(7)) r.temperature_max_C = q.ColumnDouble(7);
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 namespace {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "catalogue/database.h"
 #include "damper/adjustable.h"
 #include "damper/curve.h"
+#include "damper/dyno.h"
 #include "damper/fit.h"
 
 namespace dampsel::catalogue {
@@ -83,6 +85,29 @@ struct ImportSummary {
 /// same bytes (sha256) are never imported twice. With dry_run, everything is
 /// checked and then rolled back.
 ImportSummary ImportCurves(Database& db, const ImportRequest& request, bool dry_run = false);
+
+/// A dyno run processed into a curve (damper/dyno.h), stored as one setting
+/// with the binned curve as its points and a dyno_run record.
+struct DynoImportRequest {
+  std::string path, sha256, options_text;
+  damper::DynoResult result;
+  DamperInfo damper;
+  std::string setting;
+  std::map<std::string, double> adjusters;
+  std::optional<double> gas_pressure_psi;
+  nlohmann::json metadata;  // file-name fields, filter, columns
+};
+ImportSummary ImportDyno(Database& db, const DynoImportRequest& request, bool dry_run = false);
+
+struct StoredDynoRun {
+  std::string setting;
+  double sample_rate_hz, duration_s;
+  int cycles;
+  double peak_speed_mps;
+  std::optional<double> gas_pressure_psi, temperature_min_C, temperature_max_C;
+  std::string metadata;
+};
+std::vector<StoredDynoRun> LoadDynoRuns(Database& db, DamperId damper);
 
 struct DamperRow {
   DamperId id;

@@ -20,14 +20,16 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   SimulateOptions simulate;
   PaperOptions paper;
   ImportCurvesOptions import_curves;
+  ImportDynoOptions import_dyno;
   ListOptions list;
   ShowOptions show;
   DbOptions db_check, db_build, db_init;
   std::vector<Command> commands = {SetupDesign(app, &design), SetupSimulate(app, &simulate), SetupPaper(app, &paper),
                                    SetupList(app, &list), SetupShow(app, &show)};
-  CLI::App* import = app.add_subcommand("import", "Import curves into a catalogue");
+  CLI::App* import = app.add_subcommand("import", "Import curves or dyno runs into a catalogue");
   import->require_subcommand(1);
   commands.push_back(SetupImportCurves(*import, &import_curves));
+  commands.push_back(SetupImportDyno(*import, &import_dyno));
   for (Command& c : SetupDb(app, &db_check, &db_build, &db_init)) commands.push_back(std::move(c));
   const std::vector<std::string> top = {"design", "simulate", "paper", "list", "show", "import", "db"};
   if (!args.empty() && !args[0].empty() && args[0][0] != '-' &&

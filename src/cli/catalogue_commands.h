@@ -28,6 +28,22 @@ struct ImportCurvesOptions {
   bool dry_run = false;
   bool json = false;
 };
+struct ImportDynoOptions {
+  std::vector<std::string> files;
+  std::string db;
+  std::string make, model, valving, setting, licence = "user data";
+  std::vector<std::string> adjusters;  // NAME=VALUE
+  double gas_pressure_psi = -1.0;      // < 0: not given
+  double cutoff_hz = 15.0;
+  int bins = 12;
+  bool keep_gas_force = false;
+  std::string time_column, displacement_column, force_column, temperature_column;
+  std::string displacement_unit, force_unit;
+  bool dry_run = false;
+};
+Command SetupImportDyno(CLI::App& import, ImportDynoOptions* options);
+int RunImportDyno(const ImportDynoOptions& o, std::ostream& out);
+
 struct ListOptions {
   std::string db;
   std::string make;

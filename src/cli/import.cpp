@@ -1,7 +1,10 @@
+#include <filesystem>
+#include <map>
 #include <set>
 #include <stdexcept>
 
 #include "catalogue/catalogue.h"
+#include "catalogue/dyno_file.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
 #include "report/json.h"
@@ -102,6 +105,80 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
     out << '\n';
   }
   return status;
+}
+
+Command SetupImportDyno(CLI::App& import, ImportDynoOptions* o) {
+  CLI::App* app = import.add_subcommand("dyno", "Import dyno runs (time, displacement, force) as curves");
+  app->add_option("files", o->files, "Dyno CSV files with a header")->required()->check(CLI::ExistingFile);
+  app->add_option("--db", o->db, "Catalogue to import into (created if missing); not the shipped one");
+  app->add_option("--make", o->make, "Damper make")->required();
+  app->add_option("--model", o->model, "Damper model")->required();
+  app->add_option("--valving", o->valving, "Valving");
+  app->add_option("--setting", o->setting, "Setting label (default: the file name without extension)");
+  app->add_option("--adjuster", o->adjusters, "Adjuster value of the run, NAME=VALUE (repeatable)");
+  Finite(app->add_option("--gas-pressure-psi", o->gas_pressure_psi, "Reservoir gas charge of the run"));
+  Finite(app->add_option("--cutoff-hz", o->cutoff_hz, "Low-pass cutoff before differentiation"))->capture_default_str();
+  app->add_option("--bins", o->bins, "Speed bins per branch")->capture_default_str();
+  app->add_flag("--keep-gas-force", o->keep_gas_force, "Do not remove the static (gas) force");
+  app->add_option("--time-column", o->time_column, "Time column (default: detected)");
+  app->add_option("--displacement-column", o->displacement_column, "Displacement column (default: detected)");
+  app->add_option("--force-column", o->force_column, "Force column (default: detected)");
+  app->add_option("--temperature-column", o->temperature_column, "Temperature column (default: detected if present)");
+  app->add_option("--displacement-unit", o->displacement_unit, "m | mm | cm | in (default: from the column name)");
+  app->add_option("--force-unit", o->force_unit, "N | lbf (default: from the column name)");
+  app->add_option("--licence", o->licence, "Licence of the data")->capture_default_str();
+  app->add_flag("--dry-run", o->dry_run, "Check everything, write nothing");
+  return {app, [o](std::ostream& out) { return RunImportDyno(*o, out); }};
+}
+
+int RunImportDyno(const ImportDynoOptions& o, std::ostream& out) {
+  std::map<std::string, double> adjusters;
+  for (const std::string& a : o.adjusters) {
+    const auto eq = a.find('=');
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      if (eq == std::string::npos) throw std::invalid_argument(a);
+      v = std::stod(a.substr(eq + 1), &used);
+    } catch (const std::exception&) {
+      throw std::invalid_argument("--adjuster: expected NAME=VALUE, got '" + a + "'");
+    }
+    if (used != a.size() - eq - 1) throw std::invalid_argument("--adjuster: '" + a + "' is not NAME=number");
+    adjusters[a.substr(0, eq)] = v;
+  }
+  catalogue::DynoFileOptions fo{o.time_column, o.displacement_column, o.force_column, o.temperature_column,
+                                o.displacement_unit, o.force_unit};
+  damper::DynoOptions po;
+  po.cutoff_hz = o.cutoff_hz;
+  po.bins = o.bins;
+  po.remove_gas_force = !o.keep_gas_force;
+  catalogue::DamperInfo info;
+  info.make = o.make;
+  info.model = o.model;
+  info.valving = o.valving;
+  info.adjustable = !adjusters.empty();
+  info.kind = "dyno_measurement";
+  info.licence = o.licence;
+  catalogue::Database db = OpenCatalogueForWriting(o.db.empty() ? DefaultCatalogue() : o.db);
+  for (const std::string& path : o.files) {
+    const std::string label = o.setting.empty() ? std::filesystem::path(path).stem().string() : o.setting;
+    info.source_path = path;
+    const catalogue::DynoImportRequest req = catalogue::PrepareDynoImport(
+        path, fo, po, info, label, adjusters, o.gas_pressure_psi >= 0 ? std::optional<double>(o.gas_pressure_psi) : std::nullopt);
+    const catalogue::ImportSummary s = catalogue::ImportDyno(db, req, o.dry_run);
+    if (s.outcome == catalogue::ImportOutcome::kAlreadyImported) {
+      out << path << ": already imported (same SHA-256, import #" << s.import_id << "); nothing changed\n";
+      continue;
+    }
+    const damper::DynoResult& d = req.result;
+    out << path << ": " << (o.dry_run ? "dry run, would add" : "added") << " setting '" << label << "' to damper "
+        << s.damper.value << ": " << d.half_cycles_used / 2 << " cycles at " << ToText(d.sample_rate_hz, 4) << " Hz, peak "
+        << ToText(d.peak_speed_mps, 3) << " m/s, " << d.binned_compression.size() << "+" << d.binned_rebound.size()
+        << " binned points" << (d.force_reversed ? "; load-cell sign reversed (dissipation)" : "")
+        << (po.remove_gas_force ? "; gas force " + ToText(d.gas_force_N, 3) + " N removed" : "")
+        << (d.gas_force_pulls ? " (it pulls: check the displacement axis)" : "") << '\n';
+  }
+  return kExitOk;
 }
 
 }  // namespace dampsel::cli

@@ -154,6 +154,12 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
       j.Key("rms_diff_N").Value(c.rms_diff_N).EndObject();
     }
     j.EndArray();
+    j.Key("dyno_runs").BeginArray();
+    for (const auto& r : catalogue::LoadDynoRuns(db, damper->id)) {
+      j.BeginObject().Key("setting").Value(r.setting).Key("sample_rate_hz").Value(r.sample_rate_hz);
+      j.Key("cycles").Value(r.cycles).Key("peak_speed_mps").Value(r.peak_speed_mps).Key("metadata").Value(r.metadata).EndObject();
+    }
+    j.EndArray();
     j.Key("fits").BeginArray();
     for (const auto& f : fits) {
       j.BeginObject().Key("setting").Value(f.setting).Key("branch").Value(f.branch).Key("model").Value(f.model);
@@ -208,6 +214,16 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
                    ToText(x.rms_diff_N, 4)});
     }
     PrintTable(out, {"setting", "branch", "other source", "points", "max diff [N]", "at [%]", "rms [N]"}, c);
+  }
+  if (const auto runs = catalogue::LoadDynoRuns(db, damper->id); !runs.empty()) {
+    out << "\nDyno runs (binned median curves; peak-velocity points in --json):\n";
+    std::vector<std::vector<std::string>> t;
+    for (const auto& r : runs) {
+      auto opt = [](const std::optional<double>& x) { return x ? ToText(*x, 4) : std::string("-"); };
+      t.push_back({r.setting, ToText(r.sample_rate_hz, 4), ToText(r.duration_s, 4), std::to_string(r.cycles),
+                   ToText(r.peak_speed_mps, 3), opt(r.gas_pressure_psi), opt(r.temperature_min_C) + "–" + opt(r.temperature_max_C)});
+    }
+    PrintTable(out, {"setting", "rate [Hz]", "duration [s]", "cycles", "peak speed [m/s]", "gas [psi]", "temperature [°C]"}, t);
   }
   if (!fits.empty()) {
     out << "\nParametric fits (Ceres; parameters in SI units):\n";

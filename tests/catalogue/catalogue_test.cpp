@@ -25,7 +25,7 @@ Database Shipped() {
 TEST(Catalogue, EveryShippedRealCurveImportsWithProvenance) {
   Database db = Shipped();
   const auto dampers = ListDampers(db);
-  ASSERT_EQ(dampers.size(), 3u);
+  ASSERT_EQ(dampers.size(), 4u);
   int settings = 0;
   for (const auto& d : dampers) {
     EXPECT_FALSE(d.info.source_repository.empty()) << d.info.model;
@@ -39,9 +39,9 @@ TEST(Catalogue, EveryShippedRealCurveImportsWithProvenance) {
       EXPECT_GT(c.At(0.1).force_N, 0.0);
     }
   }
-  EXPECT_EQ(settings, 11 + 11 + 2);
-  EXPECT_EQ(ListDampers(db, {std::string("Öhlins"), false}).size(), 2u);
-  EXPECT_EQ(ListDampers(db, {std::nullopt, true}).size(), 2u);
+  EXPECT_EQ(settings, 11 + 11 + 2 + 6);  // charts, FED-Alpha tables, the six USC dyno runs
+  EXPECT_EQ(ListDampers(db, {std::string("Öhlins"), false}).size(), 3u);
+  EXPECT_EQ(ListDampers(db, {std::nullopt, true}).size(), 3u);
   const CheckReport check = CheckDatabase(db);
   EXPECT_TRUE(check.ok()) << check.integrity;
 }
@@ -105,7 +105,7 @@ TEST(Catalogue, EveryBranchHasBothParametricFitsStored) {
       EXPECT_NE(f.termination, "FAILURE") << f.setting << " " << f.branch << " " << f.model;
     }
   }
-  EXPECT_EQ(fits, 24 * 2 * 2);
+  EXPECT_EQ(fits, 30 * 2 * 2);
 }
 
 // Leave-one-out on the real charts, measured on the shipped data (dampsel
@@ -132,6 +132,27 @@ TEST(Catalogue, AdjusterInterpolationLeaveOneOutOnRealCharts) {
         prev = f;
       }
     }
+  }
+}
+
+// The USC runs, processed: every run is a curve with compression stronger than
+// rebound at its peak speed, as on the c12/r12 chart the team compared with.
+TEST(Catalogue, DynoRunsBecomeCurvesWithTheirRunRecords) {
+  Database db = Shipped();
+  const auto id = FindDamperByName(db, "Öhlins", "TTX25 (USC AME441 dyno)", "c12/r12 (presumed)");
+  ASSERT_TRUE(id);
+  const auto runs = LoadDynoRuns(db, *id);
+  ASSERT_EQ(runs.size(), 6u);
+  for (const auto& r : runs) {
+    EXPECT_NEAR(r.sample_rate_hz, 300.0, 1.0) << r.setting;
+    EXPECT_GE(r.cycles, 9) << r.setting;
+    ASSERT_TRUE(r.gas_pressure_psi && r.temperature_min_C && r.temperature_max_C);
+  }
+  for (const SettingRow& s : LoadSettings(db, *id)) {
+    const damper::Curve c = s.ToCurve();
+    const double v = 0.8 * std::min(c.compression.max_speed_mps(), c.rebound.max_speed_mps());
+    EXPECT_GT(-c.At(-v).force_N, c.At(v).force_N) << s.label;
+    EXPECT_EQ(s.adjusters.size(), 4u);
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <sstream>
 
 #include "catalogue/catalogue.h"
@@ -82,7 +83,7 @@ TEST_F(CatalogueCli, ListShowAndCheckTheShippedCatalogue) {
   EXPECT_NE(list.out.find("orion-miller/University-of-Guelph-Projects"), std::string::npos);
   EXPECT_NE(list.out.find("projectchrono/chrono"), std::string::npos);
   const Result csv = Invoke({"list", "--adjustable", "--csv"});
-  EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 3);  // header + 2 Öhlins
+  EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 4);  // header + 3 Öhlins
   const Result show = Invoke({"show", "1", "--setting", "0-4.3", "--json"});
   ASSERT_EQ(show.code, kExitOk) << show.err;
   for (const char* key : {"\"settings\":", "\"figures\":", "\"cross_checks\":", "\"repairs\":", "\"low_speed_damping_Nspm\":"}) {
@@ -156,6 +157,36 @@ TEST_F(CatalogueCli, EveryBadInputLeavesTheDatabaseUnchanged) {
     EXPECT_NE(r.err.find(c.words), std::string::npos) << c.name << ": " << r.err;
     EXPECT_EQ(ContentHash(), before) << c.name;
   }
+}
+
+TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
+  std::string run = "time_s,displacement_mm,force_N\n";
+  for (int i = 0; i < 3000; ++i) {
+    const double t = i / 300.0, w = 2.0 * 3.14159265358979 * 1.0;
+    const double x = 19.0 * std::sin(w * t), v = 0.019 * w * std::cos(w * t);
+    run += ToText(t, 10) + "," + ToText(x, 10) + "," + ToText((v < 0 ? 1500 : 900) * v, 10) + "\n";
+  }
+  const std::string good = Write("run.csv", run);
+  const Result r = Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D", "--adjuster", "clicks=4"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("added setting 'run'"), std::string::npos) << r.out;
+  const std::string before = ContentHash();
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"nocol.csv", "time_s,position,force_N\n0,1,2\n"},
+      {"cell.csv", "time_s,displacement_mm,force_N\n0,1,2\n0.1,abc,3\n"},
+      {"time.csv", "time_s,displacement_mm,force_N\n0,1,2\n0,1,3\n"},
+  };
+  const std::vector<std::string> words = {"nocol.csv:1: no displacement column", "cell.csv:3:2: column 'displacement_mm': 'abc'",
+                                          "time.csv:3:1: time does not increase"};
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    const Result b = Invoke({"import", "dyno", Write(bad[i].first, bad[i].second), "--db", db_, "--make", "Acme", "--model", "D"});
+    EXPECT_EQ(b.code, kExitUsageError);
+    EXPECT_NE(b.err.find(words[i]), std::string::npos) << b.err;
+    EXPECT_EQ(ContentHash(), before);
+  }
+  const Result again = Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D"});
+  EXPECT_NE(again.out.find("already imported"), std::string::npos);
+  EXPECT_EQ(ContentHash(), before);
 }
 
 TEST_F(CatalogueCli, DryRunWritesNothingAndTheShippedCatalogueIsNotWritten) {

@@ -1,0 +1,87 @@
+#include "damper/dyno.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace dampsel::damper {
+namespace {
+
+// A crank dyno: x = A·sin(ωt), v = A·ω·cos(ωt); the damper makes 1500·v in
+// compression and 900·v in rebound (dampsel's sign: F has the sign of v),
+// the gas pushes the ends apart with 60 N, the load cell reads the opposite
+// sign, and there is sensor noise. 300 Hz, 10 cycles plus a spin-up.
+DynoSamples Synthetic(double speed_mps) {
+  const double a = 0.019, w = speed_mps / a, fs = 300.0;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 2.0);
+  DynoSamples s;
+  const double t_end = 11.0 * 2.0 * std::numbers::pi / w;
+  for (double t = 0.0; t < t_end; t += 1.0 / fs) {
+    const double ramp = std::min(1.0, t / (2.0 * std::numbers::pi / w));  // the first cycle spins up
+    const double x = a * std::sin(w * t), v = ramp * a * w * std::cos(w * t);
+    const double force = (v < 0 ? 1500.0 : 900.0) * v - 60.0;
+    s.time_s.push_back(t);
+    s.displacement_m.push_back(ramp * x);
+    s.force_N.push_back(-force + noise(rng));
+    s.temperature_C.push_back(25.0 + t / t_end);
+  }
+  return s;
+}
+
+TEST(Dyno, RecoversTheDampingOfASyntheticRun) {
+  const DynoResult r = ProcessDynoRun(Synthetic(0.127));
+  EXPECT_NEAR(r.sample_rate_hz, 300.0, 1e-6);
+  EXPECT_TRUE(r.force_reversed);
+  EXPECT_NEAR(r.gas_force_N, -60.0, 6.0);  // pushes apart: negative in dampsel's convention
+  EXPECT_FALSE(r.gas_force_pulls);
+  EXPECT_NEAR(r.peak_speed_mps, 0.127, 0.005);
+  EXPECT_GE(r.half_cycles_used, 18);
+  EXPECT_GE(r.half_cycles_trimmed, 1);  // the spin-up
+  ASSERT_GE(r.binned_compression.size(), 8u);
+  for (const DynoPoint& p : r.binned_compression) {
+    if (p.speed_mps > 0.03) {
+      EXPECT_NEAR(p.force_N, 1500.0 * p.speed_mps, 0.05 * 1500.0 * p.speed_mps + 4.0) << p.speed_mps;
+    }
+  }
+  for (const DynoPoint& p : r.binned_rebound) {
+    if (p.speed_mps > 0.03) {
+      EXPECT_NEAR(p.force_N, 900.0 * p.speed_mps, 0.05 * 900.0 * p.speed_mps + 4.0) << p.speed_mps;
+    }
+  }
+  for (const DynoPoint& p : r.peak_compression) EXPECT_NEAR(p.force_N, 1500.0 * p.speed_mps, 12.0);
+  EXPECT_NEAR(r.temperature_min_C, 25.0, 1e-9);
+  EXPECT_NEAR(r.temperature_max_C, 26.0, 0.01);
+}
+
+TEST(Dyno, FilterPassesTheStrokeAndStopsNoise) {
+  const double fs = 300.0;
+  std::vector<double> slow, fast;
+  for (int i = 0; i < 3000; ++i) {
+    slow.push_back(std::sin(2.0 * std::numbers::pi * 1.0 * i / fs));
+    fast.push_back(std::sin(2.0 * std::numbers::pi * 60.0 * i / fs));
+  }
+  const auto ys = FiltFiltButterworth2(slow, 15.0, fs), yf = FiltFiltButterworth2(fast, 15.0, fs);
+  double es = 0, af = 0;
+  for (int i = 300; i < 2700; ++i) es = std::max(es, std::abs(ys[i] - slow[i])), af = std::max(af, std::abs(yf[i]));
+  EXPECT_LT(es, 2e-3);  // |H(1 Hz)|² ≈ 1, no phase lag
+  EXPECT_LT(af, 0.01);  // |H(60 Hz)|² = 1/(1 + 4⁴) ≈ 0.0039
+  EXPECT_THROW(FiltFiltButterworth2(slow, 200.0, fs), std::invalid_argument);
+}
+
+TEST(Dyno, RejectsBadTimeAndShortRuns) {
+  DynoSamples s = Synthetic(0.127);
+  s.time_s[100] = s.time_s[99];
+  EXPECT_THROW(ProcessDynoRun(s), std::invalid_argument);
+  s = Synthetic(0.127);
+  for (std::size_t i = 200; i < s.time_s.size(); ++i) s.time_s[i] += 0.002;  // one 0.0053 s gap: jitter
+  EXPECT_THROW(ProcessDynoRun(s), std::invalid_argument);
+  s = Synthetic(0.127);
+  s.time_s.resize(400), s.displacement_m.resize(400), s.force_N.resize(400);
+  EXPECT_THROW(ProcessDynoRun(s), std::invalid_argument);  // under two cycles
+}
+
+}  // namespace
+}  // namespace dampsel::damper
