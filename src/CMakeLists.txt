@@ -8,6 +8,7 @@ add_library(dampsel_core
   control/impedance.cpp
   sim/discretize.cpp
   sim/closed_loop.cpp
+  ride/iso2631.cpp
   report/json.cpp
   report/paper.cpp
 )

@@ -22,3 +22,4 @@ dampsel_add_test(catalogue_test catalogue/catalogue_test.cpp catalogue/curve_fil
 target_link_libraries(catalogue_test PRIVATE SQLite::SQLite3)
 dampsel_add_test(cli_test cli/cli_test.cpp cli/catalogue_cli_test.cpp)
 add_dependencies(cli_test catalogue)
+dampsel_add_test(ride_test ride/iso2631_test.cpp)
