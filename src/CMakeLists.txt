@@ -9,6 +9,7 @@ add_library(dampsel_core
   sim/discretize.cpp
   sim/closed_loop.cpp
   ride/iso2631.cpp
+  road/road.cpp
   report/json.cpp
   report/paper.cpp
 )

@@ -1,0 +1,148 @@
+#include "road/road.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <unsupported/Eigen/FFT>
+
+namespace dampsel::road {
+namespace {
+
+TEST(Iso8608, ClassesAndBandVariance) {
+  EXPECT_DOUBLE_EQ(Iso8608Gd0('A'), 16e-6);
+  EXPECT_DOUBLE_EQ(Iso8608Gd0('H'), 262144e-6);
+  EXPECT_THROW(Iso8608Gd0('I'), std::invalid_argument);
+  // targets.md §4: σ over 0.011–2.83 cycle/m.
+  const double sigma_mm[] = {3.81, 7.61, 15.23};
+  for (int i = 0; i < 3; ++i) {
+    Iso8608 r;
+    r.road_class = static_cast<char>('A' + i);
+    EXPECT_NEAR(1e3 * std::sqrt(r.Variance()), sigma_mm[i], 0.01) << r.road_class;
+  }
+  Iso8608 empty;
+  empty.band_high_cycpm = empty.band_low_cycpm;
+  EXPECT_THROW(empty.Validate(), std::invalid_argument);
+}
+
+double Variance(const std::vector<double>& x) {
+  const double m = std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
+  double s = 0.0;
+  for (double v : x) s += (v - m) * (v - m);
+  return s / static_cast<double>(x.size());
+}
+
+TEST(Iso8608, SynthesisIsReproducibleAndHasTheBandVariance) {
+  Iso8608 road;
+  road.road_class = 'C';
+  SamplingOptions s;
+  s.speed_mps = 20.0;
+  s.duration_s = 300.0;
+  const RoadSignal a = SynthesizeIso8608(road, s, 7), b = SynthesizeIso8608(road, s, 7), c = SynthesizeIso8608(road, s, 8);
+  EXPECT_EQ(a.z_m, b.z_m);
+  EXPECT_NE(a.z_m, c.z_m);
+  EXPECT_NEAR(std::sqrt(Variance(a.z_m)) / std::sqrt(road.Variance()), 1.0, 0.01);
+  // The derivative is the profile's own: Simpson's rule over two steps
+  // integrates it back to the profile (error ~ (ω·dt)⁴/180 at 57 Hz).
+  double worst = 0.0, scale = 0.0;
+  for (std::size_t j = 1000; j < 3000; ++j) {
+    const double dz = a.z_m[j + 1] - a.z_m[j - 1];
+    const double simpson = s.time_step_s / 3.0 * (a.zdot_mps[j - 1] + 4.0 * a.zdot_mps[j] + a.zdot_mps[j + 1]);
+    worst = std::max(worst, std::abs(dz - simpson));
+    scale = std::max(scale, std::abs(dz));
+  }
+  EXPECT_LT(worst, 1e-3 * scale);
+}
+
+// Welch estimate (16 segments, Hann) of the temporal PSD against the target
+// G_z(f) = Gd(n0)·n0²·v/f² in octave bands inside the road band.
+TEST(Iso8608, SpectrumMatchesTheTargetPsd) {
+  Iso8608 road;
+  road.road_class = 'B';
+  SamplingOptions s;
+  s.speed_mps = 25.0;
+  s.duration_s = 640.0;
+  s.time_step_s = 1.0 / 256.0;
+  const RoadSignal r = SynthesizeIso8608(road, s, 11);
+  const std::size_t seg = 16384, segments = r.size() / seg;
+  const double fs = 1.0 / s.time_step_s;
+  std::vector<double> psd(seg / 2 + 1, 0.0), w(seg);
+  double wsum = 0.0;
+  for (std::size_t i = 0; i < seg; ++i) w[i] = 0.5 - 0.5 * std::cos(2.0 * M_PI * i / seg), wsum += w[i] * w[i];
+  Eigen::FFT<double> fft;
+  for (std::size_t k = 0; k < segments; ++k) {
+    std::vector<double> x(seg);
+    for (std::size_t i = 0; i < seg; ++i) x[i] = r.z_m[k * seg + i] * w[i];
+    std::vector<std::complex<double>> X;
+    fft.fwd(X, x);
+    for (std::size_t i = 1; i <= seg / 2; ++i) psd[i] += 2.0 * std::norm(X[i]) / (fs * wsum) / static_cast<double>(segments);
+  }
+  const double df = fs / seg, g0 = Iso8608Gd0('B'), n0 = kIso8608N0;
+  int bands = 0;
+  for (double f = 1.0; f < 0.8 * road.band_high_cycpm * s.speed_mps; f *= 2.0) {  // 1, 2, 4, …, 32 Hz
+    double measured = 0.0, target = 0.0;
+    for (std::size_t i = static_cast<std::size_t>(f / df); i < static_cast<std::size_t>(2 * f / df); ++i) {
+      measured += psd[i];
+      target += g0 * n0 * n0 * s.speed_mps / std::pow(i * df, 2);
+    }
+    EXPECT_NEAR(measured / target, 1.0, 0.10) << "octave from " << f << " Hz";
+    ++bands;
+  }
+  EXPECT_GE(bands, 5);
+}
+
+TEST(Road, DeterministicProfiles) {
+  SamplingOptions s;
+  s.speed_mps = 10.0;
+  s.duration_s = 2.0;
+  const RoadSignal bump = Bump(0.05, 2.0, s);
+  EXPECT_NEAR(*std::max_element(bump.z_m.begin(), bump.z_m.end()), 0.05, 1e-6);
+  EXPECT_EQ(bump.z_m[0], 0.0);
+  const RoadSignal step = Step(0.01, s);
+  EXPECT_EQ(step.step_at_start_m, 0.01);
+  const RoadSignal sweep = SineSweep(0.01, 1.0, 5.0, s);
+  EXPECT_NEAR(sweep.zdot_mps[0], 0.01 * 2 * M_PI * 1.0, 1e-12);
+}
+
+TEST(Road, MeasuredProfileRules) {
+  const std::string p = (std::filesystem::temp_directory_path() / "dampsel_profile.csv").string();
+  {
+    std::ofstream f(p);
+    f << "distance_m,height_m\n";
+    for (int i = 0; i <= 30; ++i) f << i << "," << (i <= 10 ? 0.001 * i : 0.0) << "\n";
+  }
+  SamplingOptions s;
+  s.speed_mps = 10.0;
+  s.duration_s = 2.0;
+  const RoadSignal r = MeasuredProfile(p, s);
+  EXPECT_NEAR(r.z_m[550], 0.0055, 1e-12);    // 5.5 m
+  EXPECT_NEAR(r.zdot_mps[550], 0.01, 1e-12);  // 1 mm/m at 10 m/s
+  std::ofstream(p) << "distance_m,height_m\n0,0\n1,0.01\n0.5,0\n";
+  EXPECT_THROW(MeasuredProfile(p, s), std::invalid_argument);  // does not increase
+  std::ofstream(p) << "distance_m,height_m\n0,0\n0.5,0\n5,0\n30,0\n";
+  try {
+    MeasuredProfile(p, s);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(":4: gap of 4.5 m"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(p);
+}
+
+TEST(Road, SpecParsing) {
+  EXPECT_EQ(RoadSpec::Parse("iso8608:C").iso.road_class, 'C');
+  EXPECT_EQ(RoadSpec::Parse("bump:0.05,2").length_m, 2.0);
+  EXPECT_THROW(RoadSpec::Parse("iso8608:Z"), std::invalid_argument);
+  EXPECT_THROW(RoadSpec::Parse("cobbles"), std::invalid_argument);
+  EXPECT_THROW(RoadSpec::Parse("bump:0.05"), std::invalid_argument);
+  SamplingOptions bad;
+  bad.speed_mps = 0.0;
+  EXPECT_THROW(bad.Validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dampsel::road
