@@ -8,8 +8,12 @@ add_library(dampsel_core
   control/impedance.cpp
   sim/discretize.cpp
   sim/closed_loop.cpp
+  damper/curve.cpp
   ride/iso2631.cpp
+  ride/metrics.cpp
+  ride/stochastic.cpp
   road/road.cpp
+  sim/ride_simulation.cpp
   report/json.cpp
   report/paper.cpp
 )
@@ -31,7 +35,6 @@ add_custom_command(
   COMMENT "Embedding schema migrations")
 add_library(dampsel_catalogue
   damper/adjustable.cpp
-  damper/curve.cpp
   damper/dyno.cpp
   damper/fit.cpp
   catalogue/curve_file.cpp
@@ -44,7 +47,7 @@ add_library(dampsel_catalogue
 target_include_directories(dampsel_catalogue PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(dampsel_catalogue PUBLIC cxx_std_20)
 target_link_libraries(dampsel_catalogue
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC dampsel_core Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE SQLite::SQLite3 OpenSSL::Crypto Ceres::ceres)
 
 # The command layer is a library so that tests can call Run(options) without argv.

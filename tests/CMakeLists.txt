@@ -15,12 +15,12 @@ dampsel_add_test(control_test
   control/rational_test.cpp
   control/h2_synthesis_test.cpp
   control/impedance_test.cpp)
-dampsel_add_test(sim_test sim/discretize_test.cpp sim/closed_loop_test.cpp)
+dampsel_add_test(sim_test sim/discretize_test.cpp sim/closed_loop_test.cpp sim/ride_simulation_test.cpp)
 dampsel_add_test(report_test report/paper_test.cpp report/json_test.cpp)
 dampsel_add_test(damper_test damper/adjustable_test.cpp damper/curve_test.cpp damper/dyno_test.cpp damper/fit_test.cpp)
 dampsel_add_test(catalogue_test catalogue/catalogue_test.cpp catalogue/curve_file_test.cpp)
 target_link_libraries(catalogue_test PRIVATE SQLite::SQLite3)
 dampsel_add_test(cli_test cli/cli_test.cpp cli/catalogue_cli_test.cpp)
 add_dependencies(cli_test catalogue)
-dampsel_add_test(ride_test ride/iso2631_test.cpp)
+dampsel_add_test(ride_test ride/iso2631_test.cpp ride/stochastic_test.cpp)
 dampsel_add_test(road_test road/road_test.cpp)

@@ -120,7 +120,6 @@ RoadSignal Step(double height_m, const SamplingOptions& s) {
   r.time_step_s = s.time_step_s;
   r.z_m.assign(Samples(s), height_m);
   r.zdot_mps.assign(Samples(s), 0.0);
-  r.step_at_start_m = height_m;
   return r;
 }
 

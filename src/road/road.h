@@ -28,10 +28,10 @@ struct Iso8608 {
 
 struct RoadSignal {
   double time_step_s = 0.0;
+  /// The car starts at rest with the road at 0, so a road whose first height
+  /// is not 0 steps there at t = 0; that step's derivative is an impulse the
+  /// simulators apply as a jump (zdot_mps holds only the smooth part).
   std::vector<double> z_m, zdot_mps;
-  /// A step at t = 0 of this height (its derivative is an impulse that the
-  /// simulators apply as a jump; zdot_mps holds only the smooth part).
-  double step_at_start_m = 0.0;
   std::size_t size() const { return z_m.size(); }
 };
 

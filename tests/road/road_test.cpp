@@ -103,7 +103,7 @@ TEST(Road, DeterministicProfiles) {
   EXPECT_NEAR(*std::max_element(bump.z_m.begin(), bump.z_m.end()), 0.05, 1e-6);
   EXPECT_EQ(bump.z_m[0], 0.0);
   const RoadSignal step = Step(0.01, s);
-  EXPECT_EQ(step.step_at_start_m, 0.01);
+  EXPECT_EQ(step.z_m[0], 0.01);
   const RoadSignal sweep = SineSweep(0.01, 1.0, 5.0, s);
   EXPECT_NEAR(sweep.zdot_mps[0], 0.01 * 2 * M_PI * 1.0, 1e-12);
 }

@@ -1,0 +1,128 @@
+#include "ride/stochastic.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <stdexcept>
+
+#include "common/text.h"
+
+namespace dampsel::ride {
+
+void ExactPathOptions::Validate() const {
+  if (panels_per_decade < 2) throw std::invalid_argument("exact path: panels_per_decade must be >= 2");
+}
+
+ExactRidePath::ExactRidePath(const sim::RideVehicle& vehicle, const road::Iso8608& road, double speed_mps,
+                             const ExactPathOptions& options)
+    : vehicle_(vehicle), speed_mps_(speed_mps) {
+  vehicle.Validate();
+  road.Validate();
+  options.Validate();
+  if (!(speed_mps > 0.0) || !std::isfinite(speed_mps)) throw std::invalid_argument("speed must be finite and > 0, got " + ToText(speed_mps) + " m/s");
+  const double f1 = road.band_low_cycpm * speed_mps, f2 = road.band_high_cycpm * speed_mps;
+  const double l1 = std::log(f1), l2 = std::log(f2);
+  const int panels = std::max(2, static_cast<int>(std::ceil(options.panels_per_decade * (l2 - l1) / std::log(10.0))));
+  // 4-point Gauss–Legendre on [−1, 1].
+  const double gx[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
+  const double gw[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
+  const double h = (l2 - l1) / panels;
+  for (int p = 0; p < panels; ++p) {
+    for (int i = 0; i < 4; ++i) {
+      const double lf = l1 + h * (p + 0.5 + 0.5 * gx[i]), f = std::exp(lf);
+      // ∫ g(f) df = ∫ g(e^u) e^u du; G_z(f) = Gd(f/v)/v.
+      omega_.push_back(2.0 * std::numbers::pi * f);
+      weight_.push_back(0.5 * h * gw[i] * f * road.Psd(f / speed_mps) / speed_mps);
+      wk2_.push_back(std::norm(WeightingResponse(Weighting::kWk, f)));
+    }
+  }
+}
+
+ExactRidePath::Moments ExactRidePath::Integrate(double c) const {
+  const auto& car = vehicle_.car;
+  const double ms = car.sprung_mass_kg, mu = car.unsprung_mass_kg, ks = car.suspension_stiffness_Npm;
+  const double kt = car.tyre_stiffness_Npm, bt = car.tyre_damping_Nspm;
+  Moments m{0, 0, 0, 0};
+  for (std::size_t i = 0; i < omega_.size(); ++i) {
+    const double w = omega_[i];
+    const std::complex<double> jw(0.0, w);
+    // (−ω²M + jωB + K)·X = (L + jωN)·[1, 0]ᵀ, eqs. (4)–(8) with Bs = c.
+    const std::complex<double> a11 = -w * w * ms + jw * c + ks, a12 = -(jw * c + ks);
+    const std::complex<double> a22 = -w * w * mu + jw * (c + bt) + ks + kt, rhs2 = kt + jw * bt;
+    const std::complex<double> det = a11 * a22 - a12 * a12;
+    const std::complex<double> xs = -a12 * rhs2 / det, xu = a11 * rhs2 / det;
+    const std::complex<double> rel = xs - xu, tyre = (kt + jw * bt) * (1.0 - xu);
+    const double g = weight_[i];
+    m.aw2 += g * wk2_[i] * std::norm(w * w * xs);
+    m.rel2 += g * std::norm(rel);
+    m.relv2 += g * w * w * std::norm(rel);
+    m.tyre2 += g * std::norm(tyre);
+  }
+  return m;
+}
+
+RideMetrics ExactRidePath::Evaluate(double rate) const {
+  if (!(rate >= 0.0) || !std::isfinite(rate)) throw std::invalid_argument("damper rate must be finite and >= 0");
+  const double mr = vehicle_.motion_ratio;
+  const Moments m = Integrate(rate * mr * mr);
+  RideMetrics r;
+  r.comfort.aw_mps2 = std::sqrt(m.aw2);
+  r.comfort.comfort_label = ComfortLabel(r.comfort.aw_mps2);
+  r.dlc = std::sqrt(m.tyre2) / vehicle_.static_tyre_load_N();
+  r.liftoff_probability = GaussianLiftoffProbability(r.dlc);
+  r.liftoff_fraction = r.liftoff_probability;
+  r.rel_rms_m = std::sqrt(m.rel2);
+  r.rel_peak_m = 3.0 * r.rel_rms_m;  // the 3σ packaging rule of targets.md §5
+  const double limit = std::min(vehicle_.travel_compression_m, vehicle_.travel_extension_m);
+  r.travel_violation_fraction = std::erfc(limit / (r.rel_rms_m * std::sqrt(2.0)));
+  return r;
+}
+
+double ExactRidePath::DamperVelocityRms(double rate) const {
+  const double mr = vehicle_.motion_ratio;
+  return mr * std::sqrt(Integrate(rate * mr * mr).relv2);
+}
+
+double EquivalentDampingRate(const sim::DamperForce& damper, double sigma, int n) {
+  if (!(sigma > 0.0)) throw std::invalid_argument("equivalent damping: sigma must be > 0");
+  // Gauss–Hermite nodes by the Golub–Welsch eigenvalue method (physicists').
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 1; i < n; ++i) j(i, i - 1) = j(i - 1, i) = std::sqrt(i / 2.0);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(j);
+  double num = 0.0, den = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double x = es.eigenvalues()(i), w = std::sqrt(std::numbers::pi) * std::pow(es.eigenvectors()(0, i), 2);
+    const double v = std::sqrt(2.0) * sigma * x;
+    num += w * damper(v) * v;
+    den += w * v * v;
+  }
+  return num / den;
+}
+
+LinearizationSummary Linearize(const ExactRidePath& path, const sim::DamperForce& damper, const LinearizationOptions& o) {
+  LinearizationSummary s;
+  if (damper.is_linear()) {
+    s.damper_rate_Nspm = damper.linear_rate();
+    s.damper_velocity_rms_mps = path.DamperVelocityRms(s.damper_rate_Nspm);
+    s.converged = true;
+    return s;
+  }
+  double c = EquivalentDampingRate(damper, 0.1, o.hermite_points);
+  for (s.iterations = 1; s.iterations <= o.max_iterations; ++s.iterations) {
+    const double sigma = path.DamperVelocityRms(c);
+    const double next = EquivalentDampingRate(damper, sigma, o.hermite_points);
+    const double update = 0.5 * (c + next);  // damped: the map can overshoot for digressive curves
+    const bool done = std::abs(update - c) <= o.relative_tolerance * c;
+    c = update;
+    s.damper_velocity_rms_mps = sigma;
+    if (done) {
+      s.converged = true;
+      break;
+    }
+  }
+  s.damper_rate_Nspm = c;
+  return s;
+}
+
+}  // namespace dampsel::ride

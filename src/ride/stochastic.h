@@ -1,0 +1,70 @@
+// The exact stochastic path: r.m.s. responses of the linear(ized) quarter car
+// to an ISO 8608 road over its band, by integrating |H(j2πf)|²·G_z(f) over
+// the band (G_z(f) = Gd(f/v)/v, one-sided). Quadrature: composite 4-point
+// Gauss–Legendre in log f, 32 panels per decade. Everything that does not
+// depend on the damper (nodes, weights, road PSD, |Wk|²) is computed once
+// per scenario, so an evaluation is one 2×2 complex solve per node.
+//
+// Equivalent (statistical) linearization of a nonlinear damper: the rate
+// c = E[F(v)·v]/E[v²] for a Gaussian damper velocity v of the r.m.s. the
+// linear car with that rate produces, found by fixed-point iteration.
+#pragma once
+
+#include <vector>
+
+#include "ride/metrics.h"
+#include "road/road.h"
+#include "sim/ride_simulation.h"
+
+namespace dampsel::ride {
+
+struct ExactPathOptions {
+  int panels_per_decade = 32;
+  void Validate() const;
+};
+
+class ExactRidePath {
+ public:
+  /// Throws std::invalid_argument for a bad vehicle, road, band or speed.
+  ExactRidePath(const sim::RideVehicle& vehicle, const road::Iso8608& road, double speed_mps,
+                const ExactPathOptions& options = {});
+
+  /// Metrics for a linear damper of `damper_rate_Nspm` at the damper (the
+  /// wheel sees rate·MR²). comfort.aw is exact; VDV, MTVV and crest factor
+  /// follow from a Gaussian response (crest factor and MTVV are left 0:
+  /// they are properties of a record, not of a spectrum).
+  RideMetrics Evaluate(double damper_rate_Nspm) const;
+  /// r.m.s. damper velocity [m/s] (MR·rel̇) for a linear damper.
+  double DamperVelocityRms(double damper_rate_Nspm) const;
+  std::size_t nodes() const { return omega_.size(); }
+
+ private:
+  struct Moments {
+    double aw2, rel2, relv2, tyre2;
+  };
+  Moments Integrate(double wheel_rate_Nspm) const;
+  sim::RideVehicle vehicle_;
+  double speed_mps_;
+  std::vector<double> omega_, weight_, wk2_;  // weight = quadrature weight · G_z(f) [m²]
+};
+
+struct LinearizationSummary {
+  double damper_rate_Nspm = 0.0;
+  double damper_velocity_rms_mps = 0.0;
+  int iterations = 0;
+  bool converged = false;
+};
+
+struct LinearizationOptions {
+  int max_iterations = 100;
+  double relative_tolerance = 1e-6;
+  int hermite_points = 40;
+};
+
+/// E[F(v)·v]/E[v²] for v ~ N(0, σ²) (Gauss–Hermite).
+double EquivalentDampingRate(const sim::DamperForce& damper, double sigma_mps, int hermite_points = 40);
+
+LinearizationSummary Linearize(const ExactRidePath& path, const sim::DamperForce& damper,
+                               const LinearizationOptions& options = {});
+
+}  // namespace dampsel::ride

@@ -1,0 +1,109 @@
+#include "sim/ride_simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "common/text.h"
+
+namespace dampsel::sim {
+
+DamperForce DamperForce::Linear(double c) {
+  if (!(c >= 0.0) || !std::isfinite(c)) throw std::invalid_argument("linear damping must be finite and >= 0, got " + ToText(c));
+  DamperForce d;
+  d.linear_ = c;
+  return d;
+}
+
+DamperForce DamperForce::FromCurve(const damper::Curve& curve, int n) {
+  if (n < 3 || n % 2 == 0) throw std::invalid_argument("damper table: an odd number of points >= 3");
+  DamperForce d;
+  d.curve_ = curve;
+  d.vmax_ = std::min(curve.compression.max_speed_mps(), curve.rebound.max_speed_mps());
+  d.inv_step_ = static_cast<double>(n - 1) / (2.0 * d.vmax_);
+  d.table_.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) d.table_[static_cast<std::size_t>(i)] = curve.At(-d.vmax_ + i / d.inv_step_).force_N;
+  return d;
+}
+
+double DamperForce::Extrapolate(double v) const { return curve_->At(v).force_N; }
+
+void RideVehicle::Validate() const {
+  car.Validate();
+  auto positive = [](double v, const char* what) {
+    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string(what) + " must be finite and > 0, got " + ToText(v));
+  };
+  positive(motion_ratio, "motion_ratio");
+  positive(travel_compression_m, "travel_compression_m");
+  positive(travel_extension_m, "travel_extension_m");
+  positive(bump_stop_rate_Npm, "bump_stop_rate_Npm");
+  positive(gravity_mps2, "gravity_mps2");
+}
+
+namespace {
+
+struct State {
+  double zs, zu, vs, vu;
+};
+
+}  // namespace
+
+RideTrace SimulateRide(const RideVehicle& veh, const DamperForce& damper, const road::RoadSignal& road) {
+  veh.Validate();
+  if (road.size() < 2) throw std::invalid_argument("ride: the road needs at least two samples");
+  const double ms = veh.car.sprung_mass_kg, mu = veh.car.unsprung_mass_kg, ks = veh.car.suspension_stiffness_Npm;
+  const double kt = veh.car.tyre_stiffness_Npm, bt = veh.car.tyre_damping_Nspm, mr = veh.motion_ratio;
+  const double fstatic = veh.static_tyre_load_N(), h = road.time_step_s;
+  const double comp_limit = -veh.travel_compression_m, ext_limit = veh.travel_extension_m, kbs = veh.bump_stop_rate_Npm;
+  const bool stops = veh.bump_stops;
+
+  struct Out {
+    State d;
+    double accel, tyre, rel;
+    bool contact;
+    bool extrapolated;
+  };
+  auto deriv = [&](const State& x, double zr, double vr) {
+    const double rel = x.zs - x.zu, relv = x.vs - x.vu, dv = mr * relv;
+    double fs = ks * rel + mr * damper(dv);
+    if (stops) fs += rel < comp_limit ? kbs * (rel - comp_limit) : rel > ext_limit ? kbs * (rel - ext_limit) : 0.0;
+    double ft = kt * (zr - x.zu) + bt * (vr - x.vu);
+    const bool contact = ft > -fstatic;
+    if (!contact) ft = -fstatic;  // the tyre cannot pull: total tyre force 0
+    const double as = -fs / ms;
+    return Out{{x.vs, x.vu, as, (fs + ft) / mu}, as, ft, rel, contact, std::abs(dv) > damper.table_limit_mps() && !damper.is_linear()};
+  };
+
+  RideTrace tr;
+  tr.time_step_s = h;
+  const std::size_t n = road.size();
+  tr.rel_m.resize(n);
+  tr.body_accel_mps2.resize(n);
+  tr.tyre_force_dyn_N.resize(n);
+  tr.in_contact.resize(n);
+  State x{0.0, 0.0, 0.0, bt * road.z_m[0] / mu};  // the step onto z_r(0): its tyre-damping impulse
+  for (std::size_t k = 0; k < n; ++k) {
+    const double zr = road.z_m[k], vr = road.zdot_mps[k];
+    const Out o = deriv(x, zr, vr);
+    tr.rel_m[k] = o.rel;
+    tr.body_accel_mps2[k] = o.accel;
+    tr.tyre_force_dyn_N[k] = o.tyre;
+    tr.in_contact[k] = o.contact ? 1 : 0;
+    tr.extrapolated_samples += o.extrapolated ? 1 : 0;
+    if (k + 1 == n) break;
+    const double zr1 = road.z_m[k + 1], vr1 = road.zdot_mps[k + 1];
+    const double zm = 0.5 * (zr + zr1), vm = 0.5 * (vr + vr1);
+    auto step = [](const State& s, const State& d, double a) { return State{s.zs + a * d.zs, s.zu + a * d.zu, s.vs + a * d.vs, s.vu + a * d.vu}; };
+    const State k1 = o.d;
+    const State k2 = deriv(step(x, k1, 0.5 * h), zm, vm).d;
+    const State k3 = deriv(step(x, k2, 0.5 * h), zm, vm).d;
+    const State k4 = deriv(step(x, k3, h), zr1, vr1).d;
+    x.zs += h / 6.0 * (k1.zs + 2 * k2.zs + 2 * k3.zs + k4.zs);
+    x.zu += h / 6.0 * (k1.zu + 2 * k2.zu + 2 * k3.zu + k4.zu);
+    x.vs += h / 6.0 * (k1.vs + 2 * k2.vs + 2 * k3.vs + k4.vs);
+    x.vu += h / 6.0 * (k1.vu + 2 * k2.vu + 2 * k3.vu + k4.vu);
+  }
+  return tr;
+}
+
+}  // namespace dampsel::sim

@@ -1,0 +1,72 @@
+// The passive quarter car on a road, with a nonlinear damper (a catalogue
+// curve) through a motion ratio, optional bump stops, and a tyre that cannot
+// pull: the tyre force is max(0, F_static + Kus·(z_r − z_us) + Bus·(ż_r − ż_us)).
+// Fixed-step classical Runge–Kutta (4th order) on [z_s, z_us, ż_s, ż_us];
+// the road is linear between its samples.
+//
+// Forces on the body: Ms·z̈s = −(Ks·rel + MR·F_d(MR·rel̇) + F_bs(rel)),
+// with rel = z_s − z_us at the wheel and MR = damper travel per wheel travel.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "damper/curve.h"
+#include "model/quarter_car.h"
+#include "road/road.h"
+
+namespace dampsel::sim {
+
+/// The damper as seen by the integrator: a linear rate or a catalogue curve
+/// tabulated on a uniform speed grid (linear between PCHIP samples; past the
+/// measured range the curve's own flagged extrapolation).
+class DamperForce {
+ public:
+  static DamperForce Linear(double damping_Nspm);
+  static DamperForce FromCurve(const damper::Curve& curve, int table_points = 4001);
+  /// Force [N] at the damper for damper velocity v [m/s] (sign of v).
+  double operator()(double v) const {
+    if (table_.empty()) return linear_ * v;
+    const double x = (v + vmax_) * inv_step_;
+    if (x < 0.0 || x >= static_cast<double>(table_.size() - 1)) return Extrapolate(v);
+    const auto i = static_cast<std::size_t>(x);
+    const double t = x - static_cast<double>(i);
+    return table_[i] + t * (table_[i + 1] - table_[i]);
+  }
+  bool is_linear() const { return table_.empty(); }
+  double linear_rate() const { return linear_; }
+  const std::optional<damper::Curve>& curve() const { return curve_; }
+  double table_limit_mps() const { return vmax_; }
+
+ private:
+  double Extrapolate(double v) const;
+  double linear_ = 0.0;
+  std::optional<damper::Curve> curve_;
+  std::vector<double> table_;
+  double vmax_ = 0.0, inv_step_ = 0.0;
+};
+
+struct RideVehicle {
+  model::QuarterCar car;        // suspension_damping_Nspm is not used: the damper is given
+  double motion_ratio = 1.0;    // damper travel per wheel travel
+  double travel_compression_m = 0.08, travel_extension_m = 0.08;  // from static, at the wheel
+  bool bump_stops = false;
+  double bump_stop_rate_Npm = 2e5;  // at the wheel, beyond the travel limits
+  double gravity_mps2 = 9.80665;
+  double static_tyre_load_N() const { return (car.sprung_mass_kg + car.unsprung_mass_kg) * gravity_mps2; }
+  void Validate() const;  // names the field
+};
+
+struct RideTrace {
+  double time_step_s = 0.0;
+  std::vector<double> rel_m, body_accel_mps2, tyre_force_dyn_N;
+  std::vector<char> in_contact;
+  std::size_t extrapolated_samples = 0;  // damper speed beyond the measured curve
+};
+
+/// Integrates from rest at static equilibrium with the road at 0. A road that
+/// starts at z_r(0) ≠ 0 steps there at t = 0: the tyre-damping impulse
+/// Bus·z_r(0) goes into the wheel's momentum, as in eq. (3)'s exact solution.
+RideTrace SimulateRide(const RideVehicle& vehicle, const DamperForce& damper, const road::RoadSignal& road);
+
+}  // namespace dampsel::sim

@@ -1,0 +1,86 @@
+#include "sim/ride_simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "sim/discretize.h"
+
+namespace dampsel::sim {
+namespace {
+
+// A linear damper on a road that never lifts the tyre: RK4 against the exact
+// (first-order-hold) solution of eq. (3) with Bs = c, F_c = 0.
+TEST(RideSimulation, Rk4MatchesTheExactLinearSolution) {
+  RideVehicle v;
+  road::SamplingOptions s;
+  s.speed_mps = 20.0;
+  s.duration_s = 20.0;
+  road::Iso8608 iso;
+  iso.road_class = 'B';
+  const road::RoadSignal r = road::SynthesizeIso8608(iso, s, 5);
+  model::QuarterCar car = v.car;
+  car.suspension_damping_Nspm = 1000.0;
+  const control::StateSpace plant =
+      control::Subsystem(model::PlantModel(car), {model::kRel, model::kSprungAccel}, {model::kRoad});
+  const Eigen::MatrixXd exact = SimulateSingleInput(DiscretizeFirstOrderHold(plant, s.time_step_s), r.z_m);
+  const RideTrace t = SimulateRide(v, DamperForce::Linear(1000.0), r);
+  double max_rel = 0, max_acc = 0, err_rel = 0, err_acc = 0;
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    max_rel = std::max(max_rel, std::abs(exact(0, static_cast<Eigen::Index>(k))));
+    max_acc = std::max(max_acc, std::abs(exact(1, static_cast<Eigen::Index>(k))));
+    err_rel = std::max(err_rel, std::abs(t.rel_m[k] - exact(0, static_cast<Eigen::Index>(k))));
+    err_acc = std::max(err_acc, std::abs(t.body_accel_mps2[k] - exact(1, static_cast<Eigen::Index>(k))));
+  }
+  // Measured at dt = 1 ms: 4e-6 (deflection) and 2.5e-4 (body acceleration)
+  // of the peaks; the difference is RK4's error plus the road's analytic
+  // derivative against the first-order hold's segment slopes.
+  RecordProperty("rel_error", std::to_string(err_rel / max_rel));
+  RecordProperty("acc_error", std::to_string(err_acc / max_acc));
+  EXPECT_LT(err_rel / max_rel, 1e-3);
+  EXPECT_LT(err_acc / max_acc, 5e-3);
+  for (char c : t.in_contact) EXPECT_TRUE(c);
+}
+
+TEST(RideSimulation, TyreCannotPullAndBumpStopsCatchTheWheel) {
+  RideVehicle v;
+  v.bump_stops = true;
+  v.travel_compression_m = 0.03;
+  road::SamplingOptions s;
+  s.speed_mps = 15.0;
+  s.duration_s = 2.0;
+  const road::RoadSignal bump = road::Bump(0.12, 0.6, s);  // a sharp 12 cm bump throws the wheel
+  const RideTrace free = [&] {
+    RideVehicle nv = v;
+    nv.bump_stops = false;
+    return SimulateRide(nv, DamperForce::Linear(1500.0), bump);
+  }();
+  const RideTrace stopped = SimulateRide(v, DamperForce::Linear(1500.0), bump);
+  bool lifted = false;
+  for (std::size_t k = 0; k < free.in_contact.size(); ++k) {
+    if (!free.in_contact[k]) {
+      lifted = true;
+      EXPECT_NEAR(free.tyre_force_dyn_N[k], -v.static_tyre_load_N(), 1e-9);
+    }
+  }
+  EXPECT_TRUE(lifted);
+  double min_free = 0, min_stopped = 0;
+  for (std::size_t k = 0; k < free.rel_m.size(); ++k) {
+    min_free = std::min(min_free, free.rel_m[k]);
+    min_stopped = std::min(min_stopped, stopped.rel_m[k]);
+  }
+  EXPECT_LT(min_free, -0.03);
+  EXPECT_GT(min_stopped, min_free);
+}
+
+TEST(RideSimulation, CurveTableFollowsTheCurve) {
+  const damper::Curve c{damper::Branch({0.05, 0.1, 0.3}, {200, 300, 500}), damper::Branch({0.05, 0.1, 0.3}, {100, 200, 450})};
+  const DamperForce d = DamperForce::FromCurve(c);
+  for (double v : {-0.29, -0.07, -0.001, 0.0, 0.02, 0.2}) EXPECT_NEAR(d(v), c.At(v).force_N, 0.05) << v;
+  EXPECT_NEAR(d(0.6), c.At(0.6).force_N, 1e-12);  // extrapolated by the curve itself
+  EXPECT_THROW(DamperForce::Linear(-1.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dampsel::sim
