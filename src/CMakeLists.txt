@@ -58,6 +58,7 @@ add_library(dampsel_cli
   cli/db.cpp
   cli/import.cpp
   cli/list.cpp
+  cli/ride.cpp
   cli/show.cpp
   cli/vehicle_options.cpp
   cli/design.cpp

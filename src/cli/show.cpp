@@ -32,6 +32,12 @@ std::string Adjusters(const catalogue::SettingRow& s) {
   return a;
 }
 
+// ζ at the wheel of the mean equivalent damping of both branches at 0.1 m/s.
+double Zeta(const damper::Curve& c, const ShowOptions& o) {
+  const double rate = 0.5 * (damper::EquivalentDamping(c, -0.1) + damper::EquivalentDamping(c, 0.1));
+  return damper::CriticalDampingRatio(rate, o.motion_ratio, o.wheel_rate_Npm, o.sprung_mass_kg);
+}
+
 damper::AdjusterPosition ParsePosition(const std::string& text) {
   damper::AdjusterPosition p;
   std::stringstream ss(text);
@@ -74,6 +80,9 @@ Command SetupShow(CLI::App& parent, ShowOptions* o) {
   app->add_option("id", o->id, "Damper id (see dampsel list)")->required();
   app->add_option("--db", o->db, "Catalogue (default: the shipped one)");
   app->add_option("--setting", o->setting, "Only this setting, with its points");
+  Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel, for ζ"))->capture_default_str();
+  Finite(app->add_option("--wheel-rate-Npm", o->wheel_rate_Npm, "Wheel rate, for ζ"))->capture_default_str();
+  Finite(app->add_option("--sprung-mass-kg", o->sprung_mass_kg, "Sprung (corner) mass, for ζ"))->capture_default_str();
   app->add_flag("--validate", o->validate, "Leave-one-out check of the adjuster interpolation (adjustable dampers)");
   app->add_option("--at", o->at, "Interpolated curve at an adjuster position, e.g. LS=3,HS=4.3 (adjustable dampers)");
   auto* json = app->add_flag("--json", o->json, "JSON output (all points)");
@@ -139,6 +148,7 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
         JsonFigures(j, f.compression);
         j.Key("rebound");
         JsonFigures(j, f.rebound);
+        j.Key("critical_damping_ratio_at_0.1mps").Value(Zeta(s.ToCurve(), o));
         j.Key("rebound_to_compression").BeginArray();
         for (std::size_t i = 0; i < f.speeds_mps.size(); ++i) j.Pair(f.speeds_mps[i], f.rebound_to_compression[i]);
         j.EndArray();
@@ -189,14 +199,14 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
       row.insert(row.end(), {ToText(f.compression.low_speed_damping_Nspm, 5), ToText(f.compression.high_speed_damping_Nspm, 4),
                              ToText(f.compression.knee_speed_mps, 3), ToText(f.rebound.low_speed_damping_Nspm, 5),
                              ToText(f.rebound.high_speed_damping_Nspm, 4), ToText(f.rebound.knee_speed_mps, 3),
-                             ToText(f.rebound_to_compression[1], 3)});
+                             ToText(f.rebound_to_compression[1], 3), ToText(Zeta(s.ToCurve(), o), 3)});
     } else {
-      row.insert(row.end(), {"incomplete", "", "", "", "", "", ""});
+      row.insert(row.end(), {"incomplete", "", "", "", "", "", "", ""});
     }
     rows.push_back(row);
   }
   PrintTable(out, {"setting", "adjusters", "points C/R", "C low [N·s/m]", "C high", "C knee [m/s]", "R low [N·s/m]",
-                   "R high", "R knee [m/s]", "R/C @0.1 m/s"},
+                   "R high", "R knee [m/s]", "R/C @0.1 m/s", "ζ @0.1 m/s"},
              rows);
   if (!o.setting.empty()) {
     const auto& s = settings.front();

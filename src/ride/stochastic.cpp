@@ -3,6 +3,8 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <complex>
+#include <map>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 
@@ -84,18 +86,42 @@ double ExactRidePath::DamperVelocityRms(double rate) const {
   return mr * std::sqrt(Integrate(rate * mr * mr).relv2);
 }
 
-double EquivalentDampingRate(const sim::DamperForce& damper, double sigma, int n) {
-  if (!(sigma > 0.0)) throw std::invalid_argument("equivalent damping: sigma must be > 0");
-  // Gauss–Hermite nodes by the Golub–Welsch eigenvalue method (physicists').
+namespace {
+
+struct HermiteRule {
+  std::vector<double> x, w;
+};
+
+// Gauss–Hermite nodes and weights (physicists') by Golub–Welsch, computed
+// once per order.
+const HermiteRule& Hermite(int n) {
+  static std::mutex mutex;
+  static std::map<int, HermiteRule> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
   Eigen::MatrixXd j = Eigen::MatrixXd::Zero(n, n);
   for (int i = 1; i < n; ++i) j(i, i - 1) = j(i - 1, i) = std::sqrt(i / 2.0);
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(j);
-  double num = 0.0, den = 0.0;
+  HermiteRule rule;
   for (int i = 0; i < n; ++i) {
-    const double x = es.eigenvalues()(i), w = std::sqrt(std::numbers::pi) * std::pow(es.eigenvectors()(0, i), 2);
-    const double v = std::sqrt(2.0) * sigma * x;
-    num += w * damper(v) * v;
-    den += w * v * v;
+    rule.x.push_back(es.eigenvalues()(i));
+    rule.w.push_back(std::sqrt(std::numbers::pi) * std::pow(es.eigenvectors()(0, i), 2));
+  }
+  return cache.emplace(n, std::move(rule)).first->second;
+}
+
+}  // namespace
+
+double EquivalentDampingRate(const sim::DamperForce& damper, double sigma, int n) {
+  if (!(sigma > 0.0)) throw std::invalid_argument("equivalent damping: sigma must be > 0");
+  if (n < 2) throw std::invalid_argument("equivalent damping: need at least 2 Hermite points");
+  const HermiteRule& rule = Hermite(n);
+  double num = 0.0, den = 0.0;
+  for (std::size_t i = 0; i < rule.x.size(); ++i) {
+    const double v = std::sqrt(2.0) * sigma * rule.x[i];
+    num += rule.w[i] * damper(v) * v;
+    den += rule.w[i] * v * v;
   }
   return num / den;
 }

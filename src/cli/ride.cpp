@@ -1,0 +1,201 @@
+#include "cli/ride.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "catalogue/catalogue.h"
+#include "cli/catalogue_access.h"
+#include "cli/catalogue_commands.h"
+#include "report/json.h"
+#include "ride/metrics.h"
+#include "ride/stochastic.h"
+
+namespace dampsel::cli {
+namespace {
+
+struct ChosenDamper {
+  sim::DamperForce force;
+  std::string description;
+};
+
+damper::AdjusterPosition ParseAt(const std::string& text) {
+  damper::AdjusterPosition p;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) throw std::invalid_argument("--at: expected NAME=VALUE[,…], got '" + item + "'");
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item.substr(eq + 1), &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() - eq - 1) throw std::invalid_argument("--at: '" + item + "' is not NAME=number");
+    p[item.substr(0, eq)] = v;
+  }
+  return p;
+}
+
+ChosenDamper Choose(const RideOptions& o) {
+  if ((o.damper_id > 0) == (o.linear_damping_Nspm >= 0.0)) {
+    throw std::invalid_argument("give exactly one of --damper ID and --linear-damping C");
+  }
+  if (o.linear_damping_Nspm >= 0.0) {
+    return {sim::DamperForce::Linear(o.linear_damping_Nspm), "linear " + ToText(o.linear_damping_Nspm) + " N·s/m"};
+  }
+  catalogue::Database db = OpenCatalogueForReading(o.db.empty() ? DefaultCatalogue() : o.db);
+  const auto d = catalogue::FindDamper(db, catalogue::DamperId{o.damper_id});
+  if (!d) throw std::invalid_argument("--damper: no damper with id " + std::to_string(o.damper_id) + " (see dampsel list)");
+  const std::string name = d->info.make + " " + d->info.model + (d->info.valving.empty() ? "" : " " + d->info.valving);
+  const auto settings = catalogue::LoadSettings(db, d->id);
+  if (!o.at.empty()) {
+    const damper::AdjustableDamper adj(catalogue::MeasuredSettings(settings));
+    return {sim::DamperForce::FromCurve(adj.At(ParseAt(o.at))), name + " at " + o.at};
+  }
+  if (o.setting.empty() && settings.size() != 1) {
+    std::string labels;
+    for (const auto& s : settings) labels += (labels.empty() ? "" : ", ") + s.label;
+    throw std::invalid_argument("--setting: damper " + std::to_string(o.damper_id) + " has several settings (" + labels +
+                                "); choose one, or --at for an adjuster position");
+  }
+  for (const auto& s : settings) {
+    if (o.setting.empty() || s.label == o.setting) return {sim::DamperForce::FromCurve(s.ToCurve()), name + " " + s.label};
+  }
+  throw std::invalid_argument("--setting: damper " + std::to_string(o.damper_id) + " has no setting '" + o.setting + "'");
+}
+
+}  // namespace
+
+Command SetupRide(CLI::App& parent, RideOptions* o) {
+  CLI::App* app = parent.add_subcommand("ride", "Comfort (ISO 2631-1) and road holding of one damper on one road");
+  AddVehicleOptions(app, &o->vehicle);
+  app->add_option("--db", o->db, "Catalogue (default: the shipped one)");
+  app->add_option("--damper", o->damper_id, "Catalogue damper id");
+  app->add_option("--setting", o->setting, "Setting label of the damper");
+  app->add_option("--at", o->at, "Adjuster position of an adjustable damper, e.g. LS=3,HS=4.3");
+  Finite(app->add_option("--linear-damping", o->linear_damping_Nspm, "A linear damper instead [N·s/m at the damper]"));
+  Finite(app->add_option("--stiffness", o->stiffness_Npm, "Spring rate at the wheel [N/m] (default: the vehicle's)"));
+  Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
+  Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"))->capture_default_str();
+  app->add_flag("--bump-stops", o->bump_stops, "Stiff bump stops beyond the travel limits");
+  app->add_option("--road", o->road, "iso8608:A-H | step:H | bump:H,L | sweep:A,F0,F1 | file:PATH")->capture_default_str();
+  app->add_option("--band", o->band, "ISO 8608 band LOW,HIGH [cycle/m]")->capture_default_str();
+  Finite(app->add_option("--speed", o->speed_mps, "Vehicle speed [m/s]"))->capture_default_str();
+  Finite(app->add_option("--duration", o->duration_s, "Record length [s]"))->capture_default_str();
+  Finite(app->add_option("--dt", o->dt_s, "Time step [s]"))->capture_default_str();
+  Finite(app->add_option("--lead-in", o->lead_in_s, "Seconds left out of the metrics (default: 10 % of a random road, else 0)"));
+  app->add_option("--seed", o->seed, "Seed of the random road")->capture_default_str();
+  app->add_option("--method", o->method, "time (simulate) | exact (ISO 8608 roads; nonlinear dampers linearized)")
+      ->check(CLI::IsMember({"time", "exact"}))
+      ->capture_default_str();
+  app->add_option("--csv", o->csv_path, "Write the time series (time method)");
+  app->add_flag("--json", o->json, "JSON output");
+  return {app, [o](std::ostream& out) { return RunRide(*o, out); }};
+}
+
+int RunRide(const RideOptions& o, std::ostream& out) {
+  sim::RideVehicle v;
+  v.car = ResolveVehicle(o.vehicle);
+  if (o.stiffness_Npm >= 0.0) {
+    if (!(o.stiffness_Npm > 0.0)) throw std::invalid_argument("--stiffness must be > 0");
+    v.car.suspension_stiffness_Npm = o.stiffness_Npm;
+  }
+  v.motion_ratio = o.motion_ratio;
+  v.travel_compression_m = v.travel_extension_m = o.travel_m;
+  v.bump_stops = o.bump_stops;
+  v.Validate();
+  road::RoadSpec spec = road::RoadSpec::Parse(o.road);
+  {
+    const auto comma = o.band.find(',');
+    if (comma == std::string::npos) throw std::invalid_argument("--band: expected LOW,HIGH in cycle/m, got '" + o.band + "'");
+    try {
+      spec.iso.band_low_cycpm = std::stod(o.band.substr(0, comma));
+      spec.iso.band_high_cycpm = std::stod(o.band.substr(comma + 1));
+    } catch (const std::exception&) {
+      throw std::invalid_argument("--band: expected LOW,HIGH in cycle/m, got '" + o.band + "'");
+    }
+    spec.iso.Validate();
+  }
+  road::SamplingOptions sampling{o.speed_mps, o.duration_s, o.dt_s};
+  sampling.Validate();
+  const ChosenDamper chosen = Choose(o);
+  const bool random = spec.kind == road::RoadSpec::Kind::kIso8608;
+  ride::RideMetrics m;
+  std::optional<ride::LinearizationSummary> lin;
+  if (o.method == "exact") {
+    if (!random) throw std::invalid_argument("--method exact needs an ISO 8608 road (--road iso8608:CLASS)");
+    const ride::ExactRidePath path(v, spec.iso, o.speed_mps);
+    lin = ride::Linearize(path, chosen.force);
+    m = path.Evaluate(lin->damper_rate_Nspm);
+    m.comfort.vdv_mps175 = m.comfort.aw_mps2 * std::pow(3.0 * o.duration_s, 0.25);  // Gaussian: E[a⁴] = 3σ⁴
+    m.comfort.mtvv_mps2 = m.comfort.crest_factor = std::numeric_limits<double>::quiet_NaN();
+  } else {
+    const road::RoadSignal r = spec.Generate(sampling, o.seed);
+    const sim::RideTrace t = sim::SimulateRide(v, chosen.force, r);
+    const double lead = o.lead_in_s >= 0.0 ? o.lead_in_s : (random ? 0.1 * o.duration_s : 0.0);
+    m = ride::EvaluateRide(v, t, lead);
+    if (!o.csv_path.empty()) {
+      std::ofstream f(o.csv_path);
+      if (!f) throw std::invalid_argument("--csv: cannot open '" + o.csv_path + "' for writing");
+      f << "t_s,zr_m,rel_m,acc_mps2,tyre_force_dyn_N,in_contact\n";
+      for (std::size_t k = 0; k < r.size(); ++k) {
+        f << report::FormatNumber(static_cast<double>(k) * o.dt_s) << ',' << report::FormatNumber(r.z_m[k]) << ','
+          << report::FormatNumber(t.rel_m[k]) << ',' << report::FormatNumber(t.body_accel_mps2[k]) << ','
+          << report::FormatNumber(t.tyre_force_dyn_N[k]) << ',' << static_cast<int>(t.in_contact[k]) << '\n';
+      }
+    }
+  }
+  if (o.json) {
+    report::JsonWriter j(out);
+    j.BeginObject();
+    j.Key("damper").Value(chosen.description);
+    j.Key("road").Value(spec.ToString());
+    j.Key("speed_mps").Value(o.speed_mps);
+    j.Key("method").Value(o.method);
+    j.Key("aw_mps2").Value(m.comfort.aw_mps2);
+    j.Key("vdv_mps175").Value(m.comfort.vdv_mps175);
+    j.Key("mtvv_mps2").Value(m.comfort.mtvv_mps2);
+    j.Key("crest_factor").Value(m.comfort.crest_factor);
+    j.Key("comfort_label").Value(m.comfort.comfort_label);
+    j.Key("dlc").Value(m.dlc);
+    j.Key("liftoff_fraction").Value(m.liftoff_fraction);
+    j.Key("liftoff_probability_gaussian").Value(m.liftoff_probability);
+    j.Key("rel_rms_m").Value(m.rel_rms_m);
+    j.Key("rel_peak_m").Value(m.rel_peak_m);
+    j.Key("travel_violation_fraction").Value(m.travel_violation_fraction);
+    j.Key("damper_extrapolated_fraction").Value(m.extrapolated_fraction);
+    if (lin) {
+      j.Key("linearized_damping_Nspm").Value(lin->damper_rate_Nspm);
+      j.Key("linearization_converged").Value(lin->converged);
+    }
+    j.EndObject();
+    out << '\n';
+    return kExitOk;
+  }
+  auto num = [](double x, int p = 4) { return std::isfinite(x) ? ToText(x, p) : std::string("n/a"); };
+  out << "Ride: " << chosen.description << " on " << spec.ToString() << " at " << ToText(o.speed_mps) << " m/s, "
+      << ToText(o.duration_s) << " s (" << o.method << " method)\n";
+  if (lin) out << "  statistical linearization: " << ToText(lin->damper_rate_Nspm, 5) << " N·s/m" << (lin->converged ? "" : " (did not converge)") << '\n';
+  PrintTable(out, {"quantity", "value"},
+             {{"aw (Wk) [m/s²]", num(m.comfort.aw_mps2)},
+              {"comfort (ISO 2631-1 Annex C)", m.comfort.comfort_label},
+              {"VDV [m/s^1.75]", num(m.comfort.vdv_mps175)},
+              {"MTVV [m/s²]", num(m.comfort.mtvv_mps2)},
+              {"crest factor", num(m.comfort.crest_factor)},
+              {"DLC", num(m.dlc)},
+              {"contact lost (time fraction)", num(m.liftoff_fraction)},
+              {"Gaussian lift-off Φ(−1/DLC)", num(m.liftoff_probability)},
+              {"working space r.m.s. [m]", num(m.rel_rms_m)},
+              {o.method == "exact" ? "working space 3σ [m]" : "working space peak [m]", num(m.rel_peak_m)},
+              {"beyond travel (time fraction)", num(m.travel_violation_fraction)},
+              {"damper beyond its curve (fraction)", num(m.extrapolated_fraction)}});
+  if (!o.csv_path.empty() && o.method == "time") out << "Time series written to " << o.csv_path << '\n';
+  return kExitOk;
+}
+
+}  // namespace dampsel::cli

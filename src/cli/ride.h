@@ -1,0 +1,35 @@
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+#include "cli/common.h"
+#include "cli/vehicle_options.h"
+
+namespace dampsel::cli {
+
+/// `dampsel ride`: comfort and road holding of one damper on one road.
+struct RideOptions {
+  VehicleOptions vehicle;
+  std::string db;
+  int64_t damper_id = 0;
+  std::string setting, at;
+  double linear_damping_Nspm = -1.0;  // < 0: not given
+  double stiffness_Npm = -1.0;        // < 0: the vehicle's
+  double motion_ratio = 1.0;
+  double travel_m = 0.08;
+  bool bump_stops = false;
+  std::string road = "iso8608:C";
+  std::string band = "0.011,2.83";
+  double speed_mps = 20.0, duration_s = 120.0, dt_s = 1e-3, lead_in_s = -1.0;
+  uint64_t seed = 1;
+  std::string method = "time";
+  std::string csv_path;
+  bool json = false;
+};
+
+Command SetupRide(CLI::App& parent, RideOptions* options);
+int RunRide(const RideOptions& options, std::ostream& out);
+
+}  // namespace dampsel::cli

@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli/app.h"
+#include "cli/common.h"
+
+namespace dampsel::cli {
+namespace {
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result Invoke(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = Main(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+TEST(RideCli, JsonHasTheDocumentedKeysForBothMethods) {
+  for (const char* method : {"time", "exact"}) {
+    const Result r = Invoke({"ride", "--damper", "2", "--setting", "0-4.3", "--road", "iso8608:B", "--speed", "25",
+                             "--duration", "60", "--method", method, "--json"});
+    ASSERT_EQ(r.code, kExitOk) << r.err;
+    for (const char* key : {"\"aw_mps2\":", "\"vdv_mps175\":", "\"mtvv_mps2\":", "\"crest_factor\":", "\"comfort_label\":",
+                            "\"dlc\":", "\"liftoff_fraction\":", "\"rel_rms_m\":", "\"rel_peak_m\":"}) {
+      EXPECT_NE(r.out.find(key), std::string::npos) << method << " " << key;
+    }
+    EXPECT_EQ(r.out.find("nan"), std::string::npos);
+  }
+  const Result lin = Invoke({"ride", "--linear-damping", "1000", "--road", "bump:0.05,2", "--speed", "10", "--duration", "3"});
+  ASSERT_EQ(lin.code, kExitOk) << lin.err;
+  EXPECT_NE(lin.out.find("aw (Wk)"), std::string::npos);
+}
+
+TEST(RideCli, EachBadInputGetsAClearError) {
+  const std::string profile = (std::filesystem::temp_directory_path() / "dampsel_ride_profile.csv").string();
+  struct Case {
+    std::vector<std::string> args;
+    std::string words;
+  };
+  const std::vector<Case> cases = {
+      {{"ride", "--linear-damping", "1000", "--road", "iso8608:Q"}, "ISO 8608 class must be A to H, got 'Q'"},
+      {{"ride", "--linear-damping", "1000", "--speed", "0"}, "speed must be finite and > 0"},
+      {{"ride", "--linear-damping", "1000", "--speed", "-5"}, "speed must be finite and > 0"},
+      {{"ride", "--linear-damping", "1000", "--band", "2,1"}, "empty band"},
+      {{"ride", "--damper", "999"}, "--damper: no damper with id 999"},
+      {{"ride", "--damper", "1"}, "has several settings"},
+      {{"ride"}, "give exactly one of --damper ID and --linear-damping C"},
+      {{"ride", "--linear-damping", "1000", "--road", "step:0.01", "--method", "exact"}, "--method exact needs an ISO 8608 road"},
+      {{"ride", "--linear-damping", "1000", "--road", "file:" + profile, "--speed", "10", "--duration", "1"}, ":3: gap of 5 m"},
+      {{"ride", "--linear-damping", "1000", "--road", "cobbles"}, "unknown road 'cobbles'"},
+  };
+  std::ofstream(profile) << "distance_m,height_m\n0,0\n5,0.01\n10,0\n";
+  for (const Case& c : cases) {
+    const Result r = Invoke(c.args);
+    EXPECT_EQ(r.code, kExitUsageError) << c.words << ": " << r.out;
+    EXPECT_NE(r.err.find(c.words), std::string::npos) << r.err;
+  }
+  std::ofstream(profile) << "distance_m,height_m\n0,0\n0.5,0.01\n0.4,0\n";
+  const Result back = Invoke({"ride", "--linear-damping", "1000", "--road", "file:" + profile, "--speed", "1", "--duration", "0.1"});
+  EXPECT_EQ(back.code, kExitUsageError);
+  EXPECT_NE(back.err.find(":4: distance_m 0.4 does not increase"), std::string::npos) << back.err;
+  std::filesystem::remove(profile);
+}
+
+}  // namespace
+}  // namespace dampsel::cli
