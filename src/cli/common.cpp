@@ -45,6 +45,20 @@ void PrintTable(std::ostream& os, const std::vector<std::string>& header,
   for (const auto& r : rows) line(r);
 }
 
+std::map<std::string, double> ParseAssignments(const std::string& text, const std::string& option) {
+  std::map<std::string, double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto eq = item.find('=');
+    const auto v = eq == std::string::npos ? std::nullopt : ParseDouble(item.substr(eq + 1));
+    if (eq == 0 || !v) throw std::invalid_argument(option + ": expected NAME=number[,NAME=number…], got '" + item + "'");
+    out[item.substr(0, eq)] = *v;
+  }
+  if (out.empty()) throw std::invalid_argument(option + ": expected NAME=number[,NAME=number…]");
+  return out;
+}
+
 CLI::Option* Finite(CLI::Option* opt) {
   return opt->check(CLI::Validator(
       [](std::string& in) -> std::string {

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <complex>
 #include <functional>
+#include <map>
 #include <ostream>
 #include <string>
 
@@ -27,6 +28,10 @@ std::string FormatComplex(std::complex<double> z, int precision = 6);
 /// Writes a plain-text table with aligned columns.
 void PrintTable(std::ostream& os, const std::vector<std::string>& header,
                 const std::vector<std::vector<std::string>>& rows);
+
+/// "A=1,B=2.5" (or one "A=1") as a map; throws std::invalid_argument naming
+/// `option` for anything else.
+std::map<std::string, double> ParseAssignments(const std::string& text, const std::string& option);
 
 /// Adds the validator that rejects NaN and ±inf for a floating-point option.
 CLI::Option* Finite(CLI::Option* opt);

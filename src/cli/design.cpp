@@ -15,17 +15,9 @@ std::vector<double> ParseCoefficients(const std::string& text, const std::string
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !std::isfinite(v)) {
-      throw std::invalid_argument(what + ": '" + item + "' is not a finite number");
-    }
-    c.push_back(v);
+    const auto v = ParseDouble(item);
+    if (!v) throw std::invalid_argument(what + ": '" + item + "' is not a finite number");
+    c.push_back(*v);
   }
   if (c.empty()) throw std::invalid_argument(what + ": no coefficients");
   return c;

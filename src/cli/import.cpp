@@ -133,19 +133,7 @@ Command SetupImportDyno(CLI::App& import, ImportDynoOptions* o) {
 
 int RunImportDyno(const ImportDynoOptions& o, std::ostream& out) {
   std::map<std::string, double> adjusters;
-  for (const std::string& a : o.adjusters) {
-    const auto eq = a.find('=');
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      if (eq == std::string::npos) throw std::invalid_argument(a);
-      v = std::stod(a.substr(eq + 1), &used);
-    } catch (const std::exception&) {
-      throw std::invalid_argument("--adjuster: expected NAME=VALUE, got '" + a + "'");
-    }
-    if (used != a.size() - eq - 1) throw std::invalid_argument("--adjuster: '" + a + "' is not NAME=number");
-    adjusters[a.substr(0, eq)] = v;
-  }
+  for (const std::string& a : o.adjusters) adjusters.merge(ParseAssignments(a, "--adjuster"));
   catalogue::DynoFileOptions fo{o.time_column, o.displacement_column, o.force_column, o.temperature_column,
                                 o.displacement_unit, o.force_unit};
   damper::DynoOptions po;

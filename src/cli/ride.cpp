@@ -21,26 +21,6 @@ struct ChosenDamper {
   std::string description;
 };
 
-damper::AdjusterPosition ParseAt(const std::string& text) {
-  damper::AdjusterPosition p;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto eq = item.find('=');
-    if (eq == std::string::npos) throw std::invalid_argument("--at: expected NAME=VALUE[,…], got '" + item + "'");
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(item.substr(eq + 1), &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() - eq - 1) throw std::invalid_argument("--at: '" + item + "' is not NAME=number");
-    p[item.substr(0, eq)] = v;
-  }
-  return p;
-}
-
 ChosenDamper Choose(const RideOptions& o) {
   if ((o.damper_id > 0) == (o.linear_damping_Nspm >= 0.0)) {
     throw std::invalid_argument("give exactly one of --damper ID and --linear-damping C");
@@ -55,7 +35,7 @@ ChosenDamper Choose(const RideOptions& o) {
   const auto settings = catalogue::LoadSettings(db, d->id);
   if (!o.at.empty()) {
     const damper::AdjustableDamper adj(catalogue::MeasuredSettings(settings));
-    return {sim::DamperForce::FromCurve(adj.At(ParseAt(o.at))), name + " at " + o.at};
+    return {sim::DamperForce::FromCurve(adj.At(ParseAssignments(o.at, "--at"))), name + " at " + o.at};
   }
   if (o.setting.empty() && settings.size() != 1) {
     std::string labels;

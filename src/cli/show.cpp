@@ -38,30 +38,10 @@ double Zeta(const damper::Curve& c, const ShowOptions& o) {
   return damper::CriticalDampingRatio(rate, o.motion_ratio, o.wheel_rate_Npm, o.sprung_mass_kg);
 }
 
-damper::AdjusterPosition ParsePosition(const std::string& text) {
-  damper::AdjusterPosition p;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto eq = item.find('=');
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      if (eq == std::string::npos) throw std::invalid_argument(item);
-      v = std::stod(item.substr(eq + 1), &used);
-    } catch (const std::exception&) {
-      throw std::invalid_argument("--at: expected NAME=VALUE[,NAME=VALUE…], got '" + item + "'");
-    }
-    if (used != item.size() - eq - 1 || !std::isfinite(v)) throw std::invalid_argument("--at: '" + item + "' is not NAME=number");
-    p[item.substr(0, eq)] = v;
-  }
-  return p;
-}
-
 int PrintAt(catalogue::Database& db, const catalogue::DamperRow& d, const ShowOptions& o, std::ostream& out) {
   if (!d.info.adjustable) throw std::invalid_argument("--at: damper " + std::to_string(o.id) + " is not adjustable");
   const damper::AdjustableDamper adj(catalogue::MeasuredSettings(db, d.id));
-  const damper::Curve c = adj.At(ParsePosition(o.at));
+  const damper::Curve c = adj.At(ParseAssignments(o.at, "--at"));
   out << d.info.make << " " << d.info.model << " " << d.info.valving << " at " << o.at
       << " (interpolated between measured settings; * = extrapolated)\n";
   std::vector<std::vector<std::string>> t;
@@ -219,6 +199,7 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
   if (!checks.empty()) {
     out << "\nCross-checks against independent digitizations:\n";
     std::vector<std::vector<std::string>> c;
+    c.reserve(checks.size());
     for (const auto& x : checks) {
       c.push_back({x.setting, x.branch, x.source, std::to_string(x.points), ToText(x.max_diff_N, 4), ToText(x.max_diff_pct, 3),
                    ToText(x.rms_diff_N, 4)});

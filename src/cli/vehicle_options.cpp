@@ -62,17 +62,9 @@ model::QuarterCar ReadVehicleFile(const std::string& path, model::QuarterCar car
     }
     if (field == nullptr) throw std::invalid_argument(where + ": unknown key '" + item.name + "'");
     if (item.inputs.size() != 1) throw std::invalid_argument(where + ": " + item.name + " must be one number");
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(item.inputs[0], &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.inputs[0].size()) {
-      throw std::invalid_argument(where + ": " + item.name + " = '" + item.inputs[0] + "' is not a number");
-    }
-    car.*(field->member) = v;
+    const auto v = ParseDouble(item.inputs[0]);
+    if (!v) throw std::invalid_argument(where + ": " + item.name + " = '" + item.inputs[0] + "' is not a finite number");
+    car.*(field->member) = *v;
     try {
       car.Validate();
     } catch (const std::invalid_argument& e) {

@@ -1,7 +1,10 @@
 // Number formatting shared by error messages and reports.
 #pragma once
 
+#include <charconv>
+#include <cmath>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -12,6 +15,16 @@ inline std::string ToText(double v, int precision = 6) {
   std::ostringstream os;
   os << std::setprecision(precision) << v;
   return os.str();
+}
+
+/// The whole of `text` as a finite number ("1e3", "-0.5", "+2"), else nullopt.
+inline std::optional<double> ParseDouble(const std::string& text) {
+  const char* b = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
+  const char* e = text.data() + text.size();
+  double v = 0.0;
+  const auto res = std::from_chars(b, e, v);
+  if (text.empty() || res.ec != std::errc() || res.ptr != e || !std::isfinite(v)) return std::nullopt;
+  return v;
 }
 
 }  // namespace dampsel

@@ -131,6 +131,7 @@ DynoResult ProcessDynoRun(const DynoSamples& s, const DynoOptions& o) {
   }
   if (!halves.empty()) halves.erase(halves.begin());  // the first may be cut by the start of the record
   std::vector<double> peaks;
+  peaks.reserve(halves.size());
   for (const Half& hc : halves) peaks.push_back(hc.peak);
   const double median_peak = Median(peaks);
   std::vector<Half> used;

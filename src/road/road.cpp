@@ -21,15 +21,9 @@ std::size_t Samples(const SamplingOptions& s) {
 }
 
 double ParseNumber(const std::string& text, const std::string& what) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v)) throw std::invalid_argument(what + ": '" + text + "' is not a number");
-  return v;
+  const auto v = ParseDouble(text);
+  if (!v) throw std::invalid_argument(what + ": '" + text + "' is not a number");
+  return *v;
 }
 
 // The smallest 2^a·3^b·5^c >= n: kissfft is O(n log n) only for small factors.

@@ -9,6 +9,7 @@
 
 #include "catalogue/catalogue.h"
 #include "cli/app.h"
+#include "invoke.h"
 #include "cli/catalogue_commands.h"
 #include "cli/common.h"
 
@@ -17,16 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result Invoke(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = Main(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using testing::Invoke;
+using testing::Result;
 
 class CatalogueCli : public ::testing::Test {
  protected:

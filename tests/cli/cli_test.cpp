@@ -1,4 +1,5 @@
 #include "cli/app.h"
+#include "invoke.h"
 
 #include <gtest/gtest.h>
 
@@ -12,16 +13,8 @@
 namespace dampsel::cli {
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result Invoke(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = Main(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using testing::Invoke;
+using testing::Result;
 
 std::string TempPath(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("dampsel_cli_test_" + name)).string();
@@ -96,7 +89,7 @@ TEST(Cli, BadVehicleFileNamesFileAndLine) {
   std::ofstream(path) << "sprung_mass_kg = 243\nwheelbase_m = 2.7\n";
   ExpectUsageError({"simulate", "--vehicle", path}, path + ":2: unknown key 'wheelbase_m'");
   std::ofstream(path) << "sprung_mass_kg = heavy\n";
-  ExpectUsageError({"simulate", "--vehicle", path}, path + ":1: sprung_mass_kg = 'heavy' is not a number");
+  ExpectUsageError({"simulate", "--vehicle", path}, path + ":1: sprung_mass_kg = 'heavy' is not a finite number");
   std::remove(path.c_str());
   ExpectUsageError({"simulate", "--vehicle", TempPath("does_not_exist.toml")}, "--vehicle");
 }

@@ -5,21 +5,14 @@
 #include <sstream>
 
 #include "cli/app.h"
+#include "invoke.h"
 #include "cli/common.h"
 
 namespace dampsel::cli {
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result Invoke(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = Main(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using testing::Invoke;
+using testing::Result;
 
 TEST(RideCli, JsonHasTheDocumentedKeysForBothMethods) {
   for (const char* method : {"time", "exact"}) {
