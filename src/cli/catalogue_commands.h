@@ -56,6 +56,7 @@ struct ShowOptions {
   std::string setting;
   std::string at;  // NAME=VALUE,… for an interpolated curve
   bool validate = false;
+  std::vector<double> speeds_mps;  // force and equivalent damping at these speeds
   // ζ at the wheel (the paper's car by default) through a motion ratio.
   double motion_ratio = 1.0, wheel_rate_Npm = 14671.0, sprung_mass_kg = 243.0;
   bool json = false, csv = false;

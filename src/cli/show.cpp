@@ -63,6 +63,7 @@ Command SetupShow(CLI::App& parent, ShowOptions* o) {
   Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel, for ζ"))->capture_default_str();
   Finite(app->add_option("--wheel-rate-Npm", o->wheel_rate_Npm, "Wheel rate, for ζ"))->capture_default_str();
   Finite(app->add_option("--sprung-mass-kg", o->sprung_mass_kg, "Sprung (corner) mass, for ζ"))->capture_default_str();
+  Finite(app->add_option("--speeds", o->speeds_mps, "Force and equivalent damping at these speeds [m/s], both branches"));
   app->add_flag("--validate", o->validate, "Leave-one-out check of the adjuster interpolation (adjustable dampers)");
   app->add_option("--at", o->at, "Interpolated curve at an adjuster position, e.g. LS=3,HS=4.3 (adjustable dampers)");
   auto* json = app->add_flag("--json", o->json, "JSON output (all points)");
@@ -78,6 +79,9 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
   if (!o.setting.empty()) {
     std::erase_if(settings, [&](const auto& s) { return s.label != o.setting; });
     if (settings.empty()) throw std::invalid_argument("--setting: damper " + std::to_string(o.id) + " has no setting '" + o.setting + "'");
+  }
+  for (double v : o.speeds_mps) {
+    if (!(v > 0.0)) throw std::invalid_argument("--speeds: speeds must be > 0, got " + ToText(v));
   }
   const auto& info = damper->info;
   if (!o.at.empty()) return PrintAt(db, *damper, o, out);
@@ -129,6 +133,15 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
         j.Key("rebound");
         JsonFigures(j, f.rebound);
         j.Key("critical_damping_ratio_at_0.1mps").Value(Zeta(s.ToCurve(), o));
+        j.Key("at_speeds").BeginArray();
+        for (double v : o.speeds_mps) {
+          const damper::Curve c = s.ToCurve();
+          const auto fc = c.At(-v), fr = c.At(v);
+          j.BeginObject().Key("speed_mps").Value(v).Key("compression_force_N").Value(fc.force_N);
+          j.Key("rebound_force_N").Value(fr.force_N).Key("compression_damping_Nspm").Value(fc.force_N / -v);
+          j.Key("rebound_damping_Nspm").Value(fr.force_N / v).Key("extrapolated").Value(fc.extrapolated || fr.extrapolated).EndObject();
+        }
+        j.EndArray();
         j.Key("rebound_to_compression").BeginArray();
         for (std::size_t i = 0; i < f.speeds_mps.size(); ++i) j.Pair(f.speeds_mps[i], f.rebound_to_compression[i]);
         j.EndArray();
@@ -188,6 +201,20 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
   PrintTable(out, {"setting", "adjusters", "points C/R", "C low [N·s/m]", "C high", "C knee [m/s]", "R low [N·s/m]",
                    "R high", "R knee [m/s]", "R/C @0.1 m/s", "ζ @0.1 m/s"},
              rows);
+  if (!o.speeds_mps.empty()) {
+    out << "\nAt given speeds (* = extrapolated past the measured range):\n";
+    std::vector<std::vector<std::string>> t;
+    for (const auto& s : settings) {
+      if (!s.complete()) continue;
+      const damper::Curve c = s.ToCurve();
+      for (double v : o.speeds_mps) {
+        const auto fc = c.At(-v), fr = c.At(v);
+        t.push_back({s.label, ToText(v), ToText(fc.force_N, 5) + (fc.extrapolated ? "*" : ""), ToText(fc.force_N / -v, 5),
+                     ToText(fr.force_N, 5) + (fr.extrapolated ? "*" : ""), ToText(fr.force_N / v, 5)});
+      }
+    }
+    PrintTable(out, {"setting", "speed [m/s]", "compression F [N]", "c_eq [N·s/m]", "rebound F [N]", "c_eq [N·s/m]"}, t);
+  }
   if (!o.setting.empty()) {
     const auto& s = settings.front();
     out << "\nPoints of setting " << s.label << " (velocity_mps, force_N):\n";

@@ -82,6 +82,11 @@ TEST_F(CatalogueCli, ListShowAndCheckTheShippedCatalogue) {
   for (const char* key : {"\"settings\":", "\"figures\":", "\"cross_checks\":", "\"repairs\":", "\"low_speed_damping_Nspm\":"}) {
     EXPECT_NE(show.out.find(key), std::string::npos) << key;
   }
+  const Result speeds = Invoke({"show", "3", "--setting", "hf", "--speeds", "0.13", "1.0"});
+  ASSERT_EQ(speeds.code, kExitOk) << speeds.err;
+  EXPECT_NE(speeds.out.find("-5789"), std::string::npos) << speeds.out;  // the FEDA hf table at −0.13 m/s
+  EXPECT_NE(speeds.out.find("*"), std::string::npos);                   // 1 m/s is past the table
+  EXPECT_EQ(Invoke({"show", "3", "--speeds", "0"}).code, kExitUsageError);
   EXPECT_EQ(Invoke({"db", "check"}).code, kExitOk);
   const Result missing = Invoke({"show", "999"});
   EXPECT_EQ(missing.code, kExitUsageError);
