@@ -20,6 +20,7 @@ find_package(SQLite3 REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Ceres REQUIRED)
+find_package(NLopt REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 

@@ -50,6 +50,10 @@ target_link_libraries(dampsel_catalogue
   PUBLIC dampsel_core Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE SQLite::SQLite3 OpenSSL::Crypto Ceres::ceres)
 
+# Ranking: the only code that uses NLopt.
+add_library(dampsel_rank rank/screening.cpp)
+target_link_libraries(dampsel_rank PUBLIC dampsel_core dampsel_catalogue PRIVATE NLopt::nlopt)
+
 # The command layer is a library so that tests can call Run(options) without argv.
 add_library(dampsel_cli
   cli/app.cpp
@@ -65,7 +69,7 @@ add_library(dampsel_cli
   cli/simulate.cpp
   cli/paper.cpp
 )
-target_link_libraries(dampsel_cli PUBLIC dampsel_core dampsel_catalogue CLI11::CLI11)
+target_link_libraries(dampsel_cli PUBLIC dampsel_core dampsel_catalogue dampsel_rank CLI11::CLI11)
 set(DAMPSEL_SHIPPED_CATALOGUE ${PROJECT_BINARY_DIR}/db/dampsel.sqlite)
 target_compile_definitions(dampsel_cli PUBLIC DAMPSEL_VERSION="${PROJECT_VERSION}"
                                        PRIVATE DAMPSEL_SHIPPED_CATALOGUE="${DAMPSEL_SHIPPED_CATALOGUE}")
