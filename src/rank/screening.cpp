@@ -98,6 +98,8 @@ PositionResult OptimizeAdjusters(const damper::AdjustableDamper& damper, const S
   const auto& ranges = damper.ranges();
   const unsigned n = static_cast<unsigned>(ranges.size());
   std::vector<double> lb, ub;
+  lb.reserve(n);
+  ub.reserve(n);
   for (const auto& r : ranges) lb.push_back(r.min), ub.push_back(r.max);
   struct Context {
     const damper::AdjustableDamper* damper;
@@ -121,8 +123,8 @@ PositionResult OptimizeAdjusters(const damper::AdjustableDamper& damper, const S
   PositionResult best;
   best.score.penalized = INFINITY;
   for (const damper::MeasuredSetting& start : damper.settings()) {
-    std::vector<double> x;
-    for (const auto& r : ranges) x.push_back(start.position.at(r.name));
+    std::vector<double> x(n);
+    for (unsigned i = 0; i < n; ++i) x[i] = start.position.at(ranges[i].name);
     nlopt::opt opt(nlopt::LN_BOBYQA, n);
     opt.set_lower_bounds(lb);
     opt.set_upper_bounds(ub);
