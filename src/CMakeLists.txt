@@ -51,7 +51,7 @@ target_link_libraries(dampsel_catalogue
   PRIVATE SQLite::SQLite3 OpenSSL::Crypto Ceres::ceres)
 
 # Ranking: the only code that uses NLopt.
-add_library(dampsel_rank rank/screening.cpp)
+add_library(dampsel_rank rank/rank.cpp rank/screening.cpp)
 target_link_libraries(dampsel_rank PUBLIC dampsel_core dampsel_catalogue PRIVATE NLopt::nlopt)
 
 # The command layer is a library so that tests can call Run(options) without argv.
@@ -62,6 +62,7 @@ add_library(dampsel_cli
   cli/db.cpp
   cli/import.cpp
   cli/list.cpp
+  cli/rank.cpp
   cli/ride.cpp
   cli/show.cpp
   cli/vehicle_options.cpp

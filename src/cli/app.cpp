@@ -7,6 +7,7 @@
 #include "cli/common.h"
 #include "cli/design.h"
 #include "cli/paper.h"
+#include "cli/rank.h"
 #include "cli/ride.h"
 #include "cli/simulate.h"
 
@@ -25,15 +26,17 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   ListOptions list;
   ShowOptions show;
   RideOptions ride;
+  RankCliOptions rank;
   DbOptions db_check, db_build, db_init;
   std::vector<Command> commands = {SetupDesign(app, &design), SetupSimulate(app, &simulate), SetupPaper(app, &paper),
-                                   SetupList(app, &list), SetupShow(app, &show), SetupRide(app, &ride)};
+                                   SetupList(app, &list), SetupShow(app, &show), SetupRide(app, &ride),
+                                   SetupRank(app, &rank)};
   CLI::App* import = app.add_subcommand("import", "Import curves or dyno runs into a catalogue");
   import->require_subcommand(1);
   commands.push_back(SetupImportCurves(*import, &import_curves));
   commands.push_back(SetupImportDyno(*import, &import_dyno));
   for (Command& c : SetupDb(app, &db_check, &db_build, &db_init)) commands.push_back(std::move(c));
-  const std::vector<std::string> top = {"design", "simulate", "paper", "list", "show", "ride", "import", "db"};
+  const std::vector<std::string> top = {"design", "simulate", "paper", "list", "show", "ride", "rank", "import", "db"};
   if (!args.empty() && !args[0].empty() && args[0][0] != '-' &&
       std::find(top.begin(), top.end(), args[0]) == top.end()) {
     err << "dampsel: error: unknown command '" << args[0] << "' (expected one of:";

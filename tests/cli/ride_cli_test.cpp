@@ -61,5 +61,23 @@ TEST(RideCli, EachBadInputGetsAClearError) {
   std::filesystem::remove(profile);
 }
 
+TEST(RankCli, RanksTheShippedCatalogue) {
+  const Result r = Invoke({"rank", "--top", "2", "--json"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  for (const char* key : {"\"candidates\":", "\"rank\":1", "\"damper_id\":", "\"setting\":", "\"cost\":", "\"aw_mps2\":",
+                          "\"dlc\":", "\"rel_rms_m\":", "\"time_domain\":"}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key;
+  }
+  for (const auto& [args, words] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"rank", "--weights", "comfort=0,road=0"}, "weights are all zero"},
+           {{"rank", "--weights", "comfort=-1,road=1"}, "weights must be finite and >= 0"},
+           {{"rank", "--weights", "noise=1"}, "unknown weight 'noise'"},
+           {{"rank", "--db", "/nonexistent/x.sqlite"}, "--db: no catalogue"}}) {
+    const Result bad = Invoke(args);
+    EXPECT_EQ(bad.code, kExitUsageError) << words;
+    EXPECT_NE(bad.err.find(words), std::string::npos) << bad.err;
+  }
+}
+
 }  // namespace
 }  // namespace dampsel::cli

@@ -1,0 +1,124 @@
+#include "cli/rank.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <iostream>
+#include <stdexcept>
+
+#include "catalogue/catalogue.h"
+#include "cli/catalogue_access.h"
+#include "cli/catalogue_commands.h"
+#include "rank/rank.h"
+#include "report/json.h"
+
+namespace dampsel::cli {
+
+Command SetupRank(CLI::App& parent, RankCliOptions* o) {
+  CLI::App* app = parent.add_subcommand("rank", "Rank the catalogue's dampers and settings by comfort and road holding");
+  AddVehicleOptions(app, &o->vehicle);
+  app->add_option("--db", o->db, "Catalogue (default: the shipped one)");
+  app->add_option("--weights", o->weights, "comfort=W,road=W (>= 0, not both 0)")->capture_default_str();
+  app->add_option("--top", o->top, "Candidates checked in the time domain")->capture_default_str();
+  Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
+  Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"))->capture_default_str();
+  Finite(app->add_option("--liftoff-max", o->liftoff_max, "Largest Gaussian lift-off probability Φ(−1/DLC)"))->capture_default_str();
+  auto* json = app->add_flag("--json", o->json, "JSON output");
+  app->add_flag("--csv", o->csv, "CSV output")->excludes(json);
+  return {app, [o](std::ostream& out) { return RunRank(*o, out); }};
+}
+
+int RunRank(const RankCliOptions& o, std::ostream& out) {
+  sim::RideVehicle v;
+  v.car = ResolveVehicle(o.vehicle);
+  v.motion_ratio = o.motion_ratio;
+  v.travel_compression_m = v.travel_extension_m = o.travel_m;
+  v.Validate();
+  rank::RankOptions ro;
+  const auto w = ParseAssignments(o.weights, "--weights");
+  for (const auto& [k, x] : w) {
+    if (k != "comfort" && k != "road") throw std::invalid_argument("--weights: unknown weight '" + k + "' (comfort, road)");
+  }
+  ro.weights.comfort = w.count("comfort") ? w.at("comfort") : 0.0;
+  ro.weights.road_holding = w.count("road") ? w.at("road") : 0.0;
+  ro.constraints.liftoff_probability_max = o.liftoff_max;
+  ro.top = o.top;
+  catalogue::Database db = OpenCatalogueForReading(o.db.empty() ? DefaultCatalogue() : o.db);
+  const auto scenarios = rank::DefaultRandomRoadScenarios();
+  // A progress line on stderr, only for a terminal and only after a second.
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  const auto start = std::chrono::steady_clock::now();
+  const rank::RankResult r = rank::RankCatalogue(db, v, scenarios, ro, [&](int done, int total) {
+    if (tty && std::chrono::steady_clock::now() - start > std::chrono::seconds(1)) {
+      std::cerr << "\rranking: " << done << "/" << total << " dampers" << (done == total ? "\n" : "") << std::flush;
+    }
+  });
+  if (o.json) {
+    report::JsonWriter j(out);
+    j.BeginObject();
+    j.Key("scenarios").BeginArray();
+    for (const auto& s : r.scenario_names) j.Value(s);
+    j.EndArray();
+    j.Key("evaluations").Value(r.evaluations);
+    j.Key("candidates").BeginArray();
+    for (const auto& c : r.candidates) {
+      j.BeginObject();
+      j.Key("rank").Value(c.rank);
+      j.Key("damper_id").Value(static_cast<double>(c.damper.value));
+      j.Key("damper").Value(c.damper_name);
+      j.Key("setting").Value(c.setting);
+      j.Key("optimized").Value(c.optimized);
+      j.Key("cost").Value(c.score.cost);
+      j.Key("aw_mps2").Value(c.mean_aw_mps2());
+      j.Key("dlc").Value(c.mean_dlc());
+      j.Key("rel_rms_m").Value(c.max_rel_rms_m());
+      j.Key("feasible").Value(c.score.feasible);
+      if (!c.score.feasible) j.Key("violated").Value(c.score.violated);
+      if (c.time_domain) {
+        j.Key("time_domain").BeginObject();
+        j.Key("aw_mps2_worst").Value(c.time_domain->aw_mps2);
+        j.Key("dlc_worst").Value(c.time_domain->dlc);
+        j.Key("rel_peak_m").Value(c.time_domain->rel_peak_m);
+        j.Key("bump_rel_peak_m").Value(c.time_domain->bump_rel_peak_m);
+        j.Key("within_travel").Value(c.time_domain->within_travel);
+        j.EndObject();
+      }
+      j.EndObject();
+    }
+    j.EndArray().EndObject();
+    out << '\n';
+    return kExitOk;
+  }
+  if (o.csv) {
+    out << "rank,damper_id,setting,cost,aw_mps2,dlc,rel_rms_m,feasible\n";
+    for (const auto& c : r.candidates) {
+      out << c.rank << ',' << c.damper.value << ",\"" << c.setting << "\"," << report::FormatNumber(c.score.cost) << ','
+          << report::FormatNumber(c.mean_aw_mps2()) << ',' << report::FormatNumber(c.mean_dlc()) << ','
+          << report::FormatNumber(c.max_rel_rms_m()) << ',' << (c.score.feasible ? 1 : 0) << '\n';
+    }
+    return kExitOk;
+  }
+  out << "Dampers ranked on";
+  for (const auto& s : r.scenario_names) out << " | " << s;
+  out << "\ncost: comfort (Wk aw) and road holding (DLC), each relative to the installed " << ToText(v.car.suspension_damping_Nspm)
+      << " N·s/m damper (1 = as delivered); " << r.evaluations << " screening evaluations\n"
+      << "screening: exact stochastic path on each curve's statistical linearization; top " << o.top
+      << " re-checked in the time domain (random roads + 50 mm bump at 10 m/s)\n\n";
+  std::vector<std::vector<std::string>> rows;
+  rows.reserve(r.candidates.size());
+  for (const auto& c : r.candidates) {
+    std::string td = "-";
+    if (c.time_domain) {
+      td = "peak " + ToText(1e3 * std::max(c.time_domain->rel_peak_m, c.time_domain->bump_rel_peak_m), 3) + " mm" +
+           (c.time_domain->within_travel ? "" : " (beyond travel)");
+    }
+    rows.push_back({std::to_string(c.rank), std::to_string(c.damper.value) + " " + c.damper_name, c.setting + (c.optimized ? " (opt)" : ""),
+                    ToText(c.score.cost, 4), ToText(c.mean_aw_mps2(), 3), ride::ComfortLabel(c.mean_aw_mps2()), ToText(c.mean_dlc(), 3),
+                    ToText(1e3 * c.max_rel_rms_m(), 3), c.score.feasible ? "yes" : c.score.violated, td});
+  }
+  PrintTable(out, {"rank", "damper", "setting", "cost", "aw [m/s²]", "comfort", "DLC", "ws rms [mm]", "feasible", "time domain"}, rows);
+  out << "\nNot yet: verification of candidates by the impedance-controlled test vehicle (issue 5).\n";
+  return kExitOk;
+}
+
+}  // namespace dampsel::cli

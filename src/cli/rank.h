@@ -1,0 +1,24 @@
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "cli/common.h"
+#include "cli/vehicle_options.h"
+
+namespace dampsel::cli {
+
+/// `dampsel rank`: the catalogue ranked by comfort and road holding.
+struct RankCliOptions {
+  VehicleOptions vehicle;
+  std::string db;
+  std::string weights = "comfort=1,road=1";
+  int top = 10;
+  double motion_ratio = 1.0, travel_m = 0.08, liftoff_max = 1e-3;
+  bool json = false, csv = false;
+};
+
+Command SetupRank(CLI::App& parent, RankCliOptions* options);
+int RunRank(const RankCliOptions& options, std::ostream& out);
+
+}  // namespace dampsel::cli

@@ -1,0 +1,131 @@
+#include "rank/rank.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "common/text.h"
+#include "ride/metrics.h"
+
+namespace dampsel::rank {
+
+void RankOptions::Validate() const {
+  weights.Validate();
+  constraints.Validate();
+  optimizer.Validate();
+  if (top < 0) throw std::invalid_argument("--top must be >= 0");
+  if (!(time_domain_duration_s >= 10.0)) throw std::invalid_argument("time-domain duration must be >= 10 s");
+}
+
+double Candidate::mean_aw_mps2() const {
+  double s = 0;
+  for (const auto& x : score.scenarios) s += x.aw_mps2;
+  return s / static_cast<double>(score.scenarios.size());
+}
+double Candidate::mean_dlc() const {
+  double s = 0;
+  for (const auto& x : score.scenarios) s += x.dlc;
+  return s / static_cast<double>(score.scenarios.size());
+}
+double Candidate::max_rel_rms_m() const {
+  double s = 0;
+  for (const auto& x : score.scenarios) s = std::max(s, x.rel_rms_m);
+  return s;
+}
+
+namespace {
+
+std::string PositionText(const damper::AdjusterPosition& p) {
+  std::string s;
+  for (const auto& [k, v] : p) s += (s.empty() ? "" : ",") + k + "=" + ToText(v, 3);
+  return s;
+}
+
+TimeDomainCheck CheckInTimeDomain(const sim::RideVehicle& v, const damper::Curve& curve, const std::vector<Scenario>& scenarios,
+                                  const RankOptions& o) {
+  const sim::DamperForce force = sim::DamperForce::FromCurve(curve);
+  TimeDomainCheck c;
+  for (const Scenario& s : scenarios) {
+    road::SamplingOptions sampling{s.speed_mps, o.time_domain_duration_s, 1e-3};
+    const ride::RideMetrics m =
+        ride::EvaluateRide(v, sim::SimulateRide(v, force, road::SynthesizeIso8608(s.road, sampling, o.seed)), 5.0);
+    c.aw_mps2 = std::max(c.aw_mps2, m.comfort.aw_mps2);
+    c.dlc = std::max(c.dlc, m.dlc);
+    c.rel_peak_m = std::max(c.rel_peak_m, m.rel_peak_m);
+    c.liftoff_fraction = std::max(c.liftoff_fraction, m.liftoff_fraction);
+  }
+  road::SamplingOptions bump{10.0, 3.0, 1e-3};
+  const ride::RideMetrics b = ride::EvaluateRide(v, sim::SimulateRide(v, force, road::Bump(0.05, 1.0, bump)));
+  c.bump_rel_peak_m = b.rel_peak_m;
+  c.bump_aw_mps2 = b.comfort.aw_mps2;
+  const double travel = std::min(v.travel_compression_m, v.travel_extension_m);
+  c.within_travel = c.rel_peak_m <= travel && c.bump_rel_peak_m <= travel;
+  return c;
+}
+
+}  // namespace
+
+RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicle, const std::vector<Scenario>& scenarios,
+                         const RankOptions& options, const std::function<void(int, int)>& progress) {
+  options.Validate();
+  const ScreeningEvaluator evaluator(vehicle, scenarios, options.weights, options.constraints);
+  const auto dampers = catalogue::ListDampers(db);
+  if (dampers.empty()) throw std::invalid_argument("the catalogue is empty: nothing to rank (import curves first)");
+  RankResult result;
+  for (const Scenario& s : scenarios) result.scenario_names.push_back(s.name);
+  std::vector<damper::Curve> curves;  // parallel to result.candidates, for the time-domain check
+  int done = 0;
+  for (const auto& d : dampers) {
+    const std::string name = d.info.make + " " + d.info.model + (d.info.valving.empty() ? "" : " " + d.info.valving);
+    const auto settings = catalogue::LoadSettings(db, d.id);
+    const auto measured = catalogue::MeasuredSettings(settings);
+    bool optimized = false;
+    if (d.info.adjustable && measured.size() >= 2) {
+      try {
+        const damper::AdjustableDamper adj(measured);
+        const PositionResult p = OptimizeAdjusters(adj, evaluator, options.optimizer);
+        result.evaluations += p.evaluations;
+        result.candidates.push_back({0, d.id, name, PositionText(p.position), true, p.score, std::nullopt});
+        curves.push_back(adj.At(p.position));
+        optimized = true;
+      } catch (const std::invalid_argument&) {
+        // The settings do not form sweeps (e.g. dyno runs at scattered
+        // adjuster values): rank them one by one below.
+      }
+    }
+    if (!optimized) {
+      for (const auto& m : measured) {
+        result.candidates.push_back({0, d.id, name, m.label, false, evaluator.Evaluate(m.curve), std::nullopt});
+        curves.push_back(m.curve);
+        ++result.evaluations;
+      }
+    }
+    if (progress) progress(++done, static_cast<int>(dampers.size()));
+  }
+  if (result.candidates.empty()) throw std::invalid_argument("the catalogue has no complete curve to rank");
+  std::vector<std::size_t> order(result.candidates.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const Score& x = result.candidates[a].score;
+    const Score& y = result.candidates[b].score;
+    if (x.feasible != y.feasible) return x.feasible;
+    return x.feasible ? x.cost < y.cost : x.penalized < y.penalized;
+  });
+  std::vector<Candidate> sorted;
+  std::vector<damper::Curve> sorted_curves;
+  for (std::size_t i : order) sorted.push_back(result.candidates[i]), sorted_curves.push_back(curves[i]);
+  // The time domain decides the working space of the leaders: a candidate
+  // that leaves the travel there is infeasible whatever the screening said.
+  for (std::size_t i = 0; i < sorted.size() && static_cast<int>(i) < options.top; ++i) {
+    sorted[i].time_domain = CheckInTimeDomain(vehicle, sorted_curves[i], scenarios, options);
+    if (!sorted[i].time_domain->within_travel && sorted[i].score.feasible) {
+      sorted[i].score.feasible = false;
+      sorted[i].score.violated = "working space beyond the travel in the time domain";
+    }
+  }
+  std::stable_sort(sorted.begin(), sorted.end(), [](const Candidate& a, const Candidate& b) { return a.score.feasible && !b.score.feasible; });
+  for (std::size_t i = 0; i < sorted.size(); ++i) sorted[i].rank = static_cast<int>(i) + 1;
+  result.candidates = std::move(sorted);
+  return result;
+}
+
+}  // namespace dampsel::rank

@@ -1,0 +1,57 @@
+// Ranking a catalogue: every damper is screened (rank/screening.h) at its
+// best adjuster position (adjustable dampers whose settings form sweeps) or
+// at each measured setting; candidates are ordered feasible first, then by
+// cost; the top ones are re-evaluated in the time domain on every scenario,
+// including a 50 mm bump at 10 m/s, which decides the working space.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "catalogue/catalogue.h"
+#include "rank/screening.h"
+
+namespace dampsel::rank {
+
+struct RankOptions {
+  CostWeights weights;
+  Constraints constraints;
+  OptimizerOptions optimizer;
+  int top = 10;                  // candidates re-evaluated in the time domain
+  double time_domain_duration_s = 60.0;
+  uint64_t seed = 1;
+  void Validate() const;
+};
+
+struct TimeDomainCheck {
+  double aw_mps2 = 0, dlc = 0, rel_peak_m = 0, liftoff_fraction = 0;  // worst over the random roads
+  double bump_rel_peak_m = 0, bump_aw_mps2 = 0;                        // 50 mm bump at 10 m/s
+  bool within_travel = true;
+};
+
+struct Candidate {
+  int rank = 0;
+  catalogue::DamperId damper;
+  std::string damper_name;
+  std::string setting;  // a measured label, or the optimized position "LS=3.2,HS=4.1"
+  bool optimized = false;
+  Score score;
+  std::optional<TimeDomainCheck> time_domain;
+  double mean_aw_mps2() const;
+  double mean_dlc() const;
+  double max_rel_rms_m() const;
+};
+
+struct RankResult {
+  std::vector<Candidate> candidates;
+  int evaluations = 0;
+  std::vector<std::string> scenario_names;
+};
+
+/// Throws std::invalid_argument for an empty catalogue or bad options.
+/// progress(done, total) is called after each damper.
+RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicle, const std::vector<Scenario>& scenarios,
+                         const RankOptions& options, const std::function<void(int, int)>& progress = {});
+
+}  // namespace dampsel::rank
