@@ -13,6 +13,7 @@ add_library(dampsel_core
   ride/metrics.cpp
   ride/stochastic.cpp
   road/road.cpp
+  sim/emulation.cpp
   sim/ride_simulation.cpp
   report/json.cpp
   report/paper.cpp

@@ -15,7 +15,7 @@ dampsel_add_test(control_test
   control/rational_test.cpp
   control/h2_synthesis_test.cpp
   control/impedance_test.cpp)
-dampsel_add_test(sim_test sim/discretize_test.cpp sim/closed_loop_test.cpp sim/ride_simulation_test.cpp)
+dampsel_add_test(sim_test sim/closed_loop_test.cpp sim/discretize_test.cpp sim/emulation_test.cpp sim/ride_simulation_test.cpp)
 dampsel_add_test(report_test report/paper_test.cpp report/json_test.cpp)
 dampsel_add_test(damper_test damper/adjustable_test.cpp damper/curve_test.cpp damper/dyno_test.cpp damper/fit_test.cpp)
 dampsel_add_test(catalogue_test catalogue/catalogue_test.cpp catalogue/curve_file_test.cpp)

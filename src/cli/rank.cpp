@@ -23,6 +23,10 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
   Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
   Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"))->capture_default_str();
   Finite(app->add_option("--liftoff-max", o->liftoff_max, "Largest Gaussian lift-off probability Φ(−1/DLC)"))->capture_default_str();
+  app->add_flag("--verify", o->verify, "Emulate the top candidates on the impedance-controlled test vehicle");
+  Finite(app->add_option("--force-limit", o->force_limit_N, "Actuator force limit [N]"))->capture_default_str();
+  Finite(app->add_option("--power-limit", o->power_limit_W, "Actuator power limit [W]"))->capture_default_str();
+  Finite(app->add_option("--actuator-bandwidth", o->bandwidth_hz, "Actuator first-order bandwidth [Hz] (0: ideal)"))->capture_default_str();
   auto* json = app->add_flag("--json", o->json, "JSON output");
   app->add_flag("--csv", o->csv, "CSV output")->excludes(json);
   return {app, [o](std::ostream& out) { return RunRank(*o, out); }};
@@ -43,6 +47,8 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   ro.weights.road_holding = w.count("road") ? w.at("road") : 0.0;
   ro.constraints.liftoff_probability_max = o.liftoff_max;
   ro.top = o.top;
+  ro.verify = o.verify;
+  ro.actuator = {o.force_limit_N, o.power_limit_W, o.bandwidth_hz};
   catalogue::Database db = OpenCatalogueForReading(o.db.empty() ? DefaultCatalogue() : o.db);
   const auto scenarios = rank::DefaultRandomRoadScenarios();
   // A progress line on stderr, only for a terminal and only after a second.
@@ -83,6 +89,19 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
         j.Key("within_travel").Value(c.time_domain->within_travel);
         j.EndObject();
       }
+      if (c.verification) {
+        const auto& x = *c.verification;
+        j.Key("verification").BeginObject();
+        j.Key("emulation_error").Value(x.emulation_error_pct / 100.0);
+        j.Key("accel_error_pct").Value(x.accel_error_pct);
+        j.Key("rel_error_pct").Value(x.rel_error_pct);
+        j.Key("peak_actuator_force_N").Value(x.peak_actuator_force_N);
+        j.Key("rms_actuator_force_N").Value(x.rms_actuator_force_N);
+        j.Key("peak_actuator_power_W").Value(x.peak_actuator_power_W);
+        j.Key("emulatable").Value(x.emulatable);
+        if (!x.emulatable) j.Key("limit_broken").Value(x.limit_broken);
+        j.EndObject();
+      }
       j.EndObject();
     }
     j.EndArray().EndObject();
@@ -112,12 +131,26 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
       td = "peak " + ToText(1e3 * std::max(c.time_domain->rel_peak_m, c.time_domain->bump_rel_peak_m), 3) + " mm" +
            (c.time_domain->within_travel ? "" : " (beyond travel)");
     }
+    std::string ver = "-";
+    if (c.verification) {
+      const auto& x = *c.verification;
+      ver = x.emulatable ? "error " + ToText(x.emulation_error_pct, 3) + " %, peak " + ToText(x.peak_actuator_force_N, 4) + " N, " +
+                               ToText(x.peak_actuator_power_W, 3) + " W"
+                         : "not emulatable on this rig: " + x.limit_broken;
+    }
     rows.push_back({std::to_string(c.rank), std::to_string(c.damper.value) + " " + c.damper_name, c.setting + (c.optimized ? " (opt)" : ""),
                     ToText(c.score.cost, 4), ToText(c.mean_aw_mps2(), 3), ride::ComfortLabel(c.mean_aw_mps2()), ToText(c.mean_dlc(), 3),
-                    ToText(1e3 * c.max_rel_rms_m(), 3), c.score.feasible ? "yes" : c.score.violated, td});
+                    ToText(1e3 * c.max_rel_rms_m(), 3), c.score.feasible ? "yes" : c.score.violated, td, ver});
   }
-  PrintTable(out, {"rank", "damper", "setting", "cost", "aw [m/s²]", "comfort", "DLC", "ws rms [mm]", "feasible", "time domain"}, rows);
-  out << "\nNot yet: verification of candidates by the impedance-controlled test vehicle (issue 5).\n";
+  PrintTable(out, {"rank", "damper", "setting", "cost", "aw [m/s²]", "comfort", "DLC", "ws rms [mm]", "feasible", "time domain",
+                   "verification (emulated on the test vehicle)"},
+             rows);
+  if (o.verify) {
+    out << "\nVerification: the test vehicle (installed " << ToText(v.car.suspension_damping_Nspm) << " N·s/m, " << ToText(v.car.suspension_stiffness_Npm)
+        << " N/m, nominal H2 controller) emulates each candidate on a 50 mm bump at 10 m/s and ISO 8608 C at 20 m/s; error = worst r.m.s. "
+           "difference of body acceleration and working space against the passive car with the candidate installed; actuator limits "
+        << ToText(o.force_limit_N) << " N, " << ToText(o.power_limit_W) << " W, " << ToText(o.bandwidth_hz) << " Hz.\n";
+  }
   return kExitOk;
 }
 

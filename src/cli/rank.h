@@ -15,6 +15,8 @@ struct RankCliOptions {
   std::string weights = "comfort=1,road=1";
   int top = 10;
   double motion_ratio = 1.0, travel_m = 0.08, liftoff_max = 1e-3;
+  bool verify = false;
+  double force_limit_N = 2000.0, power_limit_W = 2000.0, bandwidth_hz = 50.0;
   bool json = false, csv = false;
 };
 

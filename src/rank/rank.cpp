@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "common/text.h"
+#include "control/impedance.h"
 #include "ride/metrics.h"
 
 namespace dampsel::rank {
@@ -14,6 +15,7 @@ void RankOptions::Validate() const {
   optimizer.Validate();
   if (top < 0) throw std::invalid_argument("--top must be >= 0");
   if (!(time_domain_duration_s >= 10.0)) throw std::invalid_argument("time-domain duration must be >= 10 s");
+  actuator.Validate();
 }
 
 double Candidate::mean_aw_mps2() const {
@@ -62,6 +64,33 @@ TimeDomainCheck CheckInTimeDomain(const sim::RideVehicle& v, const damper::Curve
   return c;
 }
 
+// Emulation on the 50 mm bump at 10 m/s (3 s) and ISO 8608 C at 20 m/s (10 s).
+Verification Verify(const sim::RideVehicle& v, const damper::Curve& curve, const control::StateSpace& controller,
+                    const RankOptions& o) {
+  const sim::DamperForce force = sim::DamperForce::FromCurve(curve);
+  sim::EmulationOptions eo;
+  eo.actuator = o.actuator;
+  road::Iso8608 c;
+  c.road_class = 'C';
+  const std::vector<road::RoadSignal> roads = {road::Bump(0.05, 1.0, {10.0, 3.0, 1e-3}),
+                                               road::SynthesizeIso8608(c, {20.0, 10.0, 1e-3}, o.seed)};
+  Verification out;
+  double sum2 = 0.0, count = 0.0;
+  for (const road::RoadSignal& r : roads) {
+    const sim::EmulationResult e = sim::Emulate(v, force, controller, r, eo);
+    out.accel_error_pct = std::max(out.accel_error_pct, e.accel_error_pct);
+    out.rel_error_pct = std::max(out.rel_error_pct, e.rel_error_pct);
+    out.peak_actuator_force_N = std::max(out.peak_actuator_force_N, e.peak_force_N);
+    out.peak_actuator_power_W = std::max(out.peak_actuator_power_W, e.peak_power_W);
+    sum2 += e.rms_force_N * e.rms_force_N;
+    count += 1.0;
+    if (!e.emulatable && out.emulatable) out.emulatable = false, out.limit_broken = e.limit_broken;
+  }
+  out.rms_actuator_force_N = std::sqrt(sum2 / count);
+  out.emulation_error_pct = std::max(out.accel_error_pct, out.rel_error_pct);
+  return out;
+}
+
 }  // namespace
 
 RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicle, const std::vector<Scenario>& scenarios,
@@ -84,7 +113,7 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
         const damper::AdjustableDamper adj(measured);
         const PositionResult p = OptimizeAdjusters(adj, evaluator, options.optimizer);
         result.evaluations += p.evaluations;
-        result.candidates.push_back({0, d.id, name, PositionText(p.position), true, p.score, std::nullopt});
+        result.candidates.push_back({0, d.id, name, PositionText(p.position), true, p.score, std::nullopt, std::nullopt});
         curves.push_back(adj.At(p.position));
         optimized = true;
       } catch (const std::invalid_argument&) {
@@ -94,7 +123,7 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
     }
     if (!optimized) {
       for (const auto& m : measured) {
-        result.candidates.push_back({0, d.id, name, m.label, false, evaluator.Evaluate(m.curve), std::nullopt});
+        result.candidates.push_back({0, d.id, name, m.label, false, evaluator.Evaluate(m.curve), std::nullopt, std::nullopt});
         curves.push_back(m.curve);
         ++result.evaluations;
       }
@@ -122,7 +151,25 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
       sorted[i].score.violated = "working space beyond the travel in the time domain";
     }
   }
-  std::stable_sort(sorted.begin(), sorted.end(), [](const Candidate& a, const Candidate& b) { return a.score.feasible && !b.score.feasible; });
+  std::vector<std::size_t> idx(sorted.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return sorted[a].score.feasible && !sorted[b].score.feasible; });
+  {
+    std::vector<Candidate> c2;
+    std::vector<damper::Curve> k2;
+    for (std::size_t i : idx) c2.push_back(sorted[i]), k2.push_back(sorted_curves[i]);
+    sorted = std::move(c2);
+    sorted_curves = std::move(k2);
+  }
+  if (options.verify) {
+    // The test vehicle: the car with its installed suspension, controller
+    // designed once on the nominal plant (paper, section 5).
+    const auto design = control::DesignImpedanceController(vehicle.car, control::ImpedanceReference::Scaled(vehicle.car, 1.0, 1.0));
+    if (!design.synthesis.IsSolutionUsable()) throw std::runtime_error("impedance controller design failed: " + design.synthesis.message);
+    for (std::size_t i = 0; i < sorted.size() && static_cast<int>(i) < options.top; ++i) {
+      sorted[i].verification = Verify(vehicle, sorted_curves[i], design.synthesis.controller, options);
+    }
+  }
   for (std::size_t i = 0; i < sorted.size(); ++i) sorted[i].rank = static_cast<int>(i) + 1;
   result.candidates = std::move(sorted);
   return result;

@@ -11,6 +11,7 @@
 
 #include "catalogue/catalogue.h"
 #include "rank/screening.h"
+#include "sim/emulation.h"
 
 namespace dampsel::rank {
 
@@ -21,6 +22,10 @@ struct RankOptions {
   int top = 10;                  // candidates re-evaluated in the time domain
   double time_domain_duration_s = 60.0;
   uint64_t seed = 1;
+  /// Emulate the top candidates on the test vehicle (the vehicle with its
+  /// installed Bs, Ks and the paper's nominal H2 controller).
+  bool verify = false;
+  sim::ActuatorLimits actuator;
   void Validate() const;
 };
 
@@ -28,6 +33,14 @@ struct TimeDomainCheck {
   double aw_mps2 = 0, dlc = 0, rel_peak_m = 0, liftoff_fraction = 0;  // worst over the random roads
   double bump_rel_peak_m = 0, bump_aw_mps2 = 0;                        // 50 mm bump at 10 m/s
   bool within_travel = true;
+};
+
+struct Verification {
+  double emulation_error_pct = 0;  // worst of body acceleration and working space, r.m.s., over the roads
+  double accel_error_pct = 0, rel_error_pct = 0;
+  double peak_actuator_force_N = 0, rms_actuator_force_N = 0, peak_actuator_power_W = 0;
+  bool emulatable = true;
+  std::string limit_broken;
 };
 
 struct Candidate {
@@ -38,6 +51,7 @@ struct Candidate {
   bool optimized = false;
   Score score;
   std::optional<TimeDomainCheck> time_domain;
+  std::optional<Verification> verification;
   double mean_aw_mps2() const;
   double mean_dlc() const;
   double max_rel_rms_m() const;

@@ -68,8 +68,17 @@ TEST(RankCli, RanksTheShippedCatalogue) {
                           "\"dlc\":", "\"rel_rms_m\":", "\"time_domain\":"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key;
   }
+  const Result v = Invoke({"rank", "--top", "1", "--verify", "--json"});
+  ASSERT_EQ(v.code, kExitOk) << v.err;
+  for (const char* key : {"\"verification\":", "\"emulation_error\":", "\"peak_actuator_force_N\":", "\"emulatable\":"}) {
+    EXPECT_NE(v.out.find(key), std::string::npos) << key;
+  }
+  const Result weak = Invoke({"rank", "--top", "1", "--verify", "--force-limit", "10"});
+  ASSERT_EQ(weak.code, kExitOk) << weak.err;
+  EXPECT_NE(weak.out.find("not emulatable on this rig: actuator force limit 10 N"), std::string::npos) << weak.out;
   for (const auto& [args, words] : std::vector<std::pair<std::vector<std::string>, std::string>>{
            {{"rank", "--weights", "comfort=0,road=0"}, "weights are all zero"},
+           {{"rank", "--verify", "--force-limit", "0"}, "actuator limits"},
            {{"rank", "--weights", "comfort=-1,road=1"}, "weights must be finite and >= 0"},
            {{"rank", "--weights", "noise=1"}, "unknown weight 'noise'"},
            {{"rank", "--db", "/nonexistent/x.sqlite"}, "--db: no catalogue"}}) {
