@@ -19,6 +19,7 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
   AddVehicleOptions(app, &o->vehicle);
   app->add_option("--db", o->db, "Catalogue (default: the shipped one)");
   app->add_option("--weights", o->weights, "comfort=W,road=W (>= 0, not both 0)")->capture_default_str();
+  app->add_option("--scenarios", o->scenarios, "Random-road scenarios iso8608:CLASS@SPEED[*WEIGHT],…")->capture_default_str();
   app->add_option("--top", o->top, "Candidates checked in the time domain")->capture_default_str();
   Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
   Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"))->capture_default_str();
@@ -50,7 +51,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   ro.verify = o.verify;
   ro.actuator = {o.force_limit_N, o.power_limit_W, o.bandwidth_hz};
   catalogue::Database db = OpenCatalogueForReading(o.db.empty() ? DefaultCatalogue() : o.db);
-  const auto scenarios = rank::DefaultRandomRoadScenarios();
+  const auto scenarios = rank::ParseScenarios(o.scenarios);
   // A progress line on stderr, only for a terminal and only after a second.
   const bool tty = isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();

@@ -13,6 +13,7 @@ struct RankCliOptions {
   VehicleOptions vehicle;
   std::string db;
   std::string weights = "comfort=1,road=1";
+  std::string scenarios = "iso8608:B@30,iso8608:C@20,iso8608:D@10";
   int top = 10;
   double motion_ratio = 1.0, travel_m = 0.08, liftoff_max = 1e-3;
   bool verify = false;

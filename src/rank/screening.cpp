@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "common/text.h"
@@ -21,6 +22,32 @@ std::vector<Scenario> DefaultRandomRoadScenarios() {
     s.push_back(x);
   }
   return s;
+}
+
+std::vector<Scenario> ParseScenarios(const std::string& text) {
+  std::vector<Scenario> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto at = item.find('@'), star = item.find('*');
+    const std::string road = item.substr(0, at);
+    if (at == std::string::npos || road.rfind("iso8608:", 0) != 0 || road.size() != 9) {
+      throw std::invalid_argument("--scenarios: unknown scenario '" + item + "' (expected iso8608:CLASS@SPEED[*WEIGHT])");
+    }
+    Scenario s;
+    s.road.road_class = road[8];
+    s.road.Validate();
+    const auto speed = ParseDouble(item.substr(at + 1, star == std::string::npos ? std::string::npos : star - at - 1));
+    const auto weight = star == std::string::npos ? std::optional<double>(1.0) : ParseDouble(item.substr(star + 1));
+    if (!speed || !(*speed > 0.0)) throw std::invalid_argument("--scenarios: '" + item + "': the speed must be a number > 0 (m/s)");
+    if (!weight || !(*weight >= 0.0)) throw std::invalid_argument("--scenarios: '" + item + "': the weight must be a number >= 0");
+    s.speed_mps = *speed;
+    s.weight = *weight;
+    s.name = std::string("ISO 8608 ") + s.road.road_class + " at " + ToText(s.speed_mps) + " m/s";
+    out.push_back(s);
+  }
+  if (out.empty()) throw std::invalid_argument("--scenarios: no scenario given");
+  return out;
 }
 
 void CostWeights::Validate() const {

@@ -34,6 +34,9 @@ struct Scenario {
 
 /// ISO 8608 B at 30 m/s, C at 20 m/s, D at 10 m/s, equally weighted.
 std::vector<Scenario> DefaultRandomRoadScenarios();
+/// "iso8608:B@30,iso8608:C@20*2" (class @ speed in m/s, optional *weight).
+/// Throws std::invalid_argument naming the scenario that is not understood.
+std::vector<Scenario> ParseScenarios(const std::string& text);
 
 struct CostWeights {
   double comfort = 1.0, road_holding = 1.0;

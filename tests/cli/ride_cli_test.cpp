@@ -79,6 +79,9 @@ TEST(RankCli, RanksTheShippedCatalogue) {
   for (const auto& [args, words] : std::vector<std::pair<std::vector<std::string>, std::string>>{
            {{"rank", "--weights", "comfort=0,road=0"}, "weights are all zero"},
            {{"rank", "--verify", "--force-limit", "0"}, "actuator limits"},
+           {{"rank", "--scenarios", "cobbles@10"}, "unknown scenario 'cobbles@10'"},
+           {{"rank", "--scenarios", "iso8608:C@0"}, "the speed must be a number > 0"},
+           {{"rank", "--scenarios", "iso8608:Z@20"}, "ISO 8608 class must be A to H"},
            {{"rank", "--weights", "comfort=-1,road=1"}, "weights must be finite and >= 0"},
            {{"rank", "--weights", "noise=1"}, "unknown weight 'noise'"},
            {{"rank", "--db", "/nonexistent/x.sqlite"}, "--db: no catalogue"}}) {

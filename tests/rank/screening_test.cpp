@@ -67,6 +67,16 @@ TEST(Screening, NloptOptimumMatchesABruteForceGrid) {
   EXPECT_LE(r.score.penalized, grid_best * (1.0 + 1e-3));
 }
 
+TEST(Screening, ScenarioParsing) {
+  const auto s = ParseScenarios("iso8608:B@30,iso8608:E@8*2");
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[1].road.road_class, 'E');
+  EXPECT_EQ(s[1].speed_mps, 8.0);
+  EXPECT_EQ(s[1].weight, 2.0);
+  EXPECT_THROW(ParseScenarios(""), std::invalid_argument);
+  EXPECT_THROW(ParseScenarios("iso8608:C"), std::invalid_argument);
+}
+
 TEST(Screening, BadInputsAreNamed) {
   EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, {}, CostWeights{}), std::invalid_argument);
   EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, DefaultRandomRoadScenarios(), CostWeights{0.0, 0.0}), std::invalid_argument);
