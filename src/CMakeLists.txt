@@ -64,6 +64,7 @@ add_library(dampsel_cli
   cli/import.cpp
   cli/list.cpp
   cli/rank.cpp
+  cli/runs.cpp
   cli/ride.cpp
   cli/show.cpp
   cli/vehicle_options.cpp

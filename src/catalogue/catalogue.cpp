@@ -485,6 +485,30 @@ std::vector<RepairLogRow> LoadRepairs(Database& db, DamperId damper) {
   return out;
 }
 
+int64_t StoreRankRun(Database& db, const std::string& version, const std::string& inputs, const std::string& results) {
+  Transaction t(db);
+  db.Prepare("INSERT INTO rank_run(created_at, dampsel_version, inputs, results) VALUES (?, ?, ?, ?)")
+      .Bind(1, NowUtc()).Bind(2, version).Bind(3, inputs).Bind(4, results)
+      .Run();
+  const int64_t id = db.LastInsertRowId();
+  t.Commit();
+  return id;
+}
+
+std::vector<StoredRankRun> ListRankRuns(Database& db) {
+  Statement q = db.Prepare("SELECT id, created_at, dampsel_version FROM rank_run ORDER BY id");
+  std::vector<StoredRankRun> out;
+  while (q.Step()) out.push_back({q.ColumnInt(0), q.ColumnText(1), q.ColumnText(2), "", ""});
+  return out;
+}
+
+std::optional<StoredRankRun> LoadRankRun(Database& db, int64_t id) {
+  Statement q = db.Prepare("SELECT id, created_at, dampsel_version, inputs, results FROM rank_run WHERE id = ?");
+  q.Bind(1, id);
+  if (!q.Step()) return std::nullopt;
+  return StoredRankRun{q.ColumnInt(0), q.ColumnText(1), q.ColumnText(2), q.ColumnText(3), q.ColumnText(4)};
+}
+
 CheckReport CheckDatabase(Database& db) {
   CheckReport r;
   Statement ic = db.Prepare("PRAGMA integrity_check");

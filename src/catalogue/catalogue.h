@@ -161,6 +161,16 @@ struct RepairLogRow {
 };
 std::vector<RepairLogRow> LoadRepairs(Database& db, DamperId damper);
 
+/// Rank runs (schema version 3): stored in one transaction.
+int64_t StoreRankRun(Database& db, const std::string& dampsel_version, const std::string& inputs_json,
+                     const std::string& results_json);
+struct StoredRankRun {
+  int64_t id;
+  std::string created_at, dampsel_version, inputs, results;
+};
+std::vector<StoredRankRun> ListRankRuns(Database& db);  // without inputs and results
+std::optional<StoredRankRun> LoadRankRun(Database& db, int64_t id);
+
 /// PRAGMA integrity_check and foreign_key_check, and the schema version.
 struct CheckReport {
   std::string integrity;               // "ok" when sound

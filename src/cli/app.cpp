@@ -9,6 +9,7 @@
 #include "cli/paper.h"
 #include "cli/rank.h"
 #include "cli/ride.h"
+#include "cli/runs.h"
 #include "cli/simulate.h"
 
 namespace dampsel::cli {
@@ -27,16 +28,17 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   ShowOptions show;
   RideOptions ride;
   RankCliOptions rank;
+  RunsOptions runs;
   DbOptions db_check, db_build, db_init;
   std::vector<Command> commands = {SetupDesign(app, &design), SetupSimulate(app, &simulate), SetupPaper(app, &paper),
                                    SetupList(app, &list), SetupShow(app, &show), SetupRide(app, &ride),
-                                   SetupRank(app, &rank)};
+                                   SetupRank(app, &rank), SetupRuns(app, &runs)};
   CLI::App* import = app.add_subcommand("import", "Import curves or dyno runs into a catalogue");
   import->require_subcommand(1);
   commands.push_back(SetupImportCurves(*import, &import_curves));
   commands.push_back(SetupImportDyno(*import, &import_dyno));
   for (Command& c : SetupDb(app, &db_check, &db_build, &db_init)) commands.push_back(std::move(c));
-  const std::vector<std::string> top = {"design", "simulate", "paper", "list", "show", "ride", "rank", "import", "db"};
+  const std::vector<std::string> top = {"design", "simulate", "paper", "list", "show", "ride", "rank", "runs", "import", "db"};
   if (!args.empty() && !args[0].empty() && args[0][0] != '-' &&
       std::find(top.begin(), top.end(), args[0]) == top.end()) {
     err << "dampsel: error: unknown command '" << args[0] << "' (expected one of:";

@@ -20,10 +20,13 @@ catalogue::Database OpenCatalogueForReading(const std::string& path) {
   return catalogue::Database::Open(path, /*create=*/false);
 }
 
-catalogue::Database OpenCatalogueForWriting(const std::string& path) {
+bool IsShippedCatalogue(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::exists(path) &&
-      std::filesystem::equivalent(path, DAMPSEL_SHIPPED_CATALOGUE, ec)) {
+  return std::filesystem::exists(path) && std::filesystem::equivalent(path, DAMPSEL_SHIPPED_CATALOGUE, ec);
+}
+
+catalogue::Database OpenCatalogueForWriting(const std::string& path) {
+  if (IsShippedCatalogue(path)) {
     throw std::invalid_argument("--db: the shipped catalogue '" + path +
                                 "' is rebuilt from db/ by the build; import into your own catalogue with --db PATH "
                                 "(`dampsel db init --db PATH` starts it as a copy of the shipped one)");

@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <optional>
+#include <sstream>
 #include <iostream>
 #include <stdexcept>
 
@@ -13,6 +15,28 @@
 #include "report/json.h"
 
 namespace dampsel::cli {
+
+namespace {
+
+// The inputs of a run, enough to repeat it.
+std::string Inputs(const RankCliOptions& o, const sim::RideVehicle& v, const std::vector<rank::Scenario>& scenarios) {
+  std::ostringstream s;
+  report::JsonWriter j(s);
+  j.BeginObject();
+  j.Key("vehicle").BeginObject();
+  for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f) j.Key(f->name).Value(v.car.*(f->member));
+  j.Key("motion_ratio").Value(v.motion_ratio).Key("travel_m").Value(o.travel_m).EndObject();
+  j.Key("scenarios").BeginArray();
+  for (const auto& x : scenarios) j.Value(x.name + " weight " + ToText(x.weight));
+  j.EndArray();
+  j.Key("weights").Value(o.weights).Key("top").Value(o.top).Key("liftoff_max").Value(o.liftoff_max);
+  j.Key("verify").Value(o.verify).Key("force_limit_N").Value(o.force_limit_N).Key("power_limit_W").Value(o.power_limit_W);
+  j.Key("actuator_bandwidth_hz").Value(o.bandwidth_hz).Key("catalogue").Value(o.db.empty() ? DefaultCatalogue() : o.db);
+  j.EndObject();
+  return s.str();
+}
+
+}  // namespace
 
 Command SetupRank(CLI::App& parent, RankCliOptions* o) {
   CLI::App* app = parent.add_subcommand("rank", "Rank the catalogue's dampers and settings by comfort and road holding");
@@ -50,7 +74,9 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   ro.top = o.top;
   ro.verify = o.verify;
   ro.actuator = {o.force_limit_N, o.power_limit_W, o.bandwidth_hz};
-  catalogue::Database db = OpenCatalogueForReading(o.db.empty() ? DefaultCatalogue() : o.db);
+  const std::string path = o.db.empty() ? DefaultCatalogue() : o.db;
+  const bool shipped = IsShippedCatalogue(path);
+  catalogue::Database db = OpenCatalogueForReading(path);
   const auto scenarios = rank::ParseScenarios(o.scenarios);
   // A progress line on stderr, only for a terminal and only after a second.
   const bool tty = isatty(STDERR_FILENO) != 0;
@@ -60,8 +86,9 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
       std::cerr << "\rranking: " << done << "/" << total << " dampers" << (done == total ? "\n" : "") << std::flush;
     }
   });
-  if (o.json) {
-    report::JsonWriter j(out);
+  std::ostringstream results;
+  {
+    report::JsonWriter j(results);
     j.BeginObject();
     j.Key("scenarios").BeginArray();
     for (const auto& s : r.scenario_names) j.Value(s);
@@ -106,7 +133,12 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
       j.EndObject();
     }
     j.EndArray().EndObject();
-    out << '\n';
+  }
+  // Every run is kept with its inputs, in the user's own catalogue.
+  std::optional<int64_t> run_id;
+  if (!shipped) run_id = catalogue::StoreRankRun(db, DAMPSEL_VERSION, Inputs(o, v, scenarios), results.str());
+  if (o.json) {
+    out << results.str() << '\n';
     return kExitOk;
   }
   if (o.csv) {
@@ -146,6 +178,10 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   PrintTable(out, {"rank", "damper", "setting", "cost", "aw [m/s²]", "comfort", "DLC", "ws rms [mm]", "feasible", "time domain",
                    "verification (emulated on the test vehicle)"},
              rows);
+  out << '\n'
+      << (run_id ? "Stored as run #" + std::to_string(*run_id) + " in " + path + " (dampsel runs --show " + std::to_string(*run_id) + ")"
+                 : std::string("Not stored: the shipped catalogue is read-only; rank with --db your own catalogue (dampsel db init) to keep runs"))
+      << '\n';
   if (o.verify) {
     out << "\nVerification: the test vehicle (installed " << ToText(v.car.suspension_damping_Nspm) << " N·s/m, " << ToText(v.car.suspension_stiffness_Npm)
         << " N/m, nominal H2 controller) emulates each candidate on a 50 mm bump at 10 m/s and ISO 8608 C at 20 m/s; error = worst r.m.s. "

@@ -91,5 +91,27 @@ TEST(RankCli, RanksTheShippedCatalogue) {
   }
 }
 
+TEST(RankCli, RunsAreStoredInYourOwnCatalogueAndShownAgain) {
+  const std::string db = (std::filesystem::temp_directory_path() / "dampsel_runs_test.sqlite").string();
+  for (const char* s : {"", "-wal", "-shm"}) std::filesystem::remove(db + s);
+  ASSERT_EQ(Invoke({"db", "init", "--db", db}).code, kExitOk);
+  const Result r = Invoke({"rank", "--db", db, "--top", "1"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("Stored as run #1"), std::string::npos) << r.out;
+  const Result list = Invoke({"runs", "--db", db});
+  EXPECT_NE(list.out.find("0.1.0"), std::string::npos) << list.out;
+  const Result shown = Invoke({"runs", "--db", db, "--show", "1"});
+  ASSERT_EQ(shown.code, kExitOk) << shown.err;
+  for (const char* key : {"\"inputs\":{\"vehicle\":", "\"weights\":\"comfort=1,road=1\"", "\"results\":{", "\"candidates\":"}) {
+    EXPECT_NE(shown.out.find(key), std::string::npos) << key;
+  }
+  const Result missing = Invoke({"runs", "--db", db, "--show", "99"});
+  EXPECT_EQ(missing.code, kExitUsageError);
+  EXPECT_NE(missing.err.find("no rank run 99"), std::string::npos);
+  const Result shipped = Invoke({"rank", "--top", "0"});
+  EXPECT_NE(shipped.out.find("Not stored: the shipped catalogue is read-only"), std::string::npos);
+  for (const char* s : {"", "-wal", "-shm"}) std::filesystem::remove(db + s);
+}
+
 }  // namespace
 }  // namespace dampsel::cli

@@ -1,0 +1,33 @@
+#include "cli/runs.h"
+
+#include <stdexcept>
+
+#include "catalogue/catalogue.h"
+#include "cli/catalogue_access.h"
+#include "cli/catalogue_commands.h"
+
+namespace dampsel::cli {
+
+Command SetupRuns(CLI::App& parent, RunsOptions* o) {
+  CLI::App* app = parent.add_subcommand("runs", "Stored rank runs: list them, or show one again");
+  app->add_option("--db", o->db, "Catalogue the runs were stored in");
+  app->add_option("--show", o->show, "Print run ID: its inputs and results as JSON");
+  return {app, [o](std::ostream& out) { return RunRuns(*o, out); }};
+}
+
+int RunRuns(const RunsOptions& o, std::ostream& out) {
+  catalogue::Database db = OpenCatalogueForReading(o.db.empty() ? DefaultCatalogue() : o.db);
+  if (o.show > 0) {
+    const auto run = catalogue::LoadRankRun(db, o.show);
+    if (!run) throw std::invalid_argument("--show: no rank run " + std::to_string(o.show) + " (see dampsel runs)");
+    out << "{\"id\":" << run->id << ",\"created_at\":\"" << run->created_at << "\",\"dampsel_version\":\"" << run->dampsel_version
+        << "\",\"inputs\":" << run->inputs << ",\"results\":" << run->results << "}\n";
+    return kExitOk;
+  }
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& r : catalogue::ListRankRuns(db)) rows.push_back({std::to_string(r.id), r.created_at, r.dampsel_version});
+  PrintTable(out, {"run", "created (UTC)", "dampsel"}, rows);
+  return kExitOk;
+}
+
+}  // namespace dampsel::cli

@@ -1,0 +1,20 @@
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+#include "cli/common.h"
+
+namespace dampsel::cli {
+
+/// `dampsel runs`: the rank runs stored in a catalogue.
+struct RunsOptions {
+  std::string db;
+  int64_t show = 0;
+};
+
+Command SetupRuns(CLI::App& parent, RunsOptions* options);
+int RunRuns(const RunsOptions& options, std::ostream& out);
+
+}  // namespace dampsel::cli
