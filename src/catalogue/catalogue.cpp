@@ -339,7 +339,7 @@ constexpr const char* kDamperColumns =
     "(SELECT count(*) FROM setting s WHERE s.damper_id = d.id), "
     "(SELECT count(*) FROM curve_point p JOIN setting s ON s.id = p.setting_id WHERE s.damper_id = d.id)";
 
-DamperRow ReadDamper(Statement& q, Database& db) {
+DamperRow ReadDamper(Statement& q) {
   DamperRow r;
   r.id.value = q.ColumnInt(0);
   r.info.make = q.ColumnText(1);
@@ -355,7 +355,6 @@ DamperRow ReadDamper(Statement& q, Database& db) {
   r.info.notes = q.ColumnText(11);
   r.settings = static_cast<int>(q.ColumnInt(12));
   r.points = static_cast<int>(q.ColumnInt(13));
-  (void)db;
   return r;
 }
 
@@ -369,7 +368,7 @@ std::vector<DamperRow> ListDampers(Database& db, const ListFilter& f) {
   Statement q = db.Prepare(sql);
   if (f.make) q.Bind(1, *f.make);
   std::vector<DamperRow> out;
-  while (q.Step()) out.push_back(ReadDamper(q, db));
+  while (q.Step()) out.push_back(ReadDamper(q));
   return out;
 }
 
@@ -377,7 +376,7 @@ std::optional<DamperRow> FindDamper(Database& db, DamperId id) {
   Statement q = db.Prepare(std::string("SELECT ") + kDamperColumns + " FROM damper d WHERE d.id = ?");
   q.Bind(1, id.value);
   if (!q.Step()) return std::nullopt;
-  DamperRow r = ReadDamper(q, db);
+  DamperRow r = ReadDamper(q);
   Statement a = db.Prepare("SELECT name, unit, meaning FROM adjuster WHERE damper_id = ? ORDER BY name");
   a.Bind(1, id.value);
   while (a.Step()) r.info.adjusters.push_back({a.ColumnText(0), a.ColumnText(1), a.ColumnText(2)});

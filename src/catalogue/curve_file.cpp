@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -89,17 +88,8 @@ std::vector<std::string> SplitCsv(const std::string& line) {
   return f;
 }
 
-std::optional<double> ToNumber(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  const char* b = s.data() + (s[0] == '+' ? 1 : 0);
-  double v = 0.0;
-  const auto res = std::from_chars(b, s.data() + s.size(), v);
-  if (res.ec != std::errc() || res.ptr != s.data() + s.size()) return std::nullopt;
-  return v;
-}
-
 double Number(const Context& ctx, const std::string& cell, int line, int column, const std::string& name) {
-  const auto v = ToNumber(cell);
+  const auto v = ParseNumber(cell);
   if (!v) ctx.Fail(line, column, "column '" + name + "': '" + cell + "' is not a number");
   if (!std::isfinite(*v)) ctx.Fail(line, column, "column '" + name + "': '" + cell + "' is not finite");
   return *v;
@@ -130,7 +120,7 @@ CurveFormat Detect(const std::vector<std::pair<int, std::string>>& lines, const 
   if (lines.empty()) return CurveFormat::kTwoColumn;
   const std::vector<std::string> f = SplitCsv(lines[0].second);
   bool numeric = !f.empty();
-  for (const auto& c : f) numeric = numeric && ToNumber(c).has_value();
+  for (const auto& c : f) numeric = numeric && ParseNumber(c).has_value();
   if (numeric) return CurveFormat::kTwoColumn;
   if (lines[0].second.find("V-C") != std::string::npos) return CurveFormat::kWide;
   return CurveFormat::kLong;

@@ -1,6 +1,7 @@
 #include "catalogue/dyno_file.h"
 
-#include <charconv>
+#include "common/text.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -123,12 +124,9 @@ DynoFile ReadDynoFile(const std::string& path, const DynoFileOptions& o) {
     auto number = [&](int j, const char* what) {
       if (j >= static_cast<int>(c.size())) throw fail(n, j + 1, std::string("missing ") + what);
       const std::string& cell = c[static_cast<std::size_t>(j)];
-      double v = 0.0;
-      const auto res = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-      if (res.ec != std::errc() || res.ptr != cell.data() + cell.size() || !std::isfinite(v)) {
-        throw fail(n, j + 1, std::string("column '") + header[static_cast<std::size_t>(j)] + "': '" + cell + "' is not a finite number");
-      }
-      return v;
+      const auto v = ParseDouble(cell);
+      if (!v) throw fail(n, j + 1, std::string("column '") + header[static_cast<std::size_t>(j)] + "': '" + cell + "' is not a finite number");
+      return *v;
     };
     double t = 0.0;
     if (it >= static_cast<int>(c.size())) throw fail(n, it + 1, "missing time");

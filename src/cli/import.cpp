@@ -59,7 +59,6 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
   catalogue::Database db = OpenCatalogueForWriting(o.db.empty() ? DefaultCatalogue() : o.db);
   report::JsonWriter j(out);
   if (o.json) j.BeginObject().Key("files").BeginArray();
-  int status = kExitOk;
   for (const std::string& path : o.files) {
     // Parse and import each file on its own: a bad file changes nothing and
     // the message names it; files before it stay imported.
@@ -104,7 +103,7 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
     j.EndArray().EndObject();
     out << '\n';
   }
-  return status;
+  return kExitOk;
 }
 
 Command SetupImportDyno(CLI::App& import, ImportDynoOptions* o) {

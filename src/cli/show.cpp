@@ -126,17 +126,17 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
       j.Key("rebound");
       JsonBranch(j, s.rebound, 1.0);
       if (s.complete()) {
-        const damper::CurveFigures f = damper::ComputeFigures(s.ToCurve());
+        const damper::Curve curve = s.ToCurve();
+        const damper::CurveFigures f = damper::ComputeFigures(curve);
         j.Key("figures").BeginObject();
         j.Key("compression");
         JsonFigures(j, f.compression);
         j.Key("rebound");
         JsonFigures(j, f.rebound);
-        j.Key("critical_damping_ratio_at_0.1mps").Value(Zeta(s.ToCurve(), o));
+        j.Key("critical_damping_ratio_at_0.1mps").Value(Zeta(curve, o));
         j.Key("at_speeds").BeginArray();
         for (double v : o.speeds_mps) {
-          const damper::Curve c = s.ToCurve();
-          const auto fc = c.At(-v), fr = c.At(v);
+          const auto fc = curve.At(-v), fr = curve.At(v);
           j.BeginObject().Key("speed_mps").Value(v).Key("compression_force_N").Value(fc.force_N);
           j.Key("rebound_force_N").Value(fr.force_N).Key("compression_damping_Nspm").Value(fc.force_N / -v);
           j.Key("rebound_damping_Nspm").Value(fr.force_N / v).Key("extrapolated").Value(fc.extrapolated || fr.extrapolated).EndObject();
@@ -188,11 +188,12 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     std::vector<std::string> row{s.label, Adjusters(s), std::to_string(s.compression.speed_mps.size()) + "/" +
                                                             std::to_string(s.rebound.speed_mps.size())};
     if (s.complete()) {
-      const damper::CurveFigures f = damper::ComputeFigures(s.ToCurve());
+      const damper::Curve curve = s.ToCurve();
+      const damper::CurveFigures f = damper::ComputeFigures(curve);
       row.insert(row.end(), {ToText(f.compression.low_speed_damping_Nspm, 5), ToText(f.compression.high_speed_damping_Nspm, 4),
                              ToText(f.compression.knee_speed_mps, 3), ToText(f.rebound.low_speed_damping_Nspm, 5),
                              ToText(f.rebound.high_speed_damping_Nspm, 4), ToText(f.rebound.knee_speed_mps, 3),
-                             ToText(f.rebound_to_compression[1], 3), ToText(Zeta(s.ToCurve(), o), 3)});
+                             ToText(f.rebound_to_compression[1], 3), ToText(Zeta(curve, o), 3)});
     } else {
       row.insert(row.end(), {"incomplete", "", "", "", "", "", "", ""});
     }

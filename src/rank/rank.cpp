@@ -101,20 +101,22 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
   if (dampers.empty()) throw std::invalid_argument("the catalogue is empty: nothing to rank (import curves first)");
   RankResult result;
   for (const Scenario& s : scenarios) result.scenario_names.push_back(s.name);
-  std::vector<damper::Curve> curves;  // parallel to result.candidates, for the time-domain check
+  struct Entry {
+    Candidate candidate;
+    damper::Curve curve;  // for the time-domain check and the verification
+  };
+  std::vector<Entry> entries;
   int done = 0;
   for (const auto& d : dampers) {
     const std::string name = d.info.make + " " + d.info.model + (d.info.valving.empty() ? "" : " " + d.info.valving);
-    const auto settings = catalogue::LoadSettings(db, d.id);
-    const auto measured = catalogue::MeasuredSettings(settings);
+    const auto measured = catalogue::MeasuredSettings(db, d.id);
     bool optimized = false;
     if (d.info.adjustable && measured.size() >= 2) {
       try {
         const damper::AdjustableDamper adj(measured);
         const PositionResult p = OptimizeAdjusters(adj, evaluator, options.optimizer);
         result.evaluations += p.evaluations;
-        result.candidates.push_back({0, d.id, name, PositionText(p.position), true, p.score, std::nullopt, std::nullopt});
-        curves.push_back(adj.At(p.position));
+        entries.push_back({{0, d.id, name, PositionText(p.position), true, p.score, std::nullopt, std::nullopt}, adj.At(p.position)});
         optimized = true;
       } catch (const std::invalid_argument&) {
         // The settings do not form sweeps (e.g. dyno runs at scattered
@@ -123,55 +125,44 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
     }
     if (!optimized) {
       for (const auto& m : measured) {
-        result.candidates.push_back({0, d.id, name, m.label, false, evaluator.Evaluate(m.curve), std::nullopt, std::nullopt});
-        curves.push_back(m.curve);
+        entries.push_back({{0, d.id, name, m.label, false, evaluator.Evaluate(m.curve), std::nullopt, std::nullopt}, m.curve});
         ++result.evaluations;
       }
     }
     if (progress) progress(++done, static_cast<int>(dampers.size()));
   }
-  if (result.candidates.empty()) throw std::invalid_argument("the catalogue has no complete curve to rank");
-  std::vector<std::size_t> order(result.candidates.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const Score& x = result.candidates[a].score;
-    const Score& y = result.candidates[b].score;
+  if (entries.empty()) throw std::invalid_argument("the catalogue has no complete curve to rank");
+  std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    const Score& x = a.candidate.score;
+    const Score& y = b.candidate.score;
     if (x.feasible != y.feasible) return x.feasible;
     return x.feasible ? x.cost < y.cost : x.penalized < y.penalized;
   });
-  std::vector<Candidate> sorted;
-  std::vector<damper::Curve> sorted_curves;
-  for (std::size_t i : order) sorted.push_back(result.candidates[i]), sorted_curves.push_back(curves[i]);
   // The time domain decides the working space of the leaders: a candidate
   // that leaves the travel there is infeasible whatever the screening said.
-  for (std::size_t i = 0; i < sorted.size() && static_cast<int>(i) < options.top; ++i) {
-    sorted[i].time_domain = CheckInTimeDomain(vehicle, sorted_curves[i], scenarios, options);
-    if (!sorted[i].time_domain->within_travel && sorted[i].score.feasible) {
-      sorted[i].score.feasible = false;
-      sorted[i].score.violated = "working space beyond the travel in the time domain";
+  for (std::size_t i = 0; i < entries.size() && static_cast<int>(i) < options.top; ++i) {
+    Candidate& c = entries[i].candidate;
+    c.time_domain = CheckInTimeDomain(vehicle, entries[i].curve, scenarios, options);
+    if (!c.time_domain->within_travel && c.score.feasible) {
+      c.score.feasible = false;
+      c.score.violated = "working space beyond the travel in the time domain";
     }
   }
-  std::vector<std::size_t> idx(sorted.size());
-  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-  std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return sorted[a].score.feasible && !sorted[b].score.feasible; });
-  {
-    std::vector<Candidate> c2;
-    std::vector<damper::Curve> k2;
-    for (std::size_t i : idx) c2.push_back(sorted[i]), k2.push_back(sorted_curves[i]);
-    sorted = std::move(c2);
-    sorted_curves = std::move(k2);
-  }
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const Entry& a, const Entry& b) { return a.candidate.score.feasible && !b.candidate.score.feasible; });
   if (options.verify) {
     // The test vehicle: the car with its installed suspension, controller
     // designed once on the nominal plant (paper, section 5).
     const auto design = control::DesignImpedanceController(vehicle.car, control::ImpedanceReference::Scaled(vehicle.car, 1.0, 1.0));
     if (!design.synthesis.IsSolutionUsable()) throw std::runtime_error("impedance controller design failed: " + design.synthesis.message);
-    for (std::size_t i = 0; i < sorted.size() && static_cast<int>(i) < options.top; ++i) {
-      sorted[i].verification = Verify(vehicle, sorted_curves[i], design.synthesis.controller, options);
+    for (std::size_t i = 0; i < entries.size() && static_cast<int>(i) < options.top; ++i) {
+      entries[i].candidate.verification = Verify(vehicle, entries[i].curve, design.synthesis.controller, options);
     }
   }
-  for (std::size_t i = 0; i < sorted.size(); ++i) sorted[i].rank = static_cast<int>(i) + 1;
-  result.candidates = std::move(sorted);
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    entries[i].candidate.rank = static_cast<int>(i) + 1;
+    result.candidates.push_back(std::move(entries[i].candidate));
+  }
   return result;
 }
 
