@@ -21,6 +21,7 @@ find_package(OpenSSL REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(NLopt REQUIRED)
+find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 

@@ -52,8 +52,8 @@ target_link_libraries(dampsel_catalogue
   PRIVATE SQLite::SQLite3 OpenSSL::Crypto Ceres::ceres)
 
 # Ranking: the only code that uses NLopt.
-add_library(dampsel_rank rank/rank.cpp rank/screening.cpp)
-target_link_libraries(dampsel_rank PUBLIC dampsel_core dampsel_catalogue PRIVATE NLopt::nlopt)
+add_library(dampsel_rank rank/rank.cpp rank/screening.cpp rank/minimize.cpp rank/ideal.cpp)
+target_link_libraries(dampsel_rank PUBLIC dampsel_core dampsel_catalogue PRIVATE NLopt::nlopt Threads::Threads)
 
 # The command layer is a library so that tests can call Run(options) without argv.
 add_library(dampsel_cli

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -70,6 +71,48 @@ CLI::Option* Finite(CLI::Option* opt) {
         return {};
       },
       "FINITE"));
+}
+
+int ConfigLineOf(const std::string& path, const std::string& key) {
+  std::ifstream in(path);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first != std::string::npos && line.compare(first, key.size(), key) == 0) {
+      const auto rest = line.find_first_not_of(" \t", first + key.size());
+      if (rest != std::string::npos && line[rest] == '=') return n;
+    }
+  }
+  return 0;
+}
+
+void ApplyJobFile(CLI::App* app, const std::string& path, const std::string& table) {
+  std::vector<CLI::ConfigItem> items;
+  try {
+    items = CLI::ConfigTOML().from_file(path);
+  } catch (const CLI::Error& e) {
+    throw std::invalid_argument("job file " + path + ": " + e.what());
+  }
+  for (const CLI::ConfigItem& item : items) {
+    if (item.name == "++" || item.name == "--") continue;  // section markers
+    const std::string where = path + ":" + std::to_string(ConfigLineOf(path, item.name));
+    if (!(item.parents.empty() || (item.parents.size() == 1 && item.parents[0] == table))) {
+      throw std::invalid_argument(where + ": unknown table '" + item.fullname() + "' (expected [" + table + "] or none)");
+    }
+    CLI::Option* opt = nullptr;
+    try {
+      opt = app->get_option("--" + item.name);
+    } catch (const CLI::OptionNotFound&) {
+      throw std::invalid_argument(where + ": unknown key '" + item.name + "' (not an option of " + app->get_name() + ")");
+    }
+    if (opt->count() > 0) continue;  // the command line wins
+    try {
+      for (const std::string& v : item.inputs) opt->add_result(v);
+      opt->run_callback();
+    } catch (const CLI::Error& e) {
+      throw std::invalid_argument(where + ": " + item.name + ": " + e.what());
+    }
+  }
 }
 
 }  // namespace dampsel::cli

@@ -36,4 +36,13 @@ std::map<std::string, double> ParseAssignments(const std::string& text, const st
 /// Adds the validator that rejects NaN and ±inf for a floating-point option.
 CLI::Option* Finite(CLI::Option* opt);
 
+/// Line number of the first line of a TOML file that assigns `key`, 0 if none (for messages).
+int ConfigLineOf(const std::string& path, const std::string& key);
+
+/// A job file (TOML): each key names one of the command's options (without
+/// the dashes), at the top level or in the table [`table`]. Values apply
+/// only to options not given on the command line, which win. Throws
+/// std::invalid_argument with file:line for an unknown key or a bad value.
+void ApplyJobFile(CLI::App* app, const std::string& path, const std::string& table);
+
 }  // namespace dampsel::cli

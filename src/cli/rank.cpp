@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <optional>
 #include <sstream>
 #include <iostream>
@@ -29,9 +30,9 @@ std::string Inputs(const RankCliOptions& o, const sim::RideVehicle& v, const std
   j.Key("scenarios").BeginArray();
   for (const auto& x : scenarios) j.Value(x.name + " weight " + ToText(x.weight));
   j.EndArray();
-  j.Key("weights").Value(o.weights).Key("top").Value(o.top).Key("liftoff_max").Value(o.liftoff_max);
+  j.Key("weights").Value(o.weights).Key("top").Value(o.top).Key("pareto").Value(o.pareto).Key("liftoff_max").Value(o.liftoff_max);
   j.Key("verify").Value(o.verify).Key("force_limit_N").Value(o.force_limit_N).Key("power_limit_W").Value(o.power_limit_W);
-  j.Key("actuator_bandwidth_hz").Value(o.bandwidth_hz).Key("catalogue").Value(o.db.empty() ? DefaultCatalogue() : o.db);
+  j.Key("job").Value(o.job).Key("actuator_bandwidth_hz").Value(o.bandwidth_hz).Key("catalogue").Value(o.db.empty() ? DefaultCatalogue() : o.db);
   j.EndObject();
   return s.str();
 }
@@ -43,8 +44,13 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
   AddVehicleOptions(app, &o->vehicle);
   app->add_option("--db", o->db, "Catalogue (default: the shipped one)");
   app->add_option("--weights", o->weights, "comfort=W,road=W (>= 0, not both 0)")->capture_default_str();
-  app->add_option("--scenarios", o->scenarios, "Random-road scenarios iso8608:CLASS@SPEED[*WEIGHT],…")->capture_default_str();
+  app->add_option("--job", o->job, "Job file (TOML): any of these options as key = value, e.g. weights = \"comfort=2,road=1\"; flags win");
+  app->add_option("--scenarios", o->scenarios,
+                  "iso8608:CLASS@SPEED[*WEIGHT] and bump:HEIGHT_M@SPEED[*WEIGHT], comma-separated, or a file of one per line")
+      ->capture_default_str();
   app->add_option("--top", o->top, "Candidates checked in the time domain")->capture_default_str();
+  app->add_option("--pareto", o->pareto, "Comfort/road front over N weights (0: none)")->capture_default_str();
+  app->add_option("--threads", o->threads, "Worker threads (0: one per core)")->capture_default_str();
   Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
   Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"))->capture_default_str();
   Finite(app->add_option("--liftoff-max", o->liftoff_max, "Largest Gaussian lift-off probability Φ(−1/DLC)"))->capture_default_str();
@@ -54,7 +60,10 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
   Finite(app->add_option("--actuator-bandwidth", o->bandwidth_hz, "Actuator first-order bandwidth [Hz] (0: ideal)"))->capture_default_str();
   auto* json = app->add_flag("--json", o->json, "JSON output");
   app->add_flag("--csv", o->csv, "CSV output")->excludes(json);
-  return {app, [o](std::ostream& out) { return RunRank(*o, out); }};
+  return {app, [o, app](std::ostream& out) {
+            if (!o->job.empty()) ApplyJobFile(app, o->job, "rank");
+            return RunRank(*o, out);
+          }};
 }
 
 int RunRank(const RankCliOptions& o, std::ostream& out) {
@@ -72,6 +81,8 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   ro.weights.road_holding = w.count("road") ? w.at("road") : 0.0;
   ro.constraints.liftoff_probability_max = o.liftoff_max;
   ro.top = o.top;
+  ro.pareto_points = o.pareto;
+  ro.threads = o.threads;
   ro.verify = o.verify;
   ro.actuator = {o.force_limit_N, o.power_limit_W, o.bandwidth_hz};
   const std::string path = o.db.empty() ? DefaultCatalogue() : o.db;
@@ -83,7 +94,9 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   const auto start = std::chrono::steady_clock::now();
   const rank::RankResult r = rank::RankCatalogue(db, v, scenarios, ro, [&](int done, int total) {
     if (tty && std::chrono::steady_clock::now() - start > std::chrono::seconds(1)) {
-      std::cerr << "\rranking: " << done << "/" << total << " dampers" << (done == total ? "\n" : "") << std::flush;
+      const int width = 30, filled = width * done / total;
+      std::cerr << "\rranking [" << std::string(static_cast<std::size_t>(filled), '#') << std::string(static_cast<std::size_t>(width - filled), ' ')
+                << "] " << done << "/" << total << (done == total ? "\n" : "") << std::flush;
     }
   });
   std::ostringstream results;
@@ -132,7 +145,26 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
       }
       j.EndObject();
     }
-    j.EndArray().EndObject();
+    j.EndArray();
+    if (r.ideal) {
+      const auto& p = r.ideal->parameters;
+      j.Key("ideal").BeginObject();
+      j.Key("compression_damping_Nspm").Value(p.compression_damping_Nspm).Key("rebound_damping_Nspm").Value(p.rebound_damping_Nspm);
+      j.Key("knee_speed_mps").Value(p.knee_speed_mps).Key("high_speed_ratio").Value(p.high_speed_ratio);
+      j.Key("cost").Value(r.ideal->score.cost).Key("comfort_index").Value(r.ideal->score.comfort_index);
+      j.Key("road_index").Value(r.ideal->score.road_index).Key("feasible").Value(r.ideal->score.feasible);
+      j.Key("evaluations").Value(r.ideal->evaluations).Key("termination").Value(r.ideal->termination).EndObject();
+    }
+    if (!r.pareto.empty()) {
+      j.Key("pareto").BeginArray();
+      for (const auto& p : r.pareto) {
+        j.BeginObject().Key("damper_id").Value(static_cast<double>(p.damper.value)).Key("damper").Value(p.damper_name);
+        j.Key("setting").Value(p.setting).Key("optimized").Value(p.optimized).Key("comfort_index").Value(p.comfort_index);
+        j.Key("road_index").Value(p.road_index).Key("comfort_weight").Value(p.comfort_weight).EndObject();
+      }
+      j.EndArray();
+    }
+    j.EndObject();
   }
   // Every run is kept with its inputs, in the user's own catalogue.
   std::optional<int64_t> run_id;
@@ -153,9 +185,9 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   out << "Dampers ranked on";
   for (const auto& s : r.scenario_names) out << " | " << s;
   out << "\ncost: comfort (Wk aw) and road holding (DLC), each relative to the installed " << ToText(v.car.suspension_damping_Nspm)
-      << " N·s/m damper (1 = as delivered); " << r.evaluations << " screening evaluations\n"
-      << "screening: exact stochastic path on each curve's statistical linearization; top " << o.top
-      << " re-checked in the time domain (random roads + 50 mm bump at 10 m/s)\n\n";
+      << " N·s/m damper (1 = as delivered); " << r.evaluations << " screening evaluations on " << r.threads << " threads\n"
+      << "screening: exact stochastic path on each curve's statistical linearization (random roads), simulation (bumps); top " << o.top
+      << " re-checked in the time domain\n\n";
   std::vector<std::vector<std::string>> rows;
   rows.reserve(r.candidates.size());
   for (const auto& c : r.candidates) {
@@ -178,13 +210,29 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   PrintTable(out, {"rank", "damper", "setting", "cost", "aw [m/s²]", "comfort", "DLC", "ws rms [mm]", "feasible", "time domain",
                    "verification (emulated on the test vehicle)"},
              rows);
+  if (r.ideal) {
+    const auto& i = *r.ideal;
+    out << "\nIdeal parametric damper (NLopt BOBYQA, " << i.evaluations << " evaluations, " << i.termination << "): " << i.Describe()
+        << " — cost " << ToText(i.score.cost, 4) << " (comfort " << ToText(i.score.comfort_index, 4) << ", road "
+        << ToText(i.score.road_index, 4) << ")" << (i.score.feasible ? "" : ", infeasible: " + i.score.violated) << '\n';
+  }
+  if (!r.pareto.empty()) {
+    out << "\nPareto front (comfort index against road index, 1 = as delivered; feasible points of a " << o.pareto
+        << "-weight sweep and every measured setting):\n";
+    std::vector<std::vector<std::string>> front;
+    for (const auto& p : r.pareto) {
+      front.push_back({ToText(p.comfort_index, 4), ToText(p.road_index, 4), std::to_string(p.damper.value) + " " + p.damper_name,
+                       p.setting + (p.optimized ? " (opt)" : ""), std::isnan(p.comfort_weight) ? "-" : ToText(p.comfort_weight, 3)});
+    }
+    PrintTable(out, {"comfort", "road", "damper", "setting", "comfort weight"}, front);
+  }
   out << '\n'
       << (run_id ? "Stored as run #" + std::to_string(*run_id) + " in " + path + " (dampsel runs --show " + std::to_string(*run_id) + ")"
                  : std::string("Not stored: the shipped catalogue is read-only; rank with --db your own catalogue (dampsel db init) to keep runs"))
       << '\n';
   if (o.verify) {
     out << "\nVerification: the test vehicle (installed " << ToText(v.car.suspension_damping_Nspm) << " N·s/m, " << ToText(v.car.suspension_stiffness_Npm)
-        << " N/m, nominal H2 controller) emulates each candidate on a 50 mm bump at 10 m/s and ISO 8608 C at 20 m/s; error = worst r.m.s. "
+        << " N/m, nominal H2 controller) emulates each candidate on the same scenarios (10 s of each random road); error = worst r.m.s. "
            "difference of body acceleration and working space against the passive car with the candidate installed; actuator limits "
         << ToText(o.force_limit_N) << " N, " << ToText(o.power_limit_W) << " W, " << ToText(o.bandwidth_hz) << " Hz.\n";
   }

@@ -15,20 +15,6 @@ std::string FlagName(const char* field) {
   return "--" + s;
 }
 
-// Line number of the first line that assigns `key` (for messages).
-int LineOf(const std::string& path, const std::string& key) {
-  std::ifstream in(path);
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    const auto first = line.find_first_not_of(" \t");
-    if (first != std::string::npos && line.compare(first, key.size(), key) == 0) {
-      const auto rest = line.find_first_not_of(" \t", first + key.size());
-      if (rest != std::string::npos && line[rest] == '=') return n;
-    }
-  }
-  return 0;
-}
-
 }  // namespace
 
 void AddVehicleOptions(CLI::App* app, VehicleOptions* options) {
@@ -52,7 +38,7 @@ model::QuarterCar ReadVehicleFile(const std::string& path, model::QuarterCar car
   }
   for (const CLI::ConfigItem& item : items) {
     if (item.name == "++" || item.name == "--") continue;  // section markers
-    const std::string where = path + ":" + std::to_string(LineOf(path, item.name));
+    const std::string where = path + ":" + std::to_string(ConfigLineOf(path, item.name));
     if (!(item.parents.empty() || (item.parents.size() == 1 && item.parents[0] == "vehicle"))) {
       throw std::invalid_argument(where + ": unknown table '" + item.fullname() + "' (expected [vehicle] or none)");
     }

@@ -1,8 +1,13 @@
 #include "rank/rank.h"
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
+#include <iterator>
+#include <mutex>
 #include <stdexcept>
 
+#include "common/parallel.h"
 #include "common/text.h"
 #include "control/impedance.h"
 #include "ride/metrics.h"
@@ -16,22 +21,36 @@ void RankOptions::Validate() const {
   if (top < 0) throw std::invalid_argument("--top must be >= 0");
   if (!(time_domain_duration_s >= 10.0)) throw std::invalid_argument("time-domain duration must be >= 10 s");
   actuator.Validate();
+  if (pareto_points == 1 || pareto_points < 0) throw std::invalid_argument("--pareto: at least 2 weights (or 0 for none)");
 }
 
+namespace {
+
+// Over the random roads (a bump's aw and DLC are of a transient, not of a
+// ride), or over every scenario when there is no random road.
+template <typename Get, typename Combine>
+double OverRandomRoads(const Score& score, Get get, Combine combine, bool mean) {
+  bool any_road = false;
+  for (const auto& x : score.scenarios) any_road |= !x.bump;
+  double acc = 0.0, n = 0.0;
+  for (const auto& x : score.scenarios) {
+    if (any_road && x.bump) continue;
+    acc = combine(acc, get(x));
+    n += 1.0;
+  }
+  return mean ? acc / n : acc;
+}
+
+}  // namespace
+
 double Candidate::mean_aw_mps2() const {
-  double s = 0;
-  for (const auto& x : score.scenarios) s += x.aw_mps2;
-  return s / static_cast<double>(score.scenarios.size());
+  return OverRandomRoads(score, [](const ScenarioScore& x) { return x.aw_mps2; }, std::plus<>(), true);
 }
 double Candidate::mean_dlc() const {
-  double s = 0;
-  for (const auto& x : score.scenarios) s += x.dlc;
-  return s / static_cast<double>(score.scenarios.size());
+  return OverRandomRoads(score, [](const ScenarioScore& x) { return x.dlc; }, std::plus<>(), true);
 }
 double Candidate::max_rel_rms_m() const {
-  double s = 0;
-  for (const auto& x : score.scenarios) s = std::max(s, x.rel_rms_m);
-  return s;
+  return OverRandomRoads(score, [](const ScenarioScore& x) { return x.rel_rms_m; }, [](double a, double b) { return std::max(a, b); }, false);
 }
 
 namespace {
@@ -47,6 +66,12 @@ TimeDomainCheck CheckInTimeDomain(const sim::RideVehicle& v, const damper::Curve
   const sim::DamperForce force = sim::DamperForce::FromCurve(curve);
   TimeDomainCheck c;
   for (const Scenario& s : scenarios) {
+    if (s.kind == Scenario::Kind::kBump) {
+      const ride::RideMetrics b = ride::EvaluateRide(v, sim::SimulateRide(v, force, s.BumpSignal()));
+      c.bump_rel_peak_m = std::max(c.bump_rel_peak_m, b.rel_peak_m);
+      c.bump_aw_mps2 = std::max(c.bump_aw_mps2, b.comfort.aw_mps2);
+      continue;
+    }
     road::SamplingOptions sampling{s.speed_mps, o.time_domain_duration_s, 1e-3};
     const ride::RideMetrics m =
         ride::EvaluateRide(v, sim::SimulateRide(v, force, road::SynthesizeIso8608(s.road, sampling, o.seed)), 5.0);
@@ -55,25 +80,22 @@ TimeDomainCheck CheckInTimeDomain(const sim::RideVehicle& v, const damper::Curve
     c.rel_peak_m = std::max(c.rel_peak_m, m.rel_peak_m);
     c.liftoff_fraction = std::max(c.liftoff_fraction, m.liftoff_fraction);
   }
-  road::SamplingOptions bump{10.0, 3.0, 1e-3};
-  const ride::RideMetrics b = ride::EvaluateRide(v, sim::SimulateRide(v, force, road::Bump(0.05, 1.0, bump)));
-  c.bump_rel_peak_m = b.rel_peak_m;
-  c.bump_aw_mps2 = b.comfort.aw_mps2;
   const double travel = std::min(v.travel_compression_m, v.travel_extension_m);
   c.within_travel = c.rel_peak_m <= travel && c.bump_rel_peak_m <= travel;
   return c;
 }
 
-// Emulation on the 50 mm bump at 10 m/s (3 s) and ISO 8608 C at 20 m/s (10 s).
+// Emulation on the ranking's scenarios: each random road for 10 s (the
+// time-domain check's seed), each bump as screened.
 Verification Verify(const sim::RideVehicle& v, const damper::Curve& curve, const control::StateSpace& controller,
-                    const RankOptions& o) {
+                    const std::vector<Scenario>& scenarios, const RankOptions& o) {
   const sim::DamperForce force = sim::DamperForce::FromCurve(curve);
   sim::EmulationOptions eo;
   eo.actuator = o.actuator;
-  road::Iso8608 c;
-  c.road_class = 'C';
-  const std::vector<road::RoadSignal> roads = {road::Bump(0.05, 1.0, {10.0, 3.0, 1e-3}),
-                                               road::SynthesizeIso8608(c, {20.0, 10.0, 1e-3}, o.seed)};
+  std::vector<road::RoadSignal> roads;
+  for (const Scenario& s : scenarios) {
+    roads.push_back(s.kind == Scenario::Kind::kBump ? s.BumpSignal() : road::SynthesizeIso8608(s.road, {s.speed_mps, 10.0, 1e-3}, o.seed));
+  }
   Verification out;
   double sum2 = 0.0, count = 0.0;
   for (const road::RoadSignal& r : roads) {
@@ -93,6 +115,54 @@ Verification Verify(const sim::RideVehicle& v, const damper::Curve& curve, const
 
 }  // namespace
 
+namespace {
+
+struct DamperTask {
+  catalogue::DamperId id;
+  std::string name;
+  std::vector<damper::MeasuredSetting> measured;
+  std::optional<damper::AdjustableDamper> adjustable;  // settings that form sweeps
+};
+
+struct Entry {
+  Candidate candidate;
+  damper::Curve curve;  // for the time-domain check and the verification
+};
+
+// One damper screened: its optimum if adjustable, else each measured setting.
+std::vector<Entry> ScreenDamper(const DamperTask& d, const ScreeningEvaluator& evaluator, const OptimizerOptions& optimizer,
+                                int* evaluations) {
+  std::vector<Entry> out;
+  if (d.adjustable) {
+    const PositionResult p = OptimizeAdjusters(*d.adjustable, evaluator, optimizer);
+    *evaluations += p.evaluations;
+    out.push_back({{0, d.id, d.name, PositionText(p.position), true, p.score, std::nullopt, std::nullopt}, d.adjustable->At(p.position)});
+    return out;
+  }
+  for (const auto& m : d.measured) {
+    out.push_back({{0, d.id, d.name, m.label, false, evaluator.Evaluate(m.curve), std::nullopt, std::nullopt}, m.curve});
+    ++*evaluations;
+  }
+  return out;
+}
+
+// The feasible points that no other feasible point beats on both indices.
+std::vector<ParetoPoint> ParetoFront(std::vector<ParetoPoint> points) {
+  std::sort(points.begin(), points.end(), [](const ParetoPoint& a, const ParetoPoint& b) {
+    return a.comfort_index != b.comfort_index ? a.comfort_index < b.comfort_index : a.road_index < b.road_index;
+  });
+  std::vector<ParetoPoint> front;
+  for (const ParetoPoint& p : points) {
+    if (front.empty() || p.road_index < front.back().road_index) {
+      if (!front.empty() && front.back().damper.value == p.damper.value && front.back().setting == p.setting) continue;
+      front.push_back(p);
+    }
+  }
+  return front;
+}
+
+}  // namespace
+
 RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicle, const std::vector<Scenario>& scenarios,
                          const RankOptions& options, const std::function<void(int, int)>& progress) {
   options.Validate();
@@ -100,38 +170,70 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
   const auto dampers = catalogue::ListDampers(db);
   if (dampers.empty()) throw std::invalid_argument("the catalogue is empty: nothing to rank (import curves first)");
   RankResult result;
+  result.threads = ResolveThreads(options.threads);
   for (const Scenario& s : scenarios) result.scenario_names.push_back(s.name);
-  struct Entry {
-    Candidate candidate;
-    damper::Curve curve;  // for the time-domain check and the verification
-  };
-  std::vector<Entry> entries;
-  int done = 0;
+  // Everything is read from the database first; the workers only compute.
+  std::vector<DamperTask> tasks;
   for (const auto& d : dampers) {
-    const std::string name = d.info.make + " " + d.info.model + (d.info.valving.empty() ? "" : " " + d.info.valving);
-    const auto measured = catalogue::MeasuredSettings(db, d.id);
-    bool optimized = false;
-    if (d.info.adjustable && measured.size() >= 2) {
+    DamperTask t{d.id, d.info.make + " " + d.info.model + (d.info.valving.empty() ? "" : " " + d.info.valving),
+                 catalogue::MeasuredSettings(db, d.id), std::nullopt};
+    if (d.info.adjustable && t.measured.size() >= 2) {
       try {
-        const damper::AdjustableDamper adj(measured);
-        const PositionResult p = OptimizeAdjusters(adj, evaluator, options.optimizer);
-        result.evaluations += p.evaluations;
-        entries.push_back({{0, d.id, name, PositionText(p.position), true, p.score, std::nullopt, std::nullopt}, adj.At(p.position)});
-        optimized = true;
+        t.adjustable.emplace(t.measured);
       } catch (const std::invalid_argument&) {
         // The settings do not form sweeps (e.g. dyno runs at scattered
-        // adjuster values): rank them one by one below.
+        // adjuster values): they are ranked one by one.
       }
     }
-    if (!optimized) {
-      for (const auto& m : measured) {
-        entries.push_back({{0, d.id, name, m.label, false, evaluator.Evaluate(m.curve), std::nullopt, std::nullopt}, m.curve});
-        ++result.evaluations;
-      }
-    }
-    if (progress) progress(++done, static_cast<int>(dampers.size()));
+    tasks.push_back(std::move(t));
   }
+  // Work items: each damper at the ranking weights, the ideal damper, and
+  // each adjustable damper at each swept weight.
+  std::vector<ScreeningEvaluator> sweep;
+  for (int k = 0; k < options.pareto_points; ++k) {
+    const double wc = static_cast<double>(k) / (options.pareto_points - 1);
+    sweep.push_back(evaluator.WithWeights({wc, 1.0 - wc}));
+  }
+  std::vector<std::size_t> adjustable;
+  for (std::size_t i = 0; i < tasks.size(); ++i)
+    if (tasks[i].adjustable) adjustable.push_back(i);
+  const std::size_t n_rank = tasks.size(), n_ideal = options.ideal ? 1 : 0, n_sweep = sweep.size() * adjustable.size();
+  const std::size_t n_items = n_rank + n_ideal + n_sweep;
+  std::vector<std::vector<Entry>> ranked(n_rank), swept(n_sweep);
+  std::vector<int> evaluations(n_items, 0);
+  const double installed = vehicle.car.suspension_damping_Nspm / (vehicle.motion_ratio * vehicle.motion_ratio);
+  std::mutex progress_mutex;
+  int done = 0;
+  ParallelFor(n_items, options.threads, [&](std::size_t i) {
+    if (i < n_rank) {
+      ranked[i] = ScreenDamper(tasks[i], evaluator, options.optimizer, &evaluations[i]);
+    } else if (i < n_rank + n_ideal) {
+      result.ideal = OptimizeIdealDamper(evaluator, installed);
+      evaluations[i] = result.ideal->evaluations;
+    } else {
+      const std::size_t j = i - n_rank - n_ideal;
+      swept[j] = ScreenDamper(tasks[adjustable[j % adjustable.size()]], sweep[j / adjustable.size()], options.optimizer, &evaluations[i]);
+    }
+    if (progress) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      progress(++done, static_cast<int>(n_items));
+    }
+  });
+  for (int e : evaluations) result.evaluations += e;
+  std::vector<Entry> entries;
+  for (auto& r : ranked) std::move(r.begin(), r.end(), std::back_inserter(entries));
   if (entries.empty()) throw std::invalid_argument("the catalogue has no complete curve to rank");
+  if (!sweep.empty()) {
+    std::vector<ParetoPoint> points;
+    auto add = [&](const Candidate& c, double weight) {
+      if (c.score.feasible) points.push_back({c.damper, c.damper_name, c.setting, c.optimized, c.score.comfort_index, c.score.road_index, weight});
+    };
+    for (const Entry& e : entries)
+      if (!e.candidate.optimized) add(e.candidate, NAN);
+    for (std::size_t j = 0; j < n_sweep; ++j)
+      for (const Entry& e : swept[j]) add(e.candidate, sweep[j / adjustable.size()].weights().comfort);
+    result.pareto = ParetoFront(std::move(points));
+  }
   std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
     const Score& x = a.candidate.score;
     const Score& y = b.candidate.score;
@@ -140,14 +242,15 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
   });
   // The time domain decides the working space of the leaders: a candidate
   // that leaves the travel there is infeasible whatever the screening said.
-  for (std::size_t i = 0; i < entries.size() && static_cast<int>(i) < options.top; ++i) {
+  const std::size_t top = std::min(entries.size(), static_cast<std::size_t>(options.top));
+  ParallelFor(top, options.threads, [&](std::size_t i) {
     Candidate& c = entries[i].candidate;
     c.time_domain = CheckInTimeDomain(vehicle, entries[i].curve, scenarios, options);
     if (!c.time_domain->within_travel && c.score.feasible) {
       c.score.feasible = false;
       c.score.violated = "working space beyond the travel in the time domain";
     }
-  }
+  });
   std::stable_sort(entries.begin(), entries.end(),
                    [](const Entry& a, const Entry& b) { return a.candidate.score.feasible && !b.candidate.score.feasible; });
   if (options.verify) {
@@ -155,9 +258,9 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
     // designed once on the nominal plant (paper, section 5).
     const auto design = control::DesignImpedanceController(vehicle.car, control::ImpedanceReference::Scaled(vehicle.car, 1.0, 1.0));
     if (!design.synthesis.IsSolutionUsable()) throw std::runtime_error("impedance controller design failed: " + design.synthesis.message);
-    for (std::size_t i = 0; i < entries.size() && static_cast<int>(i) < options.top; ++i) {
-      entries[i].candidate.verification = Verify(vehicle, entries[i].curve, design.synthesis.controller, options);
-    }
+    ParallelFor(top, options.threads, [&](std::size_t i) {
+      entries[i].candidate.verification = Verify(vehicle, entries[i].curve, design.synthesis.controller, scenarios, options);
+    });
   }
   for (std::size_t i = 0; i < entries.size(); ++i) {
     entries[i].candidate.rank = static_cast<int>(i) + 1;

@@ -2,7 +2,10 @@
 // best adjuster position (adjustable dampers whose settings form sweeps) or
 // at each measured setting; candidates are ordered feasible first, then by
 // cost; the top ones are re-evaluated in the time domain on every scenario,
-// including a 50 mm bump at 10 m/s, which decides the working space.
+// which decides the working space. The ideal parametric damper
+// (rank/ideal.h) is optimized alongside as the reference, and on request a
+// sweep of the comfort/road weights gives the Pareto front. Dampers are
+// screened in parallel, one task per damper (and per swept weight).
 #pragma once
 
 #include <functional>
@@ -10,6 +13,7 @@
 #include <vector>
 
 #include "catalogue/catalogue.h"
+#include "rank/ideal.h"
 #include "rank/screening.h"
 #include "sim/emulation.h"
 
@@ -26,6 +30,9 @@ struct RankOptions {
   /// installed Bs, Ks and the paper's nominal H2 controller).
   bool verify = false;
   sim::ActuatorLimits actuator;
+  bool ideal = true;      // optimize the ideal parametric damper as the reference
+  int pareto_points = 0;  // weights in the comfort/road sweep (0: no Pareto view; else >= 2)
+  int threads = 0;        // 0: one per hardware thread
   void Validate() const;
 };
 
@@ -52,19 +59,35 @@ struct Candidate {
   Score score;
   std::optional<TimeDomainCheck> time_domain;
   std::optional<Verification> verification;
+  // Over the random-road scenarios (all scenarios if there is none).
   double mean_aw_mps2() const;
   double mean_dlc() const;
   double max_rel_rms_m() const;
 };
 
+/// A point of the comfort/road front: a catalogue damper at a setting (its
+/// optimum for `comfort_weight`, road weight 1 − comfort_weight, when it is
+/// adjustable), not dominated by any other feasible point.
+struct ParetoPoint {
+  catalogue::DamperId damper;
+  std::string damper_name, setting;
+  bool optimized = false;
+  double comfort_index = 0.0, road_index = 0.0;
+  double comfort_weight = 0.0;  // of the sweep that found it (NaN: a measured setting, weight-free)
+};
+
 struct RankResult {
   std::vector<Candidate> candidates;
-  int evaluations = 0;
+  int evaluations = 0;  // screening evaluations, the ideal damper's and the sweep's included
   std::vector<std::string> scenario_names;
+  std::optional<IdealDamperResult> ideal;
+  std::vector<ParetoPoint> pareto;  // ascending comfort index
+  int threads = 1;
 };
 
 /// Throws std::invalid_argument for an empty catalogue or bad options.
-/// progress(done, total) is called after each damper.
+/// progress(done, total) is called after each task, from the worker that
+/// finished it (never two at once).
 RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicle, const std::vector<Scenario>& scenarios,
                          const RankOptions& options, const std::function<void(int, int)>& progress = {});
 

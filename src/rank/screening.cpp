@@ -1,51 +1,84 @@
 #include "rank/screening.h"
 
-#include <nlopt.hpp>
-
 #include <algorithm>
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "common/text.h"
+#include "ride/metrics.h"
 
 namespace dampsel::rank {
 
-std::vector<Scenario> DefaultRandomRoadScenarios() {
-  std::vector<Scenario> s;
-  for (auto [cls, speed] : {std::pair{'B', 30.0}, {'C', 20.0}, {'D', 10.0}}) {
-    Scenario x;
-    x.name = std::string("ISO 8608 ") + cls + " at " + ToText(speed) + " m/s";
-    x.road.road_class = cls;
-    x.speed_mps = speed;
-    s.push_back(x);
+namespace {
+
+std::string RandomRoadName(char cls, double speed_mps) { return std::string("ISO 8608 ") + cls + " at " + ToText(speed_mps) + " m/s"; }
+std::string BumpName(double height_m, double speed_mps) {
+  return ToText(1e3 * height_m) + " mm bump at " + ToText(speed_mps) + " m/s";
+}
+
+// One item "iso8608:C@20*2" or "bump:0.05@10"; `where` prefixes errors.
+Scenario ParseScenario(const std::string& item, const std::string& where) {
+  const auto colon = item.find(':'), at = item.find('@'), star = item.find('*');
+  const std::string expected = " (expected iso8608:CLASS@SPEED[*WEIGHT] or bump:HEIGHT_M@SPEED[*WEIGHT])";
+  if (colon == std::string::npos || at == std::string::npos || at < colon) {
+    throw std::invalid_argument(where + "unknown scenario '" + item + "'" + expected);
   }
+  const std::string kind = item.substr(0, colon), arg = item.substr(colon + 1, at - colon - 1);
+  Scenario s;
+  if (kind == "iso8608" && arg.size() == 1) {
+    s.road.road_class = arg[0];
+    try {
+      s.road.Validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(where + "'" + item + "': " + e.what());
+    }
+  } else if (kind == "bump") {
+    const auto h = ParseDouble(arg);
+    if (!h || !(*h > 0.0 && *h <= 0.5)) throw std::invalid_argument(where + "'" + item + "': the bump height must be in (0, 0.5] m");
+    s.kind = Scenario::Kind::kBump;
+    s.bump_height_m = *h;
+  } else {
+    throw std::invalid_argument(where + "unknown scenario '" + item + "'" + expected);
+  }
+  const auto speed = ParseDouble(item.substr(at + 1, star == std::string::npos ? std::string::npos : star - at - 1));
+  const auto weight = star == std::string::npos ? std::optional<double>(1.0) : ParseDouble(item.substr(star + 1));
+  if (!speed || !(*speed > 0.0)) throw std::invalid_argument(where + "'" + item + "': the speed must be a number > 0 (m/s)");
+  if (!weight || !(*weight >= 0.0)) throw std::invalid_argument(where + "'" + item + "': the weight must be a number >= 0");
+  s.speed_mps = *speed;
+  s.weight = *weight;
+  s.name = s.kind == Scenario::Kind::kBump ? BumpName(s.bump_height_m, s.speed_mps) : RandomRoadName(s.road.road_class, s.speed_mps);
   return s;
 }
 
+std::string Trim(const std::string& x) {
+  const auto b = x.find_first_not_of(" \t\r"), e = x.find_last_not_of(" \t\r");
+  return b == std::string::npos ? std::string() : x.substr(b, e - b + 1);
+}
+
+}  // namespace
+
+road::RoadSignal Scenario::BumpSignal() const { return road::Bump(bump_height_m, bump_length_m, {speed_mps, 3.0, 1e-3}); }
+
+std::vector<Scenario> DefaultScenarios() { return ParseScenarios("iso8608:B@30,iso8608:C@20,iso8608:D@10,bump:0.05@10"); }
+
 std::vector<Scenario> ParseScenarios(const std::string& text) {
   std::vector<Scenario> out;
+  if (std::ifstream in(text); in && text.find(':') == std::string::npos) {
+    // A scenario file: one item per line.
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n) {
+      line = Trim(line.substr(0, line.find('#')));
+      if (!line.empty()) out.push_back(ParseScenario(line, text + ":" + std::to_string(n) + ": "));
+    }
+    if (out.empty()) throw std::invalid_argument(text + ": no scenario in the file");
+    return out;
+  }
   std::stringstream ss(text);
   std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto at = item.find('@'), star = item.find('*');
-    const std::string road = item.substr(0, at);
-    if (at == std::string::npos || road.rfind("iso8608:", 0) != 0 || road.size() != 9) {
-      throw std::invalid_argument("--scenarios: unknown scenario '" + item + "' (expected iso8608:CLASS@SPEED[*WEIGHT])");
-    }
-    Scenario s;
-    s.road.road_class = road[8];
-    s.road.Validate();
-    const auto speed = ParseDouble(item.substr(at + 1, star == std::string::npos ? std::string::npos : star - at - 1));
-    const auto weight = star == std::string::npos ? std::optional<double>(1.0) : ParseDouble(item.substr(star + 1));
-    if (!speed || !(*speed > 0.0)) throw std::invalid_argument("--scenarios: '" + item + "': the speed must be a number > 0 (m/s)");
-    if (!weight || !(*weight >= 0.0)) throw std::invalid_argument("--scenarios: '" + item + "': the weight must be a number >= 0");
-    s.speed_mps = *speed;
-    s.weight = *weight;
-    s.name = std::string("ISO 8608 ") + s.road.road_class + " at " + ToText(s.speed_mps) + " m/s";
-    out.push_back(s);
-  }
+  while (std::getline(ss, item, ',')) out.push_back(ParseScenario(Trim(item), "--scenarios: "));
   if (out.empty()) throw std::invalid_argument("--scenarios: no scenario given");
   return out;
 }
@@ -63,11 +96,6 @@ void Constraints::Validate() const {
   }
 }
 
-void OptimizerOptions::Validate() const {
-  if (max_evaluations_per_start < 4) throw std::invalid_argument("optimizer: at least 4 evaluations per start");
-  if (!(relative_tolerance > 0.0)) throw std::invalid_argument("optimizer: tolerance must be > 0");
-}
-
 ScreeningEvaluator::ScreeningEvaluator(const sim::RideVehicle& vehicle, std::vector<Scenario> scenarios, CostWeights weights,
                                        Constraints constraints)
     : vehicle_(vehicle), scenarios_(std::move(scenarios)), weights_(weights), constraints_(constraints) {
@@ -75,12 +103,29 @@ ScreeningEvaluator::ScreeningEvaluator(const sim::RideVehicle& vehicle, std::vec
   weights_.Validate();
   constraints_.Validate();
   if (scenarios_.empty()) throw std::invalid_argument("no scenarios to rank on");
+  double weight_sum = 0.0;
+  for (const Scenario& s : scenarios_) weight_sum += s.weight;
+  if (!(weight_sum > 0.0)) throw std::invalid_argument("the scenario weights are all zero: nothing to rank by");
   const double installed = vehicle_.car.suspension_damping_Nspm / (vehicle_.motion_ratio * vehicle_.motion_ratio);
   for (const Scenario& s : scenarios_) {
     if (!(s.weight >= 0.0) || !std::isfinite(s.weight)) throw std::invalid_argument("scenario '" + s.name + "': weight must be >= 0");
-    paths_.emplace_back(vehicle_, s.road, s.speed_mps);
-    reference_.push_back(paths_.back().Evaluate(installed));
+    if (s.kind == Scenario::Kind::kBump) {
+      paths_.emplace_back();
+      bumps_.push_back(s.BumpSignal());
+      reference_.push_back(ride::EvaluateRide(vehicle_, sim::SimulateRide(vehicle_, sim::DamperForce::Linear(installed), bumps_.back())));
+    } else {
+      paths_.emplace_back(std::in_place, vehicle_, s.road, s.speed_mps);
+      bumps_.emplace_back();
+      reference_.push_back(paths_.back()->Evaluate(installed));
+    }
   }
+}
+
+ScreeningEvaluator ScreeningEvaluator::WithWeights(CostWeights weights) const {
+  weights.Validate();
+  ScreeningEvaluator e = *this;
+  e.weights_ = weights;
+  return e;
 }
 
 Score ScreeningEvaluator::Evaluate(const damper::Curve& curve) const {
@@ -90,99 +135,72 @@ Score ScreeningEvaluator::Evaluate(const damper::Curve& curve) const {
 Score ScreeningEvaluator::Evaluate(const sim::DamperForce& damper) const {
   Score out;
   double total_weight = 0.0, penalty = 0.0;
-  const double wsum = weights_.comfort + weights_.road_holding;
+  const double travel = std::min(vehicle_.travel_compression_m, vehicle_.travel_extension_m);
   for (std::size_t i = 0; i < scenarios_.size(); ++i) {
-    const ride::LinearizationSummary lin = ride::Linearize(paths_[i], damper);
-    const ride::RideMetrics m = paths_[i].Evaluate(lin.damper_rate_Nspm);
+    std::vector<std::pair<double, const char*>> g;  // constraints as relative excesses
+    ride::RideMetrics m;
+    if (paths_[i]) {
+      const ride::LinearizationSummary lin = ride::Linearize(*paths_[i], damper);
+      m = paths_[i]->Evaluate(lin.damper_rate_Nspm);
+      out.scenarios.push_back({m.comfort.aw_mps2, m.dlc, m.rel_rms_m, m.liftoff_probability, lin.damper_rate_Nspm, lin.converged,
+                               3.0 * m.rel_rms_m, false});
+      g.emplace_back(3.0 * m.rel_rms_m / travel - 1.0, "working space 3σ beyond the travel");
+      g.emplace_back(std::log10(std::max(m.liftoff_probability, 1e-300) / constraints_.liftoff_probability_max),
+                     "lift-off probability above its limit");
+    } else {
+      m = ride::EvaluateRide(vehicle_, sim::SimulateRide(vehicle_, damper, bumps_[i]));
+      out.scenarios.push_back({m.comfort.aw_mps2, m.dlc, m.rel_rms_m, m.liftoff_probability, NAN, true, m.rel_peak_m, true});
+      g.emplace_back(m.rel_peak_m / travel - 1.0, "peak working space beyond the travel");
+    }
     const ride::RideMetrics& ref = reference_[i];
     const double w = scenarios_[i].weight;
-    out.cost += w * (weights_.comfort * m.comfort.aw_mps2 / ref.comfort.aw_mps2 + weights_.road_holding * m.dlc / ref.dlc) / wsum;
+    out.comfort_index += w * m.comfort.aw_mps2 / ref.comfort.aw_mps2;
+    out.road_index += w * m.dlc / ref.dlc;
     total_weight += w;
-    out.scenarios.push_back({m.comfort.aw_mps2, m.dlc, m.rel_rms_m, m.liftoff_probability, lin.damper_rate_Nspm, lin.converged});
-    // Constraints as relative excesses.
-    const double travel = std::min(vehicle_.travel_compression_m, vehicle_.travel_extension_m);
-    const double g_travel = 3.0 * m.rel_rms_m / travel - 1.0;
-    const double g_lift = std::log10(std::max(m.liftoff_probability, 1e-300) / constraints_.liftoff_probability_max);
-    for (const auto& [g, what] : {std::pair{g_travel, "working space 3σ beyond the travel"}, {g_lift, "lift-off probability above its limit"}}) {
-      if (g > 0.0) {
-        penalty += 10.0 * g * g + g;
-        if (g > out.worst_violation) {
-          out.worst_violation = g;
+    for (const auto& [excess, what] : g) {
+      if (excess > 0.0) {
+        penalty += 10.0 * excess * excess + excess;
+        if (excess > out.worst_violation) {
+          out.worst_violation = excess;
           out.violated = std::string(what) + " (" + scenarios_[i].name + ")";
         }
         out.feasible = false;
       }
     }
   }
-  out.cost /= total_weight;
+  out.comfort_index /= total_weight;
+  out.road_index /= total_weight;
+  out.cost = (weights_.comfort * out.comfort_index + weights_.road_holding * out.road_index) / (weights_.comfort + weights_.road_holding);
   out.penalized = out.cost + penalty;
   return out;
 }
 
 PositionResult OptimizeAdjusters(const damper::AdjustableDamper& damper, const ScreeningEvaluator& evaluator,
                                  const OptimizerOptions& options) {
-  options.Validate();
   const auto& ranges = damper.ranges();
-  const unsigned n = static_cast<unsigned>(ranges.size());
-  std::vector<double> lb, ub;
-  lb.reserve(n);
-  ub.reserve(n);
-  for (const auto& r : ranges) lb.push_back(r.min), ub.push_back(r.max);
-  struct Context {
-    const damper::AdjustableDamper* damper;
-    const ScreeningEvaluator* evaluator;
-    const std::vector<damper::AdjusterRange>* ranges;
-    int evaluations;
-  } ctx{&damper, &evaluator, &ranges, 0};
+  std::vector<double> lower, upper;
+  for (const auto& r : ranges) lower.push_back(r.min), upper.push_back(r.max);
   auto position_of = [&](const std::vector<double>& x) {
     damper::AdjusterPosition p;
-    for (unsigned i = 0; i < n; ++i) p[ranges[i].name] = std::clamp(x[i], lb[i], ub[i]);
+    for (std::size_t i = 0; i < ranges.size(); ++i) p[ranges[i].name] = x[i];
     return p;
   };
-  auto objective = [](unsigned dim, const double* x, double* grad, void* data) -> double {
-    (void)grad;  // derivative-free
-    auto* c = static_cast<Context*>(data);
-    damper::AdjusterPosition p;
-    for (unsigned i = 0; i < dim; ++i) p[(*c->ranges)[i].name] = std::clamp(x[i], (*c->ranges)[i].min, (*c->ranges)[i].max);
-    ++c->evaluations;
-    return c->evaluator->Evaluate(c->damper->At(p)).penalized;
-  };
-  PositionResult best;
-  best.score.penalized = INFINITY;
-  for (const damper::MeasuredSetting& start : damper.settings()) {
-    std::vector<double> x(n);
-    for (unsigned i = 0; i < n; ++i) x[i] = start.position.at(ranges[i].name);
-    nlopt::opt opt(nlopt::LN_BOBYQA, n);
-    opt.set_lower_bounds(lb);
-    opt.set_upper_bounds(ub);
-    opt.set_min_objective(objective, &ctx);
-    opt.set_xtol_rel(options.relative_tolerance);
-    opt.set_maxeval(options.max_evaluations_per_start);
-    std::vector<double> step;
-    for (unsigned i = 0; i < n; ++i) step.push_back(0.1 * (ub[i] - lb[i]));
-    opt.set_initial_step(step);
-    double f = INFINITY;
-    std::string termination;
-    try {
-      const nlopt::result r = opt.optimize(x, f);
-      termination = r == nlopt::MAXEVAL_REACHED ? "max_evaluations" : r == nlopt::XTOL_REACHED ? "x_tolerance"
-                    : r == nlopt::FTOL_REACHED ? "f_tolerance" : "success";
-    } catch (const nlopt::roundoff_limited&) {
-      termination = "roundoff_limited";  // the best point found so far is still in x
-      f = objective(n, x.data(), nullptr, &ctx);
-    } catch (const std::runtime_error& e) {
-      termination = std::string("failure: ") + e.what();
-      continue;
-    }
-    ++best.starts;
-    if (f < best.score.penalized) {
-      best.position = position_of(x);
-      best.score = evaluator.Evaluate(damper.At(best.position));
-      best.termination = termination;
-    }
+  std::vector<std::vector<double>> starts;
+  for (const damper::MeasuredSetting& s : damper.settings()) {
+    std::vector<double> x;
+    for (const auto& r : ranges) x.push_back(s.position.at(r.name));
+    starts.push_back(x);
   }
-  best.evaluations = ctx.evaluations;
-  if (best.starts == 0) throw std::runtime_error("adjuster optimization: every NLopt start failed");
+  const MinimizeSummary m = MinimizeMultistart(
+      [&](const std::vector<double>& x) { return evaluator.Evaluate(damper.At(position_of(x))).penalized; }, lower, upper, starts,
+      options);
+  if (m.starts == 0) throw std::runtime_error("adjuster optimization: every NLopt start failed (" + m.termination + ")");
+  PositionResult best;
+  best.position = position_of(m.x);
+  best.score = evaluator.Evaluate(damper.At(best.position));
+  best.evaluations = m.evaluations + 1;
+  best.starts = m.starts;
+  best.termination = m.termination;
   return best;
 }
 

@@ -1,15 +1,19 @@
 // The first stage of ranking (issue: dampsel rank): every damper is scored
-// on the random-road scenarios with the exact stochastic path, each
+// on each scenario. Random roads use the exact stochastic path, each
 // nonlinear curve replaced by its statistical linearization for that road
-// and speed (ride/stochastic.h). Costs are normalized by the vehicle's
-// installed linear damper, so 1.0 means "as delivered":
+// and speed (ride/stochastic.h); a bump is deterministic and short, so it is
+// simulated (3 s at 1 kHz, sim/ride_simulation.h), with the real curve.
+// Costs are normalized by the vehicle's installed linear damper, so 1.0
+// means "as delivered":
 //
-//   J = Σᵢ wᵢ·(w_c·aw_i/aw_ref,i + w_r·DLC_i/DLC_ref,i) / (Σᵢ wᵢ·(w_c + w_r))
+//   comfort index C = Σᵢ wᵢ·aw_i/aw_ref,i / Σᵢ wᵢ,   road index R = Σᵢ wᵢ·DLC_i/DLC_ref,i / Σᵢ wᵢ
+//   J = (w_c·C + w_r·R) / (w_c + w_r)
 //
-// Constraints per scenario: working space 3σ within the travel limit, and
-// the Gaussian lift-off probability Φ(−1/DLC) below a limit. For the
-// optimizer they enter as a quadratic penalty; the score reports which one
-// is violated and by how much.
+// Constraints per random road: working space 3σ within the travel limit,
+// and the Gaussian lift-off probability Φ(−1/DLC) below a limit; on a bump,
+// the peak working space within the travel. For the optimizer they enter as
+// a quadratic penalty; the score reports which one is violated and by how
+// much.
 //
 // Measured limits of the screening (tests/ride/linearization_catalogue_test):
 // on the real curves aw is within 12 % and DLC within 7 % of the time domain,
@@ -21,21 +25,29 @@
 #include <vector>
 
 #include "damper/adjustable.h"
+#include "rank/minimize.h"
 #include "ride/stochastic.h"
 
 namespace dampsel::rank {
 
 struct Scenario {
+  enum class Kind { kRandomRoad, kBump } kind = Kind::kRandomRoad;
   std::string name;
-  road::Iso8608 road;
+  road::Iso8608 road;                              // kRandomRoad
+  double bump_height_m = 0.05, bump_length_m = 1.0;  // kBump: a cosine bump
   double speed_mps = 20.0;
   double weight = 1.0;
+  /// The bump as a road record: 3 s at 1 kHz, the bump after 0.5 s.
+  road::RoadSignal BumpSignal() const;
 };
 
-/// ISO 8608 B at 30 m/s, C at 20 m/s, D at 10 m/s, equally weighted.
-std::vector<Scenario> DefaultRandomRoadScenarios();
-/// "iso8608:B@30,iso8608:C@20*2" (class @ speed in m/s, optional *weight).
-/// Throws std::invalid_argument naming the scenario that is not understood.
+/// ISO 8608 B at 30 m/s, C at 20 m/s, D at 10 m/s and a 50 mm bump at
+/// 10 m/s, equally weighted.
+std::vector<Scenario> DefaultScenarios();
+/// "iso8608:B@30,iso8608:C@20*2,bump:0.05@10" (ISO class or bump height in
+/// m, @ speed in m/s, optional *weight), or the name of a file holding one
+/// such item per line (`#` comments). Throws std::invalid_argument naming
+/// the item (and file:line) that is not understood.
 std::vector<Scenario> ParseScenarios(const std::string& text);
 
 struct CostWeights {
@@ -49,11 +61,14 @@ struct Constraints {
 };
 
 struct ScenarioScore {
-  double aw_mps2, dlc, rel_rms_m, liftoff_probability, linearized_rate_Nspm;
+  double aw_mps2, dlc, rel_rms_m, liftoff_probability, linearized_rate_Nspm;  // rate: NaN on a bump
   bool linearization_converged;
+  double rel_peak_m;  // 3σ on a random road, the simulated peak on a bump
+  bool bump;
 };
 
 struct Score {
+  double comfort_index = 0.0, road_index = 0.0;  // C and R above (1 = as delivered)
   double cost = 0.0;       // normalized, without penalty
   double penalized = 0.0;  // cost + penalty (what the optimizer minimizes)
   bool feasible = true;
@@ -70,22 +85,22 @@ class ScreeningEvaluator {
                      Constraints constraints = {});
   Score Evaluate(const sim::DamperForce& damper) const;
   Score Evaluate(const damper::Curve& curve) const;  // tabulated for the integrals
+  /// The same scenarios and constraints under other weights.
+  ScreeningEvaluator WithWeights(CostWeights weights) const;
   const std::vector<Scenario>& scenarios() const { return scenarios_; }
+  const CostWeights& weights() const { return weights_; }
 
  private:
   sim::RideVehicle vehicle_;
   std::vector<Scenario> scenarios_;
   CostWeights weights_;
   Constraints constraints_;
-  std::vector<ride::ExactRidePath> paths_;
-  std::vector<ride::RideMetrics> reference_;  // the installed damper
+  std::vector<std::optional<ride::ExactRidePath>> paths_;  // random roads
+  std::vector<road::RoadSignal> bumps_;                    // bumps (empty signal otherwise)
+  std::vector<ride::RideMetrics> reference_;               // the installed damper
 };
 
-struct OptimizerOptions {
-  int max_evaluations_per_start = 150;
-  double relative_tolerance = 1e-4;
-  void Validate() const;
-};
+using OptimizerOptions = MinimizeOptions;
 
 struct PositionResult {
   damper::AdjusterPosition position;
@@ -95,11 +110,10 @@ struct PositionResult {
   std::string termination;  // NLopt's result of the best start
 };
 
-/// Minimizes the penalized cost over the adjusters' continuous ranges with
-/// NLopt's BOBYQA (derivative-free, bound-constrained, quadratic models),
-/// started from every measured setting: the cost over the interpolated
-/// positions is smooth but need not be unimodal, and the measured settings
-/// are the natural spread of starts.
+/// Minimizes the penalized cost over the adjusters' continuous ranges
+/// (rank/minimize.h), started from every measured setting: the cost over the
+/// interpolated positions is smooth but need not be unimodal, and the
+/// measured settings are the natural spread of starts.
 PositionResult OptimizeAdjusters(const damper::AdjustableDamper& damper, const ScreeningEvaluator& evaluator,
                                  const OptimizerOptions& options = {});
 

@@ -91,6 +91,24 @@ TEST(RankCli, RanksTheShippedCatalogue) {
   }
 }
 
+// Everything from a job file; the command line wins over it.
+TEST(RankCli, JobFileSetsOptionsAndFlagsWin) {
+  const std::string job = (std::filesystem::temp_directory_path() / "dampsel_job.toml").string();
+  std::ofstream(job) << "# a job\n[rank]\nscenarios = \"iso8608:C@20,bump:0.05@10\"\nweights = \"comfort=2,road=1\"\ntop = 3\npareto = 3\n";
+  const Result r = Invoke({"rank", "--job", job, "--top", "1", "--json"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("\"scenarios\":[\"ISO 8608 C at 20 m/s\",\"50 mm bump at 10 m/s\"]"), std::string::npos) << r.out.substr(0, 200);
+  EXPECT_NE(r.out.find("\"pareto\":["), std::string::npos);
+  EXPECT_NE(r.out.find("\"ideal\":{"), std::string::npos);
+  EXPECT_NE(r.out.find("\"rebound_damping_Nspm\":"), std::string::npos);
+  EXPECT_EQ(r.out.find("\"time_domain\""), r.out.rfind("\"time_domain\""));  // --top 1 beat top = 3
+  std::ofstream(job) << "top = 2\nwieghts = \"comfort=1\"\n";
+  const Result bad = Invoke({"rank", "--job", job});
+  EXPECT_EQ(bad.code, kExitUsageError);
+  EXPECT_NE(bad.err.find(job + ":2: unknown key 'wieghts'"), std::string::npos) << bad.err;
+  std::filesystem::remove(job);
+}
+
 TEST(RankCli, RunsAreStoredInYourOwnCatalogueAndShownAgain) {
   const std::string db = (std::filesystem::temp_directory_path() / "dampsel_runs_test.sqlite").string();
   for (const char* s : {"", "-wal", "-shm"}) std::filesystem::remove(db + s);

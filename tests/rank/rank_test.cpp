@@ -5,23 +5,24 @@
 #include <algorithm>
 #include <cmath>
 
+#include "catalogue/build.h"
 #include "common/text.h"
 
 namespace dampsel::rank {
 namespace {
 
-// A synthetic catalogue of linear dampers (as two-point curves) at factors of
-// the cost optimum c*: the known answer is the order of |log(c/c*)| on each
-// side, and c* first.
-TEST(Rank, SyntheticCatalogueOfLinearDampersComesOutInOrder) {
-  const ScreeningEvaluator e(sim::RideVehicle{}, DefaultRandomRoadScenarios(), CostWeights{});
+double BestLinearRate(const ScreeningEvaluator& e) {
   double best_c = 0.0, best = INFINITY;
   for (double c = 200.0; c <= 4000.0; c += 10.0) {
     const double j = e.Evaluate(sim::DamperForce::Linear(c)).cost;
     if (j < best) best = j, best_c = c;
   }
+  return best_c;
+}
+
+// Linear dampers (as tabulated curves) at factors of c, one damper each.
+catalogue::Database LinearCatalogue(const std::vector<double>& factors, double best_c) {
   catalogue::Database db = catalogue::Database::Open(":memory:");
-  const std::vector<double> factors = {2.5, 1.0, 0.5, 1.6, 0.75};
   for (std::size_t i = 0; i < factors.size(); ++i) {
     const double c = factors[i] * best_c;
     catalogue::ParsedCurveFile f;
@@ -38,9 +39,17 @@ TEST(Rank, SyntheticCatalogueOfLinearDampersComesOutInOrder) {
     info.model = "x" + ToText(factors[i]);
     catalogue::ImportCurves(db, {&f, f.path, "", info, false});
   }
+  return db;
+}
+
+// A synthetic catalogue of linear dampers at factors of the cost optimum c*:
+// the known answer is c* first, and on each side farther is worse.
+TEST(Rank, SyntheticCatalogueOfLinearDampersComesOutInOrder) {
+  const ScreeningEvaluator e(sim::RideVehicle{}, DefaultScenarios(), CostWeights{});
+  catalogue::Database db = LinearCatalogue({2.5, 1.0, 0.5, 1.6, 0.75}, BestLinearRate(e));
   RankOptions o;
   o.top = 0;
-  const RankResult r = RankCatalogue(db, sim::RideVehicle{}, DefaultRandomRoadScenarios(), o);
+  const RankResult r = RankCatalogue(db, sim::RideVehicle{}, DefaultScenarios(), o);
   ASSERT_EQ(r.candidates.size(), 5u);
   std::vector<std::string> order;
   for (const auto& c : r.candidates) order.push_back(c.damper_name);
@@ -52,15 +61,66 @@ TEST(Rank, SyntheticCatalogueOfLinearDampersComesOutInOrder) {
   EXPECT_LT(pos("Synthetic x1.6"), pos("Synthetic x2.5"));
 }
 
+// Softer linear dampers are more comfortable and worse on the road: every
+// catalogue point that is feasible lies on the front, in order, and the
+// front's comfort rises while its road index falls.
+TEST(Rank, ParetoFrontOfLinearDampersIsTheirOrderBySoftness) {
+  const ScreeningEvaluator e(sim::RideVehicle{}, DefaultScenarios(), CostWeights{});
+  catalogue::Database db = LinearCatalogue({0.6, 0.8, 1.0, 1.3, 1.7}, BestLinearRate(e));
+  RankOptions o;
+  o.top = 0;
+  o.pareto_points = 3;
+  o.ideal = false;
+  const RankResult r = RankCatalogue(db, sim::RideVehicle{}, DefaultScenarios(), o);
+  ASSERT_FALSE(r.pareto.empty());
+  for (std::size_t i = 1; i < r.pareto.size(); ++i) {
+    EXPECT_GT(r.pareto[i].comfort_index, r.pareto[i - 1].comfort_index);
+    EXPECT_LT(r.pareto[i].road_index, r.pareto[i - 1].road_index);
+  }
+  for (const auto& c : r.candidates) {
+    if (!c.score.feasible) continue;
+    const bool on_front = std::any_of(r.pareto.begin(), r.pareto.end(), [&](const ParetoPoint& p) { return p.damper_name == c.damper_name; });
+    bool dominated = false;
+    for (const auto& d : r.candidates) {
+      dominated |= d.score.feasible && d.score.comfort_index < c.score.comfort_index && d.score.road_index < c.score.road_index;
+    }
+    EXPECT_EQ(on_front, !dominated) << c.damper_name;
+  }
+}
+
+// Parallel screening is a schedule, not a different answer.
+TEST(Rank, ThreadsDoNotChangeTheResult) {
+  catalogue::Database db = catalogue::Database::Open(":memory:");
+  catalogue::BuildFromManifest(db, std::string(DAMPSEL_SOURCE_DIR) + "/db/catalogue.json");
+  RankOptions o;
+  o.top = 2;
+  o.ideal = false;
+  const auto scenarios = ParseScenarios("iso8608:C@20,bump:0.05@10");
+  o.threads = 1;
+  const RankResult one = RankCatalogue(db, sim::RideVehicle{}, scenarios, o);
+  o.threads = 2;
+  const RankResult two = RankCatalogue(db, sim::RideVehicle{}, scenarios, o);
+  EXPECT_EQ(two.threads, 2);
+  ASSERT_EQ(one.candidates.size(), two.candidates.size());
+  EXPECT_EQ(one.evaluations, two.evaluations);
+  for (std::size_t i = 0; i < one.candidates.size(); ++i) {
+    EXPECT_EQ(one.candidates[i].setting, two.candidates[i].setting);
+    EXPECT_EQ(one.candidates[i].score.cost, two.candidates[i].score.cost);
+  }
+}
+
 TEST(Rank, EmptyCatalogueAndBadOptionsAreErrors) {
   catalogue::Database db = catalogue::Database::Open(":memory:");
-  EXPECT_THROW(RankCatalogue(db, sim::RideVehicle{}, DefaultRandomRoadScenarios(), {}), std::invalid_argument);
+  EXPECT_THROW(RankCatalogue(db, sim::RideVehicle{}, DefaultScenarios(), {}), std::invalid_argument);
   RankOptions zero;
   zero.weights = {0.0, 0.0};
   EXPECT_THROW(zero.Validate(), std::invalid_argument);
   RankOptions negative;
   negative.top = -1;
   EXPECT_THROW(negative.Validate(), std::invalid_argument);
+  RankOptions one_weight;
+  one_weight.pareto_points = 1;
+  EXPECT_THROW(one_weight.Validate(), std::invalid_argument);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "catalogue/build.h"
 #include "catalogue/catalogue.h"
@@ -11,7 +13,7 @@
 namespace dampsel::rank {
 namespace {
 
-ScreeningEvaluator Default() { return ScreeningEvaluator(sim::RideVehicle{}, DefaultRandomRoadScenarios(), CostWeights{}); }
+ScreeningEvaluator Default() { return ScreeningEvaluator(sim::RideVehicle{}, DefaultScenarios(), CostWeights{}); }
 
 TEST(Screening, InstalledDamperCostsOne) {
   const Score s = Default().Evaluate(sim::DamperForce::Linear(370.0));
@@ -75,21 +77,67 @@ TEST(Screening, ScenarioParsing) {
   EXPECT_EQ(s[1].weight, 2.0);
   EXPECT_THROW(ParseScenarios(""), std::invalid_argument);
   EXPECT_THROW(ParseScenarios("iso8608:C"), std::invalid_argument);
+  const auto b = ParseScenarios("bump:0.08@12*0.5");
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_EQ(b[0].kind, Scenario::Kind::kBump);
+  EXPECT_EQ(b[0].bump_height_m, 0.08);
+  EXPECT_EQ(b[0].name, "80 mm bump at 12 m/s");
+  EXPECT_THROW(ParseScenarios("bump:-1@10"), std::invalid_argument);
+  EXPECT_EQ(DefaultScenarios().size(), 4u);
+}
+
+TEST(Screening, ScenarioFileWithLineNumberedErrors) {
+  const std::string path = (std::filesystem::temp_directory_path() / "dampsel_scenarios.txt").string();
+  std::ofstream(path) << "# the test track\niso8608:C@20*2\n\nbump:0.05@10  # kerb\n";
+  const auto s = ParseScenarios(path);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].weight, 2.0);
+  EXPECT_EQ(s[1].kind, Scenario::Kind::kBump);
+  std::ofstream(path) << "iso8608:C@20\ncobbles@10\n";
+  try {
+    ParseScenarios(path);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    std::string expected = path;
+    expected.append(":2: unknown scenario 'cobbles@10'");
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+// The bump is simulated with the real curve: a softer damper lets the wheel
+// travel further, and a travel limit below that peak is named as the bump's.
+TEST(Screening, BumpDecidesThePeakWorkingSpace) {
+  const ScreeningEvaluator e(sim::RideVehicle{}, ParseScenarios("bump:0.05@10"), CostWeights{});
+  const Score soft = e.Evaluate(sim::DamperForce::Linear(150.0)), hard = e.Evaluate(sim::DamperForce::Linear(1500.0));
+  ASSERT_EQ(soft.scenarios.size(), 1u);
+  EXPECT_TRUE(soft.scenarios[0].bump);
+  EXPECT_TRUE(std::isnan(soft.scenarios[0].linearized_rate_Nspm));
+  EXPECT_GT(soft.scenarios[0].rel_peak_m, hard.scenarios[0].rel_peak_m);
+  EXPECT_LT(soft.road_index, 10.0);
+  sim::RideVehicle tight;
+  tight.travel_compression_m = tight.travel_extension_m = 0.5 * (soft.scenarios[0].rel_peak_m + hard.scenarios[0].rel_peak_m);
+  const ScreeningEvaluator t(tight, ParseScenarios("bump:0.05@10"), CostWeights{});
+  const Score s = t.Evaluate(sim::DamperForce::Linear(150.0));
+  EXPECT_FALSE(s.feasible);
+  EXPECT_EQ(s.violated, "peak working space beyond the travel (50 mm bump at 10 m/s)");
+  EXPECT_TRUE(t.Evaluate(sim::DamperForce::Linear(1500.0)).feasible);
 }
 
 TEST(Screening, BadInputsAreNamed) {
   EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, {}, CostWeights{}), std::invalid_argument);
-  EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, DefaultRandomRoadScenarios(), CostWeights{0.0, 0.0}), std::invalid_argument);
-  EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, DefaultRandomRoadScenarios(), CostWeights{-1.0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, DefaultScenarios(), CostWeights{0.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, DefaultScenarios(), CostWeights{-1.0, 1.0}), std::invalid_argument);
   Constraints c;
   c.liftoff_probability_max = 0.0;
-  EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, DefaultRandomRoadScenarios(), CostWeights{}, c), std::invalid_argument);
+  EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, DefaultScenarios(), CostWeights{}, c), std::invalid_argument);
+  EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, ParseScenarios("iso8608:C@20*0"), CostWeights{}), std::invalid_argument);
 }
 
 TEST(Screening, InfeasibleCandidatesSayWhichConstraint) {
   sim::RideVehicle v;
   v.travel_compression_m = v.travel_extension_m = 0.004;  // 4 mm of travel cannot hold class D
-  const ScreeningEvaluator e(v, DefaultRandomRoadScenarios(), CostWeights{});
+  const ScreeningEvaluator e(v, DefaultScenarios(), CostWeights{});
   const Score s = e.Evaluate(sim::DamperForce::Linear(370.0));
   EXPECT_FALSE(s.feasible);
   EXPECT_NE(s.violated.find("working space"), std::string::npos) << s.violated;

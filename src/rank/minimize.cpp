@@ -1,0 +1,75 @@
+#include "rank/minimize.h"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace dampsel::rank {
+
+void MinimizeOptions::Validate() const {
+  if (max_evaluations_per_start < 4) throw std::invalid_argument("optimizer: at least 4 evaluations per start");
+  if (!(relative_tolerance > 0.0)) throw std::invalid_argument("optimizer: tolerance must be > 0");
+}
+
+MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<double>&)>& f, const std::vector<double>& lower,
+                                   const std::vector<double>& upper, const std::vector<std::vector<double>>& starts,
+                                   const MinimizeOptions& options) {
+  options.Validate();
+  const std::size_t n = lower.size();
+  if (n == 0 || upper.size() != n) throw std::invalid_argument("optimizer: bounds of different or zero size");
+  struct Context {
+    const std::function<double(const std::vector<double>&)>* f;
+    const std::vector<double>*lower, *upper;
+    std::vector<double> clamped;
+    int evaluations = 0;
+  } ctx{&f, &lower, &upper, std::vector<double>(n)};
+  auto objective = [](unsigned dim, const double* x, double* grad, void* data) -> double {
+    (void)grad;  // derivative-free
+    auto* c = static_cast<Context*>(data);
+    for (unsigned i = 0; i < dim; ++i) c->clamped[i] = std::clamp(x[i], (*c->lower)[i], (*c->upper)[i]);
+    ++c->evaluations;
+    return (*c->f)(c->clamped);
+  };
+  std::vector<double> step(n);
+  for (std::size_t i = 0; i < n; ++i) step[i] = 0.1 * (upper[i] - lower[i]);
+  MinimizeSummary best;
+  best.value = INFINITY;
+  best.termination = "no start";
+  for (const auto& start : starts) {
+    std::vector<double> x(n);
+    for (std::size_t i = 0; i < n; ++i) x[i] = std::clamp(start.at(i), lower[i], upper[i]);
+    nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(n));
+    opt.set_lower_bounds(lower);
+    opt.set_upper_bounds(upper);
+    opt.set_min_objective(objective, &ctx);
+    opt.set_xtol_rel(options.relative_tolerance);
+    opt.set_maxeval(options.max_evaluations_per_start);
+    opt.set_initial_step(step);
+    double value = INFINITY;
+    std::string termination;
+    try {
+      const nlopt::result r = opt.optimize(x, value);
+      termination = r == nlopt::MAXEVAL_REACHED ? "max_evaluations" : r == nlopt::XTOL_REACHED ? "x_tolerance"
+                    : r == nlopt::FTOL_REACHED ? "f_tolerance" : "success";
+    } catch (const nlopt::roundoff_limited&) {
+      termination = "roundoff_limited";  // the best point found so far is still in x
+      value = objective(static_cast<unsigned>(n), x.data(), nullptr, &ctx);
+    } catch (const std::runtime_error& e) {
+      if (best.starts == 0) best.termination = std::string("failure: ") + e.what();
+      continue;
+    }
+    ++best.starts;
+    if (value < best.value) {
+      for (std::size_t i = 0; i < n; ++i) x[i] = std::clamp(x[i], lower[i], upper[i]);
+      best.x = x;
+      best.value = value;
+      best.termination = termination;
+    }
+  }
+  best.evaluations = ctx.evaluations;
+  return best;
+}
+
+}  // namespace dampsel::rank

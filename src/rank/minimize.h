@@ -1,0 +1,36 @@
+// Bound-constrained derivative-free minimization with multistart, shared by
+// the adjuster optimization and the ideal damper. NLopt's LN_BOBYQA builds
+// quadratic models from function values inside the bounds: the costs here
+// are smooth in the parameters but their derivatives are not available
+// (each value is a linearization fixed point or a simulation), and a few
+// local starts from well-spread points cover the minima seen in practice.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace dampsel::rank {
+
+struct MinimizeOptions {
+  int max_evaluations_per_start = 150;
+  double relative_tolerance = 1e-4;  // on x
+  void Validate() const;
+};
+
+struct MinimizeSummary {
+  std::vector<double> x;     // the best point over the starts
+  double value = 0.0;
+  int evaluations = 0;       // over all starts
+  int starts = 0;            // that finished
+  std::string termination;   // of the best start: x_tolerance, f_tolerance, max_evaluations, roundoff_limited, success
+};
+
+/// Minimizes f over [lower, upper] from each start (clamped into the box).
+/// A start that NLopt reports as failed is skipped; if every start fails,
+/// the summary has starts == 0 and termination says why.
+MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<double>&)>& f, const std::vector<double>& lower,
+                                   const std::vector<double>& upper, const std::vector<std::vector<double>>& starts,
+                                   const MinimizeOptions& options);
+
+}  // namespace dampsel::rank
