@@ -115,6 +115,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
       j.Key("damper").Value(c.damper_name);
       j.Key("setting").Value(c.setting);
       j.Key("optimized").Value(c.optimized);
+      if (c.optimized) j.Key("evaluations").Value(c.evaluations).Key("starts").Value(c.starts).Key("termination").Value(c.termination);
       j.Key("cost").Value(c.score.cost);
       j.Key("aw_mps2").Value(c.mean_aw_mps2());
       j.Key("dlc").Value(c.mean_dlc());
@@ -210,6 +211,12 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   PrintTable(out, {"rank", "damper", "setting", "cost", "aw [m/s²]", "comfort", "DLC", "ws rms [mm]", "feasible", "time domain",
                    "verification (emulated on the test vehicle)"},
              rows);
+  for (const auto& c : r.candidates) {
+    if (c.optimized) {
+      out << (&c == &r.candidates.front() ? "\n" : "") << "Adjusters of " << c.damper_name << " optimized by NLopt BOBYQA: " << c.evaluations
+          << " evaluations from " << c.starts << " starts, best start ended with " << c.termination << '\n';
+    }
+  }
   if (r.ideal) {
     const auto& i = *r.ideal;
     out << "\nIdeal parametric damper (NLopt BOBYQA, " << i.evaluations << " evaluations, " << i.termination << "): " << i.Describe()

@@ -136,11 +136,12 @@ std::vector<Entry> ScreenDamper(const DamperTask& d, const ScreeningEvaluator& e
   if (d.adjustable) {
     const PositionResult p = OptimizeAdjusters(*d.adjustable, evaluator, optimizer);
     *evaluations += p.evaluations;
-    out.push_back({{0, d.id, d.name, PositionText(p.position), true, p.score, std::nullopt, std::nullopt}, d.adjustable->At(p.position)});
+    Candidate c{0, d.id, d.name, PositionText(p.position), true, p.score, p.evaluations, p.starts, p.termination, std::nullopt, std::nullopt};
+    out.push_back({std::move(c), d.adjustable->At(p.position)});
     return out;
   }
   for (const auto& m : d.measured) {
-    out.push_back({{0, d.id, d.name, m.label, false, evaluator.Evaluate(m.curve), std::nullopt, std::nullopt}, m.curve});
+    out.push_back({{0, d.id, d.name, m.label, false, evaluator.Evaluate(m.curve), 1, 0, "", std::nullopt, std::nullopt}, m.curve});
     ++*evaluations;
   }
   return out;

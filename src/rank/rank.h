@@ -57,6 +57,9 @@ struct Candidate {
   std::string setting;  // a measured label, or the optimized position "LS=3.2,HS=4.1"
   bool optimized = false;
   Score score;
+  int evaluations = 0;      // screening evaluations spent on it (the optimizer's, for an optimized position)
+  int starts = 0;           // NLopt starts (optimized positions)
+  std::string termination;  // NLopt's result of the best start (optimized positions)
   std::optional<TimeDomainCheck> time_domain;
   std::optional<Verification> verification;
   // Over the random-road scenarios (all scenarios if there is none).

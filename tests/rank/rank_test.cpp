@@ -36,7 +36,8 @@ catalogue::Database LinearCatalogue(const std::vector<double>& factors, double b
     f.settings.push_back(s);
     catalogue::DamperInfo info;
     info.make = "Synthetic";
-    info.model = "x" + ToText(factors[i]);
+    info.model = "x";
+    info.model += ToText(factors[i]);
     catalogue::ImportCurves(db, {&f, f.path, "", info, false});
   }
   return db;
