@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "catalogue/build.h"
 #include "common/text.h"
@@ -36,8 +37,9 @@ catalogue::Database LinearCatalogue(const std::vector<double>& factors, double b
     f.settings.push_back(s);
     catalogue::DamperInfo info;
     info.make = "Synthetic";
-    info.model = "x";
-    info.model += ToText(factors[i]);
+    std::ostringstream model;
+    model << 'x' << factors[i];
+    info.model = model.str();
     catalogue::ImportCurves(db, {&f, f.path, "", info, false});
   }
   return db;
