@@ -93,6 +93,7 @@ Verification Verify(const sim::RideVehicle& v, const damper::Curve& curve, const
   sim::EmulationOptions eo;
   eo.actuator = o.actuator;
   std::vector<road::RoadSignal> roads;
+  roads.reserve(scenarios.size());
   for (const Scenario& s : scenarios) {
     roads.push_back(s.kind == Scenario::Kind::kBump ? s.BumpSignal() : road::SynthesizeIso8608(s.road, {s.speed_mps, 10.0, 1e-3}, o.seed));
   }

@@ -186,10 +186,11 @@ PositionResult OptimizeAdjusters(const damper::AdjustableDamper& damper, const S
     return p;
   };
   std::vector<std::vector<double>> starts;
+  starts.reserve(damper.settings().size());
   for (const damper::MeasuredSetting& s : damper.settings()) {
-    std::vector<double> x;
+    std::vector<double>& x = starts.emplace_back();
+    x.reserve(ranges.size());
     for (const auto& r : ranges) x.push_back(s.position.at(r.name));
-    starts.push_back(x);
   }
   const MinimizeSummary m = MinimizeMultistart(
       [&](const std::vector<double>& x) { return evaluator.Evaluate(damper.At(position_of(x))).penalized; }, lower, upper, starts,
