@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -99,6 +100,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
                 << "] " << done << "/" << total << (done == total ? "\n" : "") << std::flush;
     }
   });
+  const int feasible = static_cast<int>(std::count_if(r.candidates.begin(), r.candidates.end(), [](const rank::Candidate& c) { return c.score.feasible; }));
   std::ostringstream results;
   {
     report::JsonWriter j(results);
@@ -107,6 +109,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
     for (const auto& s : r.scenario_names) j.Value(s);
     j.EndArray();
     j.Key("evaluations").Value(r.evaluations);
+    j.Key("feasible_candidates").Value(feasible);
     j.Key("candidates").BeginArray();
     for (const auto& c : r.candidates) {
       j.BeginObject();
@@ -189,6 +192,11 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
       << " N·s/m damper (1 = as delivered); " << r.evaluations << " screening evaluations on " << r.threads << " threads\n"
       << "screening: exact stochastic path on each curve's statistical linearization (random roads), simulation (bumps); top " << o.top
       << " re-checked in the time domain\n\n";
+  if (feasible == 0) {
+    const rank::Candidate& best = r.candidates.front();
+    out << "No feasible damper: every candidate breaks a constraint. The best infeasible one is " << best.damper_name << " at "
+        << best.setting << ": " << best.score.violated << ".\n\n";
+  }
   std::vector<std::vector<std::string>> rows;
   rows.reserve(r.candidates.size());
   for (const auto& c : r.candidates) {

@@ -109,6 +109,17 @@ TEST(RankCli, JobFileSetsOptionsAndFlagsWin) {
   std::filesystem::remove(job);
 }
 
+TEST(RankCli, NoFeasibleDamperNamesTheBestAndItsConstraint) {
+  const Result r = Invoke({"rank", "--travel", "0.005", "--top", "1", "--scenarios", "iso8608:D@10"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("No feasible damper: every candidate breaks a constraint. The best infeasible one is "), std::string::npos) << r.out;
+  const bool named = r.out.find("working space 3σ beyond the travel (ISO 8608 D at 10 m/s).") != std::string::npos ||
+                     r.out.find("lift-off probability above its limit (ISO 8608 D at 10 m/s).") != std::string::npos;
+  EXPECT_TRUE(named) << r.out;
+  const Result j = Invoke({"rank", "--travel", "0.005", "--top", "0", "--scenarios", "iso8608:D@10", "--json"});
+  EXPECT_NE(j.out.find("\"feasible_candidates\":0"), std::string::npos);
+}
+
 TEST(RankCli, RunsAreStoredInYourOwnCatalogueAndShownAgain) {
   const std::string db = (std::filesystem::temp_directory_path() / "dampsel_runs_test.sqlite").string();
   for (const char* s : {"", "-wal", "-shm"}) std::filesystem::remove(db + s);
