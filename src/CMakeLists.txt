@@ -13,6 +13,7 @@ add_library(dampsel_core
   ride/metrics.cpp
   ride/stochastic.cpp
   road/road.cpp
+  rig/record.cpp
   sim/emulation.cpp
   sim/ride_simulation.cpp
   report/json.cpp
@@ -43,6 +44,7 @@ add_library(dampsel_catalogue
   catalogue/database.cpp
   catalogue/catalogue.cpp
   catalogue/build.cpp
+  catalogue/rig_store.cpp
   ${MIGRATIONS_CPP}
 )
 target_include_directories(dampsel_catalogue PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -54,6 +56,10 @@ target_link_libraries(dampsel_catalogue
 # Ranking: the only code that uses NLopt.
 add_library(dampsel_rank rank/rank.cpp rank/screening.cpp rank/minimize.cpp rank/ideal.cpp)
 target_link_libraries(dampsel_rank PUBLIC dampsel_core dampsel_catalogue PRIVATE NLopt::nlopt Threads::Threads)
+
+# Rig records fitted with Ceres and matched to the catalogue.
+add_library(dampsel_rig rig/fit.cpp rig/match.cpp)
+target_link_libraries(dampsel_rig PUBLIC dampsel_core dampsel_catalogue dampsel_rank PRIVATE Ceres::ceres)
 
 # The command layer is a library so that tests can call Run(options) without argv.
 add_library(dampsel_cli
@@ -72,7 +78,7 @@ add_library(dampsel_cli
   cli/simulate.cpp
   cli/paper.cpp
 )
-target_link_libraries(dampsel_cli PUBLIC dampsel_core dampsel_catalogue dampsel_rank CLI11::CLI11)
+target_link_libraries(dampsel_cli PUBLIC dampsel_core dampsel_catalogue dampsel_rank dampsel_rig CLI11::CLI11)
 set(DAMPSEL_SHIPPED_CATALOGUE ${PROJECT_BINARY_DIR}/db/dampsel.sqlite)
 target_compile_definitions(dampsel_cli PUBLIC DAMPSEL_VERSION="${PROJECT_VERSION}"
                                        PRIVATE DAMPSEL_SHIPPED_CATALOGUE="${DAMPSEL_SHIPPED_CATALOGUE}")

@@ -18,9 +18,6 @@
 #include "common/text.h"
 
 namespace dampsel::catalogue {
-namespace {
-
-constexpr const char* kKinds[] = {"digitized_chart", "dyno_measurement", "vehicle_model_table", "manufacturer_qc", "user"};
 
 // SOURCE_DATE_EPOCH (reproducible-builds.org) pins the time for the shipped
 // catalogue, so that the same inputs give the same file.
@@ -33,6 +30,10 @@ std::string NowUtc() {
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return buf;
 }
+
+namespace {
+
+constexpr const char* kKinds[] = {"digitized_chart", "dyno_measurement", "vehicle_model_table", "manufacturer_qc", "user"};
 
 std::map<std::string, double> AdjustersFromLabel(const DamperInfo& d, const ParsedSetting& s) {
   std::map<std::string, double> out = s.adjusters;

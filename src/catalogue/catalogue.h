@@ -48,6 +48,9 @@ struct DamperInfo {
   void Validate() const;
 };
 
+/// Now in UTC, ISO 8601; SOURCE_DATE_EPOCH pins it (reproducible builds).
+std::string NowUtc();
+
 /// SHA-256 of a file's bytes, lowercase hex (OpenSSL).
 std::string Sha256OfFile(const std::string& path);
 

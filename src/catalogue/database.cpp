@@ -2,6 +2,8 @@
 
 #include <sqlite3.h>
 
+#include <bit>
+#include <cstring>
 #include <stdexcept>
 
 #include "catalogue/migrations.h"
@@ -109,6 +111,12 @@ Statement& Statement::BindNull(int i) {
   return *this;
 }
 
+Statement& Statement::BindDoubles(int i, const std::vector<double>& v) {
+  static_assert(std::endian::native == std::endian::little, "rig channels are stored little-endian");
+  Check(db_, sqlite3_bind_blob64(stmt_, i, v.data(), v.size() * sizeof(double), SQLITE_TRANSIENT), "sqlite3_bind_blob64", sql_);
+  return *this;
+}
+
 bool Statement::Step() {
   const int rc = sqlite3_step(stmt_);
   if (rc == SQLITE_ROW) return true;
@@ -133,6 +141,14 @@ std::string Statement::ColumnText(int i) const {
   return p ? std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(sqlite3_column_bytes(stmt_, i))) : "";
 }
 bool Statement::ColumnIsNull(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
+std::vector<double> Statement::ColumnDoubles(int i) const {
+  const auto bytes = static_cast<std::size_t>(sqlite3_column_bytes(stmt_, i));
+  const void* p = sqlite3_column_blob(stmt_, i);
+  if (bytes % sizeof(double) != 0) throw std::runtime_error("a BLOB of " + std::to_string(bytes) + " bytes is not a list of doubles: " + sql_);
+  std::vector<double> v(bytes / sizeof(double));
+  if (bytes > 0) std::memcpy(v.data(), p, bytes);
+  return v;
+}
 
 Transaction::Transaction(Database& db) : db_(db) { db_.Exec("BEGIN IMMEDIATE"); }
 Transaction::~Transaction() {

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 struct sqlite3;
 struct sqlite3_stmt;
@@ -54,6 +55,8 @@ class Statement {
   Statement& Bind(int i, const std::string& v);
   Statement& Bind(int i, const char* v) { return Bind(i, std::string(v)); }
   Statement& BindNull(int i);
+  /// Samples as a BLOB of little-endian IEEE-754 doubles.
+  Statement& BindDoubles(int i, const std::vector<double>& v);
   template <typename T>
   Statement& Bind(int i, const std::optional<T>& v) {
     return v ? Bind(i, *v) : BindNull(i);
@@ -67,6 +70,7 @@ class Statement {
   int64_t ColumnInt(int i) const;
   std::string ColumnText(int i) const;
   bool ColumnIsNull(int i) const;
+  std::vector<double> ColumnDoubles(int i) const;  // a BindDoubles BLOB
 
  private:
   friend class Database;

@@ -1,0 +1,117 @@
+#include "catalogue/rig_store.h"
+
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+
+#include "catalogue/catalogue.h"
+#include "common/text.h"
+
+namespace dampsel::catalogue {
+
+namespace {
+
+const char* UnitOf(const std::string& channel) {
+  if (channel == "t_s") return "s";
+  if (channel == "force_N") return "N";
+  if (channel == "acc_mps2") return "m/s^2";
+  return "m";
+}
+
+RigRunInfo RunFrom(const Statement& q) {
+  return {q.ColumnInt(0), q.ColumnText(1), q.ColumnText(2), q.ColumnText(3), q.ColumnText(4), q.ColumnDouble(5), q.ColumnInt(6), q.ColumnText(7)};
+}
+
+constexpr const char* kRunColumns = "SELECT id, name, source_path, sha256, imported_at, sample_rate_hz, samples, metadata FROM rig_run";
+
+}  // namespace
+
+int64_t ImportRigRun(Database& db, const rig::RigRecord& record, const std::string& name, const std::string& source_path,
+                     const std::string& sha256) {
+  if (name.empty()) throw std::invalid_argument("--name: a run needs a name");
+  Transaction t(db);
+  for (const auto& [column, value] : {std::pair{"name", name}, {"sha256", sha256}}) {
+    Statement q = db.Prepare(std::string("SELECT id, name FROM rig_run WHERE ") + column + " = ?");
+    q.Bind(1, value);
+    if (q.Step()) {
+      throw std::invalid_argument(source_path + ": " + (std::string(column) == "name" ? "a run named '" + name + "'" : std::string("this file")) +
+                                  " is already in the catalogue as run " + std::to_string(q.ColumnInt(0)) + " ('" + q.ColumnText(1) + "')");
+    }
+  }
+  db.Prepare("INSERT INTO rig_run(name, source_path, sha256, imported_at, sample_rate_hz, samples, metadata) VALUES (?, ?, ?, ?, ?, ?, ?)")
+      .Bind(1, name)
+      .Bind(2, source_path)
+      .Bind(3, sha256)
+      .Bind(4, NowUtc())
+      .Bind(5, record.sample_rate_hz)
+      .Bind(6, static_cast<int64_t>(record.size()))
+      .Bind(7, nlohmann::json(record.metadata).dump())
+      .Run();
+  const int64_t id = db.LastInsertRowId();
+  Statement channel = db.Prepare("INSERT INTO rig_channel(run_id, name, unit, data) VALUES (?, ?, ?, ?)");
+  for (const std::string& c : rig::RequiredChannels()) {
+    channel.Bind(1, id).Bind(2, c).Bind(3, UnitOf(c)).BindDoubles(4, record.channel(c)).Run();
+    channel.Reset();
+  }
+  for (const auto& [c, values] : record.extra) {
+    channel.Bind(1, id).Bind(2, c).Bind(3, "").BindDoubles(4, values).Run();
+    channel.Reset();
+  }
+  t.Commit();
+  return id;
+}
+
+std::vector<RigRunInfo> ListRigRuns(Database& db) {
+  Statement q = db.Prepare(std::string(kRunColumns) + " ORDER BY id");
+  std::vector<RigRunInfo> out;
+  while (q.Step()) out.push_back(RunFrom(q));
+  return out;
+}
+
+std::optional<RigRunInfo> FindRigRun(Database& db, const std::string& id_or_name) {
+  const auto id = ParseDouble(id_or_name);
+  Statement q = db.Prepare(std::string(kRunColumns) + (id ? " WHERE id = ?" : " WHERE name = ?"));
+  if (id) {
+    q.Bind(1, static_cast<int64_t>(*id));
+  } else {
+    q.Bind(1, id_or_name);
+  }
+  if (!q.Step()) return std::nullopt;
+  return RunFrom(q);
+}
+
+rig::RigRecord LoadRigRecord(Database& db, const RigRunInfo& run) {
+  rig::RigRecord r;
+  r.sample_rate_hz = run.sample_rate_hz;
+  for (const auto& [k, v] : nlohmann::json::parse(run.metadata_json).items()) r.metadata[k] = v.get<std::string>();
+  Statement q = db.Prepare("SELECT name, unit, data FROM rig_channel WHERE run_id = ?");
+  q.Bind(1, run.id);
+  while (q.Step()) {
+    const std::string name = q.ColumnText(0);
+    const auto& required = rig::RequiredChannels();
+    if (std::find(required.begin(), required.end(), name) != required.end()) {
+      r.channel(name) = q.ColumnDoubles(2);
+    } else {
+      r.extra[name] = q.ColumnDoubles(2);
+    }
+  }
+  for (const std::string& c : rig::RequiredChannels()) {
+    if (r.channel(c).size() != static_cast<std::size_t>(run.samples)) {
+      throw std::runtime_error("rig run " + std::to_string(run.id) + ": channel " + c + " has " + std::to_string(r.channel(c).size()) +
+                               " samples, the run " + std::to_string(run.samples));
+    }
+  }
+  return r;
+}
+
+int64_t StoreRigFit(Database& db, int64_t run_id, const std::string& model, const std::string& result_json) {
+  Transaction t(db);
+  db.Prepare("INSERT INTO rig_fit(run_id, created_at, model, result) VALUES (?, ?, ?, ?)")
+      .Bind(1, run_id).Bind(2, NowUtc()).Bind(3, model).Bind(4, result_json)
+      .Run();
+  const int64_t id = db.LastInsertRowId();
+  t.Commit();
+  return id;
+}
+
+}  // namespace dampsel::catalogue

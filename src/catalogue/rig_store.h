@@ -1,0 +1,37 @@
+// Rig runs in the catalogue (schema v4, schemas/rig-records.md): a record's
+// channels stored atomically, read back, and the fits made on them.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "catalogue/database.h"
+#include "rig/record.h"
+
+namespace dampsel::catalogue {
+
+struct RigRunInfo {
+  int64_t id = 0;
+  std::string name, source_path, sha256, imported_at;
+  double sample_rate_hz = 0.0;
+  int64_t samples = 0;
+  std::string metadata_json;
+};
+
+/// Stores the run, its metadata and every channel in one transaction.
+/// Throws std::invalid_argument if the name or the file's SHA-256 is
+/// already in the catalogue (naming the run it is), leaving it unchanged.
+int64_t ImportRigRun(Database& db, const rig::RigRecord& record, const std::string& name, const std::string& source_path,
+                     const std::string& sha256);
+
+std::vector<RigRunInfo> ListRigRuns(Database& db);
+/// By id ("3") or by name.
+std::optional<RigRunInfo> FindRigRun(Database& db, const std::string& id_or_name);
+/// The record as imported (metadata, channels, extra columns).
+rig::RigRecord LoadRigRecord(Database& db, const RigRunInfo& run);
+
+int64_t StoreRigFit(Database& db, int64_t run_id, const std::string& model, const std::string& result_json);
+
+}  // namespace dampsel::catalogue

@@ -1,0 +1,128 @@
+#include "rig/match.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "common/text.h"
+#include "damper/adjustable.h"
+#include "rank/minimize.h"
+
+namespace dampsel::rig {
+
+void MatchOptions::Validate() const {
+  if (!(motion_ratio > 0.0) || !std::isfinite(motion_ratio)) throw std::invalid_argument("--motion-ratio must be finite and > 0");
+  if (grid_points < 5) throw std::invalid_argument("match: at least 5 grid points");
+  if (top < 1) throw std::invalid_argument("--top must be >= 1");
+}
+
+VelocityWeights WeightsOf(const ReferenceFit& fit, int grid_points) {
+  std::vector<double> v = fit.reference_velocity_mps;
+  if (v.size() < 2) throw std::invalid_argument("match: the fit has no reference velocities");
+  std::sort(v.begin(), v.end());
+  auto quantile = [&](double q) { return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))]; };
+  double lo = quantile(0.005), hi = quantile(0.995);
+  if (!(hi > lo)) hi = lo + 1e-3;
+  VelocityWeights w;
+  const double step = (hi - lo) / (grid_points - 1);
+  for (int i = 0; i < grid_points; ++i) w.velocity_mps.push_back(lo + step * i);
+  w.weight.assign(static_cast<std::size_t>(grid_points), 0.0);
+  double total = 0.0;
+  for (double x : v) {
+    if (x < lo - 0.5 * step || x > hi + 0.5 * step) continue;
+    const auto i = static_cast<std::size_t>(std::clamp(std::lround((x - lo) / step), 0L, static_cast<long>(grid_points - 1)));
+    w.weight[i] += 1.0;
+    total += 1.0;
+  }
+  for (double& x : w.weight) x /= total;
+  return w;
+}
+
+namespace {
+
+struct Distance {
+  double rms_N, max_N, extrapolated;
+};
+
+Distance DistanceOf(const damper::Curve& curve, const ReferenceFit& fit, const VelocityWeights& g, double mr) {
+  Distance d{0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < g.velocity_mps.size(); ++i) {
+    const double v = g.velocity_mps[i];
+    const auto at = curve.At(mr * v);
+    const double diff = mr * at.force_N - fit.DamperForce(v);
+    d.rms_N += g.weight[i] * diff * diff;
+    d.max_N = std::max(d.max_N, std::abs(diff));
+    if (at.extrapolated) d.extrapolated += g.weight[i];
+  }
+  d.rms_N = std::sqrt(d.rms_N);
+  return d;
+}
+
+std::string PositionText(const damper::AdjusterPosition& p) {
+  std::string s;
+  for (const auto& [k, v] : p) {
+    if (!s.empty()) s += ',';
+    s += k;
+    s += '=';
+    s += ToText(v, 3);
+  }
+  return s;
+}
+
+}  // namespace
+
+MatchResult MatchCatalogue(catalogue::Database& db, const ReferenceFit& fit, const MatchOptions& options) {
+  options.Validate();
+  MatchResult out;
+  out.grid = WeightsOf(fit, options.grid_points);
+  for (std::size_t i = 0; i < out.grid.velocity_mps.size(); ++i) {
+    const double f = fit.DamperForce(out.grid.velocity_mps[i]);
+    out.reference_rms_force_N += out.grid.weight[i] * f * f;
+  }
+  out.reference_rms_force_N = std::sqrt(out.reference_rms_force_N);
+  const double mr = options.motion_ratio;
+  auto candidate = [&](const catalogue::DamperId id, const std::string& name, const std::string& setting, bool optimized, const damper::Curve& c) {
+    const Distance d = DistanceOf(c, fit, out.grid, mr);
+    out.candidates.push_back({id, name, setting, optimized, d.rms_N, d.rms_N / std::max(out.reference_rms_force_N, 1e-12), d.max_N, d.extrapolated});
+  };
+  const auto dampers = catalogue::ListDampers(db);
+  if (dampers.empty()) throw std::invalid_argument("the catalogue is empty: nothing to match (import curves first)");
+  for (const auto& d : dampers) {
+    const std::string name = d.info.make + " " + d.info.model + (d.info.valving.empty() ? "" : " " + d.info.valving);
+    const auto measured = catalogue::MeasuredSettings(db, d.id);
+    ++out.dampers;
+    for (const auto& m : measured) {
+      candidate(d.id, name, m.label, false, m.curve);
+      ++out.settings;
+    }
+    if (!d.info.adjustable || measured.size() < 2) continue;
+    std::optional<damper::AdjustableDamper> adj;
+    try {
+      adj.emplace(measured);
+    } catch (const std::invalid_argument&) {
+      continue;  // settings that do not form sweeps: matched one by one above
+    }
+    const auto& ranges = adj->ranges();
+    std::vector<double> lower, upper;
+    for (const auto& r : ranges) lower.push_back(r.min), upper.push_back(r.max);
+    auto position = [&](const std::vector<double>& x) {
+      damper::AdjusterPosition p;
+      for (std::size_t i = 0; i < ranges.size(); ++i) p[ranges[i].name] = x[i];
+      return p;
+    };
+    std::vector<std::vector<double>> starts;
+    starts.reserve(measured.size());
+    for (const auto& m : adj->settings()) {
+      std::vector<double>& x = starts.emplace_back();
+      for (const auto& r : ranges) x.push_back(m.position.at(r.name));
+    }
+    const rank::MinimizeSummary s = rank::MinimizeMultistart(
+        [&](const std::vector<double>& x) { return DistanceOf(adj->At(position(x)), fit, out.grid, mr).rms_N; }, lower, upper, starts, {});
+    if (s.starts > 0) candidate(d.id, name, PositionText(position(s.x)), true, adj->At(position(s.x)));
+  }
+  std::sort(out.candidates.begin(), out.candidates.end(), [](const MatchCandidate& a, const MatchCandidate& b) { return a.distance_N < b.distance_N; });
+  if (out.candidates.size() > static_cast<std::size_t>(options.top)) out.candidates.resize(static_cast<std::size_t>(options.top));
+  return out;
+}
+
+}  // namespace dampsel::rig

@@ -1,0 +1,55 @@
+// Catalogue dampers nearest to a fitted reference (issue: rig import, fit,
+// match). The distance is the r.m.s. force difference at the wheel,
+//
+//   d = √( Σᵢ wᵢ·(MR·F_d(MR·vᵢ) − D̄(vᵢ))² / Σᵢ wᵢ ),
+//
+// over a velocity grid spanning the 0.5–99.5 % range of the reference's
+// velocity in the record, weighted by how often the record was there (a
+// histogram of the reference velocity, so that the speeds the ride actually
+// used count). Adjustable dampers whose settings form sweeps are also
+// matched at their best continuous position (NLopt BOBYQA, rank/minimize.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "catalogue/catalogue.h"
+#include "rig/fit.h"
+
+namespace dampsel::rig {
+
+struct MatchOptions {
+  double motion_ratio = 1.0;  // damper travel per wheel travel
+  int grid_points = 41;
+  int top = 10;
+  void Validate() const;
+};
+
+struct VelocityWeights {
+  std::vector<double> velocity_mps, weight;  // grid and histogram weights (sum 1)
+};
+
+/// The grid and weights for a fit's reference velocities.
+VelocityWeights WeightsOf(const ReferenceFit& fit, int grid_points);
+
+struct MatchCandidate {
+  catalogue::DamperId damper;
+  std::string damper_name, setting;
+  bool optimized = false;
+  double distance_N = 0.0;
+  double relative_distance = 0.0;   // distance / weighted r.m.s. of D̄ on the grid
+  double max_difference_N = 0.0;    // on the grid
+  double extrapolated_fraction = 0.0;  // of the weight where the curve is past its measured speeds
+};
+
+struct MatchResult {
+  VelocityWeights grid;
+  double reference_rms_force_N = 0.0;
+  std::vector<MatchCandidate> candidates;  // nearest first, at most options.top
+  int dampers = 0, settings = 0;
+};
+
+/// Throws std::invalid_argument for an empty catalogue or bad options.
+MatchResult MatchCatalogue(catalogue::Database& db, const ReferenceFit& fit, const MatchOptions& options = {});
+
+}  // namespace dampsel::rig

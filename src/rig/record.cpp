@@ -1,0 +1,238 @@
+#include "rig/record.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/text.h"
+
+namespace dampsel::rig {
+
+const std::vector<double>& RigRecord::channel(const std::string& name) const {
+  if (name == "t_s") return t_s;
+  if (name == "zr_m") return zr_m;
+  if (name == "rel_m") return rel_m;
+  if (name == "force_N") return force_N;
+  if (name == "acc_mps2") return acc_mps2;
+  throw std::out_of_range("no channel '" + name + "'");
+}
+
+std::vector<double>& RigRecord::channel(const std::string& name) {
+  return const_cast<std::vector<double>&>(static_cast<const RigRecord&>(*this).channel(name));
+}
+
+namespace {
+
+std::string Trim(const std::string& x) {
+  const auto b = x.find_first_not_of(" \t\r"), e = x.find_last_not_of(" \t\r");
+  return b == std::string::npos ? std::string() : x.substr(b, e - b + 1);
+}
+
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string field;
+  while (std::getline(ss, field, ',')) out.push_back(Trim(field));
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+// Scale to SI of a unit for a canonical channel.
+double UnitScale(const std::string& canonical, const std::string& unit, const std::string& what) {
+  static const std::map<std::string, std::map<std::string, double>> units = {
+      {"t_s", {{"s", 1.0}, {"ms", 1e-3}}},
+      {"zr_m", {{"m", 1.0}, {"mm", 1e-3}, {"cm", 1e-2}, {"in", 0.0254}}},
+      {"rel_m", {{"m", 1.0}, {"mm", 1e-3}, {"cm", 1e-2}, {"in", 0.0254}}},
+      {"force_N", {{"N", 1.0}, {"kN", 1e3}, {"lbf", 4.4482216152605}}},
+      {"acc_mps2", {{"mps2", 1.0}, {"g", 9.80665}}}};
+  const auto& allowed = units.at(canonical);
+  const auto it = allowed.find(unit);
+  if (it == allowed.end()) {
+    std::string list;
+    for (const auto& [u, s] : allowed) list += (list.empty() ? "" : ", ") + u;
+    throw std::invalid_argument(what + ": unit '" + unit + "' is not one for " + canonical + " (" + list + ")");
+  }
+  return it->second;
+}
+
+}  // namespace
+
+ColumnMapping ColumnMapping::Parse(const std::string& text) {
+  const std::string what = "--column '" + text + "'";
+  const auto eq = text.find('=');
+  if (eq == std::string::npos) throw std::invalid_argument(what + ": expected CANONICAL=[-]SOURCE[:UNIT]");
+  ColumnMapping m;
+  m.canonical = Trim(text.substr(0, eq));
+  const auto& req = RequiredChannels();
+  if (std::find(req.begin(), req.end(), m.canonical) == req.end()) {
+    throw std::invalid_argument(what + ": '" + m.canonical + "' is not one of t_s, zr_m, rel_m, force_N, acc_mps2");
+  }
+  std::string source = Trim(text.substr(eq + 1));
+  if (!source.empty() && source[0] == '-') m.scale = -1.0, source = source.substr(1);
+  const auto colon = source.rfind(':');
+  if (colon != std::string::npos) {
+    m.scale *= UnitScale(m.canonical, Trim(source.substr(colon + 1)), what);
+    source = Trim(source.substr(0, colon));
+  }
+  if (source.empty()) throw std::invalid_argument(what + ": no source column");
+  m.source = source;
+  return m;
+}
+
+void RigReadOptions::Validate() const {
+  if (!(jitter_tolerance > 0.0 && jitter_tolerance < 0.5)) throw std::invalid_argument("--jitter-tolerance must be in (0, 0.5)");
+  if (min_samples < 2) throw std::invalid_argument("a record needs at least 2 samples");
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (columns[i].canonical == columns[j].canonical) throw std::invalid_argument("--column: " + columns[i].canonical + " mapped twice");
+}
+
+RigRecord ReadRigRecord(const std::string& path, const RigReadOptions& options) {
+  options.Validate();
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot open the rig record");
+  RigRecord r;
+  std::vector<std::string> header;
+  std::vector<double> scale;           // per column, to SI
+  std::vector<std::vector<double>*> target;  // per column
+  std::vector<int> line_of_row;
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    const std::string t = Trim(line);
+    if (t.empty()) continue;
+    const std::string where = path + ":" + std::to_string(n) + ": ";
+    if (t[0] == '#') {
+      const std::string body = Trim(t.substr(1));
+      const auto eq = body.find('=');
+      const std::string key = eq == std::string::npos ? std::string() : Trim(body.substr(0, eq));
+      if (!key.empty() && key.find_first_of(" \t") == std::string::npos) r.metadata[key] = Trim(body.substr(eq + 1));
+      continue;
+    }
+    if (header.empty()) {
+      header = SplitCsv(t);
+      std::map<std::string, int> seen;
+      for (std::size_t c = 0; c < header.size(); ++c) {
+        if (header[c].empty()) throw std::invalid_argument(where + "column " + std::to_string(c + 1) + " of the header has no name");
+        if (seen.count(header[c])) throw std::invalid_argument(where + "column '" + header[c] + "' appears twice in the header");
+        seen[header[c]] = static_cast<int>(c);
+      }
+      scale.assign(header.size(), 1.0);
+      target.assign(header.size(), nullptr);
+      for (const std::string& name : RequiredChannels()) {
+        std::string source = name;
+        double s = 1.0;
+        for (const ColumnMapping& m : options.columns)
+          if (m.canonical == name) source = m.source, s = m.scale;
+        const auto it = seen.find(source);
+        if (it == seen.end()) {
+          throw std::invalid_argument(where + "missing column '" + source + "'" + (source == name ? "" : " (mapped to " + name + ")") +
+                                      "; the header has: " + t);
+        }
+        if (target[static_cast<std::size_t>(it->second)] != nullptr) {
+          throw std::invalid_argument(where + "column '" + source + "' is mapped to two channels");
+        }
+        target[static_cast<std::size_t>(it->second)] = &r.channel(name);
+        scale[static_cast<std::size_t>(it->second)] = s;
+      }
+      for (std::size_t c = 0; c < header.size(); ++c)
+        if (target[c] == nullptr) target[c] = &r.extra[header[c]];
+      continue;
+    }
+    const std::vector<std::string> fields = SplitCsv(t);
+    if (fields.size() != header.size()) {
+      throw std::invalid_argument(where + std::to_string(fields.size()) + " fields, the header has " + std::to_string(header.size()));
+    }
+    for (std::size_t c = 0; c < fields.size(); ++c) {
+      const auto v = ParseDouble(fields[c]);
+      if (!v) throw std::invalid_argument(where + "column '" + header[c] + "': '" + fields[c] + "' is not a finite number");
+      target[c]->push_back(scale[c] * *v);
+    }
+    const auto& ts = r.t_s;
+    if (ts.size() >= 2 && !(ts.back() > ts[ts.size() - 2])) {
+      throw std::invalid_argument(where + "time " + ToText(ts.back(), 12) + " s does not increase (previous sample " + ToText(ts[ts.size() - 2], 12) +
+                                  " s)" + (ts.back() == ts[ts.size() - 2] ? ": a duplicated time" : ": time goes back"));
+    }
+    line_of_row.push_back(n);
+  }
+  if (header.empty()) throw std::invalid_argument(path + ":" + std::to_string(n) + ": no header row");
+  if (r.size() < options.min_samples) {
+    throw std::invalid_argument(path + ":" + std::to_string(n) + ": " + std::to_string(r.size()) + " samples, at least " +
+                                std::to_string(options.min_samples) + " needed");
+  }
+  std::vector<double> dt(r.size() - 1);
+  for (std::size_t k = 0; k + 1 < r.size(); ++k) dt[k] = r.t_s[k + 1] - r.t_s[k];
+  std::vector<double> sorted = dt;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  for (std::size_t k = 0; k < dt.size(); ++k) {
+    if (std::abs(dt[k] - median) > options.jitter_tolerance * median) {
+      throw std::invalid_argument(path + ":" + std::to_string(line_of_row[k + 1]) + ": sample interval " + ToText(dt[k], 6) +
+                                  " s is off the median " + ToText(median, 6) + " s by " + ToText(100.0 * std::abs(dt[k] - median) / median, 3) +
+                                  " % (jitter tolerance " + ToText(100.0 * options.jitter_tolerance) + " %)");
+    }
+  }
+  r.sample_rate_hz = 1.0 / median;
+  if (const auto it = r.metadata.find("sample_rate_hz"); it != r.metadata.end()) {
+    const auto fs = ParseDouble(it->second);
+    if (!fs || std::abs(*fs - r.sample_rate_hz) > options.jitter_tolerance * r.sample_rate_hz) {
+      throw std::invalid_argument(path + ": metadata sample_rate_hz=" + it->second + " does not match the time column (" +
+                                  ToText(r.sample_rate_hz, 8) + " Hz)");
+    }
+  }
+  return r;
+}
+
+void WriteRigRecord(const std::string& path, const RigRecord& r) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot open '" + path + "' for writing");
+  f << "# dampsel rig record (schemas/rig-records.md)\n";
+  for (const auto& [k, v] : r.metadata) f << "# " << k << "=" << v << '\n';
+  f << "t_s,zr_m,rel_m,force_N,acc_mps2";
+  for (const auto& [name, values] : r.extra) f << ',' << name;
+  f << '\n' << std::setprecision(17);
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    f << r.t_s[k] << ',' << r.zr_m[k] << ',' << r.rel_m[k] << ',' << r.force_N[k] << ',' << r.acc_mps2[k];
+    for (const auto& [name, values] : r.extra) f << ',' << values.at(k);
+    f << '\n';
+  }
+  if (!f.flush()) throw std::runtime_error("writing '" + path + "' failed");
+}
+
+RigRecord RecordFromRide(const sim::RideVehicle& vehicle, const road::RoadSignal& road, const sim::RideTrace& trace) {
+  if (trace.rel_m.size() != road.size()) throw std::invalid_argument("record: the trace and the road differ in length");
+  RigRecord r;
+  r.sample_rate_hz = 1.0 / trace.time_step_s;
+  r.metadata["sample_rate_hz"] = ToText(r.sample_rate_hz, 12);
+  r.metadata["source"] = "dampsel passive quarter-car simulation";
+  r.metadata["sprung_mass_kg"] = ToText(vehicle.car.sprung_mass_kg, 12);
+  for (std::size_t k = 0; k < road.size(); ++k) {
+    r.t_s.push_back(static_cast<double>(k) * trace.time_step_s);
+    r.zr_m.push_back(road.z_m[k]);
+    r.rel_m.push_back(trace.rel_m[k]);
+    r.acc_mps2.push_back(trace.body_accel_mps2[k]);
+    r.force_N.push_back(-vehicle.car.sprung_mass_kg * trace.body_accel_mps2[k]);
+  }
+  return r;
+}
+
+void AddSensorNoise(RigRecord* record, double fraction, uint64_t seed) {
+  if (!(fraction >= 0.0) || !std::isfinite(fraction)) throw std::invalid_argument("--noise must be finite and >= 0");
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (const char* c : {"zr_m", "rel_m", "force_N", "acc_mps2"}) {
+    std::vector<double>& v = record->channel(c);
+    double rms = 0.0;
+    for (double x : v) rms += x * x;
+    rms = std::sqrt(rms / static_cast<double>(std::max<std::size_t>(v.size(), 1)));
+    for (double& x : v) x += fraction * rms * n(rng);
+  }
+  record->metadata["sensor_noise_fraction"] = ToText(fraction);
+}
+
+}  // namespace dampsel::rig

@@ -1,0 +1,69 @@
+// Quarter-car rig records (schemas/rig-records.md): the CSV reader with its
+// rules, and the writer dampsel's own simulators use to produce records.
+//
+// Sign convention (model/quarter_car.h): rel = z_s − z_us, compression means
+// rel is decreasing; force_N = f_r + F_c resists compression, so for the
+// passive car force_N = K·rel + D(ṙel) and Ms·acc = −force_N.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "road/road.h"
+#include "sim/ride_simulation.h"
+
+namespace dampsel::rig {
+
+/// The five channels every record has, in this order.
+inline const std::vector<std::string>& RequiredChannels() {
+  static const std::vector<std::string> names = {"t_s", "zr_m", "rel_m", "force_N", "acc_mps2"};
+  return names;
+}
+
+struct RigRecord {
+  std::map<std::string, std::string> metadata;   // "# key=value" lines
+  std::vector<double> t_s, zr_m, rel_m, force_N, acc_mps2;
+  std::map<std::string, std::vector<double>> extra;  // other columns, by header name
+  double sample_rate_hz = 0.0;                   // 1 / median interval
+  std::size_t size() const { return t_s.size(); }
+  double duration_s() const { return t_s.empty() ? 0.0 : t_s.back() - t_s.front(); }
+  /// The required channel by name; throws std::out_of_range.
+  const std::vector<double>& channel(const std::string& name) const;
+  std::vector<double>& channel(const std::string& name);
+};
+
+/// One `--column CANONICAL=[-]SOURCE[:UNIT]`.
+struct ColumnMapping {
+  std::string canonical, source;
+  double scale = 1.0;  // to SI, negative when negated
+  /// Throws std::invalid_argument naming the mapping and the rule.
+  static ColumnMapping Parse(const std::string& text);
+};
+
+struct RigReadOptions {
+  std::vector<ColumnMapping> columns;
+  double jitter_tolerance = 0.01;  // of the median interval
+  std::size_t min_samples = 100;
+  void Validate() const;
+};
+
+/// Reads and checks a record. Throws std::invalid_argument "FILE:LINE: …"
+/// for every broken rule of schemas/rig-records.md.
+RigRecord ReadRigRecord(const std::string& path, const RigReadOptions& options = {});
+
+/// Writes the documented format (metadata as comments, the five channels,
+/// then the extra ones), 17 significant digits. Throws std::runtime_error.
+void WriteRigRecord(const std::string& path, const RigRecord& record);
+
+/// The record a rig would take of the passive car's ride: road, deflection,
+/// body acceleration and the suspension force −Ms·z̈s (exact for the
+/// passive car: Ms·z̈s = −(Ks·rel + MR·F_d(MR·ṙel) + bump stops)).
+RigRecord RecordFromRide(const sim::RideVehicle& vehicle, const road::RoadSignal& road, const sim::RideTrace& trace);
+
+/// Adds Gaussian sensor noise (seeded) of `fraction` × each channel's r.m.s.
+/// to zr_m, rel_m, force_N and acc_mps2.
+void AddSensorNoise(RigRecord* record, double fraction, uint64_t seed);
+
+}  // namespace dampsel::rig
