@@ -70,6 +70,7 @@ add_library(dampsel_cli
   cli/import.cpp
   cli/list.cpp
   cli/rank.cpp
+  cli/rig.cpp
   cli/runs.cpp
   cli/ride.cpp
   cli/show.cpp

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "catalogue/catalogue.h"
@@ -83,7 +84,8 @@ std::optional<RigRunInfo> FindRigRun(Database& db, const std::string& id_or_name
 rig::RigRecord LoadRigRecord(Database& db, const RigRunInfo& run) {
   rig::RigRecord r;
   r.sample_rate_hz = run.sample_rate_hz;
-  for (const auto& [k, v] : nlohmann::json::parse(run.metadata_json).items()) r.metadata[k] = v.get<std::string>();
+  const nlohmann::json metadata = nlohmann::json::parse(run.metadata_json);
+  for (const auto& [k, v] : metadata.items()) r.metadata[k] = v.get<std::string>();
   Statement q = db.Prepare("SELECT name, unit, data FROM rig_channel WHERE run_id = ?");
   q.Bind(1, run.id);
   while (q.Step()) {

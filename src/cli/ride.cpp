@@ -10,6 +10,7 @@
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
 #include "report/json.h"
+#include "rig/record.h"
 #include "ride/metrics.h"
 #include "ride/stochastic.h"
 
@@ -74,6 +75,9 @@ Command SetupRide(CLI::App& parent, RideOptions* o) {
       ->check(CLI::IsMember({"time", "exact"}))
       ->capture_default_str();
   app->add_option("--csv", o->csv_path, "Write the time series (time method)");
+  app->add_option("--record", o->record_path, "Write a rig record of the ride (schemas/rig-records.md; time method)");
+  Finite(app->add_option("--noise", o->noise, "Sensor noise of the record, fraction of each channel's r.m.s. (seeded by --seed)"))
+      ->capture_default_str();
   app->add_flag("--json", o->json, "JSON output");
   return {app, [o](std::ostream& out) { return RunRide(*o, out); }};
 }
@@ -109,6 +113,7 @@ int RunRide(const RideOptions& o, std::ostream& out) {
   std::optional<ride::LinearizationSummary> lin;
   if (o.method == "exact") {
     if (!random) throw std::invalid_argument("--method exact needs an ISO 8608 road (--road iso8608:CLASS)");
+    if (!o.record_path.empty()) throw std::invalid_argument("--record needs --method time (a record is a time series)");
     const ride::ExactRidePath path(v, spec.iso, o.speed_mps);
     lin = ride::Linearize(path, chosen.force);
     m = path.Evaluate(lin->damper_rate_Nspm);
@@ -119,6 +124,14 @@ int RunRide(const RideOptions& o, std::ostream& out) {
     const sim::RideTrace t = sim::SimulateRide(v, chosen.force, r);
     const double lead = o.lead_in_s >= 0.0 ? o.lead_in_s : (random ? 0.1 * o.duration_s : 0.0);
     m = ride::EvaluateRide(v, t, lead);
+    if (!o.record_path.empty()) {
+      rig::RigRecord record = rig::RecordFromRide(v, r, t);
+      record.metadata["damper"] = chosen.description;
+      record.metadata["road"] = spec.ToString();
+      record.metadata["speed_mps"] = ToText(o.speed_mps);
+      rig::AddSensorNoise(&record, o.noise, o.seed + 1);
+      rig::WriteRigRecord(o.record_path, record);
+    }
     if (!o.csv_path.empty()) {
       std::ofstream f(o.csv_path);
       if (!f) throw std::invalid_argument("--csv: cannot open '" + o.csv_path + "' for writing");
@@ -175,6 +188,7 @@ int RunRide(const RideOptions& o, std::ostream& out) {
               {"beyond travel (time fraction)", num(m.travel_violation_fraction)},
               {"damper beyond its curve (fraction)", num(m.extrapolated_fraction)}});
   if (!o.csv_path.empty() && o.method == "time") out << "Time series written to " << o.csv_path << '\n';
+  if (!o.record_path.empty() && o.method == "time") out << "Rig record written to " << o.record_path << '\n';
   return kExitOk;
 }
 

@@ -26,6 +26,8 @@ struct RideOptions {
   uint64_t seed = 1;
   std::string method = "time";
   std::string csv_path;
+  std::string record_path;  // a rig record (schemas/rig-records.md) of the ride
+  double noise = 0.0;       // sensor noise of the record, fraction of each channel's r.m.s.
   bool json = false;
 };
 

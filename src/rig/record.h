@@ -2,8 +2,9 @@
 // rules, and the writer dampsel's own simulators use to produce records.
 //
 // Sign convention (model/quarter_car.h): rel = z_s − z_us, compression means
-// rel is decreasing; force_N = f_r + F_c resists compression, so for the
-// passive car force_N = K·rel + D(ṙel) and Ms·acc = −force_N.
+// rel is decreasing; force_N = f_r + F_c is positive in tension, so for the
+// passive car force_N = K·rel + D(ṙel) (negative in compression) and
+// Ms·acc = −force_N.
 #pragma once
 
 #include <cstdint>

@@ -37,27 +37,7 @@ class CatalogueCli : public ::testing::Test {
     return p;
   }
 
-  // SHA-256 of a canonical dump of every table (schema and rows).
-  std::string ContentHash() {
-    catalogue::Database db = catalogue::Database::OpenRaw(db_, false);
-    const std::string dump = (dir_ / "dump.txt").string();
-    std::ofstream out(dump);
-    std::vector<std::string> tables;
-    for (auto q = db.Prepare("SELECT name, sql FROM sqlite_master ORDER BY name"); q.Step();) {
-      out << q.ColumnText(0) << ": " << q.ColumnText(1) << '\n';
-      if (q.ColumnText(1).rfind("CREATE TABLE", 0) == 0) tables.push_back(q.ColumnText(0));
-    }
-    for (const std::string& t : tables) {
-      std::string cols;
-      for (auto q = db.Prepare("SELECT name FROM pragma_table_info('" + t + "')"); q.Step();) {
-        cols += (cols.empty() ? "quote(" : " || ',' || quote(") + q.ColumnText(0) + ")";
-      }
-      for (auto q = db.Prepare("SELECT " + cols + " FROM " + t + " ORDER BY 1"); q.Step();) out << t << ' ' << q.ColumnText(0) << '\n';
-    }
-    out << "user_version " << db.UserVersion() << '\n';
-    out.close();
-    return catalogue::Sha256OfFile(dump);
-  }
+  std::string ContentHash() { return testing::ContentHash(db_, (dir_ / "dump.txt").string()); }
 
   fs::path dir_;
   std::string db_;

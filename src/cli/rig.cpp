@@ -1,0 +1,191 @@
+#include "cli/rig.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "catalogue/catalogue.h"
+#include "catalogue/rig_store.h"
+#include "cli/catalogue_access.h"
+#include "cli/catalogue_commands.h"
+#include "report/json.h"
+#include "rig/fit.h"
+#include "rig/match.h"
+
+namespace dampsel::cli {
+namespace {
+
+std::string CataloguePath(const std::string& db) { return db.empty() ? DefaultCatalogue() : db; }
+
+catalogue::RigRunInfo FindRun(catalogue::Database& db, const std::string& run) {
+  const auto info = catalogue::FindRigRun(db, run);
+  if (!info) throw std::invalid_argument("RUN: no rig run '" + run + "' in " + db.path() + " (import one with dampsel import rig)");
+  return *info;
+}
+
+std::string Number(double x, int precision = 5) { return std::isfinite(x) ? ToText(x, precision) : std::string("n/a"); }
+
+void WriteFit(report::JsonWriter& j, const catalogue::RigRunInfo& run, const rig::ReferenceFit& f) {
+  j.Key("run_id").Value(static_cast<double>(run.id)).Key("run").Value(run.name).Key("model").Value(rig::ToString(f.model));
+  for (const auto& p : f.parameters) j.Key(p.name).Value(p.value).Key(p.name + "_stderr").Value(p.stderr_value);
+  j.Key("cost").Value(f.cost).Key("termination").Value(f.termination).Key("converged").Value(f.converged);
+  j.Key("iterations").Value(f.iterations).Key("rms_error_m").Value(f.rms_error_m).Key("relative_rms_error").Value(f.relative_rms_error);
+  j.Key("covariance_available").Value(f.covariance_available);
+  if (!f.covariance_note.empty()) j.Key("covariance_note").Value(f.covariance_note);
+  j.Key("samples").Value(static_cast<double>(run.samples));
+}
+
+// The fit of a run: from the record in the catalogue.
+rig::ReferenceFit FitRun(catalogue::Database& db, const catalogue::RigRunInfo& run, const std::string& model) {
+  rig::ReferenceFitOptions fo;
+  fo.model = rig::ReferenceModelFromString(model);
+  return rig::FitReference(catalogue::LoadRigRecord(db, run), fo);
+}
+
+const char* kFormulation =
+    "output error: K̄·x + D̄(ẋ) = F − F₀ simulated from the measured force (RK4), compared with the measured deflection; "
+    "Ceres, Huber loss, bounded parameters; stderr from Ceres' covariance";
+
+}  // namespace
+
+Command SetupImportRig(CLI::App& import, ImportRigOptions* o) {
+  CLI::App* app = import.add_subcommand("rig", "Import a quarter-car rig record (schemas/rig-records.md)");
+  app->add_option("file", o->file, "Rig record CSV")->required()->check(CLI::ExistingFile);
+  app->add_option("--db", o->db, "Catalogue to import into (created if missing); not the shipped one");
+  app->add_option("--name", o->name, "Run name (default: the file name without extension)");
+  app->add_option("--column", o->columns, "CANONICAL=[-]SOURCE[:UNIT], e.g. rel_m=-stroke:mm (repeatable)");
+  Finite(app->add_option("--jitter-tolerance", o->jitter_tolerance, "Largest sample-interval deviation from the median, as a fraction"))
+      ->capture_default_str();
+  app->add_flag("--json", o->json, "JSON output");
+  return {app, [o](std::ostream& out) { return RunImportRig(*o, out); }};
+}
+
+int RunImportRig(const ImportRigOptions& o, std::ostream& out) {
+  rig::RigReadOptions ro;
+  for (const std::string& c : o.columns) ro.columns.push_back(rig::ColumnMapping::Parse(c));
+  ro.jitter_tolerance = o.jitter_tolerance;
+  const rig::RigRecord record = rig::ReadRigRecord(o.file, ro);  // every rule checked before the database is opened
+  std::string name = o.name;
+  if (name.empty()) {
+    name = o.file.substr(o.file.find_last_of('/') + 1);
+    name = name.substr(0, name.find_last_of('.'));
+  }
+  catalogue::Database db = OpenCatalogueForWriting(CataloguePath(o.db));
+  const int64_t id = catalogue::ImportRigRun(db, record, name, o.file, catalogue::Sha256OfFile(o.file));
+  if (o.json) {
+    report::JsonWriter j(out);
+    j.BeginObject().Key("run_id").Value(static_cast<double>(id)).Key("name").Value(name).Key("samples").Value(static_cast<double>(record.size()));
+    j.Key("sample_rate_hz").Value(record.sample_rate_hz).Key("duration_s").Value(record.duration_s());
+    j.Key("extra_channels").BeginArray();
+    for (const auto& [c, v] : record.extra) j.Value(c);
+    j.EndArray().EndObject();
+    out << '\n';
+    return kExitOk;
+  }
+  out << "Imported rig run " << id << " '" << name << "': " << record.size() << " samples at " << ToText(record.sample_rate_hz, 6) << " Hz ("
+      << ToText(record.duration_s(), 6) << " s), " << record.metadata.size() << " metadata keys, " << record.extra.size()
+      << " extra channels, into " << db.path() << "\nNext: dampsel fit " << id << " --db " << db.path() << '\n';
+  return kExitOk;
+}
+
+Command SetupFit(CLI::App& parent, FitOptions* o) {
+  CLI::App* app = parent.add_subcommand("fit", "Fit the impedance reference to a rig run with Ceres (output error)");
+  app->add_option("run", o->run, "Rig run id or name")->required();
+  app->add_option("--db", o->db, "Catalogue holding the run");
+  app->add_option("--model", o->model, "linear | asymmetric | bilinear")
+      ->check(CLI::IsMember({"linear", "asymmetric", "bilinear"}))
+      ->capture_default_str();
+  app->add_flag("--json", o->json, "JSON output");
+  return {app, [o](std::ostream& out) { return RunFit(*o, out); }};
+}
+
+int RunFit(const FitOptions& o, std::ostream& out) {
+  catalogue::Database db = OpenCatalogueForWriting(CataloguePath(o.db));
+  const catalogue::RigRunInfo run = FindRun(db, o.run);
+  const rig::ReferenceFit f = FitRun(db, run, o.model);
+  std::ostringstream json;
+  {
+    report::JsonWriter j(json);
+    j.BeginObject();
+    WriteFit(j, run, f);
+    j.EndObject();
+  }
+  const int64_t fit_id = catalogue::StoreRigFit(db, run.id, o.model, json.str());
+  if (o.json) {
+    out << json.str() << '\n';
+    return kExitOk;
+  }
+  out << "Rig run " << run.id << " '" << run.name << "' (" << run.samples << " samples at " << ToText(run.sample_rate_hz, 6) << " Hz), "
+      << o.model << " reference\n" << kFormulation << "\n\n";
+  std::vector<std::vector<std::string>> rows;
+  rows.reserve(f.parameters.size());
+  for (const auto& p : f.parameters) rows.push_back({p.name, Number(p.value, 6), Number(p.stderr_value, 3)});
+  PrintTable(out, {"parameter", "value", "stderr"}, rows);
+  out << "\ndeflection error r.m.s. " << Number(1e3 * f.rms_error_m, 4) << " mm (" << Number(100.0 * f.relative_rms_error, 3)
+      << " % of the deflection r.m.s.); cost " << Number(f.cost, 6) << "; " << f.iterations << " iterations; Ceres: " << f.termination
+      << (f.converged ? "" : " (did not converge)") << '\n';
+  if (!f.covariance_note.empty()) out << "note: " << f.covariance_note << '\n';
+  out << "Stored as fit " << fit_id << ". Next: dampsel match " << run.id << " --model " << o.model << " --db " << db.path() << '\n';
+  return kExitOk;
+}
+
+Command SetupMatch(CLI::App& parent, MatchOptions* o) {
+  CLI::App* app = parent.add_subcommand("match", "Catalogue dampers nearest to the reference fitted to a rig run");
+  app->add_option("run", o->run, "Rig run id or name")->required();
+  app->add_option("--db", o->db, "Catalogue holding the run and the dampers");
+  app->add_option("--model", o->model, "Reference model fitted first: linear | asymmetric | bilinear")
+      ->check(CLI::IsMember({"linear", "asymmetric", "bilinear"}))
+      ->capture_default_str();
+  app->add_option("--top", o->top, "How many to list")->capture_default_str();
+  Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
+  app->add_flag("--json", o->json, "JSON output");
+  return {app, [o](std::ostream& out) { return RunMatch(*o, out); }};
+}
+
+int RunMatch(const MatchOptions& o, std::ostream& out) {
+  catalogue::Database db = OpenCatalogueForReading(CataloguePath(o.db));
+  const catalogue::RigRunInfo run = FindRun(db, o.run);
+  const rig::ReferenceFit f = FitRun(db, run, o.model);
+  rig::MatchOptions mo;
+  mo.top = o.top;
+  mo.motion_ratio = o.motion_ratio;
+  const rig::MatchResult m = rig::MatchCatalogue(db, f, mo);
+  const double v_lo = m.grid.velocity_mps.front(), v_hi = m.grid.velocity_mps.back();
+  const std::string measure = "r.m.s. over the record's velocity distribution (" + ToText(v_lo, 3) + " to " + ToText(v_hi, 3) +
+                              " m/s at the wheel, 0.5–99.5 %) of MR·F_d(MR·v) − D̄(v), in N";
+  if (o.json) {
+    report::JsonWriter j(out);
+    j.BeginObject();
+    j.Key("fit").BeginObject();
+    WriteFit(j, run, f);
+    j.EndObject();
+    j.Key("distance_measure").Value(measure).Key("velocity_min_mps").Value(v_lo).Key("velocity_max_mps").Value(v_hi);
+    j.Key("reference_rms_force_N").Value(m.reference_rms_force_N).Key("motion_ratio").Value(o.motion_ratio);
+    j.Key("candidates").BeginArray();
+    int rank = 0;
+    for (const auto& c : m.candidates) {
+      j.BeginObject().Key("rank").Value(++rank).Key("damper_id").Value(static_cast<double>(c.damper.value)).Key("damper").Value(c.damper_name);
+      j.Key("setting").Value(c.setting).Key("optimized").Value(c.optimized).Key("distance_N").Value(c.distance_N);
+      j.Key("relative_distance").Value(c.relative_distance).Key("max_difference_N").Value(c.max_difference_N);
+      j.Key("extrapolated_fraction").Value(c.extrapolated_fraction).EndObject();
+    }
+    j.EndArray().EndObject();
+    out << '\n';
+    return kExitOk;
+  }
+  out << "Rig run " << run.id << " '" << run.name << "': " << o.model << " reference (";
+  for (std::size_t i = 0; i < f.parameters.size(); ++i) out << (i ? ", " : "") << f.parameters[i].name << " " << Number(f.parameters[i].value, 5);
+  out << ")\ndistance: " << measure << "; the reference's r.m.s. force there is " << Number(m.reference_rms_force_N, 4) << " N\n"
+      << m.dampers << " dampers, " << m.settings << " measured settings, adjustable ones also at their nearest position (NLopt BOBYQA)\n\n";
+  std::vector<std::vector<std::string>> rows;
+  int rank = 0;
+  for (const auto& c : m.candidates) {
+    rows.push_back({std::to_string(++rank), std::to_string(c.damper.value) + " " + c.damper_name, c.setting + (c.optimized ? " (opt)" : ""),
+                    Number(c.distance_N, 4), Number(100.0 * c.relative_distance, 3), Number(c.max_difference_N, 4),
+                    Number(100.0 * c.extrapolated_fraction, 3)});
+  }
+  PrintTable(out, {"rank", "damper", "setting", "distance [N]", "relative [%]", "max diff [N]", "extrapolated [%]"}, rows);
+  return kExitOk;
+}
+
+}  // namespace dampsel::cli

@@ -1,0 +1,142 @@
+// import rig → fit → match from the command line, on a record the ride
+// command generates and on a hand-written file in another layout, and every
+// bad record rejected with its line and the catalogue left unchanged.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli/common.h"
+#include "invoke.h"
+
+namespace dampsel::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::Invoke;
+using testing::Result;
+
+class RigCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("dampsel_rig_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    db_ = (dir_ / "mine.sqlite").string();
+    ASSERT_EQ(Invoke({"db", "init", "--db", db_}).code, kExitOk);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string Write(const std::string& name, const std::string& text) const {
+    std::ofstream(Path(name)) << text;
+    return Path(name);
+  }
+  std::string ContentHash() const { return testing::ContentHash(db_, Path("dump.txt")); }
+  // A good record of n samples at 1 kHz: a 2 Hz sine through K = 15000, B = 1000.
+  static std::string Record(int n = 500, const std::string& header = "t_s,zr_m,rel_m,force_N,acc_mps2") {
+    std::string s = "# sample_rate_hz=1000\n# vehicle=test\n" + header + "\n";
+    for (int k = 0; k < n; ++k) {
+      const double t = 0.001 * k, w = 2.0 * M_PI * 2.0, x = 0.01 * std::sin(w * t), v = 0.01 * w * std::cos(w * t);
+      s += ToText(t, 10) + ",0," + ToText(x, 12) + "," + ToText(15000.0 * x + 1000.0 * v, 12) + ",0\n";
+    }
+    return s;
+  }
+  fs::path dir_;
+  std::string db_;
+};
+
+TEST_F(RigCli, GeneratedRecordImportFitMatch) {
+  const std::string rec = Path("ride.csv");
+  ASSERT_EQ(Invoke({"ride", "--linear-damping", "1500", "--duration", "30", "--record", rec, "--noise", "0.01"}).code, kExitOk);
+  const Result imp = Invoke({"import", "rig", rec, "--db", db_, "--name", "test ride"});
+  ASSERT_EQ(imp.code, kExitOk) << imp.err;
+  EXPECT_NE(imp.out.find("Imported rig run 1 'test ride': 30001 samples at 1000 Hz"), std::string::npos) << imp.out;
+  const Result fit = Invoke({"fit", "test ride", "--db", db_, "--model", "linear", "--json"});
+  ASSERT_EQ(fit.code, kExitOk) << fit.err;
+  for (const char* key : {"\"stiffness_Npm\":", "\"stiffness_Npm_stderr\":", "\"damping_Nspm\":", "\"damping_Nspm_stderr\":", "\"cost\":",
+                          "\"termination\":\"CONVERGENCE\""}) {
+    EXPECT_NE(fit.out.find(key), std::string::npos) << key << " in " << fit.out;
+  }
+  const auto b = fit.out.find("\"damping_Nspm\":");
+  EXPECT_NEAR(std::stod(fit.out.substr(b + 15)), 1500.0, 30.0);
+  const Result asym = Invoke({"fit", "1", "--db", db_, "--json"});
+  EXPECT_NE(asym.out.find("\"compression_damping_Nspm_stderr\":"), std::string::npos) << asym.out;
+  EXPECT_NE(asym.out.find("\"rebound_damping_Nspm\":"), std::string::npos);
+  const Result match = Invoke({"match", "1", "--db", db_, "--top", "3"});
+  ASSERT_EQ(match.code, kExitOk) << match.err;
+  EXPECT_NE(match.out.find("distance: r.m.s. over the record's velocity distribution"), std::string::npos) << match.out;
+  EXPECT_NE(match.out.find("\n1 "), std::string::npos) << match.out;
+  const Result mj = Invoke({"match", "1", "--db", db_, "--top", "3", "--json"});
+  EXPECT_NE(mj.out.find("\"candidates\":[{\"rank\":1,\"damper_id\":"), std::string::npos) << mj.out;
+}
+
+// Another layout: deflection in mm positive in compression, force in kN,
+// time in ms, an extra channel, through --column.
+TEST_F(RigCli, ColumnMappingAndExtraChannels) {
+  std::string s = "# a hand-written record\ntime,road,stroke,load,acc_mps2,temp_C\n";
+  for (int k = 0; k < 2000; ++k) {
+    const double t = 0.001 * k, w = 2.0 * M_PI * 1.5, x = 0.01 * std::sin(w * t), v = 0.01 * w * std::cos(w * t);
+    s += ToText(1e3 * t, 10) + ",0," + ToText(-1e3 * x, 12) + "," + ToText((15000.0 * x + 900.0 * v) / 1e3, 12) + ",0,40\n";
+  }
+  const std::string file = Write("other.csv", s);
+  const Result imp = Invoke({"import", "rig", file, "--db", db_, "--column", "t_s=time:ms", "--column", "zr_m=road:m", "--column",
+                             "rel_m=-stroke:mm", "--column", "force_N=load:kN", "--json"});
+  ASSERT_EQ(imp.code, kExitOk) << imp.err;
+  EXPECT_NE(imp.out.find("\"extra_channels\":[\"temp_C\"]"), std::string::npos) << imp.out;
+  const Result fit = Invoke({"fit", "other", "--db", db_, "--model", "linear", "--json"});
+  ASSERT_EQ(fit.code, kExitOk) << fit.err;
+  const auto b = fit.out.find("\"damping_Nspm\":");
+  EXPECT_NEAR(std::stod(fit.out.substr(b + 15)), 900.0, 9.0) << fit.out;
+  const auto k = fit.out.find("\"stiffness_Npm\":");
+  EXPECT_NEAR(std::stod(fit.out.substr(k + 16)), 15000.0, 150.0) << fit.out;
+}
+
+TEST_F(RigCli, EveryBadRecordIsRejectedWithItsLineAndTheCatalogueUnchanged) {
+  ASSERT_EQ(Invoke({"import", "rig", Write("good.csv", Record()), "--db", db_}).code, kExitOk);
+  const std::string before = ContentHash();
+  std::string dup = Record(), back = Record(), nan = Record(), jitter = Record(), ragged = Record();
+  // Lines: 1–2 metadata, 3 header, sample k on line k + 4.
+  auto replace_line = [](std::string& text, int line, const std::string& with) {
+    std::size_t pos = 0;
+    for (int i = 1; i < line; ++i) pos = text.find('\n', pos) + 1;
+    text.replace(pos, text.find('\n', pos) - pos, with);
+  };
+  replace_line(dup, 14, "0.009,0,0,0,0");     // sample 10 at the time of sample 9
+  replace_line(back, 20, "0.001,0,0,0,0");    // time goes back
+  replace_line(nan, 30, "0.026,0,NaN,0,0");
+  replace_line(jitter, 40, "0.03605,0,0,0,0");  // 0.55 ms early: 55 % off
+  replace_line(ragged, 50, "0.046,0,0,0");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {Write("nocol.csv", Record(500, "t_s,zr_m,rel_m,load,acc_mps2")), "nocol.csv:3: missing column 'force_N'"},
+      {Write("dup.csv", dup), "dup.csv:14: time 0.009 s does not increase (previous sample 0.009 s): a duplicated time"},
+      {Write("back.csv", back), "back.csv:20: time 0.001 s does not increase"},
+      {Write("nan.csv", nan), "nan.csv:30: column 'rel_m': 'NaN' is not a finite number"},
+      {Write("jitter.csv", jitter), "jitter.csv:40: sample interval"},
+      {Write("ragged.csv", ragged), "ragged.csv:50: 4 fields, the header has 5"},
+      {Write("short.csv", Record(50)), "50 samples, at least 100 needed"},
+      {Write("rate.csv", "# sample_rate_hz=500\n" + Record().substr(Record().find('\n') + 1)), "metadata sample_rate_hz=500 does not match"},
+      {Path("good.csv"), "this file is already in the catalogue as run 1"},
+  };
+  for (const auto& [file, words] : cases) {
+    const Result r = Invoke({"import", "rig", file, "--db", db_, "--name", "x"});
+    EXPECT_EQ(r.code, kExitUsageError) << file;
+    EXPECT_NE(r.err.find(words), std::string::npos) << file << ": " << r.err;
+    EXPECT_EQ(ContentHash(), before) << file;
+  }
+  const Result same_name = Invoke({"import", "rig", Write("other.csv", Record(600)), "--db", db_, "--name", "good"});
+  EXPECT_EQ(same_name.code, kExitUsageError);
+  EXPECT_NE(same_name.err.find("a run named 'good' is already in the catalogue as run 1"), std::string::npos) << same_name.err;
+  EXPECT_EQ(ContentHash(), before);
+  for (const auto& [args, words] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"import", "rig", Path("good.csv"), "--db", db_, "--column", "rel_m=x:furlong"}, "unit 'furlong' is not one for rel_m"},
+           {{"import", "rig", Path("good.csv"), "--db", db_, "--column", "speed=x"}, "'speed' is not one of"},
+           {{"fit", "nope", "--db", db_}, "no rig run 'nope'"},
+           {{"match", "7", "--db", db_}, "no rig run '7'"}}) {
+    const Result r = Invoke(args);
+    EXPECT_EQ(r.code, kExitUsageError) << words;
+    EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace dampsel::cli

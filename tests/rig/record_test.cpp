@@ -1,0 +1,85 @@
+#include "rig/record.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "catalogue/rig_store.h"
+
+namespace dampsel::rig {
+namespace {
+
+RigRecord Sample() {
+  RigRecord r;
+  for (int k = 0; k < 200; ++k) {
+    const double t = 0.002 * k;
+    r.t_s.push_back(t), r.zr_m.push_back(0.01 * std::sin(t)), r.rel_m.push_back(1e-3 * std::cos(3 * t) / 3.0);
+    r.force_N.push_back(std::sqrt(2.0) * k), r.acc_mps2.push_back(-1.0 / (k + 1.0));
+  }
+  r.extra["temp_C"].assign(200, 41.5);
+  r.metadata["sample_rate_hz"] = "500";
+  r.metadata["setting"] = "LS 12";
+  return r;
+}
+
+// Written and read back: every sample bit for bit (17 digits), metadata and
+// extra columns kept; through the catalogue too.
+TEST(RigRecord, RoundTripThroughTheFileAndTheCatalogue) {
+  const std::string path = (std::filesystem::temp_directory_path() / "dampsel_rig_roundtrip.csv").string();
+  const RigRecord a = Sample();
+  WriteRigRecord(path, a);
+  const RigRecord b = ReadRigRecord(path);
+  EXPECT_NEAR(b.sample_rate_hz, 500.0, 1e-9);
+  EXPECT_EQ(b.metadata.at("setting"), "LS 12");
+  for (const std::string& c : RequiredChannels()) EXPECT_EQ(a.channel(c), b.channel(c)) << c;
+  EXPECT_EQ(a.extra, b.extra);
+  catalogue::Database db = catalogue::Database::Open(":memory:");
+  const int64_t id = catalogue::ImportRigRun(db, b, "run", path, "abc");
+  const auto info = catalogue::FindRigRun(db, "run");
+  ASSERT_TRUE(info);
+  EXPECT_EQ(info->id, id);
+  const RigRecord c = catalogue::LoadRigRecord(db, *info);
+  for (const std::string& ch : RequiredChannels()) EXPECT_EQ(a.channel(ch), c.channel(ch)) << ch;
+  EXPECT_EQ(a.extra, c.extra);
+  EXPECT_EQ(c.metadata, b.metadata);
+  std::filesystem::remove(path);
+}
+
+TEST(RigRecord, ColumnMappingParsesUnitsAndSign) {
+  const ColumnMapping m = ColumnMapping::Parse("rel_m=-stroke:mm");
+  EXPECT_EQ(m.canonical, "rel_m");
+  EXPECT_EQ(m.source, "stroke");
+  EXPECT_DOUBLE_EQ(m.scale, -1e-3);
+  EXPECT_DOUBLE_EQ(ColumnMapping::Parse("acc_mps2=a:g").scale, 9.80665);
+  EXPECT_DOUBLE_EQ(ColumnMapping::Parse("force_N=load:lbf").scale, 4.4482216152605);
+  EXPECT_THROW(ColumnMapping::Parse("rel_m"), std::invalid_argument);
+  EXPECT_THROW(ColumnMapping::Parse("t_s=time:h"), std::invalid_argument);
+  RigReadOptions twice;
+  twice.columns = {ColumnMapping::Parse("rel_m=a"), ColumnMapping::Parse("rel_m=b")};
+  EXPECT_THROW(twice.Validate(), std::invalid_argument);
+}
+
+// The generated record obeys the convention: force = −Ms·acc for the
+// passive car, and the noise is seeded.
+TEST(RigRecord, GeneratedRecordsFollowTheSignConvention) {
+  sim::RideVehicle v;
+  const road::RoadSignal road = road::Bump(0.05, 1.0, {10.0, 2.0, 1e-3});
+  RigRecord r = RecordFromRide(v, road, sim::SimulateRide(v, sim::DamperForce::Linear(1000.0), road));
+  for (std::size_t k = 0; k < r.size(); ++k) EXPECT_DOUBLE_EQ(r.force_N[k], -v.car.sprung_mass_kg * r.acc_mps2[k]);
+  // On the bump the wheel rises first: rel decreases (compression), the
+  // force is compressive (< 0) and pushes the body up (acc > 0).
+  const auto lowest = static_cast<std::size_t>(std::min_element(r.rel_m.begin(), r.rel_m.end()) - r.rel_m.begin());
+  EXPECT_LT(r.rel_m[lowest], 0.0);
+  EXPECT_LT(r.force_N[lowest], 0.0);
+  EXPECT_GT(r.acc_mps2[lowest], 0.0);
+  RigRecord a = r, b = r;
+  AddSensorNoise(&a, 0.01, 3);
+  AddSensorNoise(&b, 0.01, 3);
+  EXPECT_EQ(a.rel_m, b.rel_m);
+  EXPECT_NE(a.rel_m, r.rel_m);
+}
+
+}  // namespace
+}  // namespace dampsel::rig
