@@ -1,6 +1,7 @@
 #include "cli/rig.h"
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
@@ -65,11 +66,7 @@ int RunImportRig(const ImportRigOptions& o, std::ostream& out) {
   for (const std::string& c : o.columns) ro.columns.push_back(rig::ColumnMapping::Parse(c));
   ro.jitter_tolerance = o.jitter_tolerance;
   const rig::RigRecord record = rig::ReadRigRecord(o.file, ro);  // every rule checked before the database is opened
-  std::string name = o.name;
-  if (name.empty()) {
-    name = o.file.substr(o.file.find_last_of('/') + 1);
-    name = name.substr(0, name.find_last_of('.'));
-  }
+  const std::string name = o.name.empty() ? std::filesystem::path(o.file).stem().string() : o.name;
   catalogue::Database db = OpenCatalogueForWriting(CataloguePath(o.db));
   const int64_t id = catalogue::ImportRigRun(db, record, name, o.file, catalogue::Sha256OfFile(o.file));
   if (o.json) {

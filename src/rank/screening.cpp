@@ -188,9 +188,10 @@ PositionResult OptimizeAdjusters(const damper::AdjustableDamper& damper, const S
   std::vector<std::vector<double>> starts;
   starts.reserve(damper.settings().size());
   for (const damper::MeasuredSetting& s : damper.settings()) {
-    std::vector<double>& x = starts.emplace_back();
+    std::vector<double> x;
     x.reserve(ranges.size());
     for (const auto& r : ranges) x.push_back(s.position.at(r.name));
+    starts.push_back(std::move(x));
   }
   const MinimizeSummary m = MinimizeMultistart(
       [&](const std::vector<double>& x) { return evaluator.Evaluate(damper.At(position_of(x))).penalized; }, lower, upper, starts,

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -132,7 +131,7 @@ class Trajectory {
   // Residual of sample k and its gradient row (may be null).
   void Residual(const double* theta, std::size_t k, double* residual, double* jacobian) {
     const std::lock_guard<std::mutex> lock(mutex_);
-    if (!valid_ || std::memcmp(theta, theta_.data(), sizeof(double) * N) != 0) Update(theta);
+    if (!valid_ || !std::equal(theta, theta + N, theta_.begin())) Update(theta);
     const auto& j = x_[k];
     *residual = (j.a - record_.rel_m[k]) * inv_scale_;
     if (jacobian)
@@ -207,19 +206,19 @@ ReferenceFit Solve(ReferenceModel model, const RigRecord& r, const ReferenceFitO
   // Start: the integral least squares, clamped into the bounds.
   const auto [k0, b0_raw, f0] = IntegralLeastSquares(r);
   const double b0 = b0_raw > 10.0 ? b0_raw : 1000.0;
-  std::array<double, N> theta{};
-  theta[0] = k0 > 0.0 ? k0 : 1e4;
-  theta[1] = f0;
-  if (model == ReferenceModel::kLinear) theta[2] = b0;
-  if (model == ReferenceModel::kAsymmetric) theta[2] = theta[3] = b0;
+  std::vector<double> start = {k0 > 0.0 ? k0 : 1e4, f0};
+  if (model == ReferenceModel::kLinear) start.push_back(b0);
+  if (model == ReferenceModel::kAsymmetric) start.insert(start.end(), {b0, b0});
   if (model == ReferenceModel::kBilinear) {
     // Knees at the r.m.s. velocity of the linear reference; LS steeper than HS.
-    std::vector<double> lin = {theta[0], theta[1], b0}, v;
-    std::vector<double> x;
+    const std::vector<double> lin = {start[0], start[1], b0};
+    std::vector<double> x, v;
     SimulateReference(ReferenceModel::kLinear, lin.data(), r, &x, &v);
     const double v_rms = std::max(Rms(v), 1e-3);
-    for (int b : {2, 5}) theta[b] = 1.5 * b0, theta[b + 1] = 0.5 * b0, theta[b + 2] = v_rms;
+    for (int branch = 0; branch < 2; ++branch) start.insert(start.end(), {1.5 * b0, 0.5 * b0, v_rms});
   }
+  std::array<double, N> theta{};
+  std::copy_n(start.begin(), N, theta.begin());
   for (int i = 0; i < N; ++i) theta[i] = std::clamp(theta[i], layout.lower[i], layout.upper[i]);
 
   Trajectory<N> trajectory(model, r, scale);
@@ -272,7 +271,7 @@ ReferenceFit Solve(ReferenceModel model, const RigRecord& r, const ReferenceFitO
   fit.rms_error_m = fit.relative_rms_error * scale;
 
   // Covariance of θ, scaled by the residual variance of the robust stage.
-  std::array<double, N * N> cov{};
+  std::array<double, static_cast<std::size_t>(N) * N> cov{};
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;
   co.null_space_rank = -1;  // report, rather than fail, near-singular directions
@@ -283,7 +282,7 @@ ReferenceFit Solve(ReferenceModel model, const RigRecord& r, const ReferenceFitO
   const double dof = std::max(1.0, static_cast<double>(r.size()) - N);
   const double s2 = 2.0 * summary.final_cost / dof;
   for (int i = 0; i < N; ++i) {
-    const double var = cov[static_cast<std::size_t>(i * N + i)] * s2;
+    const double var = cov[static_cast<std::size_t>(i) * N + static_cast<std::size_t>(i)] * s2;
     fit.parameters.push_back({layout.names[static_cast<std::size_t>(i)], theta[i], fit.covariance_available && var >= 0.0 ? std::sqrt(var) : NAN});
   }
   if (!fit.covariance_available) fit.covariance_note = "Ceres could not compute the covariance (rank-deficient Jacobian)";

@@ -113,8 +113,10 @@ MatchResult MatchCatalogue(catalogue::Database& db, const ReferenceFit& fit, con
     std::vector<std::vector<double>> starts;
     starts.reserve(measured.size());
     for (const auto& m : adj->settings()) {
-      std::vector<double>& x = starts.emplace_back();
+      std::vector<double> x;
+      x.reserve(ranges.size());
       for (const auto& r : ranges) x.push_back(m.position.at(r.name));
+      starts.push_back(std::move(x));
     }
     const rank::MinimizeSummary s = rank::MinimizeMultistart(
         [&](const std::vector<double>& x) { return DistanceOf(adj->At(position(x)), fit, out.grid, mr).rms_N; }, lower, upper, starts, {});
