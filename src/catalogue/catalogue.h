@@ -46,6 +46,8 @@ struct DamperInfo {
   std::vector<std::string> label_adjusters;
   /// Throws std::invalid_argument naming a missing or bad field.
   void Validate() const;
+  /// "make model valving" (valving left out when empty).
+  std::string DisplayName() const { return make + " " + model + (valving.empty() ? std::string() : " " + valving); }
 };
 
 /// Now in UTC, ISO 8601; SOURCE_DATE_EPOCH pins it (reproducible builds).

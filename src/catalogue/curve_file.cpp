@@ -72,22 +72,6 @@ class Context {
   std::vector<RepairNote> notes_;
 };
 
-std::string Trim(std::string s) {
-  auto not_space = [](unsigned char c) { return !std::isspace(c) && c != '"'; };
-  s.erase(s.begin(), std::find_if(s.begin(), s.end(), not_space));
-  s.erase(std::find_if(s.rbegin(), s.rend(), not_space).base(), s.end());
-  return s;
-}
-
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> f;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) f.push_back(Trim(cell));
-  if (!line.empty() && line.back() == ',') f.emplace_back();
-  return f;
-}
-
 double Number(const Context& ctx, const std::string& cell, int line, int column, const std::string& name) {
   const auto v = ParseNumber(cell);
   if (!v) ctx.Fail(line, column, "column '" + name + "': '" + cell + "' is not a number");

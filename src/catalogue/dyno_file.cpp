@@ -12,19 +12,6 @@
 namespace dampsel::catalogue {
 namespace {
 
-std::vector<std::string> Split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) {
-    while (!cell.empty() && (cell.back() == ' ' || cell.back() == '"' || cell.back() == '\r')) cell.pop_back();
-    std::size_t b = 0;
-    while (b < cell.size() && (cell[b] == ' ' || cell[b] == '"')) ++b;
-    out.push_back(cell.substr(b));
-  }
-  return out;
-}
-
 int Find(const std::vector<std::string>& header, const std::string& wanted, const std::vector<std::string>& guesses) {
   for (std::size_t j = 0; j < header.size(); ++j) {
     if (!wanted.empty() ? header[j] == wanted : false) return static_cast<int>(j);
@@ -100,7 +87,7 @@ DynoFile ReadDynoFile(const std::string& path, const DynoFileOptions& o) {
     ++n;
     if (!line.empty() && line[0] != '#') break;
   }
-  const std::vector<std::string> header = Split(line);
+  const std::vector<std::string> header = SplitCsv(line);
   const int it = Find(header, o.time_column, {"Timestamp", "time_s", "t_s", "t", "time"});
   const int ix = Find(header, o.displacement_column, {"Displacement (mm)", "displacement_m", "displacement_mm", "D", "x"});
   const int iforce = Find(header, o.force_column, {"Force (N)", "force_N", "F"});
@@ -120,7 +107,7 @@ DynoFile ReadDynoFile(const std::string& path, const DynoFileOptions& o) {
   while (std::getline(in, line)) {
     ++n;
     if (line.empty() || line == "\r" || line[0] == '#') continue;
-    const std::vector<std::string> c = Split(line);
+    const std::vector<std::string> c = SplitCsv(line);
     auto number = [&](int j, const char* what) {
       if (j >= static_cast<int>(c.size())) throw fail(n, j + 1, std::string("missing ") + what);
       const std::string& cell = c[static_cast<std::size_t>(j)];

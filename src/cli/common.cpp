@@ -86,12 +86,13 @@ int ConfigLineOf(const std::string& path, const std::string& key) {
   return 0;
 }
 
-void ApplyJobFile(CLI::App* app, const std::string& path, const std::string& table) {
+void ForEachConfigKey(const std::string& path, const std::string& what, const std::string& table,
+                      const std::function<void(const CLI::ConfigItem&, const std::string&)>& fn) {
   std::vector<CLI::ConfigItem> items;
   try {
     items = CLI::ConfigTOML().from_file(path);
   } catch (const CLI::Error& e) {
-    throw std::invalid_argument("job file " + path + ": " + e.what());
+    throw std::invalid_argument(what + " " + path + ": " + e.what());
   }
   for (const CLI::ConfigItem& item : items) {
     if (item.name == "++" || item.name == "--") continue;  // section markers
@@ -99,20 +100,26 @@ void ApplyJobFile(CLI::App* app, const std::string& path, const std::string& tab
     if (!(item.parents.empty() || (item.parents.size() == 1 && item.parents[0] == table))) {
       throw std::invalid_argument(where + ": unknown table '" + item.fullname() + "' (expected [" + table + "] or none)");
     }
+    fn(item, where);
+  }
+}
+
+void ApplyJobFile(CLI::App* app, const std::string& path, const std::string& table) {
+  ForEachConfigKey(path, "job file", table, [&](const CLI::ConfigItem& item, const std::string& where) {
     CLI::Option* opt = nullptr;
     try {
       opt = app->get_option("--" + item.name);
     } catch (const CLI::OptionNotFound&) {
       throw std::invalid_argument(where + ": unknown key '" + item.name + "' (not an option of " + app->get_name() + ")");
     }
-    if (opt->count() > 0) continue;  // the command line wins
+    if (opt->count() > 0) return;  // the command line wins
     try {
       for (const std::string& v : item.inputs) opt->add_result(v);
       opt->run_callback();
     } catch (const CLI::Error& e) {
       throw std::invalid_argument(where + ": " + item.name + ": " + e.what());
     }
-  }
+  });
 }
 
 }  // namespace dampsel::cli

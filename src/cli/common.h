@@ -39,6 +39,12 @@ CLI::Option* Finite(CLI::Option* opt);
 /// Line number of the first line of a TOML file that assigns `key`, 0 if none (for messages).
 int ConfigLineOf(const std::string& path, const std::string& key);
 
+/// Calls fn(item, "FILE:LINE") for each key of a TOML file, at the top level
+/// or in the table [`table`]. Throws std::invalid_argument naming `what`
+/// and the file for a syntax error, and file:line for another table.
+void ForEachConfigKey(const std::string& path, const std::string& what, const std::string& table,
+                      const std::function<void(const CLI::ConfigItem&, const std::string&)>& fn);
+
 /// A job file (TOML): each key names one of the command's options (without
 /// the dashes), at the top level or in the table [`table`]. Values apply
 /// only to options not given on the command line, which win. Throws

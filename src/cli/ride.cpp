@@ -32,7 +32,7 @@ ChosenDamper Choose(const RideOptions& o) {
   catalogue::Database db = OpenCatalogueForReading(o.db.empty() ? DefaultCatalogue() : o.db);
   const auto d = catalogue::FindDamper(db, catalogue::DamperId{o.damper_id});
   if (!d) throw std::invalid_argument("--damper: no damper with id " + std::to_string(o.damper_id) + " (see dampsel list)");
-  const std::string name = d->info.make + " " + d->info.model + (d->info.valving.empty() ? "" : " " + d->info.valving);
+  const std::string name = d->info.DisplayName();
   const auto settings = catalogue::LoadSettings(db, d->id);
   if (!o.at.empty()) {
     const damper::AdjustableDamper adj(catalogue::MeasuredSettings(settings));

@@ -30,18 +30,7 @@ void AddVehicleOptions(CLI::App* app, VehicleOptions* options) {
 }
 
 model::QuarterCar ReadVehicleFile(const std::string& path, model::QuarterCar car) {
-  std::vector<CLI::ConfigItem> items;
-  try {
-    items = CLI::ConfigTOML().from_file(path);
-  } catch (const CLI::Error& e) {
-    throw std::invalid_argument("vehicle file " + path + ": " + e.what());
-  }
-  for (const CLI::ConfigItem& item : items) {
-    if (item.name == "++" || item.name == "--") continue;  // section markers
-    const std::string where = path + ":" + std::to_string(ConfigLineOf(path, item.name));
-    if (!(item.parents.empty() || (item.parents.size() == 1 && item.parents[0] == "vehicle"))) {
-      throw std::invalid_argument(where + ": unknown table '" + item.fullname() + "' (expected [vehicle] or none)");
-    }
+  ForEachConfigKey(path, "vehicle file", "vehicle", [&](const CLI::ConfigItem& item, const std::string& where) {
     const model::QuarterCarField* field = nullptr;
     for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f) {
       if (item.name == f->name) field = f;
@@ -56,7 +45,7 @@ model::QuarterCar ReadVehicleFile(const std::string& path, model::QuarterCar car
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(where + ": " + e.what());
     }
-  }
+  });
   return car;
 }
 

@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace dampsel {
 
@@ -32,6 +33,24 @@ inline std::optional<double> ParseNumber(const std::string& text) {
 inline std::optional<double> ParseDouble(const std::string& text) {
   const auto v = ParseNumber(text);
   return v && std::isfinite(*v) ? v : std::nullopt;
+}
+
+/// `text` without leading and trailing white space and double quotes.
+inline std::string Trim(const std::string& text) {
+  constexpr const char* kStrip = " \t\r\n\v\f\"";
+  const auto b = text.find_first_not_of(kStrip), e = text.find_last_not_of(kStrip);
+  return b == std::string::npos ? std::string() : text.substr(b, e - b + 1);
+}
+
+/// The comma-separated fields of one line, each trimmed; a trailing comma
+/// gives an empty last field.
+inline std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) fields.push_back(Trim(cell));
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
 }
 
 }  // namespace dampsel

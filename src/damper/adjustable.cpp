@@ -7,6 +7,17 @@
 #include "common/text.h"
 
 namespace dampsel::damper {
+
+std::string FormatPosition(const AdjusterPosition& position) {
+  std::string s;
+  for (const auto& [name, value] : position) {
+    if (!s.empty()) s += ',';
+    s += name;
+    s += '=';
+    s += ToText(value, 3);
+  }
+  return s;
+}
 namespace {
 
 std::vector<double> LogGrid(double lo, double hi, int n) {

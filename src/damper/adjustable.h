@@ -23,6 +23,9 @@ namespace dampsel::damper {
 
 using AdjusterPosition = std::map<std::string, double>;
 
+/// "HS=1.12,LS=2.44" (3 significant digits).
+std::string FormatPosition(const AdjusterPosition& position);
+
 struct MeasuredSetting {
   std::string label;
   AdjusterPosition position;

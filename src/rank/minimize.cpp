@@ -72,4 +72,28 @@ MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<
   return best;
 }
 
+PositionSearch MinimizeOverPositions(const damper::AdjustableDamper& damper, const std::function<double(const damper::Curve&)>& f,
+                                     const MinimizeOptions& options) {
+  const auto& ranges = damper.ranges();
+  std::vector<double> lower, upper;
+  for (const auto& r : ranges) lower.push_back(r.min), upper.push_back(r.max);
+  auto position_of = [&](const std::vector<double>& x) {
+    damper::AdjusterPosition p;
+    for (std::size_t i = 0; i < ranges.size(); ++i) p[ranges[i].name] = x[i];
+    return p;
+  };
+  std::vector<std::vector<double>> starts;
+  starts.reserve(damper.settings().size());
+  for (const damper::MeasuredSetting& s : damper.settings()) {
+    std::vector<double> x;
+    x.reserve(ranges.size());
+    for (const auto& r : ranges) x.push_back(s.position.at(r.name));
+    starts.push_back(std::move(x));
+  }
+  PositionSearch out;
+  out.summary = MinimizeMultistart([&](const std::vector<double>& x) { return f(damper.At(position_of(x))); }, lower, upper, starts, options);
+  if (out.summary.starts > 0) out.position = position_of(out.summary.x);
+  return out;
+}
+
 }  // namespace dampsel::rank

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "damper/adjustable.h"
+
 namespace dampsel::rank {
 
 struct MinimizeOptions {
@@ -32,5 +34,17 @@ struct MinimizeSummary {
 MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<double>&)>& f, const std::vector<double>& lower,
                                    const std::vector<double>& upper, const std::vector<std::vector<double>>& starts,
                                    const MinimizeOptions& options);
+
+struct PositionSearch {
+  damper::AdjusterPosition position;  // the best one found
+  MinimizeSummary summary;
+};
+
+/// Minimizes f(curve at the position) over the adjusters' continuous ranges,
+/// started from every measured setting (the natural spread of starts for a
+/// cost that is smooth in the positions but need not be unimodal).
+/// summary.starts == 0 when every start failed.
+PositionSearch MinimizeOverPositions(const damper::AdjustableDamper& damper, const std::function<double(const damper::Curve&)>& f,
+                                     const MinimizeOptions& options);
 
 }  // namespace dampsel::rank

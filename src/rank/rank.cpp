@@ -55,12 +55,6 @@ double Candidate::max_rel_rms_m() const {
 
 namespace {
 
-std::string PositionText(const damper::AdjusterPosition& p) {
-  std::string s;
-  for (const auto& [k, v] : p) s += (s.empty() ? "" : ",") + k + "=" + ToText(v, 3);
-  return s;
-}
-
 TimeDomainCheck CheckInTimeDomain(const sim::RideVehicle& v, const damper::Curve& curve, const std::vector<Scenario>& scenarios,
                                   const RankOptions& o) {
   const sim::DamperForce force = sim::DamperForce::FromCurve(curve);
@@ -137,7 +131,7 @@ std::vector<Entry> ScreenDamper(const DamperTask& d, const ScreeningEvaluator& e
   if (d.adjustable) {
     const PositionResult p = OptimizeAdjusters(*d.adjustable, evaluator, optimizer);
     *evaluations += p.evaluations;
-    Candidate c{0, d.id, d.name, PositionText(p.position), true, p.score, p.evaluations, p.starts, p.termination, std::nullopt, std::nullopt};
+    Candidate c{0, d.id, d.name, damper::FormatPosition(p.position), true, p.score, p.evaluations, p.starts, p.termination, std::nullopt, std::nullopt};
     out.push_back({std::move(c), d.adjustable->At(p.position)});
     return out;
   }
@@ -177,7 +171,7 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
   // Everything is read from the database first; the workers only compute.
   std::vector<DamperTask> tasks;
   for (const auto& d : dampers) {
-    DamperTask t{d.id, d.info.make + " " + d.info.model + (d.info.valving.empty() ? "" : " " + d.info.valving),
+    DamperTask t{d.id, d.info.DisplayName(),
                  catalogue::MeasuredSettings(db, d.id), std::nullopt};
     if (d.info.adjustable && t.measured.size() >= 2) {
       try {

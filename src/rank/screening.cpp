@@ -53,10 +53,6 @@ Scenario ParseScenario(const std::string& item, const std::string& where) {
   return s;
 }
 
-std::string Trim(const std::string& x) {
-  const auto b = x.find_first_not_of(" \t\r"), e = x.find_last_not_of(" \t\r");
-  return b == std::string::npos ? std::string() : x.substr(b, e - b + 1);
-}
 
 }  // namespace
 
@@ -177,32 +173,15 @@ Score ScreeningEvaluator::Evaluate(const sim::DamperForce& damper) const {
 
 PositionResult OptimizeAdjusters(const damper::AdjustableDamper& damper, const ScreeningEvaluator& evaluator,
                                  const OptimizerOptions& options) {
-  const auto& ranges = damper.ranges();
-  std::vector<double> lower, upper;
-  for (const auto& r : ranges) lower.push_back(r.min), upper.push_back(r.max);
-  auto position_of = [&](const std::vector<double>& x) {
-    damper::AdjusterPosition p;
-    for (std::size_t i = 0; i < ranges.size(); ++i) p[ranges[i].name] = x[i];
-    return p;
-  };
-  std::vector<std::vector<double>> starts;
-  starts.reserve(damper.settings().size());
-  for (const damper::MeasuredSetting& s : damper.settings()) {
-    std::vector<double> x;
-    x.reserve(ranges.size());
-    for (const auto& r : ranges) x.push_back(s.position.at(r.name));
-    starts.push_back(std::move(x));
-  }
-  const MinimizeSummary m = MinimizeMultistart(
-      [&](const std::vector<double>& x) { return evaluator.Evaluate(damper.At(position_of(x))).penalized; }, lower, upper, starts,
-      options);
-  if (m.starts == 0) throw std::runtime_error("adjuster optimization: every NLopt start failed (" + m.termination + ")");
+  const PositionSearch m =
+      MinimizeOverPositions(damper, [&](const damper::Curve& c) { return evaluator.Evaluate(c).penalized; }, options);
+  if (m.summary.starts == 0) throw std::runtime_error("adjuster optimization: every NLopt start failed (" + m.summary.termination + ")");
   PositionResult best;
-  best.position = position_of(m.x);
+  best.position = m.position;
   best.score = evaluator.Evaluate(damper.At(best.position));
-  best.evaluations = m.evaluations + 1;
-  best.starts = m.starts;
-  best.termination = m.termination;
+  best.evaluations = m.summary.evaluations + 1;
+  best.starts = m.summary.starts;
+  best.termination = m.summary.termination;
   return best;
 }
 

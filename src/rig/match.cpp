@@ -58,17 +58,6 @@ Distance DistanceOf(const damper::Curve& curve, const ReferenceFit& fit, const V
   return d;
 }
 
-std::string PositionText(const damper::AdjusterPosition& p) {
-  std::string s;
-  for (const auto& [k, v] : p) {
-    if (!s.empty()) s += ',';
-    s += k;
-    s += '=';
-    s += ToText(v, 3);
-  }
-  return s;
-}
-
 }  // namespace
 
 MatchResult MatchCatalogue(catalogue::Database& db, const ReferenceFit& fit, const MatchOptions& options) {
@@ -88,7 +77,7 @@ MatchResult MatchCatalogue(catalogue::Database& db, const ReferenceFit& fit, con
   const auto dampers = catalogue::ListDampers(db);
   if (dampers.empty()) throw std::invalid_argument("the catalogue is empty: nothing to match (import curves first)");
   for (const auto& d : dampers) {
-    const std::string name = d.info.make + " " + d.info.model + (d.info.valving.empty() ? "" : " " + d.info.valving);
+    const std::string name = d.info.DisplayName();
     const auto measured = catalogue::MeasuredSettings(db, d.id);
     ++out.dampers;
     for (const auto& m : measured) {
@@ -102,25 +91,9 @@ MatchResult MatchCatalogue(catalogue::Database& db, const ReferenceFit& fit, con
     } catch (const std::invalid_argument&) {
       continue;  // settings that do not form sweeps: matched one by one above
     }
-    const auto& ranges = adj->ranges();
-    std::vector<double> lower, upper;
-    for (const auto& r : ranges) lower.push_back(r.min), upper.push_back(r.max);
-    auto position = [&](const std::vector<double>& x) {
-      damper::AdjusterPosition p;
-      for (std::size_t i = 0; i < ranges.size(); ++i) p[ranges[i].name] = x[i];
-      return p;
-    };
-    std::vector<std::vector<double>> starts;
-    starts.reserve(measured.size());
-    for (const auto& m : adj->settings()) {
-      std::vector<double> x;
-      x.reserve(ranges.size());
-      for (const auto& r : ranges) x.push_back(m.position.at(r.name));
-      starts.push_back(std::move(x));
-    }
-    const rank::MinimizeSummary s = rank::MinimizeMultistart(
-        [&](const std::vector<double>& x) { return DistanceOf(adj->At(position(x)), fit, out.grid, mr).rms_N; }, lower, upper, starts, {});
-    if (s.starts > 0) candidate(d.id, name, PositionText(position(s.x)), true, adj->At(position(s.x)));
+    const rank::PositionSearch s =
+        rank::MinimizeOverPositions(*adj, [&](const damper::Curve& c) { return DistanceOf(c, fit, out.grid, mr).rms_N; }, {});
+    if (s.summary.starts > 0) candidate(d.id, name, damper::FormatPosition(s.position), true, adj->At(s.position));
   }
   std::sort(out.candidates.begin(), out.candidates.end(), [](const MatchCandidate& a, const MatchCandidate& b) { return a.distance_N < b.distance_N; });
   if (out.candidates.size() > static_cast<std::size_t>(options.top)) out.candidates.resize(static_cast<std::size_t>(options.top));

@@ -27,19 +27,6 @@ std::vector<double>& RigRecord::channel(const std::string& name) {
 
 namespace {
 
-std::string Trim(const std::string& x) {
-  const auto b = x.find_first_not_of(" \t\r"), e = x.find_last_not_of(" \t\r");
-  return b == std::string::npos ? std::string() : x.substr(b, e - b + 1);
-}
-
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string field;
-  while (std::getline(ss, field, ',')) out.push_back(Trim(field));
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
 
 // Scale to SI of a unit for a canonical channel.
 double UnitScale(const std::string& canonical, const std::string& unit, const std::string& what) {
