@@ -43,6 +43,16 @@ rig::ReferenceFit FitRun(catalogue::Database& db, const catalogue::RigRunInfo& r
   return rig::FitReference(catalogue::LoadRigRecord(db, run), fo);
 }
 
+// RUN, --db, --model and --json, shared by fit and match.
+void AddRunOptions(CLI::App* app, std::string* run, std::string* db, std::string* model, bool* json) {
+  app->add_option("run", *run, "Rig run id or name")->required();
+  app->add_option("--db", *db, "Catalogue holding the run (and, for match, the dampers)");
+  app->add_option("--model", *model, "Reference model: linear | asymmetric | bilinear")
+      ->check(CLI::IsMember({"linear", "asymmetric", "bilinear"}))
+      ->capture_default_str();
+  app->add_flag("--json", *json, "JSON output");
+}
+
 const char* kFormulation =
     "output error: K̄·x + D̄(ẋ) = F − F₀ simulated from the measured force (RK4), compared with the measured deflection; "
     "Ceres, Huber loss, bounded parameters; stderr from Ceres' covariance";
@@ -87,12 +97,7 @@ int RunImportRig(const ImportRigOptions& o, std::ostream& out) {
 
 Command SetupFit(CLI::App& parent, FitOptions* o) {
   CLI::App* app = parent.add_subcommand("fit", "Fit the impedance reference to a rig run with Ceres (output error)");
-  app->add_option("run", o->run, "Rig run id or name")->required();
-  app->add_option("--db", o->db, "Catalogue holding the run");
-  app->add_option("--model", o->model, "linear | asymmetric | bilinear")
-      ->check(CLI::IsMember({"linear", "asymmetric", "bilinear"}))
-      ->capture_default_str();
-  app->add_flag("--json", o->json, "JSON output");
+  AddRunOptions(app, &o->run, &o->db, &o->model, &o->json);
   return {app, [o](std::ostream& out) { return RunFit(*o, out); }};
 }
 
@@ -128,14 +133,9 @@ int RunFit(const FitOptions& o, std::ostream& out) {
 
 Command SetupMatch(CLI::App& parent, MatchOptions* o) {
   CLI::App* app = parent.add_subcommand("match", "Catalogue dampers nearest to the reference fitted to a rig run");
-  app->add_option("run", o->run, "Rig run id or name")->required();
-  app->add_option("--db", o->db, "Catalogue holding the run and the dampers");
-  app->add_option("--model", o->model, "Reference model fitted first: linear | asymmetric | bilinear")
-      ->check(CLI::IsMember({"linear", "asymmetric", "bilinear"}))
-      ->capture_default_str();
+  AddRunOptions(app, &o->run, &o->db, &o->model, &o->json);
   app->add_option("--top", o->top, "How many to list")->capture_default_str();
   Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
-  app->add_flag("--json", o->json, "JSON output");
   return {app, [o](std::ostream& out) { return RunMatch(*o, out); }};
 }
 
