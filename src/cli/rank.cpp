@@ -32,7 +32,7 @@ std::string Inputs(const RankCliOptions& o, const sim::RideVehicle& v, const std
   for (const auto& x : scenarios) j.Value(x.name + " weight " + ToText(x.weight));
   j.EndArray();
   j.Key("weights").Value(o.weights).Key("top").Value(o.top).Key("pareto").Value(o.pareto).Key("liftoff_max").Value(o.liftoff_max);
-  j.Key("verify").Value(o.verify).Key("force_limit_N").Value(o.force_limit_N).Key("power_limit_W").Value(o.power_limit_W);
+  j.Key("verify").Value(o.verify).Key("controller").Value(o.controller).Key("force_limit_N").Value(o.force_limit_N).Key("power_limit_W").Value(o.power_limit_W);
   j.Key("job").Value(o.job).Key("actuator_bandwidth_hz").Value(o.bandwidth_hz).Key("catalogue").Value(o.db.empty() ? DefaultCatalogue() : o.db);
   j.EndObject();
   return s.str();
@@ -56,6 +56,10 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
   Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"))->capture_default_str();
   Finite(app->add_option("--liftoff-max", o->liftoff_max, "Largest Gaussian lift-off probability Φ(−1/DLC)"))->capture_default_str();
   app->add_flag("--verify", o->verify, "Emulate the top candidates on the impedance-controlled test vehicle");
+  app->add_option("--controller", o->controller,
+                  "Verification controller: nominal (designed once, as in the paper) | per-candidate (designed on each candidate's linearized reference)")
+      ->check(CLI::IsMember({"nominal", "per-candidate"}))
+      ->capture_default_str();
   Finite(app->add_option("--force-limit", o->force_limit_N, "Actuator force limit [N]"))->capture_default_str();
   Finite(app->add_option("--power-limit", o->power_limit_W, "Actuator power limit [W]"))->capture_default_str();
   Finite(app->add_option("--actuator-bandwidth", o->bandwidth_hz, "Actuator first-order bandwidth [Hz] (0: ideal)"))->capture_default_str();
@@ -85,6 +89,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   ro.pareto_points = o.pareto;
   ro.threads = o.threads;
   ro.verify = o.verify;
+  ro.per_candidate_controller = o.controller == "per-candidate";
   ro.actuator = {o.force_limit_N, o.power_limit_W, o.bandwidth_hz};
   const std::string path = o.db.empty() ? DefaultCatalogue() : o.db;
   const bool shipped = IsShippedCatalogue(path);

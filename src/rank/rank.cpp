@@ -250,12 +250,26 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
   std::stable_sort(entries.begin(), entries.end(),
                    [](const Entry& a, const Entry& b) { return a.candidate.score.feasible && !b.candidate.score.feasible; });
   if (options.verify) {
-    // The test vehicle: the car with its installed suspension, controller
-    // designed once on the nominal plant (paper, section 5).
-    const auto design = control::DesignImpedanceController(vehicle.car, control::ImpedanceReference::Scaled(vehicle.car, 1.0, 1.0));
-    if (!design.synthesis.IsSolutionUsable()) throw std::runtime_error("impedance controller design failed: " + design.synthesis.message);
+    // The test vehicle: the car with its installed suspension. The paper
+    // designs the controller once, on the nominal plant (section 5); with
+    // per_candidate_controller it is designed on each candidate's linearized
+    // reference instead (B̄ = the mean statistical linearization over the
+    // random roads, at the wheel; K̄ = the installed spring).
+    const auto nominal = control::DesignImpedanceController(vehicle.car, control::ImpedanceReference::Scaled(vehicle.car, 1.0, 1.0));
+    if (!nominal.synthesis.IsSolutionUsable()) throw std::runtime_error("impedance controller design failed: " + nominal.synthesis.message);
     ParallelFor(top, options.threads, [&](std::size_t i) {
-      entries[i].candidate.verification = Verify(vehicle, entries[i].curve, design.synthesis.controller, scenarios, options);
+      control::StateSpace controller = nominal.synthesis.controller;
+      if (options.per_candidate_controller) {
+        double rate = 0.0, n = 0.0;
+        for (const auto& x : entries[i].candidate.score.scenarios)
+          if (!x.bump) rate += x.linearized_rate_Nspm, n += 1.0;
+        control::ImpedanceReference ref;
+        ref.stiffness_Npm = vehicle.car.suspension_stiffness_Npm;
+        ref.damping_Nspm = n > 0.0 ? rate / n * vehicle.motion_ratio * vehicle.motion_ratio : vehicle.car.suspension_damping_Nspm;
+        const auto own = control::DesignImpedanceController(vehicle.car, ref);
+        if (own.synthesis.IsSolutionUsable()) controller = own.synthesis.controller;
+      }
+      entries[i].candidate.verification = Verify(vehicle, entries[i].curve, controller, scenarios, options);
     });
   }
   for (std::size_t i = 0; i < entries.size(); ++i) {

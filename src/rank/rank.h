@@ -30,6 +30,9 @@ struct RankOptions {
   /// installed Bs, Ks and the paper's nominal H2 controller).
   bool verify = false;
   sim::ActuatorLimits actuator;
+  /// Design the controller on each candidate's linearized reference rather
+  /// than once on the nominal plant (the paper's way).
+  bool per_candidate_controller = false;
   bool ideal = true;      // optimize the ideal parametric damper as the reference
   int pareto_points = 0;  // weights in the comfort/road sweep (0: no Pareto view; else >= 2)
   int threads = 0;        // 0: one per hardware thread

@@ -103,8 +103,14 @@ EmulationResult Emulate(const RideVehicle& vehicle, const DamperForce& candidate
       if (tau <= 0.0) x(n - 1) = std::clamp(command(x), -flim, flim);
     }
   }
-  // The passive car with the candidate installed, on the same road.
-  const RideTrace ref = SimulateRide(vehicle, candidate, road);
+  // The passive car with the candidate installed, on the same road and with
+  // the emulation plant's own tyre and stops: the linear tyre of eq. (3) and
+  // none, so that the error is the emulation's alone (contact loss and bump
+  // stops are the passive ride's business, sim/ride_simulation.h).
+  RideVehicle passive = vehicle;
+  passive.tyre_lift_off = false;
+  passive.bump_stops = false;
+  const RideTrace ref = SimulateRide(passive, candidate, road);
   r.reference.rel_m = ref.rel_m;
   r.reference.body_accel_mps2 = ref.body_accel_mps2;
   auto rms_error = [](const std::vector<double>& a, const std::vector<double>& b) {

@@ -49,7 +49,9 @@ struct EmulationTrace {
 };
 
 struct EmulationResult {
-  EmulationTrace emulated, reference;        // reference: the passive car with the candidate installed
+  // reference: the passive car with the candidate installed, with the same
+  // linear tyre as the plant (eq. 3) and no bump stops
+  EmulationTrace emulated, reference;
   double accel_error_pct = 0, rel_error_pct = 0;  // 100·rms(difference)/rms(reference)
   double peak_force_N = 0, rms_force_N = 0, peak_power_W = 0;
   bool emulatable = true;

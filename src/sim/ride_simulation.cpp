@@ -55,7 +55,7 @@ RideTrace SimulateRide(const RideVehicle& veh, const DamperForce& damper, const 
   const double kt = veh.car.tyre_stiffness_Npm, bt = veh.car.tyre_damping_Nspm, mr = veh.motion_ratio;
   const double fstatic = veh.static_tyre_load_N(), h = road.time_step_s;
   const double comp_limit = -veh.travel_compression_m, ext_limit = veh.travel_extension_m, kbs = veh.bump_stop_rate_Npm;
-  const bool stops = veh.bump_stops;
+  const bool stops = veh.bump_stops, lift_off = veh.tyre_lift_off;
 
   struct Out {
     State d;
@@ -68,7 +68,7 @@ RideTrace SimulateRide(const RideVehicle& veh, const DamperForce& damper, const 
     double fs = ks * rel + mr * damper(dv);
     if (stops) fs += rel < comp_limit ? kbs * (rel - comp_limit) : rel > ext_limit ? kbs * (rel - ext_limit) : 0.0;
     double ft = kt * (zr - x.zu) + bt * (vr - x.vu);
-    const bool contact = ft > -fstatic;
+    const bool contact = !lift_off || ft > -fstatic;
     if (!contact) ft = -fstatic;  // the tyre cannot pull: total tyre force 0
     const double as = -fs / ms;
     return Out{{x.vs, x.vu, as, (fs + ft) / mu}, as, ft, rel, contact, std::abs(dv) > damper.table_limit_mps() && !damper.is_linear()};

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "control/impedance.h"
@@ -63,6 +64,24 @@ TEST(Emulation, NonlinearCandidateOnARoughRoadAndTheLimits) {
   RecordProperty("accel_error_pct", std::to_string(e.accel_error_pct));
   RecordProperty("rel_error_pct", std::to_string(e.rel_error_pct));
   RecordProperty("peak_force_N", std::to_string(e.peak_force_N));
+}
+
+// The installed damper is what the test vehicle already has: the actuator
+// stays idle and the emulation error is zero, also on a 50 mm bump at
+// 10 m/s where the passive car's wheel leaves the ground (the reference
+// uses the plant's linear tyre, so lift-off is not counted as an emulation
+// error; the passive ride judges contact).
+TEST(Emulation, InstalledDamperIsEmulatedExactlyEvenWhereTheWheelLiftsOff) {
+  const RideVehicle v;
+  const road::RoadSignal bump = road::Bump(0.05, 1.0, {10.0, 3.0, 1e-3});
+  const RideTrace passive = SimulateRide(v, DamperForce::Linear(v.car.suspension_damping_Nspm), bump);
+  ASSERT_NE(std::count(passive.in_contact.begin(), passive.in_contact.end(), 0), 0);  // it does lift off
+  EmulationOptions o;
+  o.actuator.bandwidth_hz = 0.0;
+  const EmulationResult e = Emulate(v, DamperForce::Linear(v.car.suspension_damping_Nspm), Controller(), bump, o);
+  EXPECT_LT(e.peak_force_N, 1e-6);
+  EXPECT_LT(e.accel_error_pct, 0.01);
+  EXPECT_LT(e.rel_error_pct, 0.01);
 }
 
 TEST(Emulation, InverseOfAFlatCurveStillInverts) {
