@@ -106,6 +106,13 @@ rig::RigRecord LoadRigRecord(Database& db, const RigRunInfo& run) {
   return r;
 }
 
+int64_t CountRigFits(Database& db, int64_t run_id) {
+  Statement q = db.Prepare("SELECT count(*) FROM rig_fit WHERE run_id = ?");
+  q.Bind(1, run_id);
+  q.Step();
+  return q.ColumnInt(0);
+}
+
 int64_t StoreRigFit(Database& db, int64_t run_id, const std::string& model, const std::string& result_json) {
   Transaction t(db);
   db.Prepare("INSERT INTO rig_fit(run_id, created_at, model, result) VALUES (?, ?, ?, ?)")

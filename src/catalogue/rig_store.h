@@ -32,6 +32,9 @@ std::optional<RigRunInfo> FindRigRun(Database& db, const std::string& id_or_name
 /// The record as imported (metadata, channels, extra columns).
 rig::RigRecord LoadRigRecord(Database& db, const RigRunInfo& run);
 
+/// How many fits are stored for the run.
+int64_t CountRigFits(Database& db, int64_t run_id);
+
 int64_t StoreRigFit(Database& db, int64_t run_id, const std::string& model, const std::string& result_json);
 
 }  // namespace dampsel::catalogue

@@ -3,13 +3,14 @@
 #include <stdexcept>
 
 #include "catalogue/catalogue.h"
+#include "catalogue/rig_store.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
 
 namespace dampsel::cli {
 
 Command SetupRuns(CLI::App& parent, RunsOptions* o) {
-  CLI::App* app = parent.add_subcommand("runs", "Stored rank runs: list them, or show one again");
+  CLI::App* app = parent.add_subcommand("runs", "Stored rank runs and rig runs: list them, or show a rank run again");
   app->add_option("--db", o->db, "Catalogue the runs were stored in");
   app->add_option("--show", o->show, "Print run ID: its inputs and results as JSON");
   return {app, [o](std::ostream& out) { return RunRuns(*o, out); }};
@@ -26,7 +27,15 @@ int RunRuns(const RunsOptions& o, std::ostream& out) {
   }
   std::vector<std::vector<std::string>> rows;
   for (const auto& r : catalogue::ListRankRuns(db)) rows.push_back({std::to_string(r.id), r.created_at, r.dampsel_version});
+  out << "Rank runs\n";
   PrintTable(out, {"run", "created (UTC)", "dampsel"}, rows);
+  std::vector<std::vector<std::string>> rigs;
+  for (const auto& r : catalogue::ListRigRuns(db)) {
+    rigs.push_back({std::to_string(r.id), r.name, r.imported_at, std::to_string(r.samples), ToText(r.sample_rate_hz, 6),
+                    std::to_string(catalogue::CountRigFits(db, r.id)), r.source_path});
+  }
+  out << "\nRig runs (dampsel import rig; fit and match them by id or name)\n";
+  PrintTable(out, {"run", "name", "imported (UTC)", "samples", "rate [Hz]", "fits", "source"}, rigs);
   return kExitOk;
 }
 

@@ -62,6 +62,9 @@ TEST_F(RigCli, GeneratedRecordImportFitMatch) {
   const Result asym = Invoke({"fit", "1", "--db", db_, "--json"});
   EXPECT_NE(asym.out.find("\"compression_damping_Nspm_stderr\":"), std::string::npos) << asym.out;
   EXPECT_NE(asym.out.find("\"rebound_damping_Nspm\":"), std::string::npos);
+  const Result runs = Invoke({"runs", "--db", db_});
+  EXPECT_NE(runs.out.find("test ride"), std::string::npos) << runs.out;
+  EXPECT_NE(runs.out.find("30001"), std::string::npos) << runs.out;
   const Result match = Invoke({"match", "1", "--db", db_, "--top", "3"});
   ASSERT_EQ(match.code, kExitOk) << match.err;
   EXPECT_NE(match.out.find("distance: r.m.s. over the record's velocity distribution"), std::string::npos) << match.out;
