@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <complex>
+#include <random>
 
 #include "control/impedance.h"
 #include "sim/closed_loop.h"
@@ -36,6 +37,30 @@ TEST(ReferenceFit, LinearParametersRecoveredWithinTwoPercentFromNoisyRecord) {
   EXPECT_TRUE(f.covariance_available) << f.covariance_note;
   EXPECT_GT(f.parameter("damping_Nspm").stderr_value, 0.0);
   EXPECT_LT(f.parameter("damping_Nspm").stderr_value, 0.02 * b);
+}
+
+// Sensor glitches: 0.5 % of the deflection samples replaced by spikes of
+// ±5 r.m.s. The Huber stage keeps the fit within 2 %; plain least squares
+// (the first stage alone) is pulled further off.
+TEST(ReferenceFit, RobustLossResistsGlitches) {
+  const double b = 1200.0;
+  RigRecord r = PassiveRecord(sim::DamperForce::Linear(b));
+  double rms = 0.0;
+  for (double x : r.rel_m) rms += x * x;
+  rms = std::sqrt(rms / static_cast<double>(r.size()));
+  std::mt19937 rng(4);
+  std::uniform_int_distribution<std::size_t> at(0, r.size() - 1);
+  for (int i = 0; i < 150; ++i) r.rel_m[at(rng)] += (i % 2 ? 5.0 : -5.0) * rms;
+  ReferenceFitOptions robust{ReferenceModel::kLinear};
+  const ReferenceFit f = FitReference(r, robust);
+  EXPECT_NEAR(f.parameter("damping_Nspm").value, b, 0.02 * b);
+  EXPECT_NEAR(f.parameter("stiffness_Npm").value, 14671.0, 0.02 * 14671.0);
+  ReferenceFitOptions plain = robust;
+  plain.huber_scale = 1e6;  // a Huber corner far beyond every residual: least squares
+  const ReferenceFit g = FitReference(r, plain);
+  RecordProperty("robust_B", std::to_string(f.parameter("damping_Nspm").value));
+  RecordProperty("least_squares_B", std::to_string(g.parameter("damping_Nspm").value));
+  EXPECT_LT(std::abs(f.parameter("damping_Nspm").value - b), std::abs(g.parameter("damping_Nspm").value - b));
 }
 
 // An asymmetric damper through a tabulated curve: compression 800, rebound
