@@ -124,6 +124,9 @@ TEST(Rank, EmptyCatalogueAndBadOptionsAreErrors) {
   RankOptions one_weight;
   one_weight.pareto_points = 1;
   EXPECT_THROW(one_weight.Validate(), std::invalid_argument);
+  RankOptions threads;
+  threads.threads = -2;
+  EXPECT_THROW(threads.Validate(), std::invalid_argument);
 }
 
 }  // namespace
