@@ -24,7 +24,8 @@ struct Biquad {
 
 std::vector<double> Run(const Biquad& q, const std::vector<double>& x) {
   std::vector<double> y(x.size());
-  double x1 = x.front(), x2 = x.front(), y1 = x.front(), y2 = x.front();  // start at rest on the first value
+  const double x0 = x.front();  // start at rest on the first value
+  double x1 = x0, x2 = x0, y1 = x0, y2 = x0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     y[i] = q.b0 * x[i] + q.b1 * x1 + q.b2 * x2 - q.a1 * y1 - q.a2 * y2;
     x2 = x1, x1 = x[i], y2 = y1, y1 = y[i];
