@@ -97,7 +97,7 @@ TEST(Rank, ThreadsDoNotChangeTheResult) {
   catalogue::BuildFromManifest(db, std::string(DAMPSEL_SOURCE_DIR) + "/db/catalogue.json");
   RankOptions o;
   o.top = 2;
-  o.ideal = false;
+  o.verify = true;
   const auto scenarios = ParseScenarios("iso8608:C@20,bump:0.05@10");
   o.threads = 1;
   const RankResult one = RankCatalogue(db, sim::RideVehicle{}, scenarios, o);
@@ -109,7 +109,13 @@ TEST(Rank, ThreadsDoNotChangeTheResult) {
   for (std::size_t i = 0; i < one.candidates.size(); ++i) {
     EXPECT_EQ(one.candidates[i].setting, two.candidates[i].setting);
     EXPECT_EQ(one.candidates[i].score.cost, two.candidates[i].score.cost);
+    EXPECT_EQ(one.candidates[i].verification.has_value(), two.candidates[i].verification.has_value());
+    if (one.candidates[i].verification && two.candidates[i].verification) {
+      EXPECT_EQ(one.candidates[i].verification->emulation_error_pct, two.candidates[i].verification->emulation_error_pct);
+    }
   }
+  ASSERT_TRUE(one.ideal && two.ideal);
+  EXPECT_EQ(one.ideal->score.cost, two.ideal->score.cost);
 }
 
 TEST(Rank, EmptyCatalogueAndBadOptionsAreErrors) {

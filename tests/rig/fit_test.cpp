@@ -68,6 +68,8 @@ TEST(ReferenceFit, RobustLossResistsGlitches) {
 TEST(ReferenceFit, AsymmetricParametersRecoveredWithinTwoPercent) {
   damper::Curve curve{damper::Branch({0.5, 1.0, 2.0}, {400.0, 800.0, 1600.0}), damper::Branch({0.5, 1.0, 2.0}, {1000.0, 2000.0, 4000.0})};
   const ReferenceFit f = FitReference(PassiveRecord(sim::DamperForce::FromCurve(curve)), {ReferenceModel::kAsymmetric});
+  RecordProperty("compression_damping_Nspm", std::to_string(f.parameter("compression_damping_Nspm").value));
+  RecordProperty("rebound_damping_Nspm", std::to_string(f.parameter("rebound_damping_Nspm").value));
   EXPECT_TRUE(f.converged) << f.termination;
   EXPECT_NEAR(f.parameter("compression_damping_Nspm").value, 800.0, 16.0);
   EXPECT_NEAR(f.parameter("rebound_damping_Nspm").value, 2000.0, 40.0);
