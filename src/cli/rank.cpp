@@ -164,9 +164,10 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
       j.Key("road_index").Value(r.ideal->score.road_index).Key("feasible").Value(r.ideal->score.feasible);
       j.Key("evaluations").Value(r.ideal->evaluations).Key("termination").Value(r.ideal->termination).EndObject();
     }
-    if (!r.pareto.empty()) {
-      j.Key("pareto").BeginArray();
-      for (const auto& p : r.pareto) {
+    for (const auto& [key, front] : {std::pair{"pareto", &r.pareto}, {"ideal_front", &r.ideal_front}}) {
+      if (front->empty()) continue;
+      j.Key(key).BeginArray();
+      for (const auto& p : *front) {
         j.BeginObject().Key("damper_id").Value(static_cast<double>(p.damper.value)).Key("damper").Value(p.damper_name);
         j.Key("setting").Value(p.setting).Key("optimized").Value(p.optimized).Key("comfort_index").Value(p.comfort_index);
         j.Key("road_index").Value(p.road_index).Key("comfort_weight").Value(p.comfort_weight).EndObject();
@@ -245,6 +246,12 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
                        p.setting + (p.optimized ? " (opt)" : ""), std::isnan(p.comfort_weight) ? "-" : ToText(p.comfort_weight, 3)});
     }
     PrintTable(out, {"comfort", "road", "damper", "setting", "comfort weight"}, front);
+    if (!r.ideal_front.empty()) {
+      out << "\nThe ideal parametric damper at the same weights (the front the catalogue approaches):\n";
+      std::vector<std::vector<std::string>> ideal;
+      for (const auto& p : r.ideal_front) ideal.push_back({ToText(p.comfort_index, 4), ToText(p.road_index, 4), p.setting, ToText(p.comfort_weight, 3)});
+      PrintTable(out, {"comfort", "road", "curve", "comfort weight"}, ideal);
+    }
   }
   out << '\n'
       << (run_id ? "Stored as run #" + std::to_string(*run_id) + " in " + path + " (dampsel runs --show " + std::to_string(*run_id) + ")"

@@ -195,8 +195,10 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
   for (std::size_t i = 0; i < tasks.size(); ++i)
     if (tasks[i].adjustable) adjustable.push_back(i);
   const std::size_t n_rank = tasks.size(), n_ideal = options.ideal ? 1 : 0, n_sweep = sweep.size() * adjustable.size();
-  const std::size_t n_items = n_rank + n_ideal + n_sweep;
+  const std::size_t n_ideal_sweep = options.ideal ? sweep.size() : 0;
+  const std::size_t n_items = n_rank + n_ideal + n_sweep + n_ideal_sweep;
   std::vector<std::vector<Entry>> ranked(n_rank), swept(n_sweep);
+  std::vector<IdealDamperResult> ideal_swept(n_ideal_sweep);
   std::vector<int> evaluations(n_items, 0);
   const double installed = vehicle.car.suspension_damping_Nspm / (vehicle.motion_ratio * vehicle.motion_ratio);
   std::mutex progress_mutex;
@@ -207,9 +209,13 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
     } else if (i < n_rank + n_ideal) {
       result.ideal = OptimizeIdealDamper(evaluator, installed);
       evaluations[i] = result.ideal->evaluations;
-    } else {
+    } else if (i < n_rank + n_ideal + n_sweep) {
       const std::size_t j = i - n_rank - n_ideal;
       swept[j] = ScreenDamper(tasks[adjustable[j % adjustable.size()]], sweep[j / adjustable.size()], options.optimizer, &evaluations[i]);
+    } else {
+      const std::size_t k = i - n_rank - n_ideal - n_sweep;
+      ideal_swept[k] = OptimizeIdealDamper(sweep[k], installed);
+      evaluations[i] = ideal_swept[k].evaluations;
     }
     if (progress) {
       const std::lock_guard<std::mutex> lock(progress_mutex);
@@ -230,6 +236,14 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
     for (std::size_t j = 0; j < n_sweep; ++j)
       for (const Entry& e : swept[j]) add(e.candidate, sweep[j / adjustable.size()].weights().comfort);
     result.pareto = ParetoFront(std::move(points));
+    for (std::size_t k = 0; k < n_ideal_sweep; ++k) {
+      const Score& sc = ideal_swept[k].score;
+      if (sc.feasible) {
+        result.ideal_front.push_back({catalogue::DamperId{0}, "ideal parametric", ideal_swept[k].Describe(), true, sc.comfort_index,
+                                      sc.road_index, sweep[k].weights().comfort});
+      }
+    }
+    result.ideal_front = ParetoFront(std::move(result.ideal_front));
   }
   std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
     const Score& x = a.candidate.score;

@@ -87,7 +87,8 @@ struct RankResult {
   int evaluations = 0;  // screening evaluations, the ideal damper's and the sweep's included
   std::vector<std::string> scenario_names;
   std::optional<IdealDamperResult> ideal;
-  std::vector<ParetoPoint> pareto;  // ascending comfort index
+  std::vector<ParetoPoint> pareto;       // ascending comfort index
+  std::vector<ParetoPoint> ideal_front;  // the ideal damper optimized at each swept weight (feasible, non-dominated)
   int threads = 1;
 };
 

@@ -100,6 +100,7 @@ TEST(RankCli, JobFileSetsOptionsAndFlagsWin) {
   EXPECT_NE(r.out.find("\"scenarios\":[\"ISO 8608 C at 20 m/s\",\"50 mm bump at 10 m/s\"]"), std::string::npos) << r.out.substr(0, 200);
   EXPECT_NE(r.out.find("\"pareto\":["), std::string::npos);
   EXPECT_NE(r.out.find("\"ideal\":{"), std::string::npos);
+  EXPECT_NE(r.out.find("\"ideal_front\":[{\"damper_id\":0,\"damper\":\"ideal parametric\""), std::string::npos);
   EXPECT_NE(r.out.find("\"rebound_damping_Nspm\":"), std::string::npos);
   EXPECT_EQ(r.out.find("\"time_domain\""), r.out.rfind("\"time_domain\""));  // --top 1 beat top = 3
   std::ofstream(job) << "top = 2\nwieghts = \"comfort=1\"\n";
