@@ -1,5 +1,6 @@
 #include "rank/ideal.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -8,12 +9,13 @@
 namespace dampsel::rank {
 
 damper::Curve IdealDamperParameters::ToCurve() const {
-  constexpr double kMaxSpeed_mps = 1.5;
+  // To 1.5 m/s, or twice the knee when that is further, so that the curve
+  // is the one the parameters describe.
+  const double knee = knee_speed_mps, top = std::max(1.5, 2.0 * knee);
   auto branch = [&](double c) {
     std::vector<double> v, f;
-    const double knee = std::min(knee_speed_mps, kMaxSpeed_mps / 2.0);
     for (int i = 1; i <= 4; ++i) v.push_back(knee * i / 4.0);
-    for (int i = 1; i <= 4; ++i) v.push_back(knee + (kMaxSpeed_mps - knee) * i / 4.0);
+    for (int i = 1; i <= 4; ++i) v.push_back(knee + (top - knee) * i / 4.0);
     for (double x : v) f.push_back(x <= knee ? c * x : c * knee + high_speed_ratio * c * (x - knee));
     return damper::Branch(v, f);
   };

@@ -7,8 +7,8 @@
 //   F(v) = c·v_knee + ρ·c·(v − v_knee) beyond,
 // with its own low-speed rate c per branch (compression, rebound) and a
 // common knee speed and high-/low-speed ratio ρ: four parameters, the
-// shape of a digressive valve. It is tabulated to 1.5 m/s in the
-// catalogue's representation (damper/curve.h).
+// shape of a digressive valve. It is tabulated to 1.5 m/s (or twice the
+// knee, if further) in the catalogue's representation (damper/curve.h).
 #pragma once
 
 #include <string>
