@@ -109,10 +109,6 @@ Verification Verify(const sim::RideVehicle& v, const damper::Curve& curve, const
   return out;
 }
 
-}  // namespace
-
-namespace {
-
 struct DamperTask {
   catalogue::DamperId id;
   std::string name;

@@ -1,7 +1,7 @@
 #include "rank/screening.h"
 
 #include <algorithm>
-
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -133,20 +133,20 @@ Score ScreeningEvaluator::Evaluate(const sim::DamperForce& damper) const {
   double total_weight = 0.0, penalty = 0.0;
   const double travel = std::min(vehicle_.travel_compression_m, vehicle_.travel_extension_m);
   for (std::size_t i = 0; i < scenarios_.size(); ++i) {
-    std::vector<std::pair<double, const char*>> g;  // constraints as relative excesses
+    // Constraints as relative excesses (> 0: violated); a bump has no lift-off constraint.
+    std::array<std::pair<double, const char*>, 2> g{};
     ride::RideMetrics m;
     if (paths_[i]) {
       const ride::LinearizationSummary lin = ride::Linearize(*paths_[i], damper);
       m = paths_[i]->Evaluate(lin.damper_rate_Nspm);
       out.scenarios.push_back({m.comfort.aw_mps2, m.dlc, m.rel_rms_m, m.liftoff_probability, lin.damper_rate_Nspm, lin.converged,
                                3.0 * m.rel_rms_m, false});
-      g.emplace_back(3.0 * m.rel_rms_m / travel - 1.0, "working space 3σ beyond the travel");
-      g.emplace_back(std::log10(std::max(m.liftoff_probability, 1e-300) / constraints_.liftoff_probability_max),
-                     "lift-off probability above its limit");
+      g[0] = {3.0 * m.rel_rms_m / travel - 1.0, "working space 3σ beyond the travel"};
+      g[1] = {std::log10(std::max(m.liftoff_probability, 1e-300) / constraints_.liftoff_probability_max), "lift-off probability above its limit"};
     } else {
       m = ride::EvaluateRide(vehicle_, sim::SimulateRide(vehicle_, damper, bumps_[i]));
       out.scenarios.push_back({m.comfort.aw_mps2, m.dlc, m.rel_rms_m, m.liftoff_probability, NAN, true, m.rel_peak_m, true});
-      g.emplace_back(m.rel_peak_m / travel - 1.0, "peak working space beyond the travel");
+      g[0] = {m.rel_peak_m / travel - 1.0, "peak working space beyond the travel"};
     }
     const ride::RideMetrics& ref = reference_[i];
     const double w = scenarios_[i].weight;
