@@ -3,10 +3,10 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <stdexcept>
 
 #include "catalogue/catalogue.h"
-#include "common/text.h"
 
 namespace dampsel::catalogue {
 
@@ -70,10 +70,11 @@ std::vector<RigRunInfo> ListRigRuns(Database& db) {
 }
 
 std::optional<RigRunInfo> FindRigRun(Database& db, const std::string& id_or_name) {
-  const auto id = ParseDouble(id_or_name);
+  // All digits: an id; anything else: a name.
+  const bool id = !id_or_name.empty() && std::all_of(id_or_name.begin(), id_or_name.end(), [](unsigned char c) { return std::isdigit(c); });
   Statement q = db.Prepare(std::string(kRunColumns) + (id ? " WHERE id = ?" : " WHERE name = ?"));
   if (id) {
-    q.Bind(1, static_cast<int64_t>(*id));
+    q.Bind(1, static_cast<int64_t>(std::stoll(id_or_name)));
   } else {
     q.Bind(1, id_or_name);
   }
