@@ -53,7 +53,7 @@ const std::string& ScaleCatalogue() {
     catalogue::Database db = catalogue::Database::Open(p);
     catalogue::Transaction t(db);
     auto damper = db.Prepare("INSERT INTO damper(make, model, valving, adjustable, kind) VALUES (?, ?, '', ?, 'user')");
-    auto adjuster = db.Prepare("INSERT INTO adjuster VALUES (?, ?, 'clicks', '')");
+    auto adjuster = db.Prepare("INSERT INTO adjuster(damper_id, name, unit, meaning, step) VALUES (?, ?, 'clicks', '', 1)");
     auto setting = db.Prepare("INSERT INTO setting(damper_id, label) VALUES (?, ?)");
     auto position = db.Prepare("INSERT INTO setting_adjuster VALUES (?, ?, ?)");
     auto point = db.Prepare("INSERT INTO curve_point VALUES (?, ?, ?, ?)");

@@ -37,7 +37,13 @@ DamperInfo DamperFromManifest(const json& d, const std::string& where) {
   info.licence = Str(d, "licence", where);
   info.notes = Str(d, "notes", where, false);
   for (const auto& a : d.value("adjusters", json::array())) {
-    info.adjusters.push_back({Str(a, "name", where), Str(a, "unit", where), Str(a, "meaning", where)});
+    AdjusterInfo x{Str(a, "name", where), Str(a, "unit", where), Str(a, "meaning", where), std::nullopt, std::nullopt};
+    if (a.contains("step")) {
+      if (!a["step"].is_number() || !(a["step"].get<double>() > 0.0)) throw std::invalid_argument(where + ": adjuster 'step' must be a number > 0");
+      x.step = a["step"].get<double>();
+    }
+    if (a.contains("softer")) x.softer = damper::SofterFromString(Str(a, "softer", where));
+    info.adjusters.push_back(std::move(x));
   }
   for (const auto& n : d.value("label_adjusters", json::array())) info.label_adjusters.push_back(n.get<std::string>());
   info.Validate();

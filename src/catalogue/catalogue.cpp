@@ -108,8 +108,17 @@ DamperId EnsureDamper(Database& db, const DamperInfo& d) {
       .Bind(10, d.licence).Bind(11, d.notes)
       .Run();
   const DamperId id{db.LastInsertRowId()};
-  Statement a = db.Prepare("INSERT INTO adjuster(damper_id, name, unit, meaning) VALUES (?, ?, ?, ?)");
-  for (const AdjusterInfo& x : d.adjusters) a.Bind(1, id.value).Bind(2, x.name).Bind(3, x.unit).Bind(4, x.meaning).Run();
+  Statement a = db.Prepare("INSERT INTO adjuster(damper_id, name, unit, meaning, step, softer, ordinal) VALUES (?, ?, ?, ?, ?, ?, ?)");
+  int ordinal = 0;
+  for (const AdjusterInfo& x : d.adjusters) {
+    a.Bind(1, id.value).Bind(2, x.name).Bind(3, x.unit).Bind(4, x.meaning).Bind(5, x.step);
+    if (x.softer) {
+      a.Bind(6, std::string(damper::ToString(*x.softer)));
+    } else {
+      a.BindNull(6);
+    }
+    a.Bind(7, static_cast<int64_t>(ordinal++)).Run();
+  }
   return id;
 }
 
@@ -378,9 +387,14 @@ std::optional<DamperRow> FindDamper(Database& db, DamperId id) {
   q.Bind(1, id.value);
   if (!q.Step()) return std::nullopt;
   DamperRow r = ReadDamper(q);
-  Statement a = db.Prepare("SELECT name, unit, meaning FROM adjuster WHERE damper_id = ? ORDER BY name");
+  Statement a = db.Prepare("SELECT name, unit, meaning, step, softer FROM adjuster WHERE damper_id = ? ORDER BY ordinal, name");
   a.Bind(1, id.value);
-  while (a.Step()) r.info.adjusters.push_back({a.ColumnText(0), a.ColumnText(1), a.ColumnText(2)});
+  while (a.Step()) {
+    AdjusterInfo x{a.ColumnText(0), a.ColumnText(1), a.ColumnText(2), std::nullopt, std::nullopt};
+    if (!a.ColumnIsNull(3)) x.step = a.ColumnDouble(3);
+    if (!a.ColumnIsNull(4)) x.softer = damper::SofterFromString(a.ColumnText(4));
+    r.info.adjusters.push_back(std::move(x));
+  }
   return r;
 }
 
@@ -459,6 +473,22 @@ std::vector<damper::MeasuredSetting> MeasuredSettings(const std::vector<SettingR
     if (s.complete()) out.push_back({s.label, s.adjusters, s.ToCurve()});
   }
   return out;
+}
+
+std::vector<damper::AdjusterSpec> DamperInfo::AdjusterSpecs() const {
+  std::vector<damper::AdjusterSpec> out;
+  out.reserve(adjusters.size());
+  for (const AdjusterInfo& a : adjusters) out.push_back({a.name, a.unit, a.step, a.softer});
+  return out;
+}
+
+std::optional<damper::AdjustableDamper> LoadAdjustable(const DamperInfo& info, const std::vector<damper::MeasuredSetting>& settings) {
+  if (!info.adjustable || settings.size() < 2) return std::nullopt;
+  try {
+    return damper::AdjustableDamper(settings, info.AdjusterSpecs());
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;  // the settings do not form sweeps: they are used one by one
+  }
 }
 
 std::vector<StoredCrossCheck> LoadCrossChecks(Database& db, DamperId damper) {

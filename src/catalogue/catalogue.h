@@ -32,6 +32,8 @@ struct SettingId {
 
 struct AdjusterInfo {
   std::string name, unit, meaning;
+  std::optional<double> step;            // the manufacturer's smallest marked step; unset: unknown
+  std::optional<damper::Softer> softer;  // the direction of the value that gives less force; unset: from the data
 };
 
 struct DamperInfo {
@@ -48,6 +50,8 @@ struct DamperInfo {
   void Validate() const;
   /// "make model valving" (valving left out when empty).
   std::string DisplayName() const { return make + " " + model + (valving.empty() ? std::string() : " " + valving); }
+  /// The adjusters as the damper model wants them, in the manufacturer's order.
+  std::vector<damper::AdjusterSpec> AdjusterSpecs() const;
 };
 
 /// Now in UTC, ISO 8601; SOURCE_DATE_EPOCH pins it (reproducible builds).
@@ -153,6 +157,12 @@ std::vector<StoredFit> LoadFits(Database& db, DamperId damper);
 /// The complete settings of a damper as curves with their adjuster values.
 std::vector<damper::MeasuredSetting> MeasuredSettings(Database& db, DamperId damper);
 std::vector<damper::MeasuredSetting> MeasuredSettings(const std::vector<SettingRow>& settings);
+
+/// The continuous adjuster model of an adjustable damper whose settings form
+/// one sweep per adjuster (damper/adjustable.h), with the catalogue's steps
+/// and softer directions; nullopt when the damper is not adjustable or its
+/// settings do not form sweeps (dyno runs at scattered adjuster values).
+std::optional<damper::AdjustableDamper> LoadAdjustable(const DamperInfo& info, const std::vector<damper::MeasuredSetting>& settings);
 
 struct StoredCrossCheck {
   std::string setting, source, branch;

@@ -32,6 +32,7 @@ std::string Inputs(const RankCliOptions& o, const sim::RideVehicle& v, const std
   for (const auto& x : scenarios) j.Value(x.name + " weight " + ToText(x.weight));
   j.EndArray();
   j.Key("weights").Value(o.weights).Key("top").Value(o.top).Key("pareto").Value(o.pareto).Key("liftoff_max").Value(o.liftoff_max);
+  j.Key("max_extrapolation").Value(o.max_extrapolation).Key("allow_adjuster_extrapolation").Value(o.allow_adjuster_extrapolation);
   j.Key("verify").Value(o.verify).Key("controller").Value(o.controller).Key("force_limit_N").Value(o.force_limit_N).Key("power_limit_W").Value(o.power_limit_W);
   j.Key("job").Value(o.job).Key("actuator_bandwidth_hz").Value(o.bandwidth_hz).Key("catalogue").Value(o.db.empty() ? DefaultCatalogue() : o.db);
   j.EndObject();
@@ -55,6 +56,11 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
   Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
   Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"))->capture_default_str();
   Finite(app->add_option("--liftoff-max", o->liftoff_max, "Largest Gaussian lift-off probability Φ(−1/DLC)"))->capture_default_str();
+  Finite(app->add_option("--max-extrapolation", o->max_extrapolation,
+                         "Largest share of the ride (worst scenario) with the damper beyond its curve's measured speeds"))
+      ->capture_default_str();
+  app->add_flag("--allow-adjuster-extrapolation", o->allow_adjuster_extrapolation,
+                "Recommend adjuster positions whose curve leaves the envelope of the measured settings (reported as such)");
   app->add_flag("--verify", o->verify, "Emulate the top candidates on the impedance-controlled test vehicle");
   app->add_option("--controller", o->controller,
                   "Verification controller: nominal (designed once, as in the paper) | per-candidate (designed on each candidate's linearized reference)")
@@ -85,6 +91,8 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   ro.weights.comfort = w.count("comfort") ? w.at("comfort") : 0.0;
   ro.weights.road_holding = w.count("road") ? w.at("road") : 0.0;
   ro.constraints.liftoff_probability_max = o.liftoff_max;
+  ro.constraints.extrapolated_fraction_max = o.max_extrapolation;
+  ro.allow_adjuster_extrapolation = o.allow_adjuster_extrapolation;
   ro.top = o.top;
   ro.pareto_points = o.pareto;
   ro.threads = o.threads;
@@ -122,14 +130,27 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
       j.Key("damper_id").Value(static_cast<double>(c.damper.value));
       j.Key("damper").Value(c.damper_name);
       j.Key("setting").Value(c.setting);
+      j.Key("position").BeginObject();
+      for (const auto& [k, x] : c.position) j.Key(k).Value(x);
+      j.EndObject();
       j.Key("optimized").Value(c.optimized);
-      if (c.optimized) j.Key("evaluations").Value(c.evaluations).Key("starts").Value(c.starts).Key("termination").Value(c.termination);
+      if (c.optimized) {
+        j.Key("evaluations").Value(c.evaluations).Key("starts").Value(c.starts).Key("termination").Value(c.termination);
+        j.Key("continuous_position").BeginObject();
+        for (const auto& [k, x] : c.continuous_position) j.Key(k).Value(x);
+        j.EndObject();
+        j.Key("adjuster_extrapolation").Value(c.adjuster_extrapolation).Key("on_measured_sweep").Value(c.on_measured_sweep);
+        j.Key("best_measured_setting").Value(c.best_measured).Key("best_measured_cost").Value(c.best_measured_cost);
+        j.Key("best_measured_feasible_in_screening").Value(c.best_measured_feasible);
+      }
+      j.Key("extrapolated_fraction").Value(c.score.extrapolated_fraction);
+      j.Key("interpolation_error_pct").Value(c.interpolation_error_pct);  // null: no estimate
       j.Key("cost").Value(c.score.cost);
       j.Key("aw_mps2").Value(c.mean_aw_mps2());
       j.Key("dlc").Value(c.mean_dlc());
       j.Key("rel_rms_m").Value(c.max_rel_rms_m());
       j.Key("feasible").Value(c.score.feasible);
-      if (!c.score.feasible) j.Key("violated").Value(c.score.violated);
+      if (!c.score.feasible) j.Key("infeasible_reason").Value(c.score.violated).Key("violated").Value(c.score.violated);
       if (c.time_domain) {
         j.Key("time_domain").BeginObject();
         j.Key("aw_mps2_worst").Value(c.time_domain->aw_mps2);
@@ -196,12 +217,26 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   for (const auto& s : r.scenario_names) out << " | " << s;
   out << "\ncost: comfort (Wk aw) and road holding (DLC), each relative to the installed " << ToText(v.car.suspension_damping_Nspm)
       << " N·s/m damper (1 = as delivered); " << r.evaluations << " screening evaluations on " << r.threads << " threads\n"
-      << "screening: exact stochastic path on each curve's statistical linearization (random roads), simulation (bumps); top " << o.top
-      << " re-checked in the time domain\n\n";
+      << "screening: exact stochastic path on each curve's statistical linearization (random roads), simulation (bumps); every candidate "
+         "the screening passes (and the top "
+      << o.top << ") re-checked in the time domain\n"
+      << "beyond data: share of the worst scenario with the damper beyond its curve's measured speeds (limit "
+      << ToText(100.0 * o.max_extrapolation) << " %, --max-extrapolation); interp. error: leave-one-out estimate of the adjuster model "
+         "at that position (0 at a measured setting)\n\n";
   if (feasible == 0) {
     const rank::Candidate& best = r.candidates.front();
     out << "No feasible damper: every candidate breaks a constraint. The best infeasible one is " << best.damper_name << " at "
-        << best.setting << ": " << best.score.violated << ".\n\n";
+        << best.setting << ": " << best.score.violated << ".\n";
+    const auto beyond = std::count_if(r.candidates.begin(), r.candidates.end(), [](const rank::Candidate& c) {
+      return c.score.violated.rfind("curve used beyond", 0) == 0;
+    });
+    if (beyond > 0) {
+      out << beyond << " of " << r.candidates.size() << " candidates are ruled out because the damper would run beyond its measured speeds "
+          << "for more than " << ToText(100.0 * o.max_extrapolation) << " % of a scenario (column 'beyond data'): their ranking would rest "
+          << "on the extrapolation rule, not on data. Measure the curves to higher speeds, rank on scenarios they cover, or accept more "
+          << "with --max-extrapolation F.\n";
+    }
+    out << '\n';
   }
   std::vector<std::vector<std::string>> rows;
   rows.reserve(r.candidates.size());
@@ -218,17 +253,23 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
                                ToText(x.peak_actuator_power_W, 3) + " W"
                          : "not emulatable on this rig: " + x.limit_broken;
     }
+    const std::string interp = std::isnan(c.interpolation_error_pct) ? "unknown"
+                               : ToText(c.interpolation_error_pct, 2) + (c.on_measured_sweep ? "" : " (off sweep)");
     rows.push_back({std::to_string(c.rank), std::to_string(c.damper.value) + " " + c.damper_name, c.setting + (c.optimized ? " (opt)" : ""),
                     ToText(c.score.cost, 4), ToText(c.mean_aw_mps2(), 3), ride::ComfortLabel(c.mean_aw_mps2()), ToText(c.mean_dlc(), 3),
-                    ToText(1e3 * c.max_rel_rms_m(), 3), c.score.feasible ? "yes" : c.score.violated, td, ver});
+                    ToText(1e3 * c.max_rel_rms_m(), 3), c.score.extrapolated_fraction < 5e-4 ? "0" : ToText(100.0 * c.score.extrapolated_fraction, 2), interp,
+                    c.score.feasible ? "yes" : c.score.violated, td, ver});
   }
-  PrintTable(out, {"rank", "damper", "setting", "cost", "aw [m/s²]", "comfort", "DLC", "ws rms [mm]", "feasible", "time domain",
-                   "verification (emulated on the test vehicle)"},
+  PrintTable(out, {"rank", "damper", "setting", "cost", "aw [m/s²]", "comfort", "DLC", "ws rms [mm]", "beyond data [%]", "interp. error [%]",
+                   "feasible", "time domain", "verification (emulated on the test vehicle)"},
              rows);
   for (const auto& c : r.candidates) {
     if (c.optimized) {
-      out << (&c == &r.candidates.front() ? "\n" : "") << "Adjusters of " << c.damper_name << " optimized by NLopt BOBYQA: " << c.evaluations
-          << " evaluations from " << c.starts << " starts, best start ended with " << c.termination << '\n';
+      out << "\nAdjusters of " << c.damper_name << " optimized by NLopt BOBYQA: " << c.evaluations << " evaluations from " << c.starts
+          << " starts, best start ended with " << c.termination << ".\n  continuous optimum " << c.continuous_text
+          << " (for information); recommended the best realizable position around it: " << c.setting
+          << "\n  best measured setting " << c.best_measured << ": cost " << ToText(c.best_measured_cost, 4)
+          << (c.best_measured_feasible ? "" : " (infeasible in the screening)") << '\n';
     }
   }
   if (r.ideal) {

@@ -15,8 +15,8 @@ struct RankCliOptions {
   std::string weights = "comfort=1,road=1";
   std::string scenarios = "iso8608:B@30,iso8608:C@20,iso8608:D@10,bump:0.05@10";
   int top = 10, pareto = 0, threads = 0;
-  double motion_ratio = 1.0, travel_m = 0.08, liftoff_max = 1e-3;
-  bool verify = false;
+  double motion_ratio = 1.0, travel_m = 0.08, liftoff_max = 1e-3, max_extrapolation = 0.05;
+  bool verify = false, allow_adjuster_extrapolation = false;
   std::string controller = "nominal";
   double force_limit_N = 2000.0, power_limit_W = 2000.0, bandwidth_hz = 50.0;
   bool json = false, csv = false;

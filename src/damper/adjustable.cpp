@@ -7,18 +7,13 @@
 #include "common/text.h"
 
 namespace dampsel::damper {
-
-std::string FormatPosition(const AdjusterPosition& position) {
-  std::string s;
-  for (const auto& [name, value] : position) {
-    if (!s.empty()) s += ',';
-    s += name;
-    s += '=';
-    s += ToText(value, 3);
-  }
-  return s;
-}
 namespace {
+
+// Relative round-off allowed before a curve counts as outside the envelope
+// (ln-space; the measured settings come back to within about 1e-15).
+constexpr double kEnvelopeTolerance = 1e-9;
+// Grid values closer than this fraction of the step are the same value.
+constexpr double kSameValue = 1e-6;
 
 std::vector<double> LogGrid(double lo, double hi, int n) {
   std::vector<double> g(static_cast<std::size_t>(n));
@@ -41,9 +36,66 @@ std::vector<std::size_t> SweepThrough(const std::vector<MeasuredSetting>& s, std
   return out;
 }
 
+// The coarsest step of 10^k·{1, 0.5, 0.25, 0.2} on which every value lies
+// (measured from the smallest).
+double StepOfValues(const std::vector<double>& values) {
+  for (int k = 0; k > -6; --k) {
+    for (double m : {1.0, 0.5, 0.25, 0.2}) {
+      const double step = m * std::pow(10.0, k);
+      const bool fits = std::all_of(values.begin(), values.end(), [&](double v) {
+        const double q = (v - values.front()) / step;
+        return std::abs(q - std::round(q)) < kSameValue;
+      });
+      if (fits) return step;
+    }
+  }
+  return 1e-6;
+}
+
+int StepDecimals(double step) {
+  for (int d = 0; d < 6; ++d) {
+    const double q = step * std::pow(10.0, d);
+    if (std::abs(q - std::round(q)) < 1e-9) return d;
+  }
+  return 6;
+}
+
+double SafeLog(double force_N) { return std::log(std::max(force_N, 1e-9)); }
+
 }  // namespace
 
-AdjustableDamper::AdjustableDamper(std::vector<MeasuredSetting> settings, int grid_points) : settings_(std::move(settings)) {
+const char* ToString(Softer s) { return s == Softer::kIncreasing ? "increasing" : "decreasing"; }
+
+Softer SofterFromString(const std::string& s) {
+  if (s == "increasing") return Softer::kIncreasing;
+  if (s == "decreasing") return Softer::kDecreasing;
+  throw std::invalid_argument("softer must be 'increasing' or 'decreasing' (the direction of the value that gives less force), got '" +
+                              s + "'");
+}
+
+std::vector<double> AdjusterRange::Neighbours(double x) const {
+  const auto it = std::lower_bound(grid.begin(), grid.end(), x - kSameValue * step);
+  if (it == grid.end()) return {grid.back()};
+  if (std::abs(*it - x) <= kSameValue * step || it == grid.begin()) return {*it};
+  return {*(it - 1), *it};
+}
+
+std::string FormatPosition(const AdjusterPosition& position, const std::vector<AdjusterRange>& ranges) {
+  std::string s;
+  for (const AdjusterRange& r : ranges) {
+    const auto it = position.find(r.name);
+    if (it == position.end()) continue;
+    if (!s.empty()) s += " / ";
+    std::ostringstream v;
+    const bool on_grid = std::any_of(r.grid.begin(), r.grid.end(), [&](double g) { return std::abs(g - it->second) <= kSameValue * r.step; });
+    v << std::fixed << std::setprecision(on_grid ? StepDecimals(r.step) : StepDecimals(r.step) + 2) << it->second;
+    s += r.name + " " + v.str();
+  }
+  return s;
+}
+
+AdjustableDamper::AdjustableDamper(std::vector<MeasuredSetting> settings, const std::vector<AdjusterSpec>& specs, int grid_points)
+    : settings_(std::move(settings)) {
   if (settings_.size() < 2) throw std::invalid_argument("adjustable damper: need at least two measured settings");
   if (grid_points < 4) throw std::invalid_argument("adjustable damper: grid_points must be >= 4");
   const AdjusterPosition& first = settings_[0].position;
@@ -80,31 +132,83 @@ AdjustableDamper::AdjustableDamper(std::vector<MeasuredSetting> settings, int gr
   if (!(chi > clo) || !(rhi > rlo)) throw std::invalid_argument("adjustable damper: the settings share no speed range");
   comp_grid_ = LogGrid(clo, chi, grid_points);
   reb_grid_ = LogGrid(rlo, rhi, grid_points);
-  for (const auto& [name, v] : first) {
+  // Every force the model combines must be positive (a ln).
+  for (const MeasuredSetting& s : settings_) {
+    for (int b = 0; b < 2; ++b) {
+      const Branch& br = b == 0 ? s.curve.compression : s.curve.rebound;
+      for (double v : b == 0 ? comp_grid_ : reb_grid_) {
+        if (!(br.At(v).force_N > 0.0)) {
+          throw std::invalid_argument("adjustable damper: setting '" + s.label + "' has no force in " + (b == 0 ? "compression" : "rebound") +
+                                      " at " + ToText(v, 3) + " m/s, inside the common measured range");
+        }
+      }
+    }
+  }
+  env_comp_lo_.assign(comp_grid_.size(), INFINITY);
+  env_comp_hi_.assign(comp_grid_.size(), 0.0);
+  env_reb_lo_.assign(reb_grid_.size(), INFINITY);
+  env_reb_hi_.assign(reb_grid_.size(), 0.0);
+  for (const MeasuredSetting& s : settings_) {
+    for (std::size_t g = 0; g < comp_grid_.size(); ++g) {
+      const double f = s.curve.compression.At(comp_grid_[g]).force_N;
+      env_comp_lo_[g] = std::min(env_comp_lo_[g], f), env_comp_hi_[g] = std::max(env_comp_hi_[g], f);
+    }
+    for (std::size_t g = 0; g < reb_grid_.size(); ++g) {
+      const double f = s.curve.rebound.At(reb_grid_[g]).force_N;
+      env_reb_lo_[g] = std::min(env_reb_lo_[g], f), env_reb_hi_[g] = std::max(env_reb_hi_[g], f);
+    }
+  }
+  for (double g : comp_grid_) base_comp_.push_back(SafeLog(settings_[base_].curve.compression.At(g).force_N));
+  for (double g : reb_grid_) base_reb_.push_back(SafeLog(settings_[base_].curve.rebound.At(g).force_N));
+  // The adjusters in the manufacturer's order: those the specs name first.
+  std::vector<std::string> names;
+  for (const AdjusterSpec& sp : specs)
+    if (first.count(sp.name)) names.push_back(sp.name);
+  for (const auto& [name, v] : first)
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  for (const std::string& name : names) {
+    const auto spec = std::find_if(specs.begin(), specs.end(), [&](const AdjusterSpec& sp) { return sp.name == name; });
     Sweep sw;
-    AdjusterRange range{name, INFINITY, -INFINITY, {}};
+    AdjusterRange range;
+    range.name = name;
+    range.unit = spec != specs.end() ? spec->unit : "";
     std::vector<std::vector<double>> comp(comp_grid_.size()), reb(reb_grid_.size());  // [grid][setting]
     for (std::size_t i : SweepThrough(settings_, base_, name)) {
-      const double a = settings_[i].position.at(name);
-      sw.values.push_back(a);
-      range.measured.push_back(a);
-      range.min = std::min(range.min, a);
-      range.max = std::max(range.max, a);
-      for (std::size_t g = 0; g < comp_grid_.size(); ++g) comp[g].push_back(settings_[i].curve.compression.At(comp_grid_[g]).force_N);
-      for (std::size_t g = 0; g < reb_grid_.size(); ++g) reb[g].push_back(settings_[i].curve.rebound.At(reb_grid_[g]).force_N);
+      range.measured.push_back(settings_[i].position.at(name));
+      for (std::size_t g = 0; g < comp_grid_.size(); ++g) comp[g].push_back(SafeLog(settings_[i].curve.compression.At(comp_grid_[g]).force_N));
+      for (std::size_t g = 0; g < reb_grid_.size(); ++g) reb[g].push_back(SafeLog(settings_[i].curve.rebound.At(reb_grid_[g]).force_N));
     }
-    for (auto& y : comp) sw.comp.emplace_back(sw.values, std::move(y));
-    for (auto& y : reb) sw.reb.emplace_back(sw.values, std::move(y));
+    range.min = range.measured.front();
+    range.max = range.measured.back();
+    for (auto& y : comp) sw.comp.emplace_back(range.measured, std::move(y));
+    for (auto& y : reb) sw.reb.emplace_back(range.measured, std::move(y));
+    if (spec != specs.end() && spec->step) {
+      if (!(*spec->step > 0.0)) throw std::invalid_argument("adjuster " + name + ": step must be > 0");
+      range.step = *spec->step;
+    } else {
+      range.step = StepOfValues(range.measured);
+      range.step_from_measured = true;
+    }
+    for (double x = range.min; x <= range.max + kSameValue * range.step; x += range.step) range.grid.push_back(std::min(x, range.max));
+    range.grid.insert(range.grid.end(), range.measured.begin(), range.measured.end());
+    std::sort(range.grid.begin(), range.grid.end());
+    range.grid.erase(std::unique(range.grid.begin(), range.grid.end(),
+                                 [&](double a, double b) { return std::abs(a - b) <= kSameValue * range.step; }),
+                     range.grid.end());
+    // The softer direction as the data show it: the force at the middle grid
+    // speed (both branches) from the sweep's first to its last value.
+    const std::size_t mc = comp_grid_.size() / 2, mr = reb_grid_.size() / 2;
+    const double change = (sw.comp[mc].y().back() - sw.comp[mc].y().front()) + (sw.reb[mr].y().back() - sw.reb[mr].y().front());
+    const Softer observed = change < 0.0 ? Softer::kIncreasing : Softer::kDecreasing;
+    if (spec != specs.end() && spec->softer) {
+      range.softer = *spec->softer;
+    } else {
+      range.softer = observed;
+      range.softer_from_data = true;
+    }
     sweeps_.push_back(std::move(sw));
     ranges_.push_back(std::move(range));
   }
-}
-
-std::vector<double> AdjustableDamper::Along(const std::vector<Pchip>& per_speed, double value) {
-  std::vector<double> out;
-  out.reserve(per_speed.size());
-  for (const Pchip& p : per_speed) out.push_back(p(value));
-  return out;
 }
 
 Curve AdjustableDamper::At(const AdjusterPosition& position) const {
@@ -117,24 +221,83 @@ Curve AdjustableDamper::At(const AdjusterPosition& position) const {
     }
   }
   if (position.size() != ranges_.size()) throw std::invalid_argument("adjuster position: unknown adjuster given");
-  const std::size_t nc = comp_grid_.size(), nr = reb_grid_.size();
-  std::vector<double> comp(nc, 0.0), reb(nr, 0.0);
-  std::vector<double> base_c, base_r;
-  for (double g : comp_grid_) base_c.push_back(settings_[base_].curve.compression.At(g).force_N);
-  for (double g : reb_grid_) base_r.push_back(settings_[base_].curve.rebound.At(g).force_N);
+  std::vector<double> comp = base_comp_, reb = base_reb_;
   for (std::size_t k = 0; k < sweeps_.size(); ++k) {
     const double value = position.at(ranges_[k].name);
-    const std::vector<double> c = Along(sweeps_[k].comp, value), r = Along(sweeps_[k].reb, value);
-    for (std::size_t g = 0; g < nc; ++g) comp[g] += c[g] - base_c[g];
-    for (std::size_t g = 0; g < nr; ++g) reb[g] += r[g] - base_r[g];
+    for (std::size_t g = 0; g < comp.size(); ++g) comp[g] += sweeps_[k].comp[g](value) - base_comp_[g];
+    for (std::size_t g = 0; g < reb.size(); ++g) reb[g] += sweeps_[k].reb[g](value) - base_reb_[g];
   }
-  for (std::size_t g = 0; g < nc; ++g) comp[g] = std::max(0.0, comp[g] + base_c[g]);
-  for (std::size_t g = 0; g < nr; ++g) reb[g] = std::max(0.0, reb[g] + base_r[g]);
+  for (double& f : comp) f = std::exp(f);
+  for (double& f : reb) f = std::exp(f);
   return {Branch(comp_grid_, comp), Branch(reb_grid_, reb)};
 }
 
-std::vector<LeaveOneOutRow> LeaveOneOut(const std::vector<MeasuredSetting>& settings, int grid_points) {
-  const AdjustableDamper all(settings, grid_points);
+double AdjustableDamper::EnvelopeExcursion(const Curve& curve) const {
+  double worst = 0.0;
+  auto check = [&](const Branch& b, const std::vector<double>& grid, const std::vector<double>& lo, const std::vector<double>& hi) {
+    for (std::size_t g = 0; g < grid.size(); ++g) {
+      const double f = std::max(b.At(grid[g]).force_N, 1e-9);
+      worst = std::max({worst, std::log(lo[g] / f), std::log(f / hi[g])});
+    }
+  };
+  check(curve.compression, comp_grid_, env_comp_lo_, env_comp_hi_);
+  check(curve.rebound, reb_grid_, env_reb_lo_, env_reb_hi_);
+  return worst;
+}
+
+bool AdjustableDamper::IsAdjusterExtrapolation(const AdjusterPosition& position) const {
+  return EnvelopeExcursion(At(position)) > kEnvelopeTolerance;
+}
+
+const MeasuredSetting* AdjustableDamper::MeasuredAt(const AdjusterPosition& position) const {
+  for (const MeasuredSetting& s : settings_) {
+    bool same = s.position.size() == position.size();
+    for (const AdjusterRange& r : ranges_) {
+      const auto it = position.find(r.name);
+      same = same && it != position.end() && std::abs(it->second - s.position.at(r.name)) <= kSameValue * r.step;
+    }
+    if (same) return &s;
+  }
+  return nullptr;
+}
+
+namespace {
+
+// The product of one list of values per adjuster.
+std::vector<AdjusterPosition> Product(const std::vector<AdjusterRange>& ranges, const std::vector<std::vector<double>>& values) {
+  std::vector<AdjusterPosition> out{{}};
+  for (std::size_t k = 0; k < ranges.size(); ++k) {
+    std::vector<AdjusterPosition> next;
+    next.reserve(out.size() * values[k].size());
+    for (const AdjusterPosition& p : out) {
+      for (double v : values[k]) {
+        AdjusterPosition q = p;
+        q[ranges[k].name] = v;
+        next.push_back(std::move(q));
+      }
+    }
+    out = std::move(next);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<AdjusterPosition> AdjustableDamper::RealizablePositions() const {
+  std::vector<std::vector<double>> values;
+  for (const AdjusterRange& r : ranges_) values.push_back(r.grid);
+  return Product(ranges_, values);
+}
+
+std::vector<AdjusterPosition> AdjustableDamper::RealizableNeighbours(const AdjusterPosition& position) const {
+  std::vector<std::vector<double>> values;
+  for (const AdjusterRange& r : ranges_) values.push_back(r.Neighbours(position.at(r.name)));
+  return Product(ranges_, values);
+}
+
+std::vector<LeaveOneOutRow> LeaveOneOut(const std::vector<MeasuredSetting>& settings, const std::vector<AdjusterSpec>& specs,
+                                        int grid_points) {
+  const AdjustableDamper all(settings, specs, grid_points);
   std::vector<LeaveOneOutRow> rows;
   for (const AdjusterRange& r : all.ranges()) {
     for (std::size_t i = 0; i < settings.size(); ++i) {
@@ -147,8 +310,8 @@ std::vector<LeaveOneOutRow> LeaveOneOut(const std::vector<MeasuredSetting>& sett
       if (!on_sweep) continue;
       std::vector<MeasuredSetting> rest = settings;
       rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
-      const Curve predicted = AdjustableDamper(rest, grid_points).At(s.position);
-      LeaveOneOutRow row{s.label, r.name};
+      const Curve predicted = AdjustableDamper(rest, specs, grid_points).At(s.position);
+      LeaveOneOutRow row{s.label, r.name, a};
       double sum2 = 0.0;
       int n = 0;
       for (int b = 0; b < 2; ++b) {
@@ -169,6 +332,28 @@ std::vector<LeaveOneOutRow> LeaveOneOut(const std::vector<MeasuredSetting>& sett
     }
   }
   return rows;
+}
+
+double InterpolationErrorPct(const AdjustableDamper& damper, const std::vector<LeaveOneOutRow>& leave_one_out,
+                             const AdjusterPosition& position) {
+  if (damper.MeasuredAt(position)) return 0.0;
+  double total = 0.0;
+  for (const AdjusterRange& r : damper.ranges()) {
+    const double x = position.at(r.name);
+    const auto hi = std::lower_bound(r.measured.begin(), r.measured.end(), x - kSameValue * r.step);
+    if (hi != r.measured.end() && std::abs(*hi - x) <= kSameValue * r.step) continue;  // a measured value of this adjuster
+    // x lies in (lo, hi): the inner settings at either end estimate it.
+    double worst = NAN;
+    for (const double bound : {*(hi - 1), *hi}) {
+      for (const LeaveOneOutRow& row : leave_one_out) {
+        if (row.adjuster == r.name && std::abs(row.value - bound) <= kSameValue * r.step) {
+          worst = std::isnan(worst) ? row.max_error_pct : std::max(worst, row.max_error_pct);
+        }
+      }
+    }
+    total += worst;  // NaN stays NaN: no estimate
+  }
+  return total;
 }
 
 }  // namespace dampsel::damper

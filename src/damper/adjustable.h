@@ -1,19 +1,38 @@
 // A damper whose curve depends on adjuster positions, made continuous from
 // the measured settings so that an optimizer can treat positions as real
-// numbers.
+// numbers, and made honest about where the measurements end.
 //
 // The measured settings of a manufacturer chart form a "cross": one sweep per
 // adjuster through a common base setting (Öhlins: an LS sweep at HS 4.3 and
-// an HS sweep at LS 0, both through 0-4.3). Along a sweep the force at each
-// speed of a common grid is interpolated across the settings by PCHIP in the
-// adjuster value (monotone in the clicks when the data are). Off the sweeps
-// the effects are taken as additive about the base:
-//   F(v; a, b) = F(v; a, b0) + F(v; a0, b) − F(v; a0, b0),  clamped at 0,
-// which is exact on the sweeps and an assumption elsewhere (no chart measures
-// the other positions).
+// an HS sweep at LS 0, both through 0-4.3). The model is multiplicative: each
+// adjuster scales the base curve by its own factor at each speed,
+//
+//   ln F(v; a, b) = ln F(v; a, b0) + ln F(v; a0, b) − ln F(v; a0, b0),
+//
+// and along a sweep ln F at each speed of a common grid is interpolated
+// across the settings by PCHIP in the adjuster value. So the force is
+// positive wherever the measured forces are, exact at every measured setting,
+// and monotone in each adjuster wherever its measured sweep is (PCHIP keeps
+// the data's monotonicity, and the other adjusters only scale it). Physically
+// a bleed (LS) or shim-preload (HS) adjuster changes a flow restriction that
+// acts in series with the rest of the valve, which scales the pressure drop
+// at a given flow rather than adding to it; on the real charts this
+// predicts the left-out settings better than the additive model it replaced
+// (README, "Adjuster positions": leave-one-out before and after).
+//
+// The trust region is the envelope of the measured settings: at each grid
+// speed, from the softest measured force to the stiffest. A position whose
+// curve leaves it at any grid speed is an extrapolation in adjuster space
+// (typically the corners of a cross, which no measurement covers). The model
+// does not clamp it; it reports it.
+//
+// Realizable positions: each adjuster moves in steps (clicks; for turns the
+// manufacturer's smallest mark, or when that is unknown the coarsest step on
+// which every measured value lies). grid() lists the values one can set.
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,8 +42,31 @@ namespace dampsel::damper {
 
 using AdjusterPosition = std::map<std::string, double>;
 
-/// "HS=1.12,LS=2.44" (3 significant digits).
-std::string FormatPosition(const AdjusterPosition& position);
+/// The direction of an adjuster's value that gives less force.
+enum class Softer { kIncreasing, kDecreasing };
+const char* ToString(Softer s);
+/// "increasing" or "decreasing"; throws std::invalid_argument otherwise.
+Softer SofterFromString(const std::string& s);
+
+/// What the catalogue knows of an adjuster besides its measured values.
+struct AdjusterSpec {
+  std::string name, unit;
+  std::optional<double> step;    // the manufacturer's smallest marked step (> 0); unset: from the measured values
+  std::optional<Softer> softer;  // unset: read off the measured sweep
+};
+
+struct AdjusterRange {
+  std::string name, unit;
+  double min = 0.0, max = 0.0;      // the measured sweep's extent: the model is defined there only
+  double step = 1.0;
+  bool step_from_measured = false;  // the manufacturer's step is unknown: the coarsest step that holds every measured value
+  Softer softer = Softer::kIncreasing;
+  bool softer_from_data = false;    // not stated by the catalogue: read off the sweep (force at mid-range speed)
+  std::vector<double> measured;     // the values on its sweep, ascending
+  std::vector<double> grid;         // realizable values in [min, max], ascending: min + k·step and every measured value
+  /// The grid values on either side of x (one value when x is on the grid).
+  std::vector<double> Neighbours(double x) const;
+};
 
 struct MeasuredSetting {
   std::string label;
@@ -32,21 +74,24 @@ struct MeasuredSetting {
   Curve curve;
 };
 
-struct AdjusterRange {
-  std::string name;
-  double min, max;
-  std::vector<double> measured;  // the values on its sweep, ascending
-};
+/// "LS 1 / HS 4.3", in the order of `ranges` (the manufacturer's), each value
+/// with the decimals of its adjuster's step.
+std::string FormatPosition(const AdjusterPosition& position, const std::vector<AdjusterRange>& ranges);
 
 class AdjustableDamper {
  public:
   /// Needs at least two settings, every one with the same adjuster names,
-  /// forming one sweep per adjuster through a common base. Throws
-  /// std::invalid_argument saying what is missing.
+  /// forming one sweep per adjuster through a common base, and positive
+  /// forces at the common grid speeds. `specs` gives units, steps and the
+  /// softer direction by adjuster name, in the manufacturer's order (adjusters
+  /// it does not name follow, alphabetically). Throws std::invalid_argument
+  /// saying what is missing or wrong.
   /// grid_points: speeds per branch of the interpolated curves (log-spaced
   /// over the range every setting measured).
-  explicit AdjustableDamper(std::vector<MeasuredSetting> settings, int grid_points = 48);
+  explicit AdjustableDamper(std::vector<MeasuredSetting> settings, const std::vector<AdjusterSpec>& specs = {},
+                            int grid_points = 96);
 
+  /// In the manufacturer's order.
   const std::vector<AdjusterRange>& ranges() const { return ranges_; }
   const AdjusterPosition& base() const { return settings_[base_].position; }
   const std::vector<MeasuredSetting>& settings() const { return settings_; }
@@ -55,18 +100,32 @@ class AdjustableDamper {
   /// Throws std::invalid_argument naming the adjuster otherwise.
   Curve At(const AdjusterPosition& position) const;
 
+  /// How far a curve leaves the measured envelope: the largest
+  /// |ln(F/F_envelope)| over the grid speeds where F is outside it, 0 inside.
+  double EnvelopeExcursion(const Curve& curve) const;
+  /// EnvelopeExcursion(At(position)) beyond round-off: an extrapolation in
+  /// adjuster space.
+  bool IsAdjusterExtrapolation(const AdjusterPosition& position) const;
+  /// The measured setting at this position, if there is one.
+  const MeasuredSetting* MeasuredAt(const AdjusterPosition& position) const;
+  /// Every realizable position (the product of the grids).
+  std::vector<AdjusterPosition> RealizablePositions() const;
+  /// The realizable positions around a continuous one: every combination of
+  /// the grid values on either side of it (up to 2^adjusters positions).
+  std::vector<AdjusterPosition> RealizableNeighbours(const AdjusterPosition& position) const;
+
  private:
   struct Sweep {
-    std::vector<double> values;        // adjuster values, ascending
-    std::vector<Pchip> comp, reb;      // per grid speed: force against the adjuster value
+    std::vector<Pchip> comp, reb;  // per grid speed: ln force against the adjuster value
   };
-  static std::vector<double> Along(const std::vector<Pchip>& per_speed, double value);
 
   std::vector<MeasuredSetting> settings_;
   std::size_t base_ = 0;
   std::vector<AdjusterRange> ranges_;
   std::vector<Sweep> sweeps_;  // one per adjuster, same order as ranges_
   std::vector<double> comp_grid_, reb_grid_;
+  std::vector<double> base_comp_, base_reb_;  // ln F of the base setting at the grid speeds
+  std::vector<double> env_comp_lo_, env_comp_hi_, env_reb_lo_, env_reb_hi_;
 };
 
 /// Leave-one-out check of the interpolation: every measured setting inside a
@@ -75,8 +134,18 @@ class AdjustableDamper {
 struct LeaveOneOutRow {
   std::string label;
   std::string adjuster;
+  double value = 0.0;  // the left-out setting's value of that adjuster
   double max_error_N = 0, rms_error_N = 0, max_error_pct = 0;  // pct: points >= 10 % of the branch max
 };
-std::vector<LeaveOneOutRow> LeaveOneOut(const std::vector<MeasuredSetting>& settings, int grid_points = 48);
+std::vector<LeaveOneOutRow> LeaveOneOut(const std::vector<MeasuredSetting>& settings, const std::vector<AdjusterSpec>& specs = {},
+                                        int grid_points = 96);
+
+/// The interpolation error to expect at a position [%]: 0 at a measured
+/// setting; elsewhere, for each adjuster whose value lies between two
+/// measured values, the worst leave-one-out error of the inner settings that
+/// bound that interval, summed over the adjusters. NaN where a sweep has no
+/// inner setting to estimate it from.
+double InterpolationErrorPct(const AdjustableDamper& damper, const std::vector<LeaveOneOutRow>& leave_one_out,
+                             const AdjusterPosition& position);
 
 }  // namespace dampsel::damper

@@ -83,8 +83,10 @@ Branch::Branch(std::vector<double> speed_mps, std::vector<double> force_N)
   x.insert(x.end(), speed_.begin(), speed_.end());
   y.insert(y.end(), force_.begin(), force_.end());
   pchip_ = Pchip(x, y);
-  const std::size_t n = x.size();
-  tail_slope_ = std::max(0.0, (y[n - 1] - y[n - 2]) / (x[n - 1] - x[n - 2]));
+  // The one extrapolation rule (see the header): the high-speed rate of the
+  // branch's bilinear split, a least-squares slope over every point past the
+  // knee, so that one noisy last interval cannot make the tail flat or steep.
+  tail_slope_ = speed_.size() >= 2 ? BestKneeSplit(speed_, force_).c_high_Nspm : force_[0] / speed_[0];
 }
 
 Branch::Value Branch::At(double speed) const {

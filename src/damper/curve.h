@@ -8,8 +8,11 @@
 // Between the origin and the last measured speed a branch is interpolated by
 // shape-preserving monotone cubic Hermite interpolation (Fritsch–Carlson
 // PCHIP, with the origin as an extra knot: a damper makes no force at rest).
-// Past the last measured speed it continues linearly with the slope of the
-// last interval's secant; every evaluation there is flagged.
+// Past the last measured speed it continues linearly from the last measured
+// point with the branch's high-speed rate: the slope of the least-squares
+// bilinear fit past its knee (BestKneeSplit, >= 0; a one-point branch uses
+// its secant F/v). This one rule serves every curve, measured or
+// interpolated, and every evaluation there is flagged.
 #pragma once
 
 #include <string>

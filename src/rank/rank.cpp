@@ -56,20 +56,30 @@ double Candidate::max_rel_rms_m() const {
 
 namespace {
 
+// The roads of the time-domain check: each random road for the check's
+// duration (seeded), each bump as screened. Made once, shared by every candidate.
+std::vector<road::RoadSignal> TimeDomainRoads(const std::vector<Scenario>& scenarios, const RankOptions& o) {
+  std::vector<road::RoadSignal> roads;
+  roads.reserve(scenarios.size());
+  for (const Scenario& s : scenarios) {
+    roads.push_back(s.kind == Scenario::Kind::kBump ? s.BumpSignal()
+                                                    : road::SynthesizeIso8608(s.road, {s.speed_mps, o.time_domain_duration_s, 1e-3}, o.seed));
+  }
+  return roads;
+}
+
 TimeDomainCheck CheckInTimeDomain(const sim::RideVehicle& v, const damper::Curve& curve, const std::vector<Scenario>& scenarios,
-                                  const RankOptions& o) {
+                                  const std::vector<road::RoadSignal>& roads) {
   const sim::DamperForce force = sim::DamperForce::FromCurve(curve);
   TimeDomainCheck c;
-  for (const Scenario& s : scenarios) {
-    if (s.kind == Scenario::Kind::kBump) {
-      const ride::RideMetrics b = ride::EvaluateRide(v, sim::SimulateRide(v, force, s.BumpSignal()));
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    if (scenarios[i].kind == Scenario::Kind::kBump) {
+      const ride::RideMetrics b = ride::EvaluateRide(v, sim::SimulateRide(v, force, roads[i]));
       c.bump_rel_peak_m = std::max(c.bump_rel_peak_m, b.rel_peak_m);
       c.bump_aw_mps2 = std::max(c.bump_aw_mps2, b.comfort.aw_mps2);
       continue;
     }
-    road::SamplingOptions sampling{s.speed_mps, o.time_domain_duration_s, 1e-3};
-    const ride::RideMetrics m =
-        ride::EvaluateRide(v, sim::SimulateRide(v, force, road::SynthesizeIso8608(s.road, sampling, o.seed)), 5.0);
+    const ride::RideMetrics m = ride::EvaluateRide(v, sim::SimulateRide(v, force, roads[i]), 5.0);
     c.aw_mps2 = std::max(c.aw_mps2, m.comfort.aw_mps2);
     c.dlc = std::max(c.dlc, m.dlc);
     c.rel_peak_m = std::max(c.rel_peak_m, m.rel_peak_m);
@@ -114,6 +124,7 @@ struct DamperTask {
   std::string name;
   std::vector<damper::MeasuredSetting> measured;
   std::optional<damper::AdjustableDamper> adjustable;  // settings that form sweeps
+  std::vector<damper::LeaveOneOutRow> leave_one_out;   // of the adjustable model
 };
 
 struct Entry {
@@ -121,19 +132,50 @@ struct Entry {
   damper::Curve curve;  // for the time-domain check and the verification
 };
 
-// One damper screened: its optimum if adjustable, else each measured setting.
-std::vector<Entry> ScreenDamper(const DamperTask& d, const ScreeningEvaluator& evaluator, const OptimizerOptions& optimizer,
-                                int* evaluations) {
+bool OnMeasuredSweep(const damper::AdjustableDamper& d, const damper::AdjusterPosition& p) {
+  int off = 0;
+  for (const auto& [name, value] : d.base()) off += p.at(name) != value ? 1 : 0;
+  return off <= 1;
+}
+
+// One damper screened: its best realizable position if adjustable, else each measured setting.
+std::vector<Entry> ScreenDamper(const DamperTask& d, const ScreeningEvaluator& evaluator, const RankOptions& options, int* evaluations) {
   std::vector<Entry> out;
   if (d.adjustable) {
-    const PositionResult p = OptimizeAdjusters(*d.adjustable, evaluator, optimizer);
+    const damper::AdjustableDamper& a = *d.adjustable;
+    const PositionResult p = OptimizeAdjusters(a, evaluator, options.optimizer, options.allow_adjuster_extrapolation);
     *evaluations += p.evaluations;
-    Candidate c{0, d.id, d.name, damper::FormatPosition(p.position), true, p.score, p.evaluations, p.starts, p.termination, std::nullopt, std::nullopt};
-    out.push_back({std::move(c), d.adjustable->At(p.position)});
+    Candidate c;
+    c.damper = d.id;
+    c.damper_name = d.name;
+    c.setting = damper::FormatPosition(p.position, a.ranges());
+    if (const damper::MeasuredSetting* m = a.MeasuredAt(p.position)) c.setting += " (measured " + m->label + ")";
+    c.optimized = true;
+    c.position = p.position;
+    c.continuous_position = p.continuous;
+    c.continuous_text = damper::FormatPosition(p.continuous, a.ranges());
+    c.adjuster_extrapolation = p.adjuster_extrapolation;
+    c.interpolation_error_pct = damper::InterpolationErrorPct(a, d.leave_one_out, p.position);
+    c.on_measured_sweep = OnMeasuredSweep(a, p.position);
+    c.best_measured = p.best_measured;
+    c.best_measured_cost = p.best_measured_score.cost;
+    c.best_measured_feasible = p.best_measured_score.feasible;
+    c.score = p.score;
+    c.evaluations = p.evaluations;
+    c.starts = p.starts;
+    c.termination = p.termination;
+    out.push_back({std::move(c), a.At(p.position)});
     return out;
   }
   for (const auto& m : d.measured) {
-    out.push_back({{0, d.id, d.name, m.label, false, evaluator.Evaluate(m.curve), 1, 0, "", std::nullopt, std::nullopt}, m.curve});
+    Candidate c;
+    c.damper = d.id;
+    c.damper_name = d.name;
+    c.setting = m.label;
+    c.position = m.position;
+    c.score = evaluator.Evaluate(m.curve);
+    c.evaluations = 1;
+    out.push_back({std::move(c), m.curve});
     ++*evaluations;
   }
   return out;
@@ -168,15 +210,13 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
   // Everything is read from the database first; the workers only compute.
   std::vector<DamperTask> tasks;
   for (const auto& d : dampers) {
-    DamperTask t{d.id, d.info.DisplayName(),
-                 catalogue::MeasuredSettings(db, d.id), std::nullopt};
-    if (d.info.adjustable && t.measured.size() >= 2) {
-      try {
-        t.adjustable.emplace(t.measured);
-      } catch (const std::invalid_argument&) {
-        // The settings do not form sweeps (e.g. dyno runs at scattered
-        // adjuster values): they are ranked one by one.
-      }
+    DamperTask t{d.id, d.info.DisplayName(), catalogue::MeasuredSettings(db, d.id), std::nullopt, {}};
+    // Settings that do not form sweeps (e.g. dyno runs at scattered adjuster
+    // values) are ranked one by one.
+    if (d.info.adjustable) {
+      const catalogue::DamperInfo info = catalogue::FindDamper(db, d.id)->info;  // with its adjusters
+      t.adjustable = catalogue::LoadAdjustable(info, t.measured);
+      if (t.adjustable) t.leave_one_out = damper::LeaveOneOut(t.adjustable->settings(), info.AdjusterSpecs());
     }
     tasks.push_back(std::move(t));
   }
@@ -201,13 +241,13 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
   int done = 0;
   ParallelFor(n_items, options.threads, [&](std::size_t i) {
     if (i < n_rank) {
-      ranked[i] = ScreenDamper(tasks[i], evaluator, options.optimizer, &evaluations[i]);
+      ranked[i] = ScreenDamper(tasks[i], evaluator, options, &evaluations[i]);
     } else if (i < n_rank + n_ideal) {
       result.ideal = OptimizeIdealDamper(evaluator, installed);
       evaluations[i] = result.ideal->evaluations;
     } else if (i < n_rank + n_ideal + n_sweep) {
       const std::size_t j = i - n_rank - n_ideal;
-      swept[j] = ScreenDamper(tasks[adjustable[j % adjustable.size()]], sweep[j / adjustable.size()], options.optimizer, &evaluations[i]);
+      swept[j] = ScreenDamper(tasks[adjustable[j % adjustable.size()]], sweep[j / adjustable.size()], options, &evaluations[i]);
     } else {
       const std::size_t k = i - n_rank - n_ideal - n_sweep;
       ideal_swept[k] = OptimizeIdealDamper(sweep[k], installed);
@@ -247,12 +287,26 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
     if (x.feasible != y.feasible) return x.feasible;
     return x.feasible ? x.cost < y.cost : x.penalized < y.penalized;
   });
-  // The time domain decides the working space of the leaders: a candidate
-  // that leaves the travel there is infeasible whatever the screening said.
-  const std::size_t top = std::min(entries.size(), static_cast<std::size_t>(options.top));
-  ParallelFor(top, options.threads, [&](std::size_t i) {
-    Candidate& c = entries[i].candidate;
-    c.time_domain = CheckInTimeDomain(vehicle, entries[i].curve, scenarios, options);
+  // An adjuster extrapolation is recommended only when allowed, and then
+  // said; otherwise OptimizeAdjusters never picks one.
+  for (Entry& e : entries) {
+    Candidate& c = e.candidate;
+    if (c.adjuster_extrapolation && !options.allow_adjuster_extrapolation && c.score.feasible) {
+      c.score.feasible = false;
+      c.score.violated = "adjuster extrapolation: the curve at this position leaves the envelope of the measured settings";
+    }
+  }
+  // The time domain decides the working space of every candidate the
+  // screening passed, so that a verdict does not depend on --top: one that
+  // leaves the travel there is infeasible whatever the screening said.
+  std::vector<std::size_t> to_check;
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    if (entries[i].candidate.score.feasible || i < static_cast<std::size_t>(options.top)) to_check.push_back(i);
+  const std::vector<road::RoadSignal> roads = TimeDomainRoads(scenarios, options);
+  ParallelFor(to_check.size(), options.threads, [&](std::size_t k) {
+    Entry& e = entries[to_check[k]];
+    Candidate& c = e.candidate;
+    c.time_domain = CheckInTimeDomain(vehicle, e.curve, scenarios, roads);
     if (!c.time_domain->within_travel && c.score.feasible) {
       c.score.feasible = false;
       c.score.violated = "working space beyond the travel in the time domain";
@@ -260,6 +314,7 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
   });
   std::stable_sort(entries.begin(), entries.end(),
                    [](const Entry& a, const Entry& b) { return a.candidate.score.feasible && !b.candidate.score.feasible; });
+  const std::size_t top = std::min(entries.size(), static_cast<std::size_t>(options.top));
   if (options.verify) {
     // The test vehicle: the car with its installed suspension. The paper
     // designs the controller once, on the nominal plant (section 5); with

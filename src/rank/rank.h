@@ -8,6 +8,7 @@
 // screened in parallel, one task per damper (and per swept weight).
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ struct RankOptions {
   /// Design the controller on each candidate's linearized reference rather
   /// than once on the nominal plant (the paper's way).
   bool per_candidate_controller = false;
+  /// Recommend adjuster positions whose curve leaves the envelope of the
+  /// measured settings (damper/adjustable.h); off by default.
+  bool allow_adjuster_extrapolation = false;
   bool ideal = true;      // optimize the ideal parametric damper as the reference
   int pareto_points = 0;  // weights in the comfort/road sweep (0: no Pareto view; else >= 2)
   int threads = 0;        // 0: one per hardware thread
@@ -57,8 +61,20 @@ struct Candidate {
   int rank = 0;
   catalogue::DamperId damper;
   std::string damper_name;
-  std::string setting;  // a measured label, or the optimized position "LS=3.2,HS=4.1"
+  std::string setting;  // a measured label, or the recommended position in the manufacturer's notation "LS 3 / HS 4.1"
   bool optimized = false;
+  /// Adjustable dampers: the recommended position (on every adjuster's grid),
+  /// and the optimizer's continuous optimum beside it, for information.
+  damper::AdjusterPosition position, continuous_position;
+  std::string continuous_text;
+  bool adjuster_extrapolation = false;  // the position's curve leaves the measured envelope (only with --allow-adjuster-extrapolation)
+  /// 0 at a measured setting; elsewhere the leave-one-out estimate for that
+  /// region of the adjuster space (damper::InterpolationErrorPct); NaN: no estimate.
+  double interpolation_error_pct = 0.0;
+  bool on_measured_sweep = true;  // false: off the measured cross, where the combination of the adjusters is the model's assumption
+  std::string best_measured;      // adjustable dampers: the best measured setting, for comparison
+  double best_measured_cost = NAN;
+  bool best_measured_feasible = false;
   Score score;
   int evaluations = 0;      // screening evaluations spent on it (the optimizer's, for an optimized position)
   int starts = 0;           // NLopt starts (optimized positions)

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "common/text.h"
 #include "ride/metrics.h"
@@ -90,6 +91,9 @@ void Constraints::Validate() const {
   if (!(liftoff_probability_max > 0.0 && liftoff_probability_max < 1.0)) {
     throw std::invalid_argument("lift-off probability limit must be in (0, 1)");
   }
+  if (!(extrapolated_fraction_max >= 0.0 && extrapolated_fraction_max <= 1.0)) {
+    throw std::invalid_argument("--max-extrapolation must be in [0, 1] (a share of the ride), got " + ToText(extrapolated_fraction_max));
+  }
 }
 
 ScreeningEvaluator::ScreeningEvaluator(const sim::RideVehicle& vehicle, std::vector<Scenario> scenarios, CostWeights weights,
@@ -134,19 +138,29 @@ Score ScreeningEvaluator::Evaluate(const sim::DamperForce& damper) const {
   const double travel = std::min(vehicle_.travel_compression_m, vehicle_.travel_extension_m);
   for (std::size_t i = 0; i < scenarios_.size(); ++i) {
     // Constraints as relative excesses (> 0: violated); a bump has no lift-off constraint.
-    std::array<std::pair<double, const char*>, 2> g{};
+    std::array<std::pair<double, const char*>, 3> g{};
     ride::RideMetrics m;
     if (paths_[i]) {
       const ride::LinearizationSummary lin = ride::Linearize(*paths_[i], damper);
       m = paths_[i]->Evaluate(lin.damper_rate_Nspm);
       out.scenarios.push_back({m.comfort.aw_mps2, m.dlc, m.rel_rms_m, m.liftoff_probability, lin.damper_rate_Nspm, lin.converged,
-                               3.0 * m.rel_rms_m, false});
+                               3.0 * m.rel_rms_m, false, damper.ExtrapolatedProbability(lin.damper_velocity_rms_mps)});
       g[0] = {3.0 * m.rel_rms_m / travel - 1.0, "working space 3σ beyond the travel"};
       g[1] = {std::log10(std::max(m.liftoff_probability, 1e-300) / constraints_.liftoff_probability_max), "lift-off probability above its limit"};
     } else {
       m = ride::EvaluateRide(vehicle_, sim::SimulateRide(vehicle_, damper, bumps_[i]));
-      out.scenarios.push_back({m.comfort.aw_mps2, m.dlc, m.rel_rms_m, m.liftoff_probability, NAN, true, m.rel_peak_m, true});
+      out.scenarios.push_back({m.comfort.aw_mps2, m.dlc, m.rel_rms_m, m.liftoff_probability, NAN, true, m.rel_peak_m, true,
+                               m.extrapolated_fraction});
       g[0] = {m.rel_peak_m / travel - 1.0, "peak working space beyond the travel"};
+    }
+    const double extrapolated = out.scenarios.back().extrapolated_fraction;
+    out.extrapolated_fraction = std::max(out.extrapolated_fraction, extrapolated);
+    if (constraints_.extrapolated_fraction_max < 1.0) {
+      // A probability, so a log ratio like the lift-off constraint; a limit
+      // of 0 allows none (any use beyond the data is a full violation).
+      const double limit = constraints_.extrapolated_fraction_max;
+      g[2] = {limit > 0.0 ? std::log10(std::max(extrapolated, 1e-300) / limit) : (extrapolated > 0.0 ? 1.0 : -1.0),
+              "curve used beyond its measured speeds"};
     }
     const ride::RideMetrics& ref = reference_[i];
     const double w = scenarios_[i].weight;
@@ -171,17 +185,51 @@ Score ScreeningEvaluator::Evaluate(const sim::DamperForce& damper) const {
   return out;
 }
 
+namespace {
+
+// The penalty for leaving the measured envelope by a ln-ratio e, shaped like
+// the constraint penalties.
+double EnvelopePenalty(double e) { return e > 0.0 ? 10.0 * e * e + e : 0.0; }
+
+}  // namespace
+
 PositionResult OptimizeAdjusters(const damper::AdjustableDamper& damper, const ScreeningEvaluator& evaluator,
-                                 const OptimizerOptions& options) {
-  const PositionSearch m =
-      MinimizeOverPositions(damper, [&](const damper::Curve& c) { return evaluator.Evaluate(c).penalized; }, options);
+                                 const OptimizerOptions& options, bool allow_adjuster_extrapolation) {
+  const auto objective = [&](const damper::Curve& c) {
+    return evaluator.Evaluate(c).penalized + (allow_adjuster_extrapolation ? 0.0 : EnvelopePenalty(damper.EnvelopeExcursion(c)));
+  };
+  const PositionSearch m = MinimizeOverPositions(damper, objective, options);
   if (m.summary.starts == 0) throw std::runtime_error("adjuster optimization: every NLopt start failed (" + m.summary.termination + ")");
   PositionResult best;
-  best.position = m.position;
-  best.score = evaluator.Evaluate(damper.At(best.position));
-  best.evaluations = m.summary.evaluations + 1;
+  best.continuous = m.position;
+  best.evaluations = m.summary.evaluations;
   best.starts = m.summary.starts;
   best.termination = m.summary.termination;
+  // The realizable positions around the optimum, and every measured setting.
+  std::vector<damper::AdjusterPosition> candidates = damper.RealizableNeighbours(m.position);
+  const std::size_t neighbours = candidates.size();
+  for (const damper::MeasuredSetting& s : damper.settings()) candidates.push_back(s.position);
+  // Ordered by: inside the envelope (or allowed), feasible, penalized cost.
+  auto key = [](bool extrapolation, const Score& s) { return std::tuple(extrapolation, !s.feasible, s.penalized); };
+  bool have = false, have_measured = false;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const damper::Curve curve = damper.At(candidates[i]);
+    const Score score = evaluator.Evaluate(curve);
+    ++best.evaluations;
+    const bool extrapolation = damper.EnvelopeExcursion(curve) > 1e-9;
+    if (!have || key(extrapolation && !allow_adjuster_extrapolation, score) <
+                     key(best.adjuster_extrapolation && !allow_adjuster_extrapolation, best.score)) {
+      best.position = candidates[i];
+      best.score = score;
+      best.adjuster_extrapolation = extrapolation;
+      have = true;
+    }
+    if (i >= neighbours && (!have_measured || key(false, score) < key(false, best.best_measured_score))) {
+      best.best_measured = damper.settings()[i - neighbours].label;
+      best.best_measured_score = score;
+      have_measured = true;
+    }
+  }
   return best;
 }
 

@@ -11,7 +11,11 @@
 //
 // Constraints per random road: working space 3σ within the travel limit,
 // and the Gaussian lift-off probability Φ(−1/DLC) below a limit; on a bump,
-// the peak working space within the travel. For the optimizer they enter as
+// the peak working space within the travel. On every scenario the curve may
+// be used beyond its measured speeds for at most a share of the ride (the
+// Gaussian probability of the linearized damper velocity on a random road,
+// the share of simulated time on a bump): past it the ranking would rest on
+// the extrapolation rule (damper/curve.h), not on the data. For the optimizer they enter as
 // a quadratic penalty; the score reports which one is violated and by how
 // much.
 //
@@ -57,6 +61,7 @@ struct CostWeights {
 
 struct Constraints {
   double liftoff_probability_max = 1e-3;
+  double extrapolated_fraction_max = 0.05;  // share of the ride beyond the curve's measured speeds
   void Validate() const;
 };
 
@@ -65,6 +70,7 @@ struct ScenarioScore {
   bool linearization_converged;
   double rel_peak_m;  // 3σ on a random road, the simulated peak on a bump
   bool bump;
+  double extrapolated_fraction;  // damper speed beyond the curve's measured range (probability or time share)
 };
 
 struct Score {
@@ -74,6 +80,7 @@ struct Score {
   bool feasible = true;
   std::string violated;    // "working space (scenario …)" or "lift-off (scenario …)"
   double worst_violation = 0.0;
+  double extrapolated_fraction = 0.0;  // the worst scenario's
   std::vector<ScenarioScore> scenarios;
 };
 
@@ -103,8 +110,12 @@ class ScreeningEvaluator {
 using OptimizerOptions = MinimizeOptions;
 
 struct PositionResult {
-  damper::AdjusterPosition position;
-  Score score;
+  damper::AdjusterPosition position;    // the recommendation: realizable (on every adjuster's grid)
+  damper::AdjusterPosition continuous;  // the optimizer's optimum over the continuous model, for information
+  Score score;                          // at `position`
+  bool adjuster_extrapolation = false;  // `position`'s curve leaves the measured envelope
+  std::string best_measured;            // the best measured setting (label) and its score
+  Score best_measured_score;
   int evaluations = 0;
   int starts = 0;
   std::string termination;  // NLopt's result of the best start
@@ -113,8 +124,12 @@ struct PositionResult {
 /// Minimizes the penalized cost over the adjusters' continuous ranges
 /// (rank/minimize.h), started from every measured setting: the cost over the
 /// interpolated positions is smooth but need not be unimodal, and the
-/// measured settings are the natural spread of starts.
+/// measured settings are the natural spread of starts. Unless
+/// allow_adjuster_extrapolation, leaving the measured envelope is penalized
+/// like a constraint. Then the realizable positions around the optimum and
+/// every measured setting are evaluated, and the best realizable one is
+/// recommended: inside the envelope (unless allowed), feasible, least cost.
 PositionResult OptimizeAdjusters(const damper::AdjustableDamper& damper, const ScreeningEvaluator& evaluator,
-                                 const OptimizerOptions& options = {});
+                                 const OptimizerOptions& options = {}, bool allow_adjuster_extrapolation = false);
 
 }  // namespace dampsel::rank

@@ -84,16 +84,23 @@ MatchResult MatchCatalogue(catalogue::Database& db, const ReferenceFit& fit, con
       candidate(d.id, name, m.label, false, m.curve);
       ++out.settings;
     }
-    if (!d.info.adjustable || measured.size() < 2) continue;
-    std::optional<damper::AdjustableDamper> adj;
-    try {
-      adj.emplace(measured);
-    } catch (const std::invalid_argument&) {
-      continue;  // settings that do not form sweeps: matched one by one above
-    }
+    if (!d.info.adjustable) continue;
+    // Settings that do not form sweeps were matched one by one above.
+    const auto adj = catalogue::LoadAdjustable(catalogue::FindDamper(db, d.id)->info, measured);
+    if (!adj) continue;
     const rank::PositionSearch s =
         rank::MinimizeOverPositions(*adj, [&](const damper::Curve& c) { return DistanceOf(c, fit, out.grid, mr).rms_N; }, {});
-    if (s.summary.starts > 0) candidate(d.id, name, damper::FormatPosition(s.position), true, adj->At(s.position));
+    if (s.summary.starts == 0) continue;
+    // The nearest realizable position around the optimum that stays inside
+    // the measured envelope (a measured setting is always a candidate above).
+    std::optional<damper::AdjusterPosition> best;
+    double best_rms = INFINITY;
+    for (const auto& p : adj->RealizableNeighbours(s.position)) {
+      if (adj->MeasuredAt(p) || adj->IsAdjusterExtrapolation(p)) continue;
+      const double rms = DistanceOf(adj->At(p), fit, out.grid, mr).rms_N;
+      if (rms < best_rms) best_rms = rms, best = p;
+    }
+    if (best) candidate(d.id, name, damper::FormatPosition(*best, adj->ranges()), true, adj->At(*best));
   }
   std::sort(out.candidates.begin(), out.candidates.end(), [](const MatchCandidate& a, const MatchCandidate& b) { return a.distance_N < b.distance_N; });
   if (out.candidates.size() > static_cast<std::size_t>(options.top)) out.candidates.resize(static_cast<std::size_t>(options.top));

@@ -19,7 +19,9 @@ DamperForce DamperForce::FromCurve(const damper::Curve& curve, int n) {
   if (n < 3 || n % 2 == 0) throw std::invalid_argument("damper table: an odd number of points >= 3");
   DamperForce d;
   d.curve_ = curve;
-  d.vmax_ = std::min(curve.compression.max_speed_mps(), curve.rebound.max_speed_mps());
+  d.compression_limit_ = curve.compression.max_speed_mps();
+  d.rebound_limit_ = curve.rebound.max_speed_mps();
+  d.vmax_ = std::min(d.compression_limit_, d.rebound_limit_);
   d.inv_step_ = static_cast<double>(n - 1) / (2.0 * d.vmax_);
   d.table_.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) d.table_[static_cast<std::size_t>(i)] = curve.At(-d.vmax_ + i / d.inv_step_).force_N;
@@ -27,6 +29,12 @@ DamperForce DamperForce::FromCurve(const damper::Curve& curve, int n) {
 }
 
 double DamperForce::Extrapolate(double v) const { return curve_->At(v).force_N; }
+
+double DamperForce::ExtrapolatedProbability(double sigma_mps) const {
+  if (table_.empty() || !(sigma_mps > 0.0)) return 0.0;
+  const auto tail = [&](double limit) { return 0.5 * std::erfc(limit / (sigma_mps * std::sqrt(2.0))); };  // Φ(−limit/σ)
+  return tail(compression_limit_) + tail(rebound_limit_);
+}
 
 void RideVehicle::Validate() const {
   car.Validate();
@@ -71,7 +79,7 @@ RideTrace SimulateRide(const RideVehicle& veh, const DamperForce& damper, const 
     const bool contact = !lift_off || ft > -fstatic;
     if (!contact) ft = -fstatic;  // the tyre cannot pull: total tyre force 0
     const double as = -fs / ms;
-    return Out{{x.vs, x.vu, as, (fs + ft) / mu}, as, ft, rel, contact, std::abs(dv) > damper.table_limit_mps() && !damper.is_linear()};
+    return Out{{x.vs, x.vu, as, (fs + ft) / mu}, as, ft, rel, contact, damper.IsExtrapolated(dv)};
   };
 
   RideTrace tr;

@@ -34,6 +34,11 @@ class DamperForce {
     return table_[i] + t * (table_[i + 1] - table_[i]);
   }
   bool is_linear() const { return table_.empty(); }
+  /// v beyond the curve's measured speeds (never for a linear rate).
+  bool IsExtrapolated(double v) const { return !table_.empty() && (v < -compression_limit_ || v > rebound_limit_); }
+  /// P(v beyond the measured speeds, in either branch) for a Gaussian damper
+  /// velocity v ~ N(0, sigma²); 0 for a linear rate.
+  double ExtrapolatedProbability(double sigma_mps) const;
   double linear_rate() const { return linear_; }
   const std::optional<damper::Curve>& curve() const { return curve_; }
   double table_limit_mps() const { return vmax_; }
@@ -44,6 +49,7 @@ class DamperForce {
   std::optional<damper::Curve> curve_;
   std::vector<double> table_;
   double vmax_ = 0.0, inv_step_ = 0.0;
+  double compression_limit_ = 0.0, rebound_limit_ = 0.0;  // the measured speeds of each branch
 };
 
 struct RideVehicle {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iostream>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -109,30 +112,143 @@ TEST(Catalogue, EveryBranchHasBothParametricFitsStored) {
 }
 
 // Leave-one-out on the real charts, measured on the shipped data (dampsel
-// show 1, 2): worst rms 32.4 N (c12/r12 2-4.3, the steepest LS step) and
-// 24.9 N (DSD 11 2-4.3); the bounds below sit just above them.
+// show 1 --validate, show 2 --validate) with the multiplicative model:
+// worst rms 23.6 N (c12/r12 2-4.3; 32.4 N with the additive model it
+// replaced) and 11.4 N (DSD 11 0-1; 24.9 N before); the bounds sit just
+// above them.
 TEST(Catalogue, AdjusterInterpolationLeaveOneOutOnRealCharts) {
   Database db = Shipped();
-  for (const char* model : {"TTX25", "TTX25 MkII"}) {
-    const auto d = ListDampers(db, {std::string("Öhlins"), true});
-    for (const auto& row : d) {
-      if (row.info.model != model) continue;
-      const auto rows = damper::LeaveOneOut(MeasuredSettings(db, row.id));
-      EXPECT_EQ(rows.size(), 8u) << model;  // HS 1, 2, 3 and LS 2, 4, 6, 10, 15
-      for (const auto& r : rows) {
-        EXPECT_LT(r.rms_error_N, 35.0) << model << " " << r.label;
-        EXPECT_LT(r.max_error_N, 60.0) << model << " " << r.label;
-      }
-      // Along the LS sweep more clicks open the valve: less force at 0.1 m/s.
-      const damper::AdjustableDamper adj(MeasuredSettings(db, row.id));
-      double prev = INFINITY;
-      for (double ls = 0.0; ls <= 25.0; ls += 0.5) {
-        const double f = adj.At({{"HS", 4.3}, {"LS", ls}}).At(0.1).force_N;
-        EXPECT_LE(f, prev + 1e-9) << model << " LS " << ls;
-        prev = f;
-      }
+  int dampers = 0;
+  for (const auto& row : ListDampers(db, {std::string("Öhlins"), true})) {
+    const auto adj = LoadAdjustable(FindDamper(db, row.id)->info, MeasuredSettings(db, row.id));
+    if (!adj) continue;  // the dyno runs form no sweeps
+    ++dampers;
+    const auto rows = damper::LeaveOneOut(adj->settings(), FindDamper(db, row.id)->info.AdjusterSpecs());
+    EXPECT_EQ(rows.size(), 8u) << row.info.model;  // HS 1, 2, 3 and LS 2, 4, 6, 10, 15
+    for (const auto& r : rows) {
+      EXPECT_LT(r.rms_error_N, 25.0) << row.info.model << " " << r.label;
+      EXPECT_LT(r.max_error_N, 50.0) << row.info.model << " " << r.label;
     }
   }
+  EXPECT_EQ(dampers, 2);
+}
+
+// Every adjustable damper of the shipped catalogue, at every realizable
+// position (c12/r12 and DSD 11: 26 LS clicks × 44 HS tenths of a turn):
+// - each branch pushes at every speed of the common range (no dead zone);
+// - the force is monotone in each adjuster wherever its measured sweep is;
+// - a position not flagged as an adjuster extrapolation lies inside the
+//   envelope of the measured settings, checked here independently of the
+//   flag's own grid, at 120 speeds against the measured curves themselves.
+TEST(Catalogue, AdjusterModelIsPhysicallyHonestAtEveryRealizablePosition) {
+  Database db = Shipped();
+  int dampers = 0;
+  for (const auto& row : ListDampers(db, {std::nullopt, true})) {
+    const DamperInfo info = FindDamper(db, row.id)->info;
+    const auto measured = MeasuredSettings(db, row.id);
+    const auto adj = LoadAdjustable(info, measured);
+    if (!adj) continue;
+    ++dampers;
+    const auto positions = adj->RealizablePositions();
+    EXPECT_GE(positions.size(), 200u) << row.info.model;
+    // The speeds every setting measured, per branch.
+    double chi = INFINITY, rhi = INFINITY, clo = 0.0, rlo = 0.0;
+    for (const auto& m : measured) {
+      chi = std::min(chi, m.curve.compression.max_speed_mps());
+      rhi = std::min(rhi, m.curve.rebound.max_speed_mps());
+      clo = std::max(clo, m.curve.compression.speed_mps().front());
+      rlo = std::max(rlo, m.curve.rebound.speed_mps().front());
+    }
+    int flagged = 0, inside = 0;
+    double worst_outside_unflagged = 0.0;
+    for (const auto& p : positions) {
+      const damper::Curve c = adj->At(p);
+      const bool flag = adj->IsAdjusterExtrapolation(p);
+      flagged += flag ? 1 : 0;
+      for (int b = 0; b < 2; ++b) {
+        const double lo = b == 0 ? clo : rlo, hi = b == 0 ? chi : rhi;
+        for (int i = 0; i < 120; ++i) {
+          const double v = lo * std::pow(hi / lo, i / 119.0);
+          const double f = (b == 0 ? c.compression : c.rebound).At(v).force_N;
+          ASSERT_GT(f, 0.0) << row.info.model << " " << damper::FormatPosition(p, adj->ranges()) << " at " << v;
+          if (flag) continue;
+          double fmin = INFINITY, fmax = 0.0;
+          for (const auto& m : measured) {
+            const double fm = (b == 0 ? m.curve.compression : m.curve.rebound).At(v).force_N;
+            fmin = std::min(fmin, fm), fmax = std::max(fmax, fm);
+          }
+          // Outside by more than the chart's digitization noise (1 N; two
+          // digitizations of one chart differ by 3.6 N rms) as a share of F.
+          const double ex = std::max(fmin - f, f - fmax) > 1.0 ? std::max(fmin / f - 1.0, f / fmax - 1.0) : 0.0;
+          worst_outside_unflagged = std::max(worst_outside_unflagged, ex);
+        }
+      }
+      inside += flag ? 0 : 1;
+    }
+    // Between the flag's grid speeds the model and the measured curves are
+    // PCHIP of different knots, and the dense auto-traced charts wiggle, so
+    // the model at a measured setting itself differs from that setting's
+    // points between grid speeds (its representation error). An unflagged
+    // position may be outside the envelope by no more than that.
+    double representation = 0.0;
+    for (const auto& m : measured) {
+      const damper::Curve c = adj->At(m.position);
+      for (int b = 0; b < 2; ++b) {
+        const double lo = b == 0 ? clo : rlo, hi = b == 0 ? chi : rhi;
+        for (int i = 0; i < 120; ++i) {
+          const double v = lo * std::pow(hi / lo, i / 119.0);
+          const double f = (b == 0 ? c.compression : c.rebound).At(v).force_N;
+          const double fm = (b == 0 ? m.curve.compression : m.curve.rebound).At(v).force_N;
+          if (std::abs(f - fm) > 1.0) representation = std::max(representation, std::abs(fm / f - 1.0));
+        }
+      }
+    }
+    // Measured at 96 grid speeds: 3.9 % (c12/r12, LS 25 at 0.06 m/s, 1 N),
+    // 0 (DSD 11, sparse points).
+    EXPECT_LT(representation, 0.05) << row.info.model;
+    EXPECT_LE(worst_outside_unflagged, representation + 1e-9) << row.info.model;
+    EXPECT_GT(flagged, 0) << row.info.model << ": the corners of the cross leave the envelope";
+    EXPECT_GT(inside, 200) << row.info.model;
+    // Monotone in each adjuster where its sweep is, at every other adjuster's grid value.
+    for (std::size_t k = 0; k < adj->ranges().size(); ++k) {
+      const damper::AdjusterRange& r = adj->ranges()[k];
+      const damper::AdjusterRange& other = adj->ranges()[1 - k];
+      for (int b = 0; b < 2; ++b) {
+        for (double v : {0.01, 0.05, 0.1, 0.2}) {
+          // The measured sweep's direction at this speed, interval by interval.
+          std::vector<double> sweep;
+          for (double x : r.measured) {
+            damper::AdjusterPosition p = adj->base();
+            p[r.name] = x;
+            sweep.push_back((b == 0 ? adj->MeasuredAt(p)->curve.compression : adj->MeasuredAt(p)->curve.rebound).At(v).force_N);
+          }
+          for (double o : other.grid) {
+            double prev = NAN;
+            for (double x : r.grid) {
+              damper::AdjusterPosition p{{r.name, x}, {other.name, o}};
+              const double f = (b == 0 ? adj->At(p).compression : adj->At(p).rebound).At(v).force_N;
+              const std::size_t j = static_cast<std::size_t>(std::upper_bound(r.measured.begin(), r.measured.end(), x - 1e-9) - r.measured.begin());
+              if (!std::isnan(prev) && j > 0 && j < r.measured.size()) {
+                const double dir = sweep[j] - sweep[j - 1];
+                if (dir > 0) {
+                  EXPECT_GE(f, prev - 1e-9) << row.info.model << " " << r.name << " " << x << " at " << v;
+                } else if (dir < 0) {
+                  EXPECT_LE(f, prev + 1e-9) << row.info.model << " " << r.name << " " << x << " at " << v;
+                }
+              }
+              prev = f;
+            }
+          }
+        }
+      }
+    }
+    RecordProperty(row.info.model + "_flagged", flagged);
+    RecordProperty(row.info.model + "_worst_outside_unflagged_pct", ToText(100.0 * worst_outside_unflagged, 3));
+    std::cout << row.info.model << ": " << positions.size() << " realizable positions, " << flagged
+              << " adjuster extrapolations; unflagged positions at most " << 100.0 * worst_outside_unflagged
+              << " % outside the measured envelope between grid speeds; representation error " << 100.0 * representation << " %\n";
+  }
+  EXPECT_EQ(dampers, 2);
 }
 
 // The USC runs, processed: every run is a curve with compression stronger than
