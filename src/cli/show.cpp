@@ -38,19 +38,77 @@ double Zeta(const damper::Curve& c, const ShowOptions& o) {
   return damper::CriticalDampingRatio(rate, o.motion_ratio, o.wheel_rate_Npm, o.sprung_mass_kg);
 }
 
+// The points at the given speeds (both forces as magnitudes), or at a
+// standard set when none is given.
+std::vector<double> SpeedsOrDefault(const ShowOptions& o) {
+  return o.speeds_mps.empty() ? std::vector<double>{0.01, 0.025, 0.05, 0.1, 0.15, 0.2, 0.25} : o.speeds_mps;
+}
+
 int PrintAt(catalogue::Database& db, const catalogue::DamperRow& d, const ShowOptions& o, std::ostream& out) {
   if (!d.info.adjustable) throw std::invalid_argument("--at: damper " + std::to_string(o.id) + " is not adjustable");
-  const damper::AdjustableDamper adj(catalogue::MeasuredSettings(db, d.id));
-  const damper::Curve c = adj.At(ParseAssignments(o.at, "--at"));
-  out << d.info.make << " " << d.info.model << " " << d.info.valving << " at " << o.at
-      << " (interpolated between measured settings; * = extrapolated)\n";
+  const auto adj = catalogue::LoadAdjustable(d.info, catalogue::MeasuredSettings(db, d.id));
+  if (!adj) throw std::invalid_argument("--at: the settings of damper " + std::to_string(o.id) + " do not form one sweep per adjuster");
+  const damper::AdjusterPosition position = ParseAssignments(o.at, "--at");
+  const damper::Curve c = adj->At(position);
+  const bool extrapolation = adj->IsAdjusterExtrapolation(position);
+  const std::vector<double> speeds = SpeedsOrDefault(o);
+  if (o.json) {
+    report::JsonWriter j(out);
+    j.BeginObject().Key("id").Value(static_cast<double>(o.id)).Key("damper").Value(d.info.DisplayName());
+    j.Key("position").BeginObject();
+    for (const auto& [k, v] : position) j.Key(k).Value(v);
+    j.EndObject();
+    j.Key("position_text").Value(damper::FormatPosition(position, adj->ranges()));
+    j.Key("adjuster_extrapolation").Value(extrapolation);
+    j.Key("envelope_excursion").Value(adj->EnvelopeExcursion(c));
+    j.Key("points").BeginArray();
+    for (double v : speeds) {
+      const auto fc = c.At(-v), fr = c.At(v);
+      j.BeginObject().Key("speed_mps").Value(v).Key("compression_N").Value(-fc.force_N).Key("rebound_N").Value(fr.force_N);
+      j.Key("extrapolated").Value(fc.extrapolated || fr.extrapolated).EndObject();
+    }
+    j.EndArray().EndObject();
+    out << '\n';
+    return kExitOk;
+  }
+  out << d.info.DisplayName() << " at " << damper::FormatPosition(position, adj->ranges())
+      << " (between measured settings; * = beyond the measured speeds)\n";
+  if (extrapolation) {
+    out << "Adjuster extrapolation: at this position the curve leaves the envelope of the measured settings (by up to "
+        << ToText(100.0 * std::expm1(adj->EnvelopeExcursion(c)), 3) << " %); no measurement supports it.\n";
+  }
   std::vector<std::vector<std::string>> t;
-  for (double v : {0.01, 0.025, 0.05, 0.1, 0.15, 0.2, 0.25}) {
+  for (double v : speeds) {
     const auto fc = c.At(-v), fr = c.At(v);
     t.push_back({ToText(v), ToText(-fc.force_N, 5) + (fc.extrapolated ? "*" : ""), ToText(fr.force_N, 5) + (fr.extrapolated ? "*" : "")});
   }
   PrintTable(out, {"speed [m/s]", "compression |F| [N]", "rebound F [N]"}, t);
   return kExitOk;
+}
+
+void JsonAdjusters(report::JsonWriter& j, const catalogue::DamperInfo& info, const std::optional<damper::AdjustableDamper>& adj) {
+  j.Key("adjusters").BeginArray();
+  for (const auto& a : info.adjusters) {
+    j.BeginObject().Key("name").Value(a.name).Key("unit").Value(a.unit).Key("meaning").Value(a.meaning);
+    const damper::AdjusterRange* r = nullptr;
+    if (adj) {
+      for (const auto& x : adj->ranges())
+        if (x.name == a.name) r = &x;
+    }
+    if (r) {
+      j.Key("min").Value(r->min).Key("max").Value(r->max).Key("step").Value(r->step);
+      j.Key("step_from_measured").Value(r->step_from_measured);
+      j.Key("softer").Value(damper::ToString(r->softer)).Key("softer_from_data").Value(r->softer_from_data);
+      j.Key("measured").BeginArray();
+      for (double v : r->measured) j.Value(v);
+      j.EndArray();
+    } else {
+      // No sweep model (the settings do not form one): what the catalogue says.
+      j.Key("step").Value(a.step ? *a.step : NAN).Key("softer").Value(a.softer ? damper::ToString(*a.softer) : "unknown");
+    }
+    j.EndObject();
+  }
+  j.EndArray();
 }
 
 }  // namespace
@@ -114,6 +172,7 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     j.Key("source_commit").Value(info.source_commit);
     j.Key("licence").Value(info.licence);
     j.Key("notes").Value(info.notes);
+    JsonAdjusters(j, info, catalogue::LoadAdjustable(info, catalogue::MeasuredSettings(settings)));
     j.Key("settings").BeginArray();
     for (const auto& s : settings) {
       j.BeginObject();
@@ -181,7 +240,19 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
       << (info.adjustable ? " (adjustable)" : "") << "\n  kind: " << info.kind
       << "\n  source: " << info.source_repository << " @ " << info.source_commit << "\n  licence: " << info.licence
       << "\n  notes: " << info.notes << '\n';
-  for (const auto& a : info.adjusters) out << "  adjuster " << a.name << " [" << a.unit << "]: " << a.meaning << '\n';
+  const auto adj = info.adjustable && o.setting.empty() ? catalogue::LoadAdjustable(info, catalogue::MeasuredSettings(settings)) : std::nullopt;
+  for (const auto& a : info.adjusters) {
+    out << "  adjuster " << a.name << " [" << a.unit << "]: " << a.meaning;
+    if (adj) {
+      for (const auto& r : adj->ranges()) {
+        if (r.name != a.name) continue;
+        out << "; " << ToText(r.min) << " to " << ToText(r.max) << " in steps of " << ToText(r.step)
+            << (r.step_from_measured ? " (the manufacturer's step is not known: the coarsest step that holds every measured value)" : "")
+            << ", softer " << (r.softer == damper::Softer::kIncreasing ? "upwards" : "downwards") << (r.softer_from_data ? " (from the data)" : "");
+      }
+    }
+    out << '\n';
+  }
   out << "\nSettings (force carries the sign of the velocity; figures from the measured points):\n";
   std::vector<std::vector<std::string>> rows;
   for (const auto& s : settings) {
@@ -255,7 +326,7 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     const auto measured = catalogue::MeasuredSettings(settings);
     out << "\nAdjuster interpolation, leave-one-out (each inner sweep setting predicted from the others):\n";
     std::vector<std::vector<std::string>> t;
-    for (const auto& r : damper::LeaveOneOut(measured)) {
+    for (const auto& r : damper::LeaveOneOut(measured, info.AdjusterSpecs())) {
       t.push_back({r.label, r.adjuster, ToText(r.max_error_N, 4), ToText(r.rms_error_N, 4), ToText(r.max_error_pct, 3)});
     }
     PrintTable(out, {"setting", "sweep", "max error [N]", "rms [N]", "max [%]"}, t);

@@ -2,6 +2,8 @@
 // every class of bad input leaving the database exactly as it was.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <fstream>
 #include <cmath>
@@ -71,6 +73,76 @@ TEST_F(CatalogueCli, ListShowAndCheckTheShippedCatalogue) {
   const Result missing = Invoke({"show", "999"});
   EXPECT_EQ(missing.code, kExitUsageError);
   EXPECT_NE(missing.err.find("no damper with id 999"), std::string::npos);
+}
+
+// show --at prints exactly the speeds asked, as JSON too, and says whether the
+// position leaves the envelope of the measured settings; show --json lists
+// each adjuster's range, step, unit and softer direction.
+TEST_F(CatalogueCli, ShowAtAPositionWithSpeedsAndAdjusters) {
+  const Result at = Invoke({"show", "1", "--at", "LS=0.992,HS=0.864", "--speeds", "0.01", "0.025", "0.3", "--json"});
+  ASSERT_EQ(at.code, kExitOk) << at.err;
+  const auto j = nlohmann::json::parse(at.out);
+  ASSERT_EQ(j["points"].size(), 3u);
+  EXPECT_EQ(j["points"][0]["speed_mps"], 0.01);
+  // The old additive model's dead zone: 0 N at 0.01 m/s. Every measured
+  // setting pushes there, and so must every position.
+  EXPECT_GT(j["points"][0]["compression_N"].get<double>(), 10.0);
+  EXPECT_GT(j["points"][0]["rebound_N"].get<double>(), 10.0);
+  EXPECT_FALSE(j["points"][1]["extrapolated"].get<bool>());
+  EXPECT_TRUE(j["points"][2]["extrapolated"].get<bool>());  // the chart ends at 0.254 m/s
+  EXPECT_FALSE(j["adjuster_extrapolation"].get<bool>());
+  const Result corner = Invoke({"show", "1", "--at", "LS=25,HS=0", "--json"});
+  ASSERT_EQ(corner.code, kExitOk) << corner.err;
+  EXPECT_TRUE(nlohmann::json::parse(corner.out)["adjuster_extrapolation"].get<bool>());
+  const Result text = Invoke({"show", "1", "--at", "LS=25,HS=0", "--speeds", "0.05"});
+  EXPECT_NE(text.out.find("Adjuster extrapolation"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("LS 25 / HS 0.0"), std::string::npos) << text.out;
+  const auto show = nlohmann::json::parse(Invoke({"show", "1", "--json"}).out);
+  ASSERT_EQ(show["adjusters"].size(), 2u);
+  EXPECT_EQ(show["adjusters"][0]["name"], "LS");  // the manufacturer's order
+  EXPECT_EQ(show["adjusters"][0]["step"], 1.0);
+  EXPECT_EQ(show["adjusters"][0]["softer"], "increasing");
+  EXPECT_EQ(show["adjusters"][1]["name"], "HS");
+  EXPECT_NEAR(show["adjusters"][1]["step"].get<double>(), 0.1, 1e-12);
+  EXPECT_TRUE(show["adjusters"][1]["step_from_measured"].get<bool>());
+  EXPECT_EQ(show["adjusters"][1]["max"], 4.3);
+  EXPECT_EQ(show["adjusters"][1]["unit"], "turns");
+}
+
+// Every rank candidate says where its recommendation stands: a realizable
+// position, the share of the ride beyond its data, its interpolation error,
+// and why it is infeasible when it is.
+TEST_F(CatalogueCli, RankCandidatesCarryPositionExtrapolationAndReasons) {
+  const Result r = Invoke({"rank", "--json", "--top", "2", "--max-extrapolation", "1"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  int optimized = 0;
+  for (const auto& c : j["candidates"]) {
+    for (const char* key : {"position", "setting", "extrapolated_fraction", "interpolation_error_pct", "feasible"}) {
+      EXPECT_TRUE(c.contains(key)) << key;
+    }
+    if (!c["feasible"].get<bool>()) {
+      EXPECT_TRUE(c.contains("infeasible_reason"));
+    }
+    if (!c["optimized"].get<bool>()) continue;
+    ++optimized;
+    EXPECT_FALSE(c["adjuster_extrapolation"].get<bool>());
+    const double ls = c["position"]["LS"].get<double>(), hs = c["position"]["HS"].get<double>();
+    EXPECT_EQ(ls, std::round(ls));                           // whole clicks
+    EXPECT_NEAR(10.0 * hs, std::round(10.0 * hs), 1e-9);     // tenths of a turn
+    EXPECT_EQ(c["setting"].get<std::string>().rfind("LS ", 0), 0u) << c["setting"];  // LS first, as Öhlins writes it
+    EXPECT_TRUE(c.contains("continuous_position"));
+  }
+  EXPECT_EQ(optimized, 2);
+  // The default limit: the Öhlins charts end at 0.254 m/s, and ISO D at
+  // 10 m/s drives even the stiffest setting past that 20 % of the time.
+  const auto d = nlohmann::json::parse(Invoke({"rank", "--json", "--top", "0"}).out);
+  for (const auto& c : d["candidates"]) {
+    if (c["extrapolated_fraction"].get<double>() > 0.05) {
+      EXPECT_FALSE(c["feasible"].get<bool>()) << c["setting"];
+    }
+  }
+  EXPECT_EQ(Invoke({"rank", "--max-extrapolation", "1.5"}).code, kExitUsageError);
 }
 
 TEST_F(CatalogueCli, ImportThenReimportIsDetectedByHash) {

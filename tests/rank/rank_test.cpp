@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "catalogue/build.h"
@@ -116,6 +117,40 @@ TEST(Rank, ThreadsDoNotChangeTheResult) {
   }
   ASSERT_TRUE(one.ideal && two.ideal);
   EXPECT_EQ(one.ideal->score.cost, two.ideal->score.cost);
+}
+
+// Whatever decides feasibility runs on every candidate the screening passes,
+// so a damper's verdict does not depend on --top (issue: the USC s1 run was
+// feasible with --top 3 and beyond the travel with --top 10).
+TEST(Rank, VerdictsDoNotDependOnTop) {
+  catalogue::Database db = catalogue::Database::Open(":memory:");
+  catalogue::BuildFromManifest(db, std::string(DAMPSEL_SOURCE_DIR) + "/db/catalogue.json");
+  RankOptions o;
+  o.ideal = false;
+  o.constraints.extrapolated_fraction_max = 1.0;  // so that the time domain, not the data range, decides
+  sim::RideVehicle vehicle;
+  vehicle.travel_compression_m = vehicle.travel_extension_m = 0.05;  // tight enough that the time domain rules some out
+  std::map<std::string, std::pair<bool, std::string>> verdicts;
+  int checked_infeasible = 0;
+  for (const int top : {1, 3, 10}) {
+    o.top = top;
+    const RankResult r = RankCatalogue(db, vehicle, DefaultScenarios(), o);
+    for (const Candidate& c : r.candidates) {
+      const std::string key = std::to_string(c.damper.value) + " " + c.setting;
+      const std::pair<bool, std::string> v{c.score.feasible, c.score.violated};
+      if (top == 1) {
+        verdicts[key] = v;
+        checked_infeasible += c.score.violated == "working space beyond the travel in the time domain" ? 1 : 0;
+      } else {
+        ASSERT_TRUE(verdicts.count(key)) << key;
+        EXPECT_EQ(verdicts[key], v) << key << " with --top " << top;
+      }
+      if (c.score.feasible) {
+        EXPECT_TRUE(c.time_domain) << key << ": feasible without its time-domain check";
+      }
+    }
+  }
+  EXPECT_GT(checked_infeasible, 0);  // the case the issue found is still decided, now for every --top
 }
 
 TEST(Rank, EmptyCatalogueAndBadOptionsAreErrors) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/text.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -49,24 +51,42 @@ TEST(Screening, LinearDampersAroundTheOptimumRankInOrder) {
   }
 }
 
-TEST(Screening, NloptOptimumMatchesABruteForceGrid) {
+// The recommendation is a realizable position inside the measured envelope,
+// and no realizable position inside the envelope is better: checked by brute
+// force over all 1144 of them, with the extrapolation limit off (so that the
+// optimum is interior) and on (the default 5 %).
+TEST(Screening, RecommendationIsTheBestRealizablePositionInsideTheEnvelope) {
   catalogue::Database db = catalogue::Database::Open(":memory:");
   catalogue::BuildFromManifest(db, std::string(DAMPSEL_SOURCE_DIR) + "/db/catalogue.json");
   const auto id = catalogue::FindDamperByName(db, "Öhlins", "TTX25", "c12/r12");
-  const damper::AdjustableDamper adj(catalogue::MeasuredSettings(db, *id));
-  const ScreeningEvaluator e = Default();
-  const PositionResult r = OptimizeAdjusters(adj, e);
-  ASSERT_GT(r.starts, 0);
-  double grid_best = INFINITY;
-  for (double ls = 0.0; ls <= 25.0; ls += 0.5) {
-    for (double hs = 0.0; hs <= 4.3 + 1e-9; hs += 0.1) {
-      grid_best = std::min(grid_best, e.Evaluate(adj.At({{"HS", std::min(hs, 4.3)}, {"LS", ls}})).penalized);
+  const auto info = catalogue::FindDamper(db, *id)->info;
+  const auto adj = catalogue::LoadAdjustable(info, catalogue::MeasuredSettings(db, *id));
+  ASSERT_TRUE(adj);
+  for (const double limit : {1.0, 0.05}) {
+    const ScreeningEvaluator e(sim::RideVehicle{}, DefaultScenarios(), CostWeights{}, {1e-3, limit});
+    const PositionResult r = OptimizeAdjusters(*adj, e);
+    ASSERT_GT(r.starts, 0);
+    EXPECT_FALSE(r.adjuster_extrapolation);
+    EXPECT_FALSE(adj->IsAdjusterExtrapolation(r.position));
+    for (const auto& range : adj->ranges()) {
+      const double x = r.position.at(range.name);
+      EXPECT_TRUE(std::any_of(range.grid.begin(), range.grid.end(), [&](double g) { return std::abs(g - x) < 1e-9; }))
+          << range.name << " = " << x << " is not on the grid";
     }
+    double grid_best = INFINITY;
+    int inside = 0;
+    for (const auto& p : adj->RealizablePositions()) {
+      if (adj->IsAdjusterExtrapolation(p)) continue;
+      ++inside;
+      grid_best = std::min(grid_best, e.Evaluate(adj->At(p)).penalized);
+    }
+    RecordProperty("limit_" + ToText(limit) + "_recommended_cost", ToText(r.score.penalized, 8));
+    RecordProperty("limit_" + ToText(limit) + "_brute_force_cost", ToText(grid_best, 8));
+    EXPECT_GT(inside, 200);
+    EXPECT_LE(r.score.penalized, grid_best * (1.0 + 2e-3)) << "limit " << limit;
+    // The best measured setting is among the candidates, so the recommendation is never worse.
+    EXPECT_LE(r.score.penalized, r.best_measured_score.penalized + 1e-12);
   }
-  RecordProperty("nlopt_cost", std::to_string(r.score.penalized));
-  RecordProperty("grid_cost", std::to_string(grid_best));
-  RecordProperty("evaluations", std::to_string(r.evaluations));
-  EXPECT_LE(r.score.penalized, grid_best * (1.0 + 1e-3));
 }
 
 TEST(Screening, ScenarioParsing) {
