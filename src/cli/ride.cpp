@@ -35,8 +35,12 @@ ChosenDamper Choose(const RideOptions& o) {
   const std::string name = d->info.DisplayName();
   const auto settings = catalogue::LoadSettings(db, d->id);
   if (!o.at.empty()) {
-    const damper::AdjustableDamper adj(catalogue::MeasuredSettings(settings));
-    return {sim::DamperForce::FromCurve(adj.At(ParseAssignments(o.at, "--at"))), name + " at " + o.at};
+    const auto adj = catalogue::LoadAdjustable(d->info, catalogue::MeasuredSettings(settings));
+    if (!adj) throw std::invalid_argument("--at: damper " + std::to_string(o.damper_id) + " has no adjuster model (not adjustable, or its settings form no sweeps)");
+    const damper::AdjusterPosition p = ParseAssignments(o.at, "--at");
+    return {sim::DamperForce::FromCurve(adj->At(p)),
+            name + " at " + damper::FormatPosition(p, adj->ranges()) +
+                (adj->IsAdjusterExtrapolation(p) ? " (adjuster extrapolation: outside the envelope of the measured settings)" : "")};
   }
   if (o.setting.empty() && settings.size() != 1) {
     std::string labels;

@@ -251,6 +251,63 @@ TEST(Catalogue, AdjusterModelIsPhysicallyHonestAtEveryRealizablePosition) {
   EXPECT_EQ(dampers, 2);
 }
 
+// The only off-sweep measurements the data have: the USC dyno runs, whose
+// damper is presumed the c12/r12 of damper 1, at LS 18 and 24 clicks with
+// HS = 4.3 − (4.3/5.25)·HSC (compression), 4.3 − (4.3/4.75)·HSR (rebound)
+// turns. Both combinations of the sweeps are compared with each run inside
+// its own measured speeds: the multiplicative model dampsel uses, and the
+// additive one it replaced, F(a, b0) + F(a0, b) − F(a0, b0) clamped at 0.
+TEST(Catalogue, OffSweepPredictionAgainstTheDynoRuns) {
+  Database db = Shipped();
+  const auto chart = FindDamperByName(db, "Öhlins", "TTX25", "c12/r12");
+  const auto dyno = FindDamperByName(db, "Öhlins", "TTX25 (USC AME441 dyno)", "c12/r12 (presumed)");
+  ASSERT_TRUE(chart && dyno);
+  const auto adj = LoadAdjustable(FindDamper(db, *chart)->info, MeasuredSettings(db, *chart));
+  ASSERT_TRUE(adj);
+  double sum2_mult = 0.0, sum2_add = 0.0, sum2_ref = 0.0;
+  int n = 0, zero_add = 0, positions = 0, flagged = 0;
+  for (const auto& run : MeasuredSettings(db, *dyno)) {
+    for (int b = 0; b < 2; ++b) {
+      const double ls = run.position.at(b == 0 ? "LSC" : "LSR");
+      const double hs = b == 0 ? 4.3 - 4.3 / 5.25 * run.position.at("HSC") : 4.3 - 4.3 / 4.75 * run.position.at("HSR");
+      const damper::Branch& measured = b == 0 ? run.curve.compression : run.curve.rebound;
+      auto at = [&](double l, double h) {
+        const damper::Curve c = adj->At({{"HS", h}, {"LS", l}});
+        return [c, b](double v) { return (b == 0 ? c.compression : c.rebound).At(v).force_N; };
+      };
+      const auto mult = at(ls, hs), ls_sweep = at(ls, 4.3), hs_sweep = at(0.0, hs), base = at(0.0, 4.3);
+      ++positions;
+      flagged += adj->IsAdjusterExtrapolation({{"HS", hs}, {"LS", ls}}) ? 1 : 0;
+      for (double v : measured.speed_mps()) {
+        if (v < 0.02 || v > std::min(measured.max_speed_mps(), 0.254)) continue;  // the dyno's low end is its noisiest
+        const double fm = measured.At(v).force_N;
+        const double add = std::max(0.0, ls_sweep(v) + hs_sweep(v) - base(v));
+        sum2_mult += std::pow(mult(v) - fm, 2);
+        sum2_add += std::pow(add - fm, 2);
+        sum2_ref += fm * fm;
+        ++n;
+        zero_add += add == 0.0 ? 1 : 0;
+      }
+    }
+  }
+  ASSERT_GT(n, 20);
+  const double rms_mult = std::sqrt(sum2_mult / n), rms_add = std::sqrt(sum2_add / n), rms_ref = std::sqrt(sum2_ref / n);
+  RecordProperty("points", n);
+  RecordProperty("rms_multiplicative_N", ToText(rms_mult, 4));
+  RecordProperty("rms_additive_N", ToText(rms_add, 4));
+  RecordProperty("rms_measured_force_N", ToText(rms_ref, 4));
+  std::cout << "off-sweep (USC dyno, " << n << " points, 0.02-0.254 m/s): rms error multiplicative " << rms_mult << " N, additive "
+            << rms_add << " N (0 N at " << zero_add << " points), rms measured force " << rms_ref << " N\n";
+  // Measured: multiplicative 161 N, additive 185 N (0 N, its dead zone, at
+  // 94 of 106 points), rms force 185 N. Both are far off: the dyno measures
+  // about 3× the force the model predicts there. The model says so: every
+  // one of these positions leaves the envelope of the chart's settings (by
+  // 28–47 %), so none of them would be recommended.
+  EXPECT_LT(rms_mult, rms_add);
+  EXPECT_GT(zero_add, n / 2);
+  EXPECT_EQ(flagged, positions);
+}
+
 // The USC runs, processed: every run is a curve with compression stronger than
 // rebound at its peak speed, as on the c12/r12 chart the team compared with.
 TEST(Catalogue, DynoRunsBecomeCurvesWithTheirRunRecords) {

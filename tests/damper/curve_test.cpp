@@ -51,10 +51,29 @@ TEST(Curve, SignConventionAndExtrapolationFlag) {
   EXPECT_FALSE(c.At(0.3).extrapolated);
   const Branch::Value beyond = c.At(0.5);
   EXPECT_TRUE(beyond.extrapolated);
-  EXPECT_NEAR(beyond.force_N, 1000.0, 1e-9);  // linear continuation of the last secant
+  EXPECT_NEAR(beyond.force_N, 1000.0, 1e-9);  // the high-speed rate continued from the last point
   EXPECT_TRUE(c.At(-0.4).extrapolated);
   EXPECT_EQ(c.At(0.0).force_N, 0.0);
   EXPECT_NEAR(EquivalentDamping(c, -0.2), 1000.0, 1e-9);
+}
+
+// One extrapolation rule for every curve: the high-speed rate of the
+// bilinear split past the last point, so that one noisy last interval (a
+// dyno's binned curve, a digitizer's last click) neither flattens the tail
+// nor steepens it. With the last-secant rule this tail was flat (a last
+// point 2 N below its neighbour) for one run and steep for the next.
+TEST(Curve, ExtrapolationIsTheHighSpeedRateNotTheLastSecant) {
+  // Bilinear: 4000 N·s/m to 0.05 m/s, then 800 N·s/m; the last point dips.
+  std::vector<double> v{0.01, 0.02, 0.05, 0.1, 0.15, 0.2, 0.25}, f;
+  for (double s : v) f.push_back(s <= 0.05 ? 4000.0 * s : 200.0 + 800.0 * (s - 0.05));
+  f.back() = f[f.size() - 2] - 2.0;
+  const Branch b(v, f);
+  const double slope = (b.At(0.35).force_N - b.At(0.3).force_N) / 0.05;
+  EXPECT_NEAR(slope, BestKneeSplit(v, f).c_high_Nspm, 1e-9);
+  EXPECT_NEAR(slope, 800.0, 120.0);  // 688: the dip pulls the least squares a little; the last secant would be −40 (flat)
+  EXPECT_NEAR(b.At(0.3).force_N, f.back() + slope * 0.05, 1e-9);  // continued from the last measured point
+  // A one-point branch continues its secant F/v.
+  EXPECT_NEAR(Branch({0.1}, {150.0}).At(0.2).force_N, 300.0, 1e-9);
 }
 
 TEST(Curve, FiguresOfABilinearCurve) {

@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include "common/text.h"
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -11,6 +9,7 @@
 
 #include "catalogue/build.h"
 #include "catalogue/catalogue.h"
+#include "common/text.h"
 
 namespace dampsel::rank {
 namespace {
@@ -162,6 +161,42 @@ TEST(Screening, InfeasibleCandidatesSayWhichConstraint) {
   EXPECT_FALSE(s.feasible);
   EXPECT_NE(s.violated.find("working space"), std::string::npos) << s.violated;
   EXPECT_GT(s.penalized, s.cost);
+}
+
+}  // namespace
+}  // namespace dampsel::rank
+
+namespace dampsel::rank {
+namespace {
+
+// The share of the ride beyond a curve's measured speeds: on a random road
+// the Gaussian probability of the linearized damper velocity, checked here
+// against the time share of a 300 s simulation; past --max-extrapolation the
+// candidate is infeasible and says why.
+TEST(Screening, ExtrapolatedFractionOfACurveMeasuredToLowSpeedsOnly) {
+  std::vector<double> v{0.01, 0.02, 0.05, 0.08}, f;
+  for (double s : v) f.push_back(1500.0 * s);  // linear, so the extrapolation rule continues it exactly
+  const damper::Curve curve{damper::Branch(v, f), damper::Branch(v, f)};
+  const ScreeningEvaluator e(sim::RideVehicle{}, ParseScenarios("iso8608:C@20"), CostWeights{});
+  const Score s = e.Evaluate(curve);
+  ASSERT_EQ(s.scenarios.size(), 1u);
+  const double gaussian = s.scenarios[0].extrapolated_fraction;
+  sim::RideVehicle linear_tyre;
+  linear_tyre.tyre_lift_off = false;
+  const auto road = road::SynthesizeIso8608(e.scenarios()[0].road, {20.0, 300.0, 1e-3}, 7);
+  const ride::RideMetrics m = ride::EvaluateRide(linear_tyre, sim::SimulateRide(linear_tyre, sim::DamperForce::FromCurve(curve), road), 5.0);
+  RecordProperty("gaussian", ToText(gaussian, 4));
+  RecordProperty("time_share", ToText(m.extrapolated_fraction, 4));
+  EXPECT_GT(gaussian, 0.2);
+  EXPECT_NEAR(gaussian, m.extrapolated_fraction, 0.1 * gaussian);
+  EXPECT_EQ(s.extrapolated_fraction, gaussian);
+  EXPECT_FALSE(s.feasible);
+  EXPECT_EQ(s.violated, "curve used beyond its measured speeds (ISO 8608 C at 20 m/s)");
+  // A limit that allows it; and a linear rate is never beyond any data.
+  const ScreeningEvaluator loose(sim::RideVehicle{}, ParseScenarios("iso8608:C@20"), CostWeights{}, {1e-3, 1.0});
+  EXPECT_TRUE(loose.Evaluate(curve).feasible);
+  EXPECT_EQ(e.Evaluate(sim::DamperForce::Linear(1500.0)).extrapolated_fraction, 0.0);
+  EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, DefaultScenarios(), CostWeights{}, {1e-3, -0.1}), std::invalid_argument);
 }
 
 }  // namespace
