@@ -123,6 +123,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
     j.EndArray();
     j.Key("evaluations").Value(r.evaluations);
     j.Key("feasible_candidates").Value(feasible);
+    j.Key("unchecked_candidates").Value(r.unchecked_candidates);
     j.Key("candidates").BeginArray();
     for (const auto& c : r.candidates) {
       j.BeginObject();
@@ -217,9 +218,9 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   for (const auto& s : r.scenario_names) out << " | " << s;
   out << "\ncost: comfort (Wk aw) and road holding (DLC), each relative to the installed " << ToText(v.car.suspension_damping_Nspm)
       << " N·s/m damper (1 = as delivered); " << r.evaluations << " screening evaluations on " << r.threads << " threads\n"
-      << "screening: exact stochastic path on each curve's statistical linearization (random roads), simulation (bumps); every candidate "
-         "the screening passes (and the top "
-      << o.top << ") re-checked in the time domain\n"
+      << "screening: exact stochastic path on each curve's statistical linearization (random roads), simulation (bumps); then 60 s of "
+         "each road in the time domain, down the list until "
+      << o.top << " candidates pass it\n"
       << "beyond data: share of the worst scenario with the damper beyond its curve's measured speeds (limit "
       << ToText(100.0 * o.max_extrapolation) << " %, --max-extrapolation); interp. error: leave-one-out estimate of the adjuster model "
          "at that position (0 at a measured setting)\n\n";
@@ -271,6 +272,10 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
           << "\n  best measured setting " << c.best_measured << ": cost " << ToText(c.best_measured_cost, 4)
           << (c.best_measured_feasible ? "" : " (infeasible in the screening)") << '\n';
     }
+  }
+  if (r.unchecked_candidates > 0) {
+    out << "\n" << r.unchecked_candidates << " more candidates passed the screening below these and were not checked in the time domain "
+        << "(raise --top to list them).\n";
   }
   if (r.ideal) {
     const auto& i = *r.ideal;

@@ -296,22 +296,41 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
       c.score.violated = "adjuster extrapolation: the curve at this position leaves the envelope of the measured settings";
     }
   }
-  // The time domain decides the working space of every candidate the
-  // screening passed, so that a verdict does not depend on --top: one that
-  // leaves the travel there is infeasible whatever the screening said.
-  std::vector<std::size_t> to_check;
-  for (std::size_t i = 0; i < entries.size(); ++i)
-    if (entries[i].candidate.score.feasible || i < static_cast<std::size_t>(options.top)) to_check.push_back(i);
+  // The time domain decides the working space: one that leaves the travel
+  // there is infeasible whatever the screening said. It runs down the
+  // screening order, in batches over the cores, until `top` candidates have
+  // passed it. Those and every candidate above them keep final verdicts, the
+  // same for any --top that lists them; the screening-feasible candidates
+  // below are left unchecked and out of the list (counted), so that no listed
+  // verdict depends on --top. (Checking all of them costs 22 ms each: 2 min
+  // for 10,000 dampers.)
   const std::vector<road::RoadSignal> roads = TimeDomainRoads(scenarios, options);
-  ParallelFor(to_check.size(), options.threads, [&](std::size_t k) {
-    Entry& e = entries[to_check[k]];
-    Candidate& c = e.candidate;
-    c.time_domain = CheckInTimeDomain(vehicle, e.curve, scenarios, roads);
-    if (!c.time_domain->within_travel && c.score.feasible) {
-      c.score.feasible = false;
-      c.score.violated = "working space beyond the travel in the time domain";
+  std::size_t screened_feasible = 0;
+  while (screened_feasible < entries.size() && entries[screened_feasible].candidate.score.feasible) ++screened_feasible;
+  const std::size_t batch = static_cast<std::size_t>(std::max(1, result.threads));
+  std::size_t checked = 0, passed = 0, last = 0;  // `last`: one past the candidate that made `passed` reach top
+  while (passed < static_cast<std::size_t>(options.top) && checked < screened_feasible) {
+    const std::size_t n = std::min(batch, screened_feasible - checked);
+    ParallelFor(n, options.threads, [&](std::size_t k) {
+      Entry& e = entries[checked + k];
+      e.candidate.time_domain = CheckInTimeDomain(vehicle, e.curve, scenarios, roads);
+    });
+    for (std::size_t k = checked; k < checked + n && passed < static_cast<std::size_t>(options.top); ++k) {
+      Candidate& c = entries[k].candidate;
+      if (c.time_domain->within_travel) {
+        ++passed;
+      } else {
+        c.score.feasible = false;
+        c.score.violated = "working space beyond the travel in the time domain";
+      }
+      last = k + 1;
     }
-  });
+    checked += n;
+  }
+  // Checked beyond `last` only because of the batch: not part of the verdict.
+  for (std::size_t k = last; k < checked; ++k) entries[k].candidate.time_domain.reset();
+  result.unchecked_candidates = static_cast<int>(screened_feasible - last);
+  entries.erase(entries.begin() + static_cast<std::ptrdiff_t>(last), entries.begin() + static_cast<std::ptrdiff_t>(screened_feasible));
   std::stable_sort(entries.begin(), entries.end(),
                    [](const Entry& a, const Entry& b) { return a.candidate.score.feasible && !b.candidate.score.feasible; });
   const std::size_t top = std::min(entries.size(), static_cast<std::size_t>(options.top));

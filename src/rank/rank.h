@@ -24,7 +24,7 @@ struct RankOptions {
   CostWeights weights;
   Constraints constraints;
   OptimizerOptions optimizer;
-  int top = 10;                  // candidates re-evaluated in the time domain
+  int top = 10;                  // candidates that must pass the time-domain check (see RankCatalogue)
   double time_domain_duration_s = 60.0;
   uint64_t seed = 1;
   /// Emulate the top candidates on the test vehicle (the vehicle with its
@@ -105,9 +105,16 @@ struct RankResult {
   std::optional<IdealDamperResult> ideal;
   std::vector<ParetoPoint> pareto;       // ascending comfort index
   std::vector<ParetoPoint> ideal_front;  // the ideal damper optimized at each swept weight (feasible, non-dominated)
+  /// Passed the screening but ranked below the top N that passed the time
+  /// domain: not checked, so not listed.
+  int unchecked_candidates = 0;
   int threads = 1;
 };
 
+/// The list: every candidate that passed the screening and then the time
+/// domain, down to the options.top-th (with each one ruled out by the time
+/// domain on the way), then every candidate the screening ruled out. A
+/// verdict in the list does not depend on options.top.
 /// Throws std::invalid_argument for an empty catalogue or bad options.
 /// progress(done, total) is called after each task, from the worker that
 /// finished it (never two at once).

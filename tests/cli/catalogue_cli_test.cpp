@@ -113,7 +113,7 @@ TEST_F(CatalogueCli, ShowAtAPositionWithSpeedsAndAdjusters) {
 // position, the share of the ride beyond its data, its interpolation error,
 // and why it is infeasible when it is.
 TEST_F(CatalogueCli, RankCandidatesCarryPositionExtrapolationAndReasons) {
-  const Result r = Invoke({"rank", "--json", "--top", "2", "--max-extrapolation", "1"});
+  const Result r = Invoke({"rank", "--json", "--top", "10", "--max-extrapolation", "1"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   int optimized = 0;

@@ -62,7 +62,7 @@ TEST(RideCli, EachBadInputGetsAClearError) {
 }
 
 TEST(RankCli, RanksTheShippedCatalogue) {
-  const Result r = Invoke({"rank", "--top", "2", "--json"});
+  const Result r = Invoke({"rank", "--top", "2", "--max-extrapolation", "1", "--json"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
   for (const char* key : {"\"candidates\":", "\"rank\":1", "\"damper_id\":", "\"setting\":", "\"cost\":", "\"aw_mps2\":",
                           "\"dlc\":", "\"rel_rms_m\":", "\"time_domain\":"}) {

@@ -52,7 +52,7 @@ TEST(Rank, SyntheticCatalogueOfLinearDampersComesOutInOrder) {
   const ScreeningEvaluator e(sim::RideVehicle{}, DefaultScenarios(), CostWeights{});
   catalogue::Database db = LinearCatalogue({2.5, 1.0, 0.5, 1.6, 0.75}, BestLinearRate(e));
   RankOptions o;
-  o.top = 0;
+  o.top = 5;  // every candidate passes through the time-domain check
   const RankResult r = RankCatalogue(db, sim::RideVehicle{}, DefaultScenarios(), o);
   ASSERT_EQ(r.candidates.size(), 5u);
   std::vector<std::string> order;
@@ -72,7 +72,7 @@ TEST(Rank, ParetoFrontOfLinearDampersIsTheirOrderBySoftness) {
   const ScreeningEvaluator e(sim::RideVehicle{}, DefaultScenarios(), CostWeights{});
   catalogue::Database db = LinearCatalogue({0.6, 0.8, 1.0, 1.3, 1.7}, BestLinearRate(e));
   RankOptions o;
-  o.top = 0;
+  o.top = 5;  // every candidate passes through the time-domain check
   o.pareto_points = 3;
   o.ideal = false;
   const RankResult r = RankCatalogue(db, sim::RideVehicle{}, DefaultScenarios(), o);
@@ -132,22 +132,29 @@ TEST(Rank, VerdictsDoNotDependOnTop) {
   vehicle.travel_compression_m = vehicle.travel_extension_m = 0.05;  // tight enough that the time domain rules some out
   std::map<std::string, std::pair<bool, std::string>> verdicts;
   int checked_infeasible = 0;
-  for (const int top : {1, 3, 10}) {
+  for (const int top : {10, 3, 1}) {
     o.top = top;
     const RankResult r = RankCatalogue(db, vehicle, DefaultScenarios(), o);
+    int feasible = 0;
     for (const Candidate& c : r.candidates) {
       const std::string key = std::to_string(c.damper.value) + " " + c.setting;
       const std::pair<bool, std::string> v{c.score.feasible, c.score.violated};
-      if (top == 1) {
+      feasible += c.score.feasible ? 1 : 0;
+      if (top == 10) {
         verdicts[key] = v;
         checked_infeasible += c.score.violated == "working space beyond the travel in the time domain" ? 1 : 0;
       } else {
+        // A smaller --top lists fewer candidates, never another verdict.
         ASSERT_TRUE(verdicts.count(key)) << key;
         EXPECT_EQ(verdicts[key], v) << key << " with --top " << top;
       }
       if (c.score.feasible) {
         EXPECT_TRUE(c.time_domain) << key << ": feasible without its time-domain check";
       }
+    }
+    EXPECT_LE(feasible, top);
+    if (top == 1) {
+      EXPECT_GT(r.unchecked_candidates, 0);
     }
   }
   EXPECT_GT(checked_infeasible, 0);  // the case the issue found is still decided, now for every --top
