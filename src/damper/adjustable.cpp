@@ -341,7 +341,10 @@ double InterpolationErrorPct(const AdjustableDamper& damper, const std::vector<L
   for (const AdjusterRange& r : damper.ranges()) {
     const double x = position.at(r.name);
     const auto hi = std::lower_bound(r.measured.begin(), r.measured.end(), x - kSameValue * r.step);
-    if (hi != r.measured.end() && std::abs(*hi - x) <= kSameValue * r.step) continue;  // a measured value of this adjuster
+    if (hi == r.measured.end() || (hi == r.measured.begin() && std::abs(*hi - x) > kSameValue * r.step)) {
+      throw std::invalid_argument("adjuster position: " + r.name + " = " + ToText(x) + " is outside the measured range");
+    }
+    if (std::abs(*hi - x) <= kSameValue * r.step) continue;  // a measured value of this adjuster
     // x lies in (lo, hi): the inner settings at either end estimate it.
     double worst = NAN;
     for (const double bound : {*(hi - 1), *hi}) {
