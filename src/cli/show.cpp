@@ -44,6 +44,17 @@ std::vector<double> SpeedsOrDefault(const ShowOptions& o) {
   return o.speeds_mps.empty() ? std::vector<double>{0.01, 0.025, 0.05, 0.1, 0.15, 0.2, 0.25} : o.speeds_mps;
 }
 
+// points: [{speed_mps, compression_N, rebound_N, extrapolated}], both forces as magnitudes.
+void JsonPoints(report::JsonWriter& j, const damper::Curve& c, const std::vector<double>& speeds) {
+  j.Key("points").BeginArray();
+  for (double v : speeds) {
+    const auto fc = c.At(-v), fr = c.At(v);
+    j.BeginObject().Key("speed_mps").Value(v).Key("compression_N").Value(-fc.force_N).Key("rebound_N").Value(fr.force_N);
+    j.Key("extrapolated").Value(fc.extrapolated || fr.extrapolated).EndObject();
+  }
+  j.EndArray();
+}
+
 int PrintAt(catalogue::Database& db, const catalogue::DamperRow& d, const ShowOptions& o, std::ostream& out) {
   if (!d.info.adjustable) throw std::invalid_argument("--at: damper " + std::to_string(o.id) + " is not adjustable");
   const auto adj = catalogue::LoadAdjustable(d.info, catalogue::MeasuredSettings(db, d.id));
@@ -61,13 +72,8 @@ int PrintAt(catalogue::Database& db, const catalogue::DamperRow& d, const ShowOp
     j.Key("position_text").Value(damper::FormatPosition(position, adj->ranges()));
     j.Key("adjuster_extrapolation").Value(extrapolation);
     j.Key("envelope_excursion").Value(adj->EnvelopeExcursion(c));
-    j.Key("points").BeginArray();
-    for (double v : speeds) {
-      const auto fc = c.At(-v), fr = c.At(v);
-      j.BeginObject().Key("speed_mps").Value(v).Key("compression_N").Value(-fc.force_N).Key("rebound_N").Value(fr.force_N);
-      j.Key("extrapolated").Value(fc.extrapolated || fr.extrapolated).EndObject();
-    }
-    j.EndArray().EndObject();
+    JsonPoints(j, c, speeds);
+    j.EndObject();
     out << '\n';
     return kExitOk;
   }
@@ -143,6 +149,20 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
   }
   const auto& info = damper->info;
   if (!o.at.empty()) return PrintAt(db, *damper, o, out);
+  if (o.json && !o.setting.empty() && !o.speeds_mps.empty()) {
+    // One measured setting at exactly the speeds asked.
+    const auto& s = settings.front();
+    if (!s.complete()) throw std::invalid_argument("--speeds: setting '" + s.label + "' lacks a branch");
+    report::JsonWriter j(out);
+    j.BeginObject().Key("id").Value(static_cast<double>(o.id)).Key("damper").Value(damper->info.DisplayName()).Key("setting").Value(s.label);
+    j.Key("position").BeginObject();
+    for (const auto& [k, v] : s.adjusters) j.Key(k).Value(v);
+    j.EndObject().Key("adjuster_extrapolation").Value(false);
+    JsonPoints(j, s.ToCurve(), o.speeds_mps);
+    j.EndObject();
+    out << '\n';
+    return kExitOk;
+  }
   if (o.csv) {
     out << "setting,branch,velocity_mps,force_N\n";
     for (const auto& s : settings) {

@@ -97,6 +97,11 @@ TEST_F(CatalogueCli, ShowAtAPositionWithSpeedsAndAdjusters) {
   const Result text = Invoke({"show", "1", "--at", "LS=25,HS=0", "--speeds", "0.05"});
   EXPECT_NE(text.out.find("Adjuster extrapolation"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("LS 25 / HS 0.0"), std::string::npos) << text.out;
+  const auto measured = nlohmann::json::parse(Invoke({"show", "1", "--setting", "0-0", "--speeds", "0.01", "0.3", "--json"}).out);
+  ASSERT_EQ(measured["points"].size(), 2u);
+  EXPECT_GT(measured["points"][0]["compression_N"].get<double>(), 0.0);  // magnitudes
+  EXPECT_TRUE(measured["points"][1]["extrapolated"].get<bool>());
+  EXPECT_EQ(measured["setting"], "0-0");
   const auto show = nlohmann::json::parse(Invoke({"show", "1", "--json"}).out);
   ASSERT_EQ(show["adjusters"].size(), 2u);
   EXPECT_EQ(show["adjusters"][0]["name"], "LS");  // the manufacturer's order
