@@ -61,6 +61,10 @@ target_link_libraries(dampsel_rank PUBLIC dampsel_core dampsel_catalogue PRIVATE
 add_library(dampsel_rig rig/fit.cpp rig/match.cpp)
 target_link_libraries(dampsel_rig PUBLIC dampsel_core dampsel_catalogue dampsel_rank PRIVATE Ceres::ceres)
 
+# Reports: HTML pages with inline SVG plots, at the end of the flow.
+add_library(dampsel_report report/svg.cpp report/html.cpp report/rank_report.cpp)
+target_link_libraries(dampsel_report PUBLIC dampsel_core dampsel_rank)
+
 # The command layer is a library so that tests can call Run(options) without argv.
 add_library(dampsel_cli
   cli/app.cpp
@@ -79,7 +83,7 @@ add_library(dampsel_cli
   cli/simulate.cpp
   cli/paper.cpp
 )
-target_link_libraries(dampsel_cli PUBLIC dampsel_core dampsel_catalogue dampsel_rank dampsel_rig CLI11::CLI11)
+target_link_libraries(dampsel_cli PUBLIC dampsel_core dampsel_catalogue dampsel_rank dampsel_rig dampsel_report CLI11::CLI11)
 set(DAMPSEL_SHIPPED_CATALOGUE ${PROJECT_BINARY_DIR}/db/dampsel.sqlite)
 target_compile_definitions(dampsel_cli PUBLIC DAMPSEL_VERSION="${PROJECT_VERSION}"
                                        PRIVATE DAMPSEL_SHIPPED_CATALOGUE="${DAMPSEL_SHIPPED_CATALOGUE}")

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libceres-dev libnlopt-cxx-dev libsqlite3-dev sqlite3 libcli11-dev
   libslicot-dev liblapacke-dev liblapack-dev libblas-dev gfortran
   nlohmann-json3-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev
+  chromium  # the HTML report tests open the reports in headless Chromium
 )
 
 missing=()

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <fstream>
 #include <iostream>
 #include <stdexcept>
 
@@ -15,6 +16,7 @@
 #include "cli/catalogue_commands.h"
 #include "rank/rank.h"
 #include "report/json.h"
+#include "report/rank_report.h"
 
 namespace dampsel::cli {
 
@@ -71,6 +73,7 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
   Finite(app->add_option("--actuator-bandwidth", o->bandwidth_hz, "Actuator first-order bandwidth [Hz] (0: ideal)"))->capture_default_str();
   auto* json = app->add_flag("--json", o->json, "JSON output");
   app->add_flag("--csv", o->csv, "CSV output")->excludes(json);
+  app->add_option("--html", o->html, "Also write the report as one self-contained HTML file (plots in SVG)");
   return {app, [o, app](std::ostream& out) {
             if (!o->job.empty()) ApplyJobFile(app, o->job, "rank");
             return RunRank(*o, out);
@@ -197,6 +200,22 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
       j.EndArray();
     }
     j.EndObject();
+  }
+  if (!o.html.empty()) {
+    std::ofstream file(o.html);
+    if (!file) throw std::invalid_argument("--html: cannot write '" + o.html + "'");
+    report::RankReportInputs in{v, scenarios, {}, 5};
+    in.settings = {{"weights", o.weights},
+                   {"liftoff_max", ToText(o.liftoff_max)},
+                   {"max_extrapolation", ToText(o.max_extrapolation)},
+                   {"allow_adjuster_extrapolation", o.allow_adjuster_extrapolation ? "yes" : "no"},
+                   {"top", std::to_string(o.top)},
+                   {"actuator", ToText(o.force_limit_N) + " N, " + ToText(o.power_limit_W) + " W, " + ToText(o.bandwidth_hz) + " Hz"},
+                   {"catalogue", path},
+                   {"catalogue SHA-256", catalogue::Sha256OfFile(path)},
+                   {"dampsel version", DAMPSEL_VERSION}};
+    report::WriteRankHtml(r, in, file);
+    if (!file) throw std::runtime_error("--html: writing '" + o.html + "' failed");
   }
   // Every run is kept with its inputs, in the user's own catalogue.
   std::optional<int64_t> run_id;

@@ -20,6 +20,7 @@ struct RankCliOptions {
   std::string controller = "nominal";
   double force_limit_N = 2000.0, power_limit_W = 2000.0, bandwidth_hz = 50.0;
   bool json = false, csv = false;
+  std::string html;  // write the HTML report to this file
 };
 
 Command SetupRank(CLI::App& parent, RankCliOptions* options);

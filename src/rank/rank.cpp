@@ -359,6 +359,7 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
   }
   for (std::size_t i = 0; i < entries.size(); ++i) {
     entries[i].candidate.rank = static_cast<int>(i) + 1;
+    entries[i].candidate.curve = std::move(entries[i].curve);
     result.candidates.push_back(std::move(entries[i].candidate));
   }
   return result;

@@ -81,6 +81,7 @@ struct Candidate {
   std::string termination;  // NLopt's result of the best start (optimized positions)
   std::optional<TimeDomainCheck> time_domain;
   std::optional<Verification> verification;
+  damper::Curve curve;  // the curve ranked (at the damper)
   // Over the random-road scenarios (all scenarios if there is none).
   double mean_aw_mps2() const;
   double mean_dlc() const;

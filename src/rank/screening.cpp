@@ -144,13 +144,14 @@ Score ScreeningEvaluator::Evaluate(const sim::DamperForce& damper) const {
       const ride::LinearizationSummary lin = ride::Linearize(*paths_[i], damper);
       m = paths_[i]->Evaluate(lin.damper_rate_Nspm);
       out.scenarios.push_back({m.comfort.aw_mps2, m.dlc, m.rel_rms_m, m.liftoff_probability, lin.damper_rate_Nspm, lin.converged,
-                               3.0 * m.rel_rms_m, false, damper.ExtrapolatedProbability(lin.damper_velocity_rms_mps)});
+                               3.0 * m.rel_rms_m, false, damper.ExtrapolatedProbability(lin.damper_velocity_rms_mps),
+                               lin.damper_velocity_rms_mps});
       g[0] = {3.0 * m.rel_rms_m / travel - 1.0, "working space 3σ beyond the travel"};
       g[1] = {std::log10(std::max(m.liftoff_probability, 1e-300) / constraints_.liftoff_probability_max), "lift-off probability above its limit"};
     } else {
       m = ride::EvaluateRide(vehicle_, sim::SimulateRide(vehicle_, damper, bumps_[i]));
       out.scenarios.push_back({m.comfort.aw_mps2, m.dlc, m.rel_rms_m, m.liftoff_probability, NAN, true, m.rel_peak_m, true,
-                               m.extrapolated_fraction});
+                               m.extrapolated_fraction, NAN});
       g[0] = {m.rel_peak_m / travel - 1.0, "peak working space beyond the travel"};
     }
     const double extrapolated = out.scenarios.back().extrapolated_fraction;

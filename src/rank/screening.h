@@ -71,6 +71,7 @@ struct ScenarioScore {
   double rel_peak_m;  // 3σ on a random road, the simulated peak on a bump
   bool bump;
   double extrapolated_fraction;  // damper speed beyond the curve's measured range (probability or time share)
+  double damper_velocity_rms_mps;  // of the linearized car on a random road, of the simulation on a bump
 };
 
 struct Score {

@@ -41,25 +41,46 @@ ExactRidePath::ExactRidePath(const sim::RideVehicle& vehicle, const road::Iso860
   }
 }
 
-ExactRidePath::Moments ExactRidePath::Integrate(double c) const {
-  const auto& car = vehicle_.car;
+RoadResponse PassiveRoadResponse(const model::QuarterCar& car, double c, double w) {
   const double ms = car.sprung_mass_kg, mu = car.unsprung_mass_kg, ks = car.suspension_stiffness_Npm;
   const double kt = car.tyre_stiffness_Npm, bt = car.tyre_damping_Nspm;
+  const std::complex<double> jw(0.0, w);
+  // (−ω²M + jωB + K)·X = (L + jωN)·[1, 0]ᵀ, eqs. (4)–(8) with Bs = c.
+  const std::complex<double> a11 = -w * w * ms + jw * c + ks, a12 = -(jw * c + ks);
+  const std::complex<double> a22 = -w * w * mu + jw * (c + bt) + ks + kt, rhs2 = kt + jw * bt;
+  const std::complex<double> det = a11 * a22 - a12 * a12;
+  const std::complex<double> xs = -a12 * rhs2 / det, xu = a11 * rhs2 / det;
+  return {xs, xu, xs - xu, (kt + jw * bt) * (1.0 - xu)};
+}
+
+Transmissibility PassiveTransmissibility(const sim::RideVehicle& vehicle, double rate, double f_min_hz, double f_max_hz, int points) {
+  vehicle.Validate();
+  if (!(rate >= 0.0) || !(f_min_hz > 0.0) || !(f_max_hz > f_min_hz) || points < 2) {
+    throw std::invalid_argument("transmissibility: rate >= 0, 0 < f_min < f_max and at least 2 points");
+  }
+  Transmissibility t;
+  const double c = rate * vehicle.motion_ratio * vehicle.motion_ratio;
+  for (int i = 0; i < points; ++i) {
+    const double f = f_min_hz * std::pow(f_max_hz / f_min_hz, static_cast<double>(i) / (points - 1));
+    const double w = 2.0 * std::numbers::pi * f;
+    const RoadResponse r = PassiveRoadResponse(vehicle.car, c, w);
+    t.frequency_hz.push_back(f);
+    t.body_accel_per_road_velocity.push_back(w * std::abs(r.body));  // |(jω)²·xs / (jω)|
+    t.tyre_force_per_road_velocity_Nspm.push_back(std::abs(r.tyre_force) / w);
+  }
+  return t;
+}
+
+ExactRidePath::Moments ExactRidePath::Integrate(double c) const {
   Moments m{0, 0, 0, 0};
   for (std::size_t i = 0; i < omega_.size(); ++i) {
     const double w = omega_[i];
-    const std::complex<double> jw(0.0, w);
-    // (−ω²M + jωB + K)·X = (L + jωN)·[1, 0]ᵀ, eqs. (4)–(8) with Bs = c.
-    const std::complex<double> a11 = -w * w * ms + jw * c + ks, a12 = -(jw * c + ks);
-    const std::complex<double> a22 = -w * w * mu + jw * (c + bt) + ks + kt, rhs2 = kt + jw * bt;
-    const std::complex<double> det = a11 * a22 - a12 * a12;
-    const std::complex<double> xs = -a12 * rhs2 / det, xu = a11 * rhs2 / det;
-    const std::complex<double> rel = xs - xu, tyre = (kt + jw * bt) * (1.0 - xu);
+    const RoadResponse r = PassiveRoadResponse(vehicle_.car, c, w);
     const double g = weight_[i];
-    m.aw2 += g * wk2_[i] * std::norm(w * w * xs);
-    m.rel2 += g * std::norm(rel);
-    m.relv2 += g * w * w * std::norm(rel);
-    m.tyre2 += g * std::norm(tyre);
+    m.aw2 += g * wk2_[i] * std::norm(w * w * r.body);
+    m.rel2 += g * std::norm(r.rel);
+    m.relv2 += g * w * w * std::norm(r.rel);
+    m.tyre2 += g * std::norm(r.tyre_force);
   }
   return m;
 }

@@ -10,6 +10,7 @@
 // linear car with that rate produces, found by fixed-point iteration.
 #pragma once
 
+#include <complex>
 #include <vector>
 
 #include "ride/metrics.h"
@@ -47,6 +48,25 @@ class ExactRidePath {
   double speed_mps_;
   std::vector<double> omega_, weight_, wk2_;  // weight = quadrature weight · G_z(f) [m²]
 };
+
+/// The linear passive car's response to a unit road displacement at ω
+/// [rad/s], eqs. (4)–(8) with the suspension damping Bs = wheel_damping:
+/// body and wheel displacement, deflection (all per metre of road) and the
+/// dynamic tyre force [N/m].
+struct RoadResponse {
+  std::complex<double> body, wheel, rel, tyre_force;
+};
+RoadResponse PassiveRoadResponse(const model::QuarterCar& car, double wheel_damping_Nspm, double omega_radps);
+
+/// Transmissibilities of the linear passive car with a damper of
+/// `damper_rate_Nspm` (at the damper; the wheel sees rate·MR²) per unit road
+/// velocity: |z̈s/żr| [1/s] and |F_tyre/żr| [N·s/m], at `points` log-spaced
+/// frequencies over [f_min, f_max] Hz.
+struct Transmissibility {
+  std::vector<double> frequency_hz, body_accel_per_road_velocity, tyre_force_per_road_velocity_Nspm;
+};
+Transmissibility PassiveTransmissibility(const sim::RideVehicle& vehicle, double damper_rate_Nspm, double f_min_hz = 0.5,
+                                         double f_max_hz = 50.0, int points = 200);
 
 struct LinearizationSummary {
   double damper_rate_Nspm = 0.0;

@@ -1,0 +1,213 @@
+#include "report/rank_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "common/text.h"
+#include "report/html.h"
+#include "ride/stochastic.h"
+
+namespace dampsel::report {
+namespace {
+
+std::string Label(const rank::Candidate& c) {
+  std::string s = "#";  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on "#" + std::to_string(...)
+  s += std::to_string(c.rank);
+  s += ' ';
+  s += c.damper_name;
+  s += ' ';
+  s += c.setting;
+  return s;
+}
+
+std::string Pct(double fraction) { return fraction < 5e-4 ? "0" : ToText(100.0 * fraction, 3); }
+
+// One branch as signed (v, F) samples: solid inside the measured speeds,
+// dashed beyond them up to `limit_mps`.
+void AddBranch(Plot& plot, const damper::Branch& b, double sign, double limit_mps, int color, const std::string& name) {
+  PlotSeries in{name, {}, {}, PlotSeries::Style::kLine, color}, out{"", {}, {}, PlotSeries::Style::kDashed, color};
+  const double vmax = b.max_speed_mps();
+  for (int i = 0; i <= 80; ++i) {
+    const double v = std::min(vmax, limit_mps) * i / 80.0;
+    in.x.push_back(sign * v), in.y.push_back(sign * b.At(v).force_N);
+  }
+  if (limit_mps > vmax) {
+    for (int i = 0; i <= 20; ++i) {
+      const double v = vmax + (limit_mps - vmax) * i / 20.0;
+      out.x.push_back(sign * v), out.y.push_back(sign * b.At(v).force_N);
+    }
+  }
+  plot.series.push_back(std::move(in));
+  if (!out.x.empty()) plot.series.push_back(std::move(out));
+}
+
+double Phi(double x) { return 0.5 * std::erfc(-x / std::numbers::sqrt2); }
+
+}  // namespace
+
+void WriteRankHtml(const rank::RankResult& r, const RankReportInputs& in, std::ostream& out) {
+  HtmlPage page("dampsel rank report");
+  // The candidates drawn: the first feasible ones, else the first ones.
+  std::vector<const rank::Candidate*> shown;
+  for (const auto& c : r.candidates)
+    if (c.score.feasible && static_cast<int>(shown.size()) < in.plotted) shown.push_back(&c);
+  if (shown.empty()) {
+    for (const auto& c : r.candidates)
+      if (static_cast<int>(shown.size()) < in.plotted) shown.push_back(&c);
+  }
+  const int feasible = static_cast<int>(std::count_if(r.candidates.begin(), r.candidates.end(), [](const auto& c) { return c.score.feasible; }));
+
+  page.Heading("Inputs");
+  std::vector<std::vector<std::string>> rows;
+  for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f) rows.push_back({f->name, ToText(in.vehicle.car.*(f->member))});
+  rows.push_back({"motion_ratio", ToText(in.vehicle.motion_ratio)});
+  rows.push_back({"travel_m", ToText(std::min(in.vehicle.travel_compression_m, in.vehicle.travel_extension_m))});
+  for (const auto& s : in.scenarios) rows.push_back({"scenario", s.name + " (weight " + ToText(s.weight) + ")"});
+  for (const auto& [k, v] : in.settings) rows.push_back({k, v});
+  page.Table({"input", "value"}, rows);
+
+  page.Heading("Ranking");
+  if (feasible == 0) {
+    page.Paragraph("No feasible damper: every candidate breaks a constraint (column 'verdict'). The plots show the first " +
+                   std::to_string(shown.size()) + " candidates anyway.");
+  } else {
+    page.Paragraph(std::to_string(feasible) + " feasible candidates.");
+  }
+  if (r.unchecked_candidates > 0) {
+    page.Paragraph(std::to_string(r.unchecked_candidates) + " more candidates passed the screening below these and were not checked in the time domain.");
+  }
+  rows.clear();
+  for (const auto& c : r.candidates) {
+    std::string ver = "-";
+    if (c.verification) {
+      ver = c.verification->emulatable ? ToText(c.verification->accel_error_pct, 3) + " % / " + ToText(c.verification->rel_error_pct, 3) + " %"
+                                       : "not emulatable: " + c.verification->limit_broken;
+    }
+    const std::string interp = std::isnan(c.interpolation_error_pct) ? "unknown" : ToText(c.interpolation_error_pct, 2);
+    rows.push_back({std::to_string(c.rank), c.damper_name, c.setting, ToText(c.score.cost, 4), ToText(c.score.comfort_index, 4),
+                    ToText(c.score.road_index, 4), Pct(c.score.extrapolated_fraction), interp, c.score.feasible ? "feasible" : c.score.violated, ver});
+  }
+  page.Table({"rank", "damper", "setting", "cost", "comfort index", "road index", "beyond data [%]", "interp. error [%]", "verdict",
+              "emulation error acc / ws"},
+             rows);
+
+  // Force–velocity curves of the candidates shown, at a common speed range.
+  // To 3σ of the fastest scenario, or 2.5× the longest measured range if that is shorter.
+  double limit = 0.0, measured = 0.0;
+  for (const auto* c : shown) {
+    measured = std::max({measured, c->curve.compression.max_speed_mps(), c->curve.rebound.max_speed_mps()});
+    for (const auto& s : c->score.scenarios)
+      if (std::isfinite(s.damper_velocity_rms_mps)) limit = std::max(limit, 3.0 * s.damper_velocity_rms_mps);
+  }
+  limit = limit > 0.0 ? std::min(limit, 2.5 * measured) : 1.5 * measured;
+  Plot fv{"Force against velocity (at the damper)", {"damper velocity [m/s] (negative: compression)"}, {"force [N] (tension positive)"}, {}, {}};
+  int color = 0;
+  for (const auto* c : shown) {
+    AddBranch(fv, c->curve.compression, -1.0, limit, color, Label(*c));
+    AddBranch(fv, c->curve.rebound, 1.0, limit, color, "");
+    if (!c->optimized) {  // a measured setting: its points
+      PlotSeries pts{"", {}, {}, PlotSeries::Style::kPoints, color};
+      for (int b = 0; b < 2; ++b) {
+        const damper::Branch& br = b == 0 ? c->curve.compression : c->curve.rebound;
+        for (std::size_t i = 0; i < br.speed_mps().size(); ++i) {
+          if (br.speed_mps()[i] > limit) break;
+          pts.x.push_back((b == 0 ? -1.0 : 1.0) * br.speed_mps()[i]);
+          pts.y.push_back((b == 0 ? -1.0 : 1.0) * br.force_N()[i]);
+        }
+      }
+      fv.series.push_back(std::move(pts));
+    }
+    ++color;
+  }
+  if (r.ideal) {
+    const damper::Curve ideal = r.ideal->parameters.ToCurve();
+    AddBranch(fv, ideal.compression, -1.0, limit, color, "ideal " + r.ideal->Describe());
+    AddBranch(fv, ideal.rebound, 1.0, limit, color, "");
+  }
+  page.Figure(fv, "Solid: inside the measured speeds; dashed: the extrapolation rule (the high-speed rate continued); dots: measured points "
+                  "(measured settings). Positions between settings are the adjuster model's curve.");
+
+  if (!r.pareto.empty() || !r.ideal_front.empty()) {
+    page.Heading("Comfort and road holding");
+    Plot pf{"Comfort/road front (1 = as delivered)", {"comfort index (Wk aw relative)"}, {"road index (DLC relative)"}, {}, {}};
+    PlotSeries cat{"catalogue (feasible, non-dominated)", {}, {}, PlotSeries::Style::kPoints, 0};
+    for (const auto& p : r.pareto) cat.x.push_back(p.comfort_index), cat.y.push_back(p.road_index);
+    PlotSeries ideal{"ideal damper at the same weights", {}, {}, PlotSeries::Style::kLine, 1};
+    for (const auto& p : r.ideal_front) ideal.x.push_back(p.comfort_index), ideal.y.push_back(p.road_index);
+    pf.series = {cat, ideal};
+    page.Figure(pf);
+  }
+
+  page.Heading("Metrics per scenario");
+  rows.clear();
+  for (const auto* c : shown) {
+    for (std::size_t i = 0; i < c->score.scenarios.size() && i < in.scenarios.size(); ++i) {
+      const auto& s = c->score.scenarios[i];
+      rows.push_back({Label(*c), in.scenarios[i].name, ToText(s.aw_mps2, 3), ToText(s.dlc, 3), ToText(1e3 * s.rel_rms_m, 3),
+                      ToText(1e3 * s.rel_peak_m, 3), std::isfinite(s.damper_velocity_rms_mps) ? ToText(s.damper_velocity_rms_mps, 3) : "-",
+                      Pct(s.extrapolated_fraction)});
+    }
+  }
+  page.Table({"candidate", "scenario", "aw [m/s²]", "DLC", "ws rms [mm]", "ws 3σ or peak [mm]", "damper velocity rms [m/s]", "beyond data [%]"},
+             rows);
+
+  // The damper-velocity distribution on each random road.
+  for (std::size_t i = 0; i < in.scenarios.size(); ++i) {
+    if (in.scenarios[i].kind != rank::Scenario::Kind::kRandomRoad) continue;
+    Plot hist{"Damper velocity on " + in.scenarios[i].name, {"damper velocity [m/s] (negative: compression)"}, {"probability density [s/m]"}, {}, {}};
+    std::vector<std::vector<std::string>> split;
+    color = 0;
+    for (const auto* c : shown) {
+      const double sigma = c->score.scenarios[i].damper_velocity_rms_mps;
+      if (!(sigma > 0.0)) continue;
+      const double vc = c->curve.compression.max_speed_mps(), vr = c->curve.rebound.max_speed_mps();
+      PlotSeries inside{Label(*c), {}, {}, PlotSeries::Style::kLine, color}, beyond{"", {}, {}, PlotSeries::Style::kDashed, color};
+      for (int k = -200; k <= 200; ++k) {
+        const double v = 4.0 * sigma * k / 200.0, pdf = std::exp(-0.5 * v * v / (sigma * sigma)) / (sigma * std::sqrt(2.0 * std::numbers::pi));
+        const bool in_range = v >= -vc && v <= vr;
+        (in_range ? inside : beyond).x.push_back(v), (in_range ? inside : beyond).y.push_back(pdf);
+        (in_range ? beyond : inside).x.push_back(NAN), (in_range ? beyond : inside).y.push_back(NAN);
+      }
+      hist.series.push_back(std::move(inside));
+      hist.series.push_back(std::move(beyond));
+      const auto fig = damper::ComputeFigures(c->curve);
+      const double kc = fig.compression.knee_speed_mps, kr = fig.rebound.knee_speed_mps;
+      split.push_back({Label(*c), ToText(sigma, 3), ToText(kc, 3) + " / " + ToText(kr, 3), Pct(0.5 - Phi(-kc / sigma)),
+                       Pct(Phi(-kc / sigma)), Pct(0.5 - Phi(-kr / sigma)), Pct(Phi(-kr / sigma)), Pct(c->score.scenarios[i].extrapolated_fraction)});
+      if (color == 0) hist.markers = {{-vc, "data end (#" + std::to_string(c->rank) + ")"}, {vr, "data end (#" + std::to_string(c->rank) + ")"}};
+      ++color;
+    }
+    page.Heading("Velocity distribution: " + in.scenarios[i].name);
+    page.Figure(hist, "The Gaussian damper velocity of each candidate's statistical linearization; dashed beyond its measured speeds. "
+                      "Rules: the first candidate's data range.");
+    page.Table({"candidate", "σ [m/s]", "knee C / R [m/s]", "low-speed compression [%]", "high-speed compression [%]", "low-speed rebound [%]",
+                "high-speed rebound [%]", "beyond data [%]"},
+               split);
+  }
+
+  // Transmissibilities at each candidate's mean linearized rate over the random roads.
+  Plot body{"Body acceleration per road velocity |z̈s/żr|", {"frequency [Hz]", true}, {"|z̈s/żr| [1/s]", true}, {}, {}};
+  Plot tyre{"Dynamic tyre force per road velocity |F_tyre/żr|", {"frequency [Hz]", true}, {"|F_tyre/żr| [N·s/m]", true}, {}, {}};
+  color = 0;
+  for (const auto* c : shown) {
+    double rate = 0.0, n = 0.0;
+    for (const auto& s : c->score.scenarios)
+      if (!s.bump && std::isfinite(s.linearized_rate_Nspm)) rate += s.linearized_rate_Nspm, n += 1.0;
+    if (n == 0.0) continue;
+    const ride::Transmissibility t = ride::PassiveTransmissibility(in.vehicle, rate / n);
+    const std::string name = Label(*c) + " (" + ToText(rate / n, 4) + " N·s/m)";
+    body.series.push_back({name, t.frequency_hz, t.body_accel_per_road_velocity, PlotSeries::Style::kLine, color});
+    tyre.series.push_back({name, t.frequency_hz, t.tyre_force_per_road_velocity_Nspm, PlotSeries::Style::kLine, color});
+    ++color;
+  }
+  if (!body.series.empty()) {
+    page.Heading("Transmissibility");
+    page.Paragraph("The linear car with each candidate's statistical linearization, averaged over the random roads.");
+    page.Figure(body);
+    page.Figure(tyre);
+  }
+  page.Write(out);
+}
+
+}  // namespace dampsel::report
