@@ -62,7 +62,7 @@ add_library(dampsel_rig rig/fit.cpp rig/match.cpp)
 target_link_libraries(dampsel_rig PUBLIC dampsel_core dampsel_catalogue dampsel_rank PRIVATE Ceres::ceres)
 
 # Reports: HTML pages with inline SVG plots, at the end of the flow.
-add_library(dampsel_report report/svg.cpp report/html.cpp report/rank_report.cpp)
+add_library(dampsel_report report/svg.cpp report/html.cpp report/rank_report.cpp report/damper_report.cpp)
 target_link_libraries(dampsel_report PUBLIC dampsel_core dampsel_rank)
 
 # The command layer is a library so that tests can call Run(options) without argv.

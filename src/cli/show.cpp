@@ -1,4 +1,5 @@
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -6,6 +7,7 @@
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
 #include "damper/curve.h"
+#include "report/damper_report.h"
 #include "report/json.h"
 
 namespace dampsel::cli {
@@ -132,6 +134,7 @@ Command SetupShow(CLI::App& parent, ShowOptions* o) {
   app->add_option("--at", o->at, "Interpolated curve at an adjuster position, e.g. LS=3,HS=4.3 (adjustable dampers)");
   auto* json = app->add_flag("--json", o->json, "JSON output (all points)");
   app->add_flag("--csv", o->csv, "CSV of the points: setting,branch,velocity_mps,force_N")->excludes(json);
+  app->add_option("--html", o->html, "Also write the damper's report as one self-contained HTML file (plots in SVG)");
   return {app, [o](std::ostream& out) { return RunShow(*o, out); }};
 }
 
@@ -148,6 +151,20 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     if (!(v > 0.0)) throw std::invalid_argument("--speeds: speeds must be > 0, got " + ToText(v));
   }
   const auto& info = damper->info;
+  if (!o.html.empty()) {
+    std::ofstream file(o.html);
+    if (!file) throw std::invalid_argument("--html: cannot write '" + o.html + "'");
+    report::DamperReportInputs in;
+    in.name = info.DisplayName();
+    in.facts = {{"id", std::to_string(o.id)}, {"kind", info.kind}, {"source", info.source_repository + " @ " + info.source_commit},
+                {"licence", info.licence}, {"notes", info.notes}};
+    for (const auto& a : info.adjusters) in.facts.push_back({"adjuster " + a.name + " [" + a.unit + "]", a.meaning});
+    in.settings = catalogue::MeasuredSettings(settings);
+    const auto adj = o.setting.empty() ? catalogue::LoadAdjustable(info, in.settings) : std::nullopt;
+    if (adj) in.adjustable = &*adj;
+    report::WriteDamperHtml(in, file);
+    if (!file) throw std::runtime_error("--html: writing '" + o.html + "' failed");
+  }
   if (!o.at.empty()) return PrintAt(db, *damper, o, out);
   if (o.json && !o.setting.empty() && !o.speeds_mps.empty()) {
     // One measured setting at exactly the speeds asked.

@@ -1,0 +1,93 @@
+// The HTML reports opened in a real browser: headless Chromium loads each
+// file offline, and the DOM it renders must hold every plot as a non-empty
+// SVG, with nothing logged by the page.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "../cli/invoke.h"
+
+namespace dampsel::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Runs a shell command; stdout into `out`, the exit status returned.
+int RunCommand(const std::string& command, std::string* out) {
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return -1;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out->append(buf.data(), n);
+  return pclose(pipe);
+}
+
+// Opens `html` in headless Chromium and returns the number of plots it
+// rendered; each must be a non-empty SVG, and the page must log nothing.
+int RenderedPlots(const fs::path& dir, const std::string& html) {
+  const std::string log = (dir / "chromium.log").string();
+  std::string dom;
+  const int status = RunCommand("chromium --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir=" + (dir / "profile").string() +
+                                    " --enable-logging=stderr --v=0 --dump-dom file://" + html + " 2>" + log,
+                                &dom);
+  EXPECT_EQ(status, 0) << "chromium failed (tools/install-deps.sh installs it); its log: " << log;
+  int plots = 0;
+  for (auto p = dom.find("<svg"); p != std::string::npos; p = dom.find("<svg", p + 1)) {
+    const auto end = dom.find("</svg>", p);
+    if (end == std::string::npos) {
+      ADD_FAILURE() << "an unterminated <svg> at " << p;
+      break;
+    }
+    const std::string svg = dom.substr(p, end - p);
+    EXPECT_TRUE(svg.find("<polyline") != std::string::npos || svg.find("<circle") != std::string::npos) << "empty plot: " << svg.substr(0, 200);
+    EXPECT_EQ(svg.find("no data to plot"), std::string::npos) << svg.substr(0, 200);
+    ++plots;
+  }
+  EXPECT_NE(dom.find("</h1>"), std::string::npos);
+  std::ifstream in(log);
+  std::string line;
+  while (std::getline(in, line)) {
+    // Console messages and errors of the page; the sandbox's own D-Bus
+    // complaints are about the machine, not the page.
+    EXPECT_EQ(line.find("CONSOLE"), std::string::npos) << line;
+    EXPECT_EQ(line.find("Uncaught"), std::string::npos) << line;
+  }
+  return plots;
+}
+
+class HtmlReports : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("dampsel_html_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(HtmlReports, RankReportRendersEveryPlotInChromium) {
+  const std::string html = (dir_ / "rank.html").string();
+  const auto r = cli::testing::Invoke({"rank", "--max-extrapolation", "1", "--pareto", "3", "--top", "3", "--html", html});
+  ASSERT_EQ(r.code, 0) << r.err;
+  // F–v, the Pareto front, three velocity distributions, two transmissibilities.
+  EXPECT_EQ(RenderedPlots(dir_, html), 7);
+}
+
+TEST_F(HtmlReports, DamperReportRendersCurvesAndTheAdjusterMapInChromium) {
+  const std::string html = (dir_ / "show.html").string();
+  const auto r = cli::testing::Invoke({"show", "1", "--html", html});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(RenderedPlots(dir_, html), 3);  // every setting's curve, force against LS, against HS
+  const auto fixed = cli::testing::Invoke({"show", "3", "--html", html});
+  ASSERT_EQ(fixed.code, 0) << fixed.err;
+  EXPECT_EQ(RenderedPlots(dir_, html), 1);  // not adjustable: no adjuster map
+  EXPECT_EQ(cli::testing::Invoke({"show", "1", "--html", (dir_ / "no" / "such" / "dir.html").string()}).code, 2);
+}
+
+}  // namespace
+}  // namespace dampsel::report
