@@ -24,6 +24,49 @@ std::size_t Width(const std::string& s) {
 
 }  // namespace
 
+namespace {
+
+// The first `n` display columns of UTF-8 text, and the last `n`.
+std::string HeadColumns(const std::string& text, std::size_t n) {
+  std::size_t w = 0, i = 0;
+  for (; i < text.size(); ++i) {
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80 && w++ == n) break;
+  }
+  return text.substr(0, i);
+}
+std::string TailColumns(const std::string& text, std::size_t n) {
+  std::size_t w = 0, i = text.size();
+  while (i > 0 && w < n) {
+    --i;
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++w;
+  }
+  return text.substr(i);
+}
+
+}  // namespace
+
+std::string Truncate(const std::string& text, std::size_t width, bool middle) {
+  if (Width(text) <= width || width < 2) return text;
+  if (!middle) return HeadColumns(text, width - 1) + "…";
+  const std::size_t tail = (width - 1) / 2;
+  return HeadColumns(text, width - 1 - tail) + "…" + TailColumns(text, tail);
+}
+
+std::string Wrap(const std::string& text, std::size_t width, const std::string& indent) {
+  std::string out, line;
+  std::stringstream words(text);
+  std::string word;
+  while (words >> word) {
+    if (!line.empty() && Width(line) + 1 + Width(word) > width) {
+      out += line + '\n';
+      line = indent;
+    }
+    line += (line.empty() || line == indent ? "" : " ") + word;
+  }
+  if (!line.empty()) out += line + '\n';
+  return out;
+}
+
 void PrintTable(std::ostream& os, const std::vector<std::string>& header,
                 const std::vector<std::vector<std::string>>& rows) {
   std::vector<std::size_t> width(header.size());

@@ -26,6 +26,13 @@ struct Command {
 std::string FormatComplex(std::complex<double> z, int precision = 6);
 
 /// Writes a plain-text table with aligned columns.
+/// `text` cut to `width` display columns, "…" marking the cut: at the end,
+/// or in the middle (keeping both ends of a label such as a run name).
+std::string Truncate(const std::string& text, std::size_t width, bool middle = false);
+/// `text` wrapped at spaces to lines of at most `width` display columns
+/// (a longer word stands alone), continuation lines indented; ends in '\n'.
+std::string Wrap(const std::string& text, std::size_t width = 120, const std::string& indent = "");
+
 void PrintTable(std::ostream& os, const std::vector<std::string>& header,
                 const std::vector<std::vector<std::string>>& rows);
 

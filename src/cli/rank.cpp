@@ -74,6 +74,7 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
   auto* json = app->add_flag("--json", o->json, "JSON output");
   app->add_flag("--csv", o->csv, "CSV output")->excludes(json);
   app->add_option("--html", o->html, "Also write the report as one self-contained HTML file (plots in SVG)");
+  app->add_flag("--wide", o->wide, "Every column in full (the default fits 120 columns)");
   return {app, [o, app](std::ostream& out) {
             if (!o->job.empty()) ApplyJobFile(app, o->job, "rank");
             return RunRank(*o, out);
@@ -144,6 +145,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
         for (const auto& [k, x] : c.continuous_position) j.Key(k).Value(x);
         j.EndObject();
         j.Key("adjuster_extrapolation").Value(c.adjuster_extrapolation).Key("on_measured_sweep").Value(c.on_measured_sweep);
+        if (!c.measured_label.empty()) j.Key("measured_setting").Value(c.measured_label);
         j.Key("best_measured_setting").Value(c.best_measured).Key("best_measured_cost").Value(c.best_measured_cost);
         j.Key("best_measured_feasible_in_screening").Value(c.best_measured_feasible);
       }
@@ -233,82 +235,138 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
     }
     return kExitOk;
   }
-  out << "Dampers ranked on";
-  for (const auto& s : r.scenario_names) out << " | " << s;
-  out << "\ncost: comfort (Wk aw) and road holding (DLC), each relative to the installed " << ToText(v.car.suspension_damping_Nspm)
-      << " N·s/m damper (1 = as delivered); " << r.evaluations << " screening evaluations on " << r.threads << " threads\n"
-      << "screening: exact stochastic path on each curve's statistical linearization (random roads), simulation (bumps); then 60 s of "
-         "each road in the time domain, down the list until "
-      << o.top << " candidates pass it\n"
-      << "beyond data: share of the worst scenario with the damper beyond its curve's measured speeds (limit "
-      << ToText(100.0 * o.max_extrapolation) << " %, --max-extrapolation); interp. error: leave-one-out estimate of the adjuster model "
-         "at that position (0 at a measured setting)\n\n";
+  // Text: every line within 120 columns; --wide prints the full table.
+  std::string scen;
+  for (const auto& x : r.scenario_names) scen += (scen.empty() ? "" : " | ") + x;
+  out << Wrap("Dampers ranked on " + scen);
+  out << Wrap("cost: comfort (Wk aw) and road holding (DLC), each relative to the installed " + ToText(v.car.suspension_damping_Nspm) +
+              " N·s/m damper (1 = as delivered); " + std::to_string(r.evaluations) + " screening evaluations on " + std::to_string(r.threads) +
+              " threads. Screening: the exact stochastic path on each curve's statistical linearization (random roads), simulation (bumps); "
+              "then 60 s of each road in the time domain, down the list until " + std::to_string(o.top) + " candidates pass it.");
+  out << Wrap("beyond [%]: share of the worst scenario with the damper beyond its curve's measured speeds (limit " + ToText(100.0 * o.max_extrapolation) +
+              " %, --max-extrapolation); interp. [%]: leave-one-out estimate of the adjuster model at that position (0 at a measured setting; "
+              "'off': off the measured cross). --wide prints every column in full.")
+      << '\n';
   if (feasible == 0) {
     const rank::Candidate& best = r.candidates.front();
-    out << "No feasible damper: every candidate breaks a constraint. The best infeasible one is " << best.damper_name << " at "
-        << best.setting << ": " << best.score.violated << ".\n";
+    out << Wrap("No feasible damper: every candidate breaks a constraint. The best infeasible one is " + best.damper_name + " at " + best.setting +
+                ": " + best.score.violated + ".");
     const auto beyond = std::count_if(r.candidates.begin(), r.candidates.end(), [](const rank::Candidate& c) {
       return c.score.violated.rfind("curve used beyond", 0) == 0;
     });
     if (beyond > 0) {
-      out << beyond << " of " << r.candidates.size() << " candidates are ruled out because the damper would run beyond its measured speeds "
-          << "for more than " << ToText(100.0 * o.max_extrapolation) << " % of a scenario (column 'beyond data'): their ranking would rest "
-          << "on the extrapolation rule, not on data. Measure the curves to higher speeds, rank on scenarios they cover, or accept more "
-          << "with --max-extrapolation F.\n";
+      out << Wrap(std::to_string(beyond) + " of " + std::to_string(r.candidates.size()) +
+                  " candidates are ruled out because the damper would run beyond its measured speeds for more than " + ToText(100.0 * o.max_extrapolation) +
+                  " % of a scenario (column 'beyond'): their ranking would rest on the extrapolation rule, not on data. Measure the curves to "
+                  "higher speeds, rank on scenarios they cover, or accept more with --max-extrapolation F.");
     }
     out << '\n';
   }
+  const auto pct = [](double f) { return f < 5e-4 ? std::string("0") : ToText(100.0 * f, 2); };
+  const auto interp = [](const rank::Candidate& c) {
+    return std::isnan(c.interpolation_error_pct) ? std::string("?") : ToText(c.interpolation_error_pct, 2) + (c.on_measured_sweep ? "" : " off");
+  };
+  // The verdict in a few words; the full reasons follow the table.
+  const auto verdict = [](const rank::Candidate& c) -> std::string {
+    if (c.score.feasible) return "yes";
+    const std::string& v = c.score.violated;
+    for (const auto& [prefix, word] : std::vector<std::pair<std::string, std::string>>{{"curve used beyond", "beyond data"},
+                                                                                       {"lift-off", "lift-off"},
+                                                                                       {"working space 3σ", "ws 3σ>travel"},
+                                                                                       {"peak working space", "bump ws>travel"},
+                                                                                       {"working space beyond the travel in the time", "ws time domain"},
+                                                                                       {"adjuster extrapolation", "adj. extrap."}}) {
+      if (v.rfind(prefix, 0) == 0) return word;
+    }
+    return Truncate(v, 14);
+  };
+  const auto emulation = [](const rank::Candidate& c) -> std::string {
+    if (!c.verification) return "-";
+    const auto& x = *c.verification;
+    if (x.emulatable) return ToText(x.emulation_error_pct, 3) + " %";
+    for (const char* what : {"force", "power"})
+      if (x.limit_broken.find(what) != std::string::npos) return std::string(what) + " limit";
+    return Truncate(x.limit_broken, 11);
+  };
   std::vector<std::vector<std::string>> rows;
   rows.reserve(r.candidates.size());
   for (const auto& c : r.candidates) {
-    std::string td = "-";
-    if (c.time_domain) {
-      td = "peak " + ToText(1e3 * std::max(c.time_domain->rel_peak_m, c.time_domain->bump_rel_peak_m), 3) + " mm" +
-           (c.time_domain->within_travel ? "" : " (beyond travel)");
+    if (o.wide) {
+      std::string td = "-";
+      if (c.time_domain) {
+        td = "peak " + ToText(1e3 * std::max(c.time_domain->rel_peak_m, c.time_domain->bump_rel_peak_m), 3) + " mm" +
+             (c.time_domain->within_travel ? "" : " (beyond travel)");
+      }
+      std::string ver = "-";
+      if (c.verification) {
+        const auto& x = *c.verification;
+        ver = x.emulatable ? "error " + ToText(x.emulation_error_pct, 3) + " %, peak " + ToText(x.peak_actuator_force_N, 4) + " N, " +
+                                 ToText(x.peak_actuator_power_W, 3) + " W"
+                           : "not emulatable on this rig: " + x.limit_broken;
+      }
+      rows.push_back({std::to_string(c.rank), std::to_string(c.damper.value) + " " + c.damper_name,
+                      c.setting + (c.measured_label.empty() ? "" : " (measured " + c.measured_label + ")") + (c.optimized ? " (opt)" : ""),
+                      ToText(c.score.cost, 4), ToText(c.mean_aw_mps2(), 3), ride::ComfortLabel(c.mean_aw_mps2()), ToText(c.mean_dlc(), 3),
+                      ToText(1e3 * c.max_rel_rms_m(), 3), pct(c.score.extrapolated_fraction), interp(c),
+                      c.score.feasible ? "yes" : c.score.violated, td, ver});
+    } else {
+      rows.push_back({std::to_string(c.rank), Truncate(std::to_string(c.damper.value) + " " + c.damper_name, 20), Truncate(c.setting, 22, true),
+                      ToText(c.score.cost, 4), ToText(c.mean_aw_mps2(), 3), ToText(c.mean_dlc(), 3), pct(c.score.extrapolated_fraction),
+                      interp(c), verdict(c), emulation(c)});
     }
-    std::string ver = "-";
-    if (c.verification) {
-      const auto& x = *c.verification;
-      ver = x.emulatable ? "error " + ToText(x.emulation_error_pct, 3) + " %, peak " + ToText(x.peak_actuator_force_N, 4) + " N, " +
-                               ToText(x.peak_actuator_power_W, 3) + " W"
-                         : "not emulatable on this rig: " + x.limit_broken;
-    }
-    const std::string interp = std::isnan(c.interpolation_error_pct) ? "unknown"
-                               : ToText(c.interpolation_error_pct, 2) + (c.on_measured_sweep ? "" : " (off sweep)");
-    rows.push_back({std::to_string(c.rank), std::to_string(c.damper.value) + " " + c.damper_name, c.setting + (c.optimized ? " (opt)" : ""),
-                    ToText(c.score.cost, 4), ToText(c.mean_aw_mps2(), 3), ride::ComfortLabel(c.mean_aw_mps2()), ToText(c.mean_dlc(), 3),
-                    ToText(1e3 * c.max_rel_rms_m(), 3), c.score.extrapolated_fraction < 5e-4 ? "0" : ToText(100.0 * c.score.extrapolated_fraction, 2), interp,
-                    c.score.feasible ? "yes" : c.score.violated, td, ver});
   }
-  PrintTable(out, {"rank", "damper", "setting", "cost", "aw [m/s²]", "comfort", "DLC", "ws rms [mm]", "beyond data [%]", "interp. error [%]",
-                   "feasible", "time domain", "verification (emulated on the test vehicle)"},
-             rows);
+  if (o.wide) {
+    PrintTable(out, {"rank", "damper", "setting", "cost", "aw [m/s²]", "comfort", "DLC", "ws rms [mm]", "beyond data [%]", "interp. error [%]",
+                     "feasible", "time domain", "verification (emulated on the test vehicle)"},
+               rows);
+  } else {
+    PrintTable(out, {"rank", "damper", "setting", "cost", "aw m/s²", "DLC", "beyond", "interp.", "verdict", "emulation"}, rows);
+    // The full reasons, one line per reason with the ranks it applies to.
+    std::vector<std::pair<std::string, std::string>> reasons;
+    for (const auto& c : r.candidates) {
+      if (c.score.feasible) continue;
+      auto it = std::find_if(reasons.begin(), reasons.end(), [&](const auto& x) { return x.first == c.score.violated; });
+      if (it == reasons.end()) {
+        reasons.push_back({c.score.violated, "#" + std::to_string(c.rank)});
+      } else {
+        it->second += ", #" + std::to_string(c.rank);
+      }
+    }
+    if (!reasons.empty()) out << "\nInfeasible:\n";
+    for (const auto& [why, ranks] : reasons) out << Wrap("  " + ranks + ": " + why, 120, "    ");
+    if (o.verify) out << Wrap("emulation: the worst emulation error (body acceleration or working space); 'limit' names the actuator limit broken. "
+                              "--wide shows the peak force and power.");
+  }
   for (const auto& c : r.candidates) {
     if (c.optimized) {
-      out << "\nAdjusters of " << c.damper_name << " optimized by NLopt BOBYQA: " << c.evaluations << " evaluations from " << c.starts
-          << " starts, best start ended with " << c.termination << ".\n  continuous optimum " << c.continuous_text
-          << " (for information); recommended the best realizable position around it: " << c.setting
-          << "\n  best measured setting " << c.best_measured << ": cost " << ToText(c.best_measured_cost, 4)
-          << (c.best_measured_feasible ? "" : " (infeasible in the screening)") << '\n';
+      out << '\n'
+          << Wrap(c.damper_name + ": NLopt BOBYQA, " + std::to_string(c.evaluations) + " evaluations from " + std::to_string(c.starts) +
+                  " starts, best start ended with " + c.termination + ". Continuous optimum " + c.continuous_text +
+                  " (for information); recommended the best realizable position around it: " + c.setting +
+                  (c.measured_label.empty() ? "" : " (the measured setting " + c.measured_label + ")") + ". Best measured setting " +
+                  c.best_measured + ": cost " + ToText(c.best_measured_cost, 4) + (c.best_measured_feasible ? "" : " (infeasible in the screening)") + ".");
     }
   }
   if (r.unchecked_candidates > 0) {
-    out << "\n" << r.unchecked_candidates << " more candidates passed the screening below these and were not checked in the time domain "
-        << "(raise --top to list them).\n";
+    out << '\n'
+        << Wrap(std::to_string(r.unchecked_candidates) + " more candidates passed the screening below these and were not checked in the time domain "
+                "(raise --top to list them).");
   }
   if (r.ideal) {
     const auto& i = *r.ideal;
-    out << "\nIdeal parametric damper (NLopt BOBYQA, " << i.evaluations << " evaluations, " << i.termination << "): " << i.Describe()
-        << " — cost " << ToText(i.score.cost, 4) << " (comfort " << ToText(i.score.comfort_index, 4) << ", road "
-        << ToText(i.score.road_index, 4) << ")" << (i.score.feasible ? "" : ", infeasible: " + i.score.violated) << '\n';
+    out << '\n'
+        << Wrap("Ideal parametric damper (NLopt BOBYQA, " + std::to_string(i.evaluations) + " evaluations, " + i.termination + "): " + i.Describe() +
+                " — cost " + ToText(i.score.cost, 4) + " (comfort " + ToText(i.score.comfort_index, 4) + ", road " + ToText(i.score.road_index, 4) + ")" +
+                (i.score.feasible ? "" : ", infeasible: " + i.score.violated));
   }
   if (!r.pareto.empty()) {
-    out << "\nPareto front (comfort index against road index, 1 = as delivered; feasible points of a " << o.pareto
-        << "-weight sweep and every measured setting):\n";
+    out << '\n'
+        << Wrap("Pareto front (comfort index against road index, 1 = as delivered; feasible points of a " + std::to_string(o.pareto) +
+                "-weight sweep and every measured setting):");
     std::vector<std::vector<std::string>> front;
     for (const auto& p : r.pareto) {
-      front.push_back({ToText(p.comfort_index, 4), ToText(p.road_index, 4), std::to_string(p.damper.value) + " " + p.damper_name,
-                       p.setting + (p.optimized ? " (opt)" : ""), std::isnan(p.comfort_weight) ? "-" : ToText(p.comfort_weight, 3)});
+      front.push_back({ToText(p.comfort_index, 4), ToText(p.road_index, 4), Truncate(std::to_string(p.damper.value) + " " + p.damper_name, 40),
+                       Truncate(p.setting + (p.optimized ? " (opt)" : ""), 30), std::isnan(p.comfort_weight) ? "-" : ToText(p.comfort_weight, 3)});
     }
     PrintTable(out, {"comfort", "road", "damper", "setting", "comfort weight"}, front);
     if (!r.ideal_front.empty()) {
@@ -319,15 +377,16 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
     }
   }
   out << '\n'
-      << (run_id ? "Stored as run #" + std::to_string(*run_id) + " in " + path + " (dampsel runs --show " + std::to_string(*run_id) + ")"
-                 : std::string("Not stored: the shipped catalogue is read-only; rank with --db your own catalogue (dampsel db init) to keep runs"))
-      << '\n';
+      << Wrap(run_id ? "Stored as run #" + std::to_string(*run_id) + " in " + path + " (dampsel runs --show " + std::to_string(*run_id) + ")"
+                     : std::string("Not stored: the shipped catalogue is read-only; rank with --db your own catalogue (dampsel db init) to keep runs"));
   if (o.verify) {
-    out << "\nVerification: the test vehicle (installed " << ToText(v.car.suspension_damping_Nspm) << " N·s/m, " << ToText(v.car.suspension_stiffness_Npm)
-        << " N/m, nominal H2 controller) emulates each candidate on the same scenarios (10 s of each random road); error = worst r.m.s. "
-           "difference of body acceleration and working space against the passive car with the candidate installed; actuator limits "
-        << ToText(o.force_limit_N) << " N, " << ToText(o.power_limit_W) << " W, " << ToText(o.bandwidth_hz) << " Hz.\n";
+    out << '\n'
+        << Wrap("Verification: the test vehicle (installed " + ToText(v.car.suspension_damping_Nspm) + " N·s/m, " + ToText(v.car.suspension_stiffness_Npm) +
+                " N/m, nominal H2 controller) emulates each candidate on the same scenarios (10 s of each random road); error = worst r.m.s. "
+                "difference of body acceleration and working space against the passive car with the candidate installed; actuator limits " +
+                ToText(o.force_limit_N) + " N, " + ToText(o.power_limit_W) + " W, " + ToText(o.bandwidth_hz) + " Hz.");
   }
+  if (!o.html.empty()) out << '\n' << Wrap("HTML report: " + o.html);
   return kExitOk;
 }
 

@@ -21,6 +21,7 @@ struct RankCliOptions {
   double force_limit_N = 2000.0, power_limit_W = 2000.0, bandwidth_hz = 50.0;
   bool json = false, csv = false;
   std::string html;  // write the HTML report to this file
+  bool wide = false;  // the full table instead of 120 columns
 };
 
 Command SetupRank(CLI::App& parent, RankCliOptions* options);

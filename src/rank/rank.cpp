@@ -149,7 +149,7 @@ std::vector<Entry> ScreenDamper(const DamperTask& d, const ScreeningEvaluator& e
     c.damper = d.id;
     c.damper_name = d.name;
     c.setting = damper::FormatPosition(p.position, a.ranges());
-    if (const damper::MeasuredSetting* m = a.MeasuredAt(p.position)) c.setting += " (measured " + m->label + ")";
+    if (const damper::MeasuredSetting* m = a.MeasuredAt(p.position)) c.measured_label = m->label;
     c.optimized = true;
     c.position = p.position;
     c.continuous_position = p.continuous;

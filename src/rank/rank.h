@@ -67,6 +67,7 @@ struct Candidate {
   /// and the optimizer's continuous optimum beside it, for information.
   damper::AdjusterPosition position, continuous_position;
   std::string continuous_text;
+  std::string measured_label;  // when the recommended position is a measured setting: its label
   bool adjuster_extrapolation = false;  // the position's curve leaves the measured envelope (only with --allow-adjuster-extrapolation)
   /// 0 at a measured setting; elsewhere the leave-one-out estimate for that
   /// region of the adjuster space (damper::InterpolationErrorPct); NaN: no estimate.

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -73,9 +75,10 @@ TEST(RankCli, RanksTheShippedCatalogue) {
   for (const char* key : {"\"verification\":", "\"emulation_error\":", "\"peak_actuator_force_N\":", "\"emulatable\":"}) {
     EXPECT_NE(v.out.find(key), std::string::npos) << key;
   }
-  const Result weak = Invoke({"rank", "--top", "1", "--verify", "--force-limit", "10"});
+  const Result weak = Invoke({"rank", "--top", "1", "--verify", "--force-limit", "10", "--wide"});
   ASSERT_EQ(weak.code, kExitOk) << weak.err;
   EXPECT_NE(weak.out.find("not emulatable on this rig: actuator force limit 10 N"), std::string::npos) << weak.out;
+  EXPECT_NE(Invoke({"rank", "--top", "1", "--verify", "--force-limit", "10"}).out.find("force limit"), std::string::npos);
   for (const auto& [args, words] : std::vector<std::pair<std::vector<std::string>, std::string>>{
            {{"rank", "--weights", "comfort=0,road=0"}, "weights are all zero"},
            {{"rank", "--verify", "--force-limit", "0"}, "actuator limits"},
@@ -119,6 +122,32 @@ TEST(RankCli, NoFeasibleDamperNamesTheBestAndItsConstraint) {
   EXPECT_TRUE(named) << r.out;
   const Result j = Invoke({"rank", "--travel", "0.005", "--top", "0", "--scenarios", "iso8608:D@10", "--json"});
   EXPECT_NE(j.out.find("\"feasible_candidates\":0"), std::string::npos);
+}
+
+// Every line of the README's main job fits a 120-column terminal (UTF-8
+// display columns); --wide prints the full table.
+TEST(RankCli, DefaultJobFitsOneHundredTwentyColumns) {
+  const auto widest = [](const std::string& text) {
+    std::size_t widest = 0, w = 0;
+    for (char c : text) {
+      if (c == '\n') {
+        widest = std::max(widest, w), w = 0;
+      } else if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) {
+        ++w;
+      }
+    }
+    return std::max(widest, w);
+  };
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"rank", "--verify"},
+                                               std::vector<std::string>{"rank", "--verify", "--max-extrapolation", "1", "--pareto", "3"}}) {
+    const Result r = Invoke(args);
+    ASSERT_EQ(r.code, kExitOk) << r.err;
+    EXPECT_LE(widest(r.out), 120u) << r.out;
+    EXPECT_NE(r.out.find("rank  damper"), std::string::npos);
+  }
+  const Result wide = Invoke({"rank", "--verify", "--wide"});
+  EXPECT_GT(widest(wide.out), 120u);
+  EXPECT_NE(wide.out.find("verification (emulated on the test vehicle)"), std::string::npos);
 }
 
 TEST(RankCli, RunsAreStoredInYourOwnCatalogueAndShownAgain) {
