@@ -38,6 +38,72 @@ Database Database::OpenRaw(const std::string& path, bool create) {
   return d;
 }
 
+namespace {
+
+// A file: URI for sqlite3_open_v2 (RFC 3986: '%', '?' and '#' escaped).
+std::string FileUri(const std::string& path, const std::string& query) {
+  std::string uri = "file:";
+  for (char c : path) {
+    if (c == '%' || c == '?' || c == '#') {
+      static const char* hex = "0123456789ABCDEF";
+      uri += '%';
+      uri += hex[(static_cast<unsigned char>(c) >> 4) & 0xF];
+      uri += hex[static_cast<unsigned char>(c) & 0xF];
+    } else {
+      uri += c;
+    }
+  }
+  return uri + "?" + query;
+}
+
+}  // namespace
+
+Database Database::OpenReadOnly(const std::string& path) {
+  for (const char* query : {"mode=ro", "mode=ro&immutable=1"}) {
+    sqlite3* db = nullptr;
+    int rc = sqlite3_open_v2(FileUri(path, query).c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
+    int version = -1;
+    if (rc == SQLITE_OK) {
+      sqlite3_busy_timeout(db, 5000);
+      sqlite3_stmt* stmt = nullptr;
+      // The first read: a file that is not a database, or a WAL file whose
+      // -shm cannot be made, fails here rather than at open.
+      rc = sqlite3_prepare_v2(db, "PRAGMA user_version", -1, &stmt, nullptr);
+      if (rc == SQLITE_OK) {
+        rc = sqlite3_step(stmt);
+        if (rc == SQLITE_ROW) version = sqlite3_column_int(stmt, 0), rc = SQLITE_OK;
+      }
+      sqlite3_finalize(stmt);
+    }
+    if (rc == SQLITE_NOTADB) {
+      sqlite3_close(db);
+      throw std::invalid_argument("--db: '" + path + "' is not a dampsel catalogue (not an SQLite database)");
+    }
+    if (rc != SQLITE_OK) {
+      const std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
+      sqlite3_close(db);
+      if (std::string(query).find("immutable") == std::string::npos) continue;  // try once more, as immutable
+      throw std::runtime_error("cannot open database '" + path + "' for reading: " + msg);
+    }
+    const int latest = static_cast<int>(Migrations().size());
+    if (version > latest) {
+      sqlite3_close(db);
+      throw std::invalid_argument("--db: '" + path + "' has schema version " + std::to_string(version) + ", newer than this dampsel (" +
+                                  std::to_string(latest) + "): use the dampsel that wrote it, or a newer one");
+    }
+    if (version < latest) {
+      sqlite3_close(db);
+      throw std::invalid_argument("--db: '" + path + "' has schema version " + std::to_string(version) + ", older than this dampsel (" +
+                                  std::to_string(latest) + "), and cannot be migrated here: it is read-only. Copy it somewhere writable "
+                                  "and run `dampsel db check --db COPY` once");
+    }
+    Database d(db, path);
+    d.Exec("PRAGMA foreign_keys = ON");
+    return d;
+  }
+  throw std::runtime_error("cannot open database '" + path + "' for reading");
+}
+
 Database Database::Open(const std::string& path, bool create) {
   Database d = OpenRaw(path, create);
   d.Migrate();

@@ -24,6 +24,13 @@ class Database {
   static Database Open(const std::string& path, bool create = true);
   /// Opens without migrating (for `db check` and migration tests).
   static Database OpenRaw(const std::string& path, bool create);
+  /// Opens an existing file for queries only: nothing is written, not even
+  /// the journal mode, so a catalogue installed read-only (or on read-only
+  /// media) can be queried. A WAL database whose directory cannot take its
+  /// -shm file is opened as immutable. Throws std::invalid_argument naming
+  /// the file when it is not an SQLite database or its schema is not this
+  /// dampsel's (older: say how to migrate; newer: say so).
+  static Database OpenReadOnly(const std::string& path);
 
   Database(Database&&) noexcept;
   Database& operator=(Database&&) noexcept;

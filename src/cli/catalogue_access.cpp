@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+
+#include <unistd.h>
 #include <stdexcept>
 
 #include "cli/catalogue_commands.h"
@@ -17,7 +19,17 @@ catalogue::Database OpenCatalogueForReading(const std::string& path) {
   if (path != ":memory:" && !std::filesystem::exists(path)) {
     throw std::invalid_argument("--db: no catalogue at '" + path + "' (build the project for the shipped one, or give --db)");
   }
-  return catalogue::Database::Open(path, /*create=*/false);
+  if (path == ":memory:") return catalogue::Database::Open(path, /*create=*/false);
+  // Queries open read-only, so that an installed read-only catalogue works;
+  // an older schema is migrated first where the file can be written.
+  try {
+    return catalogue::Database::OpenReadOnly(path);
+  } catch (const std::invalid_argument& e) {
+    const bool older = std::string(e.what()).find("older than this dampsel") != std::string::npos;
+    if (!older || access(path.c_str(), W_OK) != 0) throw;
+  }
+  catalogue::Database::Open(path, /*create=*/false);  // migrates, in one transaction
+  return catalogue::Database::OpenReadOnly(path);
 }
 
 bool IsShippedCatalogue(const std::string& path) {

@@ -32,7 +32,10 @@ int RunDbCheck(const DbOptions& o, std::ostream& out) {
   out << "integrity_check: " << r.integrity << "\nforeign_key_check: "
       << (r.foreign_key_violations.empty() ? "ok" : std::to_string(r.foreign_key_violations.size()) + " violations") << '\n';
   for (const auto& v : r.foreign_key_violations) out << "  " << v << '\n';
-  out << "schema version: " << r.schema_version << " (this dampsel: " << r.latest_schema_version << ")\n";
+  out << "schema version: " << r.schema_version << " (this dampsel: " << r.latest_schema_version << ")";
+  if (r.schema_version > r.latest_schema_version) out << ": newer than this dampsel; use the dampsel that wrote it, or a newer one";
+  if (r.schema_version < r.latest_schema_version) out << ": older; any query of a writable catalogue migrates it (dampsel list --db FILE)";
+  out << '\n' << (r.ok() ? "ok" : "not ok") << '\n';
   return r.ok() ? kExitOk : kExitRuntimeError;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
@@ -221,7 +222,12 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   }
   // Every run is kept with its inputs, in the user's own catalogue.
   std::optional<int64_t> run_id;
-  if (!shipped) run_id = catalogue::StoreRankRun(db, DAMPSEL_VERSION, Inputs(o, v, scenarios), results.str());
+  const std::string folder = std::filesystem::path(path).parent_path().empty() ? "." : std::filesystem::path(path).parent_path().string();
+  const bool writable = !shipped && access(path.c_str(), W_OK) == 0 && access(folder.c_str(), W_OK) == 0;
+  if (writable) {
+    catalogue::Database store = OpenCatalogueForWriting(path);  // the query ran on a read-only connection
+    run_id = catalogue::StoreRankRun(store, DAMPSEL_VERSION, Inputs(o, v, scenarios), results.str());
+  }
   if (o.json) {
     out << results.str() << '\n';
     return kExitOk;
@@ -378,7 +384,8 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   }
   out << '\n'
       << Wrap(run_id ? "Stored as run #" + std::to_string(*run_id) + " in " + path + " (dampsel runs --show " + std::to_string(*run_id) + ")"
-                     : std::string("Not stored: the shipped catalogue is read-only; rank with --db your own catalogue (dampsel db init) to keep runs"));
+                     : shipped ? std::string("Not stored: the shipped catalogue is read-only; rank with --db your own catalogue (dampsel db init) to keep runs")
+                               : "Not stored: " + path + " (or its folder) is read-only");
   if (o.verify) {
     out << '\n'
         << Wrap("Verification: the test vehicle (installed " + ToText(v.car.suspension_damping_Nspm) + " N·s/m, " + ToText(v.car.suspension_stiffness_Npm) +

@@ -7,9 +7,13 @@
 #include <filesystem>
 #include <fstream>
 #include <cmath>
+
+#include <sys/wait.h>
+#include <unistd.h>
 #include <sstream>
 
 #include "catalogue/catalogue.h"
+#include "catalogue/build.h"
 #include "cli/app.h"
 #include "invoke.h"
 #include "cli/catalogue_commands.h"
@@ -148,6 +152,61 @@ TEST_F(CatalogueCli, RankCandidatesCarryPositionExtrapolationAndReasons) {
     }
   }
   EXPECT_EQ(Invoke({"rank", "--max-extrapolation", "1.5"}).code, kExitUsageError);
+}
+
+// Queries open the catalogue read-only: an installed read-only catalogue (and
+// a user's WAL catalogue in a read-only folder) can be queried, and only
+// writes need write access. Run as a user without write access: as root
+// (CI), a forked child drops to nobody first, since root writes anywhere.
+TEST_F(CatalogueCli, AReadOnlyCatalogueCanBeQueried) {
+  const fs::path ro = dir_ / "ro";
+  fs::create_directories(ro);
+  const std::string shipped = (ro / "shipped.sqlite").string(), mine = (ro / "mine.sqlite").string();
+  catalogue::BuildCatalogueFile(std::string(DAMPSEL_SOURCE_DIR) + "/db/catalogue.json", shipped);  // as the build makes it
+  ASSERT_EQ(Invoke({"db", "init", "--db", mine}).code, kExitOk);  // WAL, as every user catalogue
+  for (const char* s : {"-wal", "-shm"}) fs::remove(mine + s);
+  for (const auto& f : {shipped, mine}) fs::permissions(f, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read | fs::perms::group_exec |
+                          fs::perms::others_read | fs::perms::others_exec);
+  fs::permissions(dir_, fs::perms::others_exec | fs::perms::others_read, fs::perm_options::add);
+  const std::string curves = Write("w.csv", "velocity_mps,force_N\n-0.1,-100\n0.1,120\n");
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    if (geteuid() == 0 && (setgid(65534) != 0 || setuid(65534) != 0)) _exit(90);
+    int failures = 0;
+    for (const auto& db : {shipped, mine}) {
+      failures += Invoke({"list", "--db", db}).code != kExitOk;
+      failures += Invoke({"show", "1", "--db", db, "--json"}).code != kExitOk;
+    }
+    // A rank run is kept only where it can be written; it says so.
+    const Result rank = Invoke({"rank", "--db", mine, "--top", "1"});
+    failures += rank.code != kExitOk || rank.out.find("Not stored: ") == std::string::npos;
+    const Result write = Invoke({"import", "curves", curves, "--db", mine, "--make", "A", "--model", "B", "--setting", "s"});
+    failures += write.code == kExitOk;  // must be refused
+    _exit(failures);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "queries of a read-only catalogue failed (90: could not drop to nobody)";
+  fs::permissions(ro, fs::perms::owner_all, fs::perm_options::add);
+}
+
+TEST_F(CatalogueCli, WrongDatabaseFilesAreNamed) {
+  const std::string text = Write("notes.txt", "this is not a database, it is a text file of more than a few bytes\n");
+  const Result r = Invoke({"list", "--db", text});
+  EXPECT_EQ(r.code, kExitUsageError);
+  EXPECT_NE(r.err.find("'" + text + "' is not a dampsel catalogue"), std::string::npos) << r.err;
+  // A catalogue from a newer dampsel.
+  ASSERT_EQ(Invoke({"db", "init", "--db", db_}).code, kExitOk);
+  catalogue::Database::OpenRaw(db_, false).Exec("PRAGMA user_version = 99");
+  const Result newer = Invoke({"list", "--db", db_});
+  EXPECT_EQ(newer.code, kExitUsageError);
+  EXPECT_NE(newer.err.find("newer than this dampsel"), std::string::npos) << newer.err;
+  const Result check = Invoke({"db", "check", "--db", db_});
+  EXPECT_EQ(check.code, kExitRuntimeError);
+  EXPECT_NE(check.out.find("newer than this dampsel"), std::string::npos) << check.out;
 }
 
 TEST_F(CatalogueCli, ImportThenReimportIsDetectedByHash) {
