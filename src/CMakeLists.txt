@@ -83,7 +83,8 @@ add_library(dampsel_cli
   cli/simulate.cpp
   cli/paper.cpp
 )
-target_link_libraries(dampsel_cli PUBLIC dampsel_core dampsel_catalogue dampsel_rank dampsel_rig dampsel_report CLI11::CLI11)
+target_link_libraries(dampsel_cli PUBLIC dampsel_core dampsel_catalogue dampsel_rank dampsel_rig dampsel_report CLI11::CLI11
+                                  PRIVATE Ceres::ceres)  # glog, through Ceres, for SetSolverLogging
 set(DAMPSEL_SHIPPED_CATALOGUE ${PROJECT_BINARY_DIR}/db/dampsel.sqlite)
 target_compile_definitions(dampsel_cli PUBLIC DAMPSEL_VERSION="${PROJECT_VERSION}"
                                        PRIVATE DAMPSEL_SHIPPED_CATALOGUE="${DAMPSEL_SHIPPED_CATALOGUE}")

@@ -1,6 +1,9 @@
 #include "cli/app.h"
 
+#include <glog/logging.h>
+
 #include <algorithm>
+#include <mutex>
 #include <stdexcept>
 
 #include "cli/catalogue_commands.h"
@@ -15,10 +18,25 @@
 
 namespace dampsel::cli {
 
+void SetSolverLogging(bool verbose) {
+  // glog, which Ceres logs through, is initialized once per process; before
+  // that it prints "Logging before InitGoogleLogging" to stderr. Quiet means
+  // errors only.
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (!google::IsGoogleLoggingInitialized()) google::InitGoogleLogging("dampsel");
+  });
+  FLAGS_logtostderr = true;
+  FLAGS_minloglevel = verbose ? google::GLOG_INFO : google::GLOG_ERROR;
+}
+
 int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   CLI::App app{"dampsel: passive damper selection by impedance-controlled emulation"};
   app.set_version_flag("--version", std::string("dampsel ") + DAMPSEL_VERSION);
   app.require_subcommand(1);
+  bool verbose = false;
+  app.add_flag("-v,--verbose", verbose, "Let the solvers' own logs through (Ceres, via glog) on stderr");
+  app.parse_complete_callback([&verbose] { SetSolverLogging(verbose); });
 
   DesignOptions design;
   SimulateOptions simulate;

@@ -11,4 +11,8 @@ namespace dampsel::cli {
 /// This is the only try/catch of the command layer.
 int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+/// The solvers' logs (Ceres, through glog) on stderr: errors only, unless
+/// verbose (`dampsel -v`).
+void SetSolverLogging(bool verbose);
+
 }  // namespace dampsel::cli

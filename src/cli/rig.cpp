@@ -30,6 +30,8 @@ void WriteFit(report::JsonWriter& j, const catalogue::RigRunInfo& run, const rig
   j.Key("run_id").Value(static_cast<double>(run.id)).Key("run").Value(run.name).Key("model").Value(rig::ToString(f.model));
   for (const auto& p : f.parameters) j.Key(p.name).Value(p.value).Key(p.name + "_stderr").Value(p.stderr_value);
   j.Key("cost").Value(f.cost).Key("termination").Value(f.termination).Key("converged").Value(f.converged);
+  j.Key("usable").Value(f.usable);
+  if (!f.usable) j.Key("unusable_reason").Value(f.unusable_reason);
   j.Key("iterations").Value(f.iterations).Key("rms_error_m").Value(f.rms_error_m).Key("relative_rms_error").Value(f.relative_rms_error);
   j.Key("covariance_available").Value(f.covariance_available);
   if (!f.covariance_note.empty()) j.Key("covariance_note").Value(f.covariance_note);
@@ -112,10 +114,11 @@ int RunFit(const FitOptions& o, std::ostream& out) {
     WriteFit(j, run, f);
     j.EndObject();
   }
-  const int64_t fit_id = catalogue::StoreRigFit(db, run.id, o.model, json.str());
+  const int64_t fit_id = catalogue::StoreRigFit(db, run.id, o.model, json.str());  // kept with its verdict, usable or not
+  const int code = f.usable ? kExitOk : kExitRuntimeError;
   if (o.json) {
     out << json.str() << '\n';
-    return kExitOk;
+    return code;
   }
   out << "Rig run " << run.id << " '" << run.name << "' (" << run.samples << " samples at " << ToText(run.sample_rate_hz, 6) << " Hz), "
       << o.model << " reference\n" << kFormulation << "\n\n";
@@ -127,6 +130,10 @@ int RunFit(const FitOptions& o, std::ostream& out) {
       << " % of the deflection r.m.s.); cost " << Number(f.cost, 6) << "; " << f.iterations << " iterations; Ceres: " << f.termination
       << (f.converged ? "" : " (did not converge)") << '\n';
   if (!f.covariance_note.empty()) out << "note: " << f.covariance_note << '\n';
+  if (!f.usable) {
+    out << "NOT USABLE: " << f.unusable_reason << ".\nStored as fit " << fit_id << " with that verdict.\n";
+    return code;
+  }
   out << "Stored as fit " << fit_id << ". Next: dampsel match " << run.id << " --model " << o.model << " --db " << db.path() << '\n';
   return kExitOk;
 }
@@ -143,11 +150,16 @@ int RunMatch(const MatchOptions& o, std::ostream& out) {
   catalogue::Database db = OpenCatalogueForReading(CataloguePath(o.db));
   const catalogue::RigRunInfo run = FindRun(db, o.run);
   const rig::ReferenceFit f = FitRun(db, run, o.model);
+  if (!f.usable) throw std::runtime_error("match: rig run " + std::to_string(run.id) + ": " + f.unusable_reason + ", so there is nothing to match");
   rig::MatchOptions mo;
   mo.top = o.top;
   mo.motion_ratio = o.motion_ratio;
   const rig::MatchResult m = rig::MatchCatalogue(db, f, mo);
   const double v_lo = m.grid.velocity_mps.front(), v_hi = m.grid.velocity_mps.back();
+  // The nearest damper is a match only if it is nearer than this share of
+  // the reference's own r.m.s. force.
+  constexpr double kMaxRelativeDistance = 0.25;
+  const bool matched = !m.candidates.empty() && m.candidates.front().relative_distance <= kMaxRelativeDistance;
   const std::string measure = "r.m.s. over the record's velocity distribution (" + ToText(v_lo, 3) + " to " + ToText(v_hi, 3) +
                               " m/s at the wheel, 0.5–99.5 %) of MR·F_d(MR·v) − D̄(v), in N";
   if (o.json) {
@@ -158,6 +170,7 @@ int RunMatch(const MatchOptions& o, std::ostream& out) {
     j.EndObject();
     j.Key("distance_measure").Value(measure).Key("velocity_min_mps").Value(v_lo).Key("velocity_max_mps").Value(v_hi);
     j.Key("reference_rms_force_N").Value(m.reference_rms_force_N).Key("motion_ratio").Value(o.motion_ratio);
+    j.Key("matched").Value(matched).Key("max_relative_distance").Value(kMaxRelativeDistance);
     j.Key("candidates").BeginArray();
     int rank = 0;
     for (const auto& c : m.candidates) {
@@ -182,6 +195,10 @@ int RunMatch(const MatchOptions& o, std::ostream& out) {
                     Number(100.0 * c.extrapolated_fraction, 3)});
   }
   PrintTable(out, {"rank", "damper", "setting", "distance [N]", "relative [%]", "max diff [N]", "extrapolated [%]"}, rows);
+  if (!matched) {
+    out << "\nNo catalogue damper matches: even the nearest is " << Number(100.0 * m.candidates.front().relative_distance, 3)
+        << " % of the reference's r.m.s. force away (a match is within " << Number(100.0 * kMaxRelativeDistance, 3) << " %).\n";
+  }
   return kExitOk;
 }
 

@@ -1,5 +1,7 @@
 #include "rig/fit.h"
 
+#include "common/text.h"
+
 #include <ceres/ceres.h>
 
 #include <Eigen/Dense>
@@ -30,6 +32,7 @@ ReferenceModel ReferenceModelFromString(const std::string& s) {
 void ReferenceFitOptions::Validate() const {
   if (max_iterations < 1) throw std::invalid_argument("fit: max_iterations must be >= 1");
   if (!(huber_scale > 0.0)) throw std::invalid_argument("fit: huber_scale must be > 0");
+  if (!(max_relative_rms_error > 0.0)) throw std::invalid_argument("fit: max_relative_rms_error must be > 0");
 }
 
 const FittedParameter& ReferenceFit::parameter(const std::string& name) const {
@@ -269,6 +272,15 @@ ReferenceFit Solve(ReferenceModel model, const RigRecord& r, const ReferenceFitO
   }
   fit.relative_rms_error = std::sqrt(sum2 / static_cast<double>(r.size()));
   fit.rms_error_m = fit.relative_rms_error * scale;
+  if (summary.termination_type == ceres::FAILURE) {
+    fit.usable = false;
+    fit.unusable_reason = "Ceres failed: " + summary.message;
+  } else if (!(fit.relative_rms_error <= options.max_relative_rms_error)) {
+    fit.usable = false;
+    fit.unusable_reason = "the reference does not fit the record: its deflection error is " + ToText(100.0 * fit.relative_rms_error, 3) +
+                          " % of the deflection r.m.s. (limit " + ToText(100.0 * options.max_relative_rms_error, 3) +
+                          " %); check the record's units, its force channel and its time base";
+  }
 
   // Covariance of θ, scaled by the residual variance of the robust stage.
   std::array<double, static_cast<std::size_t>(N) * N> cov{};

@@ -39,6 +39,11 @@ struct ReferenceFitOptions {
   ReferenceModel model = ReferenceModel::kAsymmetric;
   int max_iterations = 100;
   double huber_scale = 1.345;  // in robust σ of the least-squares residuals
+  /// A fit whose deflection error r.m.s. exceeds this fraction of the
+  /// deflection r.m.s. explains too little of the record to be used (a
+  /// record in mm read as m, a dead load cell, a wrong time base: 98–100 %).
+  /// Good records fit within a few per cent.
+  double max_relative_rms_error = 0.3;
   void Validate() const;
 };
 
@@ -56,6 +61,10 @@ struct ReferenceFit {
   double relative_rms_error = 0.0;  // the above / r.m.s. of rel
   std::string termination;          // Ceres' termination type of the robust stage ("CONVERGENCE", …)
   bool converged = false;
+  /// The verdict: usable unless Ceres failed or the error is above
+  /// options.max_relative_rms_error; unusable_reason says which.
+  bool usable = true;
+  std::string unusable_reason;
   int iterations = 0;               // both stages
   bool covariance_available = false;
   std::string covariance_note;

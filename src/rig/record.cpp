@@ -78,6 +78,44 @@ void RigReadOptions::Validate() const {
       if (columns[i].canonical == columns[j].canonical) throw std::invalid_argument("--column: " + columns[i].canonical + " mapped twice");
 }
 
+namespace {
+
+// What a quarter-car rig record must look like to carry the suspension's
+// response (schemas/rig-records.md, "Plausibility"): a record in the wrong
+// units or with a dead channel fails here, named, rather than as a fit that
+// explains nothing.
+void CheckPlausible(const RigRecord& r, const std::string& path, const RigReadOptions& o) {
+  const auto peak = [](const std::vector<double>& x) {
+    double m = 0.0;
+    for (double v : x) m = std::max(m, std::abs(v));
+    return m;
+  };
+  const auto spread = [](const std::vector<double>& x) {
+    const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+    return *hi - *lo;
+  };
+  if (r.sample_rate_hz < o.min_sample_rate_hz) {
+    throw std::invalid_argument(path + ": sampled at " + ToText(r.sample_rate_hz, 4) + " Hz; a quarter car's response reaches its wheel hop "
+                                "(10–15 Hz), which needs at least " + ToText(o.min_sample_rate_hz) + " Hz (is the time column in seconds?)");
+  }
+  if (r.sample_rate_hz > o.max_sample_rate_hz) {
+    throw std::invalid_argument(path + ": sampled at " + ToText(r.sample_rate_hz, 4) + " Hz, above " + ToText(o.max_sample_rate_hz) +
+                                " Hz: is the time column in seconds (--column t_s=NAME:ms)?");
+  }
+  if (peak(r.rel_m) > o.max_deflection_m) {
+    throw std::invalid_argument(path + ": rel_m reaches " + ToText(peak(r.rel_m), 4) + " m; a suspension deflects by centimetres (limit " +
+                                ToText(o.max_deflection_m) + " m): is it in mm (--column rel_m=NAME:mm)?");
+  }
+  if (peak(r.zr_m) > o.max_road_m) {
+    throw std::invalid_argument(path + ": zr_m reaches " + ToText(peak(r.zr_m), 4) + " m (limit " + ToText(o.max_road_m) +
+                                " m): is it in mm (--column zr_m=NAME:mm)?");
+  }
+  if (!(spread(r.force_N) > 0.0)) throw std::invalid_argument(path + ": force_N is constant (" + ToText(r.force_N.front()) + " N): no load cell signal");
+  if (!(spread(r.rel_m) > 0.0)) throw std::invalid_argument(path + ": rel_m is constant: no deflection signal");
+}
+
+}  // namespace
+
 RigRecord ReadRigRecord(const std::string& path, const RigReadOptions& options) {
   options.Validate();
   std::ifstream in(path);
@@ -172,6 +210,7 @@ RigRecord ReadRigRecord(const std::string& path, const RigReadOptions& options) 
                                   ToText(r.sample_rate_hz, 8) + " Hz)");
     }
   }
+  CheckPlausible(r, path, options);
   return r;
 }
 

@@ -47,6 +47,9 @@ struct RigReadOptions {
   std::vector<ColumnMapping> columns;
   double jitter_tolerance = 0.01;  // of the median interval
   std::size_t min_samples = 100;
+  // Plausibility (schemas/rig-records.md): a quarter-car record.
+  double min_sample_rate_hz = 100.0, max_sample_rate_hz = 100e3;
+  double max_deflection_m = 0.5, max_road_m = 1.0;
   void Validate() const;
 };
 

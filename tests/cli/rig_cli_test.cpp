@@ -73,6 +73,33 @@ TEST_F(RigCli, GeneratedRecordImportFitMatch) {
   EXPECT_NE(mj.out.find("\"candidates\":[{\"rank\":1,\"damper_id\":"), std::string::npos) << mj.out;
 }
 
+// A fit that explains nothing is a failure verdict, not "CONVERGENCE": here
+// the load cell logged another test (a 7 Hz force against a 2 Hz deflection).
+TEST_F(RigCli, AFitThatDoesNotFitIsReportedUnusable) {
+  std::string s = "# sample_rate_hz=1000\nt_s,zr_m,rel_m,force_N,acc_mps2\n";
+  for (int k = 0; k < 4000; ++k) {
+    const double t = 0.001 * k;
+    s += ToText(t, 10) + ",0," + ToText(0.01 * std::sin(2.0 * M_PI * 2.0 * t), 12) + "," + ToText(300.0 * std::sin(2.0 * M_PI * 7.0 * t + 1.0), 12) +
+         ",0\n";
+  }
+  ASSERT_EQ(Invoke({"import", "rig", Write("other.csv", s), "--db", db_}).code, kExitOk);
+  const Result fit = Invoke({"fit", "other", "--db", db_, "--json"});
+  EXPECT_EQ(fit.code, kExitRuntimeError) << fit.out;
+  EXPECT_NE(fit.out.find("\"usable\":false"), std::string::npos) << fit.out;
+  EXPECT_NE(fit.out.find("\"unusable_reason\":\"the reference does not fit the record"), std::string::npos) << fit.out;
+  const Result text = Invoke({"fit", "other", "--db", db_});
+  EXPECT_NE(text.out.find("NOT USABLE: "), std::string::npos) << text.out;
+  const Result match = Invoke({"match", "other", "--db", db_});
+  EXPECT_EQ(match.code, kExitRuntimeError);
+  EXPECT_NE(match.err.find("nothing to match"), std::string::npos) << match.err;
+  // A record that fits: match states its verdict either way.
+  ASSERT_EQ(Invoke({"import", "rig", Write("good.csv", Record(2000)), "--db", db_}).code, kExitOk);
+  EXPECT_EQ(Invoke({"fit", "good", "--db", db_}).code, kExitOk);
+  const Result m = Invoke({"match", "good", "--db", db_, "--json"});
+  ASSERT_EQ(m.code, kExitOk) << m.err;
+  EXPECT_NE(m.out.find("\"matched\":"), std::string::npos) << m.out;
+}
+
 // Another layout: deflection in mm positive in compression, force in kN,
 // time in ms, an extra channel, through --column.
 TEST_F(RigCli, ColumnMappingAndExtraChannels) {

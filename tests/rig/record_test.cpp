@@ -83,3 +83,44 @@ TEST(RigRecord, GeneratedRecordsFollowTheSignConvention) {
 
 }  // namespace
 }  // namespace dampsel::rig
+
+namespace dampsel::rig {
+namespace {
+
+// Records in the wrong units or with a dead channel are refused, named, with
+// the likely cause (issue: a record in mm read as m, an all-zero force, a
+// 1 GHz or a 10 Hz time base were imported and then "fitted").
+TEST(RigRecord, ImplausibleRecordsAreRefusedWithTheLikelyCause) {
+  const std::string path = (std::filesystem::temp_directory_path() / "dampsel_rig_implausible.csv").string();
+  const auto refused = [&](RigRecord r, const std::string& words) {
+    r.metadata.erase("sample_rate_hz");
+    WriteRigRecord(path, r);
+    try {
+      ReadRigRecord(path);
+      ADD_FAILURE() << "accepted; expected: " << words;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  RigRecord mm = Sample();
+  for (double& x : mm.rel_m) x *= 1000.0 * 1000.0;  // 0.33 mm read as 333 m
+  refused(mm, "rel_m reaches");
+  RigRecord road = Sample();
+  for (double& x : road.zr_m) x *= 1000.0;
+  refused(road, "zr_m reaches");
+  RigRecord dead = Sample();
+  dead.force_N.assign(dead.size(), 0.0);
+  refused(dead, "force_N is constant");
+  RigRecord slow = Sample();
+  for (double& t : slow.t_s) t *= 50.0;  // 10 Hz
+  refused(slow, "needs at least 100 Hz");
+  RigRecord fast = Sample();
+  for (double& t : fast.t_s) t *= 2e-6;  // 1 GHz
+  refused(fast, "is the time column in seconds");
+  WriteRigRecord(path, Sample());
+  EXPECT_NO_THROW(ReadRigRecord(path));
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace dampsel::rig
