@@ -192,16 +192,45 @@ void ParseWide(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
 }
 
 // ---- long: one row per point with signed velocity --------------------------
-double UnitFromName(const std::string& lname, bool velocity, double fallback) {
-  if (velocity) {
-    if (lname.find("mmps") != std::string::npos || lname.find("mm/s") != std::string::npos) return 1e-3;
-    if (lname.find("inps") != std::string::npos || lname.find("in/s") != std::string::npos) return 0.0254;
-    if (lname.find("mps") != std::string::npos || lname.find("m/s") != std::string::npos) return 1.0;
-  } else {
-    if (lname.find("lbf") != std::string::npos) return 4.4482216152605;
-    if (lname.find("_n") != std::string::npos || lname.find("(n)") != std::string::npos) return 1.0;
+// The unit in a column name ("velocity_mps", "Velocity (mm/s)",
+// "speed_in_per_s", "force [kN]"), to SI; the flag's unit when the name has
+// none. A unit that is not recognized is an error naming the column: read as
+// SI it would be silently wrong.
+double UnitFromName(const Context& ctx, int line, int column, const std::string& name, bool velocity, double fallback) {
+  std::string l = Lower(name);
+  for (const char* word : velocity ? std::vector<const char*>{"velocity", "speed", "v"} : std::vector<const char*>{"force", "f"}) {
+    if (l.rfind(word, 0) == 0) {
+      l = l.substr(std::string(word).size());
+      break;
+    }
   }
-  return fallback;
+  std::string unit;
+  for (char c : l)
+    if (c != '_' && c != ' ' && c != '(' && c != ')' && c != '[' && c != ']' && c != '-') unit += c;
+  if (const auto per = unit.find("per"); per != std::string::npos) unit = unit.substr(0, per) + '/' + unit.substr(per + 3);
+  if (unit.empty()) return fallback;
+  static const std::vector<std::pair<std::string, double>> kVelocity = {
+      {"m/s", 1.0}, {"mps", 1.0}, {"ms1", 1.0}, {"mm/s", 1e-3}, {"mmps", 1e-3}, {"cm/s", 1e-2}, {"cmps", 1e-2},
+      {"in/s", 0.0254}, {"inps", 0.0254}, {"ips", 0.0254}, {"ft/s", 0.3048}, {"ftps", 0.3048}, {"km/h", 1.0 / 3.6},
+      {"kmh", 1.0 / 3.6}, {"kmph", 1.0 / 3.6}, {"mph", 0.44704}};
+  static const std::vector<std::pair<std::string, double>> kForce = {
+      {"n", 1.0}, {"kn", 1e3}, {"dan", 10.0}, {"lbf", 4.4482216152605}, {"lb", 4.4482216152605}, {"kgf", 9.80665}, {"kp", 9.80665}};
+  const auto& table = velocity ? kVelocity : kForce;
+  for (const auto& [u, k] : table)
+    if (unit == u) return k;
+  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on chains of "literal" + std::string.
+  const std::string quantity = velocity ? "velocity" : "force";
+  std::string what = "column '";
+  what += name;
+  what += "': unit '";
+  what += unit;
+  what += "' is not one dampsel knows for " + quantity + " (";
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if (i) what += ", ";
+    what += table[i].first;
+  }
+  what += "); rename the column or give the unit with --" + quantity + "-unit";
+  ctx.Fail(line, column, what);
 }
 
 void ParseLong(Context& ctx, const std::vector<std::pair<int, std::string>>& lines, std::vector<RawSetting>& out) {
@@ -220,8 +249,8 @@ void ParseLong(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
   if (iv < 0 || iforce < 0) {
     ctx.Fail(hline, 0, "long format needs a velocity column and a force column in the header, got '" + lines[0].second + "'");
   }
-  const double kv = UnitFromName(Lower(header[static_cast<std::size_t>(iv)]), true, ctx.options().velocity_to_mps);
-  const double kf = UnitFromName(Lower(header[static_cast<std::size_t>(iforce)]), false, ctx.options().force_to_N);
+  const double kv = UnitFromName(ctx, hline, iv + 1, header[static_cast<std::size_t>(iv)], true, ctx.options().velocity_to_mps);
+  const double kf = UnitFromName(ctx, hline, iforce + 1, header[static_cast<std::size_t>(iforce)], false, ctx.options().force_to_N);
   const bool pos_ext = ctx.options().positive_velocity_is_extension;
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 1; i < lines.size(); ++i) {
@@ -537,7 +566,7 @@ ParsedCurveFile ReadCurveFile(const std::string& path, const CurveFileOptions& o
   if (!in) throw std::invalid_argument(path + ": cannot open the file");
   std::stringstream ss;
   ss << in.rdbuf();
-  return ParseCurveFile(path, ss.str(), options);
+  return ParseCurveFile(path, WithoutBom(ss.str()), options);
 }
 
 }  // namespace dampsel::catalogue

@@ -84,7 +84,7 @@ DynoFile ReadDynoFile(const std::string& path, const DynoFileOptions& o) {
   std::string line;
   int n = 0;
   while (std::getline(in, line)) {
-    ++n;
+    if (++n == 1) line = WithoutBom(line);
     if (!line.empty() && line[0] != '#') break;
   }
   const std::vector<std::string> header = SplitCsv(line);

@@ -42,6 +42,12 @@ inline std::string Trim(const std::string& text) {
   return b == std::string::npos ? std::string() : text.substr(b, e - b + 1);
 }
 
+/// `text` without a leading UTF-8 byte-order mark (spreadsheets write one;
+/// left in, it would make the first header name differ invisibly).
+inline std::string WithoutBom(const std::string& text) {
+  return text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
+}
+
 /// The comma-separated fields of one line, each trimmed; a trailing comma
 /// gives an empty last field.
 inline std::vector<std::string> SplitCsv(const std::string& line) {

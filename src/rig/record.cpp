@@ -128,7 +128,7 @@ RigRecord ReadRigRecord(const std::string& path, const RigReadOptions& options) 
   std::string line;
   int n = 0;
   while (std::getline(in, line)) {
-    ++n;
+    if (++n == 1) line = WithoutBom(line);
     const std::string t = Trim(line);
     if (t.empty()) continue;
     const std::string where = path + ":" + std::to_string(n) + ": ";

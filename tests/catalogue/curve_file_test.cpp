@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
+#include <filesystem>
+
 namespace dampsel::catalogue {
 namespace {
 
@@ -52,6 +56,42 @@ TEST(CurveFile, LongTableInOtherUnitsOneBranch) {
   EXPECT_NEAR(f.settings[0].compression.speed_mps[0], 0.127, 1e-12);
   EXPECT_NEAR(f.settings[0].compression.force_N[1], 150 * 4.4482216152605, 1e-9);
   EXPECT_TRUE(f.settings[0].rebound.empty());
+}
+
+// A unit in a column name is recognized or the file is refused with the column
+// named (issue: velocity_in_per_s and velocity_kmph imported as m/s, force_kgf
+// as N).
+TEST(CurveFile, UnitsInColumnNamesAreRecognizedOrRefused) {
+  CurveFileOptions o;
+  o.setting = "s";
+  const auto first = [&o](const std::string& header) {
+    const auto f = ParseCurveFile("u.csv", header + "\n-0.5,-100\n0.5,120\n", o);
+    return std::pair{f.settings[0].rebound.speed_mps[0], f.settings[0].rebound.force_N[0]};
+  };
+  EXPECT_NEAR(first("velocity_in_per_s,force_lbf").first, 0.5 * 0.0254, 1e-12);
+  EXPECT_NEAR(first("velocity_kmph,force_kgf").first, 0.5 / 3.6, 1e-12);
+  EXPECT_NEAR(first("velocity_kmph,force_kgf").second, 120 * 9.80665, 1e-9);
+  EXPECT_NEAR(first("Velocity (mm/s),Force [kN]").second, 120e3, 1e-6);
+  EXPECT_NEAR(first("velocity,force").first, 0.5, 1e-12);  // no unit in the name: the flags' (m/s, N)
+  for (const std::string header : {"velocity_furlong_per_fortnight,force_N", "velocity_mps,force_tonnes"}) {
+    try {
+      ParseCurveFile("u.csv", header + "\n-0.5,-100\n0.5,120\n", o);
+      ADD_FAILURE() << header << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("u.csv:1:"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("is not one dampsel knows"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// A spreadsheet's UTF-8 byte-order mark is not part of the first header name.
+TEST(CurveFile, ByteOrderMarkIsStripped) {
+  const std::string path = (std::filesystem::temp_directory_path() / "dampsel_bom.csv").string();
+  std::ofstream(path) << "\xEF\xBB\xBFsetting,velocity_mps,force_N\nsoft,-0.5,-100\nsoft,0.5,120\n";
+  const auto f = ReadCurveFile(path, {});
+  ASSERT_EQ(f.settings.size(), 1u);
+  EXPECT_EQ(f.settings[0].label, "soft");
+  std::filesystem::remove(path);
 }
 
 TEST(CurveFile, JsonFormat) {

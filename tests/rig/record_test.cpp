@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
+#include <fstream>
 
 #include "catalogue/rig_store.h"
 
@@ -119,6 +121,11 @@ TEST(RigRecord, ImplausibleRecordsAreRefusedWithTheLikelyCause) {
   refused(fast, "is the time column in seconds");
   WriteRigRecord(path, Sample());
   EXPECT_NO_THROW(ReadRigRecord(path));
+  // A spreadsheet's byte-order mark before the first line is not part of it.
+  std::stringstream text;
+  text << std::ifstream(path).rdbuf();
+  std::ofstream(path) << "\xEF\xBB\xBF" << text.str();
+  EXPECT_EQ(ReadRigRecord(path).size(), Sample().size());
   std::filesystem::remove(path);
 }
 
