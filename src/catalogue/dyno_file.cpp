@@ -107,7 +107,11 @@ DynoFile ReadDynoFile(const std::string& path, const DynoFileOptions& o) {
   while (std::getline(in, line)) {
     ++n;
     if (line.empty() || line == "\r" || line[0] == '#') continue;
-    const std::vector<std::string> c = SplitCsv(line);
+    std::vector<std::string> c = SplitCsv(line);
+    while (c.size() > header.size() && c.back().empty()) c.pop_back();  // trailing commas
+    if (c.size() != header.size()) {
+      throw fail(n, 0, std::to_string(c.size()) + " fields, the header has " + std::to_string(header.size()));
+    }
     auto number = [&](int j, const char* what) {
       if (j >= static_cast<int>(c.size())) throw fail(n, j + 1, std::string("missing ") + what);
       const std::string& cell = c[static_cast<std::size_t>(j)];

@@ -156,6 +156,8 @@ void ApplyJobFile(CLI::App* app, const std::string& path, const std::string& tab
       throw std::invalid_argument(where + ": unknown key '" + item.name + "' (not an option of " + app->get_name() + ")");
     }
     if (opt->count() > 0) return;  // the command line wins
+    const bool empty = item.inputs.empty() || std::all_of(item.inputs.begin(), item.inputs.end(), [](const std::string& v) { return Trim(v).empty(); });
+    if (empty) throw std::invalid_argument(where + ": " + item.name + " has no value");
     try {
       for (const std::string& v : item.inputs) opt->add_result(v);
       opt->run_callback();

@@ -23,10 +23,14 @@ struct ChosenDamper {
 };
 
 ChosenDamper Choose(const RideOptions& o) {
-  if ((o.damper_id > 0) == (o.linear_damping_Nspm >= 0.0)) {
+  const bool linear = !std::isnan(o.linear_damping_Nspm);
+  if (linear && !(o.linear_damping_Nspm > 0.0)) {
+    throw std::invalid_argument("--linear-damping must be > 0 N·s/m, got " + ToText(o.linear_damping_Nspm));
+  }
+  if ((o.damper_id > 0) == linear) {
     throw std::invalid_argument("give exactly one of --damper ID and --linear-damping C");
   }
-  if (o.linear_damping_Nspm >= 0.0) {
+  if (linear) {
     return {sim::DamperForce::Linear(o.linear_damping_Nspm), "linear " + ToText(o.linear_damping_Nspm) + " N·s/m"};
   }
   catalogue::Database db = OpenCatalogueForReading(o.db.empty() ? DefaultCatalogue() : o.db);

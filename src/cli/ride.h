@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cmath>
+
 #include <cstdint>
 #include <ostream>
 #include <string>
@@ -15,7 +17,7 @@ struct RideOptions {
   std::string db;
   int64_t damper_id = 0;
   std::string setting, at;
-  double linear_damping_Nspm = -1.0;  // < 0: not given
+  double linear_damping_Nspm = NAN;  // NaN: not given
   double stiffness_Npm = -1.0;        // < 0: the vehicle's
   double motion_ratio = 1.0;
   double travel_m = 0.08;

@@ -22,7 +22,7 @@ void RankOptions::Validate() const {
   if (!(time_domain_duration_s >= 10.0)) throw std::invalid_argument("time-domain duration must be >= 10 s");
   actuator.Validate();
   if (pareto_points == 1 || pareto_points < 0) throw std::invalid_argument("--pareto: at least 2 weights (or 0 for none)");
-  if (threads < 0) throw std::invalid_argument("--threads must be >= 0 (0: one per core)");
+  if (threads < 0 || threads > 256) throw std::invalid_argument("--threads must be in [0, 256] (0: one per core)");
 }
 
 namespace {

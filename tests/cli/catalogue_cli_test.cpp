@@ -289,15 +289,19 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
       {"nocol.csv", "time_s,position,force_N\n0,1,2\n"},
       {"cell.csv", "time_s,displacement_mm,force_N\n0,1,2\n0.1,abc,3\n"},
       {"time.csv", "time_s,displacement_mm,force_N\n0,1,2\n0,1,3\n"},
+      {"extra.csv", "time_s,displacement_mm,force_N\n0,1,2\n0.1,1,2,7\n"},
   };
   const std::vector<std::string> words = {"nocol.csv:1: no displacement column", "cell.csv:3:2: column 'displacement_mm': 'abc'",
-                                          "time.csv:3:1: time does not increase"};
+                                          "time.csv:3:1: time does not increase", "extra.csv:3: 4 fields, the header has 3"};
   for (std::size_t i = 0; i < bad.size(); ++i) {
     const Result b = Invoke({"import", "dyno", Write(bad[i].first, bad[i].second), "--db", db_, "--make", "Acme", "--model", "D"});
     EXPECT_EQ(b.code, kExitUsageError);
     EXPECT_NE(b.err.find(words[i]), std::string::npos) << b.err;
     EXPECT_EQ(ContentHash(), before);
   }
+  const Result psi = Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D", "--gas-pressure-psi", "-50"});
+  EXPECT_EQ(psi.code, kExitUsageError);
+  EXPECT_NE(psi.err.find("must be a charge pressure > 0 psi, got -50"), std::string::npos) << psi.err;
   const Result again = Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D"});
   EXPECT_NE(again.out.find("already imported"), std::string::npos);
   EXPECT_EQ(ContentHash(), before);

@@ -87,7 +87,9 @@ TEST(RankCli, RanksTheShippedCatalogue) {
            {{"rank", "--scenarios", "iso8608:Z@20"}, "ISO 8608 class must be A to H"},
            {{"rank", "--weights", "comfort=-1,road=1"}, "weights must be finite and >= 0"},
            {{"rank", "--weights", "noise=1"}, "unknown weight 'noise'"},
-           {{"rank", "--db", "/nonexistent/x.sqlite"}, "--db: no catalogue"}}) {
+           {{"rank", "--db", "/nonexistent/x.sqlite"}, "--db: no catalogue"},
+           {{"rank", "--threads", "100000"}, "--threads must be in [0, 256]"},
+           {{"ride", "--linear-damping", "-100"}, "--linear-damping must be > 0 N·s/m, got -100"}}) {
     const Result bad = Invoke(args);
     EXPECT_EQ(bad.code, kExitUsageError) << words;
     EXPECT_NE(bad.err.find(words), std::string::npos) << bad.err;
@@ -110,6 +112,10 @@ TEST(RankCli, JobFileSetsOptionsAndFlagsWin) {
   const Result bad = Invoke({"rank", "--job", job});
   EXPECT_EQ(bad.code, kExitUsageError);
   EXPECT_NE(bad.err.find(job + ":2: unknown key 'wieghts'"), std::string::npos) << bad.err;
+  std::ofstream(job) << "pareto = 3\ntop = \n";  // a key without a value is an error, not the default
+  const Result empty = Invoke({"rank", "--job", job});
+  EXPECT_EQ(empty.code, kExitUsageError);
+  EXPECT_NE(empty.err.find(job + ":2: top has no value"), std::string::npos) << empty.err;
   std::filesystem::remove(job);
 }
 
