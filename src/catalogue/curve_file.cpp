@@ -207,7 +207,12 @@ double UnitFromName(const Context& ctx, int line, int column, const std::string&
   std::string unit;
   for (char c : l)
     if (c != '_' && c != ' ' && c != '(' && c != ')' && c != '[' && c != ']' && c != '-') unit += c;
-  if (const auto per = unit.find("per"); per != std::string::npos) unit = unit.substr(0, per) + '/' + unit.substr(per + 3);
+  if (const auto per = unit.find("per"); per != std::string::npos) {
+    const std::string denominator = unit.substr(per + 3);
+    unit.resize(per);
+    unit += '/';
+    unit += denominator;
+  }
   if (unit.empty()) return fallback;
   static const std::vector<std::pair<std::string, double>> kVelocity = {
       {"m/s", 1.0}, {"mps", 1.0}, {"ms1", 1.0}, {"mm/s", 1e-3}, {"mmps", 1e-3}, {"cm/s", 1e-2}, {"cmps", 1e-2},
