@@ -104,6 +104,25 @@ Database Database::OpenReadOnly(const std::string& path) {
   throw std::runtime_error("cannot open database '" + path + "' for reading");
 }
 
+std::string Database::QuickCheck(const std::string& path) {
+  sqlite3* db = nullptr;
+  std::string verdict;
+  if (sqlite3_open_v2(FileUri(path, "mode=ro").c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr) == SQLITE_OK) {
+    sqlite3_stmt* stmt = nullptr;
+    if (sqlite3_prepare_v2(db, "PRAGMA quick_check", -1, &stmt, nullptr) == SQLITE_OK && sqlite3_step(stmt) == SQLITE_ROW) {
+      const unsigned char* text = sqlite3_column_text(stmt, 0);
+      verdict = text ? reinterpret_cast<const char*>(text) : "";
+    } else {
+      verdict = sqlite3_errmsg(db);
+    }
+    sqlite3_finalize(stmt);
+  } else {
+    verdict = db ? sqlite3_errmsg(db) : "out of memory";
+  }
+  sqlite3_close(db);
+  return verdict;
+}
+
 Database Database::Open(const std::string& path, bool create) {
   Database d = OpenRaw(path, create);
   d.Migrate();

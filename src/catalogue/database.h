@@ -31,6 +31,9 @@ class Database {
   /// the file when it is not an SQLite database or its schema is not this
   /// dampsel's (older: say how to migrate; newer: say so).
   static Database OpenReadOnly(const std::string& path);
+  /// SQLite's PRAGMA quick_check of an existing file, read without writing
+  /// anything: "ok", else its first finding (or why the file cannot be read).
+  static std::string QuickCheck(const std::string& path);
 
   Database(Database&&) noexcept;
   Database& operator=(Database&&) noexcept;

@@ -43,7 +43,22 @@ catalogue::Database OpenCatalogueForWriting(const std::string& path) {
                                 "' is rebuilt from db/ by the build; import into your own catalogue with --db PATH "
                                 "(`dampsel db init --db PATH` starts it as a copy of the shipped one)");
   }
+  // A damaged file takes no writes: they could bury the damage deeper.
+  if (path != ":memory:" && std::filesystem::exists(path)) {
+    const std::string verdict = catalogue::Database::QuickCheck(path);
+    if (verdict != "ok") {
+      throw std::invalid_argument("--db: '" + path + "' fails SQLite's quick_check (" + verdict.substr(0, 80) +
+                                  "): it is damaged, and nothing was written. Restore it from a copy (or try `sqlite3 FILE .recover`)");
+    }
+  }
   return catalogue::Database::Open(path, /*create=*/true);
+}
+
+catalogue::Database OpenCatalogueForImport(const std::string& path, bool dry_run) {
+  // A dry run into a catalogue that does not exist checks against an empty
+  // one in memory: it must not create the file.
+  if (dry_run && !std::filesystem::exists(path)) return catalogue::Database::Open(":memory:");
+  return OpenCatalogueForWriting(path);
 }
 
 }  // namespace dampsel::cli

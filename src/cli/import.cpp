@@ -56,7 +56,7 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
   options += " positive_velocity=" + o.positive_velocity;
   for (const std::string& r : o.repairs) options += " repair=" + r;
 
-  catalogue::Database db = OpenCatalogueForWriting(o.db.empty() ? DefaultCatalogue() : o.db);
+  catalogue::Database db = OpenCatalogueForImport(o.db.empty() ? DefaultCatalogue() : o.db, o.dry_run);
   report::JsonWriter j(out);
   if (o.json) j.BeginObject().Key("files").BeginArray();
   for (const std::string& path : o.files) {
@@ -152,7 +152,7 @@ int RunImportDyno(const ImportDynoOptions& o, std::ostream& out) {
   info.adjustable = !adjusters.empty();
   info.kind = "dyno_measurement";
   info.licence = o.licence;
-  catalogue::Database db = OpenCatalogueForWriting(o.db.empty() ? DefaultCatalogue() : o.db);
+  catalogue::Database db = OpenCatalogueForImport(o.db.empty() ? DefaultCatalogue() : o.db, o.dry_run);
   for (const std::string& path : o.files) {
     const std::string label = o.setting.empty() ? std::filesystem::path(path).stem().string() : o.setting;
     info.source_path = path;

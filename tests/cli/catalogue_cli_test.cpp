@@ -307,10 +307,35 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
   EXPECT_EQ(ContentHash(), before);
 }
 
+// A catalogue with damaged pages takes no writes (it did: exit 0).
+TEST_F(CatalogueCli, ADamagedCatalogueTakesNoWrites) {
+  ASSERT_EQ(Invoke({"db", "init", "--db", db_}).code, kExitOk);
+  for (const char* s : {"-wal", "-shm"}) ASSERT_FALSE(fs::exists(db_ + s)) << "db init leaves no WAL to checkpoint";
+  const auto size = fs::file_size(db_);
+  ASSERT_GT(size, 40000u);
+  {
+    std::fstream f(db_, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(size / 2));
+    const std::string garbage(8192, '\x5a');
+    f.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
+  }
+  std::stringstream before;
+  before << std::ifstream(db_, std::ios::binary).rdbuf();
+  const Result r = Invoke({"import", "curves", Write("acme.json", kGoodJson), "--db", db_});
+  EXPECT_EQ(r.code, kExitUsageError) << r.out;
+  EXPECT_NE(r.err.find("fails SQLite's quick_check"), std::string::npos) << r.err;
+  std::stringstream after;
+  after << std::ifstream(db_, std::ios::binary).rdbuf();
+  EXPECT_TRUE(before.str() == after.str()) << "the damaged file was written";
+}
+
 TEST_F(CatalogueCli, DryRunWritesNothingAndTheShippedCatalogueIsNotWritten) {
   const Result dry = Invoke({"import", "curves", Write("acme.json", kGoodJson), "--db", db_, "--dry-run"});
   ASSERT_EQ(dry.code, kExitOk) << dry.err;
   EXPECT_NE(dry.out.find("dry run, would add 1 settings"), std::string::npos) << dry.out;
+  EXPECT_FALSE(fs::exists(db_)) << "a dry run created the catalogue";
+  ASSERT_EQ(Invoke({"db", "init", "--db", db_}).code, kExitOk);
+  ASSERT_EQ(Invoke({"import", "curves", Write("acme2.json", kGoodJson), "--db", db_, "--dry-run"}).code, kExitOk);
   EXPECT_TRUE(Invoke({"list", "--db", db_, "--csv"}).out.find("Acme") == std::string::npos);
   const Result shipped = Invoke({"import", "curves", Write("b.json", kGoodJson), "--db", DefaultCatalogue()});
   EXPECT_EQ(shipped.code, kExitUsageError);
