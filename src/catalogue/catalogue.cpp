@@ -372,13 +372,16 @@ DamperRow ReadDamper(Statement& q) {
 
 std::vector<DamperRow> ListDampers(Database& db, const ListFilter& f) {
   std::string sql = std::string("SELECT ") + kDamperColumns + " FROM damper d WHERE 1";
-  if (f.make) sql += " AND d.make = ?1";
   if (f.adjustable_only) sql += " AND d.adjustable = 1";
   sql += " ORDER BY d.id";
   Statement q = db.Prepare(sql);
-  if (f.make) q.Bind(1, *f.make);
+  // The make as a person types it: case and diacritics do not matter.
+  const std::string make = f.make ? FoldForMatching(*f.make) : "";
   std::vector<DamperRow> out;
-  while (q.Step()) out.push_back(ReadDamper(q));
+  while (q.Step()) {
+    DamperRow r = ReadDamper(q);
+    if (!f.make || FoldForMatching(r.info.make) == make) out.push_back(std::move(r));
+  }
   return out;
 }
 

@@ -48,6 +48,29 @@ inline std::string WithoutBom(const std::string& text) {
   return text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
 }
 
+/// `text` folded for matching names as a person types them: ASCII lower
+/// case, and the Latin-1 letters with diacritics (UTF-8 U+00C0–U+00FF) to
+/// their base letter ("Öhlins" → "ohlins"); other bytes unchanged.
+inline std::string FoldForMatching(const std::string& text) {
+  // U+00C0 … U+00FF, lower-cased base letters ('?' where there is none: ×, ÷).
+  static constexpr const char* kBase = "aaaaaaaceeeeiiiidnooooo?ouuuuyts" "aaaaaaaceeeeiiiidnooooo?ouuuuyty";
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == 0xC3 && i + 1 < text.size()) {
+      const auto d = static_cast<unsigned char>(text[i + 1]);
+      if (d >= 0x80 && d <= 0xBF) {
+        out += kBase[d - 0x80];
+        ++i;
+        continue;
+      }
+    }
+    out += (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : static_cast<char>(c);
+  }
+  return out;
+}
+
 /// The comma-separated fields of one line, each trimmed; a trailing comma
 /// gives an empty last field.
 inline std::vector<std::string> SplitCsv(const std::string& line) {

@@ -63,6 +63,13 @@ TEST_F(CatalogueCli, ListShowAndCheckTheShippedCatalogue) {
   EXPECT_NE(list.out.find("projectchrono/chrono"), std::string::npos);
   const Result csv = Invoke({"list", "--adjustable", "--csv"});
   EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 4);  // header + 3 Öhlins
+  // A make as a person types it: case and diacritics do not matter.
+  for (const char* make : {"ohlins", "OHLINS", "Öhlins", "öHLINS"}) {
+    const Result typed = Invoke({"list", "--make", make, "--csv"});
+    EXPECT_EQ(std::count(typed.out.begin(), typed.out.end(), '\n'), 4) << make;
+  }
+  const Result none = Invoke({"list", "--make", "ohlin", "--csv"});
+  EXPECT_EQ(std::count(none.out.begin(), none.out.end(), '\n'), 1);  // the whole name, not a prefix
   const Result show = Invoke({"show", "1", "--setting", "0-4.3", "--json"});
   ASSERT_EQ(show.code, kExitOk) << show.err;
   for (const char* key : {"\"settings\":", "\"figures\":", "\"cross_checks\":", "\"repairs\":", "\"low_speed_damping_Nspm\":"}) {
