@@ -53,12 +53,14 @@ const std::string& ScaleCatalogue() {
     catalogue::Database db = catalogue::Database::Open(p);
     catalogue::Transaction t(db);
     auto damper = db.Prepare("INSERT INTO damper(make, model, valving, adjustable, kind) VALUES (?, ?, '', ?, 'user')");
-    auto adjuster = db.Prepare("INSERT INTO adjuster(damper_id, name, unit, meaning, step) VALUES (?, ?, 'clicks', '', 1)");
+    auto adjuster =
+        db.Prepare("INSERT INTO adjuster(damper_id, name, unit, meaning, step) VALUES (?, ?, 'clicks', '', 1)");
     auto setting = db.Prepare("INSERT INTO setting(damper_id, label) VALUES (?, ?)");
     auto position = db.Prepare("INSERT INTO setting_adjuster VALUES (?, ?, ?)");
     auto point = db.Prepare("INSERT INTO curve_point VALUES (?, ?, ?, ?)");
     std::mt19937 rng(1);
-    std::uniform_real_distribution<double> log_rate(std::log(300.0), std::log(5000.0)), ratio(1.2, 3.0), knee(0.05, 0.2);
+    std::uniform_real_distribution<double> log_rate(std::log(300.0), std::log(5000.0)), ratio(1.2, 3.0),
+        knee(0.05, 0.2);
     auto add_setting = [&](int64_t did, const std::string& label, double c, double rebound_ratio, double k) {
       setting.Bind(1, did).Bind(2, label).Run();
       const int64_t sid = db.LastInsertRowId();
@@ -86,7 +88,8 @@ const std::string& ScaleCatalogue() {
       for (int ls = 0; ls <= 3; ++ls) {
         for (int hs = 0; hs <= 3; ++hs) {
           if (ls != 0 && hs != 0) continue;  // a cross through (0, 0)
-          const int64_t sid = add_setting(did, std::to_string(ls) + "-" + std::to_string(hs), c * (1.0 + 0.5 * ls), r, k * (1.0 + 0.3 * hs));
+          const int64_t sid = add_setting(did, std::to_string(ls) + "-" + std::to_string(hs), c * (1.0 + 0.5 * ls), r,
+                                          k * (1.0 + 0.3 * hs));
           position.Bind(1, sid).Bind(2, "LS").Bind(3, ls).Run();
           position.Bind(1, sid).Bind(2, "HS").Bind(3, hs).Run();
         }

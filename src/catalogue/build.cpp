@@ -1,15 +1,15 @@
 #include "catalogue/build.h"
 
-#include "catalogue/dyno_file.h"
-#include "damper/fit.h"
-
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+
+#include "catalogue/dyno_file.h"
+#include "damper/fit.h"
 
 namespace dampsel::catalogue {
 namespace {
@@ -39,7 +39,8 @@ DamperInfo DamperFromManifest(const json& d, const std::string& where) {
   for (const auto& a : d.value("adjusters", json::array())) {
     AdjusterInfo x{Str(a, "name", where), Str(a, "unit", where), Str(a, "meaning", where), std::nullopt, std::nullopt};
     if (a.contains("step")) {
-      if (!a["step"].is_number() || !(a["step"].get<double>() > 0.0)) throw std::invalid_argument(where + ": adjuster 'step' must be a number > 0");
+      if (!a["step"].is_number() || !(a["step"].get<double>() > 0.0))
+        throw std::invalid_argument(where + ": adjuster 'step' must be a number > 0");
       x.step = a["step"].get<double>();
     }
     if (a.contains("softer")) x.softer = damper::SofterFromString(Str(a, "softer", where));
@@ -62,7 +63,8 @@ void ImportDynoEntry(Database& db, const std::filesystem::path& base, const json
   if (f.contains("gas_pressure_psi")) psi = f["gas_pressure_psi"].get<double>();
   damper::DynoOptions po;
   po.cutoff_hz = f.value("cutoff_hz", po.cutoff_hz);
-  DynoImportRequest r = PrepareDynoImport((base / rel).string(), {}, po, info, Str(f, "setting", where), adjusters, psi);
+  DynoImportRequest r =
+      PrepareDynoImport((base / rel).string(), {}, po, info, Str(f, "setting", where), adjusters, psi);
   r.path = rel;
   for (const auto& [k, v] : metadata_json.items()) r.metadata[k] = v;
   const ImportSummary s = ImportDyno(db, r);

@@ -2,8 +2,6 @@
 
 #include <openssl/evp.h>
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -11,6 +9,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -23,7 +22,8 @@ namespace dampsel::catalogue {
 // catalogue, so that the same inputs give the same file.
 std::string NowUtc() {
   std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) t = static_cast<std::time_t>(std::strtoll(epoch, nullptr, 10));
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"))
+    t = static_cast<std::time_t>(std::strtoll(epoch, nullptr, 10));
   std::tm tm{};
   gmtime_r(&t, &tm);
   char buf[32];
@@ -33,7 +33,8 @@ std::string NowUtc() {
 
 namespace {
 
-constexpr const char* kKinds[] = {"digitized_chart", "dyno_measurement", "vehicle_model_table", "manufacturer_qc", "user"};
+constexpr const char* kKinds[] = {"digitized_chart", "dyno_measurement", "vehicle_model_table", "manufacturer_qc",
+                                  "user"};
 
 std::map<std::string, double> AdjustersFromLabel(const DamperInfo& d, const ParsedSetting& s) {
   std::map<std::string, double> out = s.adjusters;
@@ -55,16 +56,17 @@ std::map<std::string, double> AdjustersFromLabel(const DamperInfo& d, const Pars
     ++i;
   }
   if (i != d.label_adjusters.size()) {
-    throw std::invalid_argument("setting label '" + s.label + "' must give " + std::to_string(d.label_adjusters.size()) +
-                                " adjuster values separated by '-'");
+    throw std::invalid_argument("setting label '" + s.label + "' must give " +
+                                std::to_string(d.label_adjusters.size()) + " adjuster values separated by '-'");
   }
   return out;
 }
 
 int64_t InsertImportRecord(Database& db, const std::string& path, const std::string& sha256, const std::string& format,
                            const std::string& options, const std::vector<RepairNote>& repairs) {
-  db.Prepare("INSERT INTO import_record(file_name, sha256, imported_at, importer_version, format, options) "
-             "VALUES (?, ?, ?, ?, ?, ?)")
+  db.Prepare(
+        "INSERT INTO import_record(file_name, sha256, imported_at, importer_version, format, options) "
+        "VALUES (?, ?, ?, ?, ?, ?)")
       .Bind(1, path)
       .Bind(2, sha256)
       .Bind(3, NowUtc())
@@ -80,7 +82,8 @@ int64_t InsertImportRecord(Database& db, const std::string& path, const std::str
 }
 
 int64_t InsertImportRecord(Database& db, const ImportRequest& r) {
-  return InsertImportRecord(db, r.parsed->path, r.sha256, ToString(r.parsed->format), r.options_text, r.parsed->repairs);
+  return InsertImportRecord(db, r.parsed->path, r.sha256, ToString(r.parsed->format), r.options_text,
+                            r.parsed->repairs);
 }
 
 // Stores a branch given as magnitudes with the sign convention of the schema.
@@ -101,14 +104,24 @@ std::optional<int64_t> ImportWithHash(Database& db, const std::string& sha) {
 
 DamperId EnsureDamper(Database& db, const DamperInfo& d) {
   if (auto id = FindDamperByName(db, d.make, d.model, d.valving)) return *id;
-  db.Prepare("INSERT INTO damper(make, model, valving, adjustable, stroke_m, kind, source_repository, source_commit, "
-             "source_path, licence, notes) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
-      .Bind(1, d.make).Bind(2, d.model).Bind(3, d.valving).Bind(4, d.adjustable ? 1 : 0).Bind(5, d.stroke_m)
-      .Bind(6, d.kind).Bind(7, d.source_repository).Bind(8, d.source_commit).Bind(9, d.source_path)
-      .Bind(10, d.licence).Bind(11, d.notes)
+  db.Prepare(
+        "INSERT INTO damper(make, model, valving, adjustable, stroke_m, kind, source_repository, source_commit, "
+        "source_path, licence, notes) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
+      .Bind(1, d.make)
+      .Bind(2, d.model)
+      .Bind(3, d.valving)
+      .Bind(4, d.adjustable ? 1 : 0)
+      .Bind(5, d.stroke_m)
+      .Bind(6, d.kind)
+      .Bind(7, d.source_repository)
+      .Bind(8, d.source_commit)
+      .Bind(9, d.source_path)
+      .Bind(10, d.licence)
+      .Bind(11, d.notes)
       .Run();
   const DamperId id{db.LastInsertRowId()};
-  Statement a = db.Prepare("INSERT INTO adjuster(damper_id, name, unit, meaning, step, softer, ordinal) VALUES (?, ?, ?, ?, ?, ?, ?)");
+  Statement a = db.Prepare(
+      "INSERT INTO adjuster(damper_id, name, unit, meaning, step, softer, ordinal) VALUES (?, ?, ?, ?, ?, ?, ?)");
   int ordinal = 0;
   for (const AdjusterInfo& x : d.adjusters) {
     a.Bind(1, id.value).Bind(2, x.name).Bind(3, x.unit).Bind(4, x.meaning).Bind(5, x.step);
@@ -144,7 +157,8 @@ void DamperInfo::Validate() const {
   if (make.empty()) throw std::invalid_argument("damper make is required (--make)");
   if (model.empty()) throw std::invalid_argument("damper model is required (--model)");
   if (std::none_of(std::begin(kKinds), std::end(kKinds), [&](const char* k) { return kind == k; })) {
-    throw std::invalid_argument("damper kind '" + kind + "' is not one of digitized_chart, dyno_measurement, "
+    throw std::invalid_argument("damper kind '" + kind +
+                                "' is not one of digitized_chart, dyno_measurement, "
                                 "vehicle_model_table, manufacturer_qc, user");
   }
   if (stroke_m && !(*stroke_m > 0 && std::isfinite(*stroke_m))) throw std::invalid_argument("stroke_m must be > 0");
@@ -154,7 +168,8 @@ std::string Sha256OfFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::invalid_argument(path + ": cannot open the file");
   std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
-  if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1) throw std::runtime_error("OpenSSL SHA-256 init failed");
+  if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1)
+    throw std::runtime_error("OpenSSL SHA-256 init failed");
   std::array<char, 1 << 16> buf{};
   while (in) {
     in.read(buf.data(), buf.size());
@@ -176,9 +191,12 @@ std::string Sha256OfFile(const std::string& path) {
 
 const char* ToString(ImportOutcome o) {
   switch (o) {
-    case ImportOutcome::kImported: return "imported";
-    case ImportOutcome::kAlreadyImported: return "already_imported";
-    case ImportOutcome::kDryRun: return "dry_run";
+    case ImportOutcome::kImported:
+      return "imported";
+    case ImportOutcome::kAlreadyImported:
+      return "already_imported";
+    case ImportOutcome::kDryRun:
+      return "dry_run";
   }
   return "?";
 }
@@ -221,9 +239,11 @@ ImportSummary ImportCurves(Database& db, const ImportRequest& r, bool dry_run) {
   Statement find = db.Prepare("SELECT id FROM setting WHERE damper_id = ? AND label = ?");
   Statement add_setting = db.Prepare("INSERT INTO setting(damper_id, label, import_id) VALUES (?, ?, ?)");
   Statement add_adj = db.Prepare("INSERT INTO setting_adjuster(setting_id, name, value) VALUES (?, ?, ?)");
-  Statement add_point = db.Prepare("INSERT INTO curve_point(setting_id, branch, velocity_mps, force_N) VALUES (?, ?, ?, ?)");
-  Statement add_check = db.Prepare("INSERT INTO cross_check(setting_id, import_id, source, branch, points, max_diff_N, "
-                                   "max_diff_pct, rms_diff_N) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+  Statement add_point =
+      db.Prepare("INSERT INTO curve_point(setting_id, branch, velocity_mps, force_N) VALUES (?, ?, ?, ?)");
+  Statement add_check = db.Prepare(
+      "INSERT INTO cross_check(setting_id, import_id, source, branch, points, max_diff_N, "
+      "max_diff_pct, rms_diff_N) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
   for (const ParsedSetting& s : r.parsed->settings) {
     find.Bind(1, sum.damper.value).Bind(2, s.label);
     int64_t sid = 0;
@@ -233,7 +253,8 @@ ImportSummary ImportCurves(Database& db, const ImportRequest& r, bool dry_run) {
     if (!found) {
       add_setting.Bind(1, sum.damper.value).Bind(2, s.label).Bind(3, sum.import_id).Run();
       sid = db.LastInsertRowId();
-      for (const auto& [name, value] : AdjustersFromLabel(r.damper, s)) add_adj.Bind(1, sid).Bind(2, name).Bind(3, value).Run();
+      for (const auto& [name, value] : AdjustersFromLabel(r.damper, s))
+        add_adj.Bind(1, sid).Bind(2, name).Bind(3, value).Run();
       ++sum.settings_added;
     }
     for (const auto kind : {damper::BranchKind::kCompression, damper::BranchKind::kRebound}) {
@@ -247,8 +268,15 @@ ImportSummary ImportCurves(Database& db, const ImportRequest& r, bool dry_run) {
         }
         const CrossCheckRow row = Compare(s.label, kind, b, damper::Branch(stored.speed_mps, stored.force_N));
         if (row.points == 0) continue;
-        add_check.Bind(1, sid).Bind(2, sum.import_id).Bind(3, r.parsed->path + " (" + s.label + ")").Bind(4, row.branch)
-            .Bind(5, row.points).Bind(6, row.max_diff_N).Bind(7, row.max_diff_pct).Bind(8, row.rms_diff_N).Run();
+        add_check.Bind(1, sid)
+            .Bind(2, sum.import_id)
+            .Bind(3, r.parsed->path + " (" + s.label + ")")
+            .Bind(4, row.branch)
+            .Bind(5, row.points)
+            .Bind(6, row.max_diff_N)
+            .Bind(7, row.max_diff_pct)
+            .Bind(8, row.rms_diff_N)
+            .Run();
         sum.cross_checks.push_back(row);
         continue;
       }
@@ -281,14 +309,21 @@ ImportSummary ImportDyno(Database& db, const DynoImportRequest& r, bool dry_run)
   }
   sum.import_id = InsertImportRecord(db, r.path, r.sha256, "dyno", r.options_text, {});
   sum.damper = EnsureDamper(db, r.damper);
-  if (Statement q = db.Prepare("SELECT 1 FROM setting WHERE damper_id = ? AND label = ?"); q.Bind(1, sum.damper.value).Bind(2, r.setting).Step()) {
-    throw std::invalid_argument(r.path + ": damper " + r.damper.make + " " + r.damper.model + " already has a setting '" + r.setting + "'");
+  if (Statement q = db.Prepare("SELECT 1 FROM setting WHERE damper_id = ? AND label = ?");
+      q.Bind(1, sum.damper.value).Bind(2, r.setting).Step()) {
+    throw std::invalid_argument(r.path + ": damper " + r.damper.make + " " + r.damper.model +
+                                " already has a setting '" + r.setting + "'");
   }
-  db.Prepare("INSERT INTO setting(damper_id, label, import_id) VALUES (?, ?, ?)").Bind(1, sum.damper.value).Bind(2, r.setting).Bind(3, sum.import_id).Run();
+  db.Prepare("INSERT INTO setting(damper_id, label, import_id) VALUES (?, ?, ?)")
+      .Bind(1, sum.damper.value)
+      .Bind(2, r.setting)
+      .Bind(3, sum.import_id)
+      .Run();
   const int64_t sid = db.LastInsertRowId();
   Statement add_adj = db.Prepare("INSERT INTO setting_adjuster(setting_id, name, value) VALUES (?, ?, ?)");
   for (const auto& [name, value] : r.adjusters) add_adj.Bind(1, sid).Bind(2, name).Bind(3, value).Run();
-  Statement add_point = db.Prepare("INSERT INTO curve_point(setting_id, branch, velocity_mps, force_N) VALUES (?, ?, ?, ?)");
+  Statement add_point =
+      db.Prepare("INSERT INTO curve_point(setting_id, branch, velocity_mps, force_N) VALUES (?, ?, ?, ?)");
   for (const auto kind : {damper::BranchKind::kCompression, damper::BranchKind::kRebound}) {
     const auto& pts = kind == damper::BranchKind::kCompression ? d.binned_compression : d.binned_rebound;
     std::vector<double> v, f;
@@ -302,15 +337,23 @@ ImportSummary ImportDyno(Database& db, const DynoImportRequest& r, bool dry_run)
   meta["gas_force_pulls"] = d.gas_force_pulls;
   meta["gas_force_removed_N"] = d.gas_force_N;
   meta["half_cycles_trimmed"] = d.half_cycles_trimmed;
-  for (const auto& [key, pts] : {std::pair{"peak_compression", &d.peak_compression}, std::pair{"peak_rebound", &d.peak_rebound}}) {
+  for (const auto& [key, pts] :
+       {std::pair{"peak_compression", &d.peak_compression}, std::pair{"peak_rebound", &d.peak_rebound}}) {
     nlohmann::json a = nlohmann::json::array();
     for (const auto& p : *pts) a.push_back({p.speed_mps, p.force_N});
     meta[key] = a;
   }
-  db.Prepare("INSERT INTO dyno_run(setting_id, import_id, sample_rate_hz, duration_s, cycles, peak_speed_mps, gas_pressure_psi, "
-             "temperature_min_C, temperature_max_C, metadata) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
-      .Bind(1, sid).Bind(2, sum.import_id).Bind(3, d.sample_rate_hz).Bind(4, d.duration_s).Bind(5, d.half_cycles_used / 2)
-      .Bind(6, d.peak_speed_mps).Bind(7, r.gas_pressure_psi)
+  db.Prepare(
+        "INSERT INTO dyno_run(setting_id, import_id, sample_rate_hz, duration_s, cycles, peak_speed_mps, "
+        "gas_pressure_psi, "
+        "temperature_min_C, temperature_max_C, metadata) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
+      .Bind(1, sid)
+      .Bind(2, sum.import_id)
+      .Bind(3, d.sample_rate_hz)
+      .Bind(4, d.duration_s)
+      .Bind(5, d.half_cycles_used / 2)
+      .Bind(6, d.peak_speed_mps)
+      .Bind(7, r.gas_pressure_psi)
       .Bind(8, d.has_temperature ? std::optional<double>(d.temperature_min_C) : std::nullopt)
       .Bind(9, d.has_temperature ? std::optional<double>(d.temperature_max_C) : std::nullopt)
       .Bind(10, meta.dump())
@@ -325,14 +368,16 @@ ImportSummary ImportDyno(Database& db, const DynoImportRequest& r, bool dry_run)
 }
 
 std::vector<StoredDynoRun> LoadDynoRuns(Database& db, DamperId damper) {
-  Statement q = db.Prepare("SELECT s.label, r.sample_rate_hz, r.duration_s, r.cycles, r.peak_speed_mps, r.gas_pressure_psi, "
-                           "r.temperature_min_C, r.temperature_max_C, r.metadata FROM dyno_run r JOIN setting s ON s.id = r.setting_id "
-                           "WHERE s.damper_id = ? ORDER BY r.id");
+  Statement q = db.Prepare(
+      "SELECT s.label, r.sample_rate_hz, r.duration_s, r.cycles, r.peak_speed_mps, r.gas_pressure_psi, "
+      "r.temperature_min_C, r.temperature_max_C, r.metadata FROM dyno_run r JOIN setting s ON s.id = r.setting_id "
+      "WHERE s.damper_id = ? ORDER BY r.id");
   q.Bind(1, damper.value);
   std::vector<StoredDynoRun> out;
   while (q.Step()) {
-    StoredDynoRun r{q.ColumnText(0), q.ColumnDouble(1), q.ColumnDouble(2), static_cast<int>(q.ColumnInt(3)), q.ColumnDouble(4),
-                    std::nullopt, std::nullopt, std::nullopt, q.ColumnText(8)};
+    StoredDynoRun r{q.ColumnText(0),   q.ColumnDouble(1), q.ColumnDouble(2), static_cast<int>(q.ColumnInt(3)),
+                    q.ColumnDouble(4), std::nullopt,      std::nullopt,      std::nullopt,
+                    q.ColumnText(8)};
     if (!q.ColumnIsNull(5)) r.gas_pressure_psi = q.ColumnDouble(5);
     if (!q.ColumnIsNull(6)) r.temperature_min_C = q.ColumnDouble(6);
     if (!q.ColumnIsNull(7)) r.temperature_max_C = q.ColumnDouble(7);
@@ -390,7 +435,8 @@ std::optional<DamperRow> FindDamper(Database& db, DamperId id) {
   q.Bind(1, id.value);
   if (!q.Step()) return std::nullopt;
   DamperRow r = ReadDamper(q);
-  Statement a = db.Prepare("SELECT name, unit, meaning, step, softer FROM adjuster WHERE damper_id = ? ORDER BY ordinal, name");
+  Statement a =
+      db.Prepare("SELECT name, unit, meaning, step, softer FROM adjuster WHERE damper_id = ? ORDER BY ordinal, name");
   a.Bind(1, id.value);
   while (a.Step()) {
     AdjusterInfo x{a.ColumnText(0), a.ColumnText(1), a.ColumnText(2), std::nullopt, std::nullopt};
@@ -410,28 +456,34 @@ std::optional<DamperId> FindDamperByName(Database& db, const std::string& make, 
 }
 
 damper::Curve SettingRow::ToCurve() const {
-  if (!complete()) throw std::invalid_argument("setting '" + label + "' lacks a " + (compression.empty() ? "compression" : "rebound") + " branch");
-  return {damper::Branch(compression.speed_mps, compression.force_N), damper::Branch(rebound.speed_mps, rebound.force_N)};
+  if (!complete())
+    throw std::invalid_argument("setting '" + label + "' lacks a " + (compression.empty() ? "compression" : "rebound") +
+                                " branch");
+  return {damper::Branch(compression.speed_mps, compression.force_N),
+          damper::Branch(rebound.speed_mps, rebound.force_N)};
 }
 
 std::vector<SettingRow> LoadSettings(Database& db, DamperId damper) {
-  Statement q = db.Prepare("SELECT s.id, s.label, coalesce(i.file_name, '') FROM setting s "
-                           "LEFT JOIN import_record i ON i.id = s.import_id WHERE s.damper_id = ? ORDER BY s.id");
+  Statement q = db.Prepare(
+      "SELECT s.id, s.label, coalesce(i.file_name, '') FROM setting s "
+      "LEFT JOIN import_record i ON i.id = s.import_id WHERE s.damper_id = ? ORDER BY s.id");
   q.Bind(1, damper.value);
   std::vector<SettingRow> out;
   while (q.Step()) out.push_back({SettingId{q.ColumnInt(0)}, q.ColumnText(1), {}, {}, {}, q.ColumnText(2)});
   std::map<int64_t, SettingRow*> by_id;
   for (SettingRow& s : out) by_id[s.id.value] = &s;
-  Statement a = db.Prepare("SELECT a.setting_id, a.name, a.value FROM setting_adjuster a JOIN setting s ON s.id = a.setting_id "
-                           "WHERE s.damper_id = ?");
+  Statement a = db.Prepare(
+      "SELECT a.setting_id, a.name, a.value FROM setting_adjuster a JOIN setting s ON s.id = a.setting_id "
+      "WHERE s.damper_id = ?");
   a.Bind(1, damper.value);
   while (a.Step()) by_id.at(a.ColumnInt(0))->adjusters[a.ColumnText(1)] = a.ColumnDouble(2);
   // All points in one pass over the primary key (setting, branch, velocity).
   // IN (subquery) lets SQLite walk the primary key in order (a JOIN here
   // makes it sort the rows in a temporary B-tree).
-  Statement p = db.Prepare("SELECT setting_id, branch = 'compression', velocity_mps, force_N FROM curve_point "
-                           "WHERE setting_id IN (SELECT id FROM setting WHERE damper_id = ?) "
-                           "ORDER BY setting_id, branch, velocity_mps");
+  Statement p = db.Prepare(
+      "SELECT setting_id, branch = 'compression', velocity_mps, force_N FROM curve_point "
+      "WHERE setting_id IN (SELECT id FROM setting WHERE damper_id = ?) "
+      "ORDER BY setting_id, branch, velocity_mps");
   p.Bind(1, damper.value);
   while (p.Step()) {
     SettingRow& s = *by_id.at(p.ColumnInt(0));
@@ -449,20 +501,28 @@ std::vector<SettingRow> LoadSettings(Database& db, DamperId damper) {
 void StoreFit(Database& db, SettingId setting, damper::BranchKind branch, const damper::FitSummary& fit) {
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [name, value] : fit.parameters) params[name] = value;
-  db.Prepare("INSERT OR REPLACE INTO curve_fit(setting_id, branch, model, parameters, rms_residual_N, termination) "
-             "VALUES (?, ?, ?, ?, ?, ?)")
-      .Bind(1, setting.value).Bind(2, damper::ToString(branch)).Bind(3, damper::ToString(fit.model))
-      .Bind(4, params.dump()).Bind(5, fit.rms_residual_N).Bind(6, fit.termination)
+  db.Prepare(
+        "INSERT OR REPLACE INTO curve_fit(setting_id, branch, model, parameters, rms_residual_N, termination) "
+        "VALUES (?, ?, ?, ?, ?, ?)")
+      .Bind(1, setting.value)
+      .Bind(2, damper::ToString(branch))
+      .Bind(3, damper::ToString(fit.model))
+      .Bind(4, params.dump())
+      .Bind(5, fit.rms_residual_N)
+      .Bind(6, fit.termination)
       .Run();
 }
 
 std::vector<StoredFit> LoadFits(Database& db, DamperId damper) {
-  Statement q = db.Prepare("SELECT s.label, f.branch, f.model, f.parameters, f.rms_residual_N, f.termination "
-                           "FROM curve_fit f JOIN setting s ON s.id = f.setting_id WHERE s.damper_id = ? "
-                           "ORDER BY s.id, f.branch, f.model");
+  Statement q = db.Prepare(
+      "SELECT s.label, f.branch, f.model, f.parameters, f.rms_residual_N, f.termination "
+      "FROM curve_fit f JOIN setting s ON s.id = f.setting_id WHERE s.damper_id = ? "
+      "ORDER BY s.id, f.branch, f.model");
   q.Bind(1, damper.value);
   std::vector<StoredFit> out;
-  while (q.Step()) out.push_back({q.ColumnText(0), q.ColumnText(1), q.ColumnText(2), q.ColumnText(3), q.ColumnDouble(4), q.ColumnText(5)});
+  while (q.Step())
+    out.push_back(
+        {q.ColumnText(0), q.ColumnText(1), q.ColumnText(2), q.ColumnText(3), q.ColumnDouble(4), q.ColumnText(5)});
   return out;
 }
 
@@ -485,7 +545,8 @@ std::vector<damper::AdjusterSpec> DamperInfo::AdjusterSpecs() const {
   return out;
 }
 
-std::optional<damper::AdjustableDamper> LoadAdjustable(const DamperInfo& info, const std::vector<damper::MeasuredSetting>& settings) {
+std::optional<damper::AdjustableDamper> LoadAdjustable(const DamperInfo& info,
+                                                       const std::vector<damper::MeasuredSetting>& settings) {
   if (!info.adjustable || settings.size() < 2) return std::nullopt;
   try {
     return damper::AdjustableDamper(settings, info.AdjusterSpecs());
@@ -495,13 +556,14 @@ std::optional<damper::AdjustableDamper> LoadAdjustable(const DamperInfo& info, c
 }
 
 std::vector<StoredCrossCheck> LoadCrossChecks(Database& db, DamperId damper) {
-  Statement q = db.Prepare("SELECT s.label, c.source, c.branch, c.points, c.max_diff_N, c.max_diff_pct, c.rms_diff_N "
-                           "FROM cross_check c JOIN setting s ON s.id = c.setting_id WHERE s.damper_id = ? ORDER BY c.id");
+  Statement q = db.Prepare(
+      "SELECT s.label, c.source, c.branch, c.points, c.max_diff_N, c.max_diff_pct, c.rms_diff_N "
+      "FROM cross_check c JOIN setting s ON s.id = c.setting_id WHERE s.damper_id = ? ORDER BY c.id");
   q.Bind(1, damper.value);
   std::vector<StoredCrossCheck> out;
   while (q.Step()) {
-    out.push_back({q.ColumnText(0), q.ColumnText(1), q.ColumnText(2), static_cast<int>(q.ColumnInt(3)), q.ColumnDouble(4),
-                   q.ColumnDouble(5), q.ColumnDouble(6)});
+    out.push_back({q.ColumnText(0), q.ColumnText(1), q.ColumnText(2), static_cast<int>(q.ColumnInt(3)),
+                   q.ColumnDouble(4), q.ColumnDouble(5), q.ColumnDouble(6)});
   }
   return out;
 }
@@ -521,7 +583,10 @@ std::vector<RepairLogRow> LoadRepairs(Database& db, DamperId damper) {
 int64_t StoreRankRun(Database& db, const std::string& version, const std::string& inputs, const std::string& results) {
   Transaction t(db);
   db.Prepare("INSERT INTO rank_run(created_at, dampsel_version, inputs, results) VALUES (?, ?, ?, ?)")
-      .Bind(1, NowUtc()).Bind(2, version).Bind(3, inputs).Bind(4, results)
+      .Bind(1, NowUtc())
+      .Bind(2, version)
+      .Bind(3, inputs)
+      .Bind(4, results)
       .Run();
   const int64_t id = db.LastInsertRowId();
   t.Commit();
@@ -547,7 +612,9 @@ CheckReport CheckDatabase(Database& db) {
   Statement ic = db.Prepare("PRAGMA integrity_check");
   while (ic.Step()) r.integrity += (r.integrity.empty() ? "" : "; ") + ic.ColumnText(0);
   Statement fk = db.Prepare("PRAGMA foreign_key_check");
-  while (fk.Step()) r.foreign_key_violations.push_back(fk.ColumnText(0) + " row " + std::to_string(fk.ColumnInt(1)) + " → " + fk.ColumnText(2));
+  while (fk.Step())
+    r.foreign_key_violations.push_back(fk.ColumnText(0) + " row " + std::to_string(fk.ColumnInt(1)) + " → " +
+                                       fk.ColumnText(2));
   r.schema_version = db.UserVersion();
   r.latest_schema_version = static_cast<int>(Migrations().size());
   return r;

@@ -162,7 +162,8 @@ std::vector<damper::MeasuredSetting> MeasuredSettings(const std::vector<SettingR
 /// one sweep per adjuster (damper/adjustable.h), with the catalogue's steps
 /// and softer directions; nullopt when the damper is not adjustable or its
 /// settings do not form sweeps (dyno runs at scattered adjuster values).
-std::optional<damper::AdjustableDamper> LoadAdjustable(const DamperInfo& info, const std::vector<damper::MeasuredSetting>& settings);
+std::optional<damper::AdjustableDamper> LoadAdjustable(const DamperInfo& info,
+                                                       const std::vector<damper::MeasuredSetting>& settings);
 
 struct StoredCrossCheck {
   std::string setting, source, branch;
@@ -188,11 +189,13 @@ std::optional<StoredRankRun> LoadRankRun(Database& db, int64_t id);
 
 /// PRAGMA integrity_check and foreign_key_check, and the schema version.
 struct CheckReport {
-  std::string integrity;               // "ok" when sound
+  std::string integrity;  // "ok" when sound
   std::vector<std::string> foreign_key_violations;
   int schema_version = 0;
   int latest_schema_version = 0;
-  bool ok() const { return integrity == "ok" && foreign_key_violations.empty() && schema_version == latest_schema_version; }
+  bool ok() const {
+    return integrity == "ok" && foreign_key_violations.empty() && schema_version == latest_schema_version;
+  }
 };
 CheckReport CheckDatabase(Database& db);
 

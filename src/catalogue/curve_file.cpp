@@ -158,7 +158,8 @@ void ParseWide(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
     }
     const bool comp = kind == "V-C";
     if (fname != "(" + label + ") " + (comp ? "C" : "R")) {
-      ctx.Fail(hline, static_cast<int>(j) + 2, "wide header '" + fname + "' must be '(" + label + ") " + (comp ? "C" : "R") + "'");
+      ctx.Fail(hline, static_cast<int>(j) + 2,
+               "wide header '" + fname + "' must be '(" + label + ") " + (comp ? "C" : "R") + "'");
     }
     if (!index.count(label)) {
       index[label] = out.size();
@@ -178,8 +179,8 @@ void ParseWide(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
       const std::string vc = j < f.size() ? f[j] : "", fc = j + 1 < f.size() ? f[j + 1] : "";
       if (vc.empty() && fc.empty()) continue;  // ragged column
       if (vc.empty() || fc.empty()) {
-        ctx.Fail(n, static_cast<int>(vc.empty() ? j : j + 1) + 1, "column '" + header[vc.empty() ? j : j + 1] +
-                                                                      "' is blank while its pair has a value");
+        ctx.Fail(n, static_cast<int>(vc.empty() ? j : j + 1) + 1,
+                 "column '" + header[vc.empty() ? j : j + 1] + "' is blank while its pair has a value");
       }
       const double v = Number(ctx, vc, n, static_cast<int>(j) + 1, header[j]) * kv;
       const double force = Number(ctx, fc, n, static_cast<int>(j) + 2, header[j + 1]) * kf;
@@ -198,7 +199,8 @@ void ParseWide(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
 // SI it would be silently wrong.
 double UnitFromName(const Context& ctx, int line, int column, const std::string& name, bool velocity, double fallback) {
   std::string l = Lower(name);
-  for (const char* word : velocity ? std::vector<const char*>{"velocity", "speed", "v"} : std::vector<const char*>{"force", "f"}) {
+  for (const char* word :
+       velocity ? std::vector<const char*>{"velocity", "speed", "v"} : std::vector<const char*>{"force", "f"}) {
     if (l.rfind(word, 0) == 0) {
       l = l.substr(std::string(word).size());
       break;
@@ -215,11 +217,12 @@ double UnitFromName(const Context& ctx, int line, int column, const std::string&
   }
   if (unit.empty()) return fallback;
   static const std::vector<std::pair<std::string, double>> kVelocity = {
-      {"m/s", 1.0}, {"mps", 1.0}, {"ms1", 1.0}, {"mm/s", 1e-3}, {"mmps", 1e-3}, {"cm/s", 1e-2}, {"cmps", 1e-2},
-      {"in/s", 0.0254}, {"inps", 0.0254}, {"ips", 0.0254}, {"ft/s", 0.3048}, {"ftps", 0.3048}, {"km/h", 1.0 / 3.6},
-      {"kmh", 1.0 / 3.6}, {"kmph", 1.0 / 3.6}, {"mph", 0.44704}};
+      {"m/s", 1.0},        {"mps", 1.0},       {"ms1", 1.0},        {"mm/s", 1e-3},  {"mmps", 1e-3},   {"cm/s", 1e-2},
+      {"cmps", 1e-2},      {"in/s", 0.0254},   {"inps", 0.0254},    {"ips", 0.0254}, {"ft/s", 0.3048}, {"ftps", 0.3048},
+      {"km/h", 1.0 / 3.6}, {"kmh", 1.0 / 3.6}, {"kmph", 1.0 / 3.6}, {"mph", 0.44704}};
   static const std::vector<std::pair<std::string, double>> kForce = {
-      {"n", 1.0}, {"kn", 1e3}, {"dan", 10.0}, {"lbf", 4.4482216152605}, {"lb", 4.4482216152605}, {"kgf", 9.80665}, {"kp", 9.80665}};
+      {"n", 1.0},       {"kn", 1e3},    {"dan", 10.0}, {"lbf", 4.4482216152605}, {"lb", 4.4482216152605},
+      {"kgf", 9.80665}, {"kp", 9.80665}};
   const auto& table = velocity ? kVelocity : kForce;
   for (const auto& [u, k] : table)
     if (unit == u) return k;
@@ -245,17 +248,25 @@ void ParseLong(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
   int iv = -1, iforce = -1, iset = -1, ibranch = -1, iextra = -1;
   for (int j = 0; j < static_cast<int>(header.size()); ++j) {
     const std::string l = Lower(header[static_cast<std::size_t>(j)]);
-    if (l.rfind("velocity", 0) == 0 || l.rfind("speed", 0) == 0 || l == "v") iv = j;
-    else if (l.rfind("force", 0) == 0 || l == "f") iforce = j;
-    else if (l == "setting" || l == "table" || l == "axle" || l == "label") iset = j;
-    else if (l == "branch" || l == "direction") ibranch = j;
-    else if (l == "extrapolated") iextra = j;
+    if (l.rfind("velocity", 0) == 0 || l.rfind("speed", 0) == 0 || l == "v")
+      iv = j;
+    else if (l.rfind("force", 0) == 0 || l == "f")
+      iforce = j;
+    else if (l == "setting" || l == "table" || l == "axle" || l == "label")
+      iset = j;
+    else if (l == "branch" || l == "direction")
+      ibranch = j;
+    else if (l == "extrapolated")
+      iextra = j;
   }
   if (iv < 0 || iforce < 0) {
-    ctx.Fail(hline, 0, "long format needs a velocity column and a force column in the header, got '" + lines[0].second + "'");
+    ctx.Fail(hline, 0,
+             "long format needs a velocity column and a force column in the header, got '" + lines[0].second + "'");
   }
-  const double kv = UnitFromName(ctx, hline, iv + 1, header[static_cast<std::size_t>(iv)], true, ctx.options().velocity_to_mps);
-  const double kf = UnitFromName(ctx, hline, iforce + 1, header[static_cast<std::size_t>(iforce)], false, ctx.options().force_to_N);
+  const double kv =
+      UnitFromName(ctx, hline, iv + 1, header[static_cast<std::size_t>(iv)], true, ctx.options().velocity_to_mps);
+  const double kf =
+      UnitFromName(ctx, hline, iforce + 1, header[static_cast<std::size_t>(iforce)], false, ctx.options().force_to_N);
   const bool pos_ext = ctx.options().positive_velocity_is_extension;
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 1; i < lines.size(); ++i) {
@@ -263,7 +274,9 @@ void ParseLong(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
     auto f = SplitCsv(line);
     while (f.size() > header.size() && f.back().empty()) f.pop_back();
     if (f.size() != header.size()) {
-      ctx.Fail(n, 0, "expected " + std::to_string(header.size()) + " cells as in the header, found " + std::to_string(f.size()));
+      ctx.Fail(
+          n, 0,
+          "expected " + std::to_string(header.size()) + " cells as in the header, found " + std::to_string(f.size()));
     }
     const std::string label = iset >= 0 ? f[static_cast<std::size_t>(iset)] : ctx.options().setting;
     if (!index.count(label)) {
@@ -292,17 +305,18 @@ void ParseLong(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
     }
     const bool rebound = (v > 0) == pos_ext;
     if (!declared.empty() && declared != (rebound ? "rebound" : "compression")) {
-      ctx.Fail(n, ibranch + 1, "branch '" + declared + "' contradicts the velocity sign (" +
-                                   (rebound ? "rebound" : "compression") + ")");
+      ctx.Fail(
+          n, ibranch + 1,
+          "branch '" + declared + "' contradicts the velocity sign (" + (rebound ? "rebound" : "compression") + ")");
     }
     // The force carries the sign of the velocity in the file's own convention.
-    (rebound ? s.rebound : s.compression).push_back({std::abs(v), (force > 0) == (v > 0) ? std::abs(force) : -std::abs(force),
-                                                     n, iforce + 1});
+    (rebound ? s.rebound : s.compression)
+        .push_back({std::abs(v), (force > 0) == (v > 0) ? std::abs(force) : -std::abs(force), n, iforce + 1});
   }
   // Rows run in order of signed velocity, so the branch on the negative side
   // arrives with falling speeds: turn it round (an unordered file still fails).
-  for (RawSetting& s : out) std::reverse(pos_ext ? s.compression.begin() : s.rebound.begin(),
-                                         pos_ext ? s.compression.end() : s.rebound.end());
+  for (RawSetting& s : out)
+    std::reverse(pos_ext ? s.compression.begin() : s.rebound.begin(), pos_ext ? s.compression.end() : s.rebound.end());
 }
 
 // ---- json: schemas/curves-json.md ------------------------------------------
@@ -312,7 +326,8 @@ void ParseJson(Context& ctx, const std::string& text, ParsedDamper& damper, std:
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     const std::size_t at = std::min<std::size_t>(e.byte, text.size());
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+    const int line =
+        1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
     ctx.Fail(line, 0, std::string("not valid JSON: ") + e.what());
   }
   auto fail = [&](const std::string& pointer, const std::string& what) { ctx.Fail(0, 0, pointer + ": " + what); };
@@ -334,7 +349,8 @@ void ParseJson(Context& ctx, const std::string& text, ParsedDamper& damper, std:
       damper.adjustable = d["adjustable"].get<bool>();
     }
     if (d.contains("stroke_m")) {
-      if (!d["stroke_m"].is_number() || !(d["stroke_m"].get<double>() > 0)) fail("/damper/stroke_m", "must be a number > 0");
+      if (!d["stroke_m"].is_number() || !(d["stroke_m"].get<double>() > 0))
+        fail("/damper/stroke_m", "must be a number > 0");
       damper.stroke_m = d["stroke_m"].get<double>();
     }
   }
@@ -385,11 +401,13 @@ ParsedBranch Finish(Context& ctx, const std::string& label, const char* branch, 
     for (const RawPoint& p : pts) {
       if (pred(p)) {
         ++count;
-        if (count <= 8) detail += (detail.empty() ? "" : "; ") + ToText(p.speed_mps) + " m/s " + ToText(p.force_N) + " N";
+        if (count <= 8)
+          detail += (detail.empty() ? "" : "; ") + ToText(p.speed_mps) + " m/s " + ToText(p.force_N) + " N";
       }
     }
     if (count == 0) return;
-    ctx.Note(rule, who + ": dropped " + std::to_string(count) + " " + what + " (" + detail + (count > 8 ? "; …" : "") + ")");
+    ctx.Note(rule,
+             who + ": dropped " + std::to_string(count) + " " + what + " (" + detail + (count > 8 ? "; …" : "") + ")");
     pts.erase(std::remove_if(pts.begin(), pts.end(), pred), pts.end());
   };
   // Speeds: > 0.
@@ -397,8 +415,8 @@ ParsedBranch Finish(Context& ctx, const std::string& label, const char* branch, 
   if (std::any_of(pts.begin(), pts.end(), nonpositive)) {
     if (!ctx.Enabled(RepairRule::kDropNonpositiveSpeed)) {
       const RawPoint& p = *std::find_if(pts.begin(), pts.end(), nonpositive);
-      ctx.Fail(p.line, p.column - (p.column > 1 ? 1 : 0), who + ": speed " + ToText(p.speed_mps) +
-                                                              " m/s must be > 0 (repair rule drop-nonpositive-speed)");
+      ctx.Fail(p.line, p.column - (p.column > 1 ? 1 : 0),
+               who + ": speed " + ToText(p.speed_mps) + " m/s must be > 0 (repair rule drop-nonpositive-speed)");
     }
     drop(RepairRule::kDropNonpositiveSpeed, nonpositive, "points at speed <= 0");
   }
@@ -407,25 +425,28 @@ ParsedBranch Finish(Context& ctx, const std::string& label, const char* branch, 
   const auto nwrong = static_cast<std::size_t>(std::count_if(pts.begin(), pts.end(), wrong));
   if (nwrong > 0) {
     if (2 * nwrong > pts.size() && ctx.Enabled(RepairRule::kExcludeWrongSignBranch)) {
-      ctx.Note(RepairRule::kExcludeWrongSignBranch,
-               who + ": excluded, " + std::to_string(nwrong) + " of " + std::to_string(pts.size()) + " points have the wrong sign");
+      ctx.Note(RepairRule::kExcludeWrongSignBranch, who + ": excluded, " + std::to_string(nwrong) + " of " +
+                                                        std::to_string(pts.size()) + " points have the wrong sign");
       return {};
     }
     if (!ctx.Enabled(RepairRule::kDropWrongSign)) {
       const RawPoint& p = *std::find_if(pts.begin(), pts.end(), wrong);
-      ctx.Fail(p.line, p.column, who + ": force has the wrong sign for this branch (" + std::to_string(nwrong) + " of " +
-                                     std::to_string(pts.size()) + " points; repair rules drop-wrong-sign, exclude-wrong-sign-branch)");
+      ctx.Fail(p.line, p.column,
+               who + ": force has the wrong sign for this branch (" + std::to_string(nwrong) + " of " +
+                   std::to_string(pts.size()) + " points; repair rules drop-wrong-sign, exclude-wrong-sign-branch)");
     }
     drop(RepairRule::kDropWrongSign, wrong, "points with the wrong sign");
   }
   // Plausibility for the unit given.
   for (const RawPoint& p : pts) {
     if (p.speed_mps > kMaxPlausibleSpeed_mps) {
-      ctx.Fail(p.line, p.column > 1 ? p.column - 1 : p.column,
-               who + ": speed " + ToText(p.speed_mps) + " m/s is impossible for a damper (> 20 m/s); check --velocity-unit");
+      ctx.Fail(
+          p.line, p.column > 1 ? p.column - 1 : p.column,
+          who + ": speed " + ToText(p.speed_mps) + " m/s is impossible for a damper (> 20 m/s); check --velocity-unit");
     }
     if (p.force_N > kMaxPlausibleForce_N) {
-      ctx.Fail(p.line, p.column, who + ": force " + ToText(p.force_N) + " N is impossible for a damper (> 200 kN); check --force-unit");
+      ctx.Fail(p.line, p.column,
+               who + ": force " + ToText(p.force_N) + " N is impossible for a damper (> 200 kN); check --force-unit");
     }
   }
   // Order.
@@ -442,7 +463,8 @@ ParsedBranch Finish(Context& ctx, const std::string& label, const char* branch, 
                  who + ": velocities are not increasing (" + ToText(pts[bad - 1].speed_mps) + " then " +
                      ToText(pts[bad].speed_mps) + " m/s; repair rule sort)");
       }
-      std::stable_sort(pts.begin(), pts.end(), [](const RawPoint& a, const RawPoint& b) { return a.speed_mps < b.speed_mps; });
+      std::stable_sort(pts.begin(), pts.end(),
+                       [](const RawPoint& a, const RawPoint& b) { return a.speed_mps < b.speed_mps; });
       ctx.Note(RepairRule::kSort, who + ": sorted " + std::to_string(pts.size()) + " points by speed");
     }
     if (std::size_t dup = increasing(); dup != 0) {
@@ -529,8 +551,9 @@ ParsedCurveFile ParseCurveFile(const std::string& path, const std::string& text,
   const CurveFormat detected = Detect(lines, text);
   const CurveFormat format = options.format == CurveFormat::kAuto ? detected : options.format;
   if (format != detected) {
-    ctx.Fail(lines.empty() ? 1 : lines[0].first, 0,
-             std::string("the file is not in format ") + ToString(format) + " (it looks like " + ToString(detected) + ")");
+    ctx.Fail(
+        lines.empty() ? 1 : lines[0].first, 0,
+        std::string("the file is not in format ") + ToString(format) + " (it looks like " + ToString(detected) + ")");
   }
   ParsedCurveFile out;
   out.path = path;
@@ -539,7 +562,8 @@ ParsedCurveFile ParseCurveFile(const std::string& path, const std::string& text,
   if (format == CurveFormat::kJson) {
     ParseJson(ctx, text, out.damper, raw);
   } else {
-    if (lines.empty() || (format != CurveFormat::kTwoColumn && lines.size() < 2)) ctx.Fail(0, 0, "the file holds no data");
+    if (lines.empty() || (format != CurveFormat::kTwoColumn && lines.size() < 2))
+      ctx.Fail(0, 0, "the file holds no data");
     if (format == CurveFormat::kTwoColumn) ParseTwoColumn(ctx, lines, raw);
     if (format == CurveFormat::kWide) ParseWide(ctx, lines, raw);
     if (format == CurveFormat::kLong) ParseLong(ctx, lines, raw);

@@ -88,13 +88,15 @@ Database Database::OpenReadOnly(const std::string& path) {
     const int latest = static_cast<int>(Migrations().size());
     if (version > latest) {
       sqlite3_close(db);
-      throw std::invalid_argument("--db: '" + path + "' has schema version " + std::to_string(version) + ", newer than this dampsel (" +
-                                  std::to_string(latest) + "): use the dampsel that wrote it, or a newer one");
+      throw std::invalid_argument("--db: '" + path + "' has schema version " + std::to_string(version) +
+                                  ", newer than this dampsel (" + std::to_string(latest) +
+                                  "): use the dampsel that wrote it, or a newer one");
     }
     if (version < latest) {
       sqlite3_close(db);
-      throw std::invalid_argument("--db: '" + path + "' has schema version " + std::to_string(version) + ", older than this dampsel (" +
-                                  std::to_string(latest) + "), and cannot be migrated here: it is read-only. Copy it somewhere writable "
+      throw std::invalid_argument("--db: '" + path + "' has schema version " + std::to_string(version) +
+                                  ", older than this dampsel (" + std::to_string(latest) +
+                                  "), and cannot be migrated here: it is read-only. Copy it somewhere writable "
                                   "and run `dampsel db check --db COPY` once");
     }
     Database d(db, path);
@@ -107,9 +109,11 @@ Database Database::OpenReadOnly(const std::string& path) {
 std::string Database::QuickCheck(const std::string& path) {
   sqlite3* db = nullptr;
   std::string verdict;
-  if (sqlite3_open_v2(FileUri(path, "mode=ro").c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr) == SQLITE_OK) {
+  if (sqlite3_open_v2(FileUri(path, "mode=ro").c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr) ==
+      SQLITE_OK) {
     sqlite3_stmt* stmt = nullptr;
-    if (sqlite3_prepare_v2(db, "PRAGMA quick_check", -1, &stmt, nullptr) == SQLITE_OK && sqlite3_step(stmt) == SQLITE_ROW) {
+    if (sqlite3_prepare_v2(db, "PRAGMA quick_check", -1, &stmt, nullptr) == SQLITE_OK &&
+        sqlite3_step(stmt) == SQLITE_ROW) {
       const unsigned char* text = sqlite3_column_text(stmt, 0);
       verdict = text ? reinterpret_cast<const char*>(text) : "";
     } else {
@@ -176,7 +180,9 @@ int Database::UserVersion() {
 
 int64_t Database::LastInsertRowId() const { return sqlite3_last_insert_rowid(db_); }
 
-Statement::Statement(Statement&& o) noexcept : db_(o.db_), stmt_(o.stmt_), sql_(std::move(o.sql_)) { o.stmt_ = nullptr; }
+Statement::Statement(Statement&& o) noexcept : db_(o.db_), stmt_(o.stmt_), sql_(std::move(o.sql_)) {
+  o.stmt_ = nullptr;
+}
 Statement::~Statement() { sqlite3_finalize(stmt_); }
 
 Statement& Statement::Bind(int i, double v) {
@@ -188,7 +194,8 @@ Statement& Statement::Bind(int i, int64_t v) {
   return *this;
 }
 Statement& Statement::Bind(int i, const std::string& v) {
-  Check(db_, sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT), "sqlite3_bind_text", sql_);
+  Check(db_, sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT), "sqlite3_bind_text",
+        sql_);
   return *this;
 }
 Statement& Statement::BindNull(int i) {
@@ -198,7 +205,8 @@ Statement& Statement::BindNull(int i) {
 
 Statement& Statement::BindDoubles(int i, const std::vector<double>& v) {
   static_assert(std::endian::native == std::endian::little, "rig channels are stored little-endian");
-  Check(db_, sqlite3_bind_blob64(stmt_, i, v.data(), v.size() * sizeof(double), SQLITE_TRANSIENT), "sqlite3_bind_blob64", sql_);
+  Check(db_, sqlite3_bind_blob64(stmt_, i, v.data(), v.size() * sizeof(double), SQLITE_TRANSIENT),
+        "sqlite3_bind_blob64", sql_);
   return *this;
 }
 
@@ -223,13 +231,15 @@ double Statement::ColumnDouble(int i) const { return sqlite3_column_double(stmt_
 int64_t Statement::ColumnInt(int i) const { return sqlite3_column_int64(stmt_, i); }
 std::string Statement::ColumnText(int i) const {
   const auto* p = sqlite3_column_text(stmt_, i);
-  return p ? std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(sqlite3_column_bytes(stmt_, i))) : "";
+  return p ? std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(sqlite3_column_bytes(stmt_, i)))
+           : "";
 }
 bool Statement::ColumnIsNull(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
 std::vector<double> Statement::ColumnDoubles(int i) const {
   const auto bytes = static_cast<std::size_t>(sqlite3_column_bytes(stmt_, i));
   const void* p = sqlite3_column_blob(stmt_, i);
-  if (bytes % sizeof(double) != 0) throw std::runtime_error("a BLOB of " + std::to_string(bytes) + " bytes is not a list of doubles: " + sql_);
+  if (bytes % sizeof(double) != 0)
+    throw std::runtime_error("a BLOB of " + std::to_string(bytes) + " bytes is not a list of doubles: " + sql_);
   std::vector<double> v(bytes / sizeof(double));
   if (bytes > 0) std::memcpy(v.data(), p, bytes);
   return v;

@@ -1,13 +1,13 @@
 #include "catalogue/dyno_file.h"
 
-#include "common/text.h"
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
+
+#include "common/text.h"
 
 namespace dampsel::catalogue {
 namespace {
@@ -26,7 +26,7 @@ int Find(const std::vector<std::string>& header, const std::string& wanted, cons
 }
 
 double LengthUnit(const std::string& unit, const std::string& column) {
-  const std::string u = !unit.empty() ? unit
+  const std::string u = !unit.empty()                                                                         ? unit
                         : column.find("(mm)") != std::string::npos || column.find("_mm") != std::string::npos ? "mm"
                         : column.find("(cm)") != std::string::npos || column.find("_cm") != std::string::npos ? "cm"
                         : column.find("(in)") != std::string::npos || column.find("_in") != std::string::npos ? "in"
@@ -40,10 +40,10 @@ double LengthUnit(const std::string& unit, const std::string& column) {
 }
 
 double ForceUnit(const std::string& unit, const std::string& column) {
-  const std::string u = !unit.empty() ? unit
+  const std::string u = !unit.empty()                                                                       ? unit
                         : column.find("(N)") != std::string::npos || column.find("_N") != std::string::npos ? "N"
-                        : column.find("lbf") != std::string::npos                                          ? "lbf"
-                                                                                                           : "";
+                        : column.find("lbf") != std::string::npos                                           ? "lbf"
+                                                                                                            : "";
   if (u == "N") return 1.0;
   if (u == "lbf") return 4.4482216152605;
   throw std::invalid_argument("--force-unit: column '" + column + "' names no unit; give N or lbf");
@@ -89,12 +89,21 @@ DynoFile ReadDynoFile(const std::string& path, const DynoFileOptions& o) {
   }
   const std::vector<std::string> header = SplitCsv(line);
   const int it = Find(header, o.time_column, {"Timestamp", "time_s", "t_s", "t", "time"});
-  const int ix = Find(header, o.displacement_column, {"Displacement (mm)", "displacement_m", "displacement_mm", "D", "x"});
+  const int ix =
+      Find(header, o.displacement_column, {"Displacement (mm)", "displacement_m", "displacement_mm", "D", "x"});
   const int iforce = Find(header, o.force_column, {"Force (N)", "force_N", "F"});
   const int itemp = Find(header, o.temperature_column, {"Temperature (C)", "temperature_C"});
-  if (it < 0) throw fail(n, 0, o.time_column.empty() ? "no time column (Timestamp, time_s, t); give --time-column" : "no column '" + o.time_column + "'");
-  if (ix < 0) throw fail(n, 0, o.displacement_column.empty() ? "no displacement column; give --displacement-column" : "no column '" + o.displacement_column + "'");
-  if (iforce < 0) throw fail(n, 0, o.force_column.empty() ? "no force column; give --force-column" : "no column '" + o.force_column + "'");
+  if (it < 0)
+    throw fail(n, 0,
+               o.time_column.empty() ? "no time column (Timestamp, time_s, t); give --time-column"
+                                     : "no column '" + o.time_column + "'");
+  if (ix < 0)
+    throw fail(n, 0,
+               o.displacement_column.empty() ? "no displacement column; give --displacement-column"
+                                             : "no column '" + o.displacement_column + "'");
+  if (iforce < 0)
+    throw fail(n, 0,
+               o.force_column.empty() ? "no force column; give --force-column" : "no column '" + o.force_column + "'");
   if (itemp == -2) throw fail(n, 0, "no column '" + o.temperature_column + "'");
   DynoFile f;
   f.path = path;
@@ -102,7 +111,8 @@ DynoFile ReadDynoFile(const std::string& path, const DynoFileOptions& o) {
   f.displacement_column = header[static_cast<std::size_t>(ix)];
   f.force_column = header[static_cast<std::size_t>(iforce)];
   if (itemp >= 0) f.temperature_column = header[static_cast<std::size_t>(itemp)];
-  const double kx = LengthUnit(o.displacement_unit, f.displacement_column), kf = ForceUnit(o.force_unit, f.force_column);
+  const double kx = LengthUnit(o.displacement_unit, f.displacement_column),
+               kf = ForceUnit(o.force_unit, f.force_column);
   double t0 = NAN;
   while (std::getline(in, line)) {
     ++n;
@@ -116,7 +126,10 @@ DynoFile ReadDynoFile(const std::string& path, const DynoFileOptions& o) {
       if (j >= static_cast<int>(c.size())) throw fail(n, j + 1, std::string("missing ") + what);
       const std::string& cell = c[static_cast<std::size_t>(j)];
       const auto v = ParseDouble(cell);
-      if (!v) throw fail(n, j + 1, std::string("column '") + header[static_cast<std::size_t>(j)] + "': '" + cell + "' is not a finite number");
+      if (!v)
+        throw fail(
+            n, j + 1,
+            std::string("column '") + header[static_cast<std::size_t>(j)] + "': '" + cell + "' is not a finite number");
       return *v;
     };
     double t = 0.0;
@@ -156,7 +169,9 @@ DynoImportRequest PrepareDynoImport(const std::string& path, const DynoFileOptio
   r.setting = std::move(setting);
   r.adjusters = std::move(adjusters);
   r.gas_pressure_psi = gas_pressure_psi;
-  r.metadata = {{"cutoff_hz", po.cutoff_hz}, {"filter", "2nd-order Butterworth, forward-backward"}, {"bins", po.bins},
+  r.metadata = {{"cutoff_hz", po.cutoff_hz},
+                {"filter", "2nd-order Butterworth, forward-backward"},
+                {"bins", po.bins},
                 {"columns", {f.time_column, f.displacement_column, f.force_column, f.temperature_column}}};
   return r;
 }

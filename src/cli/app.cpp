@@ -11,8 +11,8 @@
 #include "cli/design.h"
 #include "cli/paper.h"
 #include "cli/rank.h"
-#include "cli/rig.h"
 #include "cli/ride.h"
+#include "cli/rig.h"
 #include "cli/runs.h"
 #include "cli/simulate.h"
 
@@ -53,15 +53,17 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   MatchOptions match;
   DbOptions db_check, db_build, db_init;
   std::vector<Command> commands = {SetupDesign(app, &design), SetupSimulate(app, &simulate), SetupPaper(app, &paper),
-                                   SetupList(app, &list), SetupShow(app, &show), SetupRide(app, &ride),
-                                   SetupRank(app, &rank), SetupRuns(app, &runs), SetupFit(app, &fit), SetupMatch(app, &match)};
+                                   SetupList(app, &list),     SetupShow(app, &show),         SetupRide(app, &ride),
+                                   SetupRank(app, &rank),     SetupRuns(app, &runs),         SetupFit(app, &fit),
+                                   SetupMatch(app, &match)};
   CLI::App* import = app.add_subcommand("import", "Import curves, dyno runs or rig records into a catalogue");
   import->require_subcommand(1);
   commands.push_back(SetupImportCurves(*import, &import_curves));
   commands.push_back(SetupImportDyno(*import, &import_dyno));
   commands.push_back(SetupImportRig(*import, &import_rig));
   for (Command& c : SetupDb(app, &db_check, &db_build, &db_init)) commands.push_back(std::move(c));
-  const std::vector<std::string> top = {"design", "simulate", "paper", "list", "show", "ride", "rank", "runs", "fit", "match", "import", "db"};
+  const std::vector<std::string> top = {"design", "simulate", "paper", "list",  "show",   "ride",
+                                        "rank",   "runs",     "fit",   "match", "import", "db"};
   if (!args.empty() && !args[0].empty() && args[0][0] != '-' &&
       std::find(top.begin(), top.end(), args[0]) == top.end()) {
     err << "dampsel: error: unknown command '" << args[0] << "' (expected one of:";

@@ -1,9 +1,9 @@
 #include "cli/catalogue_access.h"
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
-
-#include <unistd.h>
 #include <stdexcept>
 
 #include "cli/catalogue_commands.h"
@@ -17,7 +17,8 @@ std::string DefaultCatalogue() {
 
 catalogue::Database OpenCatalogueForReading(const std::string& path) {
   if (path != ":memory:" && !std::filesystem::exists(path)) {
-    throw std::invalid_argument("--db: no catalogue at '" + path + "' (build the project for the shipped one, or give --db)");
+    throw std::invalid_argument("--db: no catalogue at '" + path +
+                                "' (build the project for the shipped one, or give --db)");
   }
   if (path == ":memory:") return catalogue::Database::Open(path, /*create=*/false);
   // Queries open read-only, so that an installed read-only catalogue works;
@@ -47,8 +48,9 @@ catalogue::Database OpenCatalogueForWriting(const std::string& path) {
   if (path != ":memory:" && std::filesystem::exists(path)) {
     const std::string verdict = catalogue::Database::QuickCheck(path);
     if (verdict != "ok") {
-      throw std::invalid_argument("--db: '" + path + "' fails SQLite's quick_check (" + verdict.substr(0, 80) +
-                                  "): it is damaged, and nothing was written. Restore it from a copy (or try `sqlite3 FILE .recover`)");
+      throw std::invalid_argument(
+          "--db: '" + path + "' fails SQLite's quick_check (" + verdict.substr(0, 80) +
+          "): it is damaged, and nothing was written. Restore it from a copy (or try `sqlite3 FILE .recover`)");
     }
   }
   return catalogue::Database::Open(path, /*create=*/true);

@@ -11,15 +11,15 @@ namespace dampsel::cli {
 std::string FormatComplex(std::complex<double> z, int precision) {
   const double tiny = 1e-9 * std::max(1.0, std::abs(z));
   if (std::abs(z.imag()) <= tiny) return ToText(z.real(), precision);
-  return ToText(z.real(), precision) + (z.imag() < 0 ? " - " : " + ") +
-         ToText(std::abs(z.imag()), precision) + "j";
+  return ToText(z.real(), precision) + (z.imag() < 0 ? " - " : " + ") + ToText(std::abs(z.imag()), precision) + "j";
 }
 
 namespace {
 
 // Display width of UTF-8 text: continuation bytes take no column.
 std::size_t Width(const std::string& s) {
-  return static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+  return static_cast<std::size_t>(
+      std::count_if(s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
 }
 
 }  // namespace
@@ -96,7 +96,8 @@ std::map<std::string, double> ParseAssignments(const std::string& text, const st
   while (std::getline(ss, item, ',')) {
     const auto eq = item.find('=');
     const auto v = eq == std::string::npos ? std::nullopt : ParseDouble(item.substr(eq + 1));
-    if (eq == 0 || !v) throw std::invalid_argument(option + ": expected NAME=number[,NAME=number…], got '" + item + "'");
+    if (eq == 0 || !v)
+      throw std::invalid_argument(option + ": expected NAME=number[,NAME=number…], got '" + item + "'");
     out[item.substr(0, eq)] = *v;
   }
   if (out.empty()) throw std::invalid_argument(option + ": expected NAME=number[,NAME=number…]");
@@ -141,7 +142,8 @@ void ForEachConfigKey(const std::string& path, const std::string& what, const st
     if (item.name == "++" || item.name == "--") continue;  // section markers
     const std::string where = path + ":" + std::to_string(ConfigLineOf(path, item.name));
     if (!(item.parents.empty() || (item.parents.size() == 1 && item.parents[0] == table))) {
-      throw std::invalid_argument(where + ": unknown table '" + item.fullname() + "' (expected [" + table + "] or none)");
+      throw std::invalid_argument(where + ": unknown table '" + item.fullname() + "' (expected [" + table +
+                                  "] or none)");
     }
     fn(item, where);
   }
@@ -153,10 +155,12 @@ void ApplyJobFile(CLI::App* app, const std::string& path, const std::string& tab
     try {
       opt = app->get_option("--" + item.name);
     } catch (const CLI::OptionNotFound&) {
-      throw std::invalid_argument(where + ": unknown key '" + item.name + "' (not an option of " + app->get_name() + ")");
+      throw std::invalid_argument(where + ": unknown key '" + item.name + "' (not an option of " + app->get_name() +
+                                  ")");
     }
     if (opt->count() > 0) return;  // the command line wins
-    const bool empty = item.inputs.empty() || std::all_of(item.inputs.begin(), item.inputs.end(), [](const std::string& v) { return Trim(v).empty(); });
+    const bool empty = item.inputs.empty() || std::all_of(item.inputs.begin(), item.inputs.end(),
+                                                          [](const std::string& v) { return Trim(v).empty(); });
     if (empty) throw std::invalid_argument(where + ": " + item.name + " has no value");
     try {
       for (const std::string& v : item.inputs) opt->add_result(v);

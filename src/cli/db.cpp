@@ -30,11 +30,14 @@ int RunDbCheck(const DbOptions& o, std::ostream& out) {
   catalogue::Database db = catalogue::Database::OpenRaw(o.db.empty() ? DefaultCatalogue() : o.db, false);
   const catalogue::CheckReport r = catalogue::CheckDatabase(db);
   out << "integrity_check: " << r.integrity << "\nforeign_key_check: "
-      << (r.foreign_key_violations.empty() ? "ok" : std::to_string(r.foreign_key_violations.size()) + " violations") << '\n';
+      << (r.foreign_key_violations.empty() ? "ok" : std::to_string(r.foreign_key_violations.size()) + " violations")
+      << '\n';
   for (const auto& v : r.foreign_key_violations) out << "  " << v << '\n';
   out << "schema version: " << r.schema_version << " (this dampsel: " << r.latest_schema_version << ")";
-  if (r.schema_version > r.latest_schema_version) out << ": newer than this dampsel; use the dampsel that wrote it, or a newer one";
-  if (r.schema_version < r.latest_schema_version) out << ": older; any query of a writable catalogue migrates it (dampsel list --db FILE)";
+  if (r.schema_version > r.latest_schema_version)
+    out << ": newer than this dampsel; use the dampsel that wrote it, or a newer one";
+  if (r.schema_version < r.latest_schema_version)
+    out << ": older; any query of a writable catalogue migrates it (dampsel list --db FILE)";
   out << '\n' << (r.ok() ? "ok" : "not ok") << '\n';
   return r.ok() ? kExitOk : kExitRuntimeError;
 }
@@ -43,9 +46,9 @@ int RunDbBuild(const DbOptions& o, std::ostream& out) {
   const auto start = std::chrono::steady_clock::now();
   const catalogue::BuildReport r = catalogue::BuildCatalogueFile(o.manifest, o.out);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  out << o.out << ": " << r.dampers << " dampers, " << r.settings << " settings, " << r.points << " points from " << r.files
-      << " files; " << r.repairs << " repairs logged; " << r.fits << " parametric fits; " << r.cross_checks.size() << " cross-checked branches ("
-      << ToText(ms, 3) << " ms)\n";
+  out << o.out << ": " << r.dampers << " dampers, " << r.settings << " settings, " << r.points << " points from "
+      << r.files << " files; " << r.repairs << " repairs logged; " << r.fits << " parametric fits; "
+      << r.cross_checks.size() << " cross-checked branches (" << ToText(ms, 3) << " ms)\n";
   return kExitOk;
 }
 

@@ -29,7 +29,8 @@ Command SetupImportCurves(CLI::App& import, ImportCurvesOptions* o) {
   app->add_option("--valving", o->valving, "Valving or part number");
   app->add_option("--setting", o->setting, "Setting label for files that do not name one");
   app->add_option("--label-adjusters", o->label_adjusters, "Adjuster names encoded in labels 'a-b' (e.g. LS HS)");
-  app->add_option("--kind", o->kind, "digitized_chart | dyno_measurement | vehicle_model_table | manufacturer_qc | user")
+  app->add_option("--kind", o->kind,
+                  "digitized_chart | dyno_measurement | vehicle_model_table | manufacturer_qc | user")
       ->capture_default_str();
   app->add_option("--licence", o->licence, "Licence of the data")->capture_default_str();
   app->add_flag("--adjustable", o->adjustable, "The damper has adjusters");
@@ -92,8 +93,8 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
       continue;
     }
     out << path << ": " << (s.outcome == catalogue::ImportOutcome::kDryRun ? "dry run, would add " : "added ")
-        << s.settings_added << " settings, " << s.branches_added << " branches, " << s.points_added << " points to damper "
-        << s.damper.value << " (" << info.make << " " << info.model << ")";
+        << s.settings_added << " settings, " << s.branches_added << " branches, " << s.points_added
+        << " points to damper " << s.damper.value << " (" << info.make << " " << info.model << ")";
     if (!parsed.repairs.empty()) out << "; " << parsed.repairs.size() << " repairs applied";
     if (!s.cross_checks.empty()) out << "; " << s.cross_checks.size() << " branches cross-checked";
     out << '\n';
@@ -139,8 +140,8 @@ Command SetupImportDyno(CLI::App& import, ImportDynoOptions* o) {
 int RunImportDyno(const ImportDynoOptions& o, std::ostream& out) {
   std::map<std::string, double> adjusters;
   for (const std::string& a : o.adjusters) adjusters.merge(ParseAssignments(a, "--adjuster"));
-  catalogue::DynoFileOptions fo{o.time_column, o.displacement_column, o.force_column, o.temperature_column,
-                                o.displacement_unit, o.force_unit};
+  catalogue::DynoFileOptions fo{o.time_column,        o.displacement_column, o.force_column,
+                                o.temperature_column, o.displacement_unit,   o.force_unit};
   damper::DynoOptions po;
   po.cutoff_hz = o.cutoff_hz;
   po.bins = o.bins;
@@ -157,7 +158,8 @@ int RunImportDyno(const ImportDynoOptions& o, std::ostream& out) {
     const std::string label = o.setting.empty() ? std::filesystem::path(path).stem().string() : o.setting;
     info.source_path = path;
     const catalogue::DynoImportRequest req = catalogue::PrepareDynoImport(
-        path, fo, po, info, label, adjusters, o.gas_pressure_psi >= 0 ? std::optional<double>(o.gas_pressure_psi) : std::nullopt);
+        path, fo, po, info, label, adjusters,
+        o.gas_pressure_psi >= 0 ? std::optional<double>(o.gas_pressure_psi) : std::nullopt);
     const catalogue::ImportSummary s = catalogue::ImportDyno(db, req, o.dry_run);
     if (s.outcome == catalogue::ImportOutcome::kAlreadyImported) {
       out << path << ": already imported (same SHA-256, import #" << s.import_id << "); nothing changed\n";
@@ -165,9 +167,10 @@ int RunImportDyno(const ImportDynoOptions& o, std::ostream& out) {
     }
     const damper::DynoResult& d = req.result;
     out << path << ": " << (o.dry_run ? "dry run, would add" : "added") << " setting '" << label << "' to damper "
-        << s.damper.value << ": " << d.half_cycles_used / 2 << " cycles at " << ToText(d.sample_rate_hz, 4) << " Hz, peak "
-        << ToText(d.peak_speed_mps, 3) << " m/s, " << d.binned_compression.size() << "+" << d.binned_rebound.size()
-        << " binned points" << (d.force_reversed ? "; load-cell sign reversed (dissipation)" : "")
+        << s.damper.value << ": " << d.half_cycles_used / 2 << " cycles at " << ToText(d.sample_rate_hz, 4)
+        << " Hz, peak " << ToText(d.peak_speed_mps, 3) << " m/s, " << d.binned_compression.size() << "+"
+        << d.binned_rebound.size() << " binned points"
+        << (d.force_reversed ? "; load-cell sign reversed (dissipation)" : "")
         << (po.remove_gas_force ? "; gas force " + ToText(d.gas_force_N, 3) + " N removed" : "")
         << (d.gas_force_pulls ? " (it pulls: check the displacement axis)" : "") << '\n';
   }

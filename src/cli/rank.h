@@ -20,7 +20,7 @@ struct RankCliOptions {
   std::string controller = "nominal";
   double force_limit_N = 2000.0, power_limit_W = 2000.0, bandwidth_hz = 50.0;
   bool json = false, csv = false;
-  std::string html;  // write the HTML report to this file
+  std::string html;   // write the HTML report to this file
   bool wide = false;  // the full table instead of 120 columns
 };
 

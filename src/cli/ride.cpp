@@ -10,9 +10,9 @@
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
 #include "report/json.h"
-#include "rig/record.h"
 #include "ride/metrics.h"
 #include "ride/stochastic.h"
+#include "rig/record.h"
 
 namespace dampsel::cli {
 namespace {
@@ -35,27 +35,34 @@ ChosenDamper Choose(const RideOptions& o) {
   }
   catalogue::Database db = OpenCatalogueForReading(o.db.empty() ? DefaultCatalogue() : o.db);
   const auto d = catalogue::FindDamper(db, catalogue::DamperId{o.damper_id});
-  if (!d) throw std::invalid_argument("--damper: no damper with id " + std::to_string(o.damper_id) + " (see dampsel list)");
+  if (!d)
+    throw std::invalid_argument("--damper: no damper with id " + std::to_string(o.damper_id) + " (see dampsel list)");
   const std::string name = d->info.DisplayName();
   const auto settings = catalogue::LoadSettings(db, d->id);
   if (!o.at.empty()) {
     const auto adj = catalogue::LoadAdjustable(d->info, catalogue::MeasuredSettings(settings));
-    if (!adj) throw std::invalid_argument("--at: damper " + std::to_string(o.damper_id) + " has no adjuster model (not adjustable, or its settings form no sweeps)");
+    if (!adj)
+      throw std::invalid_argument("--at: damper " + std::to_string(o.damper_id) +
+                                  " has no adjuster model (not adjustable, or its settings form no sweeps)");
     const damper::AdjusterPosition p = ParseAssignments(o.at, "--at");
     return {sim::DamperForce::FromCurve(adj->At(p)),
             name + " at " + damper::FormatPosition(p, adj->ranges()) +
-                (adj->IsAdjusterExtrapolation(p) ? " (adjuster extrapolation: outside the envelope of the measured settings)" : "")};
+                (adj->IsAdjusterExtrapolation(p)
+                     ? " (adjuster extrapolation: outside the envelope of the measured settings)"
+                     : "")};
   }
   if (o.setting.empty() && settings.size() != 1) {
     std::string labels;
     for (const auto& s : settings) labels += (labels.empty() ? "" : ", ") + s.label;
-    throw std::invalid_argument("--setting: damper " + std::to_string(o.damper_id) + " has several settings (" + labels +
-                                "); choose one, or --at for an adjuster position");
+    throw std::invalid_argument("--setting: damper " + std::to_string(o.damper_id) + " has several settings (" +
+                                labels + "); choose one, or --at for an adjuster position");
   }
   for (const auto& s : settings) {
-    if (o.setting.empty() || s.label == o.setting) return {sim::DamperForce::FromCurve(s.ToCurve()), name + " " + s.label};
+    if (o.setting.empty() || s.label == o.setting)
+      return {sim::DamperForce::FromCurve(s.ToCurve()), name + " " + s.label};
   }
-  throw std::invalid_argument("--setting: damper " + std::to_string(o.damper_id) + " has no setting '" + o.setting + "'");
+  throw std::invalid_argument("--setting: damper " + std::to_string(o.damper_id) + " has no setting '" + o.setting +
+                              "'");
 }
 
 }  // namespace
@@ -70,21 +77,25 @@ Command SetupRide(CLI::App& parent, RideOptions* o) {
   Finite(app->add_option("--linear-damping", o->linear_damping_Nspm, "A linear damper instead [N·s/m at the damper]"));
   Finite(app->add_option("--stiffness", o->stiffness_Npm, "Spring rate at the wheel [N/m] (default: the vehicle's)"));
   Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
-  Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"))->capture_default_str();
+  Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"))
+      ->capture_default_str();
   app->add_flag("--bump-stops", o->bump_stops, "Stiff bump stops beyond the travel limits");
-  app->add_option("--road", o->road, "iso8608:A-H | step:H | bump:H,L | sweep:A,F0,F1 | file:PATH")->capture_default_str();
+  app->add_option("--road", o->road, "iso8608:A-H | step:H | bump:H,L | sweep:A,F0,F1 | file:PATH")
+      ->capture_default_str();
   app->add_option("--band", o->band, "ISO 8608 band LOW,HIGH [cycle/m]")->capture_default_str();
   Finite(app->add_option("--speed", o->speed_mps, "Vehicle speed [m/s]"))->capture_default_str();
   Finite(app->add_option("--duration", o->duration_s, "Record length [s]"))->capture_default_str();
   Finite(app->add_option("--dt", o->dt_s, "Time step [s]"))->capture_default_str();
-  Finite(app->add_option("--lead-in", o->lead_in_s, "Seconds left out of the metrics (default: 10 % of a random road, else 0)"));
+  Finite(app->add_option("--lead-in", o->lead_in_s,
+                         "Seconds left out of the metrics (default: 10 % of a random road, else 0)"));
   app->add_option("--seed", o->seed, "Seed of the random road")->capture_default_str();
   app->add_option("--method", o->method, "time (simulate) | exact (ISO 8608 roads; nonlinear dampers linearized)")
       ->check(CLI::IsMember({"time", "exact"}))
       ->capture_default_str();
   app->add_option("--csv", o->csv_path, "Write the time series (time method)");
   app->add_option("--record", o->record_path, "Write a rig record of the ride (schemas/rig-records.md; time method)");
-  Finite(app->add_option("--noise", o->noise, "Sensor noise of the record, fraction of each channel's r.m.s. (seeded by --seed)"))
+  Finite(app->add_option("--noise", o->noise,
+                         "Sensor noise of the record, fraction of each channel's r.m.s. (seeded by --seed)"))
       ->capture_default_str();
   app->add_flag("--json", o->json, "JSON output");
   return {app, [o](std::ostream& out) { return RunRide(*o, out); }};
@@ -104,7 +115,8 @@ int RunRide(const RideOptions& o, std::ostream& out) {
   road::RoadSpec spec = road::RoadSpec::Parse(o.road);
   {
     const auto comma = o.band.find(',');
-    if (comma == std::string::npos) throw std::invalid_argument("--band: expected LOW,HIGH in cycle/m, got '" + o.band + "'");
+    if (comma == std::string::npos)
+      throw std::invalid_argument("--band: expected LOW,HIGH in cycle/m, got '" + o.band + "'");
     try {
       spec.iso.band_low_cycpm = std::stod(o.band.substr(0, comma));
       spec.iso.band_high_cycpm = std::stod(o.band.substr(comma + 1));
@@ -181,7 +193,9 @@ int RunRide(const RideOptions& o, std::ostream& out) {
   auto num = [](double x, int p = 4) { return std::isfinite(x) ? ToText(x, p) : std::string("n/a"); };
   out << "Ride: " << chosen.description << " on " << spec.ToString() << " at " << ToText(o.speed_mps) << " m/s, "
       << ToText(o.duration_s) << " s (" << o.method << " method)\n";
-  if (lin) out << "  statistical linearization: " << ToText(lin->damper_rate_Nspm, 5) << " N·s/m" << (lin->converged ? "" : " (did not converge)") << '\n';
+  if (lin)
+    out << "  statistical linearization: " << ToText(lin->damper_rate_Nspm, 5) << " N·s/m"
+        << (lin->converged ? "" : " (did not converge)") << '\n';
   PrintTable(out, {"quantity", "value"},
              {{"aw (Wk) [m/s²]", num(m.comfort.aw_mps2)},
               {"comfort (ISO 2631-1 Annex C)", m.comfort.comfort_label},

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <cmath>
-
 #include <cstdint>
 #include <ostream>
 #include <string>
@@ -18,7 +17,7 @@ struct RideOptions {
   int64_t damper_id = 0;
   std::string setting, at;
   double linear_damping_Nspm = NAN;  // NaN: not given
-  double stiffness_Npm = -1.0;        // < 0: the vehicle's
+  double stiffness_Npm = -1.0;       // < 0: the vehicle's
   double motion_ratio = 1.0;
   double travel_m = 0.08;
   bool bump_stops = false;

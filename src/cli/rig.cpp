@@ -20,19 +20,31 @@ std::string CataloguePath(const std::string& db) { return db.empty() ? DefaultCa
 
 catalogue::RigRunInfo FindRun(catalogue::Database& db, const std::string& run) {
   const auto info = catalogue::FindRigRun(db, run);
-  if (!info) throw std::invalid_argument("RUN: no rig run '" + run + "' in " + db.path() + " (import one with dampsel import rig)");
+  if (!info)
+    throw std::invalid_argument("RUN: no rig run '" + run + "' in " + db.path() +
+                                " (import one with dampsel import rig)");
   return *info;
 }
 
 std::string Number(double x, int precision = 5) { return std::isfinite(x) ? ToText(x, precision) : std::string("n/a"); }
 
 void WriteFit(report::JsonWriter& j, const catalogue::RigRunInfo& run, const rig::ReferenceFit& f) {
-  j.Key("run_id").Value(static_cast<double>(run.id)).Key("run").Value(run.name).Key("model").Value(rig::ToString(f.model));
+  j.Key("run_id")
+      .Value(static_cast<double>(run.id))
+      .Key("run")
+      .Value(run.name)
+      .Key("model")
+      .Value(rig::ToString(f.model));
   for (const auto& p : f.parameters) j.Key(p.name).Value(p.value).Key(p.name + "_stderr").Value(p.stderr_value);
   j.Key("cost").Value(f.cost).Key("termination").Value(f.termination).Key("converged").Value(f.converged);
   j.Key("usable").Value(f.usable);
   if (!f.usable) j.Key("unusable_reason").Value(f.unusable_reason);
-  j.Key("iterations").Value(f.iterations).Key("rms_error_m").Value(f.rms_error_m).Key("relative_rms_error").Value(f.relative_rms_error);
+  j.Key("iterations")
+      .Value(f.iterations)
+      .Key("rms_error_m")
+      .Value(f.rms_error_m)
+      .Key("relative_rms_error")
+      .Value(f.relative_rms_error);
   j.Key("covariance_available").Value(f.covariance_available);
   if (!f.covariance_note.empty()) j.Key("covariance_note").Value(f.covariance_note);
   j.Key("samples").Value(static_cast<double>(run.samples));
@@ -67,7 +79,8 @@ Command SetupImportRig(CLI::App& import, ImportRigOptions* o) {
   app->add_option("--db", o->db, "Catalogue to import into (created if missing); not the shipped one");
   app->add_option("--name", o->name, "Run name (default: the file name without extension)");
   app->add_option("--column", o->columns, "CANONICAL=[-]SOURCE[:UNIT], e.g. rel_m=-stroke:mm (repeatable)");
-  Finite(app->add_option("--jitter-tolerance", o->jitter_tolerance, "Largest sample-interval deviation from the median, as a fraction"))
+  Finite(app->add_option("--jitter-tolerance", o->jitter_tolerance,
+                         "Largest sample-interval deviation from the median, as a fraction"))
       ->capture_default_str();
   app->add_flag("--json", o->json, "JSON output");
   return {app, [o](std::ostream& out) { return RunImportRig(*o, out); }};
@@ -83,7 +96,13 @@ int RunImportRig(const ImportRigOptions& o, std::ostream& out) {
   const int64_t id = catalogue::ImportRigRun(db, record, name, o.file, catalogue::Sha256OfFile(o.file));
   if (o.json) {
     report::JsonWriter j(out);
-    j.BeginObject().Key("run_id").Value(static_cast<double>(id)).Key("name").Value(name).Key("samples").Value(static_cast<double>(record.size()));
+    j.BeginObject()
+        .Key("run_id")
+        .Value(static_cast<double>(id))
+        .Key("name")
+        .Value(name)
+        .Key("samples")
+        .Value(static_cast<double>(record.size()));
     j.Key("sample_rate_hz").Value(record.sample_rate_hz).Key("duration_s").Value(record.duration_s());
     j.Key("extra_channels").BeginArray();
     for (const auto& [c, v] : record.extra) j.Value(c);
@@ -91,9 +110,10 @@ int RunImportRig(const ImportRigOptions& o, std::ostream& out) {
     out << '\n';
     return kExitOk;
   }
-  out << "Imported rig run " << id << " '" << name << "': " << record.size() << " samples at " << ToText(record.sample_rate_hz, 6) << " Hz ("
-      << ToText(record.duration_s(), 6) << " s), " << record.metadata.size() << " metadata keys, " << record.extra.size()
-      << " extra channels, into " << db.path() << "\nNext: dampsel fit " << id << " --db " << db.path() << '\n';
+  out << "Imported rig run " << id << " '" << name << "': " << record.size() << " samples at "
+      << ToText(record.sample_rate_hz, 6) << " Hz (" << ToText(record.duration_s(), 6) << " s), "
+      << record.metadata.size() << " metadata keys, " << record.extra.size() << " extra channels, into " << db.path()
+      << "\nNext: dampsel fit " << id << " --db " << db.path() << '\n';
   return kExitOk;
 }
 
@@ -114,27 +134,30 @@ int RunFit(const FitOptions& o, std::ostream& out) {
     WriteFit(j, run, f);
     j.EndObject();
   }
-  const int64_t fit_id = catalogue::StoreRigFit(db, run.id, o.model, json.str());  // kept with its verdict, usable or not
+  const int64_t fit_id =
+      catalogue::StoreRigFit(db, run.id, o.model, json.str());  // kept with its verdict, usable or not
   const int code = f.usable ? kExitOk : kExitRuntimeError;
   if (o.json) {
     out << json.str() << '\n';
     return code;
   }
-  out << "Rig run " << run.id << " '" << run.name << "' (" << run.samples << " samples at " << ToText(run.sample_rate_hz, 6) << " Hz), "
-      << o.model << " reference\n" << kFormulation << "\n\n";
+  out << "Rig run " << run.id << " '" << run.name << "' (" << run.samples << " samples at "
+      << ToText(run.sample_rate_hz, 6) << " Hz), " << o.model << " reference\n"
+      << kFormulation << "\n\n";
   std::vector<std::vector<std::string>> rows;
   rows.reserve(f.parameters.size());
   for (const auto& p : f.parameters) rows.push_back({p.name, Number(p.value, 6), Number(p.stderr_value, 3)});
   PrintTable(out, {"parameter", "value", "stderr"}, rows);
-  out << "\ndeflection error r.m.s. " << Number(1e3 * f.rms_error_m, 4) << " mm (" << Number(100.0 * f.relative_rms_error, 3)
-      << " % of the deflection r.m.s.); cost " << Number(f.cost, 6) << "; " << f.iterations << " iterations; Ceres: " << f.termination
-      << (f.converged ? "" : " (did not converge)") << '\n';
+  out << "\ndeflection error r.m.s. " << Number(1e3 * f.rms_error_m, 4) << " mm ("
+      << Number(100.0 * f.relative_rms_error, 3) << " % of the deflection r.m.s.); cost " << Number(f.cost, 6) << "; "
+      << f.iterations << " iterations; Ceres: " << f.termination << (f.converged ? "" : " (did not converge)") << '\n';
   if (!f.covariance_note.empty()) out << "note: " << f.covariance_note << '\n';
   if (!f.usable) {
     out << "NOT USABLE: " << f.unusable_reason << ".\nStored as fit " << fit_id << " with that verdict.\n";
     return code;
   }
-  out << "Stored as fit " << fit_id << ". Next: dampsel match " << run.id << " --model " << o.model << " --db " << db.path() << '\n';
+  out << "Stored as fit " << fit_id << ". Next: dampsel match " << run.id << " --model " << o.model << " --db "
+      << db.path() << '\n';
   return kExitOk;
 }
 
@@ -150,7 +173,9 @@ int RunMatch(const MatchOptions& o, std::ostream& out) {
   catalogue::Database db = OpenCatalogueForReading(CataloguePath(o.db));
   const catalogue::RigRunInfo run = FindRun(db, o.run);
   const rig::ReferenceFit f = FitRun(db, run, o.model);
-  if (!f.usable) throw std::runtime_error("match: rig run " + std::to_string(run.id) + ": " + f.unusable_reason + ", so there is nothing to match");
+  if (!f.usable)
+    throw std::runtime_error("match: rig run " + std::to_string(run.id) + ": " + f.unusable_reason +
+                             ", so there is nothing to match");
   rig::MatchOptions mo;
   mo.top = o.top;
   mo.motion_ratio = o.motion_ratio;
@@ -160,8 +185,8 @@ int RunMatch(const MatchOptions& o, std::ostream& out) {
   // the reference's own r.m.s. force.
   constexpr double kMaxRelativeDistance = 0.25;
   const bool matched = !m.candidates.empty() && m.candidates.front().relative_distance <= kMaxRelativeDistance;
-  const std::string measure = "r.m.s. over the record's velocity distribution (" + ToText(v_lo, 3) + " to " + ToText(v_hi, 3) +
-                              " m/s at the wheel, 0.5–99.5 %) of MR·F_d(MR·v) − D̄(v), in N";
+  const std::string measure = "r.m.s. over the record's velocity distribution (" + ToText(v_lo, 3) + " to " +
+                              ToText(v_hi, 3) + " m/s at the wheel, 0.5–99.5 %) of MR·F_d(MR·v) − D̄(v), in N";
   if (o.json) {
     report::JsonWriter j(out);
     j.BeginObject();
@@ -174,7 +199,13 @@ int RunMatch(const MatchOptions& o, std::ostream& out) {
     j.Key("candidates").BeginArray();
     int rank = 0;
     for (const auto& c : m.candidates) {
-      j.BeginObject().Key("rank").Value(++rank).Key("damper_id").Value(static_cast<double>(c.damper.value)).Key("damper").Value(c.damper_name);
+      j.BeginObject()
+          .Key("rank")
+          .Value(++rank)
+          .Key("damper_id")
+          .Value(static_cast<double>(c.damper.value))
+          .Key("damper")
+          .Value(c.damper_name);
       j.Key("setting").Value(c.setting).Key("optimized").Value(c.optimized).Key("distance_N").Value(c.distance_N);
       j.Key("relative_distance").Value(c.relative_distance).Key("max_difference_N").Value(c.max_difference_N);
       j.Key("extrapolated_fraction").Value(c.extrapolated_fraction).EndObject();
@@ -184,20 +215,27 @@ int RunMatch(const MatchOptions& o, std::ostream& out) {
     return kExitOk;
   }
   out << "Rig run " << run.id << " '" << run.name << "': " << o.model << " reference (";
-  for (std::size_t i = 0; i < f.parameters.size(); ++i) out << (i ? ", " : "") << f.parameters[i].name << " " << Number(f.parameters[i].value, 5);
-  out << ")\ndistance: " << measure << "; the reference's r.m.s. force there is " << Number(m.reference_rms_force_N, 4) << " N\n"
-      << m.dampers << " dampers, " << m.settings << " measured settings, adjustable ones also at their nearest position (NLopt BOBYQA)\n\n";
+  for (std::size_t i = 0; i < f.parameters.size(); ++i)
+    out << (i ? ", " : "") << f.parameters[i].name << " " << Number(f.parameters[i].value, 5);
+  out << ")\ndistance: " << measure << "; the reference's r.m.s. force there is " << Number(m.reference_rms_force_N, 4)
+      << " N\n"
+      << m.dampers << " dampers, " << m.settings
+      << " measured settings, adjustable ones also at their nearest position (NLopt BOBYQA)\n\n";
   std::vector<std::vector<std::string>> rows;
   int rank = 0;
   for (const auto& c : m.candidates) {
-    rows.push_back({std::to_string(++rank), std::to_string(c.damper.value) + " " + c.damper_name, c.setting + (c.optimized ? " (opt)" : ""),
-                    Number(c.distance_N, 4), Number(100.0 * c.relative_distance, 3), Number(c.max_difference_N, 4),
+    rows.push_back({std::to_string(++rank), std::to_string(c.damper.value) + " " + c.damper_name,
+                    c.setting + (c.optimized ? " (opt)" : ""), Number(c.distance_N, 4),
+                    Number(100.0 * c.relative_distance, 3), Number(c.max_difference_N, 4),
                     Number(100.0 * c.extrapolated_fraction, 3)});
   }
-  PrintTable(out, {"rank", "damper", "setting", "distance [N]", "relative [%]", "max diff [N]", "extrapolated [%]"}, rows);
+  PrintTable(out, {"rank", "damper", "setting", "distance [N]", "relative [%]", "max diff [N]", "extrapolated [%]"},
+             rows);
   if (!matched) {
-    out << "\nNo catalogue damper matches: even the nearest is " << Number(100.0 * m.candidates.front().relative_distance, 3)
-        << " % of the reference's r.m.s. force away (a match is within " << Number(100.0 * kMaxRelativeDistance, 3) << " %).\n";
+    out << "\nNo catalogue damper matches: even the nearest is "
+        << Number(100.0 * m.candidates.front().relative_distance, 3)
+        << " % of the reference's r.m.s. force away (a match is within " << Number(100.0 * kMaxRelativeDistance, 3)
+        << " %).\n";
   }
   return kExitOk;
 }

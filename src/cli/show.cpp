@@ -51,7 +51,13 @@ void JsonPoints(report::JsonWriter& j, const damper::Curve& c, const std::vector
   j.Key("points").BeginArray();
   for (double v : speeds) {
     const auto fc = c.At(-v), fr = c.At(v);
-    j.BeginObject().Key("speed_mps").Value(v).Key("compression_N").Value(-fc.force_N).Key("rebound_N").Value(fr.force_N);
+    j.BeginObject()
+        .Key("speed_mps")
+        .Value(v)
+        .Key("compression_N")
+        .Value(-fc.force_N)
+        .Key("rebound_N")
+        .Value(fr.force_N);
     j.Key("extrapolated").Value(fc.extrapolated || fr.extrapolated).EndObject();
   }
   j.EndArray();
@@ -60,7 +66,9 @@ void JsonPoints(report::JsonWriter& j, const damper::Curve& c, const std::vector
 int PrintAt(catalogue::Database& db, const catalogue::DamperRow& d, const ShowOptions& o, std::ostream& out) {
   if (!d.info.adjustable) throw std::invalid_argument("--at: damper " + std::to_string(o.id) + " is not adjustable");
   const auto adj = catalogue::LoadAdjustable(d.info, catalogue::MeasuredSettings(db, d.id));
-  if (!adj) throw std::invalid_argument("--at: the settings of damper " + std::to_string(o.id) + " do not form one sweep per adjuster");
+  if (!adj)
+    throw std::invalid_argument("--at: the settings of damper " + std::to_string(o.id) +
+                                " do not form one sweep per adjuster");
   const damper::AdjusterPosition position = ParseAssignments(o.at, "--at");
   const damper::Curve c = adj->At(position);
   const bool extrapolation = adj->IsAdjusterExtrapolation(position);
@@ -88,13 +96,15 @@ int PrintAt(catalogue::Database& db, const catalogue::DamperRow& d, const ShowOp
   std::vector<std::vector<std::string>> t;
   for (double v : speeds) {
     const auto fc = c.At(-v), fr = c.At(v);
-    t.push_back({ToText(v), ToText(-fc.force_N, 5) + (fc.extrapolated ? "*" : ""), ToText(fr.force_N, 5) + (fr.extrapolated ? "*" : "")});
+    t.push_back({ToText(v), ToText(-fc.force_N, 5) + (fc.extrapolated ? "*" : ""),
+                 ToText(fr.force_N, 5) + (fr.extrapolated ? "*" : "")});
   }
   PrintTable(out, {"speed [m/s]", "compression |F| [N]", "rebound F [N]"}, t);
   return kExitOk;
 }
 
-void JsonAdjusters(report::JsonWriter& j, const catalogue::DamperInfo& info, const std::optional<damper::AdjustableDamper>& adj) {
+void JsonAdjusters(report::JsonWriter& j, const catalogue::DamperInfo& info,
+                   const std::optional<damper::AdjustableDamper>& adj) {
   j.Key("adjusters").BeginArray();
   for (const auto& a : info.adjusters) {
     j.BeginObject().Key("name").Value(a.name).Key("unit").Value(a.unit).Key("meaning").Value(a.meaning);
@@ -112,7 +122,10 @@ void JsonAdjusters(report::JsonWriter& j, const catalogue::DamperInfo& info, con
       j.EndArray();
     } else {
       // No sweep model (the settings do not form one): what the catalogue says.
-      j.Key("step").Value(a.step ? *a.step : NAN).Key("softer").Value(a.softer ? damper::ToString(*a.softer) : "unknown");
+      j.Key("step")
+          .Value(a.step ? *a.step : NAN)
+          .Key("softer")
+          .Value(a.softer ? damper::ToString(*a.softer) : "unknown");
     }
     j.EndObject();
   }
@@ -126,10 +139,12 @@ Command SetupShow(CLI::App& parent, ShowOptions* o) {
   app->add_option("id", o->id, "Damper id (see dampsel list)")->required();
   app->add_option("--db", o->db, "Catalogue (default: the shipped one)");
   app->add_option("--setting", o->setting, "Only this setting, with its points");
-  Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel, for ζ"))->capture_default_str();
+  Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel, for ζ"))
+      ->capture_default_str();
   Finite(app->add_option("--wheel-rate-Npm", o->wheel_rate_Npm, "Wheel rate, for ζ"))->capture_default_str();
   Finite(app->add_option("--sprung-mass-kg", o->sprung_mass_kg, "Sprung (corner) mass, for ζ"))->capture_default_str();
-  Finite(app->add_option("--speeds", o->speeds_mps, "Force and equivalent damping at these speeds [m/s], both branches"));
+  Finite(
+      app->add_option("--speeds", o->speeds_mps, "Force and equivalent damping at these speeds [m/s], both branches"));
   app->add_flag("--validate", o->validate, "Leave-one-out check of the adjuster interpolation (adjustable dampers)");
   app->add_option("--at", o->at, "Interpolated curve at an adjuster position, e.g. LS=3,HS=4.3 (adjustable dampers)");
   auto* json = app->add_flag("--json", o->json, "JSON output (all points)");
@@ -145,7 +160,8 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
   std::vector<catalogue::SettingRow> settings = catalogue::LoadSettings(db, damper->id);
   if (!o.setting.empty()) {
     std::erase_if(settings, [&](const auto& s) { return s.label != o.setting; });
-    if (settings.empty()) throw std::invalid_argument("--setting: damper " + std::to_string(o.id) + " has no setting '" + o.setting + "'");
+    if (settings.empty())
+      throw std::invalid_argument("--setting: damper " + std::to_string(o.id) + " has no setting '" + o.setting + "'");
   }
   for (double v : o.speeds_mps) {
     if (!(v > 0.0)) throw std::invalid_argument("--speeds: speeds must be > 0, got " + ToText(v));
@@ -156,8 +172,11 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     if (!file) throw std::invalid_argument("--html: cannot write '" + o.html + "'");
     report::DamperReportInputs in;
     in.name = info.DisplayName();
-    in.facts = {{"id", std::to_string(o.id)}, {"kind", info.kind}, {"source", info.source_repository + " @ " + info.source_commit},
-                {"licence", info.licence}, {"notes", info.notes}};
+    in.facts = {{"id", std::to_string(o.id)},
+                {"kind", info.kind},
+                {"source", info.source_repository + " @ " + info.source_commit},
+                {"licence", info.licence},
+                {"notes", info.notes}};
     for (const auto& a : info.adjusters) in.facts.push_back({"adjuster " + a.name + " [" + a.unit + "]", a.meaning});
     in.settings = catalogue::MeasuredSettings(settings);
     const auto adj = o.setting.empty() ? catalogue::LoadAdjustable(info, in.settings) : std::nullopt;
@@ -171,7 +190,13 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     const auto& s = settings.front();
     if (!s.complete()) throw std::invalid_argument("--speeds: setting '" + s.label + "' lacks a branch");
     report::JsonWriter j(out);
-    j.BeginObject().Key("id").Value(static_cast<double>(o.id)).Key("damper").Value(damper->info.DisplayName()).Key("setting").Value(s.label);
+    j.BeginObject()
+        .Key("id")
+        .Value(static_cast<double>(o.id))
+        .Key("damper")
+        .Value(damper->info.DisplayName())
+        .Key("setting")
+        .Value(s.label);
     j.Key("position").BeginObject();
     for (const auto& [k, v] : s.adjusters) j.Key(k).Value(v);
     j.EndObject().Key("adjuster_extrapolation").Value(false);
@@ -235,7 +260,11 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
           const auto fc = curve.At(-v), fr = curve.At(v);
           j.BeginObject().Key("speed_mps").Value(v).Key("compression_force_N").Value(fc.force_N);
           j.Key("rebound_force_N").Value(fr.force_N).Key("compression_damping_Nspm").Value(fc.force_N / -v);
-          j.Key("rebound_damping_Nspm").Value(fr.force_N / v).Key("extrapolated").Value(fc.extrapolated || fr.extrapolated).EndObject();
+          j.Key("rebound_damping_Nspm")
+              .Value(fr.force_N / v)
+              .Key("extrapolated")
+              .Value(fc.extrapolated || fr.extrapolated)
+              .EndObject();
         }
         j.EndArray();
         j.Key("rebound_to_compression").BeginArray();
@@ -256,7 +285,13 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     j.Key("dyno_runs").BeginArray();
     for (const auto& r : catalogue::LoadDynoRuns(db, damper->id)) {
       j.BeginObject().Key("setting").Value(r.setting).Key("sample_rate_hz").Value(r.sample_rate_hz);
-      j.Key("cycles").Value(r.cycles).Key("peak_speed_mps").Value(r.peak_speed_mps).Key("metadata").Value(r.metadata).EndObject();
+      j.Key("cycles")
+          .Value(r.cycles)
+          .Key("peak_speed_mps")
+          .Value(r.peak_speed_mps)
+          .Key("metadata")
+          .Value(r.metadata)
+          .EndObject();
     }
     j.EndArray();
     j.Key("fits").BeginArray();
@@ -267,7 +302,15 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     }
     j.EndArray();
     j.Key("repairs").BeginArray();
-    for (const auto& r : repairs) j.BeginObject().Key("file").Value(r.file_name).Key("rule").Value(r.rule).Key("detail").Value(r.detail).EndObject();
+    for (const auto& r : repairs)
+      j.BeginObject()
+          .Key("file")
+          .Value(r.file_name)
+          .Key("rule")
+          .Value(r.rule)
+          .Key("detail")
+          .Value(r.detail)
+          .EndObject();
     j.EndArray();
     j.EndObject();
     out << '\n';
@@ -277,15 +320,20 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
       << (info.adjustable ? " (adjustable)" : "") << "\n  kind: " << info.kind
       << "\n  source: " << info.source_repository << " @ " << info.source_commit << "\n  licence: " << info.licence
       << "\n  notes: " << info.notes << '\n';
-  const auto adj = info.adjustable && o.setting.empty() ? catalogue::LoadAdjustable(info, catalogue::MeasuredSettings(settings)) : std::nullopt;
+  const auto adj = info.adjustable && o.setting.empty()
+                       ? catalogue::LoadAdjustable(info, catalogue::MeasuredSettings(settings))
+                       : std::nullopt;
   for (const auto& a : info.adjusters) {
     out << "  adjuster " << a.name << " [" << a.unit << "]: " << a.meaning;
     if (adj) {
       for (const auto& r : adj->ranges()) {
         if (r.name != a.name) continue;
         out << "; " << ToText(r.min) << " to " << ToText(r.max) << " in steps of " << ToText(r.step)
-            << (r.step_from_measured ? " (the manufacturer's step is not known: the coarsest step that holds every measured value)" : "")
-            << ", softer " << (r.softer == damper::Softer::kIncreasing ? "upwards" : "downwards") << (r.softer_from_data ? " (from the data)" : "");
+            << (r.step_from_measured
+                    ? " (the manufacturer's step is not known: the coarsest step that holds every measured value)"
+                    : "")
+            << ", softer " << (r.softer == damper::Softer::kIncreasing ? "upwards" : "downwards")
+            << (r.softer_from_data ? " (from the data)" : "");
       }
     }
     out << '\n';
@@ -293,22 +341,25 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
   out << "\nSettings (force carries the sign of the velocity; figures from the measured points):\n";
   std::vector<std::vector<std::string>> rows;
   for (const auto& s : settings) {
-    std::vector<std::string> row{s.label, Adjusters(s), std::to_string(s.compression.speed_mps.size()) + "/" +
-                                                            std::to_string(s.rebound.speed_mps.size())};
+    std::vector<std::string> row{
+        s.label, Adjusters(s),
+        std::to_string(s.compression.speed_mps.size()) + "/" + std::to_string(s.rebound.speed_mps.size())};
     if (s.complete()) {
       const damper::Curve curve = s.ToCurve();
       const damper::CurveFigures f = damper::ComputeFigures(curve);
-      row.insert(row.end(), {ToText(f.compression.low_speed_damping_Nspm, 5), ToText(f.compression.high_speed_damping_Nspm, 4),
-                             ToText(f.compression.knee_speed_mps, 3), ToText(f.rebound.low_speed_damping_Nspm, 5),
-                             ToText(f.rebound.high_speed_damping_Nspm, 4), ToText(f.rebound.knee_speed_mps, 3),
-                             ToText(f.rebound_to_compression[1], 3), ToText(Zeta(curve, o), 3)});
+      row.insert(row.end(),
+                 {ToText(f.compression.low_speed_damping_Nspm, 5), ToText(f.compression.high_speed_damping_Nspm, 4),
+                  ToText(f.compression.knee_speed_mps, 3), ToText(f.rebound.low_speed_damping_Nspm, 5),
+                  ToText(f.rebound.high_speed_damping_Nspm, 4), ToText(f.rebound.knee_speed_mps, 3),
+                  ToText(f.rebound_to_compression[1], 3), ToText(Zeta(curve, o), 3)});
     } else {
       row.insert(row.end(), {"incomplete", "", "", "", "", "", "", ""});
     }
     rows.push_back(row);
   }
-  PrintTable(out, {"setting", "adjusters", "points C/R", "C low [N·s/m]", "C high", "C knee [m/s]", "R low [N·s/m]",
-                   "R high", "R knee [m/s]", "R/C @0.1 m/s", "ζ @0.1 m/s"},
+  PrintTable(out,
+             {"setting", "adjusters", "points C/R", "C low [N·s/m]", "C high", "C knee [m/s]", "R low [N·s/m]",
+              "R high", "R knee [m/s]", "R/C @0.1 m/s", "ζ @0.1 m/s"},
              rows);
   if (!o.speeds_mps.empty()) {
     out << "\nAt given speeds (* = extrapolated past the measured range):\n";
@@ -318,11 +369,13 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
       const damper::Curve c = s.ToCurve();
       for (double v : o.speeds_mps) {
         const auto fc = c.At(-v), fr = c.At(v);
-        t.push_back({s.label, ToText(v), ToText(fc.force_N, 5) + (fc.extrapolated ? "*" : ""), ToText(fc.force_N / -v, 5),
-                     ToText(fr.force_N, 5) + (fr.extrapolated ? "*" : ""), ToText(fr.force_N / v, 5)});
+        t.push_back({s.label, ToText(v), ToText(fc.force_N, 5) + (fc.extrapolated ? "*" : ""),
+                     ToText(fc.force_N / -v, 5), ToText(fr.force_N, 5) + (fr.extrapolated ? "*" : ""),
+                     ToText(fr.force_N / v, 5)});
       }
     }
-    PrintTable(out, {"setting", "speed [m/s]", "compression F [N]", "c_eq [N·s/m]", "rebound F [N]", "c_eq [N·s/m]"}, t);
+    PrintTable(out, {"setting", "speed [m/s]", "compression F [N]", "c_eq [N·s/m]", "rebound F [N]", "c_eq [N·s/m]"},
+               t);
   }
   if (!o.setting.empty()) {
     const auto& s = settings.front();
@@ -337,8 +390,8 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     std::vector<std::vector<std::string>> c;
     c.reserve(checks.size());
     for (const auto& x : checks) {
-      c.push_back({x.setting, x.branch, x.source, std::to_string(x.points), ToText(x.max_diff_N, 4), ToText(x.max_diff_pct, 3),
-                   ToText(x.rms_diff_N, 4)});
+      c.push_back({x.setting, x.branch, x.source, std::to_string(x.points), ToText(x.max_diff_N, 4),
+                   ToText(x.max_diff_pct, 3), ToText(x.rms_diff_N, 4)});
     }
     PrintTable(out, {"setting", "branch", "other source", "points", "max diff [N]", "at [%]", "rms [N]"}, c);
   }
@@ -348,15 +401,19 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     for (const auto& r : runs) {
       auto opt = [](const std::optional<double>& x) { return x ? ToText(*x, 4) : std::string("-"); };
       t.push_back({r.setting, ToText(r.sample_rate_hz, 4), ToText(r.duration_s, 4), std::to_string(r.cycles),
-                   ToText(r.peak_speed_mps, 3), opt(r.gas_pressure_psi), opt(r.temperature_min_C) + "–" + opt(r.temperature_max_C)});
+                   ToText(r.peak_speed_mps, 3), opt(r.gas_pressure_psi),
+                   opt(r.temperature_min_C) + "–" + opt(r.temperature_max_C)});
     }
-    PrintTable(out, {"setting", "rate [Hz]", "duration [s]", "cycles", "peak speed [m/s]", "gas [psi]", "temperature [°C]"}, t);
+    PrintTable(out,
+               {"setting", "rate [Hz]", "duration [s]", "cycles", "peak speed [m/s]", "gas [psi]", "temperature [°C]"},
+               t);
   }
   if (!fits.empty()) {
     out << "\nParametric fits (Ceres; parameters in SI units):\n";
     std::vector<std::vector<std::string>> t;
     t.reserve(fits.size());
-    for (const auto& f : fits) t.push_back({f.setting, f.branch, f.model, f.parameters, ToText(f.rms_residual_N, 4), f.termination});
+    for (const auto& f : fits)
+      t.push_back({f.setting, f.branch, f.model, f.parameters, ToText(f.rms_residual_N, 4), f.termination});
     PrintTable(out, {"setting", "branch", "model", "parameters", "rms residual [N]", "termination"}, t);
   }
   if (o.validate && info.adjustable && o.setting.empty()) {
@@ -364,7 +421,8 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     out << "\nAdjuster interpolation, leave-one-out (each inner sweep setting predicted from the others):\n";
     std::vector<std::vector<std::string>> t;
     for (const auto& r : damper::LeaveOneOut(measured, info.AdjusterSpecs())) {
-      t.push_back({r.label, r.adjuster, ToText(r.max_error_N, 4), ToText(r.rms_error_N, 4), ToText(r.max_error_pct, 3)});
+      t.push_back(
+          {r.label, r.adjuster, ToText(r.max_error_N, 4), ToText(r.rms_error_N, 4), ToText(r.max_error_pct, 3)});
     }
     PrintTable(out, {"setting", "sweep", "max error [N]", "rms [N]", "max [%]"}, t);
   }

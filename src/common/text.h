@@ -53,7 +53,9 @@ inline std::string WithoutBom(const std::string& text) {
 /// their base letter ("Öhlins" → "ohlins"); other bytes unchanged.
 inline std::string FoldForMatching(const std::string& text) {
   // U+00C0 … U+00FF, lower-cased base letters ('?' where there is none: ×, ÷).
-  static constexpr const char* kBase = "aaaaaaaceeeeiiiidnooooo?ouuuuyts" "aaaaaaaceeeeiiiidnooooo?ouuuuyty";
+  static constexpr const char* kBase =
+      "aaaaaaaceeeeiiiidnooooo?ouuuuyts"
+      "aaaaaaaceeeeiiiidnooooo?ouuuuyty";
   std::string out;
   out.reserve(text.size());
   for (std::size_t i = 0; i < text.size(); ++i) {

@@ -23,7 +23,8 @@ std::vector<double> LogGrid(double lo, double hi, int n) {
 }
 
 // Index of the settings that differ from `base` in adjuster `name` only.
-std::vector<std::size_t> SweepThrough(const std::vector<MeasuredSetting>& s, std::size_t base, const std::string& name) {
+std::vector<std::size_t> SweepThrough(const std::vector<MeasuredSetting>& s, std::size_t base,
+                                      const std::string& name) {
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < s.size(); ++i) {
     bool same_elsewhere = true;
@@ -32,7 +33,8 @@ std::vector<std::size_t> SweepThrough(const std::vector<MeasuredSetting>& s, std
     }
     if (same_elsewhere) out.push_back(i);
   }
-  std::sort(out.begin(), out.end(), [&](std::size_t a, std::size_t b) { return s[a].position.at(name) < s[b].position.at(name); });
+  std::sort(out.begin(), out.end(),
+            [&](std::size_t a, std::size_t b) { return s[a].position.at(name) < s[b].position.at(name); });
   return out;
 }
 
@@ -69,8 +71,9 @@ const char* ToString(Softer s) { return s == Softer::kIncreasing ? "increasing" 
 Softer SofterFromString(const std::string& s) {
   if (s == "increasing") return Softer::kIncreasing;
   if (s == "decreasing") return Softer::kDecreasing;
-  throw std::invalid_argument("softer must be 'increasing' or 'decreasing' (the direction of the value that gives less force), got '" +
-                              s + "'");
+  throw std::invalid_argument(
+      "softer must be 'increasing' or 'decreasing' (the direction of the value that gives less force), got '" + s +
+      "'");
 }
 
 std::vector<double> AdjusterRange::Neighbours(double x) const {
@@ -87,23 +90,26 @@ std::string FormatPosition(const AdjusterPosition& position, const std::vector<A
     if (it == position.end()) continue;
     if (!s.empty()) s += " / ";
     std::ostringstream v;
-    const bool on_grid = std::any_of(r.grid.begin(), r.grid.end(), [&](double g) { return std::abs(g - it->second) <= kSameValue * r.step; });
+    const bool on_grid = std::any_of(r.grid.begin(), r.grid.end(),
+                                     [&](double g) { return std::abs(g - it->second) <= kSameValue * r.step; });
     v << std::fixed << std::setprecision(on_grid ? StepDecimals(r.step) : StepDecimals(r.step) + 2) << it->second;
     s += r.name + " " + v.str();
   }
   return s;
 }
 
-AdjustableDamper::AdjustableDamper(std::vector<MeasuredSetting> settings, const std::vector<AdjusterSpec>& specs, int grid_points)
+AdjustableDamper::AdjustableDamper(std::vector<MeasuredSetting> settings, const std::vector<AdjusterSpec>& specs,
+                                   int grid_points)
     : settings_(std::move(settings)) {
   if (settings_.size() < 2) throw std::invalid_argument("adjustable damper: need at least two measured settings");
   if (grid_points < 4) throw std::invalid_argument("adjustable damper: grid_points must be >= 4");
   const AdjusterPosition& first = settings_[0].position;
   if (first.empty()) throw std::invalid_argument("adjustable damper: the settings carry no adjuster values");
   for (const MeasuredSetting& s : settings_) {
-    if (s.position.size() != first.size() ||
-        !std::equal(first.begin(), first.end(), s.position.begin(), [](auto& a, auto& b) { return a.first == b.first; })) {
-      throw std::invalid_argument("adjustable damper: setting '" + s.label + "' has other adjusters than '" + settings_[0].label + "'");
+    if (s.position.size() != first.size() || !std::equal(first.begin(), first.end(), s.position.begin(),
+                                                         [](auto& a, auto& b) { return a.first == b.first; })) {
+      throw std::invalid_argument("adjustable damper: setting '" + s.label + "' has other adjusters than '" +
+                                  settings_[0].label + "'");
     }
   }
   // The base: the setting every sweep passes through (most sweep members).
@@ -119,7 +125,8 @@ AdjustableDamper::AdjustableDamper(std::vector<MeasuredSetting> settings, const 
     if (all && count > best_count) best_count = count, base_ = b;
   }
   if (best_count == 0) {
-    throw std::invalid_argument("adjustable damper: the settings do not form one sweep per adjuster through a common base");
+    throw std::invalid_argument(
+        "adjustable damper: the settings do not form one sweep per adjuster through a common base");
   }
   // Common speed grid: where every setting was measured.
   double clo = 0, chi = INFINITY, rlo = 0, rhi = INFINITY;
@@ -138,8 +145,9 @@ AdjustableDamper::AdjustableDamper(std::vector<MeasuredSetting> settings, const 
       const Branch& br = b == 0 ? s.curve.compression : s.curve.rebound;
       for (double v : b == 0 ? comp_grid_ : reb_grid_) {
         if (!(br.At(v).force_N > 0.0)) {
-          throw std::invalid_argument("adjustable damper: setting '" + s.label + "' has no force in " + (b == 0 ? "compression" : "rebound") +
-                                      " at " + ToText(v, 3) + " m/s, inside the common measured range");
+          throw std::invalid_argument("adjustable damper: setting '" + s.label + "' has no force in " +
+                                      (b == 0 ? "compression" : "rebound") + " at " + ToText(v, 3) +
+                                      " m/s, inside the common measured range");
         }
       }
     }
@@ -175,8 +183,10 @@ AdjustableDamper::AdjustableDamper(std::vector<MeasuredSetting> settings, const 
     std::vector<std::vector<double>> comp(comp_grid_.size()), reb(reb_grid_.size());  // [grid][setting]
     for (std::size_t i : SweepThrough(settings_, base_, name)) {
       range.measured.push_back(settings_[i].position.at(name));
-      for (std::size_t g = 0; g < comp_grid_.size(); ++g) comp[g].push_back(SafeLog(settings_[i].curve.compression.At(comp_grid_[g]).force_N));
-      for (std::size_t g = 0; g < reb_grid_.size(); ++g) reb[g].push_back(SafeLog(settings_[i].curve.rebound.At(reb_grid_[g]).force_N));
+      for (std::size_t g = 0; g < comp_grid_.size(); ++g)
+        comp[g].push_back(SafeLog(settings_[i].curve.compression.At(comp_grid_[g]).force_N));
+      for (std::size_t g = 0; g < reb_grid_.size(); ++g)
+        reb[g].push_back(SafeLog(settings_[i].curve.rebound.At(reb_grid_[g]).force_N));
     }
     range.min = range.measured.front();
     range.max = range.measured.back();
@@ -189,7 +199,8 @@ AdjustableDamper::AdjustableDamper(std::vector<MeasuredSetting> settings, const 
       range.step = StepOfValues(range.measured);
       range.step_from_measured = true;
     }
-    for (double x = range.min; x <= range.max + kSameValue * range.step; x += range.step) range.grid.push_back(std::min(x, range.max));
+    for (double x = range.min; x <= range.max + kSameValue * range.step; x += range.step)
+      range.grid.push_back(std::min(x, range.max));
     range.grid.insert(range.grid.end(), range.measured.begin(), range.measured.end());
     std::sort(range.grid.begin(), range.grid.end());
     range.grid.erase(std::unique(range.grid.begin(), range.grid.end(),
@@ -198,7 +209,8 @@ AdjustableDamper::AdjustableDamper(std::vector<MeasuredSetting> settings, const 
     // The softer direction as the data show it: the force at the middle grid
     // speed (both branches) from the sweep's first to its last value.
     const std::size_t mc = comp_grid_.size() / 2, mr = reb_grid_.size() / 2;
-    const double change = (sw.comp[mc].y().back() - sw.comp[mc].y().front()) + (sw.reb[mr].y().back() - sw.reb[mr].y().front());
+    const double change =
+        (sw.comp[mc].y().back() - sw.comp[mc].y().front()) + (sw.reb[mr].y().back() - sw.reb[mr].y().front());
     const Softer observed = change < 0.0 ? Softer::kIncreasing : Softer::kDecreasing;
     if (spec != specs.end() && spec->softer) {
       range.softer = *spec->softer;
@@ -216,8 +228,8 @@ Curve AdjustableDamper::At(const AdjusterPosition& position) const {
     const auto it = position.find(r.name);
     if (it == position.end()) throw std::invalid_argument("adjuster position: " + r.name + " is not given");
     if (!(it->second >= r.min && it->second <= r.max)) {
-      throw std::invalid_argument("adjuster position: " + r.name + " = " + ToText(it->second) + " is outside the measured range [" +
-                                  ToText(r.min) + ", " + ToText(r.max) + "]");
+      throw std::invalid_argument("adjuster position: " + r.name + " = " + ToText(it->second) +
+                                  " is outside the measured range [" + ToText(r.min) + ", " + ToText(r.max) + "]");
     }
   }
   if (position.size() != ranges_.size()) throw std::invalid_argument("adjuster position: unknown adjuster given");
@@ -234,7 +246,8 @@ Curve AdjustableDamper::At(const AdjusterPosition& position) const {
 
 double AdjustableDamper::EnvelopeExcursion(const Curve& curve) const {
   double worst = 0.0;
-  auto check = [&](const Branch& b, const std::vector<double>& grid, const std::vector<double>& lo, const std::vector<double>& hi) {
+  auto check = [&](const Branch& b, const std::vector<double>& grid, const std::vector<double>& lo,
+                   const std::vector<double>& hi) {
     for (std::size_t g = 0; g < grid.size(); ++g) {
       const double f = std::max(b.At(grid[g]).force_N, 1e-9);
       worst = std::max({worst, std::log(lo[g] / f), std::log(f / hi[g])});
@@ -264,7 +277,8 @@ const MeasuredSetting* AdjustableDamper::MeasuredAt(const AdjusterPosition& posi
 namespace {
 
 // The product of one list of values per adjuster.
-std::vector<AdjusterPosition> Product(const std::vector<AdjusterRange>& ranges, const std::vector<std::vector<double>>& values) {
+std::vector<AdjusterPosition> Product(const std::vector<AdjusterRange>& ranges,
+                                      const std::vector<std::vector<double>>& values) {
   std::vector<AdjusterPosition> out{{}};
   for (std::size_t k = 0; k < ranges.size(); ++k) {
     std::vector<AdjusterPosition> next;
@@ -295,8 +309,8 @@ std::vector<AdjusterPosition> AdjustableDamper::RealizableNeighbours(const Adjus
   return Product(ranges_, values);
 }
 
-std::vector<LeaveOneOutRow> LeaveOneOut(const std::vector<MeasuredSetting>& settings, const std::vector<AdjusterSpec>& specs,
-                                        int grid_points) {
+std::vector<LeaveOneOutRow> LeaveOneOut(const std::vector<MeasuredSetting>& settings,
+                                        const std::vector<AdjusterSpec>& specs, int grid_points) {
   const AdjustableDamper all(settings, specs, grid_points);
   std::vector<LeaveOneOutRow> rows;
   for (const AdjusterRange& r : all.ranges()) {
@@ -342,7 +356,8 @@ double InterpolationErrorPct(const AdjustableDamper& damper, const std::vector<L
     const double x = position.at(r.name);
     const auto hi = std::lower_bound(r.measured.begin(), r.measured.end(), x - kSameValue * r.step);
     if (hi == r.measured.end() || (hi == r.measured.begin() && std::abs(*hi - x) > kSameValue * r.step)) {
-      throw std::invalid_argument("adjuster position: " + r.name + " = " + ToText(x) + " is outside the measured range");
+      throw std::invalid_argument("adjuster position: " + r.name + " = " + ToText(x) +
+                                  " is outside the measured range");
     }
     if (std::abs(*hi - x) <= kSameValue * r.step) continue;  // a measured value of this adjuster
     // x lies in (lo, hi): the inner settings at either end estimate it.

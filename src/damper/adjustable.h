@@ -57,13 +57,14 @@ struct AdjusterSpec {
 
 struct AdjusterRange {
   std::string name, unit;
-  double min = 0.0, max = 0.0;      // the measured sweep's extent: the model is defined there only
+  double min = 0.0, max = 0.0;  // the measured sweep's extent: the model is defined there only
   double step = 1.0;
-  bool step_from_measured = false;  // the manufacturer's step is unknown: the coarsest step that holds every measured value
+  bool step_from_measured =
+      false;  // the manufacturer's step is unknown: the coarsest step that holds every measured value
   Softer softer = Softer::kIncreasing;
-  bool softer_from_data = false;    // not stated by the catalogue: read off the sweep (force at mid-range speed)
-  std::vector<double> measured;     // the values on its sweep, ascending
-  std::vector<double> grid;         // realizable values in [min, max], ascending: min + k·step and every measured value
+  bool softer_from_data = false;  // not stated by the catalogue: read off the sweep (force at mid-range speed)
+  std::vector<double> measured;   // the values on its sweep, ascending
+  std::vector<double> grid;       // realizable values in [min, max], ascending: min + k·step and every measured value
   /// The grid values on either side of x (one value when x is on the grid).
   std::vector<double> Neighbours(double x) const;
 };
@@ -134,11 +135,11 @@ class AdjustableDamper {
 struct LeaveOneOutRow {
   std::string label;
   std::string adjuster;
-  double value = 0.0;  // the left-out setting's value of that adjuster
+  double value = 0.0;                                          // the left-out setting's value of that adjuster
   double max_error_N = 0, rms_error_N = 0, max_error_pct = 0;  // pct: points >= 10 % of the branch max
 };
-std::vector<LeaveOneOutRow> LeaveOneOut(const std::vector<MeasuredSetting>& settings, const std::vector<AdjusterSpec>& specs = {},
-                                        int grid_points = 96);
+std::vector<LeaveOneOutRow> LeaveOneOut(const std::vector<MeasuredSetting>& settings,
+                                        const std::vector<AdjusterSpec>& specs = {}, int grid_points = 96);
 
 /// The interpolation error to expect at a position [%]: 0 at a measured
 /// setting; elsewhere, for each adjuster whose value lies between two

@@ -21,7 +21,8 @@ void RankOptions::Validate() const {
   if (top < 0) throw std::invalid_argument("--top must be >= 0");
   if (!(time_domain_duration_s >= 10.0)) throw std::invalid_argument("time-domain duration must be >= 10 s");
   actuator.Validate();
-  if (pareto_points == 1 || pareto_points < 0) throw std::invalid_argument("--pareto: at least 2 weights (or 0 for none)");
+  if (pareto_points == 1 || pareto_points < 0)
+    throw std::invalid_argument("--pareto: at least 2 weights (or 0 for none)");
   if (threads < 0 || threads > 256) throw std::invalid_argument("--threads must be in [0, 256] (0: one per core)");
 }
 
@@ -45,13 +46,17 @@ double OverRandomRoads(const Score& score, Get get, Combine combine, bool mean) 
 }  // namespace
 
 double Candidate::mean_aw_mps2() const {
-  return OverRandomRoads(score, [](const ScenarioScore& x) { return x.aw_mps2; }, std::plus<>(), true);
+  return OverRandomRoads(
+      score, [](const ScenarioScore& x) { return x.aw_mps2; }, std::plus<>(), true);
 }
 double Candidate::mean_dlc() const {
-  return OverRandomRoads(score, [](const ScenarioScore& x) { return x.dlc; }, std::plus<>(), true);
+  return OverRandomRoads(
+      score, [](const ScenarioScore& x) { return x.dlc; }, std::plus<>(), true);
 }
 double Candidate::max_rel_rms_m() const {
-  return OverRandomRoads(score, [](const ScenarioScore& x) { return x.rel_rms_m; }, [](double a, double b) { return std::max(a, b); }, false);
+  return OverRandomRoads(
+      score, [](const ScenarioScore& x) { return x.rel_rms_m; }, [](double a, double b) { return std::max(a, b); },
+      false);
 }
 
 namespace {
@@ -62,14 +67,15 @@ std::vector<road::RoadSignal> TimeDomainRoads(const std::vector<Scenario>& scena
   std::vector<road::RoadSignal> roads;
   roads.reserve(scenarios.size());
   for (const Scenario& s : scenarios) {
-    roads.push_back(s.kind == Scenario::Kind::kBump ? s.BumpSignal()
-                                                    : road::SynthesizeIso8608(s.road, {s.speed_mps, o.time_domain_duration_s, 1e-3}, o.seed));
+    roads.push_back(s.kind == Scenario::Kind::kBump
+                        ? s.BumpSignal()
+                        : road::SynthesizeIso8608(s.road, {s.speed_mps, o.time_domain_duration_s, 1e-3}, o.seed));
   }
   return roads;
 }
 
-TimeDomainCheck CheckInTimeDomain(const sim::RideVehicle& v, const damper::Curve& curve, const std::vector<Scenario>& scenarios,
-                                  const std::vector<road::RoadSignal>& roads) {
+TimeDomainCheck CheckInTimeDomain(const sim::RideVehicle& v, const damper::Curve& curve,
+                                  const std::vector<Scenario>& scenarios, const std::vector<road::RoadSignal>& roads) {
   const sim::DamperForce force = sim::DamperForce::FromCurve(curve);
   TimeDomainCheck c;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
@@ -100,7 +106,9 @@ Verification Verify(const sim::RideVehicle& v, const damper::Curve& curve, const
   std::vector<road::RoadSignal> roads;
   roads.reserve(scenarios.size());
   for (const Scenario& s : scenarios) {
-    roads.push_back(s.kind == Scenario::Kind::kBump ? s.BumpSignal() : road::SynthesizeIso8608(s.road, {s.speed_mps, 10.0, 1e-3}, o.seed));
+    roads.push_back(s.kind == Scenario::Kind::kBump
+                        ? s.BumpSignal()
+                        : road::SynthesizeIso8608(s.road, {s.speed_mps, 10.0, 1e-3}, o.seed));
   }
   Verification out;
   double sum2 = 0.0, count = 0.0;
@@ -139,7 +147,8 @@ bool OnMeasuredSweep(const damper::AdjustableDamper& d, const damper::AdjusterPo
 }
 
 // One damper screened: its best realizable position if adjustable, else each measured setting.
-std::vector<Entry> ScreenDamper(const DamperTask& d, const ScreeningEvaluator& evaluator, const RankOptions& options, int* evaluations) {
+std::vector<Entry> ScreenDamper(const DamperTask& d, const ScreeningEvaluator& evaluator, const RankOptions& options,
+                                int* evaluations) {
   std::vector<Entry> out;
   if (d.adjustable) {
     const damper::AdjustableDamper& a = *d.adjustable;
@@ -198,8 +207,9 @@ std::vector<ParetoPoint> ParetoFront(std::vector<ParetoPoint> points) {
 
 }  // namespace
 
-RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicle, const std::vector<Scenario>& scenarios,
-                         const RankOptions& options, const std::function<void(int, int)>& progress) {
+RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicle,
+                         const std::vector<Scenario>& scenarios, const RankOptions& options,
+                         const std::function<void(int, int)>& progress) {
   options.Validate();
   const ScreeningEvaluator evaluator(vehicle, scenarios, options.weights, options.constraints);
   const auto dampers = catalogue::ListDampers(db);
@@ -247,7 +257,8 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
       evaluations[i] = result.ideal->evaluations;
     } else if (i < n_rank + n_ideal + n_sweep) {
       const std::size_t j = i - n_rank - n_ideal;
-      swept[j] = ScreenDamper(tasks[adjustable[j % adjustable.size()]], sweep[j / adjustable.size()], options, &evaluations[i]);
+      swept[j] = ScreenDamper(tasks[adjustable[j % adjustable.size()]], sweep[j / adjustable.size()], options,
+                              &evaluations[i]);
     } else {
       const std::size_t k = i - n_rank - n_ideal - n_sweep;
       ideal_swept[k] = OptimizeIdealDamper(sweep[k], installed);
@@ -265,7 +276,9 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
   if (!sweep.empty()) {
     std::vector<ParetoPoint> points;
     auto add = [&](const Candidate& c, double weight) {
-      if (c.score.feasible) points.push_back({c.damper, c.damper_name, c.setting, c.optimized, c.score.comfort_index, c.score.road_index, weight});
+      if (c.score.feasible)
+        points.push_back(
+            {c.damper, c.damper_name, c.setting, c.optimized, c.score.comfort_index, c.score.road_index, weight});
     };
     for (const Entry& e : entries)
       if (!e.candidate.optimized) add(e.candidate, NAN);
@@ -275,8 +288,8 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
     for (std::size_t k = 0; k < n_ideal_sweep; ++k) {
       const Score& sc = ideal_swept[k].score;
       if (sc.feasible) {
-        result.ideal_front.push_back({catalogue::DamperId{0}, "ideal parametric", ideal_swept[k].Describe(), true, sc.comfort_index,
-                                      sc.road_index, sweep[k].weights().comfort});
+        result.ideal_front.push_back({catalogue::DamperId{0}, "ideal parametric", ideal_swept[k].Describe(), true,
+                                      sc.comfort_index, sc.road_index, sweep[k].weights().comfort});
       }
     }
     result.ideal_front = ParetoFront(std::move(result.ideal_front));
@@ -293,7 +306,8 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
     Candidate& c = e.candidate;
     if (c.adjuster_extrapolation && !options.allow_adjuster_extrapolation && c.score.feasible) {
       c.score.feasible = false;
-      c.score.violated = "adjuster extrapolation: the curve at this position leaves the envelope of the measured settings";
+      c.score.violated =
+          "adjuster extrapolation: the curve at this position leaves the envelope of the measured settings";
     }
   }
   // The time domain decides the working space: one that leaves the travel
@@ -330,9 +344,11 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
   // Checked beyond `last` only because of the batch: not part of the verdict.
   for (std::size_t k = last; k < checked; ++k) entries[k].candidate.time_domain.reset();
   result.unchecked_candidates = static_cast<int>(screened_feasible - last);
-  entries.erase(entries.begin() + static_cast<std::ptrdiff_t>(last), entries.begin() + static_cast<std::ptrdiff_t>(screened_feasible));
-  std::stable_sort(entries.begin(), entries.end(),
-                   [](const Entry& a, const Entry& b) { return a.candidate.score.feasible && !b.candidate.score.feasible; });
+  entries.erase(entries.begin() + static_cast<std::ptrdiff_t>(last),
+                entries.begin() + static_cast<std::ptrdiff_t>(screened_feasible));
+  std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    return a.candidate.score.feasible && !b.candidate.score.feasible;
+  });
   const std::size_t top = std::min(entries.size(), static_cast<std::size_t>(options.top));
   if (options.verify) {
     // The test vehicle: the car with its installed suspension. The paper
@@ -340,8 +356,10 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
     // per_candidate_controller it is designed on each candidate's linearized
     // reference instead (B̄ = the mean statistical linearization over the
     // random roads, at the wheel; K̄ = the installed spring).
-    const auto nominal = control::DesignImpedanceController(vehicle.car, control::ImpedanceReference::Scaled(vehicle.car, 1.0, 1.0));
-    if (!nominal.synthesis.IsSolutionUsable()) throw std::runtime_error("impedance controller design failed: " + nominal.synthesis.message);
+    const auto nominal =
+        control::DesignImpedanceController(vehicle.car, control::ImpedanceReference::Scaled(vehicle.car, 1.0, 1.0));
+    if (!nominal.synthesis.IsSolutionUsable())
+      throw std::runtime_error("impedance controller design failed: " + nominal.synthesis.message);
     ParallelFor(top, options.threads, [&](std::size_t i) {
       control::StateSpace controller = nominal.synthesis.controller;
       if (options.per_candidate_controller) {
@@ -350,7 +368,8 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
           if (!x.bump) rate += x.linearized_rate_Nspm, n += 1.0;
         control::ImpedanceReference ref;
         ref.stiffness_Npm = vehicle.car.suspension_stiffness_Npm;
-        ref.damping_Nspm = n > 0.0 ? rate / n * vehicle.motion_ratio * vehicle.motion_ratio : vehicle.car.suspension_damping_Nspm;
+        ref.damping_Nspm =
+            n > 0.0 ? rate / n * vehicle.motion_ratio * vehicle.motion_ratio : vehicle.car.suspension_damping_Nspm;
         const auto own = control::DesignImpedanceController(vehicle.car, ref);
         if (own.synthesis.IsSolutionUsable()) controller = own.synthesis.controller;
       }

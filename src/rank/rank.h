@@ -24,7 +24,7 @@ struct RankOptions {
   CostWeights weights;
   Constraints constraints;
   OptimizerOptions optimizer;
-  int top = 10;                  // candidates that must pass the time-domain check (see RankCatalogue)
+  int top = 10;  // candidates that must pass the time-domain check (see RankCatalogue)
   double time_domain_duration_s = 60.0;
   uint64_t seed = 1;
   /// Emulate the top candidates on the test vehicle (the vehicle with its
@@ -45,7 +45,7 @@ struct RankOptions {
 
 struct TimeDomainCheck {
   double aw_mps2 = 0, dlc = 0, rel_peak_m = 0, liftoff_fraction = 0;  // worst over the random roads
-  double bump_rel_peak_m = 0, bump_aw_mps2 = 0;                        // 50 mm bump at 10 m/s
+  double bump_rel_peak_m = 0, bump_aw_mps2 = 0;                       // 50 mm bump at 10 m/s
   bool within_travel = true;
 };
 
@@ -68,12 +68,14 @@ struct Candidate {
   damper::AdjusterPosition position, continuous_position;
   std::string continuous_text;
   std::string measured_label;  // when the recommended position is a measured setting: its label
-  bool adjuster_extrapolation = false;  // the position's curve leaves the measured envelope (only with --allow-adjuster-extrapolation)
+  bool adjuster_extrapolation =
+      false;  // the position's curve leaves the measured envelope (only with --allow-adjuster-extrapolation)
   /// 0 at a measured setting; elsewhere the leave-one-out estimate for that
   /// region of the adjuster space (damper::InterpolationErrorPct); NaN: no estimate.
   double interpolation_error_pct = 0.0;
-  bool on_measured_sweep = true;  // false: off the measured cross, where the combination of the adjusters is the model's assumption
-  std::string best_measured;      // adjustable dampers: the best measured setting, for comparison
+  bool on_measured_sweep =
+      true;  // false: off the measured cross, where the combination of the adjusters is the model's assumption
+  std::string best_measured;  // adjustable dampers: the best measured setting, for comparison
   double best_measured_cost = NAN;
   bool best_measured_feasible = false;
   Score score;
@@ -120,7 +122,8 @@ struct RankResult {
 /// Throws std::invalid_argument for an empty catalogue or bad options.
 /// progress(done, total) is called after each task, from the worker that
 /// finished it (never two at once).
-RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicle, const std::vector<Scenario>& scenarios,
-                         const RankOptions& options, const std::function<void(int, int)>& progress = {});
+RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicle,
+                         const std::vector<Scenario>& scenarios, const RankOptions& options,
+                         const std::function<void(int, int)>& progress = {});
 
 }  // namespace dampsel::rank

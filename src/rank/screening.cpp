@@ -15,7 +15,9 @@ namespace dampsel::rank {
 
 namespace {
 
-std::string RandomRoadName(char cls, double speed_mps) { return std::string("ISO 8608 ") + cls + " at " + ToText(speed_mps) + " m/s"; }
+std::string RandomRoadName(char cls, double speed_mps) {
+  return std::string("ISO 8608 ") + cls + " at " + ToText(speed_mps) + " m/s";
+}
 std::string BumpName(double height_m, double speed_mps) {
   return ToText(1e3 * height_m) + " mm bump at " + ToText(speed_mps) + " m/s";
 }
@@ -38,7 +40,8 @@ Scenario ParseScenario(const std::string& item, const std::string& where) {
     }
   } else if (kind == "bump") {
     const auto h = ParseDouble(arg);
-    if (!h || !(*h > 0.0 && *h <= 0.5)) throw std::invalid_argument(where + "'" + item + "': the bump height must be in (0, 0.5] m");
+    if (!h || !(*h > 0.0 && *h <= 0.5))
+      throw std::invalid_argument(where + "'" + item + "': the bump height must be in (0, 0.5] m");
     s.kind = Scenario::Kind::kBump;
     s.bump_height_m = *h;
   } else {
@@ -46,20 +49,26 @@ Scenario ParseScenario(const std::string& item, const std::string& where) {
   }
   const auto speed = ParseDouble(item.substr(at + 1, star == std::string::npos ? std::string::npos : star - at - 1));
   const auto weight = star == std::string::npos ? std::optional<double>(1.0) : ParseDouble(item.substr(star + 1));
-  if (!speed || !(*speed > 0.0)) throw std::invalid_argument(where + "'" + item + "': the speed must be a number > 0 (m/s)");
-  if (!weight || !(*weight >= 0.0)) throw std::invalid_argument(where + "'" + item + "': the weight must be a number >= 0");
+  if (!speed || !(*speed > 0.0))
+    throw std::invalid_argument(where + "'" + item + "': the speed must be a number > 0 (m/s)");
+  if (!weight || !(*weight >= 0.0))
+    throw std::invalid_argument(where + "'" + item + "': the weight must be a number >= 0");
   s.speed_mps = *speed;
   s.weight = *weight;
-  s.name = s.kind == Scenario::Kind::kBump ? BumpName(s.bump_height_m, s.speed_mps) : RandomRoadName(s.road.road_class, s.speed_mps);
+  s.name = s.kind == Scenario::Kind::kBump ? BumpName(s.bump_height_m, s.speed_mps)
+                                           : RandomRoadName(s.road.road_class, s.speed_mps);
   return s;
 }
 
-
 }  // namespace
 
-road::RoadSignal Scenario::BumpSignal() const { return road::Bump(bump_height_m, bump_length_m, {speed_mps, 3.0, 1e-3}); }
+road::RoadSignal Scenario::BumpSignal() const {
+  return road::Bump(bump_height_m, bump_length_m, {speed_mps, 3.0, 1e-3});
+}
 
-std::vector<Scenario> DefaultScenarios() { return ParseScenarios("iso8608:B@30,iso8608:C@20,iso8608:D@10,bump:0.05@10"); }
+std::vector<Scenario> DefaultScenarios() {
+  return ParseScenarios("iso8608:B@30,iso8608:C@20,iso8608:D@10,bump:0.05@10");
+}
 
 std::vector<Scenario> ParseScenarios(const std::string& text) {
   std::vector<Scenario> out;
@@ -82,7 +91,8 @@ std::vector<Scenario> ParseScenarios(const std::string& text) {
 
 void CostWeights::Validate() const {
   if (!std::isfinite(comfort) || !std::isfinite(road_holding) || comfort < 0.0 || road_holding < 0.0) {
-    throw std::invalid_argument("weights must be finite and >= 0, got comfort=" + ToText(comfort) + ", road=" + ToText(road_holding));
+    throw std::invalid_argument("weights must be finite and >= 0, got comfort=" + ToText(comfort) +
+                                ", road=" + ToText(road_holding));
   }
   if (comfort + road_holding <= 0.0) throw std::invalid_argument("weights are all zero: nothing to rank by");
 }
@@ -92,12 +102,13 @@ void Constraints::Validate() const {
     throw std::invalid_argument("lift-off probability limit must be in (0, 1)");
   }
   if (!(extrapolated_fraction_max >= 0.0 && extrapolated_fraction_max <= 1.0)) {
-    throw std::invalid_argument("--max-extrapolation must be in [0, 1] (a share of the ride), got " + ToText(extrapolated_fraction_max));
+    throw std::invalid_argument("--max-extrapolation must be in [0, 1] (a share of the ride), got " +
+                                ToText(extrapolated_fraction_max));
   }
 }
 
-ScreeningEvaluator::ScreeningEvaluator(const sim::RideVehicle& vehicle, std::vector<Scenario> scenarios, CostWeights weights,
-                                       Constraints constraints)
+ScreeningEvaluator::ScreeningEvaluator(const sim::RideVehicle& vehicle, std::vector<Scenario> scenarios,
+                                       CostWeights weights, Constraints constraints)
     : vehicle_(vehicle), scenarios_(std::move(scenarios)), weights_(weights), constraints_(constraints) {
   vehicle_.Validate();
   weights_.Validate();
@@ -108,11 +119,13 @@ ScreeningEvaluator::ScreeningEvaluator(const sim::RideVehicle& vehicle, std::vec
   if (!(weight_sum > 0.0)) throw std::invalid_argument("the scenario weights are all zero: nothing to rank by");
   const double installed = vehicle_.car.suspension_damping_Nspm / (vehicle_.motion_ratio * vehicle_.motion_ratio);
   for (const Scenario& s : scenarios_) {
-    if (!(s.weight >= 0.0) || !std::isfinite(s.weight)) throw std::invalid_argument("scenario '" + s.name + "': weight must be >= 0");
+    if (!(s.weight >= 0.0) || !std::isfinite(s.weight))
+      throw std::invalid_argument("scenario '" + s.name + "': weight must be >= 0");
     if (s.kind == Scenario::Kind::kBump) {
       paths_.emplace_back();
       bumps_.push_back(s.BumpSignal());
-      reference_.push_back(ride::EvaluateRide(vehicle_, sim::SimulateRide(vehicle_, sim::DamperForce::Linear(installed), bumps_.back())));
+      reference_.push_back(ride::EvaluateRide(
+          vehicle_, sim::SimulateRide(vehicle_, sim::DamperForce::Linear(installed), bumps_.back())));
     } else {
       paths_.emplace_back(std::in_place, vehicle_, s.road, s.speed_mps);
       bumps_.emplace_back();
@@ -143,15 +156,17 @@ Score ScreeningEvaluator::Evaluate(const sim::DamperForce& damper) const {
     if (paths_[i]) {
       const ride::LinearizationSummary lin = ride::Linearize(*paths_[i], damper);
       m = paths_[i]->Evaluate(lin.damper_rate_Nspm);
-      out.scenarios.push_back({m.comfort.aw_mps2, m.dlc, m.rel_rms_m, m.liftoff_probability, lin.damper_rate_Nspm, lin.converged,
-                               3.0 * m.rel_rms_m, false, damper.ExtrapolatedProbability(lin.damper_velocity_rms_mps),
+      out.scenarios.push_back({m.comfort.aw_mps2, m.dlc, m.rel_rms_m, m.liftoff_probability, lin.damper_rate_Nspm,
+                               lin.converged, 3.0 * m.rel_rms_m, false,
+                               damper.ExtrapolatedProbability(lin.damper_velocity_rms_mps),
                                lin.damper_velocity_rms_mps});
       g[0] = {3.0 * m.rel_rms_m / travel - 1.0, "working space 3σ beyond the travel"};
-      g[1] = {std::log10(std::max(m.liftoff_probability, 1e-300) / constraints_.liftoff_probability_max), "lift-off probability above its limit"};
+      g[1] = {std::log10(std::max(m.liftoff_probability, 1e-300) / constraints_.liftoff_probability_max),
+              "lift-off probability above its limit"};
     } else {
       m = ride::EvaluateRide(vehicle_, sim::SimulateRide(vehicle_, damper, bumps_[i]));
-      out.scenarios.push_back({m.comfort.aw_mps2, m.dlc, m.rel_rms_m, m.liftoff_probability, NAN, true, m.rel_peak_m, true,
-                               m.extrapolated_fraction, NAN});
+      out.scenarios.push_back({m.comfort.aw_mps2, m.dlc, m.rel_rms_m, m.liftoff_probability, NAN, true, m.rel_peak_m,
+                               true, m.extrapolated_fraction, NAN});
       g[0] = {m.rel_peak_m / travel - 1.0, "peak working space beyond the travel"};
     }
     const double extrapolated = out.scenarios.back().extrapolated_fraction;
@@ -181,7 +196,8 @@ Score ScreeningEvaluator::Evaluate(const sim::DamperForce& damper) const {
   }
   out.comfort_index /= total_weight;
   out.road_index /= total_weight;
-  out.cost = (weights_.comfort * out.comfort_index + weights_.road_holding * out.road_index) / (weights_.comfort + weights_.road_holding);
+  out.cost = (weights_.comfort * out.comfort_index + weights_.road_holding * out.road_index) /
+             (weights_.comfort + weights_.road_holding);
   out.penalized = out.cost + penalty;
   return out;
 }
@@ -197,10 +213,12 @@ double EnvelopePenalty(double e) { return e > 0.0 ? 10.0 * e * e + e : 0.0; }
 PositionResult OptimizeAdjusters(const damper::AdjustableDamper& damper, const ScreeningEvaluator& evaluator,
                                  const OptimizerOptions& options, bool allow_adjuster_extrapolation) {
   const auto objective = [&](const damper::Curve& c) {
-    return evaluator.Evaluate(c).penalized + (allow_adjuster_extrapolation ? 0.0 : EnvelopePenalty(damper.EnvelopeExcursion(c)));
+    return evaluator.Evaluate(c).penalized +
+           (allow_adjuster_extrapolation ? 0.0 : EnvelopePenalty(damper.EnvelopeExcursion(c)));
   };
   const PositionSearch m = MinimizeOverPositions(damper, objective, options);
-  if (m.summary.starts == 0) throw std::runtime_error("adjuster optimization: every NLopt start failed (" + m.summary.termination + ")");
+  if (m.summary.starts == 0)
+    throw std::runtime_error("adjuster optimization: every NLopt start failed (" + m.summary.termination + ")");
   PositionResult best;
   best.continuous = m.position;
   best.evaluations = m.summary.evaluations;

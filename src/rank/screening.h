@@ -37,7 +37,7 @@ namespace dampsel::rank {
 struct Scenario {
   enum class Kind { kRandomRoad, kBump } kind = Kind::kRandomRoad;
   std::string name;
-  road::Iso8608 road;                              // kRandomRoad
+  road::Iso8608 road;                                // kRandomRoad
   double bump_height_m = 0.05, bump_length_m = 1.0;  // kBump: a cosine bump
   double speed_mps = 20.0;
   double weight = 1.0;
@@ -70,16 +70,16 @@ struct ScenarioScore {
   bool linearization_converged;
   double rel_peak_m;  // 3σ on a random road, the simulated peak on a bump
   bool bump;
-  double extrapolated_fraction;  // damper speed beyond the curve's measured range (probability or time share)
+  double extrapolated_fraction;    // damper speed beyond the curve's measured range (probability or time share)
   double damper_velocity_rms_mps;  // of the linearized car on a random road, of the simulation on a bump
 };
 
 struct Score {
   double comfort_index = 0.0, road_index = 0.0;  // C and R above (1 = as delivered)
-  double cost = 0.0;       // normalized, without penalty
-  double penalized = 0.0;  // cost + penalty (what the optimizer minimizes)
+  double cost = 0.0;                             // normalized, without penalty
+  double penalized = 0.0;                        // cost + penalty (what the optimizer minimizes)
   bool feasible = true;
-  std::string violated;    // "working space (scenario …)" or "lift-off (scenario …)"
+  std::string violated;  // "working space (scenario …)" or "lift-off (scenario …)"
   double worst_violation = 0.0;
   double extrapolated_fraction = 0.0;  // the worst scenario's
   std::vector<ScenarioScore> scenarios;

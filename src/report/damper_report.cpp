@@ -13,34 +13,47 @@ void WriteDamperHtml(const DamperReportInputs& in, std::ostream& out) {
   page.Table({"", ""}, rows);
 
   page.Heading("Measured settings");
-  Plot fv{"Force against velocity, every measured setting", {"damper velocity [m/s] (negative: compression)"}, {"force [N] (tension positive)"}, {}, {}};
+  Plot fv{"Force against velocity, every measured setting",
+          {"damper velocity [m/s] (negative: compression)"},
+          {"force [N] (tension positive)"},
+          {},
+          {}};
   rows.clear();
   int color = 0;
   for (const damper::MeasuredSetting& s : in.settings) {
     PlotSeries line{s.label, {}, {}, PlotSeries::Style::kLine, color++};
     const auto& c = s.curve.compression;
-    for (std::size_t i = c.speed_mps().size(); i-- > 0;) line.x.push_back(-c.speed_mps()[i]), line.y.push_back(-c.force_N()[i]);
+    for (std::size_t i = c.speed_mps().size(); i-- > 0;)
+      line.x.push_back(-c.speed_mps()[i]), line.y.push_back(-c.force_N()[i]);
     line.x.push_back(0.0), line.y.push_back(0.0);
     const auto& r = s.curve.rebound;
-    for (std::size_t i = 0; i < r.speed_mps().size(); ++i) line.x.push_back(r.speed_mps()[i]), line.y.push_back(r.force_N()[i]);
+    for (std::size_t i = 0; i < r.speed_mps().size(); ++i)
+      line.x.push_back(r.speed_mps()[i]), line.y.push_back(r.force_N()[i]);
     fv.series.push_back(std::move(line));
     const damper::CurveFigures f = damper::ComputeFigures(s.curve);
     rows.push_back({s.label, std::to_string(c.speed_mps().size()) + " / " + std::to_string(r.speed_mps().size()),
-                    ToText(c.max_speed_mps(), 3) + " / " + ToText(r.max_speed_mps(), 3), ToText(f.compression.low_speed_damping_Nspm, 4),
-                    ToText(f.compression.high_speed_damping_Nspm, 4), ToText(f.rebound.low_speed_damping_Nspm, 4),
-                    ToText(f.rebound.high_speed_damping_Nspm, 4)});
+                    ToText(c.max_speed_mps(), 3) + " / " + ToText(r.max_speed_mps(), 3),
+                    ToText(f.compression.low_speed_damping_Nspm, 4), ToText(f.compression.high_speed_damping_Nspm, 4),
+                    ToText(f.rebound.low_speed_damping_Nspm, 4), ToText(f.rebound.high_speed_damping_Nspm, 4)});
   }
   page.Figure(fv, "The measured points of each setting, joined; nothing is drawn beyond them.");
-  page.Table({"setting", "points C / R", "measured to C / R [m/s]", "C low [N·s/m]", "C high [N·s/m]", "R low [N·s/m]", "R high [N·s/m]"}, rows);
+  page.Table({"setting", "points C / R", "measured to C / R [m/s]", "C low [N·s/m]", "C high [N·s/m]", "R low [N·s/m]",
+              "R high [N·s/m]"},
+             rows);
 
   if (in.adjustable) {
     const damper::AdjustableDamper& a = *in.adjustable;
     page.Heading("Adjuster map");
     page.Paragraph("Force against each adjuster along its measured sweep (the other adjusters at the base setting " +
-                   damper::FormatPosition(a.base(), a.ranges()) + "): dots are measured settings, lines the adjuster model between them.");
+                   damper::FormatPosition(a.base(), a.ranges()) +
+                   "): dots are measured settings, lines the adjuster model between them.");
     for (const damper::AdjusterRange& r : a.ranges()) {
-      Plot map{"Force against " + r.name, {r.name + " [" + r.unit + "] (softer " + (r.softer == damper::Softer::kIncreasing ? "upwards" : "downwards") + ")"},
-               {"force magnitude [N]"}, {}, {}};
+      Plot map{"Force against " + r.name,
+               {r.name + " [" + r.unit + "] (softer " +
+                (r.softer == damper::Softer::kIncreasing ? "upwards" : "downwards") + ")"},
+               {"force magnitude [N]"},
+               {},
+               {}};
       color = 0;
       for (const double v : {0.05, 0.1, 0.25}) {
         for (int b = 0; b < 2; ++b) {
@@ -57,14 +70,16 @@ void WriteDamperHtml(const DamperReportInputs& in, std::ostream& out) {
             p[r.name] = x;
             const damper::MeasuredSetting* m = a.MeasuredAt(p);
             if (!m) continue;
-            measured.x.push_back(x), measured.y.push_back((b == 0 ? m->curve.compression : m->curve.rebound).At(v).force_N);
+            measured.x.push_back(x),
+                measured.y.push_back((b == 0 ? m->curve.compression : m->curve.rebound).At(v).force_N);
           }
           map.series.push_back(std::move(model));
           map.series.push_back(std::move(measured));
         }
         ++color;
       }
-      page.Figure(map, "Solid: compression, dashed: rebound. " + std::string(r.step_from_measured ? "The manufacturer's step is not known; " : "") +
+      page.Figure(map, "Solid: compression, dashed: rebound. " +
+                           std::string(r.step_from_measured ? "The manufacturer's step is not known; " : "") +
                            "realizable in steps of " + ToText(r.step) + " " + r.unit + ".");
     }
   }

@@ -19,7 +19,7 @@ struct DamperReportInputs {
   std::string name;
   std::vector<std::pair<std::string, std::string>> facts;  // kind, source, licence, notes, adjusters …
   std::vector<damper::MeasuredSetting> settings;
-  const damper::AdjustableDamper* adjustable = nullptr;    // the adjuster map, when there is a model
+  const damper::AdjustableDamper* adjustable = nullptr;  // the adjuster map, when there is a model
 };
 
 void WriteDamperHtml(const DamperReportInputs& inputs, std::ostream& out);

@@ -37,9 +37,11 @@ HtmlPage& HtmlPage::Figure(const Plot& plot, const std::string& caption) {
 void HtmlPage::Write(std::ostream& out) const {
   out << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << EscapeXml(title_) << "</title>\n"
       << "<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
-         "table{border-collapse:collapse;font-size:13px;margin:0.5em 0 1em}th,td{border:1px solid #ccc;padding:3px 6px;text-align:left}"
+         "table{border-collapse:collapse;font-size:13px;margin:0.5em 0 1em}th,td{border:1px solid #ccc;padding:3px "
+         "6px;text-align:left}"
          "th{background:#f3f3f3}figure{margin:1em 0}figcaption{font-size:12px;color:#555;max-width:680px}"
-         "h2{border-bottom:1px solid #ddd;padding-bottom:3px;margin-top:1.6em}@media print{figure{break-inside:avoid}}</style>\n"
+         "h2{border-bottom:1px solid #ddd;padding-bottom:3px;margin-top:1.6em}@media "
+         "print{figure{break-inside:avoid}}</style>\n"
       << "</head><body>\n<h1>" << EscapeXml(title_) << "</h1>\n"
       << body_ << "</body></html>\n";
 }

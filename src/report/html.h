@@ -13,8 +13,8 @@ namespace dampsel::report {
 class HtmlPage {
  public:
   explicit HtmlPage(std::string title);
-  HtmlPage& Heading(const std::string& text);            // a section: <h2>
-  HtmlPage& Paragraph(const std::string& text);          // escaped text
+  HtmlPage& Heading(const std::string& text);    // a section: <h2>
+  HtmlPage& Paragraph(const std::string& text);  // escaped text
   HtmlPage& Table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
   HtmlPage& Figure(const Plot& plot, const std::string& caption = "");
   /// The whole document.

@@ -56,11 +56,13 @@ void WriteRankHtml(const rank::RankResult& r, const RankReportInputs& in, std::o
     for (const auto& c : r.candidates)
       if (static_cast<int>(shown.size()) < in.plotted) shown.push_back(&c);
   }
-  const int feasible = static_cast<int>(std::count_if(r.candidates.begin(), r.candidates.end(), [](const auto& c) { return c.score.feasible; }));
+  const int feasible = static_cast<int>(
+      std::count_if(r.candidates.begin(), r.candidates.end(), [](const auto& c) { return c.score.feasible; }));
 
   page.Heading("Inputs");
   std::vector<std::vector<std::string>> rows;
-  for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f) rows.push_back({f->name, ToText(in.vehicle.car.*(f->member))});
+  for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f)
+    rows.push_back({f->name, ToText(in.vehicle.car.*(f->member))});
   rows.push_back({"motion_ratio", ToText(in.vehicle.motion_ratio)});
   rows.push_back({"travel_m", ToText(std::min(in.vehicle.travel_compression_m, in.vehicle.travel_extension_m))});
   for (const auto& s : in.scenarios) rows.push_back({"scenario", s.name + " (weight " + ToText(s.weight) + ")"});
@@ -69,27 +71,31 @@ void WriteRankHtml(const rank::RankResult& r, const RankReportInputs& in, std::o
 
   page.Heading("Ranking");
   if (feasible == 0) {
-    page.Paragraph("No feasible damper: every candidate breaks a constraint (column 'verdict'). The plots show the first " +
-                   std::to_string(shown.size()) + " candidates anyway.");
+    page.Paragraph(
+        "No feasible damper: every candidate breaks a constraint (column 'verdict'). The plots show the first " +
+        std::to_string(shown.size()) + " candidates anyway.");
   } else {
     page.Paragraph(std::to_string(feasible) + " feasible candidates.");
   }
   if (r.unchecked_candidates > 0) {
-    page.Paragraph(std::to_string(r.unchecked_candidates) + " more candidates passed the screening below these and were not checked in the time domain.");
+    page.Paragraph(std::to_string(r.unchecked_candidates) +
+                   " more candidates passed the screening below these and were not checked in the time domain.");
   }
   rows.clear();
   for (const auto& c : r.candidates) {
     std::string ver = "-";
     if (c.verification) {
-      ver = c.verification->emulatable ? ToText(c.verification->accel_error_pct, 3) + " % / " + ToText(c.verification->rel_error_pct, 3) + " %"
-                                       : "not emulatable: " + c.verification->limit_broken;
+      ver = c.verification->emulatable
+                ? ToText(c.verification->accel_error_pct, 3) + " % / " + ToText(c.verification->rel_error_pct, 3) + " %"
+                : "not emulatable: " + c.verification->limit_broken;
     }
     const std::string interp = std::isnan(c.interpolation_error_pct) ? "unknown" : ToText(c.interpolation_error_pct, 2);
-    rows.push_back({std::to_string(c.rank), c.damper_name, c.setting, ToText(c.score.cost, 4), ToText(c.score.comfort_index, 4),
-                    ToText(c.score.road_index, 4), Pct(c.score.extrapolated_fraction), interp, c.score.feasible ? "feasible" : c.score.violated, ver});
+    rows.push_back({std::to_string(c.rank), c.damper_name, c.setting, ToText(c.score.cost, 4),
+                    ToText(c.score.comfort_index, 4), ToText(c.score.road_index, 4), Pct(c.score.extrapolated_fraction),
+                    interp, c.score.feasible ? "feasible" : c.score.violated, ver});
   }
-  page.Table({"rank", "damper", "setting", "cost", "comfort index", "road index", "beyond data [%]", "interp. error [%]", "verdict",
-              "emulation error acc / ws"},
+  page.Table({"rank", "damper", "setting", "cost", "comfort index", "road index", "beyond data [%]",
+              "interp. error [%]", "verdict", "emulation error acc / ws"},
              rows);
 
   // Force–velocity curves of the candidates shown, at a common speed range.
@@ -101,7 +107,11 @@ void WriteRankHtml(const rank::RankResult& r, const RankReportInputs& in, std::o
       if (std::isfinite(s.damper_velocity_rms_mps)) limit = std::max(limit, 3.0 * s.damper_velocity_rms_mps);
   }
   limit = limit > 0.0 ? std::min(limit, 2.5 * measured) : 1.5 * measured;
-  Plot fv{"Force against velocity (at the damper)", {"damper velocity [m/s] (negative: compression)"}, {"force [N] (tension positive)"}, {}, {}};
+  Plot fv{"Force against velocity (at the damper)",
+          {"damper velocity [m/s] (negative: compression)"},
+          {"force [N] (tension positive)"},
+          {},
+          {}};
   int color = 0;
   for (const auto* c : shown) {
     AddBranch(fv, c->curve.compression, -1.0, limit, color, Label(*c));
@@ -125,12 +135,18 @@ void WriteRankHtml(const rank::RankResult& r, const RankReportInputs& in, std::o
     AddBranch(fv, ideal.compression, -1.0, limit, color, "ideal " + r.ideal->Describe());
     AddBranch(fv, ideal.rebound, 1.0, limit, color, "");
   }
-  page.Figure(fv, "Solid: inside the measured speeds; dashed: the extrapolation rule (the high-speed rate continued); dots: measured points "
-                  "(measured settings). Positions between settings are the adjuster model's curve.");
+  page.Figure(fv,
+              "Solid: inside the measured speeds; dashed: the extrapolation rule (the high-speed rate continued); "
+              "dots: measured points "
+              "(measured settings). Positions between settings are the adjuster model's curve.");
 
   if (!r.pareto.empty() || !r.ideal_front.empty()) {
     page.Heading("Comfort and road holding");
-    Plot pf{"Comfort/road front (1 = as delivered)", {"comfort index (Wk aw relative)"}, {"road index (DLC relative)"}, {}, {}};
+    Plot pf{"Comfort/road front (1 = as delivered)",
+            {"comfort index (Wk aw relative)"},
+            {"road index (DLC relative)"},
+            {},
+            {}};
     PlotSeries cat{"catalogue (feasible, non-dominated)", {}, {}, PlotSeries::Style::kPoints, 0};
     for (const auto& p : r.pareto) cat.x.push_back(p.comfort_index), cat.y.push_back(p.road_index);
     PlotSeries ideal{"ideal damper at the same weights", {}, {}, PlotSeries::Style::kLine, 1};
@@ -144,27 +160,35 @@ void WriteRankHtml(const rank::RankResult& r, const RankReportInputs& in, std::o
   for (const auto* c : shown) {
     for (std::size_t i = 0; i < c->score.scenarios.size() && i < in.scenarios.size(); ++i) {
       const auto& s = c->score.scenarios[i];
-      rows.push_back({Label(*c), in.scenarios[i].name, ToText(s.aw_mps2, 3), ToText(s.dlc, 3), ToText(1e3 * s.rel_rms_m, 3),
-                      ToText(1e3 * s.rel_peak_m, 3), std::isfinite(s.damper_velocity_rms_mps) ? ToText(s.damper_velocity_rms_mps, 3) : "-",
+      rows.push_back({Label(*c), in.scenarios[i].name, ToText(s.aw_mps2, 3), ToText(s.dlc, 3),
+                      ToText(1e3 * s.rel_rms_m, 3), ToText(1e3 * s.rel_peak_m, 3),
+                      std::isfinite(s.damper_velocity_rms_mps) ? ToText(s.damper_velocity_rms_mps, 3) : "-",
                       Pct(s.extrapolated_fraction)});
     }
   }
-  page.Table({"candidate", "scenario", "aw [m/s²]", "DLC", "ws rms [mm]", "ws 3σ or peak [mm]", "damper velocity rms [m/s]", "beyond data [%]"},
+  page.Table({"candidate", "scenario", "aw [m/s²]", "DLC", "ws rms [mm]", "ws 3σ or peak [mm]",
+              "damper velocity rms [m/s]", "beyond data [%]"},
              rows);
 
   // The damper-velocity distribution on each random road.
   for (std::size_t i = 0; i < in.scenarios.size(); ++i) {
     if (in.scenarios[i].kind != rank::Scenario::Kind::kRandomRoad) continue;
-    Plot hist{"Damper velocity on " + in.scenarios[i].name, {"damper velocity [m/s] (negative: compression)"}, {"probability density [s/m]"}, {}, {}};
+    Plot hist{"Damper velocity on " + in.scenarios[i].name,
+              {"damper velocity [m/s] (negative: compression)"},
+              {"probability density [s/m]"},
+              {},
+              {}};
     std::vector<std::vector<std::string>> split;
     color = 0;
     for (const auto* c : shown) {
       const double sigma = c->score.scenarios[i].damper_velocity_rms_mps;
       if (!(sigma > 0.0)) continue;
       const double vc = c->curve.compression.max_speed_mps(), vr = c->curve.rebound.max_speed_mps();
-      PlotSeries inside{Label(*c), {}, {}, PlotSeries::Style::kLine, color}, beyond{"", {}, {}, PlotSeries::Style::kDashed, color};
+      PlotSeries inside{Label(*c), {}, {}, PlotSeries::Style::kLine, color},
+          beyond{"", {}, {}, PlotSeries::Style::kDashed, color};
       for (int k = -200; k <= 200; ++k) {
-        const double v = 4.0 * sigma * k / 200.0, pdf = std::exp(-0.5 * v * v / (sigma * sigma)) / (sigma * std::sqrt(2.0 * std::numbers::pi));
+        const double v = 4.0 * sigma * k / 200.0,
+                     pdf = std::exp(-0.5 * v * v / (sigma * sigma)) / (sigma * std::sqrt(2.0 * std::numbers::pi));
         const bool in_range = v >= -vc && v <= vr;
         (in_range ? inside : beyond).x.push_back(v), (in_range ? inside : beyond).y.push_back(pdf);
         (in_range ? beyond : inside).x.push_back(NAN), (in_range ? beyond : inside).y.push_back(NAN);
@@ -174,21 +198,30 @@ void WriteRankHtml(const rank::RankResult& r, const RankReportInputs& in, std::o
       const auto fig = damper::ComputeFigures(c->curve);
       const double kc = fig.compression.knee_speed_mps, kr = fig.rebound.knee_speed_mps;
       split.push_back({Label(*c), ToText(sigma, 3), ToText(kc, 3) + " / " + ToText(kr, 3), Pct(0.5 - Phi(-kc / sigma)),
-                       Pct(Phi(-kc / sigma)), Pct(0.5 - Phi(-kr / sigma)), Pct(Phi(-kr / sigma)), Pct(c->score.scenarios[i].extrapolated_fraction)});
-      if (color == 0) hist.markers = {{-vc, "data end (#" + std::to_string(c->rank) + ")"}, {vr, "data end (#" + std::to_string(c->rank) + ")"}};
+                       Pct(Phi(-kc / sigma)), Pct(0.5 - Phi(-kr / sigma)), Pct(Phi(-kr / sigma)),
+                       Pct(c->score.scenarios[i].extrapolated_fraction)});
+      if (color == 0)
+        hist.markers = {{-vc, "data end (#" + std::to_string(c->rank) + ")"},
+                        {vr, "data end (#" + std::to_string(c->rank) + ")"}};
       ++color;
     }
     page.Heading("Velocity distribution: " + in.scenarios[i].name);
-    page.Figure(hist, "The Gaussian damper velocity of each candidate's statistical linearization; dashed beyond its measured speeds. "
-                      "Rules: the first candidate's data range.");
-    page.Table({"candidate", "σ [m/s]", "knee C / R [m/s]", "low-speed compression [%]", "high-speed compression [%]", "low-speed rebound [%]",
-                "high-speed rebound [%]", "beyond data [%]"},
+    page.Figure(hist,
+                "The Gaussian damper velocity of each candidate's statistical linearization; dashed beyond its "
+                "measured speeds. "
+                "Rules: the first candidate's data range.");
+    page.Table({"candidate", "σ [m/s]", "knee C / R [m/s]", "low-speed compression [%]", "high-speed compression [%]",
+                "low-speed rebound [%]", "high-speed rebound [%]", "beyond data [%]"},
                split);
   }
 
   // Transmissibilities at each candidate's mean linearized rate over the random roads.
   Plot body{"Body acceleration per road velocity |z̈s/żr|", {"frequency [Hz]", true}, {"|z̈s/żr| [1/s]", true}, {}, {}};
-  Plot tyre{"Dynamic tyre force per road velocity |F_tyre/żr|", {"frequency [Hz]", true}, {"|F_tyre/żr| [N·s/m]", true}, {}, {}};
+  Plot tyre{"Dynamic tyre force per road velocity |F_tyre/żr|",
+            {"frequency [Hz]", true},
+            {"|F_tyre/żr| [N·s/m]", true},
+            {},
+            {}};
   color = 0;
   for (const auto* c : shown) {
     double rate = 0.0, n = 0.0;

@@ -9,7 +9,8 @@
 namespace dampsel::report {
 namespace {
 
-constexpr const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+constexpr const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                                    "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
 constexpr int kMarginLeft = 70, kMarginRight = 20, kMarginTop = 34, kMarginBottom = 48;
 
 const char* Color(int i) { return kPalette[static_cast<std::size_t>(std::abs(i)) % std::size(kPalette)]; }
@@ -43,7 +44,8 @@ std::vector<double> Ticks(double lo, double hi, bool log) {
   }
   const double raw = (hi - lo) / 5.0, mag = std::pow(10.0, std::floor(std::log10(raw)));
   const double step = raw / mag < 1.5 ? mag : raw / mag < 3.5 ? 2 * mag : raw / mag < 7.5 ? 5 * mag : 10 * mag;
-  for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * step; v += step) t.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
+  for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * step; v += step)
+    t.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
   return t;
 }
 
@@ -80,12 +82,23 @@ std::string EscapeXml(const std::string& text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -94,15 +107,17 @@ std::string EscapeXml(const std::string& text) {
 std::string RenderSvg(const Plot& p) {
   std::ostringstream o;
   const int w = p.width_px, h = p.height_px;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" width=\"" << w << "\" height=\"" << h << "\" viewBox=\"0 0 " << w << ' '
-    << h << "\" role=\"img\" aria-label=\"" << EscapeXml(p.title) << "\">";
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" width=\"" << w << "\" height=\"" << h
+    << "\" viewBox=\"0 0 " << w << ' ' << h << "\" role=\"img\" aria-label=\"" << EscapeXml(p.title) << "\">";
   o << "<title>" << EscapeXml(p.title) << "</title>";
   o << "<rect width=\"" << w << "\" height=\"" << h << "\" fill=\"#fff\"/>";
-  o << "<text x=\"" << w / 2 << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\" font-weight=\"bold\">" << EscapeXml(p.title) << "</text>";
+  o << "<text x=\"" << w / 2 << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\" font-weight=\"bold\">"
+    << EscapeXml(p.title) << "</text>";
   const auto [x0, x1] = Bounds(p, true);
   const auto [y0, y1] = Bounds(p, false);
   if (!std::isfinite(x0) || !std::isfinite(y0)) {
-    o << "<text x=\"" << w / 2 << "\" y=\"" << h / 2 << "\" text-anchor=\"middle\" font-size=\"13\">no data to plot</text></svg>";
+    o << "<text x=\"" << w / 2 << "\" y=\"" << h / 2
+      << "\" text-anchor=\"middle\" font-size=\"13\">no data to plot</text></svg>";
     return o.str();
   }
   const Scale sx{x0, x1, p.x.log, static_cast<double>(kMarginLeft), static_cast<double>(w - kMarginRight)};
@@ -110,25 +125,26 @@ std::string RenderSvg(const Plot& p) {
   o << "<g font-size=\"11\" fill=\"#333\">";
   for (double t : Ticks(x0, x1, p.x.log)) {
     o << "<line x1=\"" << sx(t) << "\" x2=\"" << sx(t) << "\" y1=\"" << kMarginTop << "\" y2=\"" << h - kMarginBottom
-      << "\" stroke=\"#e5e5e5\"/><text x=\"" << sx(t) << "\" y=\"" << h - kMarginBottom + 15 << "\" text-anchor=\"middle\">"
-      << ToText(t, 4) << "</text>";
+      << "\" stroke=\"#e5e5e5\"/><text x=\"" << sx(t) << "\" y=\"" << h - kMarginBottom + 15
+      << "\" text-anchor=\"middle\">" << ToText(t, 4) << "</text>";
   }
   for (double t : Ticks(y0, y1, p.y.log)) {
     o << "<line x1=\"" << kMarginLeft << "\" x2=\"" << w - kMarginRight << "\" y1=\"" << sy(t) << "\" y2=\"" << sy(t)
-      << "\" stroke=\"#e5e5e5\"/><text x=\"" << kMarginLeft - 6 << "\" y=\"" << sy(t) + 4 << "\" text-anchor=\"end\">" << ToText(t, 4)
-      << "</text>";
+      << "\" stroke=\"#e5e5e5\"/><text x=\"" << kMarginLeft - 6 << "\" y=\"" << sy(t) + 4 << "\" text-anchor=\"end\">"
+      << ToText(t, 4) << "</text>";
   }
-  o << "<rect x=\"" << kMarginLeft << "\" y=\"" << kMarginTop << "\" width=\"" << w - kMarginLeft - kMarginRight << "\" height=\""
-    << h - kMarginTop - kMarginBottom << "\" fill=\"none\" stroke=\"#999\"/>";
-  o << "<text x=\"" << (kMarginLeft + w - kMarginRight) / 2 << "\" y=\"" << h - 10 << "\" text-anchor=\"middle\" font-size=\"12\">"
-    << EscapeXml(p.x.label) << "</text>";
-  o << "<text transform=\"translate(16," << (kMarginTop + h - kMarginBottom) / 2 << ") rotate(-90)\" text-anchor=\"middle\" font-size=\"12\">"
-    << EscapeXml(p.y.label) << "</text></g>";
+  o << "<rect x=\"" << kMarginLeft << "\" y=\"" << kMarginTop << "\" width=\"" << w - kMarginLeft - kMarginRight
+    << "\" height=\"" << h - kMarginTop - kMarginBottom << "\" fill=\"none\" stroke=\"#999\"/>";
+  o << "<text x=\"" << (kMarginLeft + w - kMarginRight) / 2 << "\" y=\"" << h - 10
+    << "\" text-anchor=\"middle\" font-size=\"12\">" << EscapeXml(p.x.label) << "</text>";
+  o << "<text transform=\"translate(16," << (kMarginTop + h - kMarginBottom) / 2
+    << ") rotate(-90)\" text-anchor=\"middle\" font-size=\"12\">" << EscapeXml(p.y.label) << "</text></g>";
   for (const PlotMarker& m : p.markers) {
     if (!Drawable(m.x, p.x.log)) continue;
-    o << "<g><title>" << EscapeXml(m.label) << "</title><line x1=\"" << sx(m.x) << "\" x2=\"" << sx(m.x) << "\" y1=\"" << kMarginTop
-      << "\" y2=\"" << h - kMarginBottom << "\" stroke=\"#666\" stroke-dasharray=\"2,3\"/><text x=\"" << sx(m.x) + 3 << "\" y=\""
-      << kMarginTop + 12 << "\" font-size=\"10\" fill=\"#666\">" << EscapeXml(m.label) << "</text></g>";
+    o << "<g><title>" << EscapeXml(m.label) << "</title><line x1=\"" << sx(m.x) << "\" x2=\"" << sx(m.x) << "\" y1=\""
+      << kMarginTop << "\" y2=\"" << h - kMarginBottom << "\" stroke=\"#666\" stroke-dasharray=\"2,3\"/><text x=\""
+      << sx(m.x) + 3 << "\" y=\"" << kMarginTop + 12 << "\" font-size=\"10\" fill=\"#666\">" << EscapeXml(m.label)
+      << "</text></g>";
   }
   o << "<g fill=\"none\" stroke-width=\"1.6\">";
   for (const PlotSeries& s : p.series) {
@@ -136,8 +152,9 @@ std::string RenderSvg(const Plot& p) {
     std::string points;
     auto flush = [&] {
       if (!points.empty()) {
-        o << "<polyline stroke=\"" << Color(s.color) << "\"" << (s.style == PlotSeries::Style::kDashed ? " stroke-dasharray=\"6,4\"" : "")
-          << " points=\"" << points << "\"/>";
+        o << "<polyline stroke=\"" << Color(s.color) << "\""
+          << (s.style == PlotSeries::Style::kDashed ? " stroke-dasharray=\"6,4\"" : "") << " points=\"" << points
+          << "\"/>";
       }
       points.clear();
     };
@@ -147,7 +164,8 @@ std::string RenderSvg(const Plot& p) {
         continue;
       }
       if (s.style == PlotSeries::Style::kPoints) {
-        o << "<circle cx=\"" << sx(s.x[i]) << "\" cy=\"" << sy(s.y[i]) << "\" r=\"2.2\" fill=\"" << Color(s.color) << "\"/>";
+        o << "<circle cx=\"" << sx(s.x[i]) << "\" cy=\"" << sy(s.y[i]) << "\" r=\"2.2\" fill=\"" << Color(s.color)
+          << "\"/>";
       } else {
         points += ToText(sx(s.x[i]), 6) + "," + ToText(sy(s.y[i]), 6) + " ";
       }
@@ -162,8 +180,9 @@ std::string RenderSvg(const Plot& p) {
   for (const PlotSeries& s : p.series) {
     if (s.name.empty()) continue;
     const int y = kMarginTop + 14 + 14 * row++;
-    o << "<line x1=\"" << kMarginLeft + 8 << "\" x2=\"" << kMarginLeft + 26 << "\" y1=\"" << y - 4 << "\" y2=\"" << y - 4 << "\" stroke=\""
-      << Color(s.color) << "\" stroke-width=\"2\"" << (s.style == PlotSeries::Style::kDashed ? " stroke-dasharray=\"4,3\"" : "") << "/>";
+    o << "<line x1=\"" << kMarginLeft + 8 << "\" x2=\"" << kMarginLeft + 26 << "\" y1=\"" << y - 4 << "\" y2=\""
+      << y - 4 << "\" stroke=\"" << Color(s.color) << "\" stroke-width=\"2\""
+      << (s.style == PlotSeries::Style::kDashed ? " stroke-dasharray=\"4,3\"" : "") << "/>";
     o << "<text x=\"" << kMarginLeft + 30 << "\" y=\"" << y << "\">" << EscapeXml(s.name) << "</text>";
   }
   o << "</g></svg>";

@@ -22,7 +22,8 @@ ExactRidePath::ExactRidePath(const sim::RideVehicle& vehicle, const road::Iso860
   vehicle.Validate();
   road.Validate();
   options.Validate();
-  if (!(speed_mps > 0.0) || !std::isfinite(speed_mps)) throw std::invalid_argument("speed must be finite and > 0, got " + ToText(speed_mps) + " m/s");
+  if (!(speed_mps > 0.0) || !std::isfinite(speed_mps))
+    throw std::invalid_argument("speed must be finite and > 0, got " + ToText(speed_mps) + " m/s");
   const double f1 = road.band_low_cycpm * speed_mps, f2 = road.band_high_cycpm * speed_mps;
   const double l1 = std::log(f1), l2 = std::log(f2);
   const int panels = std::max(2, static_cast<int>(std::ceil(options.panels_per_decade * (l2 - l1) / std::log(10.0))));
@@ -53,7 +54,8 @@ RoadResponse PassiveRoadResponse(const model::QuarterCar& car, double c, double 
   return {xs, xu, xs - xu, (kt + jw * bt) * (1.0 - xu)};
 }
 
-Transmissibility PassiveTransmissibility(const sim::RideVehicle& vehicle, double rate, double f_min_hz, double f_max_hz, int points) {
+Transmissibility PassiveTransmissibility(const sim::RideVehicle& vehicle, double rate, double f_min_hz, double f_max_hz,
+                                         int points) {
   vehicle.Validate();
   if (!(rate >= 0.0) || !(f_min_hz > 0.0) || !(f_max_hz > f_min_hz) || points < 2) {
     throw std::invalid_argument("transmissibility: rate >= 0, 0 < f_min < f_max and at least 2 points");
@@ -147,7 +149,8 @@ double EquivalentDampingRate(const sim::DamperForce& damper, double sigma, int n
   return num / den;
 }
 
-LinearizationSummary Linearize(const ExactRidePath& path, const sim::DamperForce& damper, const LinearizationOptions& o) {
+LinearizationSummary Linearize(const ExactRidePath& path, const sim::DamperForce& damper,
+                               const LinearizationOptions& o) {
   LinearizationSummary s;
   if (damper.is_linear()) {
     s.damper_rate_Nspm = damper.linear_rate();

@@ -65,8 +65,8 @@ RoadResponse PassiveRoadResponse(const model::QuarterCar& car, double wheel_damp
 struct Transmissibility {
   std::vector<double> frequency_hz, body_accel_per_road_velocity, tyre_force_per_road_velocity_Nspm;
 };
-Transmissibility PassiveTransmissibility(const sim::RideVehicle& vehicle, double damper_rate_Nspm, double f_min_hz = 0.5,
-                                         double f_max_hz = 50.0, int points = 200);
+Transmissibility PassiveTransmissibility(const sim::RideVehicle& vehicle, double damper_rate_Nspm,
+                                         double f_min_hz = 0.5, double f_max_hz = 50.0, int points = 200);
 
 struct LinearizationSummary {
   double damper_rate_Nspm = 0.0;

@@ -1,7 +1,5 @@
 #include "rig/fit.h"
 
-#include "common/text.h"
-
 #include <ceres/ceres.h>
 
 #include <Eigen/Dense>
@@ -12,13 +10,18 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "common/text.h"
+
 namespace dampsel::rig {
 
 const char* ToString(ReferenceModel m) {
   switch (m) {
-    case ReferenceModel::kLinear: return "linear";
-    case ReferenceModel::kAsymmetric: return "asymmetric";
-    case ReferenceModel::kBilinear: return "bilinear";
+    case ReferenceModel::kLinear:
+      return "linear";
+    case ReferenceModel::kAsymmetric:
+      return "asymmetric";
+    case ReferenceModel::kBilinear:
+      return "bilinear";
   }
   return "?";
 }
@@ -52,13 +55,20 @@ struct Layout {
 Layout LayoutOf(ReferenceModel m) {
   const double kMaxRate = 1e6, kMinRate = 1.0;
   Layout l{{"stiffness_Npm", "force_offset_N"}, {0.0, -1e6}, {1e8, 1e6}};
-  auto rate = [&](const char* name) { l.names.push_back(name), l.lower.push_back(kMinRate), l.upper.push_back(kMaxRate); };
+  auto rate = [&](const char* name) {
+    l.names.push_back(name), l.lower.push_back(kMinRate), l.upper.push_back(kMaxRate);
+  };
   auto knee = [&](const char* name) { l.names.push_back(name), l.lower.push_back(1e-3), l.upper.push_back(10.0); };
   switch (m) {
-    case ReferenceModel::kLinear: rate("damping_Nspm"); break;
-    case ReferenceModel::kAsymmetric: rate("compression_damping_Nspm"), rate("rebound_damping_Nspm"); break;
+    case ReferenceModel::kLinear:
+      rate("damping_Nspm");
+      break;
+    case ReferenceModel::kAsymmetric:
+      rate("compression_damping_Nspm"), rate("rebound_damping_Nspm");
+      break;
     case ReferenceModel::kBilinear:
-      rate("compression_low_speed_damping_Nspm"), rate("compression_high_speed_damping_Nspm"), knee("compression_knee_mps");
+      rate("compression_low_speed_damping_Nspm"), rate("compression_high_speed_damping_Nspm"),
+          knee("compression_knee_mps");
       rate("rebound_low_speed_damping_Nspm"), rate("rebound_high_speed_damping_Nspm"), knee("rebound_knee_mps");
       break;
   }
@@ -76,20 +86,28 @@ T BilinearInverse(const T& g, const T& c_ls, const T& c_hs, const T& knee) {
 template <typename T>
 T InverseDamper(ReferenceModel m, const T* p, const T& g) {
   switch (m) {
-    case ReferenceModel::kLinear: return g / p[2];
-    case ReferenceModel::kAsymmetric: return g < T(0.0) ? g / p[2] : g / p[3];
-    case ReferenceModel::kBilinear: return g < T(0.0) ? -BilinearInverse(T(-g), p[2], p[3], p[4]) : BilinearInverse(g, p[5], p[6], p[7]);
+    case ReferenceModel::kLinear:
+      return g / p[2];
+    case ReferenceModel::kAsymmetric:
+      return g < T(0.0) ? g / p[2] : g / p[3];
+    case ReferenceModel::kBilinear:
+      return g < T(0.0) ? -BilinearInverse(T(-g), p[2], p[3], p[4]) : BilinearInverse(g, p[5], p[6], p[7]);
   }
   return g;
 }
 
 template <typename T>
 T DamperForceOf(ReferenceModel m, const T* p, const T& v) {
-  auto branch = [](const T& s, const T& c_ls, const T& c_hs, const T& knee) { return s <= knee ? c_ls * s : c_ls * knee + c_hs * (s - knee); };
+  auto branch = [](const T& s, const T& c_ls, const T& c_hs, const T& knee) {
+    return s <= knee ? c_ls * s : c_ls * knee + c_hs * (s - knee);
+  };
   switch (m) {
-    case ReferenceModel::kLinear: return p[2] * v;
-    case ReferenceModel::kAsymmetric: return v < T(0.0) ? p[2] * v : p[3] * v;
-    case ReferenceModel::kBilinear: return v < T(0.0) ? -branch(T(-v), p[2], p[3], p[4]) : branch(v, p[5], p[6], p[7]);
+    case ReferenceModel::kLinear:
+      return p[2] * v;
+    case ReferenceModel::kAsymmetric:
+      return v < T(0.0) ? p[2] * v : p[3] * v;
+    case ReferenceModel::kBilinear:
+      return v < T(0.0) ? -branch(T(-v), p[2], p[3], p[4]) : branch(v, p[5], p[6], p[7]);
   }
   return v;
 }
@@ -103,7 +121,8 @@ double Scalar(const ceres::Jet<double, N>& v) {
 // The reference simulated from the measured force: x at every sample, and
 // ẋ. T is double or a Jet (then x carries ∂x/∂θ).
 template <typename T>
-void SimulateReference(ReferenceModel m, const T* p, const RigRecord& r, std::vector<T>* x, std::vector<double>* velocity) {
+void SimulateReference(ReferenceModel m, const T* p, const RigRecord& r, std::vector<T>* x,
+                       std::vector<double>* velocity) {
   const std::size_t n = r.size();
   x->resize(n);
   if (velocity) velocity->resize(n);
@@ -230,7 +249,8 @@ ReferenceFit Solve(ReferenceModel model, const RigRecord& r, const ReferenceFitO
   ceres::Solver::Summary summary;
   auto solve = [&](ceres::LossFunction* (*make_loss)(double), double loss_scale, ceres::Problem* problem) {
     for (std::size_t k = 0; k < r.size(); ++k) {
-      problem->AddResidualBlock(new SampleResidual<N>(&trajectory, k), make_loss ? make_loss(loss_scale) : nullptr, theta.data());
+      problem->AddResidualBlock(new SampleResidual<N>(&trajectory, k), make_loss ? make_loss(loss_scale) : nullptr,
+                                theta.data());
     }
     for (int i = 0; i < N; ++i) {
       problem->SetParameterLowerBound(theta.data(), i, layout.lower[i]);
@@ -259,7 +279,7 @@ ReferenceFit Solve(ReferenceModel model, const RigRecord& r, const ReferenceFitO
   std::nth_element(abs_res.begin(), abs_res.begin() + static_cast<std::ptrdiff_t>(abs_res.size() / 2), abs_res.end());
   const double sigma = std::max(1.4826 * abs_res[abs_res.size() / 2], 1e-12);
   ceres::Problem robust(po);
-  solve([](double a) -> ceres::LossFunction* { return new ceres::HuberLoss(a); }, options.huber_scale * sigma, &robust);
+  solve([](double a) -> ceres::LossFunction* { return new ceres::HuberLoss(a); }, options.huber_scale* sigma, &robust);
 
   fit.cost = summary.final_cost;
   fit.termination = ceres::TerminationTypeToString(summary.termination_type);
@@ -277,8 +297,9 @@ ReferenceFit Solve(ReferenceModel model, const RigRecord& r, const ReferenceFitO
     fit.unusable_reason = "Ceres failed: " + summary.message;
   } else if (!(fit.relative_rms_error <= options.max_relative_rms_error)) {
     fit.usable = false;
-    fit.unusable_reason = "the reference does not fit the record: its deflection error is " + ToText(100.0 * fit.relative_rms_error, 3) +
-                          " % of the deflection r.m.s. (limit " + ToText(100.0 * options.max_relative_rms_error, 3) +
+    fit.unusable_reason = "the reference does not fit the record: its deflection error is " +
+                          ToText(100.0 * fit.relative_rms_error, 3) + " % of the deflection r.m.s. (limit " +
+                          ToText(100.0 * options.max_relative_rms_error, 3) +
                           " %); check the record's units, its force channel and its time base";
   }
 
@@ -290,17 +311,21 @@ ReferenceFit Solve(ReferenceModel model, const RigRecord& r, const ReferenceFitO
   co.min_reciprocal_condition_number = 1e-14;
   ceres::Covariance covariance(co);
   std::vector<std::pair<const double*, const double*>> blocks = {{theta.data(), theta.data()}};
-  fit.covariance_available = covariance.Compute(blocks, &robust) && covariance.GetCovarianceBlock(theta.data(), theta.data(), cov.data());
+  fit.covariance_available =
+      covariance.Compute(blocks, &robust) && covariance.GetCovarianceBlock(theta.data(), theta.data(), cov.data());
   const double dof = std::max(1.0, static_cast<double>(r.size()) - N);
   const double s2 = 2.0 * summary.final_cost / dof;
   for (int i = 0; i < N; ++i) {
     const double var = cov[static_cast<std::size_t>(i) * N + static_cast<std::size_t>(i)] * s2;
-    fit.parameters.push_back({layout.names[static_cast<std::size_t>(i)], theta[i], fit.covariance_available && var >= 0.0 ? std::sqrt(var) : NAN});
+    fit.parameters.push_back({layout.names[static_cast<std::size_t>(i)], theta[i],
+                              fit.covariance_available && var >= 0.0 ? std::sqrt(var) : NAN});
   }
-  if (!fit.covariance_available) fit.covariance_note = "Ceres could not compute the covariance (rank-deficient Jacobian)";
+  if (!fit.covariance_available)
+    fit.covariance_note = "Ceres could not compute the covariance (rank-deficient Jacobian)";
   for (int i = 0; i < N; ++i) {
     if (theta[i] <= layout.lower[i] || theta[i] >= layout.upper[i]) {
-      fit.covariance_note += (fit.covariance_note.empty() ? "" : "; ") + layout.names[static_cast<std::size_t>(i)] + " is at its bound";
+      fit.covariance_note +=
+          (fit.covariance_note.empty() ? "" : "; ") + layout.names[static_cast<std::size_t>(i)] + " is at its bound";
     }
   }
   std::vector<double> x;
@@ -319,11 +344,16 @@ double ReferenceFit::DamperForce(double velocity_mps) const {
 
 ReferenceFit FitReference(const RigRecord& record, const ReferenceFitOptions& options) {
   options.Validate();
-  if (record.size() < 100) throw std::invalid_argument("fit: the record has " + std::to_string(record.size()) + " samples, at least 100 needed");
+  if (record.size() < 100)
+    throw std::invalid_argument("fit: the record has " + std::to_string(record.size()) +
+                                " samples, at least 100 needed");
   switch (options.model) {
-    case ReferenceModel::kLinear: return Solve<3>(options.model, record, options);
-    case ReferenceModel::kAsymmetric: return Solve<4>(options.model, record, options);
-    case ReferenceModel::kBilinear: return Solve<8>(options.model, record, options);
+    case ReferenceModel::kLinear:
+      return Solve<3>(options.model, record, options);
+    case ReferenceModel::kAsymmetric:
+      return Solve<4>(options.model, record, options);
+    case ReferenceModel::kBilinear:
+      return Solve<8>(options.model, record, options);
   }
   throw std::invalid_argument("fit: unknown model");
 }

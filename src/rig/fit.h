@@ -65,7 +65,7 @@ struct ReferenceFit {
   /// options.max_relative_rms_error; unusable_reason says which.
   bool usable = true;
   std::string unusable_reason;
-  int iterations = 0;               // both stages
+  int iterations = 0;  // both stages
   bool covariance_available = false;
   std::string covariance_note;
   /// The reference's velocity at every sample (from the fitted model), the

@@ -11,7 +11,8 @@
 namespace dampsel::rig {
 
 void MatchOptions::Validate() const {
-  if (!(motion_ratio > 0.0) || !std::isfinite(motion_ratio)) throw std::invalid_argument("--motion-ratio must be finite and > 0");
+  if (!(motion_ratio > 0.0) || !std::isfinite(motion_ratio))
+    throw std::invalid_argument("--motion-ratio must be finite and > 0");
   if (grid_points < 5) throw std::invalid_argument("match: at least 5 grid points");
   if (top < 1) throw std::invalid_argument("--top must be >= 1");
 }
@@ -30,7 +31,8 @@ VelocityWeights WeightsOf(const ReferenceFit& fit, int grid_points) {
   double total = 0.0;
   for (double x : v) {
     if (x < lo - 0.5 * step || x > hi + 0.5 * step) continue;
-    const auto i = static_cast<std::size_t>(std::clamp(std::lround((x - lo) / step), 0L, static_cast<long>(grid_points - 1)));
+    const auto i =
+        static_cast<std::size_t>(std::clamp(std::lround((x - lo) / step), 0L, static_cast<long>(grid_points - 1)));
     w.weight[i] += 1.0;
     total += 1.0;
   }
@@ -70,9 +72,11 @@ MatchResult MatchCatalogue(catalogue::Database& db, const ReferenceFit& fit, con
   }
   out.reference_rms_force_N = std::sqrt(out.reference_rms_force_N);
   const double mr = options.motion_ratio;
-  auto candidate = [&](const catalogue::DamperId id, const std::string& name, const std::string& setting, bool optimized, const damper::Curve& c) {
+  auto candidate = [&](const catalogue::DamperId id, const std::string& name, const std::string& setting,
+                       bool optimized, const damper::Curve& c) {
     const Distance d = DistanceOf(c, fit, out.grid, mr);
-    out.candidates.push_back({id, name, setting, optimized, d.rms_N, d.rms_N / std::max(out.reference_rms_force_N, 1e-12), d.max_N, d.extrapolated});
+    out.candidates.push_back({id, name, setting, optimized, d.rms_N,
+                              d.rms_N / std::max(out.reference_rms_force_N, 1e-12), d.max_N, d.extrapolated});
   };
   const auto dampers = catalogue::ListDampers(db);
   if (dampers.empty()) throw std::invalid_argument("the catalogue is empty: nothing to match (import curves first)");
@@ -88,8 +92,8 @@ MatchResult MatchCatalogue(catalogue::Database& db, const ReferenceFit& fit, con
     // Settings that do not form sweeps were matched one by one above.
     const auto adj = catalogue::LoadAdjustable(catalogue::FindDamper(db, d.id)->info, measured);
     if (!adj) continue;
-    const rank::PositionSearch s =
-        rank::MinimizeOverPositions(*adj, [&](const damper::Curve& c) { return DistanceOf(c, fit, out.grid, mr).rms_N; }, {});
+    const rank::PositionSearch s = rank::MinimizeOverPositions(
+        *adj, [&](const damper::Curve& c) { return DistanceOf(c, fit, out.grid, mr).rms_N; }, {});
     if (s.summary.starts == 0) continue;
     // The nearest realizable position around the optimum that stays inside
     // the measured envelope (a measured setting is always a candidate above).
@@ -102,8 +106,10 @@ MatchResult MatchCatalogue(catalogue::Database& db, const ReferenceFit& fit, con
     }
     if (best) candidate(d.id, name, damper::FormatPosition(*best, adj->ranges()), true, adj->At(*best));
   }
-  std::sort(out.candidates.begin(), out.candidates.end(), [](const MatchCandidate& a, const MatchCandidate& b) { return a.distance_N < b.distance_N; });
-  if (out.candidates.size() > static_cast<std::size_t>(options.top)) out.candidates.resize(static_cast<std::size_t>(options.top));
+  std::sort(out.candidates.begin(), out.candidates.end(),
+            [](const MatchCandidate& a, const MatchCandidate& b) { return a.distance_N < b.distance_N; });
+  if (out.candidates.size() > static_cast<std::size_t>(options.top))
+    out.candidates.resize(static_cast<std::size_t>(options.top));
   return out;
 }
 

@@ -27,7 +27,6 @@ std::vector<double>& RigRecord::channel(const std::string& name) {
 
 namespace {
 
-
 // Scale to SI of a unit for a canonical channel.
 double UnitScale(const std::string& canonical, const std::string& unit, const std::string& what) {
   static const std::map<std::string, std::map<std::string, double>> units = {
@@ -71,11 +70,13 @@ ColumnMapping ColumnMapping::Parse(const std::string& text) {
 }
 
 void RigReadOptions::Validate() const {
-  if (!(jitter_tolerance > 0.0 && jitter_tolerance < 0.5)) throw std::invalid_argument("--jitter-tolerance must be in (0, 0.5)");
+  if (!(jitter_tolerance > 0.0 && jitter_tolerance < 0.5))
+    throw std::invalid_argument("--jitter-tolerance must be in (0, 0.5)");
   if (min_samples < 2) throw std::invalid_argument("a record needs at least 2 samples");
   for (std::size_t i = 0; i < columns.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
-      if (columns[i].canonical == columns[j].canonical) throw std::invalid_argument("--column: " + columns[i].canonical + " mapped twice");
+      if (columns[i].canonical == columns[j].canonical)
+        throw std::invalid_argument("--column: " + columns[i].canonical + " mapped twice");
 }
 
 namespace {
@@ -95,22 +96,28 @@ void CheckPlausible(const RigRecord& r, const std::string& path, const RigReadOp
     return *hi - *lo;
   };
   if (r.sample_rate_hz < o.min_sample_rate_hz) {
-    throw std::invalid_argument(path + ": sampled at " + ToText(r.sample_rate_hz, 4) + " Hz; a quarter car's response reaches its wheel hop "
-                                "(10–15 Hz), which needs at least " + ToText(o.min_sample_rate_hz) + " Hz (is the time column in seconds?)");
+    throw std::invalid_argument(path + ": sampled at " + ToText(r.sample_rate_hz, 4) +
+                                " Hz; a quarter car's response reaches its wheel hop "
+                                "(10–15 Hz), which needs at least " +
+                                ToText(o.min_sample_rate_hz) + " Hz (is the time column in seconds?)");
   }
   if (r.sample_rate_hz > o.max_sample_rate_hz) {
-    throw std::invalid_argument(path + ": sampled at " + ToText(r.sample_rate_hz, 4) + " Hz, above " + ToText(o.max_sample_rate_hz) +
+    throw std::invalid_argument(path + ": sampled at " + ToText(r.sample_rate_hz, 4) + " Hz, above " +
+                                ToText(o.max_sample_rate_hz) +
                                 " Hz: is the time column in seconds (--column t_s=NAME:ms)?");
   }
   if (peak(r.rel_m) > o.max_deflection_m) {
-    throw std::invalid_argument(path + ": rel_m reaches " + ToText(peak(r.rel_m), 4) + " m; a suspension deflects by centimetres (limit " +
-                                ToText(o.max_deflection_m) + " m): is it in mm (--column rel_m=NAME:mm)?");
+    throw std::invalid_argument(path + ": rel_m reaches " + ToText(peak(r.rel_m), 4) +
+                                " m; a suspension deflects by centimetres (limit " + ToText(o.max_deflection_m) +
+                                " m): is it in mm (--column rel_m=NAME:mm)?");
   }
   if (peak(r.zr_m) > o.max_road_m) {
-    throw std::invalid_argument(path + ": zr_m reaches " + ToText(peak(r.zr_m), 4) + " m (limit " + ToText(o.max_road_m) +
-                                " m): is it in mm (--column zr_m=NAME:mm)?");
+    throw std::invalid_argument(path + ": zr_m reaches " + ToText(peak(r.zr_m), 4) + " m (limit " +
+                                ToText(o.max_road_m) + " m): is it in mm (--column zr_m=NAME:mm)?");
   }
-  if (!(spread(r.force_N) > 0.0)) throw std::invalid_argument(path + ": force_N is constant (" + ToText(r.force_N.front()) + " N): no load cell signal");
+  if (!(spread(r.force_N) > 0.0))
+    throw std::invalid_argument(path + ": force_N is constant (" + ToText(r.force_N.front()) +
+                                " N): no load cell signal");
   if (!(spread(r.rel_m) > 0.0)) throw std::invalid_argument(path + ": rel_m is constant: no deflection signal");
 }
 
@@ -122,7 +129,7 @@ RigRecord ReadRigRecord(const std::string& path, const RigReadOptions& options) 
   if (!in) throw std::invalid_argument(path + ": cannot open the rig record");
   RigRecord r;
   std::vector<std::string> header;
-  std::vector<double> scale;           // per column, to SI
+  std::vector<double> scale;                 // per column, to SI
   std::vector<std::vector<double>*> target;  // per column
   std::vector<int> line_of_row;
   std::string line;
@@ -143,8 +150,10 @@ RigRecord ReadRigRecord(const std::string& path, const RigReadOptions& options) 
       header = SplitCsv(t);
       std::map<std::string, int> seen;
       for (std::size_t c = 0; c < header.size(); ++c) {
-        if (header[c].empty()) throw std::invalid_argument(where + "column " + std::to_string(c + 1) + " of the header has no name");
-        if (seen.count(header[c])) throw std::invalid_argument(where + "column '" + header[c] + "' appears twice in the header");
+        if (header[c].empty())
+          throw std::invalid_argument(where + "column " + std::to_string(c + 1) + " of the header has no name");
+        if (seen.count(header[c]))
+          throw std::invalid_argument(where + "column '" + header[c] + "' appears twice in the header");
         seen[header[c]] = static_cast<int>(c);
       }
       scale.assign(header.size(), 1.0);
@@ -156,8 +165,8 @@ RigRecord ReadRigRecord(const std::string& path, const RigReadOptions& options) 
           if (m.canonical == name) source = m.source, s = m.scale;
         const auto it = seen.find(source);
         if (it == seen.end()) {
-          throw std::invalid_argument(where + "missing column '" + source + "'" + (source == name ? "" : " (mapped to " + name + ")") +
-                                      "; the header has: " + t);
+          throw std::invalid_argument(where + "missing column '" + source + "'" +
+                                      (source == name ? "" : " (mapped to " + name + ")") + "; the header has: " + t);
         }
         if (target[static_cast<std::size_t>(it->second)] != nullptr) {
           throw std::invalid_argument(where + "column '" + source + "' is mapped to two channels");
@@ -171,24 +180,27 @@ RigRecord ReadRigRecord(const std::string& path, const RigReadOptions& options) 
     }
     const std::vector<std::string> fields = SplitCsv(t);
     if (fields.size() != header.size()) {
-      throw std::invalid_argument(where + std::to_string(fields.size()) + " fields, the header has " + std::to_string(header.size()));
+      throw std::invalid_argument(where + std::to_string(fields.size()) + " fields, the header has " +
+                                  std::to_string(header.size()));
     }
     for (std::size_t c = 0; c < fields.size(); ++c) {
       const auto v = ParseDouble(fields[c]);
-      if (!v) throw std::invalid_argument(where + "column '" + header[c] + "': '" + fields[c] + "' is not a finite number");
+      if (!v)
+        throw std::invalid_argument(where + "column '" + header[c] + "': '" + fields[c] + "' is not a finite number");
       target[c]->push_back(scale[c] * *v);
     }
     const auto& ts = r.t_s;
     if (ts.size() >= 2 && !(ts.back() > ts[ts.size() - 2])) {
-      throw std::invalid_argument(where + "time " + ToText(ts.back(), 12) + " s does not increase (previous sample " + ToText(ts[ts.size() - 2], 12) +
-                                  " s)" + (ts.back() == ts[ts.size() - 2] ? ": a duplicated time" : ": time goes back"));
+      throw std::invalid_argument(where + "time " + ToText(ts.back(), 12) + " s does not increase (previous sample " +
+                                  ToText(ts[ts.size() - 2], 12) + " s)" +
+                                  (ts.back() == ts[ts.size() - 2] ? ": a duplicated time" : ": time goes back"));
     }
     line_of_row.push_back(n);
   }
   if (header.empty()) throw std::invalid_argument(path + ":" + std::to_string(n) + ": no header row");
   if (r.size() < options.min_samples) {
-    throw std::invalid_argument(path + ":" + std::to_string(n) + ": " + std::to_string(r.size()) + " samples, at least " +
-                                std::to_string(options.min_samples) + " needed");
+    throw std::invalid_argument(path + ":" + std::to_string(n) + ": " + std::to_string(r.size()) +
+                                " samples, at least " + std::to_string(options.min_samples) + " needed");
   }
   std::vector<double> dt(r.size() - 1);
   for (std::size_t k = 0; k + 1 < r.size(); ++k) dt[k] = r.t_s[k + 1] - r.t_s[k];
@@ -197,17 +209,18 @@ RigRecord ReadRigRecord(const std::string& path, const RigReadOptions& options) 
   const double median = sorted[sorted.size() / 2];
   for (std::size_t k = 0; k < dt.size(); ++k) {
     if (std::abs(dt[k] - median) > options.jitter_tolerance * median) {
-      throw std::invalid_argument(path + ":" + std::to_string(line_of_row[k + 1]) + ": sample interval " + ToText(dt[k], 6) +
-                                  " s is off the median " + ToText(median, 6) + " s by " + ToText(100.0 * std::abs(dt[k] - median) / median, 3) +
-                                  " % (jitter tolerance " + ToText(100.0 * options.jitter_tolerance) + " %)");
+      throw std::invalid_argument(path + ":" + std::to_string(line_of_row[k + 1]) + ": sample interval " +
+                                  ToText(dt[k], 6) + " s is off the median " + ToText(median, 6) + " s by " +
+                                  ToText(100.0 * std::abs(dt[k] - median) / median, 3) + " % (jitter tolerance " +
+                                  ToText(100.0 * options.jitter_tolerance) + " %)");
     }
   }
   r.sample_rate_hz = 1.0 / median;
   if (const auto it = r.metadata.find("sample_rate_hz"); it != r.metadata.end()) {
     const auto fs = ParseDouble(it->second);
     if (!fs || std::abs(*fs - r.sample_rate_hz) > options.jitter_tolerance * r.sample_rate_hz) {
-      throw std::invalid_argument(path + ": metadata sample_rate_hz=" + it->second + " does not match the time column (" +
-                                  ToText(r.sample_rate_hz, 8) + " Hz)");
+      throw std::invalid_argument(path + ": metadata sample_rate_hz=" + it->second +
+                                  " does not match the time column (" + ToText(r.sample_rate_hz, 8) + " Hz)");
     }
   }
   CheckPlausible(r, path, options);

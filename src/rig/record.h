@@ -24,10 +24,10 @@ inline const std::vector<std::string>& RequiredChannels() {
 }
 
 struct RigRecord {
-  std::map<std::string, std::string> metadata;   // "# key=value" lines
+  std::map<std::string, std::string> metadata;  // "# key=value" lines
   std::vector<double> t_s, zr_m, rel_m, force_N, acc_mps2;
   std::map<std::string, std::vector<double>> extra;  // other columns, by header name
-  double sample_rate_hz = 0.0;                   // 1 / median interval
+  double sample_rate_hz = 0.0;                       // 1 / median interval
   std::size_t size() const { return t_s.size(); }
   double duration_s() const { return t_s.empty() ? 0.0 : t_s.back() - t_s.front(); }
   /// The required channel by name; throws std::out_of_range.

@@ -9,7 +9,8 @@
 namespace dampsel::sim {
 
 DamperForce DamperForce::Linear(double c) {
-  if (!(c >= 0.0) || !std::isfinite(c)) throw std::invalid_argument("linear damping must be finite and >= 0, got " + ToText(c));
+  if (!(c >= 0.0) || !std::isfinite(c))
+    throw std::invalid_argument("linear damping must be finite and >= 0, got " + ToText(c));
   DamperForce d;
   d.linear_ = c;
   return d;
@@ -39,7 +40,8 @@ double DamperForce::ExtrapolatedProbability(double sigma_mps) const {
 void RideVehicle::Validate() const {
   car.Validate();
   auto positive = [](double v, const char* what) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string(what) + " must be finite and > 0, got " + ToText(v));
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw std::invalid_argument(std::string(what) + " must be finite and > 0, got " + ToText(v));
   };
   positive(motion_ratio, "motion_ratio");
   positive(travel_compression_m, "travel_compression_m");
@@ -101,7 +103,9 @@ RideTrace SimulateRide(const RideVehicle& veh, const DamperForce& damper, const 
     if (k + 1 == n) break;
     const double zr1 = road.z_m[k + 1], vr1 = road.zdot_mps[k + 1];
     const double zm = 0.5 * (zr + zr1), vm = 0.5 * (vr + vr1);
-    auto step = [](const State& s, const State& d, double a) { return State{s.zs + a * d.zs, s.zu + a * d.zu, s.vs + a * d.vs, s.vu + a * d.vu}; };
+    auto step = [](const State& s, const State& d, double a) {
+      return State{s.zs + a * d.zs, s.zu + a * d.zu, s.vs + a * d.vs, s.vu + a * d.vu};
+    };
     const State k1 = o.d;
     const State k2 = deriv(step(x, k1, 0.5 * h), zm, vm).d;
     const State k3 = deriv(step(x, k2, 0.5 * h), zm, vm).d;

@@ -53,11 +53,11 @@ class DamperForce {
 };
 
 struct RideVehicle {
-  model::QuarterCar car;        // suspension_damping_Nspm is not used: the damper is given
-  double motion_ratio = 1.0;    // damper travel per wheel travel
+  model::QuarterCar car;      // suspension_damping_Nspm is not used: the damper is given
+  double motion_ratio = 1.0;  // damper travel per wheel travel
   double travel_compression_m = 0.08, travel_extension_m = 0.08;  // from static, at the wheel
   bool bump_stops = false;
-  bool tyre_lift_off = true;  // false: the linear tyre of eq. (3), which can pull (as the emulation plant)
+  bool tyre_lift_off = true;        // false: the linear tyre of eq. (3), which can pull (as the emulation plant)
   double bump_stop_rate_Npm = 2e5;  // at the wheel, beyond the travel limits
   double gravity_mps2 = 9.80665;
   double static_tyre_load_N() const { return (car.sprung_mass_kg + car.unsprung_mass_kg) * gravity_mps2; }

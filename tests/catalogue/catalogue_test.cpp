@@ -3,11 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <iostream>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <set>
 
 #include "catalogue/build.h"
@@ -92,9 +91,9 @@ TEST(Catalogue, KnownDefectsAreRepairedByNamedRulesAndLogged) {
   }
   // DSD_12_HS (0-0) rebound is a copy of compression: the branch is excluded.
   EXPECT_TRUE(rules.count("exclude-wrong-sign-branch"));
-  EXPECT_TRUE(rules.count("drop-wrong-sign"));      // DSD_12_LS (10-4.3) C at −292.9 N, DSD_11 glitches
-  EXPECT_TRUE(rules.count("sort"));                 // auto-trace interleaving, DSD_12_LS (25-4.3) V-R
-  EXPECT_TRUE(rules.count("drop-extrapolated"));    // FEDA ±5 m/s end points
+  EXPECT_TRUE(rules.count("drop-wrong-sign"));    // DSD_12_LS (10-4.3) C at −292.9 N, DSD_11 glitches
+  EXPECT_TRUE(rules.count("sort"));               // auto-trace interleaving, DSD_12_LS (25-4.3) V-R
+  EXPECT_TRUE(rules.count("drop-extrapolated"));  // FEDA ±5 m/s end points
   EXPECT_TRUE(rules.count("drop-nonpositive-speed"));
 }
 
@@ -220,14 +219,16 @@ TEST(Catalogue, AdjusterModelIsPhysicallyHonestAtEveryRealizablePosition) {
           for (double x : r.measured) {
             damper::AdjusterPosition p = adj->base();
             p[r.name] = x;
-            sweep.push_back((b == 0 ? adj->MeasuredAt(p)->curve.compression : adj->MeasuredAt(p)->curve.rebound).At(v).force_N);
+            sweep.push_back(
+                (b == 0 ? adj->MeasuredAt(p)->curve.compression : adj->MeasuredAt(p)->curve.rebound).At(v).force_N);
           }
           for (double o : other.grid) {
             double prev = NAN;
             for (double x : r.grid) {
               damper::AdjusterPosition p{{r.name, x}, {other.name, o}};
               const double f = (b == 0 ? adj->At(p).compression : adj->At(p).rebound).At(v).force_N;
-              const std::size_t j = static_cast<std::size_t>(std::upper_bound(r.measured.begin(), r.measured.end(), x - 1e-9) - r.measured.begin());
+              const std::size_t j = static_cast<std::size_t>(
+                  std::upper_bound(r.measured.begin(), r.measured.end(), x - 1e-9) - r.measured.begin());
               if (!std::isnan(prev) && j > 0 && j < r.measured.size()) {
                 const double dir = sweep[j] - sweep[j - 1];
                 if (dir > 0) {
@@ -246,7 +247,8 @@ TEST(Catalogue, AdjusterModelIsPhysicallyHonestAtEveryRealizablePosition) {
     RecordProperty(row.info.model + "_worst_outside_unflagged_pct", ToText(100.0 * worst_outside_unflagged, 3));
     std::cout << row.info.model << ": " << positions.size() << " realizable positions, " << flagged
               << " adjuster extrapolations; unflagged positions at most " << 100.0 * worst_outside_unflagged
-              << " % outside the measured envelope between grid speeds; representation error " << 100.0 * representation << " %\n";
+              << " % outside the measured envelope between grid speeds; representation error " << 100.0 * representation
+              << " %\n";
   }
   EXPECT_EQ(dampers, 2);
 }
@@ -291,13 +293,15 @@ TEST(Catalogue, OffSweepPredictionAgainstTheDynoRuns) {
     }
   }
   ASSERT_GT(n, 20);
-  const double rms_mult = std::sqrt(sum2_mult / n), rms_add = std::sqrt(sum2_add / n), rms_ref = std::sqrt(sum2_ref / n);
+  const double rms_mult = std::sqrt(sum2_mult / n), rms_add = std::sqrt(sum2_add / n),
+               rms_ref = std::sqrt(sum2_ref / n);
   RecordProperty("points", n);
   RecordProperty("rms_multiplicative_N", ToText(rms_mult, 4));
   RecordProperty("rms_additive_N", ToText(rms_add, 4));
   RecordProperty("rms_measured_force_N", ToText(rms_ref, 4));
-  std::cout << "off-sweep (USC dyno, " << n << " points, 0.02-0.254 m/s): rms error multiplicative " << rms_mult << " N, additive "
-            << rms_add << " N (0 N at " << zero_add << " points), rms measured force " << rms_ref << " N\n";
+  std::cout << "off-sweep (USC dyno, " << n << " points, 0.02-0.254 m/s): rms error multiplicative " << rms_mult
+            << " N, additive " << rms_add << " N (0 N at " << zero_add << " points), rms measured force " << rms_ref
+            << " N\n";
   // Measured: multiplicative 161 N, additive 185 N (0 N, its dead zone, at
   // 94 of 106 points), rms force 185 N. Both are far off: the dyno measures
   // about 3× the force the model predicts there. The model says so: every
@@ -345,8 +349,9 @@ TEST(Catalogue, MigratesAVersionOneDatabaseKeepingItsData) {
   const auto rows = ListDampers(db);
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].points, 2);
-  db.Exec("INSERT INTO cross_check(setting_id, import_id, source, branch, points, max_diff_N, max_diff_pct, rms_diff_N) "
-          "SELECT 1, NULL, 'x', 'rebound', 1, 0, 0, 0 WHERE 0");  // the version-2 table exists
+  db.Exec(
+      "INSERT INTO cross_check(setting_id, import_id, source, branch, points, max_diff_N, max_diff_pct, rms_diff_N) "
+      "SELECT 1, NULL, 'x', 'rebound', 1, 0, 0, 0 WHERE 0");  // the version-2 table exists
   EXPECT_TRUE(CheckDatabase(db).ok());
   std::filesystem::remove(path);
 }

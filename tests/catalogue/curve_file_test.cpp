@@ -2,9 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-
 #include <filesystem>
+#include <fstream>
 
 namespace dampsel::catalogue {
 namespace {
@@ -110,7 +109,8 @@ TEST(CurveFile, JsonFormat) {
 TEST(CurveFile, EachBadInputClassNamesFileLineAndColumn) {
   ExpectError("10, 50\n20, abc\n", Mm(), "f.csv:2:2: column 'force': 'abc' is not a number");
   ExpectError("10, 50\n20, nan\n", Mm(), "f.csv:2:2: column 'force': 'nan' is not finite");
-  ExpectError("(a) V-C,(a) C,(a) V-R,(a) R\n10,50,10,-40\n20,90,20,45\n", Mm(), "f.csv:3:4: setting 'a' rebound: force has the wrong sign");
+  ExpectError("(a) V-C,(a) C,(a) V-R,(a) R\n10,50,10,-40\n20,90,20,45\n", Mm(),
+              "f.csv:3:4: setting 'a' rebound: force has the wrong sign");
   ExpectError("10, 50\n5, 60\n", Mm(), "f.csv:2:1: setting 's' compression: velocities are not increasing");
   ExpectError("10, 50\n10, 60\n", Mm({RepairRule::kSort}), "duplicate velocity");
   ExpectError("(a) V-C,(a) C,(a) V-R,(a) R\n10,50,,\n", Mm(), "setting 'a': the rebound branch is empty");
@@ -123,8 +123,9 @@ TEST(CurveFile, EachBadInputClassNamesFileLineAndColumn) {
   ExpectError("10, 50\n", wide, "f.csv:1: the file is not in format wide (it looks like two-column)");
   ExpectError("10, 50, 3\n", Mm(), "f.csv:1: expected 2 columns");
   ExpectError("{\"format\": \"dampsel-curves/1\", \"settings\": [}", CurveFileOptions{}, "f.csv:1: not valid JSON");
-  ExpectError(R"({"format": "dampsel-curves/1", "settings": [{"label": "x", "compression": [[0.1, 5]], "rebound": []}]})",
-              CurveFileOptions{}, "/settings/0/compression/0: a compression velocity must be < 0");
+  ExpectError(
+      R"({"format": "dampsel-curves/1", "settings": [{"label": "x", "compression": [[0.1, 5]], "rebound": []}]})",
+      CurveFileOptions{}, "/settings/0/compression/0: a compression velocity must be < 0");
 }
 
 TEST(CurveFile, RepairsAreExplicitAndRecorded) {

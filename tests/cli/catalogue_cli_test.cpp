@@ -1,23 +1,21 @@
 // The catalogue commands end to end: list, show, db check, and import with
 // every class of bad input leaving the database exactly as it was.
 #include <gtest/gtest.h>
-
-#include <nlohmann/json.hpp>
-
-#include <filesystem>
-#include <fstream>
-#include <cmath>
-
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "catalogue/catalogue.h"
 #include "catalogue/build.h"
+#include "catalogue/catalogue.h"
 #include "cli/app.h"
-#include "invoke.h"
 #include "cli/catalogue_commands.h"
 #include "cli/common.h"
+#include "invoke.h"
 
 namespace dampsel::cli {
 namespace {
@@ -30,7 +28,8 @@ using testing::Result;
 class CatalogueCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("dampsel_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = fs::temp_directory_path() /
+           ("dampsel_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     db_ = (dir_ / "mine.sqlite").string();
@@ -72,13 +71,14 @@ TEST_F(CatalogueCli, ListShowAndCheckTheShippedCatalogue) {
   EXPECT_EQ(std::count(none.out.begin(), none.out.end(), '\n'), 1);  // the whole name, not a prefix
   const Result show = Invoke({"show", "1", "--setting", "0-4.3", "--json"});
   ASSERT_EQ(show.code, kExitOk) << show.err;
-  for (const char* key : {"\"settings\":", "\"figures\":", "\"cross_checks\":", "\"repairs\":", "\"low_speed_damping_Nspm\":"}) {
+  for (const char* key :
+       {"\"settings\":", "\"figures\":", "\"cross_checks\":", "\"repairs\":", "\"low_speed_damping_Nspm\":"}) {
     EXPECT_NE(show.out.find(key), std::string::npos) << key;
   }
   const Result speeds = Invoke({"show", "3", "--setting", "hf", "--speeds", "0.13", "1.0"});
   ASSERT_EQ(speeds.code, kExitOk) << speeds.err;
   EXPECT_NE(speeds.out.find("-5789"), std::string::npos) << speeds.out;  // the FEDA hf table at −0.13 m/s
-  EXPECT_NE(speeds.out.find("*"), std::string::npos);                   // 1 m/s is past the table
+  EXPECT_NE(speeds.out.find("*"), std::string::npos);                    // 1 m/s is past the table
   EXPECT_EQ(Invoke({"show", "3", "--speeds", "0"}).code, kExitUsageError);
   EXPECT_EQ(Invoke({"db", "check"}).code, kExitOk);
   const Result missing = Invoke({"show", "999"});
@@ -108,7 +108,8 @@ TEST_F(CatalogueCli, ShowAtAPositionWithSpeedsAndAdjusters) {
   const Result text = Invoke({"show", "1", "--at", "LS=25,HS=0", "--speeds", "0.05"});
   EXPECT_NE(text.out.find("Adjuster extrapolation"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("LS 25 / HS 0.0"), std::string::npos) << text.out;
-  const auto measured = nlohmann::json::parse(Invoke({"show", "1", "--setting", "0-0", "--speeds", "0.01", "0.3", "--json"}).out);
+  const auto measured =
+      nlohmann::json::parse(Invoke({"show", "1", "--setting", "0-0", "--speeds", "0.01", "0.3", "--json"}).out);
   ASSERT_EQ(measured["points"].size(), 2u);
   EXPECT_GT(measured["points"][0]["compression_N"].get<double>(), 0.0);  // magnitudes
   EXPECT_TRUE(measured["points"][1]["extrapolated"].get<bool>());
@@ -144,8 +145,8 @@ TEST_F(CatalogueCli, RankCandidatesCarryPositionExtrapolationAndReasons) {
     ++optimized;
     EXPECT_FALSE(c["adjuster_extrapolation"].get<bool>());
     const double ls = c["position"]["LS"].get<double>(), hs = c["position"]["HS"].get<double>();
-    EXPECT_EQ(ls, std::round(ls));                           // whole clicks
-    EXPECT_NEAR(10.0 * hs, std::round(10.0 * hs), 1e-9);     // tenths of a turn
+    EXPECT_EQ(ls, std::round(ls));                                                   // whole clicks
+    EXPECT_NEAR(10.0 * hs, std::round(10.0 * hs), 1e-9);                             // tenths of a turn
     EXPECT_EQ(c["setting"].get<std::string>().rfind("LS ", 0), 0u) << c["setting"];  // LS first, as Öhlins writes it
     EXPECT_TRUE(c.contains("continuous_position"));
   }
@@ -169,10 +170,12 @@ TEST_F(CatalogueCli, AReadOnlyCatalogueCanBeQueried) {
   const fs::path ro = dir_ / "ro";
   fs::create_directories(ro);
   const std::string shipped = (ro / "shipped.sqlite").string(), mine = (ro / "mine.sqlite").string();
-  catalogue::BuildCatalogueFile(std::string(DAMPSEL_SOURCE_DIR) + "/db/catalogue.json", shipped);  // as the build makes it
+  catalogue::BuildCatalogueFile(std::string(DAMPSEL_SOURCE_DIR) + "/db/catalogue.json",
+                                shipped);                         // as the build makes it
   ASSERT_EQ(Invoke({"db", "init", "--db", mine}).code, kExitOk);  // WAL, as every user catalogue
   for (const char* s : {"-wal", "-shm"}) fs::remove(mine + s);
-  for (const auto& f : {shipped, mine}) fs::permissions(f, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  for (const auto& f : {shipped, mine})
+    fs::permissions(f, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
   fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read | fs::perms::group_exec |
                           fs::perms::others_read | fs::perms::others_exec);
   fs::permissions(dir_, fs::perms::others_exec | fs::perms::others_read, fs::perm_options::add);
@@ -189,7 +192,8 @@ TEST_F(CatalogueCli, AReadOnlyCatalogueCanBeQueried) {
     // A rank run is kept only where it can be written; it says so.
     const Result rank = Invoke({"rank", "--db", mine, "--top", "1"});
     failures += rank.code != kExitOk || rank.out.find("Not stored: ") == std::string::npos;
-    const Result write = Invoke({"import", "curves", curves, "--db", mine, "--make", "A", "--model", "B", "--setting", "s"});
+    const Result write =
+        Invoke({"import", "curves", curves, "--db", mine, "--make", "A", "--model", "B", "--setting", "s"});
     failures += write.code == kExitOk;  // must be refused
     _exit(failures);
   }
@@ -234,7 +238,8 @@ TEST_F(CatalogueCli, OneFilePerBranchCompletesASetting) {
   const std::string c = Write("c.csv", "velocity_inps,force_lbf\n-10,-50\n-5,-30\n");
   const std::string r = Write("r.csv", "velocity_inps,force_lbf\n5,40\n10,70\n");
   for (const auto& f : {c, r}) {
-    const Result res = Invoke({"import", "curves", f, "--db", db_, "--make", "Acme", "--model", "L", "--setting", "std"});
+    const Result res =
+        Invoke({"import", "curves", f, "--db", db_, "--make", "Acme", "--model", "L", "--setting", "std"});
     ASSERT_EQ(res.code, kExitOk) << res.err;
   }
   catalogue::Database db = catalogue::Database::Open(db_);
@@ -253,12 +258,24 @@ TEST_F(CatalogueCli, EveryBadInputLeavesTheDatabaseUnchanged) {
     std::string words;
   };
   const std::vector<Case> cases = {
-      {"nonnumeric.csv", "10, 50\n20, abc\n", {"--velocity-unit", "mm/s"}, "nonnumeric.csv:2:2: column 'force': 'abc' is not a number"},
+      {"nonnumeric.csv",
+       "10, 50\n20, abc\n",
+       {"--velocity-unit", "mm/s"},
+       "nonnumeric.csv:2:2: column 'force': 'abc' is not a number"},
       {"nan.csv", "10, 50\n20, NaN\n", {"--velocity-unit", "mm/s"}, "nan.csv:2:2:"},
-      {"sign.csv", "(a) V-C,(a) C,(a) V-R,(a) R\n10,50,10,-40\n20,90,20,45\n", {"--velocity-unit", "mm/s"}, "sign.csv:3:4:"},
-      {"order.csv", "10, 50\n5, 60\n", {"--velocity-unit", "mm/s"}, "order.csv:2:1: setting 's' compression: velocities are not increasing"},
+      {"sign.csv",
+       "(a) V-C,(a) C,(a) V-R,(a) R\n10,50,10,-40\n20,90,20,45\n",
+       {"--velocity-unit", "mm/s"},
+       "sign.csv:3:4:"},
+      {"order.csv",
+       "10, 50\n5, 60\n",
+       {"--velocity-unit", "mm/s"},
+       "order.csv:2:1: setting 's' compression: velocities are not increasing"},
       {"dup.csv", "10, 50\n10, 60\n", {"--velocity-unit", "mm/s", "--repair", "sort"}, "duplicate velocity"},
-      {"empty.csv", "(a) V-C,(a) C,(a) V-R,(a) R\n10,50,,\n", {"--velocity-unit", "mm/s"}, "the rebound branch is empty"},
+      {"empty.csv",
+       "(a) V-C,(a) C,(a) V-R,(a) R\n10,50,,\n",
+       {"--velocity-unit", "mm/s"},
+       "the rebound branch is empty"},
       {"units.csv", "254, 716\n", {}, "units.csv:1:1: setting 's' compression: speed 254 m/s is impossible"},
       {"format.csv", "10, 50\n", {"--format", "wide"}, "is not in format wide"},
       // The second setting clashes with the stored one: the first must roll back too.
@@ -270,8 +287,8 @@ TEST_F(CatalogueCli, EveryBadInputLeavesTheDatabaseUnchanged) {
        "setting '3' of Acme R1 already has a compression branch"},
   };
   for (const Case& c : cases) {
-    std::vector<std::string> args = {"import", "curves", Write(c.name, c.text), "--db", db_, "--make", "Acme", "--model", "R1",
-                                     "--setting", "s"};
+    std::vector<std::string> args = {"import",  "curves", Write(c.name, c.text), "--db", db_, "--make", "Acme",
+                                     "--model", "R1",     "--setting",           "s"};
     args.insert(args.end(), c.extra.begin(), c.extra.end());
     const Result r = Invoke(args);
     EXPECT_EQ(r.code, kExitUsageError) << c.name << ": " << r.out;
@@ -288,7 +305,8 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
     run += ToText(t, 10) + "," + ToText(x, 10) + "," + ToText((v < 0 ? 1500 : 900) * v, 10) + "\n";
   }
   const std::string good = Write("run.csv", run);
-  const Result r = Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D", "--adjuster", "clicks=4"});
+  const Result r =
+      Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D", "--adjuster", "clicks=4"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
   EXPECT_NE(r.out.find("added setting 'run'"), std::string::npos) << r.out;
   const std::string before = ContentHash();
@@ -298,15 +316,18 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
       {"time.csv", "time_s,displacement_mm,force_N\n0,1,2\n0,1,3\n"},
       {"extra.csv", "time_s,displacement_mm,force_N\n0,1,2\n0.1,1,2,7\n"},
   };
-  const std::vector<std::string> words = {"nocol.csv:1: no displacement column", "cell.csv:3:2: column 'displacement_mm': 'abc'",
-                                          "time.csv:3:1: time does not increase", "extra.csv:3: 4 fields, the header has 3"};
+  const std::vector<std::string> words = {
+      "nocol.csv:1: no displacement column", "cell.csv:3:2: column 'displacement_mm': 'abc'",
+      "time.csv:3:1: time does not increase", "extra.csv:3: 4 fields, the header has 3"};
   for (std::size_t i = 0; i < bad.size(); ++i) {
-    const Result b = Invoke({"import", "dyno", Write(bad[i].first, bad[i].second), "--db", db_, "--make", "Acme", "--model", "D"});
+    const Result b =
+        Invoke({"import", "dyno", Write(bad[i].first, bad[i].second), "--db", db_, "--make", "Acme", "--model", "D"});
     EXPECT_EQ(b.code, kExitUsageError);
     EXPECT_NE(b.err.find(words[i]), std::string::npos) << b.err;
     EXPECT_EQ(ContentHash(), before);
   }
-  const Result psi = Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D", "--gas-pressure-psi", "-50"});
+  const Result psi =
+      Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D", "--gas-pressure-psi", "-50"});
   EXPECT_EQ(psi.code, kExitUsageError);
   EXPECT_NE(psi.err.find("must be a charge pressure > 0 psi, got -50"), std::string::npos) << psi.err;
   const Result again = Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D"});

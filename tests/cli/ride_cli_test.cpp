@@ -1,14 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "cli/app.h"
-#include "invoke.h"
 #include "cli/common.h"
+#include "invoke.h"
 
 namespace dampsel::cli {
 namespace {
@@ -21,13 +20,15 @@ TEST(RideCli, JsonHasTheDocumentedKeysForBothMethods) {
     const Result r = Invoke({"ride", "--damper", "2", "--setting", "0-4.3", "--road", "iso8608:B", "--speed", "25",
                              "--duration", "60", "--method", method, "--json"});
     ASSERT_EQ(r.code, kExitOk) << r.err;
-    for (const char* key : {"\"aw_mps2\":", "\"vdv_mps175\":", "\"mtvv_mps2\":", "\"crest_factor\":", "\"comfort_label\":",
-                            "\"dlc\":", "\"liftoff_fraction\":", "\"rel_rms_m\":", "\"rel_peak_m\":"}) {
+    for (const char* key :
+         {"\"aw_mps2\":", "\"vdv_mps175\":", "\"mtvv_mps2\":", "\"crest_factor\":", "\"comfort_label\":", "\"dlc\":",
+          "\"liftoff_fraction\":", "\"rel_rms_m\":", "\"rel_peak_m\":"}) {
       EXPECT_NE(r.out.find(key), std::string::npos) << method << " " << key;
     }
     EXPECT_EQ(r.out.find("nan"), std::string::npos);
   }
-  const Result lin = Invoke({"ride", "--linear-damping", "1000", "--road", "bump:0.05,2", "--speed", "10", "--duration", "3"});
+  const Result lin =
+      Invoke({"ride", "--linear-damping", "1000", "--road", "bump:0.05,2", "--speed", "10", "--duration", "3"});
   ASSERT_EQ(lin.code, kExitOk) << lin.err;
   EXPECT_NE(lin.out.find("aw (Wk)"), std::string::npos);
 }
@@ -46,8 +47,10 @@ TEST(RideCli, EachBadInputGetsAClearError) {
       {{"ride", "--damper", "999"}, "--damper: no damper with id 999"},
       {{"ride", "--damper", "1"}, "has several settings"},
       {{"ride"}, "give exactly one of --damper ID and --linear-damping C"},
-      {{"ride", "--linear-damping", "1000", "--road", "step:0.01", "--method", "exact"}, "--method exact needs an ISO 8608 road"},
-      {{"ride", "--linear-damping", "1000", "--road", "file:" + profile, "--speed", "10", "--duration", "1"}, ":3: gap of 5 m"},
+      {{"ride", "--linear-damping", "1000", "--road", "step:0.01", "--method", "exact"},
+       "--method exact needs an ISO 8608 road"},
+      {{"ride", "--linear-damping", "1000", "--road", "file:" + profile, "--speed", "10", "--duration", "1"},
+       ":3: gap of 5 m"},
       {{"ride", "--linear-damping", "1000", "--road", "cobbles"}, "unknown road 'cobbles'"},
   };
   std::ofstream(profile) << "distance_m,height_m\n0,0\n5,0.01\n10,0\n";
@@ -57,7 +60,8 @@ TEST(RideCli, EachBadInputGetsAClearError) {
     EXPECT_NE(r.err.find(c.words), std::string::npos) << r.err;
   }
   std::ofstream(profile) << "distance_m,height_m\n0,0\n0.5,0.01\n0.4,0\n";
-  const Result back = Invoke({"ride", "--linear-damping", "1000", "--road", "file:" + profile, "--speed", "1", "--duration", "0.1"});
+  const Result back =
+      Invoke({"ride", "--linear-damping", "1000", "--road", "file:" + profile, "--speed", "1", "--duration", "0.1"});
   EXPECT_EQ(back.code, kExitUsageError);
   EXPECT_NE(back.err.find(":4: distance_m 0.4 does not increase"), std::string::npos) << back.err;
   std::filesystem::remove(profile);
@@ -66,19 +70,21 @@ TEST(RideCli, EachBadInputGetsAClearError) {
 TEST(RankCli, RanksTheShippedCatalogue) {
   const Result r = Invoke({"rank", "--top", "2", "--max-extrapolation", "1", "--json"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
-  for (const char* key : {"\"candidates\":", "\"rank\":1", "\"damper_id\":", "\"setting\":", "\"cost\":", "\"aw_mps2\":",
-                          "\"dlc\":", "\"rel_rms_m\":", "\"time_domain\":"}) {
+  for (const char* key : {"\"candidates\":", "\"rank\":1", "\"damper_id\":", "\"setting\":", "\"cost\":",
+                          "\"aw_mps2\":", "\"dlc\":", "\"rel_rms_m\":", "\"time_domain\":"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key;
   }
   const Result v = Invoke({"rank", "--top", "1", "--verify", "--json"});
   ASSERT_EQ(v.code, kExitOk) << v.err;
-  for (const char* key : {"\"verification\":", "\"emulation_error\":", "\"peak_actuator_force_N\":", "\"emulatable\":"}) {
+  for (const char* key :
+       {"\"verification\":", "\"emulation_error\":", "\"peak_actuator_force_N\":", "\"emulatable\":"}) {
     EXPECT_NE(v.out.find(key), std::string::npos) << key;
   }
   const Result weak = Invoke({"rank", "--top", "1", "--verify", "--force-limit", "10", "--wide"});
   ASSERT_EQ(weak.code, kExitOk) << weak.err;
   EXPECT_NE(weak.out.find("not emulatable on this rig: actuator force limit 10 N"), std::string::npos) << weak.out;
-  EXPECT_NE(Invoke({"rank", "--top", "1", "--verify", "--force-limit", "10"}).out.find("force limit"), std::string::npos);
+  EXPECT_NE(Invoke({"rank", "--top", "1", "--verify", "--force-limit", "10"}).out.find("force limit"),
+            std::string::npos);
   for (const auto& [args, words] : std::vector<std::pair<std::vector<std::string>, std::string>>{
            {{"rank", "--weights", "comfort=0,road=0"}, "weights are all zero"},
            {{"rank", "--verify", "--force-limit", "0"}, "actuator limits"},
@@ -99,10 +105,12 @@ TEST(RankCli, RanksTheShippedCatalogue) {
 // Everything from a job file; the command line wins over it.
 TEST(RankCli, JobFileSetsOptionsAndFlagsWin) {
   const std::string job = (std::filesystem::temp_directory_path() / "dampsel_job.toml").string();
-  std::ofstream(job) << "# a job\n[rank]\nscenarios = \"iso8608:C@20,bump:0.05@10\"\nweights = \"comfort=2,road=1\"\ntop = 3\npareto = 3\n";
+  std::ofstream(job) << "# a job\n[rank]\nscenarios = \"iso8608:C@20,bump:0.05@10\"\nweights = "
+                        "\"comfort=2,road=1\"\ntop = 3\npareto = 3\n";
   const Result r = Invoke({"rank", "--job", job, "--top", "1", "--json"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
-  EXPECT_NE(r.out.find("\"scenarios\":[\"ISO 8608 C at 20 m/s\",\"50 mm bump at 10 m/s\"]"), std::string::npos) << r.out.substr(0, 200);
+  EXPECT_NE(r.out.find("\"scenarios\":[\"ISO 8608 C at 20 m/s\",\"50 mm bump at 10 m/s\"]"), std::string::npos)
+      << r.out.substr(0, 200);
   EXPECT_NE(r.out.find("\"pareto\":["), std::string::npos);
   EXPECT_NE(r.out.find("\"ideal\":{"), std::string::npos);
   EXPECT_NE(r.out.find("\"ideal_front\":[{\"damper_id\":0,\"damper\":\"ideal parametric\""), std::string::npos);
@@ -122,7 +130,9 @@ TEST(RankCli, JobFileSetsOptionsAndFlagsWin) {
 TEST(RankCli, NoFeasibleDamperNamesTheBestAndItsConstraint) {
   const Result r = Invoke({"rank", "--travel", "0.005", "--top", "1", "--scenarios", "iso8608:D@10"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
-  EXPECT_NE(r.out.find("No feasible damper: every candidate breaks a constraint. The best infeasible one is "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("No feasible damper: every candidate breaks a constraint. The best infeasible one is "),
+            std::string::npos)
+      << r.out;
   const bool named = r.out.find("working space 3σ beyond the travel (ISO 8608 D at 10 m/s).") != std::string::npos ||
                      r.out.find("lift-off probability above its limit (ISO 8608 D at 10 m/s).") != std::string::npos;
   EXPECT_TRUE(named) << r.out;
@@ -144,8 +154,9 @@ TEST(RankCli, DefaultJobFitsOneHundredTwentyColumns) {
     }
     return std::max(widest, w);
   };
-  for (const std::vector<std::string>& args : {std::vector<std::string>{"rank", "--verify"},
-                                               std::vector<std::string>{"rank", "--verify", "--max-extrapolation", "1", "--pareto", "3"}}) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"rank", "--verify"},
+        std::vector<std::string>{"rank", "--verify", "--max-extrapolation", "1", "--pareto", "3"}}) {
     const Result r = Invoke(args);
     ASSERT_EQ(r.code, kExitOk) << r.err;
     EXPECT_LE(widest(r.out), 120u) << r.out;
@@ -167,7 +178,8 @@ TEST(RankCli, RunsAreStoredInYourOwnCatalogueAndShownAgain) {
   EXPECT_NE(list.out.find("0.1.0"), std::string::npos) << list.out;
   const Result shown = Invoke({"runs", "--db", db, "--show", "1"});
   ASSERT_EQ(shown.code, kExitOk) << shown.err;
-  for (const char* key : {"\"inputs\":{\"vehicle\":", "\"weights\":\"comfort=1,road=1\"", "\"results\":{", "\"candidates\":"}) {
+  for (const char* key :
+       {"\"inputs\":{\"vehicle\":", "\"weights\":\"comfort=1,road=1\"", "\"results\":{", "\"candidates\":"}) {
     EXPECT_NE(shown.out.find(key), std::string::npos) << key;
   }
   const Result missing = Invoke({"runs", "--db", db, "--show", "99"});

@@ -19,7 +19,8 @@ using testing::Result;
 class RigCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("dampsel_rig_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = fs::temp_directory_path() /
+           ("dampsel_rig_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     db_ = (dir_ / "mine.sqlite").string();
@@ -47,14 +48,15 @@ class RigCli : public ::testing::Test {
 
 TEST_F(RigCli, GeneratedRecordImportFitMatch) {
   const std::string rec = Path("ride.csv");
-  ASSERT_EQ(Invoke({"ride", "--linear-damping", "1500", "--duration", "30", "--record", rec, "--noise", "0.01"}).code, kExitOk);
+  ASSERT_EQ(Invoke({"ride", "--linear-damping", "1500", "--duration", "30", "--record", rec, "--noise", "0.01"}).code,
+            kExitOk);
   const Result imp = Invoke({"import", "rig", rec, "--db", db_, "--name", "test ride"});
   ASSERT_EQ(imp.code, kExitOk) << imp.err;
   EXPECT_NE(imp.out.find("Imported rig run 1 'test ride': 30001 samples at 1000 Hz"), std::string::npos) << imp.out;
   const Result fit = Invoke({"fit", "test ride", "--db", db_, "--model", "linear", "--json"});
   ASSERT_EQ(fit.code, kExitOk) << fit.err;
-  for (const char* key : {"\"stiffness_Npm\":", "\"stiffness_Npm_stderr\":", "\"damping_Nspm\":", "\"damping_Nspm_stderr\":", "\"cost\":",
-                          "\"termination\":\"CONVERGENCE\""}) {
+  for (const char* key : {"\"stiffness_Npm\":", "\"stiffness_Npm_stderr\":", "\"damping_Nspm\":",
+                          "\"damping_Nspm_stderr\":", "\"cost\":", "\"termination\":\"CONVERGENCE\""}) {
     EXPECT_NE(fit.out.find(key), std::string::npos) << key << " in " << fit.out;
   }
   const auto b = fit.out.find("\"damping_Nspm\":");
@@ -79,8 +81,8 @@ TEST_F(RigCli, AFitThatDoesNotFitIsReportedUnusable) {
   std::string s = "# sample_rate_hz=1000\nt_s,zr_m,rel_m,force_N,acc_mps2\n";
   for (int k = 0; k < 4000; ++k) {
     const double t = 0.001 * k;
-    s += ToText(t, 10) + ",0," + ToText(0.01 * std::sin(2.0 * M_PI * 2.0 * t), 12) + "," + ToText(300.0 * std::sin(2.0 * M_PI * 7.0 * t + 1.0), 12) +
-         ",0\n";
+    s += ToText(t, 10) + ",0," + ToText(0.01 * std::sin(2.0 * M_PI * 2.0 * t), 12) + "," +
+         ToText(300.0 * std::sin(2.0 * M_PI * 7.0 * t + 1.0), 12) + ",0\n";
   }
   ASSERT_EQ(Invoke({"import", "rig", Write("other.csv", s), "--db", db_}).code, kExitOk);
   const Result fit = Invoke({"fit", "other", "--db", db_, "--json"});
@@ -106,11 +108,12 @@ TEST_F(RigCli, ColumnMappingAndExtraChannels) {
   std::string s = "# a hand-written record\ntime,road,stroke,load,acc_mps2,temp_C\n";
   for (int k = 0; k < 2000; ++k) {
     const double t = 0.001 * k, w = 2.0 * M_PI * 1.5, x = 0.01 * std::sin(w * t), v = 0.01 * w * std::cos(w * t);
-    s += ToText(1e3 * t, 10) + ",0," + ToText(-1e3 * x, 12) + "," + ToText((15000.0 * x + 900.0 * v) / 1e3, 12) + ",0,40\n";
+    s += ToText(1e3 * t, 10) + ",0," + ToText(-1e3 * x, 12) + "," + ToText((15000.0 * x + 900.0 * v) / 1e3, 12) +
+         ",0,40\n";
   }
   const std::string file = Write("other.csv", s);
-  const Result imp = Invoke({"import", "rig", file, "--db", db_, "--column", "t_s=time:ms", "--column", "zr_m=road:m", "--column",
-                             "rel_m=-stroke:mm", "--column", "force_N=load:kN", "--json"});
+  const Result imp = Invoke({"import", "rig", file, "--db", db_, "--column", "t_s=time:ms", "--column", "zr_m=road:m",
+                             "--column", "rel_m=-stroke:mm", "--column", "force_N=load:kN", "--json"});
   ASSERT_EQ(imp.code, kExitOk) << imp.err;
   EXPECT_NE(imp.out.find("\"extra_channels\":[\"temp_C\"]"), std::string::npos) << imp.out;
   const Result fit = Invoke({"fit", "other", "--db", db_, "--model", "linear", "--json"});
@@ -131,20 +134,22 @@ TEST_F(RigCli, EveryBadRecordIsRejectedWithItsLineAndTheCatalogueUnchanged) {
     for (int i = 1; i < line; ++i) pos = text.find('\n', pos) + 1;
     text.replace(pos, text.find('\n', pos) - pos, with);
   };
-  replace_line(dup, 14, "0.009,0,0,0,0");     // sample 10 at the time of sample 9
-  replace_line(back, 20, "0.001,0,0,0,0");    // time goes back
+  replace_line(dup, 14, "0.009,0,0,0,0");   // sample 10 at the time of sample 9
+  replace_line(back, 20, "0.001,0,0,0,0");  // time goes back
   replace_line(nan, 30, "0.026,0,NaN,0,0");
   replace_line(jitter, 40, "0.03605,0,0,0,0");  // 0.55 ms early: 55 % off
   replace_line(ragged, 50, "0.046,0,0,0");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {Write("nocol.csv", Record(500, "t_s,zr_m,rel_m,load,acc_mps2")), "nocol.csv:3: missing column 'force_N'"},
-      {Write("dup.csv", dup), "dup.csv:14: time 0.009 s does not increase (previous sample 0.009 s): a duplicated time"},
+      {Write("dup.csv", dup),
+       "dup.csv:14: time 0.009 s does not increase (previous sample 0.009 s): a duplicated time"},
       {Write("back.csv", back), "back.csv:20: time 0.001 s does not increase"},
       {Write("nan.csv", nan), "nan.csv:30: column 'rel_m': 'NaN' is not a finite number"},
       {Write("jitter.csv", jitter), "jitter.csv:40: sample interval"},
       {Write("ragged.csv", ragged), "ragged.csv:50: 4 fields, the header has 5"},
       {Write("short.csv", Record(50)), "50 samples, at least 100 needed"},
-      {Write("rate.csv", "# sample_rate_hz=500\n" + Record().substr(Record().find('\n') + 1)), "metadata sample_rate_hz=500 does not match"},
+      {Write("rate.csv", "# sample_rate_hz=500\n" + Record().substr(Record().find('\n') + 1)),
+       "metadata sample_rate_hz=500 does not match"},
       {Path("good.csv"), "this file is already in the catalogue as run 1"},
   };
   for (const auto& [file, words] : cases) {
@@ -155,10 +160,12 @@ TEST_F(RigCli, EveryBadRecordIsRejectedWithItsLineAndTheCatalogueUnchanged) {
   }
   const Result same_name = Invoke({"import", "rig", Write("other.csv", Record(600)), "--db", db_, "--name", "good"});
   EXPECT_EQ(same_name.code, kExitUsageError);
-  EXPECT_NE(same_name.err.find("a run named 'good' is already in the catalogue as run 1"), std::string::npos) << same_name.err;
+  EXPECT_NE(same_name.err.find("a run named 'good' is already in the catalogue as run 1"), std::string::npos)
+      << same_name.err;
   EXPECT_EQ(ContentHash(), before);
   for (const auto& [args, words] : std::vector<std::pair<std::vector<std::string>, std::string>>{
-           {{"import", "rig", Path("good.csv"), "--db", db_, "--column", "rel_m=x:furlong"}, "unit 'furlong' is not one for rel_m"},
+           {{"import", "rig", Path("good.csv"), "--db", db_, "--column", "rel_m=x:furlong"},
+            "unit 'furlong' is not one for rel_m"},
            {{"import", "rig", Path("good.csv"), "--db", db_, "--column", "speed=x"}, "'speed' is not one of"},
            {{"fit", "nope", "--db", db_}, "no rig run 'nope'"},
            {{"match", "7", "--db", db_}, "no rig run '7'"}}) {

@@ -22,14 +22,16 @@ MeasuredSetting Make(double ls, double hs) {
 }
 
 std::vector<MeasuredSetting> Cross() { return {Make(0, 2), Make(5, 2), Make(10, 2), Make(0, 0), Make(0, 1)}; }
-const std::vector<AdjusterSpec> kSpecs = {{"LS", "clicks", 1.0, Softer::kIncreasing}, {"HS", "turns", std::nullopt, std::nullopt}};
+const std::vector<AdjusterSpec> kSpecs = {{"LS", "clicks", 1.0, Softer::kIncreasing},
+                                          {"HS", "turns", std::nullopt, std::nullopt}};
 
 TEST(Adjustable, ExactAtMeasuredSettingsAndMultiplicativeOffTheSweeps) {
   const AdjustableDamper d(Cross(), kSpecs);
   EXPECT_EQ(d.base(), (AdjusterPosition{{"HS", 2}, {"LS", 0}}));
   for (const MeasuredSetting& s : Cross()) {
     const Curve c = d.At(s.position);
-    for (double v : {0.02, 0.1, 0.25}) EXPECT_NEAR(c.At(v).force_N, s.curve.At(v).force_N, 1e-9 * s.curve.At(v).force_N) << s.label;
+    for (double v : {0.02, 0.1, 0.25})
+      EXPECT_NEAR(c.At(v).force_N, s.curve.At(v).force_N, 1e-9 * s.curve.At(v).force_N) << s.label;
     EXPECT_FALSE(d.IsAdjusterExtrapolation(s.position)) << s.label;
     ASSERT_NE(d.MeasuredAt(s.position), nullptr);
     EXPECT_EQ(d.MeasuredAt(s.position)->label, s.label);
@@ -72,7 +74,8 @@ TEST(Adjustable, RangesStepsAndTheManufacturersOrder) {
   EXPECT_EQ(hs.softer, Softer::kDecreasing);
   EXPECT_TRUE(hs.softer_from_data);
   EXPECT_EQ(FormatPosition({{"HS", 1}, {"LS", 3}}, d.ranges()), "LS 3 / HS 1");
-  EXPECT_EQ(FormatPosition({{"HS", 1.25}, {"LS", 3}}, d.ranges()), "LS 3 / HS 1.25");  // off the grid: two more decimals
+  EXPECT_EQ(FormatPosition({{"HS", 1.25}, {"LS", 3}}, d.ranges()),
+            "LS 3 / HS 1.25");  // off the grid: two more decimals
   EXPECT_EQ(d.RealizablePositions().size(), 11u * 3u);
   EXPECT_EQ(ls.Neighbours(3.4), (std::vector<double>{3, 4}));
   EXPECT_EQ(ls.Neighbours(3.0), (std::vector<double>{3}));
@@ -110,11 +113,11 @@ TEST(Adjustable, CornersOfTheCrossAreAdjusterExtrapolations) {
 TEST(Adjustable, InterpolationErrorFromTheLeaveOneOutOfItsRegion) {
   const AdjustableDamper d(Cross(), kSpecs);
   const std::vector<LeaveOneOutRow> loo = {{"5-2", "LS", 5.0, 10.0, 5.0, 4.0}, {"0-1", "HS", 1.0, 10.0, 5.0, 7.0}};
-  EXPECT_EQ(InterpolationErrorPct(d, loo, {{"HS", 2}, {"LS", 5}}), 0.0);              // measured
-  EXPECT_DOUBLE_EQ(InterpolationErrorPct(d, loo, {{"HS", 2}, {"LS", 3}}), 4.0);       // LS in (0, 5): bounded by LS 5
+  EXPECT_EQ(InterpolationErrorPct(d, loo, {{"HS", 2}, {"LS", 5}}), 0.0);         // measured
+  EXPECT_DOUBLE_EQ(InterpolationErrorPct(d, loo, {{"HS", 2}, {"LS", 3}}), 4.0);  // LS in (0, 5): bounded by LS 5
   EXPECT_DOUBLE_EQ(InterpolationErrorPct(d, loo, {{"HS", 1.5}, {"LS", 7}}), 7.0 + 4.0);  // both interpolated
-  EXPECT_DOUBLE_EQ(InterpolationErrorPct(d, loo, {{"HS", 1}, {"LS", 5}}), 0.0);       // off the cross, both values measured
-  EXPECT_TRUE(std::isnan(InterpolationErrorPct(d, {}, {{"HS", 2}, {"LS", 3}})));      // no estimate
+  EXPECT_DOUBLE_EQ(InterpolationErrorPct(d, loo, {{"HS", 1}, {"LS", 5}}), 0.0);   // off the cross, both values measured
+  EXPECT_TRUE(std::isnan(InterpolationErrorPct(d, {}, {{"HS", 2}, {"LS", 3}})));  // no estimate
 }
 
 }  // namespace

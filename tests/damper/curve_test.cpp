@@ -70,7 +70,8 @@ TEST(Curve, ExtrapolationIsTheHighSpeedRateNotTheLastSecant) {
   const Branch b(v, f);
   const double slope = (b.At(0.35).force_N - b.At(0.3).force_N) / 0.05;
   EXPECT_NEAR(slope, BestKneeSplit(v, f).c_high_Nspm, 1e-9);
-  EXPECT_NEAR(slope, 800.0, 120.0);  // 688: the dip pulls the least squares a little; the last secant would be −40 (flat)
+  EXPECT_NEAR(slope, 800.0,
+              120.0);  // 688: the dip pulls the least squares a little; the last secant would be −40 (flat)
   EXPECT_NEAR(b.At(0.3).force_N, f.back() + slope * 0.05, 1e-9);  // continued from the last measured point
   // A one-point branch continues its secant F/v.
   EXPECT_NEAR(Branch({0.1}, {150.0}).At(0.2).force_N, 300.0, 1e-9);

@@ -83,10 +83,12 @@ TEST(Rank, ParetoFrontOfLinearDampersIsTheirOrderBySoftness) {
   }
   for (const auto& c : r.candidates) {
     if (!c.score.feasible) continue;
-    const bool on_front = std::any_of(r.pareto.begin(), r.pareto.end(), [&](const ParetoPoint& p) { return p.damper_name == c.damper_name; });
+    const bool on_front = std::any_of(r.pareto.begin(), r.pareto.end(),
+                                      [&](const ParetoPoint& p) { return p.damper_name == c.damper_name; });
     bool dominated = false;
     for (const auto& d : r.candidates) {
-      dominated |= d.score.feasible && d.score.comfort_index < c.score.comfort_index && d.score.road_index < c.score.road_index;
+      dominated |=
+          d.score.feasible && d.score.comfort_index < c.score.comfort_index && d.score.road_index < c.score.road_index;
     }
     EXPECT_EQ(on_front, !dominated) << c.damper_name;
   }
@@ -112,7 +114,8 @@ TEST(Rank, ThreadsDoNotChangeTheResult) {
     EXPECT_EQ(one.candidates[i].score.cost, two.candidates[i].score.cost);
     EXPECT_EQ(one.candidates[i].verification.has_value(), two.candidates[i].verification.has_value());
     if (one.candidates[i].verification && two.candidates[i].verification) {
-      EXPECT_EQ(one.candidates[i].verification->emulation_error_pct, two.candidates[i].verification->emulation_error_pct);
+      EXPECT_EQ(one.candidates[i].verification->emulation_error_pct,
+                two.candidates[i].verification->emulation_error_pct);
     }
   }
   ASSERT_TRUE(one.ideal && two.ideal);

@@ -32,7 +32,7 @@ TEST(Screening, LinearDampersAroundTheOptimumRankInOrder) {
     if (j < best) best = j, best_c = c;
   }
   ASSERT_GT(best_c, 200.0);
-  ASSERT_LT(best_c, 4000.0);  // an interior optimum
+  ASSERT_LT(best_c, 4000.0);                      // an interior optimum
   std::vector<std::pair<double, double>> ranked;  // (cost, |log(c/c*)|)
   for (double f : {0.4, 0.6, 0.8, 0.9, 1.0, 1.15, 1.4, 1.8, 2.5}) {
     ranked.emplace_back(e.Evaluate(sim::DamperForce::Linear(f * best_c)).cost, std::abs(std::log(f)));
@@ -42,7 +42,8 @@ TEST(Screening, LinearDampersAroundTheOptimumRankInOrder) {
   // On each side of c*, farther is worse.
   for (double side : {-1.0, 1.0}) {
     double prev = -1.0;
-    for (double f : side < 0 ? std::vector<double>{1.0, 0.9, 0.8, 0.6, 0.4} : std::vector<double>{1.0, 1.15, 1.4, 1.8, 2.5}) {
+    for (double f :
+         side < 0 ? std::vector<double>{1.0, 0.9, 0.8, 0.6, 0.4} : std::vector<double>{1.0, 1.15, 1.4, 1.8, 2.5}) {
       const double j = e.Evaluate(sim::DamperForce::Linear(f * best_c)).cost;
       EXPECT_GT(j, prev) << "factor " << f;
       prev = j;
@@ -135,7 +136,8 @@ TEST(Screening, BumpDecidesThePeakWorkingSpace) {
   EXPECT_GT(soft.scenarios[0].rel_peak_m, hard.scenarios[0].rel_peak_m);
   EXPECT_LT(soft.road_index, 10.0);
   sim::RideVehicle tight;
-  tight.travel_compression_m = tight.travel_extension_m = 0.5 * (soft.scenarios[0].rel_peak_m + hard.scenarios[0].rel_peak_m);
+  tight.travel_compression_m = tight.travel_extension_m =
+      0.5 * (soft.scenarios[0].rel_peak_m + hard.scenarios[0].rel_peak_m);
   const ScreeningEvaluator t(tight, ParseScenarios("bump:0.05@10"), CostWeights{});
   const Score s = t.Evaluate(sim::DamperForce::Linear(150.0));
   EXPECT_FALSE(s.feasible);
@@ -145,12 +147,15 @@ TEST(Screening, BumpDecidesThePeakWorkingSpace) {
 
 TEST(Screening, BadInputsAreNamed) {
   EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, {}, CostWeights{}), std::invalid_argument);
-  EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, DefaultScenarios(), CostWeights{0.0, 0.0}), std::invalid_argument);
-  EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, DefaultScenarios(), CostWeights{-1.0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, DefaultScenarios(), CostWeights{0.0, 0.0}),
+               std::invalid_argument);
+  EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, DefaultScenarios(), CostWeights{-1.0, 1.0}),
+               std::invalid_argument);
   Constraints c;
   c.liftoff_probability_max = 0.0;
   EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, DefaultScenarios(), CostWeights{}, c), std::invalid_argument);
-  EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, ParseScenarios("iso8608:C@20*0"), CostWeights{}), std::invalid_argument);
+  EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, ParseScenarios("iso8608:C@20*0"), CostWeights{}),
+               std::invalid_argument);
 }
 
 TEST(Screening, InfeasibleCandidatesSayWhichConstraint) {
@@ -184,7 +189,8 @@ TEST(Screening, ExtrapolatedFractionOfACurveMeasuredToLowSpeedsOnly) {
   sim::RideVehicle linear_tyre;
   linear_tyre.tyre_lift_off = false;
   const auto road = road::SynthesizeIso8608(e.scenarios()[0].road, {20.0, 300.0, 1e-3}, 7);
-  const ride::RideMetrics m = ride::EvaluateRide(linear_tyre, sim::SimulateRide(linear_tyre, sim::DamperForce::FromCurve(curve), road), 5.0);
+  const ride::RideMetrics m =
+      ride::EvaluateRide(linear_tyre, sim::SimulateRide(linear_tyre, sim::DamperForce::FromCurve(curve), road), 5.0);
   RecordProperty("gaussian", ToText(gaussian, 4));
   RecordProperty("time_share", ToText(m.extrapolated_fraction, 4));
   EXPECT_GT(gaussian, 0.2);
@@ -196,7 +202,8 @@ TEST(Screening, ExtrapolatedFractionOfACurveMeasuredToLowSpeedsOnly) {
   const ScreeningEvaluator loose(sim::RideVehicle{}, ParseScenarios("iso8608:C@20"), CostWeights{}, {1e-3, 1.0});
   EXPECT_TRUE(loose.Evaluate(curve).feasible);
   EXPECT_EQ(e.Evaluate(sim::DamperForce::Linear(1500.0)).extrapolated_fraction, 0.0);
-  EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, DefaultScenarios(), CostWeights{}, {1e-3, -0.1}), std::invalid_argument);
+  EXPECT_THROW(ScreeningEvaluator(sim::RideVehicle{}, DefaultScenarios(), CostWeights{}, {1e-3, -0.1}),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -31,9 +31,10 @@ int RunCommand(const std::string& command, std::string* out) {
 int RenderedPlots(const fs::path& dir, const std::string& html) {
   const std::string log = (dir / "chromium.log").string();
   std::string dom;
-  const int status = RunCommand("chromium --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir=" + (dir / "profile").string() +
-                                    " --enable-logging=stderr --v=0 --dump-dom file://" + html + " 2>" + log,
-                                &dom);
+  const int status = RunCommand(
+      "chromium --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir=" + (dir / "profile").string() +
+          " --enable-logging=stderr --v=0 --dump-dom file://" + html + " 2>" + log,
+      &dom);
   EXPECT_EQ(status, 0) << "chromium failed (tools/install-deps.sh installs it); its log: " << log;
   int plots = 0;
   for (auto p = dom.find("<svg"); p != std::string::npos; p = dom.find("<svg", p + 1)) {
@@ -43,7 +44,8 @@ int RenderedPlots(const fs::path& dir, const std::string& html) {
       break;
     }
     const std::string svg = dom.substr(p, end - p);
-    EXPECT_TRUE(svg.find("<polyline") != std::string::npos || svg.find("<circle") != std::string::npos) << "empty plot: " << svg.substr(0, 200);
+    EXPECT_TRUE(svg.find("<polyline") != std::string::npos || svg.find("<circle") != std::string::npos)
+        << "empty plot: " << svg.substr(0, 200);
     EXPECT_EQ(svg.find("no data to plot"), std::string::npos) << svg.substr(0, 200);
     ++plots;
   }
@@ -62,7 +64,8 @@ int RenderedPlots(const fs::path& dir, const std::string& html) {
 class HtmlReports : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("dampsel_html_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = fs::temp_directory_path() /
+           ("dampsel_html_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -72,7 +75,8 @@ class HtmlReports : public ::testing::Test {
 
 TEST_F(HtmlReports, RankReportRendersEveryPlotInChromium) {
   const std::string html = (dir_ / "rank.html").string();
-  const auto r = cli::testing::Invoke({"rank", "--max-extrapolation", "1", "--pareto", "3", "--top", "3", "--html", html});
+  const auto r =
+      cli::testing::Invoke({"rank", "--max-extrapolation", "1", "--pareto", "3", "--top", "3", "--html", html});
   ASSERT_EQ(r.code, 0) << r.err;
   // F–v, the Pareto front, three velocity distributions, two transmissibilities.
   EXPECT_EQ(RenderedPlots(dir_, html), 7);

@@ -50,7 +50,10 @@ TEST(Svg, APlotWithoutDataSaysSo) {
 
 TEST(Html, PageEscapesTextAndHoldsItsFigures) {
   HtmlPage page("report <1>");
-  page.Heading("a & b").Paragraph("x < y").Table({"h"}, {{"<td>"}}).Figure({"plot", {"x"}, {"y"}, {{"s", {0, 1}, {0, 1}}}, {}});
+  page.Heading("a & b")
+      .Paragraph("x < y")
+      .Table({"h"}, {{"<td>"}})
+      .Figure({"plot", {"x"}, {"y"}, {{"s", {0, 1}, {0, 1}}}, {}});
   std::ostringstream out;
   page.Write(out);
   const std::string html = out.str();
