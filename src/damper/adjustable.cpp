@@ -258,8 +258,14 @@ double AdjustableDamper::EnvelopeExcursion(const Curve& curve) const {
   return worst;
 }
 
-bool AdjustableDamper::IsAdjusterExtrapolation(const AdjusterPosition& position) const {
-  return EnvelopeExcursion(At(position)) > kEnvelopeTolerance;
+bool AdjustableDamper::LeavesEnvelope(const Curve& curve) const {
+  return EnvelopeExcursion(curve) > kEnvelopeTolerance;
+}
+
+bool AdjustableDamper::OnMeasuredSweep(const AdjusterPosition& position) const {
+  int off = 0;
+  for (const auto& [name, value] : base()) off += position.at(name) != value ? 1 : 0;
+  return off <= 1;
 }
 
 const MeasuredSetting* AdjustableDamper::MeasuredAt(const AdjusterPosition& position) const {

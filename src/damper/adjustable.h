@@ -104,9 +104,12 @@ class AdjustableDamper {
   /// How far a curve leaves the measured envelope: the largest
   /// |ln(F/F_envelope)| over the grid speeds where F is outside it, 0 inside.
   double EnvelopeExcursion(const Curve& curve) const;
-  /// EnvelopeExcursion(At(position)) beyond round-off: an extrapolation in
-  /// adjuster space.
-  bool IsAdjusterExtrapolation(const AdjusterPosition& position) const;
+  /// EnvelopeExcursion(curve) beyond round-off: an extrapolation in adjuster space.
+  bool LeavesEnvelope(const Curve& curve) const;
+  bool IsAdjusterExtrapolation(const AdjusterPosition& position) const { return LeavesEnvelope(At(position)); }
+  /// The position differs from the base in at most one adjuster: it lies on
+  /// a measured sweep, where no combination of adjusters is assumed.
+  bool OnMeasuredSweep(const AdjusterPosition& position) const;
   /// The measured setting at this position, if there is one.
   const MeasuredSetting* MeasuredAt(const AdjusterPosition& position) const;
   /// Every realizable position (the product of the grids).

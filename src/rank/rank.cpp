@@ -135,21 +135,10 @@ struct DamperTask {
   std::vector<damper::LeaveOneOutRow> leave_one_out;   // of the adjustable model
 };
 
-struct Entry {
-  Candidate candidate;
-  damper::Curve curve;  // for the time-domain check and the verification
-};
-
-bool OnMeasuredSweep(const damper::AdjustableDamper& d, const damper::AdjusterPosition& p) {
-  int off = 0;
-  for (const auto& [name, value] : d.base()) off += p.at(name) != value ? 1 : 0;
-  return off <= 1;
-}
-
 // One damper screened: its best realizable position if adjustable, else each measured setting.
-std::vector<Entry> ScreenDamper(const DamperTask& d, const ScreeningEvaluator& evaluator, const RankOptions& options,
-                                int* evaluations) {
-  std::vector<Entry> out;
+std::vector<Candidate> ScreenDamper(const DamperTask& d, const ScreeningEvaluator& evaluator,
+                                    const RankOptions& options, int* evaluations) {
+  std::vector<Candidate> out;
   if (d.adjustable) {
     const damper::AdjustableDamper& a = *d.adjustable;
     const PositionResult p = OptimizeAdjusters(a, evaluator, options.optimizer, options.allow_adjuster_extrapolation);
@@ -165,7 +154,7 @@ std::vector<Entry> ScreenDamper(const DamperTask& d, const ScreeningEvaluator& e
     c.continuous_text = damper::FormatPosition(p.continuous, a.ranges());
     c.adjuster_extrapolation = p.adjuster_extrapolation;
     c.interpolation_error_pct = damper::InterpolationErrorPct(a, d.leave_one_out, p.position);
-    c.on_measured_sweep = OnMeasuredSweep(a, p.position);
+    c.on_measured_sweep = a.OnMeasuredSweep(p.position);
     c.best_measured = p.best_measured;
     c.best_measured_cost = p.best_measured_score.cost;
     c.best_measured_feasible = p.best_measured_score.feasible;
@@ -173,7 +162,8 @@ std::vector<Entry> ScreenDamper(const DamperTask& d, const ScreeningEvaluator& e
     c.evaluations = p.evaluations;
     c.starts = p.starts;
     c.termination = p.termination;
-    out.push_back({std::move(c), a.At(p.position)});
+    c.curve = a.At(p.position);
+    out.push_back(std::move(c));
     return out;
   }
   for (const auto& m : d.measured) {
@@ -184,7 +174,8 @@ std::vector<Entry> ScreenDamper(const DamperTask& d, const ScreeningEvaluator& e
     c.position = m.position;
     c.score = evaluator.Evaluate(m.curve);
     c.evaluations = 1;
-    out.push_back({std::move(c), m.curve});
+    c.curve = m.curve;
+    out.push_back(std::move(c));
     ++*evaluations;
   }
   return out;
@@ -243,7 +234,7 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
   const std::size_t n_rank = tasks.size(), n_ideal = options.ideal ? 1 : 0, n_sweep = sweep.size() * adjustable.size();
   const std::size_t n_ideal_sweep = options.ideal ? sweep.size() : 0;
   const std::size_t n_items = n_rank + n_ideal + n_sweep + n_ideal_sweep;
-  std::vector<std::vector<Entry>> ranked(n_rank), swept(n_sweep);
+  std::vector<std::vector<Candidate>> ranked(n_rank), swept(n_sweep);
   std::vector<IdealDamperResult> ideal_swept(n_ideal_sweep);
   std::vector<int> evaluations(n_items, 0);
   const double installed = vehicle.car.suspension_damping_Nspm / (vehicle.motion_ratio * vehicle.motion_ratio);
@@ -270,7 +261,7 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
     }
   });
   for (int e : evaluations) result.evaluations += e;
-  std::vector<Entry> entries;
+  std::vector<Candidate> entries;
   for (auto& r : ranked) std::move(r.begin(), r.end(), std::back_inserter(entries));
   if (entries.empty()) throw std::invalid_argument("the catalogue has no complete curve to rank");
   if (!sweep.empty()) {
@@ -280,10 +271,10 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
         points.push_back(
             {c.damper, c.damper_name, c.setting, c.optimized, c.score.comfort_index, c.score.road_index, weight});
     };
-    for (const Entry& e : entries)
-      if (!e.candidate.optimized) add(e.candidate, NAN);
+    for (const Candidate& e : entries)
+      if (!e.optimized) add(e, NAN);
     for (std::size_t j = 0; j < n_sweep; ++j)
-      for (const Entry& e : swept[j]) add(e.candidate, sweep[j / adjustable.size()].weights().comfort);
+      for (const Candidate& e : swept[j]) add(e, sweep[j / adjustable.size()].weights().comfort);
     result.pareto = ParetoFront(std::move(points));
     for (std::size_t k = 0; k < n_ideal_sweep; ++k) {
       const Score& sc = ideal_swept[k].score;
@@ -294,16 +285,15 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
     }
     result.ideal_front = ParetoFront(std::move(result.ideal_front));
   }
-  std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-    const Score& x = a.candidate.score;
-    const Score& y = b.candidate.score;
+  std::stable_sort(entries.begin(), entries.end(), [](const Candidate& a, const Candidate& b) {
+    const Score& x = a.score;
+    const Score& y = b.score;
     if (x.feasible != y.feasible) return x.feasible;
     return x.feasible ? x.cost < y.cost : x.penalized < y.penalized;
   });
   // An adjuster extrapolation is recommended only when allowed, and then
   // said; otherwise OptimizeAdjusters never picks one.
-  for (Entry& e : entries) {
-    Candidate& c = e.candidate;
+  for (Candidate& c : entries) {
     if (c.adjuster_extrapolation && !options.allow_adjuster_extrapolation && c.score.feasible) {
       c.score.feasible = false;
       c.score.violated =
@@ -320,17 +310,17 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
   // for 10,000 dampers.)
   const std::vector<road::RoadSignal> roads = TimeDomainRoads(scenarios, options);
   std::size_t screened_feasible = 0;
-  while (screened_feasible < entries.size() && entries[screened_feasible].candidate.score.feasible) ++screened_feasible;
+  while (screened_feasible < entries.size() && entries[screened_feasible].score.feasible) ++screened_feasible;
   const std::size_t batch = static_cast<std::size_t>(std::max(1, result.threads));
   std::size_t checked = 0, passed = 0, last = 0;  // `last`: one past the candidate that made `passed` reach top
   while (passed < static_cast<std::size_t>(options.top) && checked < screened_feasible) {
     const std::size_t n = std::min(batch, screened_feasible - checked);
     ParallelFor(n, options.threads, [&](std::size_t k) {
-      Entry& e = entries[checked + k];
-      e.candidate.time_domain = CheckInTimeDomain(vehicle, e.curve, scenarios, roads);
+      Candidate& e = entries[checked + k];
+      e.time_domain = CheckInTimeDomain(vehicle, e.curve, scenarios, roads);
     });
     for (std::size_t k = checked; k < checked + n && passed < static_cast<std::size_t>(options.top); ++k) {
-      Candidate& c = entries[k].candidate;
+      Candidate& c = entries[k];
       if (c.time_domain->within_travel) {
         ++passed;
       } else {
@@ -342,13 +332,12 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
     checked += n;
   }
   // Checked beyond `last` only because of the batch: not part of the verdict.
-  for (std::size_t k = last; k < checked; ++k) entries[k].candidate.time_domain.reset();
+  for (std::size_t k = last; k < checked; ++k) entries[k].time_domain.reset();
   result.unchecked_candidates = static_cast<int>(screened_feasible - last);
   entries.erase(entries.begin() + static_cast<std::ptrdiff_t>(last),
                 entries.begin() + static_cast<std::ptrdiff_t>(screened_feasible));
-  std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-    return a.candidate.score.feasible && !b.candidate.score.feasible;
-  });
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.score.feasible && !b.score.feasible; });
   const std::size_t top = std::min(entries.size(), static_cast<std::size_t>(options.top));
   if (options.verify) {
     // The test vehicle: the car with its installed suspension. The paper
@@ -364,7 +353,7 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
       control::StateSpace controller = nominal.synthesis.controller;
       if (options.per_candidate_controller) {
         double rate = 0.0, n = 0.0;
-        for (const auto& x : entries[i].candidate.score.scenarios)
+        for (const auto& x : entries[i].score.scenarios)
           if (!x.bump) rate += x.linearized_rate_Nspm, n += 1.0;
         control::ImpedanceReference ref;
         ref.stiffness_Npm = vehicle.car.suspension_stiffness_Npm;
@@ -373,13 +362,12 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
         const auto own = control::DesignImpedanceController(vehicle.car, ref);
         if (own.synthesis.IsSolutionUsable()) controller = own.synthesis.controller;
       }
-      entries[i].candidate.verification = Verify(vehicle, entries[i].curve, controller, scenarios, options);
+      entries[i].verification = Verify(vehicle, entries[i].curve, controller, scenarios, options);
     });
   }
   for (std::size_t i = 0; i < entries.size(); ++i) {
-    entries[i].candidate.rank = static_cast<int>(i) + 1;
-    entries[i].candidate.curve = std::move(entries[i].curve);
-    result.candidates.push_back(std::move(entries[i].candidate));
+    entries[i].rank = static_cast<int>(i) + 1;
+    result.candidates.push_back(std::move(entries[i]));
   }
   return result;
 }

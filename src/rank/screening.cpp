@@ -235,7 +235,7 @@ PositionResult OptimizeAdjusters(const damper::AdjustableDamper& damper, const S
     const damper::Curve curve = damper.At(candidates[i]);
     const Score score = evaluator.Evaluate(curve);
     ++best.evaluations;
-    const bool extrapolation = damper.EnvelopeExcursion(curve) > 1e-9;
+    const bool extrapolation = damper.LeavesEnvelope(curve);
     if (!have || key(extrapolation && !allow_adjuster_extrapolation, score) <
                      key(best.adjuster_extrapolation && !allow_adjuster_extrapolation, best.score)) {
       best.position = candidates[i];

@@ -100,8 +100,10 @@ MatchResult MatchCatalogue(catalogue::Database& db, const ReferenceFit& fit, con
     std::optional<damper::AdjusterPosition> best;
     double best_rms = INFINITY;
     for (const auto& p : adj->RealizableNeighbours(s.position)) {
-      if (adj->MeasuredAt(p) || adj->IsAdjusterExtrapolation(p)) continue;
-      const double rms = DistanceOf(adj->At(p), fit, out.grid, mr).rms_N;
+      if (adj->MeasuredAt(p)) continue;
+      const damper::Curve curve = adj->At(p);
+      if (adj->LeavesEnvelope(curve)) continue;
+      const double rms = DistanceOf(curve, fit, out.grid, mr).rms_N;
       if (rms < best_rms) best_rms = rms, best = p;
     }
     if (best) candidate(d.id, name, damper::FormatPosition(*best, adj->ranges()), true, adj->At(*best));
