@@ -5,6 +5,7 @@ function(dampsel_add_benchmark name)
 endfunction()
 
 dampsel_add_benchmark(control_benchmark control_benchmark.cpp)
+target_link_libraries(control_benchmark PRIVATE dampsel_verify)
 
 dampsel_add_benchmark(catalogue_benchmark catalogue_benchmark.cpp)
 target_link_libraries(catalogue_benchmark PRIVATE dampsel_cli dampsel_catalogue)

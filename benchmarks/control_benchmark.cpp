@@ -4,6 +4,7 @@
 #include "control/impedance.h"
 #include "sim/closed_loop.h"
 #include "sim/discretize.h"
+#include "verify/emulation.h"
 
 namespace {
 
@@ -43,6 +44,41 @@ void BM_EmulationLoopSteps(benchmark::State& state) {
                                           design.synthesis.controller));
 }
 BENCHMARK(BM_EmulationLoopSteps)->Arg(120000);
+
+// The two-degree-of-freedom loop (issue 11) with the 50 Hz actuator and the
+// lead N = 4: 9 states (plant 4 + I1 1 + F 2 + lead 1 + actuator 1).
+void BM_TwoDofLoopSteps(benchmark::State& state) {
+  const auto design = control::DesignImpedanceController(kCar, control::ImpedanceReference::Scaled(kCar, 1.0, 1.0));
+  sim::LoopOptions o;
+  o.kind = sim::ControllerKind::kTwoDof;
+  o.actuator_time_constant_s = verify::ActuatorLimits{}.time_constant_s();
+  SimulateSteps(state,
+                sim::ImpedanceLoop(kCar, {1000.0, kCar.suspension_stiffness_Npm}, design.synthesis.controller, o));
+}
+BENCHMARK(BM_TwoDofLoopSteps)->Arg(120000);
+
+// The nonlinear emulation (verify::Emulate) of a knee curve on 10 s of
+// ISO 8608 C at 20 m/s: items are RK4 steps of the loop (0.1 ms), the
+// passive reference and the Wk weighting of the errors included.
+void BM_NonlinearEmulationSteps(benchmark::State& state) {
+  const sim::RideVehicle v;
+  verify::EmulationController k;
+  k.kind = static_cast<sim::ControllerKind>(state.range(0));
+  k.feedback = control::DesignImpedanceController(kCar, control::ImpedanceReference::Scaled(kCar, 1.0, 1.0))
+                   .synthesis.controller;
+  k.lead_ratios = {4.0};
+  const damper::Curve curve{damper::Branch({0.02, 0.1, 0.3}, {60, 150, 300}),
+                            damper::Branch({0.02, 0.1, 0.3}, {40, 110, 250})};
+  const sim::DamperForce force = sim::DamperForce::FromCurve(curve);
+  const road::RoadSignal road = road::SynthesizeIso8608(road::Iso8608{}, {20.0, 10.0, 1e-3}, 1);
+  const verify::EmulationOptions o;
+  for (auto _ : state) benchmark::DoNotOptimize(verify::Emulate(v, force, k, road, o));
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(road.size() - 1) * 10);
+}
+BENCHMARK(BM_NonlinearEmulationSteps)
+    ->Arg(static_cast<int>(sim::ControllerKind::kPaper))
+    ->Arg(static_cast<int>(sim::ControllerKind::kTwoDof))
+    ->Unit(benchmark::kMillisecond);
 
 void BM_PassiveCarSteps(benchmark::State& state) {
   SimulateSteps(state, sim::EquivalentPassiveCar(kCar, control::ImpedanceReference::Scaled(kCar, 0.5, 1.0)));

@@ -14,7 +14,6 @@ add_library(dampsel_core
   ride/stochastic.cpp
   road/road.cpp
   rig/record.cpp
-  sim/emulation.cpp
   sim/ride_simulation.cpp
   report/json.cpp
   report/paper.cpp
@@ -53,9 +52,13 @@ target_link_libraries(dampsel_catalogue
   PUBLIC dampsel_core Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE SQLite::SQLite3 OpenSSL::Crypto Ceres::ceres)
 
+# Verification: a candidate emulated by the impedance-controlled test vehicle.
+add_library(dampsel_verify verify/emulation.cpp)
+target_link_libraries(dampsel_verify PUBLIC dampsel_core)
+
 # Ranking: the only code that uses NLopt.
 add_library(dampsel_rank rank/rank.cpp rank/screening.cpp rank/minimize.cpp rank/ideal.cpp)
-target_link_libraries(dampsel_rank PUBLIC dampsel_core dampsel_catalogue PRIVATE NLopt::nlopt Threads::Threads)
+target_link_libraries(dampsel_rank PUBLIC dampsel_core dampsel_catalogue dampsel_verify PRIVATE NLopt::nlopt Threads::Threads)
 
 # Rig records fitted with Ceres and matched to the catalogue.
 add_library(dampsel_rig rig/fit.cpp rig/match.cpp)
@@ -80,10 +83,11 @@ add_library(dampsel_cli
   cli/show.cpp
   cli/vehicle_options.cpp
   cli/design.cpp
+  cli/emulate.cpp
   cli/simulate.cpp
   cli/paper.cpp
 )
-target_link_libraries(dampsel_cli PUBLIC dampsel_core dampsel_catalogue dampsel_rank dampsel_rig dampsel_report CLI11::CLI11
+target_link_libraries(dampsel_cli PUBLIC dampsel_core dampsel_catalogue dampsel_verify dampsel_rank dampsel_rig dampsel_report CLI11::CLI11
                                   PRIVATE Ceres::ceres)  # glog, through Ceres, for SetSolverLogging
 set(DAMPSEL_SHIPPED_CATALOGUE ${PROJECT_BINARY_DIR}/db/dampsel.sqlite)
 target_compile_definitions(dampsel_cli PUBLIC DAMPSEL_VERSION="${PROJECT_VERSION}"

@@ -15,7 +15,7 @@ dampsel_add_test(control_test
   control/rational_test.cpp
   control/h2_synthesis_test.cpp
   control/impedance_test.cpp)
-dampsel_add_test(sim_test sim/closed_loop_test.cpp sim/discretize_test.cpp sim/emulation_test.cpp sim/ride_simulation_test.cpp)
+dampsel_add_test(sim_test sim/closed_loop_test.cpp sim/discretize_test.cpp sim/ride_simulation_test.cpp)
 dampsel_add_test(report_test report/paper_test.cpp report/json_test.cpp report/svg_test.cpp report/html_reports_test.cpp)
 add_dependencies(report_test catalogue)
 dampsel_add_test(damper_test damper/adjustable_test.cpp damper/curve_test.cpp damper/dyno_test.cpp damper/fit_test.cpp)
@@ -24,6 +24,7 @@ target_link_libraries(catalogue_test PRIVATE SQLite::SQLite3)
 dampsel_add_test(cli_test cli/catalogue_cli_test.cpp cli/cli_test.cpp cli/ride_cli_test.cpp cli/rig_cli_test.cpp)
 add_dependencies(cli_test catalogue)
 dampsel_add_test(ride_test ride/iso2631_test.cpp ride/linearization_catalogue_test.cpp ride/stochastic_test.cpp)
+dampsel_add_test(verify_test verify/emulation_test.cpp)
 dampsel_add_test(road_test road/road_test.cpp)
 dampsel_add_test(rank_test rank/rank_test.cpp rank/screening_test.cpp rank/ideal_test.cpp)
 dampsel_add_test(rig_test rig/fit_test.cpp rig/record_test.cpp rig/match_test.cpp)

@@ -9,6 +9,7 @@
 #include "cli/catalogue_commands.h"
 #include "cli/common.h"
 #include "cli/design.h"
+#include "cli/emulate.h"
 #include "cli/paper.h"
 #include "cli/rank.h"
 #include "cli/ride.h"
@@ -46,6 +47,7 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   ListOptions list;
   ShowOptions show;
   RideOptions ride;
+  EmulateOptions emulate;
   RankCliOptions rank;
   RunsOptions runs;
   ImportRigOptions import_rig;
@@ -55,15 +57,15 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   std::vector<Command> commands = {SetupDesign(app, &design), SetupSimulate(app, &simulate), SetupPaper(app, &paper),
                                    SetupList(app, &list),     SetupShow(app, &show),         SetupRide(app, &ride),
                                    SetupRank(app, &rank),     SetupRuns(app, &runs),         SetupFit(app, &fit),
-                                   SetupMatch(app, &match)};
+                                   SetupMatch(app, &match),   SetupEmulate(app, &emulate)};
   CLI::App* import = app.add_subcommand("import", "Import curves, dyno runs or rig records into a catalogue");
   import->require_subcommand(1);
   commands.push_back(SetupImportCurves(*import, &import_curves));
   commands.push_back(SetupImportDyno(*import, &import_dyno));
   commands.push_back(SetupImportRig(*import, &import_rig));
   for (Command& c : SetupDb(app, &db_check, &db_build, &db_init)) commands.push_back(std::move(c));
-  const std::vector<std::string> top = {"design", "simulate", "paper", "list",  "show",   "ride",
-                                        "rank",   "runs",     "fit",   "match", "import", "db"};
+  std::vector<std::string> top;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) top.push_back(sub->get_name());
   if (!args.empty() && !args[0].empty() && args[0][0] != '-' &&
       std::find(top.begin(), top.end(), args[0]) == top.end()) {
     err << "dampsel: error: unknown command '" << args[0] << "' (expected one of:";

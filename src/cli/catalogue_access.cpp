@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "catalogue/catalogue.h"
 #include "cli/catalogue_commands.h"
+#include "cli/common.h"
 
 namespace dampsel::cli {
 
@@ -61,6 +63,57 @@ catalogue::Database OpenCatalogueForImport(const std::string& path, bool dry_run
   // one in memory: it must not create the file.
   if (dry_run && !std::filesystem::exists(path)) return catalogue::Database::Open(":memory:");
   return OpenCatalogueForWriting(path);
+}
+
+void AddDamperChoiceOptions(CLI::App* app, DamperChoice* o) {
+  app->add_option("--db", o->db, "Catalogue (default: the shipped one)");
+  app->add_option("--damper", o->damper_id, "Catalogue damper id");
+  app->add_option("--setting", o->setting, "Setting label of the damper");
+  app->add_option("--at", o->at, "Adjuster position of an adjustable damper, e.g. LS=3,HS=4.3");
+  Finite(app->add_option("--linear-damping", o->linear_damping_Nspm, "A linear damper instead [N·s/m at the damper]"));
+}
+
+ChosenDamper ChooseDamper(const DamperChoice& o) {
+  const bool linear = !std::isnan(o.linear_damping_Nspm);
+  if (linear && !(o.linear_damping_Nspm > 0.0)) {
+    throw std::invalid_argument("--linear-damping must be > 0 N·s/m, got " + ToText(o.linear_damping_Nspm));
+  }
+  if ((o.damper_id > 0) == linear) {
+    throw std::invalid_argument("give exactly one of --damper ID and --linear-damping C");
+  }
+  if (linear) {
+    return {sim::DamperForce::Linear(o.linear_damping_Nspm), "linear " + ToText(o.linear_damping_Nspm) + " N·s/m"};
+  }
+  catalogue::Database db = OpenCatalogueForReading(o.db.empty() ? DefaultCatalogue() : o.db);
+  const auto d = catalogue::FindDamper(db, catalogue::DamperId{o.damper_id});
+  if (!d)
+    throw std::invalid_argument("--damper: no damper with id " + std::to_string(o.damper_id) + " (see dampsel list)");
+  const std::string name = d->info.DisplayName();
+  const auto settings = catalogue::LoadSettings(db, d->id);
+  if (!o.at.empty()) {
+    const auto adj = catalogue::LoadAdjustable(d->info, catalogue::MeasuredSettings(settings));
+    if (!adj)
+      throw std::invalid_argument("--at: damper " + std::to_string(o.damper_id) +
+                                  " has no adjuster model (not adjustable, or its settings form no sweeps)");
+    const damper::AdjusterPosition p = ParseAssignments(o.at, "--at");
+    return {sim::DamperForce::FromCurve(adj->At(p)),
+            name + " at " + damper::FormatPosition(p, adj->ranges()) +
+                (adj->IsAdjusterExtrapolation(p)
+                     ? " (adjuster extrapolation: outside the envelope of the measured settings)"
+                     : "")};
+  }
+  if (o.setting.empty() && settings.size() != 1) {
+    std::string labels;
+    for (const auto& s : settings) labels += (labels.empty() ? "" : ", ") + s.label;
+    throw std::invalid_argument("--setting: damper " + std::to_string(o.damper_id) + " has several settings (" +
+                                labels + "); choose one, or --at for an adjuster position");
+  }
+  for (const auto& s : settings) {
+    if (o.setting.empty() || s.label == o.setting)
+      return {sim::DamperForce::FromCurve(s.ToCurve()), name + " " + s.label};
+  }
+  throw std::invalid_argument("--setting: damper " + std::to_string(o.damper_id) + " has no setting '" + o.setting +
+                              "'");
 }
 
 }  // namespace dampsel::cli

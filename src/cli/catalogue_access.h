@@ -1,8 +1,12 @@
 #pragma once
 
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "catalogue/database.h"
+#include "sim/ride_simulation.h"
 
 namespace dampsel::cli {
 
@@ -18,5 +22,22 @@ catalogue::Database OpenCatalogueForWriting(const std::string& path);
 /// OpenCatalogueForWriting, except that a dry run into a file that does not
 /// exist uses an empty catalogue in memory (it must create nothing).
 catalogue::Database OpenCatalogueForImport(const std::string& path, bool dry_run);
+
+/// One damper chosen on the command line: a catalogue setting or adjuster
+/// position, or a linear rate.
+struct DamperChoice {
+  std::string db;
+  int64_t damper_id = 0;
+  std::string setting, at;
+  double linear_damping_Nspm = NAN;  // NaN: not given
+};
+void AddDamperChoiceOptions(CLI::App* app, DamperChoice* choice);
+
+struct ChosenDamper {
+  sim::DamperForce force;
+  std::string description;  // "Öhlins TTX25 c12/r12 at LS 3 / HS 4.3", flags included
+};
+/// Throws std::invalid_argument naming the option that is wrong or missing.
+ChosenDamper ChooseDamper(const DamperChoice& choice);
 
 }  // namespace dampsel::cli

@@ -6,6 +6,7 @@
 
 #include "control/impedance.h"
 #include "report/json.h"
+#include "sim/closed_loop.h"
 
 namespace dampsel::cli {
 namespace {
@@ -63,14 +64,24 @@ Command SetupDesign(CLI::App& parent, DesignOptions* o) {
   AddVehicleOptions(app, &o->vehicle);
   Finite(app->add_option("--damping-scale", o->damping_scale, "Reference damping B̄/Bs the design plant is built for"))
       ->capture_default_str();
-  Finite(app->add_option("--stiffness-scale", o->stiffness_scale, "Reference stiffness K̄/Ks the design plant is built for"))
+  Finite(app->add_option("--stiffness-scale", o->stiffness_scale,
+                         "Reference stiffness K̄/Ks the design plant is built for"))
       ->capture_default_str();
-  Finite(app->add_option("--sensitivity-at", o->sensitivity_at_rad_s, "Frequencies ω [rad/s] at which to report |S(jω)|"));
+  Finite(
+      app->add_option("--sensitivity-at", o->sensitivity_at_rad_s, "Frequencies ω [rad/s] at which to report |S(jω)|"));
   app->add_option("--w1", o->w1, "Weight on S, NUM/DEN (strictly proper)")->capture_default_str();
   app->add_option("--w2", o->w2, "Weight on K·S, NUM/DEN or none")->capture_default_str();
   app->add_option("--w3", o->w3, "Weight on T, NUM/DEN or none (may be improper if W3·PP is proper)")
       ->capture_default_str();
   app->add_flag("--json", o->json, "Print JSON instead of text");
+  app->add_option("--controller", o->controller,
+                  "paper | two-dof: also the stability margins and sensitivity peak of the two-dof loop (the feedback "
+                  "plus a feedforward of the reference's force) with the actuator")
+      ->check(CLI::IsMember({"paper", "two-dof"}))
+      ->capture_default_str();
+  Finite(app->add_option("--actuator-bandwidth", o->actuator_bandwidth_hz,
+                         "Actuator first-order bandwidth [Hz] for the two-dof margins (0: ideal)"))
+      ->capture_default_str();
   return {app, [o](std::ostream& out) { return RunDesign(*o, out); }};
 }
 
@@ -92,7 +103,8 @@ int RunDesign(const DesignOptions& o, std::ostream& out) {
   const control::ImpedanceDesign d = control::DesignImpedanceController(car, ref, weights);
   const control::H2Summary& s = d.synthesis;
   if (!s.IsSolutionUsable()) {
-    throw std::invalid_argument(std::string("H2 design failed (") + control::ToString(s.termination) + "): " + s.message);
+    throw std::invalid_argument(std::string("H2 design failed (") + control::ToString(s.termination) +
+                                "): " + s.message);
   }
   const control::ZeroPoleGain zpk = control::ToZeroPoleGain(s.controller);
   const double dc = control::DcGain(s.controller)(0, 0);
@@ -101,19 +113,34 @@ int RunDesign(const DesignOptions& o, std::ostream& out) {
     sens.emplace_back(w, 20.0 * std::log10(std::abs(control::Sensitivity(d, w))));
   }
 
+  std::optional<sim::LoopMargins> margins;
+  if (o.controller == "two-dof") {
+    if (!(o.actuator_bandwidth_hz >= 0.0))
+      throw std::invalid_argument("--actuator-bandwidth must be >= 0 Hz, got " + ToText(o.actuator_bandwidth_hz));
+    sim::LoopOptions loop;
+    loop.kind = sim::ControllerKind::kTwoDof;
+    loop.actuator_time_constant_s = o.actuator_bandwidth_hz > 0.0 ? 1.0 / (2.0 * M_PI * o.actuator_bandwidth_hz) : 0.0;
+    margins = sim::AnalyzeLoop(car, ref, s.controller, loop);
+  }
+
   if (o.json) {
     report::JsonWriter j(out);
     j.BeginObject();
+    j.Key("controller").Value(o.controller);
     j.Key("reference_damping_Nspm").Value(ref.damping_Nspm);
     j.Key("reference_stiffness_Npm").Value(ref.stiffness_Npm);
     j.Key("design_plant_order").Value(d.design_plant.states());
     j.Key("termination").Value(control::ToString(s.termination));
     j.Key("sb10hd_order").Value(s.full_order);
     j.Key("controller_order").Value(s.controller.states());
-    j.Key("controller_a"); JsonMatrix(j, s.controller.a);
-    j.Key("controller_b"); JsonMatrix(j, s.controller.b);
-    j.Key("controller_c"); JsonMatrix(j, s.controller.c);
-    j.Key("controller_d"); JsonMatrix(j, s.controller.d);
+    j.Key("controller_a");
+    JsonMatrix(j, s.controller.a);
+    j.Key("controller_b");
+    JsonMatrix(j, s.controller.b);
+    j.Key("controller_c");
+    JsonMatrix(j, s.controller.c);
+    j.Key("controller_d");
+    JsonMatrix(j, s.controller.d);
     j.Key("controller_poles").BeginArray();
     for (Eigen::Index i = 0; i < zpk.poles.size(); ++i) j.Pair(zpk.poles(i).real(), zpk.poles(i).imag());
     j.EndArray();
@@ -123,6 +150,18 @@ int RunDesign(const DesignOptions& o, std::ostream& out) {
     j.Key("controller_gain").Value(zpk.gain);
     j.Key("controller_dc_gain").Value(dc);
     j.Key("closed_loop_h2_norm").Value(s.closed_loop_h2_norm);
+    if (margins) {
+      j.Key("loop_margins").BeginObject();
+      j.Key("actuator_bandwidth_hz").Value(o.actuator_bandwidth_hz);
+      j.Key("stable").Value(margins->stable);
+      j.Key("gain_margin_dB").Value(margins->gain_margin_dB);
+      j.Key("gain_margin_frequency_hz").Value(margins->gain_margin_frequency_hz);
+      j.Key("phase_margin_deg").Value(margins->phase_margin_deg);
+      j.Key("phase_margin_frequency_hz").Value(margins->phase_margin_frequency_hz);
+      j.Key("sensitivity_peak").Value(margins->sensitivity_peak);
+      j.Key("sensitivity_peak_frequency_hz").Value(margins->sensitivity_peak_frequency_hz);
+      j.EndObject();
+    }
     j.Key("sensitivity_db").BeginArray();
     for (const auto& [w, db] : sens) j.Pair(w, db);
     j.EndArray();
@@ -132,8 +171,8 @@ int RunDesign(const DesignOptions& o, std::ostream& out) {
   }
 
   out << "H2 mixed-sensitivity impedance controller F(s), with F_c = -F(s)·e\n";
-  out << "  reference I1 = 1/(s·B̄ + K̄): B̄ = " << ToText(ref.damping_Nspm) << " N·s/m, K̄ = "
-      << ToText(ref.stiffness_Npm) << " N/m\n";
+  out << "  reference I1 = 1/(s·B̄ + K̄): B̄ = " << ToText(ref.damping_Nspm) << " N·s/m, K̄ = " << ToText(ref.stiffness_Npm)
+      << " N/m\n";
   out << "  W1 = " << weights.w1.ToString() << ", W2 = " << (weights.w2 ? weights.w2->ToString() : "none")
       << ", W3 = " << (weights.w3 ? weights.w3->ToString() : "none") << '\n';
   out << "  design plant PP (eq. 24): minimal order " << d.design_plant.states() << '\n';
@@ -154,6 +193,19 @@ int RunDesign(const DesignOptions& o, std::ostream& out) {
   rows.reserve(sens.size());
   for (const auto& [w, db] : sens) rows.push_back({ToText(w), ToText(db, 6)});
   PrintTable(out, {"omega_rad_s", "|S| dB"}, rows);
+  if (margins) {
+    auto at = [](double v, const char* unit, double f_hz) {
+      return std::isfinite(v) ? ToText(v, 4) + " " + unit + " at " + ToText(f_hz, 4) + " Hz" : std::string("none");
+    };
+    out << "\nTwo-dof loop (feedback plus feedforward), broken at the actuator command, actuator "
+        << ToText(o.actuator_bandwidth_hz) << " Hz:\n";
+    PrintTable(
+        out, {"quantity", "value"},
+        {{"closed loop", margins->stable ? "stable" : "UNSTABLE"},
+         {"gain margin", at(margins->gain_margin_dB, "dB", margins->gain_margin_frequency_hz)},
+         {"phase margin", at(margins->phase_margin_deg, "deg", margins->phase_margin_frequency_hz)},
+         {"sensitivity peak max|S|", at(margins->sensitivity_peak, "", margins->sensitivity_peak_frequency_hz)}});
+  }
   return kExitOk;
 }
 

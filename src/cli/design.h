@@ -22,6 +22,10 @@ struct DesignOptions {
   std::string w2 = "none";
   std::string w3 = "0.01,1/1";
   bool json = false;
+  /// two-dof: also the margins of the two-dof loop on the reference, with
+  /// the actuator (a first-order lag; 0: ideal).
+  std::string controller = "paper";
+  double actuator_bandwidth_hz = 50.0;
 };
 
 Command SetupDesign(CLI::App& parent, DesignOptions* options);

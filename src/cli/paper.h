@@ -9,6 +9,7 @@ namespace dampsel::cli {
 /// `dampsel paper`: the reproduction table of the seed paper.
 struct PaperOptions {
   bool json = false;
+  std::string controller = "paper";  // paper | two-dof: the loop of the step tests
 };
 
 Command SetupPaper(CLI::App& parent, PaperOptions* options);

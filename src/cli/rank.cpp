@@ -97,9 +97,10 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
       "Recommend adjuster positions whose curve leaves the envelope of the measured settings (reported as such)");
   app->add_flag("--verify", o->verify, "Emulate the top candidates on the impedance-controlled test vehicle");
   app->add_option("--controller", o->controller,
-                  "Verification controller: nominal (designed once, as in the paper) | per-candidate (designed on each "
-                  "candidate's linearized reference)")
-      ->check(CLI::IsMember({"nominal", "per-candidate"}))
+                  "Verification controller: two-dof (the paper's nominal feedback plus a feedforward of the "
+                  "reference's force) | paper (the paper's H2 feedback, designed once on the nominal plant) | "
+                  "per-candidate (the paper's, designed on each candidate's linearized reference)")
+      ->check(CLI::IsMember({"two-dof", "paper", "per-candidate"}))
       ->capture_default_str();
   Finite(app->add_option("--force-limit", o->force_limit_N, "Actuator force limit [N]"))->capture_default_str();
   Finite(app->add_option("--power-limit", o->power_limit_W, "Actuator power limit [W]"))->capture_default_str();
@@ -136,7 +137,9 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   ro.pareto_points = o.pareto;
   ro.threads = o.threads;
   ro.verify = o.verify;
-  ro.per_candidate_controller = o.controller == "per-candidate";
+  ro.controller = o.controller == "paper"           ? rank::VerificationController::kPaper
+                  : o.controller == "per-candidate" ? rank::VerificationController::kPerCandidate
+                                                    : rank::VerificationController::kTwoDof;
   ro.actuator = {o.force_limit_N, o.power_limit_W, o.bandwidth_hz};
   const std::string path = o.db.empty() ? DefaultCatalogue() : o.db;
   const bool shipped = IsShippedCatalogue(path);
@@ -210,7 +213,9 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
         const auto& x = *c.verification;
         j.Key("verification").BeginObject();
         j.Key("emulation_error").Value(x.emulation_error_pct / 100.0);
+        j.Key("controller").Value(rank::ToString(x.controller));
         j.Key("accel_error_pct").Value(x.accel_error_pct);
+        j.Key("accel_error_wk_pct").Value(x.accel_error_wk_pct);
         j.Key("rel_error_pct").Value(x.rel_error_pct);
         j.Key("peak_actuator_force_N").Value(x.peak_actuator_force_N);
         j.Key("rms_actuator_force_N").Value(x.rms_actuator_force_N);
@@ -365,8 +370,9 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
       std::string ver = "-";
       if (c.verification) {
         const auto& x = *c.verification;
-        ver = x.emulatable ? "error " + ToText(x.emulation_error_pct, 3) + " %, peak " +
-                                 ToText(x.peak_actuator_force_N, 4) + " N, " + ToText(x.peak_actuator_power_W, 3) + " W"
+        ver = x.emulatable ? "error " + ToText(x.emulation_error_pct, 3) + " % (Wk " + ToText(x.accel_error_wk_pct, 3) +
+                                 " %), peak " + ToText(x.peak_actuator_force_N, 4) + " N, " +
+                                 ToText(x.peak_actuator_power_W, 3) + " W"
                            : "not emulatable on this rig: " + x.limit_broken;
       }
       rows.push_back({std::to_string(c.rank), std::to_string(c.damper.value) + " " + c.damper_name,
@@ -466,8 +472,8 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   if (o.verify) {
     out << '\n'
         << Wrap("Verification: the test vehicle (installed " + ToText(v.car.suspension_damping_Nspm) + " N·s/m, " +
-                ToText(v.car.suspension_stiffness_Npm) +
-                " N/m, nominal H2 controller) emulates each candidate on the same scenarios (10 s of each random "
+                ToText(v.car.suspension_stiffness_Npm) + " N/m, " + o.controller +
+                " controller) emulates each candidate on the same scenarios (10 s of each random "
                 "road); error = worst r.m.s. "
                 "difference of body acceleration and working space against the passive car with the candidate "
                 "installed; actuator limits " +

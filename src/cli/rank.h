@@ -17,7 +17,7 @@ struct RankCliOptions {
   int top = 10, pareto = 0, threads = 0;
   double motion_ratio = 1.0, travel_m = 0.08, liftoff_max = 1e-3, max_extrapolation = 0.05;
   bool verify = false, allow_adjuster_extrapolation = false;
-  std::string controller = "nominal";
+  std::string controller = "two-dof";
   double force_limit_N = 2000.0, power_limit_W = 2000.0, bandwidth_hz = 50.0;
   bool json = false, csv = false;
   std::string html;   // write the HTML report to this file

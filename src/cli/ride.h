@@ -5,6 +5,7 @@
 #include <ostream>
 #include <string>
 
+#include "cli/catalogue_access.h"
 #include "cli/common.h"
 #include "cli/vehicle_options.h"
 
@@ -13,11 +14,8 @@ namespace dampsel::cli {
 /// `dampsel ride`: comfort and road holding of one damper on one road.
 struct RideOptions {
   VehicleOptions vehicle;
-  std::string db;
-  int64_t damper_id = 0;
-  std::string setting, at;
-  double linear_damping_Nspm = NAN;  // NaN: not given
-  double stiffness_Npm = -1.0;       // < 0: the vehicle's
+  DamperChoice damper;
+  double stiffness_Npm = -1.0;  // < 0: the vehicle's
   double motion_ratio = 1.0;
   double travel_m = 0.08;
   bool bump_stops = false;

@@ -25,8 +25,8 @@ void WriteCsv(const std::string& path, const sim::StepResponse& r) {
 }  // namespace
 
 Command SetupSimulate(CLI::App& parent, SimulateOptions* o) {
-  CLI::App* app = parent.add_subcommand(
-      "simulate", "Road-step response of the emulation loop against the equivalent passive car");
+  CLI::App* app =
+      parent.add_subcommand("simulate", "Road-step response of the emulation loop against the equivalent passive car");
   AddVehicleOptions(app, &o->vehicle);
   Finite(app->add_option("--damping-scale", o->damping_scale, "Reference damping B̄/Bs to emulate"))
       ->capture_default_str();
@@ -35,6 +35,10 @@ Command SetupSimulate(CLI::App& parent, SimulateOptions* o) {
   Finite(app->add_option("--step", o->step.height_m, "Road step height [m] at t = 0"))->capture_default_str();
   Finite(app->add_option("--duration", o->step.duration_s, "Simulated time [s]"))->capture_default_str();
   Finite(app->add_option("--dt", o->step.time_step_s, "Sample time [s] (the discretization is exact)"))
+      ->capture_default_str();
+  app->add_option("--controller", o->controller,
+                  "paper (the paper's H2 feedback) | two-dof (plus a feedforward of the reference's force)")
+      ->check(CLI::IsMember({"paper", "two-dof"}))
       ->capture_default_str();
   app->add_option("--csv", o->csv_path, "Write the time series to FILE");
   app->add_flag("--json", o->json, "Print the summary as JSON");
@@ -51,13 +55,16 @@ int RunSimulate(const SimulateOptions& o, std::ostream& out) {
   if (!design.synthesis.IsSolutionUsable()) {
     throw std::runtime_error("H2 design on the nominal plant failed: " + design.synthesis.message);
   }
-  const sim::StepResponse r = sim::SimulateStep(car, ref, design.synthesis.controller, o.step);
+  sim::LoopOptions loop;
+  loop.kind = sim::ParseControllerKind(o.controller);
+  const sim::StepResponse r = sim::SimulateStep(car, ref, design.synthesis.controller, o.step, loop);
   const sim::StepSummary s = sim::Summarize(r);
   if (!o.csv_path.empty()) WriteCsv(o.csv_path, r);
 
   if (o.json) {
     report::JsonWriter j(out);
     j.BeginObject();
+    j.Key("controller").Value(o.controller);
     j.Key("reference_damping_Nspm").Value(ref.damping_Nspm);
     j.Key("reference_stiffness_Npm").Value(ref.stiffness_Npm);
     j.Key("step_m").Value(o.step.height_m);
@@ -73,8 +80,8 @@ int RunSimulate(const SimulateOptions& o, std::ostream& out) {
     out << '\n';
     return kExitOk;
   }
-  out << "Road step " << ToText(o.step.height_m) << " m, " << ToText(o.step.duration_s) << " s at dt = "
-      << ToText(o.step.time_step_s) << " s (" << r.t_s.size() << " samples)\n";
+  out << "Road step " << ToText(o.step.height_m) << " m, " << ToText(o.step.duration_s)
+      << " s at dt = " << ToText(o.step.time_step_s) << " s (" << r.t_s.size() << " samples)\n";
   out << "Emulating B̄ = " << ToText(ref.damping_Nspm) << " N·s/m, K̄ = " << ToText(ref.stiffness_Npm)
       << " N/m on the car with Bs = " << ToText(car.suspension_damping_Nspm)
       << " N·s/m, Ks = " << ToText(car.suspension_stiffness_Npm) << " N/m installed\n";

@@ -15,6 +15,7 @@ struct SimulateOptions {
   double damping_scale = 1.0;
   double stiffness_scale = 1.0;
   sim::StepOptions step;
+  std::string controller = "paper";  // paper | two-dof (ideal actuator: the paper's loop has none)
   std::string csv_path;
   bool json = false;
 };

@@ -14,6 +14,18 @@
 
 namespace dampsel::rank {
 
+const char* ToString(VerificationController c) {
+  switch (c) {
+    case VerificationController::kTwoDof:
+      return "two-dof";
+    case VerificationController::kPaper:
+      return "paper";
+    case VerificationController::kPerCandidate:
+      return "per-candidate";
+  }
+  return "?";
+}
+
 void RankOptions::Validate() const {
   weights.Validate();
   constraints.Validate();
@@ -98,10 +110,11 @@ TimeDomainCheck CheckInTimeDomain(const sim::RideVehicle& v, const damper::Curve
 
 // Emulation on the ranking's scenarios: each random road for 10 s (the
 // time-domain check's seed), each bump as screened.
-Verification Verify(const sim::RideVehicle& v, const damper::Curve& curve, const control::StateSpace& controller,
-                    const std::vector<Scenario>& scenarios, const RankOptions& o) {
+Verification Verify(const sim::RideVehicle& v, const damper::Curve& curve,
+                    const verify::EmulationController& controller, const std::vector<Scenario>& scenarios,
+                    const RankOptions& o) {
   const sim::DamperForce force = sim::DamperForce::FromCurve(curve);
-  sim::EmulationOptions eo;
+  verify::EmulationOptions eo;
   eo.actuator = o.actuator;
   std::vector<road::RoadSignal> roads;
   roads.reserve(scenarios.size());
@@ -111,10 +124,12 @@ Verification Verify(const sim::RideVehicle& v, const damper::Curve& curve, const
                         : road::SynthesizeIso8608(s.road, {s.speed_mps, 10.0, 1e-3}, o.seed));
   }
   Verification out;
+  out.controller = o.controller;
   double sum2 = 0.0, count = 0.0;
   for (const road::RoadSignal& r : roads) {
-    const sim::EmulationResult e = sim::Emulate(v, force, controller, r, eo);
+    const verify::EmulationResult e = verify::Emulate(v, force, controller, r, eo);
     out.accel_error_pct = std::max(out.accel_error_pct, e.accel_error_pct);
+    out.accel_error_wk_pct = std::max(out.accel_error_wk_pct, e.accel_error_wk_pct);
     out.rel_error_pct = std::max(out.rel_error_pct, e.rel_error_pct);
     out.peak_actuator_force_N = std::max(out.peak_actuator_force_N, e.peak_force_N);
     out.peak_actuator_power_W = std::max(out.peak_actuator_power_W, e.peak_power_W);
@@ -341,17 +356,20 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
   const std::size_t top = std::min(entries.size(), static_cast<std::size_t>(options.top));
   if (options.verify) {
     // The test vehicle: the car with its installed suspension. The paper
-    // designs the controller once, on the nominal plant (section 5); with
-    // per_candidate_controller it is designed on each candidate's linearized
-    // reference instead (B̄ = the mean statistical linearization over the
-    // random roads, at the wheel; K̄ = the installed spring).
+    // designs the feedback once, on the nominal plant (section 5), and the
+    // two-dof controller adds its feedforward to it; kPerCandidate designs
+    // the paper's feedback on each candidate's linearized reference instead (B̄ = the mean statistical linearization
+    // over the random roads, at the wheel; K̄ = the installed spring).
     const auto nominal =
         control::DesignImpedanceController(vehicle.car, control::ImpedanceReference::Scaled(vehicle.car, 1.0, 1.0));
     if (!nominal.synthesis.IsSolutionUsable())
       throw std::runtime_error("impedance controller design failed: " + nominal.synthesis.message);
     ParallelFor(top, options.threads, [&](std::size_t i) {
-      control::StateSpace controller = nominal.synthesis.controller;
-      if (options.per_candidate_controller) {
+      verify::EmulationController controller;
+      controller.kind = options.controller == VerificationController::kTwoDof ? sim::ControllerKind::kTwoDof
+                                                                              : sim::ControllerKind::kPaper;
+      controller.feedback = nominal.synthesis.controller;
+      if (options.controller == VerificationController::kPerCandidate) {
         double rate = 0.0, n = 0.0;
         for (const auto& x : entries[i].score.scenarios)
           if (!x.bump) rate += x.linearized_rate_Nspm, n += 1.0;
@@ -360,7 +378,7 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
         ref.damping_Nspm =
             n > 0.0 ? rate / n * vehicle.motion_ratio * vehicle.motion_ratio : vehicle.car.suspension_damping_Nspm;
         const auto own = control::DesignImpedanceController(vehicle.car, ref);
-        if (own.synthesis.IsSolutionUsable()) controller = own.synthesis.controller;
+        if (own.synthesis.IsSolutionUsable()) controller.feedback = own.synthesis.controller;
       }
       entries[i].verification = Verify(vehicle, entries[i].curve, controller, scenarios, options);
     });

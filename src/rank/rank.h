@@ -16,9 +16,16 @@
 #include "catalogue/catalogue.h"
 #include "rank/ideal.h"
 #include "rank/screening.h"
-#include "sim/emulation.h"
+#include "verify/emulation.h"
 
 namespace dampsel::rank {
+
+/// The controller the verification emulates with: the two-degree-of-freedom
+/// one (the paper's nominal feedback plus a feedforward, sim/closed_loop.h),
+/// the paper's (its H2 feedback designed once on the nominal plant), or the
+/// paper's structure designed on each candidate's linearized reference.
+enum class VerificationController { kTwoDof, kPaper, kPerCandidate };
+const char* ToString(VerificationController c);  // "two-dof" | "paper" | "per-candidate"
 
 struct RankOptions {
   CostWeights weights;
@@ -28,12 +35,10 @@ struct RankOptions {
   double time_domain_duration_s = 60.0;
   uint64_t seed = 1;
   /// Emulate the top candidates on the test vehicle (the vehicle with its
-  /// installed Bs, Ks and the paper's nominal H2 controller).
+  /// installed Bs, Ks and an impedance controller, verify/emulation.h).
   bool verify = false;
-  sim::ActuatorLimits actuator;
-  /// Design the controller on each candidate's linearized reference rather
-  /// than once on the nominal plant (the paper's way).
-  bool per_candidate_controller = false;
+  verify::ActuatorLimits actuator;
+  VerificationController controller = VerificationController::kTwoDof;
   /// Recommend adjuster positions whose curve leaves the envelope of the
   /// measured settings (damper/adjustable.h); off by default.
   bool allow_adjuster_extrapolation = false;
@@ -50,8 +55,10 @@ struct TimeDomainCheck {
 };
 
 struct Verification {
+  VerificationController controller = VerificationController::kTwoDof;
   double emulation_error_pct = 0;  // worst of body acceleration and working space, r.m.s., over the roads
-  double accel_error_pct = 0, rel_error_pct = 0;
+  // worst over the scenarios: body acceleration unweighted and Wk-weighted, working space
+  double accel_error_pct = 0, accel_error_wk_pct = 0, rel_error_pct = 0;
   double peak_actuator_force_N = 0, rms_actuator_force_N = 0, peak_actuator_power_W = 0;
   bool emulatable = true;
   std::string limit_broken;

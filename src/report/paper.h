@@ -37,6 +37,8 @@ const std::vector<PaperStepTest>& PaperStepTests();
 
 /// Runs the design and the three step tests on `car` (the paper's by default).
 /// The step tests use options (10 mm, 2 s, dt = 1e-4 s by default).
-PaperReproduction ReproducePaper(const model::QuarterCar& car = {}, const sim::StepOptions& options = {});
+/// The step tests run through `loop` (default: the paper's loop).
+PaperReproduction ReproducePaper(const model::QuarterCar& car = {}, const sim::StepOptions& options = {},
+                                 const sim::LoopOptions& loop = {});
 
 }  // namespace dampsel::report

@@ -1,6 +1,6 @@
 // The impedance reference fitted to a rig record (issue: rig import, fit,
 // match). The reference generalizes the paper's I1 = 1/(s·B̄ + K̄) (eq. 21)
-// to a damper curve D̄, as in the emulation (sim/emulation.h):
+// to a damper curve D̄, as in the emulation (verify/emulation.h):
 //
 //   K̄·x + D̄(ẋ) = F − F₀   ⇒   ẋ = D̄⁻¹(F − F₀ − K̄·x),
 //

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli/app.h"
 #include "cli/common.h"
+#include "cli/emulate.h"
 #include "invoke.h"
 
 namespace dampsel::cli {
@@ -191,4 +193,61 @@ TEST(RankCli, RunsAreStoredInYourOwnCatalogueAndShownAgain) {
 }
 
 }  // namespace
+// `dampsel emulate`: the issue-11 keys at the top level, the CSV traces,
+// and the paper's controller on request with its own (larger) errors.
+TEST(EmulateCli, ReportsBothErrorMeasuresAndTheActuatorDemand) {
+  const std::string csv = ::testing::TempDir() + "/emulate.csv";
+  const Result two = Invoke({"emulate", "--linear-damping", "1000", "--duration", "20", "--json", "--csv", csv});
+  ASSERT_EQ(two.code, kExitOk) << two.err;
+  const auto j = nlohmann::json::parse(two.out);
+  EXPECT_EQ(j.at("controller"), "two-dof");
+  for (const char* key : {"accel_error_pct", "accel_error_wk_pct", "rel_error_pct", "peak_actuator_force_N",
+                          "rms_actuator_force_N", "peak_actuator_power_W", "lead_ratio"}) {
+    EXPECT_TRUE(j.at(key).is_number()) << key;
+  }
+  EXPECT_TRUE(j.at("emulatable").get<bool>());
+  std::ifstream f(csv);
+  std::string header, row;
+  std::getline(f, header);
+  EXPECT_EQ(header, kEmulateCsvHeader);
+  int rows = 0;
+  while (std::getline(f, row)) ++rows;
+  EXPECT_EQ(rows, 20001);
+  const Result paper =
+      Invoke({"emulate", "--linear-damping", "1000", "--duration", "20", "--controller", "paper", "--json"});
+  ASSERT_EQ(paper.code, kExitOk) << paper.err;
+  EXPECT_GT(nlohmann::json::parse(paper.out).at("accel_error_pct").get<double>(),
+            3.0 * j.at("accel_error_pct").get<double>());
+  const Result weak = Invoke({"emulate", "--damper", "2", "--setting", "0-4.3", "--force-limit", "50"});
+  ASSERT_EQ(weak.code, kExitOk) << weak.err;
+  EXPECT_NE(weak.out.find("Not emulatable on this rig: the actuator force limit 50 N"), std::string::npos) << weak.out;
+  for (const auto& [args, words] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"emulate"}, "give exactly one of --damper ID and --linear-damping C"},
+           {{"emulate", "--linear-damping", "-5"}, "--linear-damping must be > 0"},
+           {{"emulate", "--damper", "2", "--setting", "0-4.3", "--linear-stiffness", "1e4"},
+            "goes with --linear-damping"},
+           {{"emulate", "--linear-damping", "1000", "--lead-ratio", "0.5"}, "--lead-ratio must be >= 1"},
+           {{"emulate", "--linear-damping", "1000", "--sensor-noise", "2"}, "sensor noise must be a fraction"},
+           {{"emulate", "--linear-damping", "1000", "--controller", "magic"}, "--controller"}}) {
+    const Result r = Invoke(args);
+    EXPECT_NE(r.code, kExitOk) << words;
+    EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
+  }
+}
+
+// The paper's commands keep the paper's loop unless asked.
+TEST(EmulateCli, SimulateAndPaperKeepThePaperLoopByDefault) {
+  const Result p = Invoke({"simulate", "--damping-scale", "0.5", "--json"});
+  const Result t = Invoke({"simulate", "--damping-scale", "0.5", "--controller", "two-dof", "--json"});
+  ASSERT_EQ(p.code, kExitOk) << p.err;
+  ASSERT_EQ(t.code, kExitOk) << t.err;
+  EXPECT_NEAR(nlohmann::json::parse(p.out).at("peak_fc_N").get<double>(), 78.07, 0.01 * 78.07);
+  EXPECT_GT(nlohmann::json::parse(p.out).at("rel_match_error").get<double>(), 0.005);
+  EXPECT_LT(nlohmann::json::parse(t.out).at("rel_match_error").get<double>(), 1e-6);
+  const Result d = Invoke({"design", "--controller", "two-dof", "--json"});
+  ASSERT_EQ(d.code, kExitOk) << d.err;
+  EXPECT_TRUE(nlohmann::json::parse(d.out).at("loop_margins").at("stable").get<bool>());
+  EXPECT_EQ(Invoke({"design", "--json"}).out.find("loop_margins"), std::string::npos);
+}
+
 }  // namespace dampsel::cli

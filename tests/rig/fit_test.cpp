@@ -7,10 +7,10 @@
 #include <random>
 
 #include "control/impedance.h"
+#include "rank/minimize.h"
 #include "sim/closed_loop.h"
 #include "sim/discretize.h"
-#include "sim/emulation.h"
-#include "rank/minimize.h"
+#include "verify/emulation.h"
 
 namespace dampsel::rig {
 namespace {
@@ -66,7 +66,8 @@ TEST(ReferenceFit, RobustLossResistsGlitches) {
 // An asymmetric damper through a tabulated curve: compression 800, rebound
 // 2000 N·s/m.
 TEST(ReferenceFit, AsymmetricParametersRecoveredWithinTwoPercent) {
-  damper::Curve curve{damper::Branch({0.5, 1.0, 2.0}, {400.0, 800.0, 1600.0}), damper::Branch({0.5, 1.0, 2.0}, {1000.0, 2000.0, 4000.0})};
+  damper::Curve curve{damper::Branch({0.5, 1.0, 2.0}, {400.0, 800.0, 1600.0}),
+                      damper::Branch({0.5, 1.0, 2.0}, {1000.0, 2000.0, 4000.0})};
   const ReferenceFit f = FitReference(PassiveRecord(sim::DamperForce::FromCurve(curve)), {ReferenceModel::kAsymmetric});
   RecordProperty("compression_damping_Nspm", std::to_string(f.parameter("compression_damping_Nspm").value));
   RecordProperty("rebound_damping_Nspm", std::to_string(f.parameter("rebound_damping_Nspm").value));
@@ -90,14 +91,16 @@ TEST(ReferenceFit, BilinearParametersRecoveredWithinTwoPercent) {
     return damper::Branch(v, f);
   };
   const damper::Curve curve{branch(3000.0, 0.08, 800.0), branch(4000.0, 0.1, 1200.0)};
-  const ReferenceFit f = FitReference(PassiveRecord(sim::DamperForce::FromCurve(curve, 40001)), {ReferenceModel::kBilinear});
+  const ReferenceFit f =
+      FitReference(PassiveRecord(sim::DamperForce::FromCurve(curve, 40001)), {ReferenceModel::kBilinear});
   EXPECT_TRUE(f.converged) << f.termination;
-  for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{{"compression_low_speed_damping_Nspm", 3000.0},
-                                                                               {"compression_high_speed_damping_Nspm", 800.0},
-                                                                               {"compression_knee_mps", 0.08},
-                                                                               {"rebound_low_speed_damping_Nspm", 4000.0},
-                                                                               {"rebound_high_speed_damping_Nspm", 1200.0},
-                                                                               {"rebound_knee_mps", 0.1}}) {
+  for (const auto& [name, value] :
+       std::vector<std::pair<std::string, double>>{{"compression_low_speed_damping_Nspm", 3000.0},
+                                                   {"compression_high_speed_damping_Nspm", 800.0},
+                                                   {"compression_knee_mps", 0.08},
+                                                   {"rebound_low_speed_damping_Nspm", 4000.0},
+                                                   {"rebound_high_speed_damping_Nspm", 1200.0},
+                                                   {"rebound_knee_mps", 0.1}}) {
     RecordProperty(name, std::to_string(f.parameter(name).value));
     EXPECT_NEAR(f.parameter(name).value, value, 0.02 * value) << name;
   }
@@ -137,7 +140,8 @@ TEST(ReferenceFit, EmulationLoopRecordRecoversTheAchievedImpedance) {
 
   // The oracle: the road's temporal spectrum ∝ ω⁻² over 0.011–2.83 cycles/m at 20 m/s.
   std::vector<double> omega, weight;
-  for (double f_hz = 0.011 * 20.0; f_hz <= 2.83 * 20.0; f_hz *= 1.01) omega.push_back(2 * M_PI * f_hz), weight.push_back(f_hz / (f_hz * f_hz));
+  for (double f_hz = 0.011 * 20.0; f_hz <= 2.83 * 20.0; f_hz *= 1.01)
+    omega.push_back(2 * M_PI * f_hz), weight.push_back(f_hz / (f_hz * f_hz));
   std::vector<std::complex<double>> t_rel, t_force;
   for (double w : omega) {
     const Eigen::MatrixXcd h = control::Evaluate(loop, {0.0, w});
@@ -146,7 +150,8 @@ TEST(ReferenceFit, EmulationLoopRecordRecoversTheAchievedImpedance) {
   const auto oracle = rank::MinimizeMultistart(
       [&](const std::vector<double>& x) {
         double j = 0.0;
-        for (std::size_t i = 0; i < omega.size(); ++i) j += weight[i] * std::norm(t_force[i] / std::complex<double>(x[0], omega[i] * x[1]) - t_rel[i]);
+        for (std::size_t i = 0; i < omega.size(); ++i)
+          j += weight[i] * std::norm(t_force[i] / std::complex<double>(x[0], omega[i] * x[1]) - t_rel[i]);
         return j;
       },
       {1e3, 100.0}, {1e5, 1e4}, {{reference.stiffness_Npm, reference.damping_Nspm}}, {1000, 1e-10});

@@ -1,0 +1,151 @@
+#include "cli/emulate.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "control/impedance.h"
+#include "report/json.h"
+#include "verify/emulation.h"
+
+namespace dampsel::cli {
+namespace {
+
+void WriteCsv(const std::string& path, const road::RoadSignal& road, const verify::EmulationResult& e) {
+  std::ofstream f(path);
+  if (!f) throw std::invalid_argument("--csv: cannot open '" + path + "' for writing");
+  f << kEmulateCsvHeader << '\n';
+  for (std::size_t k = 0; k < road.size(); ++k) {
+    f << report::FormatNumber(static_cast<double>(k) * road.time_step_s) << ',' << report::FormatNumber(road.z_m[k])
+      << ',' << report::FormatNumber(e.emulated.body_accel_mps2[k]) << ','
+      << report::FormatNumber(e.reference.body_accel_mps2[k]) << ',' << report::FormatNumber(e.emulated.rel_m[k]) << ','
+      << report::FormatNumber(e.reference.rel_m[k]) << ',' << report::FormatNumber(e.emulated.actuator_force_N[k])
+      << '\n';
+  }
+  if (!f.flush()) throw std::runtime_error("--csv: writing '" + path + "' failed");
+}
+
+}  // namespace
+
+Command SetupEmulate(CLI::App& parent, EmulateOptions* o) {
+  CLI::App* app = parent.add_subcommand(
+      "emulate", "The test vehicle emulates one damper on one road: emulation errors and the actuator's demand");
+  AddVehicleOptions(app, &o->vehicle);
+  AddDamperChoiceOptions(app, &o->damper);
+  Finite(app->add_option("--linear-stiffness", o->linear_stiffness_Npm,
+                         "Reference stiffness K̄ at the wheel [N/m] (default: the installed spring)"));
+  Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
+  app->add_option("--road", o->road, "iso8608:A-H | step:H | bump:H,L | sweep:A,F0,F1 | file:PATH")
+      ->capture_default_str();
+  Finite(app->add_option("--speed", o->speed_mps, "Vehicle speed [m/s]"))->capture_default_str();
+  Finite(app->add_option("--duration", o->duration_s, "Emulated time [s]"))->capture_default_str();
+  Finite(app->add_option("--dt", o->dt_s, "Sample time of the road and the traces [s]"))->capture_default_str();
+  app->add_option("--seed", o->seed, "Seed of the random road and of the sensor noise")->capture_default_str();
+  app->add_option("--controller", o->controller,
+                  "two-dof (the paper's feedback plus a feedforward of the reference's force) | paper (the paper's H2 "
+                  "feedback alone)")
+      ->check(CLI::IsMember({"two-dof", "paper"}))
+      ->capture_default_str();
+  Finite(app->add_option("--force-limit", o->force_limit_N, "Actuator force limit [N]"))->capture_default_str();
+  Finite(app->add_option("--power-limit", o->power_limit_W, "Actuator power limit [W]"))->capture_default_str();
+  Finite(app->add_option("--actuator-bandwidth", o->bandwidth_hz, "Actuator first-order bandwidth [Hz] (0: ideal)"))
+      ->capture_default_str();
+  Finite(app->add_option("--lead-ratio", o->lead_ratio,
+                         "two-dof: the lead (τs + 1)/(τs/N + 1) over the actuator lag raises its bandwidth N-fold "
+                         "(1: no lead; default: the largest of 16, 12, 8, 6, 4, 3, 2, 1 whose command the force limit "
+                         "clips in at most 0.1 % of the samples)"));
+  Finite(app->add_option("--sensor-noise", o->sensor_noise,
+                         "White noise on the measured rel and f_r, as a fraction of each one's r.m.s."))
+      ->capture_default_str();
+  app->add_flag("--json", o->json, "JSON output");
+  app->add_option("--csv", o->csv_path, "Write the traces to FILE");
+  return {app, [o](std::ostream& out) { return RunEmulate(*o, out); }};
+}
+
+int RunEmulate(const EmulateOptions& o, std::ostream& out) {
+  sim::RideVehicle v;
+  v.car = ResolveVehicle(o.vehicle);
+  v.motion_ratio = o.motion_ratio;
+  v.Validate();
+  if (!std::isnan(o.linear_stiffness_Npm) && std::isnan(o.damper.linear_damping_Nspm)) {
+    throw std::invalid_argument("--linear-stiffness goes with --linear-damping (a catalogue damper has no spring)");
+  }
+  if (!std::isnan(o.linear_stiffness_Npm) && !(o.linear_stiffness_Npm > 0.0)) {
+    throw std::invalid_argument("--linear-stiffness must be > 0 N/m, got " + ToText(o.linear_stiffness_Npm));
+  }
+  const road::RoadSpec spec = road::RoadSpec::Parse(o.road);
+  const road::SamplingOptions sampling{o.speed_mps, o.duration_s, o.dt_s};
+  sampling.Validate();
+  const ChosenDamper chosen = ChooseDamper(o.damper);
+  verify::EmulationOptions eo;
+  eo.actuator = {o.force_limit_N, o.power_limit_W, o.bandwidth_hz};
+  eo.sensor_noise_fraction = o.sensor_noise;
+  eo.noise_seed = o.seed + 1;
+  eo.reference_stiffness_Npm = o.linear_stiffness_Npm;
+  eo.Validate();
+  // As in the paper: the feedback is designed once, on the nominal plant.
+  const control::ImpedanceDesign design =
+      control::DesignImpedanceController(v.car, control::ImpedanceReference::Scaled(v.car, 1.0, 1.0));
+  if (!design.synthesis.IsSolutionUsable()) {
+    throw std::runtime_error("H2 design on the nominal plant failed: " + design.synthesis.message);
+  }
+  verify::EmulationController controller;
+  controller.kind = sim::ParseControllerKind(o.controller);
+  controller.feedback = design.synthesis.controller;
+  if (!std::isnan(o.lead_ratio)) {
+    if (!(o.lead_ratio >= 1.0)) throw std::invalid_argument("--lead-ratio must be >= 1, got " + ToText(o.lead_ratio));
+    controller.lead_ratios = {o.lead_ratio};
+  }
+  const road::RoadSignal road = spec.Generate(sampling, o.seed);
+  const verify::EmulationResult e = verify::Emulate(v, chosen.force, controller, road, eo);
+  if (!o.csv_path.empty()) WriteCsv(o.csv_path, road, e);
+
+  const double kbar = std::isnan(o.linear_stiffness_Npm) ? v.car.suspension_stiffness_Npm : o.linear_stiffness_Npm;
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["damper"] = chosen.description;
+    j["reference_stiffness_Npm"] = kbar;
+    j["road"] = spec.ToString();
+    j["speed_mps"] = o.speed_mps;
+    j["duration_s"] = o.duration_s;
+    j["controller"] = sim::ToString(e.controller);
+    j["accel_error_pct"] = e.accel_error_pct;
+    j["accel_error_wk_pct"] = e.accel_error_wk_pct;
+    j["rel_error_pct"] = e.rel_error_pct;
+    j["peak_actuator_force_N"] = e.peak_force_N;
+    j["rms_actuator_force_N"] = e.rms_force_N;
+    j["peak_actuator_power_W"] = e.peak_power_W;
+    j["peak_command_N"] = e.peak_command_N;
+    j["command_saturated_fraction"] = e.command_saturated_fraction;
+    j["emulatable"] = e.emulatable;
+    if (!e.emulatable) j["limit_broken"] = e.limit_broken;
+    j["actuator"] = {
+        {"force_limit_N", o.force_limit_N}, {"power_limit_W", o.power_limit_W}, {"bandwidth_hz", o.bandwidth_hz}};
+    j["sensor_noise"] = o.sensor_noise;
+    if (controller.kind == sim::ControllerKind::kTwoDof) j["lead_ratio"] = e.lead_ratio;
+    if (!o.csv_path.empty()) j["csv"] = o.csv_path;
+    out << j.dump(2) << '\n';
+    return kExitOk;
+  }
+  out << Wrap("Emulation: " + chosen.description + " (K̄ = " + ToText(kbar) + " N/m) on " + spec.ToString() + " at " +
+              ToText(o.speed_mps) + " m/s, " + ToText(o.duration_s) + " s; the test vehicle with Bs = " +
+              ToText(v.car.suspension_damping_Nspm) + " N·s/m, Ks = " + ToText(v.car.suspension_stiffness_Npm) +
+              " N/m installed, " + o.controller + " controller, actuator " + ToText(o.force_limit_N) + " N, " +
+              ToText(o.power_limit_W) + " W, " + ToText(o.bandwidth_hz) + " Hz");
+  PrintTable(out, {"quantity", "value"},
+             {{"body acceleration error [%]", ToText(e.accel_error_pct, 3)},
+              {"body acceleration error, Wk-weighted [%]", ToText(e.accel_error_wk_pct, 3)},
+              {"working-space error [%]", ToText(e.rel_error_pct, 3)},
+              {"actuator force peak / r.m.s. [N]", ToText(e.peak_force_N, 4) + " / " + ToText(e.rms_force_N, 4)},
+              {"actuator power peak [W]", ToText(e.peak_power_W, 4)},
+              {"command peak [N]", ToText(e.peak_command_N, 4)},
+              {"lead ratio N (two-dof)", controller.kind == sim::ControllerKind::kTwoDof ? ToText(e.lead_ratio) : "-"},
+              {"command clipped by the force limit [% of time]", ToText(100.0 * e.command_saturated_fraction, 3)}});
+  out << Wrap("Errors: r.m.s. difference against the passive car with the damper installed, relative to its r.m.s.");
+  out << Wrap(e.emulatable ? "Emulatable on this rig."
+                           : "Not emulatable on this rig: the " + e.limit_broken + " is reached.");
+  if (!o.csv_path.empty()) out << "Traces written to " << o.csv_path << '\n';
+  return kExitOk;
+}
+
+}  // namespace dampsel::cli

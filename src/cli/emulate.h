@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+#include "cli/catalogue_access.h"
+#include "cli/common.h"
+#include "cli/vehicle_options.h"
+
+namespace dampsel::cli {
+
+/// `dampsel emulate`: one emulation of the paper's experiment. The test
+/// vehicle (its installed Bs, Ks) emulates a catalogue damper or a linear
+/// reference on one road; reports the emulation errors and the actuator's
+/// demand, and whether this rig can emulate it.
+struct EmulateOptions {
+  VehicleOptions vehicle;
+  DamperChoice damper;
+  double linear_stiffness_Npm = NAN;  // K̄ of the reference (NaN: the installed Ks)
+  double motion_ratio = 1.0;
+  std::string road = "iso8608:C";
+  double speed_mps = 20.0, duration_s = 60.0, dt_s = 1e-3;
+  uint64_t seed = 1;
+  std::string controller = "two-dof";
+  double force_limit_N = 2000.0, power_limit_W = 2000.0, bandwidth_hz = 50.0;
+  double sensor_noise = 0.0;
+  double lead_ratio = NAN;  // two-dof: N of the lead (τs + 1)/(τs/N + 1); NaN: chosen (EmulationController)
+  bool json = false;
+  std::string csv_path;
+};
+
+inline constexpr const char* kEmulateCsvHeader =
+    "t_s,zr_m,acc_emulated_mps2,acc_reference_mps2,rel_emulated_m,rel_reference_m,actuator_force_N";
+
+Command SetupEmulate(CLI::App& parent, EmulateOptions* options);
+int RunEmulate(const EmulateOptions& options, std::ostream& out);
+
+}  // namespace dampsel::cli

@@ -1,0 +1,299 @@
+#include "verify/emulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+#include "common/text.h"
+#include "model/quarter_car.h"
+#include "ride/iso2631.h"
+
+namespace dampsel::verify {
+
+void ActuatorLimits::Validate() const {
+  if (!(force_limit_N > 0.0) || !(power_limit_W > 0.0) || !std::isfinite(bandwidth_hz)) {
+    throw std::invalid_argument("actuator limits: force and power limits must be > 0, bandwidth finite");
+  }
+}
+
+double ActuatorLimits::time_constant_s() const {
+  return bandwidth_hz > 0.0 ? 1.0 / (2.0 * std::numbers::pi * bandwidth_hz) : 0.0;
+}
+
+void EmulationOptions::Validate() const {
+  actuator.Validate();
+  if (!(substep_s > 0.0)) throw std::invalid_argument("emulation: substep must be > 0");
+  if (!(std::isfinite(sensor_noise_fraction) && sensor_noise_fraction >= 0.0 && sensor_noise_fraction <= 1.0)) {
+    throw std::invalid_argument("emulation: sensor noise must be a fraction in [0, 1], got " +
+                                ToText(sensor_noise_fraction));
+  }
+  if (!std::isnan(reference_stiffness_Npm) &&
+      !(std::isfinite(reference_stiffness_Npm) && reference_stiffness_Npm > 0.0)) {
+    throw std::invalid_argument("emulation: the reference stiffness must be > 0 N/m, got " +
+                                ToText(reference_stiffness_Npm));
+  }
+}
+
+InverseDamper::InverseDamper(const sim::DamperForce& damper, double mr, double vmax, int n) {
+  for (int i = 0; i < n; ++i) {
+    const double v = -vmax + 2.0 * vmax * i / (n - 1);
+    double f = mr * damper(mr * v);
+    if (!f_.empty()) f = std::max(f, f_.back() + 1.0 * (v - v_.back()));  // floor slope 1 N·s/m
+    v_.push_back(v);
+    f_.push_back(f);
+  }
+  // Buckets uniform in force, each holding the index of the segment its
+  // lower edge falls in: Velocity() then searches a step or two, not log n.
+  bucket_scale_ = static_cast<double>(n - 1) / (f_.back() - f_.front());
+  std::size_t i = 0;
+  for (int b = 0; b < n; ++b) {
+    const double edge = f_.front() + b / bucket_scale_;
+    while (i + 2 < f_.size() && f_[i + 1] <= edge) ++i;
+    bucket_.push_back(i);
+  }
+}
+
+double InverseDamper::Velocity(double force) const {
+  const std::size_t n = f_.size();
+  if (force <= f_.front()) return v_.front() + (force - f_.front()) * (v_[1] - v_[0]) / (f_[1] - f_[0]);
+  if (force >= f_.back()) return v_.back() + (force - f_.back()) * (v_[n - 1] - v_[n - 2]) / (f_[n - 1] - f_[n - 2]);
+  std::size_t i = bucket_[std::min(bucket_.size() - 1, static_cast<std::size_t>((force - f_.front()) * bucket_scale_))];
+  while (i + 2 < n && f_[i + 1] <= force) ++i;
+  return v_[i] + (force - f_[i]) * (v_[i + 1] - v_[i]) / (f_[i + 1] - f_[i]);
+}
+
+namespace {
+
+double RmsErrorPct(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0, s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) d += (a[i] - b[i]) * (a[i] - b[i]), s += b[i] * b[i];
+  return s > 0 ? 100.0 * std::sqrt(d / s) : 0.0;
+}
+
+double Rms(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x * x;
+  return v.empty() ? 0.0 : std::sqrt(s / static_cast<double>(v.size()));
+}
+
+struct Run {
+  EmulationTrace trace;
+  std::vector<double> passive_force_N;  // f_r as measured (noise-free part)
+  double peak_command_N = 0.0;
+  std::size_t saturated_samples = 0;  // command beyond the force limit
+};
+
+// The loop's state: plant ξ, reference x_ref, controller x_k (NK states;
+// Eigen::Dynamic for an unusual order), lead w, actuator force F_a.
+template <int NK>
+struct LoopState {
+  Eigen::Vector4d p;
+  double r = 0.0;
+  Eigen::Matrix<double, NK, 1> k;
+  double w = 0.0, a = 0.0;
+  LoopState operator+(const LoopState& o) const { return {p + o.p, r + o.r, k + o.k, w + o.w, a + o.a}; }
+  LoopState operator*(double h) const { return {h * p, h * r, h * k, h * w, h * a}; }
+};
+
+// One emulation with sensor noise of the given standard deviations.
+template <int NK>
+Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate, const EmulationController& controller,
+             const road::RoadSignal& road, const EmulationOptions& o, double noise_rel_m, double noise_fr_N) {
+  using State = LoopState<NK>;
+  const control::StateSpace h = model::PlantModel(vehicle.car);  // ξ form, inputs [z_r, F_c]
+  const int nk = controller.feedback.states();
+  const Eigen::Matrix<double, NK, NK> ka = controller.feedback.a;
+  const Eigen::Matrix<double, NK, 1> kb = controller.feedback.b.col(0);
+  const Eigen::Matrix<double, 1, NK> kc = controller.feedback.c.row(0);
+  const double kd = controller.feedback.d(0, 0);
+  const Eigen::Vector4d b_road = h.b.col(model::kRoad), b_act = h.b.col(model::kActuator);
+  const Eigen::Matrix4d a = h.a;
+  const Eigen::RowVector4d c_rel = h.c.row(model::kRel), c_fr = h.c.row(model::kPassiveForce);
+  const Eigen::RowVector4d c_acc = h.c.row(model::kSprungAccel), c_relv = h.c.row(model::kRelVelocity);
+  const double d_fr = h.d(model::kPassiveForce, model::kRoad), d_acc_r = h.d(model::kSprungAccel, model::kRoad);
+  const double d_acc_f = h.d(model::kSprungAccel, model::kActuator), d_relv = h.d(model::kRelVelocity, model::kRoad);
+  const double kbar =
+      std::isnan(o.reference_stiffness_Npm) ? vehicle.car.suspension_stiffness_Npm : o.reference_stiffness_Npm;
+  const double mr = vehicle.motion_ratio;
+  const InverseDamper inverse(candidate, mr);
+  const double tau = o.actuator.time_constant_s(), flim = o.actuator.force_limit_N;
+
+  const bool two_dof = controller.kind == sim::ControllerKind::kTwoDof;
+  const sim::FeedforwardSettings& ff = controller.feedforward;
+  const double bs =
+      std::isnan(ff.installed_damping_Nspm) ? vehicle.car.suspension_damping_Nspm : ff.installed_damping_Nspm;
+  const double ks =
+      std::isnan(ff.installed_stiffness_Npm) ? vehicle.car.suspension_stiffness_Npm : ff.installed_stiffness_Npm;
+  if (two_dof && !(bs > 0.0)) {
+    throw std::invalid_argument("two-dof controller: the installed damping must be > 0 to estimate the velocity");
+  }
+  const double tau_lead = std::isnan(ff.actuator_time_constant_s) ? tau : ff.actuator_time_constant_s;
+  const double big_n = ff.lead_ratio;
+  const bool lead = two_dof && tau_lead > 0.0 && big_n > 1.0;
+  const double lead_pole = lead ? big_n / tau_lead : 0.0, lead_residue = lead ? big_n * (big_n - 1.0) / tau_lead : 0.0;
+
+  double n_rel = 0.0, n_fr = 0.0;  // the sensor noise of the current road sample
+  struct Measured {
+    double rel, fr;
+  };
+  auto measure = [&](const State& x, double zr) {
+    return Measured{c_rel.dot(x.p) + n_rel, c_fr.dot(x.p) + d_fr * zr + n_fr};
+  };
+  // The command before the force limit, and the feedforward (the lead's input).
+  struct Command {
+    double value, feedforward;
+  };
+  auto command = [&](const State& x, const Measured& m) {
+    const double e = m.rel - x.r;
+    Command c{kc.dot(x.k) - kd * e, 0.0};
+    if (two_dof) {
+      const double v_hat = (m.fr - ks * m.rel) / bs;  // the installed damper's law, inverted
+      c.feedforward = kbar * m.rel + mr * candidate(mr * v_hat) - m.fr;
+      c.value += lead ? big_n * c.feedforward - lead_residue * x.w : c.feedforward;
+    }
+    return c;
+  };
+  auto deriv = [&](const State& x, double zr) {
+    const Measured m = measure(x, zr);
+    const Command c = command(x, m);
+    const double e = m.rel - x.r;
+    return State{a * x.p + b_road * zr + b_act * x.a, inverse.Velocity(m.fr + x.a - kbar * x.r), ka * x.k - kb * e,
+                 lead ? c.feedforward - lead_pole * x.w : 0.0,
+                 tau > 0.0 ? (std::clamp(c.value, -flim, flim) - x.a) / tau : 0.0};
+  };
+  std::mt19937_64 rng(o.noise_seed);
+  std::normal_distribution<double> gauss;
+  const bool noisy = noise_rel_m > 0.0 || noise_fr_N > 0.0;
+  Run r;
+  const std::size_t samples = road.size();
+  for (auto* v : {&r.trace.rel_m, &r.trace.body_accel_mps2, &r.trace.actuator_force_N, &r.trace.actuator_power_W,
+                  &r.passive_force_N})
+    v->reserve(samples);
+  const int sub = std::max(1, static_cast<int>(std::lround(road.time_step_s / o.substep_s)));
+  const double hs = road.time_step_s / sub;
+  State x{Eigen::Vector4d::Zero(), 0.0, Eigen::Matrix<double, NK, 1>::Zero(nk), 0.0, 0.0};
+  for (std::size_t s = 0; s < samples; ++s) {
+    const double zr = road.z_m[s];
+    if (noisy) n_rel = noise_rel_m * gauss(rng), n_fr = noise_fr_N * gauss(rng);
+    const Command c0 = command(x, measure(x, zr));
+    r.peak_command_N = std::max(r.peak_command_N, std::abs(c0.value));
+    r.saturated_samples += std::abs(c0.value) > flim ? 1 : 0;
+    if (tau <= 0.0) x.a = std::clamp(c0.value, -flim, flim);  // ideal actuator
+    r.trace.rel_m.push_back(c_rel.dot(x.p));
+    r.trace.body_accel_mps2.push_back(c_acc.dot(x.p) + d_acc_r * zr + d_acc_f * x.a);
+    r.trace.actuator_force_N.push_back(x.a);
+    r.trace.actuator_power_W.push_back(x.a * (c_relv.dot(x.p) + d_relv * zr));
+    r.passive_force_N.push_back(c_fr.dot(x.p) + d_fr * zr);
+    if (s + 1 == samples) break;
+    const double z1 = road.z_m[s + 1];
+    for (int j = 0; j < sub; ++j) {
+      const double za = zr + (z1 - zr) * j / sub, zm = zr + (z1 - zr) * (j + 0.5) / sub;
+      const double zb = zr + (z1 - zr) * (j + 1.0) / sub;
+      const State k1 = deriv(x, za);
+      const State k2 = deriv(x + k1 * (0.5 * hs), zm);
+      const State k3 = deriv(x + k2 * (0.5 * hs), zm);
+      const State k4 = deriv(x + k3 * hs, zb);
+      x = x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (hs / 6.0);
+      if (tau <= 0.0) x.a = std::clamp(command(x, measure(x, zb)).value, -flim, flim);
+    }
+  }
+  return r;
+}
+
+// Simulate<NK> for the controller's order: fixed sizes for the usual orders.
+Run SimulateAnyOrder(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
+                     const EmulationController& controller, const road::RoadSignal& road, const EmulationOptions& o,
+                     double noise_rel_m, double noise_fr_N) {
+  switch (controller.feedback.states()) {
+    case 1:
+      return Simulate<1>(vehicle, candidate, controller, road, o, noise_rel_m, noise_fr_N);
+    case 2:
+      return Simulate<2>(vehicle, candidate, controller, road, o, noise_rel_m, noise_fr_N);
+    case 3:
+      return Simulate<3>(vehicle, candidate, controller, road, o, noise_rel_m, noise_fr_N);
+    case 4:
+      return Simulate<4>(vehicle, candidate, controller, road, o, noise_rel_m, noise_fr_N);
+    default:
+      return Simulate<Eigen::Dynamic>(vehicle, candidate, controller, road, o, noise_rel_m, noise_fr_N);
+  }
+}
+
+}  // namespace
+
+EmulationResult Emulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
+                        const EmulationController& controller, const road::RoadSignal& road,
+                        const EmulationOptions& o) {
+  vehicle.Validate();
+  o.Validate();
+  controller.feedforward.Validate();
+  controller.feedback.CheckShape();
+  if (controller.feedback.inputs() != 1 || controller.feedback.outputs() != 1) {
+    throw std::invalid_argument("emulation: the feedback controller must be SISO");
+  }
+  if (road.size() < 2) throw std::invalid_argument("emulation: the road needs at least two samples");
+  // The lead needs an actuator lag to compensate; without one there is no N to choose.
+  const double tau_lead = std::isnan(controller.feedforward.actuator_time_constant_s)
+                              ? o.actuator.time_constant_s()
+                              : controller.feedforward.actuator_time_constant_s;
+  const bool choose_lead = controller.kind == sim::ControllerKind::kTwoDof && tau_lead > 0.0;
+  if (choose_lead && controller.lead_ratios.empty()) throw std::invalid_argument("emulation: no lead ratio to try");
+  EmulationController c = controller;
+  if (!choose_lead) c.feedforward.lead_ratio = 1.0;
+  Run run;
+  for (std::size_t i = 0; i < (choose_lead ? controller.lead_ratios.size() : 1); ++i) {
+    if (choose_lead) c.feedforward.lead_ratio = controller.lead_ratios[i];
+    c.feedforward.Validate();
+    run = SimulateAnyOrder(vehicle, candidate, c, road, o, 0.0, 0.0);
+    if (o.sensor_noise_fraction > 0.0) {
+      run = SimulateAnyOrder(vehicle, candidate, c, road, o, o.sensor_noise_fraction * Rms(run.trace.rel_m),
+                             o.sensor_noise_fraction * Rms(run.passive_force_N));
+    }
+    if (static_cast<double>(run.saturated_samples) <=
+        EmulationController::kMaxClippedFraction * static_cast<double>(road.size()))
+      break;
+  }
+  EmulationResult r;
+  r.lead_ratio = c.feedforward.lead_ratio;
+  r.controller = controller.kind;
+  r.time_step_s = road.time_step_s;
+  r.emulated = std::move(run.trace);
+  r.peak_command_N = run.peak_command_N;
+  r.command_saturated_fraction = static_cast<double>(run.saturated_samples) / static_cast<double>(road.size());
+  // The passive car with the candidate installed, on the same road and with
+  // the emulation plant's own tyre and stops: the linear tyre of eq. (3) and
+  // none, so that the error is the emulation's alone (contact loss and bump
+  // stops are the passive ride's business, sim/ride_simulation.h).
+  sim::RideVehicle passive = vehicle;
+  passive.tyre_lift_off = false;
+  passive.bump_stops = false;
+  if (!std::isnan(o.reference_stiffness_Npm)) passive.car.suspension_stiffness_Npm = o.reference_stiffness_Npm;
+  const sim::RideTrace ref = sim::SimulateRide(passive, candidate, road);
+  r.reference.rel_m = ref.rel_m;
+  r.reference.body_accel_mps2 = ref.body_accel_mps2;
+  r.accel_error_pct = RmsErrorPct(r.emulated.body_accel_mps2, r.reference.body_accel_mps2);
+  r.rel_error_pct = RmsErrorPct(r.emulated.rel_m, r.reference.rel_m);
+  const ride::WeightingFilter wk(ride::Weighting::kWk, 1.0 / road.time_step_s);
+  r.accel_error_wk_pct = RmsErrorPct(wk.Apply(r.emulated.body_accel_mps2), wk.Apply(r.reference.body_accel_mps2));
+  const std::size_t samples = r.emulated.actuator_force_N.size();
+  double sum2 = 0.0;
+  for (std::size_t i = 0; i < samples; ++i) {
+    r.peak_force_N = std::max(r.peak_force_N, std::abs(r.emulated.actuator_force_N[i]));
+    r.peak_power_W = std::max(r.peak_power_W, std::abs(r.emulated.actuator_power_W[i]));
+    sum2 += r.emulated.actuator_force_N[i] * r.emulated.actuator_force_N[i];
+  }
+  r.rms_force_N = std::sqrt(sum2 / static_cast<double>(samples));
+  const double flim = o.actuator.force_limit_N;
+  if (r.peak_force_N >= flim * (1.0 - 1e-9)) {
+    r.emulatable = false;
+    r.limit_broken = "actuator force limit " + ToText(flim) + " N";
+  } else if (r.peak_power_W > o.actuator.power_limit_W) {
+    r.emulatable = false;
+    r.limit_broken =
+        "actuator power limit " + ToText(o.actuator.power_limit_W) + " W (peak " + ToText(r.peak_power_W, 4) + " W)";
+  }
+  return r;
+}
+
+}  // namespace dampsel::verify

@@ -1,0 +1,109 @@
+// Verification of a candidate damper by emulation (the paper's idea): the
+// test vehicle keeps its installed passive suspension (Bs, Ks), and an
+// actuator driven by the impedance controller makes it follow a reference
+// that generalizes I1 = 1/(s·B̄ + K̄) to a nonlinear curve:
+//
+//   K̄·x_ref + D̄(ẋ_ref) = f_r + F_a   ⇒   ẋ_ref = D̄⁻¹(f_r + F_a − K̄·x_ref),
+//
+// with D̄(v) = MR·F_d(MR·v) the candidate at the wheel (for a linear damper
+// this is I1 exactly) and e = rel − x_ref. The controller is the paper's,
+// F_cmd = −F(s)·e (designed once on the nominal plant, as in the paper), or
+// the two-degree-of-freedom one of sim/closed_loop.h, which adds
+// L(s)·[K̄·rel + D̄(v̂) − f_r] with v̂ from the installed damper's law. The
+// actuator follows F_cmd through a first-order lag and a force limit. Plant
+// eq. (3) in the ξ form (exact for a piecewise-linear road), RK4 at a fine
+// step.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "control/state_space.h"
+#include "road/road.h"
+#include "sim/closed_loop.h"
+#include "sim/ride_simulation.h"
+
+namespace dampsel::verify {
+
+struct ActuatorLimits {
+  double force_limit_N = 2000.0;
+  double power_limit_W = 2000.0;
+  double bandwidth_hz = 50.0;  // first-order lag; <= 0: ideal
+  void Validate() const;
+  double time_constant_s() const;  // 1/(2π·bandwidth), 0 when ideal
+};
+
+/// The impedance controller of an emulation: its structure and the paper's
+/// feedback F(s) (F_c = −F·e) it is built on.
+struct EmulationController {
+  sim::ControllerKind kind = sim::ControllerKind::kTwoDof;
+  control::StateSpace feedback;
+  sim::FeedforwardSettings feedforward;  // kTwoDof: what it assumes (defaults: the car's Bs, Ks, the actuator's τ)
+  /// kTwoDof: the lead ratios N tried, largest first (feedforward.lead_ratio
+  /// is set to each). The first whose command the force limit clips in at
+  /// most kMaxClippedFraction of the samples is kept, else the last: a
+  /// larger N follows the reference's force more closely (the error falls
+  /// about as 1/N), but raises the command's high-frequency part N-fold.
+  std::vector<double> lead_ratios = {16, 12, 8, 6, 4, 3, 2, 1};
+  static constexpr double kMaxClippedFraction = 1e-3;
+};
+
+struct EmulationOptions {
+  double substep_s = 1e-4;  // RK4 step inside each road sample
+  ActuatorLimits actuator;
+  /// White noise on the two measured signals, rel and f_r, each with a
+  /// standard deviation of this fraction of the signal's r.m.s. (held over
+  /// a road sample). The r.m.s. are those of a noise-free run, done first.
+  double sensor_noise_fraction = 0.0;
+  uint64_t noise_seed = 1;
+  /// K̄ of the reference (NaN: the installed spring Ks, the paper's choice).
+  double reference_stiffness_Npm = NAN;
+  void Validate() const;
+};
+
+/// D̄⁻¹ of a curve at the wheel, from a monotone table; flat stretches of a
+/// digitized curve are given a floor slope of 1 N·s/m so that it inverts.
+class InverseDamper {
+ public:
+  InverseDamper(const sim::DamperForce& damper, double motion_ratio, double speed_limit_mps = 3.0, int points = 6001);
+  double Velocity(double force_N) const;  // ẋ with D̄(ẋ) = force
+
+ private:
+  std::vector<double> v_, f_;
+  std::vector<std::size_t> bucket_;  // segment index at each force bucket's lower edge
+  double bucket_scale_ = 0.0;        // buckets per newton
+};
+
+struct EmulationTrace {
+  std::vector<double> rel_m, body_accel_mps2, actuator_force_N, actuator_power_W;
+};
+
+struct EmulationResult {
+  sim::ControllerKind controller = sim::ControllerKind::kTwoDof;
+  // reference: the passive car with the candidate installed, with the same
+  // linear tyre as the plant (eq. 3) and no bump stops
+  EmulationTrace emulated, reference;
+  double time_step_s = 0.0;  // of the traces (the road's)
+  // 100·rms(difference)/rms(reference): body acceleration unweighted and
+  // ISO 2631-1 Wk-weighted (what the ranking's comfort uses), deflection
+  double accel_error_pct = 0, accel_error_wk_pct = 0, rel_error_pct = 0;
+  double peak_force_N = 0, rms_force_N = 0, peak_power_W = 0;
+  // The command before the force limit (the lead of the two-dof controller
+  // raises its high-frequency part N-fold), and the share of the samples in
+  // which the limit clipped it. The actuator's own force and power decide
+  // whether the candidate is emulatable.
+  double peak_command_N = 0, command_saturated_fraction = 0;
+  double lead_ratio = 1.0;  // kTwoDof: the N kept (EmulationController::lead_ratios)
+  bool emulatable = true;
+  std::string limit_broken;
+};
+
+/// The test vehicle `vehicle.car` (its Bs and Ks installed) emulating
+/// `candidate` with `controller`.
+EmulationResult Emulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
+                        const EmulationController& controller, const road::RoadSignal& road,
+                        const EmulationOptions& options = {});
+
+}  // namespace dampsel::verify

@@ -1,0 +1,213 @@
+#include "verify/emulation.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/impedance.h"
+#include "sim/closed_loop.h"
+
+namespace dampsel::verify {
+namespace {
+
+using sim::ControllerKind;
+using sim::DamperForce;
+using sim::RideTrace;
+using sim::RideVehicle;
+using sim::StepOptions;
+using sim::StepResponse;
+
+const control::StateSpace& Feedback() {
+  static const model::QuarterCar car;
+  static const control::StateSpace k =
+      control::DesignImpedanceController(car, control::ImpedanceReference::Scaled(car, 1.0, 1.0)).synthesis.controller;
+  return k;
+}
+
+EmulationController Controller(ControllerKind kind = ControllerKind::kPaper) {
+  EmulationController c;
+  c.kind = kind;
+  c.feedback = Feedback();
+  return c;
+}
+
+// A linear candidate (B̄ = 0.5·Bs, K̄ = Ks) on the 10 mm step: the nonlinear
+// emulation loop with an ideal actuator is the linear loop of the paper's
+// section 5, so it must give its trace and its 78.07 N peak.
+TEST(Emulation, LinearCandidateAgreesWithTheLinearClosedLoop) {
+  const RideVehicle v;
+  road::SamplingOptions s;
+  s.speed_mps = 1.0;
+  s.duration_s = 2.0;
+  s.time_step_s = 1e-3;
+  EmulationOptions o;
+  o.actuator.bandwidth_hz = 0.0;  // ideal
+  const EmulationResult e = Emulate(v, DamperForce::Linear(185.0), Controller(), road::Step(0.01, s), o);
+  StepOptions step;
+  step.time_step_s = 1e-3;
+  const StepResponse lin =
+      sim::SimulateStep(v.car, control::ImpedanceReference::Scaled(v.car, 0.5, 1.0), Feedback(), step);
+  double worst = 0.0, scale = 0.0;
+  for (std::size_t k = 0; k < lin.rel_m.size(); ++k) {
+    worst = std::max(worst, std::abs(e.emulated.rel_m[k] - lin.rel_m[k]));
+    scale = std::max(scale, std::abs(lin.rel_m[k]));
+  }
+  EXPECT_LT(worst / scale, 1e-4);
+  EXPECT_NEAR(e.peak_force_N, sim::Summarize(lin).peak_fc_N, 0.01 * 78.07);
+  EXPECT_LT(e.rel_error_pct, 2.0);  // against the passive car with B̄ installed
+  EXPECT_TRUE(e.emulatable);
+}
+
+TEST(Emulation, NonlinearCandidateOnARoughRoadAndTheLimits) {
+  RideVehicle v;
+  const damper::Curve c{damper::Branch({0.02, 0.1, 0.3}, {60, 150, 300}),
+                        damper::Branch({0.02, 0.1, 0.3}, {40, 110, 250})};
+  road::Iso8608 iso;
+  road::SamplingOptions s;
+  s.speed_mps = 20.0;
+  s.duration_s = 10.0;
+  const road::RoadSignal r = road::SynthesizeIso8608(iso, s, 3);
+  const EmulationResult e = Emulate(v, DamperForce::FromCurve(c), Controller(), r);
+  EXPECT_TRUE(e.emulatable) << e.limit_broken;
+  EXPECT_LT(e.accel_error_pct, 25.0);
+  EXPECT_LT(e.rel_error_pct, 10.0);
+  EmulationOptions weak;
+  weak.actuator.force_limit_N = 5.0;
+  const EmulationResult w = Emulate(v, DamperForce::FromCurve(c), Controller(), r, weak);
+  EXPECT_FALSE(w.emulatable);
+  EXPECT_NE(w.limit_broken.find("force limit"), std::string::npos);
+  RecordProperty("accel_error_pct", std::to_string(e.accel_error_pct));
+  RecordProperty("rel_error_pct", std::to_string(e.rel_error_pct));
+  RecordProperty("peak_force_N", std::to_string(e.peak_force_N));
+}
+
+// The installed damper is what the test vehicle already has: the actuator
+// stays idle and the emulation error is zero, also on a 50 mm bump at
+// 10 m/s where the passive car's wheel leaves the ground (the reference
+// uses the plant's linear tyre, so lift-off is not counted as an emulation
+// error; the passive ride judges contact).
+TEST(Emulation, InstalledDamperIsEmulatedExactlyEvenWhereTheWheelLiftsOff) {
+  const RideVehicle v;
+  const road::RoadSignal bump = road::Bump(0.05, 1.0, {10.0, 3.0, 1e-3});
+  const RideTrace passive = sim::SimulateRide(v, DamperForce::Linear(v.car.suspension_damping_Nspm), bump);
+  ASSERT_NE(std::count(passive.in_contact.begin(), passive.in_contact.end(), 0), 0);  // it does lift off
+  EmulationOptions o;
+  o.actuator.bandwidth_hz = 0.0;
+  const EmulationResult e = Emulate(v, DamperForce::Linear(v.car.suspension_damping_Nspm), Controller(), bump, o);
+  EXPECT_LT(e.peak_force_N, 1e-6);
+  EXPECT_LT(e.accel_error_pct, 0.01);
+  EXPECT_LT(e.rel_error_pct, 0.01);
+}
+
+TEST(Emulation, InverseOfAFlatCurveStillInverts) {
+  const damper::Curve flat{damper::Branch({0.1, 0.2}, {100, 100}), damper::Branch({0.1, 0.2}, {100, 100})};
+  const DamperForce d = DamperForce::FromCurve(flat);
+  const InverseDamper inv(d, 1.0);
+  for (double f : {-80.0, -20.0, 5.0, 50.0, 99.0}) EXPECT_NEAR(d(inv.Velocity(f)), f, 0.5) << f;
+  EXPECT_GT(inv.Velocity(101.0), inv.Velocity(100.5));  // the flat top still inverts, at the floor slope
+}
+
+}  // namespace
+}  // namespace dampsel::verify
+
+namespace dampsel::verify {
+namespace {
+
+// Issue 11's targets on linear references: ISO 8608 C at 20 m/s for 200 s,
+// K̄ = Ks, the 50 Hz actuator. The paper's controller keeps its figures
+// (4.41 % / 2.39 % and 19.92 % / 8.26 %, checked by an Octave model and a
+// separate time-domain model); the two-dof one must reach 1 % / 0.5 % and
+// 2.5 % / 1 %.
+TEST(Emulation, TwoDofEmulatesLinearReferencesWithinTheTargets) {
+  const RideVehicle v;
+  const road::RoadSignal r = road::SynthesizeIso8608(road::Iso8608{}, {20.0, 200.0, 1e-3}, 1);
+  struct Case {
+    double damping_Nspm, paper_accel_pct, paper_rel_pct, accel_max_pct, rel_max_pct;
+  };
+  for (const Case& c : {Case{1000.0, 4.407, 2.385, 1.0, 0.5}, Case{3000.0, 19.92, 8.256, 2.5, 1.0}}) {
+    const EmulationResult paper = Emulate(v, DamperForce::Linear(c.damping_Nspm), Controller(), r);
+    EXPECT_NEAR(paper.accel_error_pct, c.paper_accel_pct, 0.01) << c.damping_Nspm;
+    EXPECT_NEAR(paper.rel_error_pct, c.paper_rel_pct, 0.01) << c.damping_Nspm;
+    const EmulationResult two = Emulate(v, DamperForce::Linear(c.damping_Nspm), Controller(ControllerKind::kTwoDof), r);
+    EXPECT_EQ(two.controller, ControllerKind::kTwoDof);
+    EXPECT_LT(two.accel_error_pct, c.accel_max_pct) << c.damping_Nspm;
+    EXPECT_LT(two.rel_error_pct, c.rel_max_pct) << c.damping_Nspm;
+    EXPECT_LT(two.accel_error_wk_pct, two.accel_error_pct) << c.damping_Nspm;
+    EXPECT_TRUE(two.emulatable) << two.limit_broken;
+    EXPECT_LE(two.command_saturated_fraction, EmulationController::kMaxClippedFraction);
+    RecordProperty("two_dof_accel_pct_" + std::to_string(static_cast<int>(c.damping_Nspm)),
+                   std::to_string(two.accel_error_pct));
+    RecordProperty("lead_ratio_" + std::to_string(static_cast<int>(c.damping_Nspm)), std::to_string(two.lead_ratio));
+  }
+}
+
+// With an ideal actuator and the installed damper known exactly, the
+// feedforward alone makes the car the passive car with the candidate, also
+// for a knee curve on a bump: what is left is the ideal actuator's force held
+// over each 0.1 ms substep (the paper's loop misses by 10 % and more here).
+TEST(Emulation, TwoDofWithAnIdealActuatorIsThePassiveCar) {
+  const RideVehicle v;
+  const damper::Curve knee{damper::Branch({0.02, 0.1, 0.3}, {300, 400, 600}),
+                           damper::Branch({0.02, 0.1, 0.3}, {100, 250, 500})};
+  EmulationOptions o;
+  o.actuator.bandwidth_hz = 0.0;
+  o.actuator.force_limit_N = o.actuator.power_limit_W = 1e5;
+  const EmulationResult e = Emulate(v, DamperForce::FromCurve(knee), Controller(ControllerKind::kTwoDof),
+                                    road::Bump(0.05, 1.0, {10.0, 3.0, 1e-3}), o);
+  EXPECT_EQ(e.command_saturated_fraction, 0.0);
+  EXPECT_LT(e.accel_error_pct, 0.3);
+  EXPECT_LT(e.rel_error_pct, 0.15);
+  EXPECT_DOUBLE_EQ(e.lead_ratio, 1.0);  // no actuator lag: no lead
+  const EmulationResult paper =
+      Emulate(v, DamperForce::FromCurve(knee), Controller(), road::Bump(0.05, 1.0, {10.0, 3.0, 1e-3}), o);
+  EXPECT_GT(paper.accel_error_pct, 30.0 * e.accel_error_pct);
+}
+
+// The lead ratio falls until the force limit clips the command in at most
+// 0.1 % of the samples. The curve is the shape of the USC dyno's stiffest
+// setting (t1_2_2_24_24: 430 N of compression within 0.02 m/s), on ISO D at
+// 10 m/s, where N = 16 clips the command too often; a 200 N actuator ends at
+// N = 1 and cannot emulate it at all.
+TEST(Emulation, LeadRatioFallsUntilTheCommandFitsTheForceLimit) {
+  const RideVehicle v;
+  const damper::Curve steep{damper::Branch({0.005, 0.01, 0.02, 0.05, 0.1}, {80, 263, 426, 460, 489}),
+                            damper::Branch({0.005, 0.01, 0.02, 0.05, 0.1}, {53, 87, 118, 135, 156})};
+  road::Iso8608 d;
+  d.road_class = 'D';
+  const road::RoadSignal r = road::SynthesizeIso8608(d, {10.0, 10.0, 1e-3}, 1);
+  const EmulationResult e = Emulate(v, DamperForce::FromCurve(steep), Controller(ControllerKind::kTwoDof), r);
+  EXPECT_LT(e.lead_ratio, 16.0);
+  EXPECT_GE(e.lead_ratio, 4.0);
+  EXPECT_LE(e.command_saturated_fraction, EmulationController::kMaxClippedFraction);
+  EXPECT_TRUE(e.emulatable) << e.limit_broken;
+  EmulationOptions o;
+  o.actuator.force_limit_N = 200.0;
+  const EmulationResult weak = Emulate(v, DamperForce::FromCurve(steep), Controller(ControllerKind::kTwoDof), r, o);
+  EXPECT_DOUBLE_EQ(weak.lead_ratio, 1.0);
+  EXPECT_GT(weak.command_saturated_fraction, EmulationController::kMaxClippedFraction);
+  EXPECT_FALSE(weak.emulatable);
+  RecordProperty("lead_ratio", std::to_string(e.lead_ratio));
+  RecordProperty("accel_error_pct", std::to_string(e.accel_error_pct));
+}
+
+// Sensor noise of 1 % of each signal's r.m.s. costs little once Wk-weighted
+// (the noise is white up to the road's 500 Hz Nyquist rate, where Wk has
+// fallen away), and the same seed gives the same answer.
+TEST(Emulation, SensorNoiseIsSeededAndMostlyAboveTheComfortBand) {
+  const RideVehicle v;
+  const road::RoadSignal r = road::SynthesizeIso8608(road::Iso8608{}, {20.0, 20.0, 1e-3}, 3);
+  EmulationOptions o;
+  o.sensor_noise_fraction = 0.01;
+  const EmulationResult a = Emulate(v, DamperForce::Linear(1000.0), Controller(ControllerKind::kTwoDof), r, o);
+  const EmulationResult b = Emulate(v, DamperForce::Linear(1000.0), Controller(ControllerKind::kTwoDof), r, o);
+  EXPECT_DOUBLE_EQ(a.accel_error_pct, b.accel_error_pct);
+  const EmulationResult clean = Emulate(v, DamperForce::Linear(1000.0), Controller(ControllerKind::kTwoDof), r);
+  EXPECT_GT(a.accel_error_pct, 2.0 * clean.accel_error_pct);
+  EXPECT_LT(a.accel_error_wk_pct, 3.0);
+  RecordProperty("noisy_accel_error_pct", std::to_string(a.accel_error_pct));
+  RecordProperty("noisy_accel_error_wk_pct", std::to_string(a.accel_error_wk_pct));
+}
+
+}  // namespace
+}  // namespace dampsel::verify
