@@ -65,8 +65,8 @@ add_library(dampsel_rig rig/fit.cpp rig/match.cpp)
 target_link_libraries(dampsel_rig PUBLIC dampsel_core dampsel_catalogue dampsel_rank PRIVATE Ceres::ceres)
 
 # Reports: HTML pages with inline SVG plots, at the end of the flow.
-add_library(dampsel_report report/svg.cpp report/html.cpp report/rank_report.cpp report/damper_report.cpp)
-target_link_libraries(dampsel_report PUBLIC dampsel_core dampsel_rank)
+add_library(dampsel_report report/svg.cpp report/html.cpp report/rank_report.cpp report/damper_report.cpp report/rank_json.cpp)
+target_link_libraries(dampsel_report PUBLIC dampsel_core dampsel_rank nlohmann_json::nlohmann_json)
 
 # The command layer is a library so that tests can call Run(options) without argv.
 add_library(dampsel_cli
@@ -77,6 +77,7 @@ add_library(dampsel_cli
   cli/import.cpp
   cli/list.cpp
   cli/rank.cpp
+  cli/report.cpp
   cli/rig.cpp
   cli/runs.cpp
   cli/ride.cpp

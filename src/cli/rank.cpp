@@ -16,53 +16,49 @@
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
 #include "rank/rank.h"
+#include "report/html.h"
 #include "report/json.h"
+#include "report/rank_json.h"
 #include "report/rank_report.h"
 
 namespace dampsel::cli {
 
 namespace {
 
-// The inputs of a run, enough to repeat it.
-std::string Inputs(const RankCliOptions& o, const sim::RideVehicle& v, const std::vector<rank::Scenario>& scenarios) {
-  std::ostringstream s;
-  report::JsonWriter j(s);
-  j.BeginObject();
-  j.Key("vehicle").BeginObject();
+// The inputs of a run, enough to repeat it and to draw its report again
+// (dampsel report RUN_ID reads vehicle, scenario_specs and settings).
+nlohmann::ordered_json Inputs(const RankCliOptions& o, const sim::RideVehicle& v,
+                              const std::vector<rank::Scenario>& scenarios,
+                              const std::vector<std::pair<std::string, std::string>>& settings) {
+  nlohmann::ordered_json j;
+  nlohmann::ordered_json& car = j["vehicle"];
   for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f)
-    j.Key(f->name).Value(v.car.*(f->member));
-  j.Key("motion_ratio").Value(v.motion_ratio).Key("travel_m").Value(o.travel_m).EndObject();
-  j.Key("scenarios").BeginArray();
-  for (const auto& x : scenarios) j.Value(x.name + " weight " + ToText(x.weight));
-  j.EndArray();
-  j.Key("weights")
-      .Value(o.weights)
-      .Key("top")
-      .Value(o.top)
-      .Key("pareto")
-      .Value(o.pareto)
-      .Key("liftoff_max")
-      .Value(o.liftoff_max);
-  j.Key("max_extrapolation")
-      .Value(o.max_extrapolation)
-      .Key("allow_adjuster_extrapolation")
-      .Value(o.allow_adjuster_extrapolation);
-  j.Key("verify")
-      .Value(o.verify)
-      .Key("controller")
-      .Value(o.controller)
-      .Key("force_limit_N")
-      .Value(o.force_limit_N)
-      .Key("power_limit_W")
-      .Value(o.power_limit_W);
-  j.Key("job")
-      .Value(o.job)
-      .Key("actuator_bandwidth_hz")
-      .Value(o.bandwidth_hz)
-      .Key("catalogue")
-      .Value(o.db.empty() ? DefaultCatalogue() : o.db);
-  j.EndObject();
-  return s.str();
+    car[f->name] = v.car.*(f->member);
+  car["motion_ratio"] = v.motion_ratio;
+  car["travel_m"] = o.travel_m;
+  j["scenarios"] = nlohmann::json::array();
+  j["scenario_specs"] = nlohmann::json::array();
+  for (const auto& x : scenarios) {
+    j["scenarios"].push_back(x.name + " weight " + ToText(x.weight));
+    j["scenario_specs"].push_back(x.ToSpec());
+  }
+  j["weights"] = o.weights;
+  j["top"] = o.top;
+  j["pareto"] = o.pareto;
+  j["liftoff_max"] = o.liftoff_max;
+  j["max_extrapolation"] = o.max_extrapolation;
+  j["allow_adjuster_extrapolation"] = o.allow_adjuster_extrapolation;
+  j["verify"] = o.verify;
+  j["controller"] = o.controller;
+  j["force_limit_N"] = o.force_limit_N;
+  j["power_limit_W"] = o.power_limit_W;
+  j["job"] = o.job;
+  j["actuator_bandwidth_hz"] = o.bandwidth_hz;
+  j["catalogue"] = o.db.empty() ? DefaultCatalogue() : o.db;
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (const auto& [name, value] : settings) rows.push_back({name, value});
+  j["settings"] = rows;
+  return j;
 }
 
 }  // namespace
@@ -158,120 +154,22 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   });
   const int feasible = static_cast<int>(std::count_if(r.candidates.begin(), r.candidates.end(),
                                                       [](const rank::Candidate& c) { return c.score.feasible; }));
-  std::ostringstream results;
-  {
-    report::JsonWriter j(results);
-    j.BeginObject();
-    j.Key("scenarios").BeginArray();
-    for (const auto& s : r.scenario_names) j.Value(s);
-    j.EndArray();
-    j.Key("evaluations").Value(r.evaluations);
-    j.Key("feasible_candidates").Value(feasible);
-    j.Key("unchecked_candidates").Value(r.unchecked_candidates);
-    j.Key("candidates").BeginArray();
-    for (const auto& c : r.candidates) {
-      j.BeginObject();
-      j.Key("rank").Value(c.rank);
-      j.Key("damper_id").Value(static_cast<double>(c.damper.value));
-      j.Key("damper").Value(c.damper_name);
-      j.Key("setting").Value(c.setting);
-      j.Key("position").BeginObject();
-      for (const auto& [k, x] : c.position) j.Key(k).Value(x);
-      j.EndObject();
-      j.Key("optimized").Value(c.optimized);
-      if (c.optimized) {
-        j.Key("evaluations").Value(c.evaluations).Key("starts").Value(c.starts).Key("termination").Value(c.termination);
-        j.Key("continuous_position").BeginObject();
-        for (const auto& [k, x] : c.continuous_position) j.Key(k).Value(x);
-        j.EndObject();
-        j.Key("adjuster_extrapolation")
-            .Value(c.adjuster_extrapolation)
-            .Key("on_measured_sweep")
-            .Value(c.on_measured_sweep);
-        if (!c.measured_label.empty()) j.Key("measured_setting").Value(c.measured_label);
-        j.Key("best_measured_setting").Value(c.best_measured).Key("best_measured_cost").Value(c.best_measured_cost);
-        j.Key("best_measured_feasible_in_screening").Value(c.best_measured_feasible);
-      }
-      j.Key("extrapolated_fraction").Value(c.score.extrapolated_fraction);
-      j.Key("interpolation_error_pct").Value(c.interpolation_error_pct);  // null: no estimate
-      j.Key("cost").Value(c.score.cost);
-      j.Key("aw_mps2").Value(c.mean_aw_mps2());
-      j.Key("dlc").Value(c.mean_dlc());
-      j.Key("rel_rms_m").Value(c.max_rel_rms_m());
-      j.Key("feasible").Value(c.score.feasible);
-      if (!c.score.feasible) j.Key("infeasible_reason").Value(c.score.violated).Key("violated").Value(c.score.violated);
-      if (c.time_domain) {
-        j.Key("time_domain").BeginObject();
-        j.Key("aw_mps2_worst").Value(c.time_domain->aw_mps2);
-        j.Key("dlc_worst").Value(c.time_domain->dlc);
-        j.Key("rel_peak_m").Value(c.time_domain->rel_peak_m);
-        j.Key("bump_rel_peak_m").Value(c.time_domain->bump_rel_peak_m);
-        j.Key("within_travel").Value(c.time_domain->within_travel);
-        j.EndObject();
-      }
-      if (c.verification) {
-        const auto& x = *c.verification;
-        j.Key("verification").BeginObject();
-        j.Key("emulation_error").Value(x.emulation_error_pct / 100.0);
-        j.Key("controller").Value(rank::ToString(x.controller));
-        j.Key("accel_error_pct").Value(x.accel_error_pct);
-        j.Key("accel_error_wk_pct").Value(x.accel_error_wk_pct);
-        j.Key("rel_error_pct").Value(x.rel_error_pct);
-        j.Key("peak_actuator_force_N").Value(x.peak_actuator_force_N);
-        j.Key("rms_actuator_force_N").Value(x.rms_actuator_force_N);
-        j.Key("peak_actuator_power_W").Value(x.peak_actuator_power_W);
-        j.Key("emulatable").Value(x.emulatable);
-        if (!x.emulatable) j.Key("limit_broken").Value(x.limit_broken);
-        j.EndObject();
-      }
-      j.EndObject();
-    }
-    j.EndArray();
-    if (r.ideal) {
-      const auto& p = r.ideal->parameters;
-      j.Key("ideal").BeginObject();
-      j.Key("compression_damping_Nspm")
-          .Value(p.compression_damping_Nspm)
-          .Key("rebound_damping_Nspm")
-          .Value(p.rebound_damping_Nspm);
-      j.Key("knee_speed_mps").Value(p.knee_speed_mps).Key("high_speed_ratio").Value(p.high_speed_ratio);
-      j.Key("cost").Value(r.ideal->score.cost).Key("comfort_index").Value(r.ideal->score.comfort_index);
-      j.Key("road_index").Value(r.ideal->score.road_index).Key("feasible").Value(r.ideal->score.feasible);
-      j.Key("evaluations").Value(r.ideal->evaluations).Key("termination").Value(r.ideal->termination).EndObject();
-    }
-    for (const auto& [key, front] : {std::pair{"pareto", &r.pareto}, {"ideal_front", &r.ideal_front}}) {
-      if (front->empty()) continue;
-      j.Key(key).BeginArray();
-      for (const auto& p : *front) {
-        j.BeginObject().Key("damper_id").Value(static_cast<double>(p.damper.value)).Key("damper").Value(p.damper_name);
-        j.Key("setting")
-            .Value(p.setting)
-            .Key("optimized")
-            .Value(p.optimized)
-            .Key("comfort_index")
-            .Value(p.comfort_index);
-        j.Key("road_index").Value(p.road_index).Key("comfort_weight").Value(p.comfort_weight).EndObject();
-      }
-      j.EndArray();
-    }
-    j.EndObject();
-  }
+  const std::string results = Json(r).dump();
+  const std::vector<std::pair<std::string, std::string>> settings = {
+      {"weights", o.weights},
+      {"liftoff_max", ToText(o.liftoff_max)},
+      {"max_extrapolation", ToText(o.max_extrapolation)},
+      {"allow_adjuster_extrapolation", o.allow_adjuster_extrapolation ? "yes" : "no"},
+      {"top", std::to_string(o.top)},
+      {"verification", o.verify ? o.controller + " controller" : std::string("off")},
+      {"actuator",
+       ToText(o.force_limit_N) + " N, " + ToText(o.power_limit_W) + " W, " + ToText(o.bandwidth_hz) + " Hz"},
+      {"catalogue", path},
+      {"catalogue SHA-256", catalogue::Sha256OfFile(path)},
+      {"dampsel version", DAMPSEL_VERSION}};
   if (!o.html.empty()) {
-    std::ofstream file(o.html);
-    if (!file) throw std::invalid_argument("--html: cannot write '" + o.html + "'");
-    report::RankReportInputs in{v, scenarios, {}, 5};
-    in.settings = {{"weights", o.weights},
-                   {"liftoff_max", ToText(o.liftoff_max)},
-                   {"max_extrapolation", ToText(o.max_extrapolation)},
-                   {"allow_adjuster_extrapolation", o.allow_adjuster_extrapolation ? "yes" : "no"},
-                   {"top", std::to_string(o.top)},
-                   {"actuator", ToText(o.force_limit_N) + " N, " + ToText(o.power_limit_W) + " W, " +
-                                    ToText(o.bandwidth_hz) + " Hz"},
-                   {"catalogue", path},
-                   {"catalogue SHA-256", catalogue::Sha256OfFile(path)},
-                   {"dampsel version", DAMPSEL_VERSION}};
-    report::WriteRankHtml(r, in, file);
-    if (!file) throw std::runtime_error("--html: writing '" + o.html + "' failed");
+    const report::RankReportInputs in{v, scenarios, settings, 5};
+    report::WriteHtmlFile(o.html, [&](std::ostream& file) { report::WriteRankHtml(r, in, file); });
   }
   // Every run is kept with its inputs, in the user's own catalogue.
   std::optional<int64_t> run_id;
@@ -280,10 +178,10 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   const bool writable = !shipped && access(path.c_str(), W_OK) == 0 && access(folder.c_str(), W_OK) == 0;
   if (writable) {
     catalogue::Database store = OpenCatalogueForWriting(path);  // the query ran on a read-only connection
-    run_id = catalogue::StoreRankRun(store, DAMPSEL_VERSION, Inputs(o, v, scenarios), results.str());
+    run_id = catalogue::StoreRankRun(store, DAMPSEL_VERSION, Inputs(o, v, scenarios, settings).dump(), results);
   }
   if (o.json) {
-    out << results.str() << '\n';
+    out << results << '\n';
     return kExitOk;
   }
   if (o.csv) {

@@ -8,6 +8,7 @@
 #include "cli/catalogue_commands.h"
 #include "damper/curve.h"
 #include "report/damper_report.h"
+#include "report/html.h"
 #include "report/json.h"
 
 namespace dampsel::cli {
@@ -168,8 +169,6 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
   }
   const auto& info = damper->info;
   if (!o.html.empty()) {
-    std::ofstream file(o.html);
-    if (!file) throw std::invalid_argument("--html: cannot write '" + o.html + "'");
     report::DamperReportInputs in;
     in.name = info.DisplayName();
     in.facts = {{"id", std::to_string(o.id)},
@@ -181,8 +180,7 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     in.settings = catalogue::MeasuredSettings(settings);
     const auto adj = o.setting.empty() ? catalogue::LoadAdjustable(info, in.settings) : std::nullopt;
     if (adj) in.adjustable = &*adj;
-    report::WriteDamperHtml(in, file);
-    if (!file) throw std::runtime_error("--html: writing '" + o.html + "' failed");
+    report::WriteHtmlFile(o.html, [&in](std::ostream& file) { report::WriteDamperHtml(in, file); });
   }
   if (!o.at.empty()) return PrintAt(db, *damper, o, out);
   if (o.json && !o.setting.empty() && !o.speeds_mps.empty()) {

@@ -66,6 +66,15 @@ road::RoadSignal Scenario::BumpSignal() const {
   return road::Bump(bump_height_m, bump_length_m, {speed_mps, 3.0, 1e-3});
 }
 
+std::string Scenario::ToSpec() const {
+  std::string s = kind == Kind::kBump ? "bump:" + ToText(bump_height_m, 17) : std::string("iso8608:") + road.road_class;
+  s += '@';
+  s += ToText(speed_mps, 17);
+  s += '*';
+  s += ToText(weight, 17);
+  return s;
+}
+
 std::vector<Scenario> DefaultScenarios() {
   return ParseScenarios("iso8608:B@30,iso8608:C@20,iso8608:D@10,bump:0.05@10");
 }

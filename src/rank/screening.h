@@ -43,6 +43,8 @@ struct Scenario {
   double weight = 1.0;
   /// The bump as a road record: 3 s at 1 kHz, the bump after 0.5 s.
   road::RoadSignal BumpSignal() const;
+  /// The item ParseScenarios reads back: "iso8608:C@20*1", "bump:0.05@10*1".
+  std::string ToSpec() const;
 };
 
 /// ISO 8608 B at 30 m/s, C at 20 m/s, D at 10 m/s and a 50 mm bump at
