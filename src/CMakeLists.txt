@@ -21,7 +21,7 @@ add_library(dampsel_core
 target_include_directories(dampsel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(dampsel_core PUBLIC cxx_std_20)
 target_link_libraries(dampsel_core
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE ${SLICOT_LIBRARY} ${LAPACKE_LIBRARY} ${LAPACK_LIBRARIES} gfortran)
 target_include_directories(dampsel_core PRIVATE ${LAPACKE_INCLUDE_DIR})
 
@@ -65,8 +65,8 @@ add_library(dampsel_rig rig/fit.cpp rig/match.cpp)
 target_link_libraries(dampsel_rig PUBLIC dampsel_core dampsel_catalogue dampsel_rank PRIVATE Ceres::ceres)
 
 # Reports: HTML pages with inline SVG plots, at the end of the flow.
-add_library(dampsel_report report/svg.cpp report/html.cpp report/rank_report.cpp report/damper_report.cpp report/rank_json.cpp)
-target_link_libraries(dampsel_report PUBLIC dampsel_core dampsel_rank nlohmann_json::nlohmann_json)
+add_library(dampsel_report report/svg.cpp report/html.cpp report/rank_report.cpp report/damper_report.cpp report/rank_json.cpp report/rig_json.cpp)
+target_link_libraries(dampsel_report PUBLIC dampsel_core dampsel_rank dampsel_rig nlohmann_json::nlohmann_json)
 
 # The command layer is a library so that tests can call Run(options) without argv.
 add_library(dampsel_cli

@@ -59,7 +59,7 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   std::vector<Command> commands = {SetupDesign(app, &design), SetupSimulate(app, &simulate), SetupPaper(app, &paper),
                                    SetupList(app, &list),     SetupShow(app, &show),         SetupRide(app, &ride),
                                    SetupRank(app, &rank),     SetupRuns(app, &runs),         SetupFit(app, &fit),
-                                   SetupMatch(app, &match),   SetupEmulate(app, &emulate), SetupReport(app, &report)};
+                                   SetupMatch(app, &match),   SetupEmulate(app, &emulate),   SetupReport(app, &report)};
   CLI::App* import = app.add_subcommand("import", "Import curves, dyno runs or rig records into a catalogue");
   import->require_subcommand(1);
   commands.push_back(SetupImportCurves(*import, &import_curves));

@@ -47,14 +47,21 @@ void PrintMatrix(std::ostream& out, const char* name, const Eigen::MatrixXd& m) 
   }
 }
 
-void JsonMatrix(report::JsonWriter& j, const Eigen::MatrixXd& m) {
-  j.BeginArray();
+Json JsonMatrix(const Eigen::MatrixXd& m) {
+  Json rows = Json::array();
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    j.BeginArray();
-    for (Eigen::Index k = 0; k < m.cols(); ++k) j.Value(m(i, k));
-    j.EndArray();
+    Json row = Json::array();
+    for (Eigen::Index k = 0; k < m.cols(); ++k) row.push_back(m(i, k));
+    rows.push_back(std::move(row));
   }
-  j.EndArray();
+  return rows;
+}
+
+// [[re, im], ...]
+Json JsonComplex(const Eigen::VectorXcd& v) {
+  Json a = Json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back({v(i).real(), v(i).imag()});
+  return a;
 }
 
 }  // namespace
@@ -124,49 +131,35 @@ int RunDesign(const DesignOptions& o, std::ostream& out) {
   }
 
   if (o.json) {
-    report::JsonWriter j(out);
-    j.BeginObject();
-    j.Key("controller").Value(o.controller);
-    j.Key("reference_damping_Nspm").Value(ref.damping_Nspm);
-    j.Key("reference_stiffness_Npm").Value(ref.stiffness_Npm);
-    j.Key("design_plant_order").Value(d.design_plant.states());
-    j.Key("termination").Value(control::ToString(s.termination));
-    j.Key("sb10hd_order").Value(s.full_order);
-    j.Key("controller_order").Value(s.controller.states());
-    j.Key("controller_a");
-    JsonMatrix(j, s.controller.a);
-    j.Key("controller_b");
-    JsonMatrix(j, s.controller.b);
-    j.Key("controller_c");
-    JsonMatrix(j, s.controller.c);
-    j.Key("controller_d");
-    JsonMatrix(j, s.controller.d);
-    j.Key("controller_poles").BeginArray();
-    for (Eigen::Index i = 0; i < zpk.poles.size(); ++i) j.Pair(zpk.poles(i).real(), zpk.poles(i).imag());
-    j.EndArray();
-    j.Key("controller_zeros").BeginArray();
-    for (Eigen::Index i = 0; i < zpk.zeros.size(); ++i) j.Pair(zpk.zeros(i).real(), zpk.zeros(i).imag());
-    j.EndArray();
-    j.Key("controller_gain").Value(zpk.gain);
-    j.Key("controller_dc_gain").Value(dc);
-    j.Key("closed_loop_h2_norm").Value(s.closed_loop_h2_norm);
+    Json j = {{"controller", o.controller},
+              {"reference_damping_Nspm", ref.damping_Nspm},
+              {"reference_stiffness_Npm", ref.stiffness_Npm},
+              {"design_plant_order", d.design_plant.states()},
+              {"termination", control::ToString(s.termination)},
+              {"sb10hd_order", s.full_order},
+              {"controller_order", s.controller.states()},
+              {"controller_a", JsonMatrix(s.controller.a)},
+              {"controller_b", JsonMatrix(s.controller.b)},
+              {"controller_c", JsonMatrix(s.controller.c)},
+              {"controller_d", JsonMatrix(s.controller.d)},
+              {"controller_poles", JsonComplex(zpk.poles)},
+              {"controller_zeros", JsonComplex(zpk.zeros)},
+              {"controller_gain", zpk.gain},
+              {"controller_dc_gain", dc},
+              {"closed_loop_h2_norm", s.closed_loop_h2_norm}};
     if (margins) {
-      j.Key("loop_margins").BeginObject();
-      j.Key("actuator_bandwidth_hz").Value(o.actuator_bandwidth_hz);
-      j.Key("stable").Value(margins->stable);
-      j.Key("gain_margin_dB").Value(margins->gain_margin_dB);
-      j.Key("gain_margin_frequency_hz").Value(margins->gain_margin_frequency_hz);
-      j.Key("phase_margin_deg").Value(margins->phase_margin_deg);
-      j.Key("phase_margin_frequency_hz").Value(margins->phase_margin_frequency_hz);
-      j.Key("sensitivity_peak").Value(margins->sensitivity_peak);
-      j.Key("sensitivity_peak_frequency_hz").Value(margins->sensitivity_peak_frequency_hz);
-      j.EndObject();
+      j["loop_margins"] = {{"actuator_bandwidth_hz", o.actuator_bandwidth_hz},
+                           {"stable", margins->stable},
+                           {"gain_margin_dB", margins->gain_margin_dB},
+                           {"gain_margin_frequency_hz", margins->gain_margin_frequency_hz},
+                           {"phase_margin_deg", margins->phase_margin_deg},
+                           {"phase_margin_frequency_hz", margins->phase_margin_frequency_hz},
+                           {"sensitivity_peak", margins->sensitivity_peak},
+                           {"sensitivity_peak_frequency_hz", margins->sensitivity_peak_frequency_hz}};
     }
-    j.Key("sensitivity_db").BeginArray();
-    for (const auto& [w, db] : sens) j.Pair(w, db);
-    j.EndArray();
-    j.EndObject();
-    out << '\n';
+    Json& sj = j["sensitivity_db"] = Json::array();
+    for (const auto& [w, db] : sens) sj.push_back({w, db});
+    out << j.dump() << '\n';
     return kExitOk;
   }
 

@@ -1,3 +1,4 @@
+#include <exception>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -10,6 +11,35 @@
 #include "report/json.h"
 
 namespace dampsel::cli {
+namespace {
+
+// A multi-file import stopped at `failed`: the error, then which files are
+// committed and which were not imported. Keeps the exception's kind (usage
+// error or runtime error).
+[[noreturn]] void RethrowWithImportState(const std::exception& e, const std::vector<std::string>& files,
+                                         const std::string& failed, const std::vector<std::string>& committed,
+                                         bool dry_run) {
+  if (files.size() < 2) std::rethrow_exception(std::current_exception());  // called from a handler
+  std::string msg = e.what();
+  auto list = [](const std::vector<std::string>& v) {
+    std::string t;
+    for (const auto& f : v) t += (t.empty() ? "" : ", ") + f;
+    return t.empty() ? std::string("none") : t;
+  };
+  std::vector<std::string> not_imported;
+  bool after = false;
+  for (const auto& f : files) {
+    after |= f == failed;
+    if (after) not_imported.push_back(f);
+  }
+  msg += "\n  ";
+  msg += dry_run ? "dry run: nothing was written" : "committed before the failure: " + list(committed);
+  msg += "\n  not imported: " + list(not_imported) + " (fix " + failed + " and import these again)";
+  if (dynamic_cast<const std::invalid_argument*>(&e)) throw std::invalid_argument(msg);
+  throw std::runtime_error(msg);
+}
+
+}  // namespace
 
 Command SetupImportCurves(CLI::App& import, ImportCurvesOptions* o) {
   CLI::App* app = import.add_subcommand("curves", "Import damper force-velocity curves (one transaction per file)");
@@ -58,52 +88,55 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
   for (const std::string& r : o.repairs) options += " repair=" + r;
 
   catalogue::Database db = OpenCatalogueForImport(o.db.empty() ? DefaultCatalogue() : o.db, o.dry_run);
-  report::JsonWriter j(out);
-  if (o.json) j.BeginObject().Key("files").BeginArray();
+  Json files = Json::array();
+  // Each file is imported in a transaction of its own: a bad file changes
+  // nothing and the message names it; the files before it stay imported,
+  // the ones after it are not tried, and the message says which are which.
+  std::vector<std::string> committed;
   for (const std::string& path : o.files) {
-    // Parse and import each file on its own: a bad file changes nothing and
-    // the message names it; files before it stay imported.
-    const catalogue::ParsedCurveFile parsed = catalogue::ReadCurveFile(path, fo);
-    catalogue::DamperInfo info;
-    info.make = parsed.damper.make.value_or(o.make);
-    info.model = parsed.damper.model.value_or(o.model);
-    info.valving = parsed.damper.valving.value_or(o.valving);
-    info.adjustable = parsed.damper.adjustable.value_or(o.adjustable);
-    info.stroke_m = parsed.damper.stroke_m;
-    info.kind = parsed.damper.kind.value_or(o.kind);
-    info.licence = o.licence;
-    info.source_path = path;
-    info.label_adjusters = o.label_adjusters;
-    const catalogue::ImportRequest req{&parsed, catalogue::Sha256OfFile(path), options, info, o.cross_check_duplicates};
-    const catalogue::ImportSummary s = catalogue::ImportCurves(db, req, o.dry_run);
-    if (o.json) {
-      j.BeginObject();
-      j.Key("file").Value(path);
-      j.Key("outcome").Value(catalogue::ToString(s.outcome));
-      j.Key("damper_id").Value(static_cast<double>(s.damper.value));
-      j.Key("settings_added").Value(s.settings_added);
-      j.Key("points_added").Value(s.points_added);
-      j.Key("repairs_applied").Value(static_cast<int>(parsed.repairs.size()));
-      j.Key("cross_checks").Value(static_cast<int>(s.cross_checks.size()));
-      j.EndObject();
-      continue;
+    try {
+      const catalogue::ParsedCurveFile parsed = catalogue::ReadCurveFile(path, fo);
+      catalogue::DamperInfo info;
+      info.make = parsed.damper.make.value_or(o.make);
+      info.model = parsed.damper.model.value_or(o.model);
+      info.valving = parsed.damper.valving.value_or(o.valving);
+      info.adjustable = parsed.damper.adjustable.value_or(o.adjustable);
+      info.stroke_m = parsed.damper.stroke_m;
+      info.kind = parsed.damper.kind.value_or(o.kind);
+      info.licence = o.licence;
+      info.source_path = path;
+      info.label_adjusters = o.label_adjusters;
+      const catalogue::ImportRequest req{&parsed, catalogue::Sha256OfFile(path), options, info,
+                                         o.cross_check_duplicates};
+      const catalogue::ImportSummary s = catalogue::ImportCurves(db, req, o.dry_run);
+      if (s.outcome == catalogue::ImportOutcome::kImported) committed.push_back(path);
+      if (o.json) {
+        files.push_back({{"file", path},
+                         {"outcome", catalogue::ToString(s.outcome)},
+                         {"damper_id", s.damper.value},
+                         {"settings_added", s.settings_added},
+                         {"points_added", s.points_added},
+                         {"repairs_applied", parsed.repairs.size()},
+                         {"cross_checks", s.cross_checks.size()}});
+        continue;
+      }
+      if (s.outcome == catalogue::ImportOutcome::kAlreadyImported) {
+        out << path << ": already imported (same SHA-256, import #" << s.import_id << "); nothing changed\n";
+        continue;
+      }
+      out << path << ": " << (s.outcome == catalogue::ImportOutcome::kDryRun ? "dry run, would add " : "added ")
+          << s.settings_added << " settings, " << s.branches_added << " branches, " << s.points_added
+          << " points to damper " << s.damper.value << " (" << info.make << " " << info.model << ")";
+      if (!parsed.repairs.empty()) out << "; " << parsed.repairs.size() << " repairs applied";
+      if (!s.cross_checks.empty()) out << "; " << s.cross_checks.size() << " branches cross-checked";
+      out << '\n';
+      for (const auto& r : parsed.repairs)
+        out << "  repair " << catalogue::ToString(r.rule) << ": " << r.detail << '\n';
+    } catch (const std::exception& e) {
+      RethrowWithImportState(e, o.files, path, committed, o.dry_run);
     }
-    if (s.outcome == catalogue::ImportOutcome::kAlreadyImported) {
-      out << path << ": already imported (same SHA-256, import #" << s.import_id << "); nothing changed\n";
-      continue;
-    }
-    out << path << ": " << (s.outcome == catalogue::ImportOutcome::kDryRun ? "dry run, would add " : "added ")
-        << s.settings_added << " settings, " << s.branches_added << " branches, " << s.points_added
-        << " points to damper " << s.damper.value << " (" << info.make << " " << info.model << ")";
-    if (!parsed.repairs.empty()) out << "; " << parsed.repairs.size() << " repairs applied";
-    if (!s.cross_checks.empty()) out << "; " << s.cross_checks.size() << " branches cross-checked";
-    out << '\n';
-    for (const auto& r : parsed.repairs) out << "  repair " << catalogue::ToString(r.rule) << ": " << r.detail << '\n';
   }
-  if (o.json) {
-    j.EndArray().EndObject();
-    out << '\n';
-  }
+  if (o.json) out << Json{{"files", files}}.dump() << '\n';
   return kExitOk;
 }
 
@@ -154,25 +187,31 @@ int RunImportDyno(const ImportDynoOptions& o, std::ostream& out) {
   info.kind = "dyno_measurement";
   info.licence = o.licence;
   catalogue::Database db = OpenCatalogueForImport(o.db.empty() ? DefaultCatalogue() : o.db, o.dry_run);
+  std::vector<std::string> committed;
   for (const std::string& path : o.files) {
-    const std::string label = o.setting.empty() ? std::filesystem::path(path).stem().string() : o.setting;
-    info.source_path = path;
-    const catalogue::DynoImportRequest req = catalogue::PrepareDynoImport(
-        path, fo, po, info, label, adjusters,
-        o.gas_pressure_psi >= 0 ? std::optional<double>(o.gas_pressure_psi) : std::nullopt);
-    const catalogue::ImportSummary s = catalogue::ImportDyno(db, req, o.dry_run);
-    if (s.outcome == catalogue::ImportOutcome::kAlreadyImported) {
-      out << path << ": already imported (same SHA-256, import #" << s.import_id << "); nothing changed\n";
-      continue;
+    try {
+      const std::string label = o.setting.empty() ? std::filesystem::path(path).stem().string() : o.setting;
+      info.source_path = path;
+      const catalogue::DynoImportRequest req = catalogue::PrepareDynoImport(
+          path, fo, po, info, label, adjusters,
+          o.gas_pressure_psi >= 0 ? std::optional<double>(o.gas_pressure_psi) : std::nullopt);
+      const catalogue::ImportSummary s = catalogue::ImportDyno(db, req, o.dry_run);
+      if (s.outcome == catalogue::ImportOutcome::kAlreadyImported) {
+        out << path << ": already imported (same SHA-256, import #" << s.import_id << "); nothing changed\n";
+        continue;
+      }
+      const damper::DynoResult& d = req.result;
+      out << path << ": " << (o.dry_run ? "dry run, would add" : "added") << " setting '" << label << "' to damper "
+          << s.damper.value << ": " << d.half_cycles_used / 2 << " cycles at " << ToText(d.sample_rate_hz, 4)
+          << " Hz, peak " << ToText(d.peak_speed_mps, 3) << " m/s, " << d.binned_compression.size() << "+"
+          << d.binned_rebound.size() << " binned points"
+          << (d.force_reversed ? "; load-cell sign reversed (dissipation)" : "")
+          << (po.remove_gas_force ? "; gas force " + ToText(d.gas_force_N, 3) + " N removed" : "")
+          << (d.gas_force_pulls ? " (it pulls: check the displacement axis)" : "") << '\n';
+      if (s.outcome == catalogue::ImportOutcome::kImported) committed.push_back(path);
+    } catch (const std::exception& e) {
+      RethrowWithImportState(e, o.files, path, committed, o.dry_run);
     }
-    const damper::DynoResult& d = req.result;
-    out << path << ": " << (o.dry_run ? "dry run, would add" : "added") << " setting '" << label << "' to damper "
-        << s.damper.value << ": " << d.half_cycles_used / 2 << " cycles at " << ToText(d.sample_rate_hz, 4)
-        << " Hz, peak " << ToText(d.peak_speed_mps, 3) << " m/s, " << d.binned_compression.size() << "+"
-        << d.binned_rebound.size() << " binned points"
-        << (d.force_reversed ? "; load-cell sign reversed (dissipation)" : "")
-        << (po.remove_gas_force ? "; gas force " + ToText(d.gas_force_N, 3) + " N removed" : "")
-        << (d.gas_force_pulls ? " (it pulls: check the displacement axis)" : "") << '\n';
   }
   return kExitOk;
 }

@@ -22,25 +22,21 @@ int RunList(const ListOptions& o, std::ostream& out) {
   f.adjustable_only = o.adjustable;
   const auto rows = catalogue::ListDampers(db, f);
   if (o.json) {
-    report::JsonWriter j(out);
-    j.BeginObject().Key("dampers").BeginArray();
+    Json list = Json::array();
     for (const auto& r : rows) {
-      j.BeginObject();
-      j.Key("id").Value(static_cast<double>(r.id.value));
-      j.Key("make").Value(r.info.make);
-      j.Key("model").Value(r.info.model);
-      j.Key("valving").Value(r.info.valving);
-      j.Key("adjustable").Value(r.info.adjustable);
-      j.Key("kind").Value(r.info.kind);
-      j.Key("settings").Value(r.settings);
-      j.Key("points").Value(r.points);
-      j.Key("source_repository").Value(r.info.source_repository);
-      j.Key("source_commit").Value(r.info.source_commit);
-      j.Key("licence").Value(r.info.licence);
-      j.EndObject();
+      list.push_back({{"id", r.id.value},
+                      {"make", r.info.make},
+                      {"model", r.info.model},
+                      {"valving", r.info.valving},
+                      {"adjustable", r.info.adjustable},
+                      {"kind", r.info.kind},
+                      {"settings", r.settings},
+                      {"points", r.points},
+                      {"source_repository", r.info.source_repository},
+                      {"source_commit", r.info.source_commit},
+                      {"licence", r.info.licence}});
     }
-    j.EndArray().EndObject();
-    out << '\n';
+    out << Json{{"dampers", list}}.dump() << '\n';
     return kExitOk;
   }
   if (o.csv) {

@@ -22,24 +22,16 @@ int RunPaper(const PaperOptions& o, std::ostream& out) {
   loop.kind = sim::ParseControllerKind(o.controller);
   const report::PaperReproduction rep = report::ReproducePaper({}, {}, loop);
   if (o.json) {
-    report::JsonWriter j(out);
-    j.BeginObject().Key("rows").BeginArray();
+    Json rows = Json::array();
     for (const auto& r : rep.rows) {
-      j.BeginObject();
-      j.Key("item").Value(r.item);
-      j.Key("unit").Value(r.unit);
-      j.Key("paper");
-      if (r.paper_value)
-        j.Value(*r.paper_value);
-      else
-        j.Value(r.paper_text);
-      j.Key("dampsel").Value(r.dampsel_value);
-      if (r.paper_value) j.Key("difference").Value(r.dampsel_value - *r.paper_value);
-      j.Key("note").Value(r.note);
-      j.EndObject();
+      Json x = {{"item", r.item}, {"unit", r.unit}};
+      x["paper"] = r.paper_value ? Json(*r.paper_value) : Json(r.paper_text);
+      x["dampsel"] = r.dampsel_value;
+      if (r.paper_value) x["difference"] = r.dampsel_value - *r.paper_value;
+      x["note"] = r.note;
+      rows.push_back(std::move(x));
     }
-    j.EndArray().EndObject();
-    out << '\n';
+    out << Json{{"controller", o.controller}, {"rows", rows}}.dump() << '\n';
     return kExitOk;
   }
   out << "Reproduction of 'Impedance control applied to the selection of a passive shock absorber'\n"

@@ -109,30 +109,27 @@ int RunRide(const RideOptions& o, std::ostream& out) {
     }
   }
   if (o.json) {
-    report::JsonWriter j(out);
-    j.BeginObject();
-    j.Key("damper").Value(chosen.description);
-    j.Key("road").Value(spec.ToString());
-    j.Key("speed_mps").Value(o.speed_mps);
-    j.Key("method").Value(o.method);
-    j.Key("aw_mps2").Value(m.comfort.aw_mps2);
-    j.Key("vdv_mps175").Value(m.comfort.vdv_mps175);
-    j.Key("mtvv_mps2").Value(m.comfort.mtvv_mps2);
-    j.Key("crest_factor").Value(m.comfort.crest_factor);
-    j.Key("comfort_label").Value(m.comfort.comfort_label);
-    j.Key("dlc").Value(m.dlc);
-    j.Key("liftoff_fraction").Value(m.liftoff_fraction);
-    j.Key("liftoff_probability_gaussian").Value(m.liftoff_probability);
-    j.Key("rel_rms_m").Value(m.rel_rms_m);
-    j.Key("rel_peak_m").Value(m.rel_peak_m);
-    j.Key("travel_violation_fraction").Value(m.travel_violation_fraction);
-    j.Key("damper_extrapolated_fraction").Value(m.extrapolated_fraction);
+    Json j = {{"damper", chosen.description},
+              {"road", spec.ToString()},
+              {"speed_mps", o.speed_mps},
+              {"method", o.method},
+              {"aw_mps2", m.comfort.aw_mps2},
+              {"vdv_mps175", m.comfort.vdv_mps175},
+              {"mtvv_mps2", m.comfort.mtvv_mps2},
+              {"crest_factor", m.comfort.crest_factor},
+              {"comfort_label", m.comfort.comfort_label},
+              {"dlc", m.dlc},
+              {"liftoff_fraction", m.liftoff_fraction},
+              {"liftoff_probability_gaussian", m.liftoff_probability},
+              {"rel_rms_m", m.rel_rms_m},
+              {"rel_peak_m", m.rel_peak_m},
+              {"travel_violation_fraction", m.travel_violation_fraction},
+              {"damper_extrapolated_fraction", m.extrapolated_fraction}};
     if (lin) {
-      j.Key("linearized_damping_Nspm").Value(lin->damper_rate_Nspm);
-      j.Key("linearization_converged").Value(lin->converged);
+      j["linearized_damping_Nspm"] = lin->damper_rate_Nspm;
+      j["linearization_converged"] = lin->converged;
     }
-    j.EndObject();
-    out << '\n';
+    out << j.dump() << '\n';
     return kExitOk;
   }
   auto num = [](double x, int p = 4) { return std::isfinite(x) ? ToText(x, p) : std::string("n/a"); };

@@ -10,6 +10,7 @@
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
 #include "report/json.h"
+#include "report/rig_json.h"
 #include "rig/fit.h"
 #include "rig/match.h"
 
@@ -28,26 +29,12 @@ catalogue::RigRunInfo FindRun(catalogue::Database& db, const std::string& run) {
 
 std::string Number(double x, int precision = 5) { return std::isfinite(x) ? ToText(x, precision) : std::string("n/a"); }
 
-void WriteFit(report::JsonWriter& j, const catalogue::RigRunInfo& run, const rig::ReferenceFit& f) {
-  j.Key("run_id")
-      .Value(static_cast<double>(run.id))
-      .Key("run")
-      .Value(run.name)
-      .Key("model")
-      .Value(rig::ToString(f.model));
-  for (const auto& p : f.parameters) j.Key(p.name).Value(p.value).Key(p.name + "_stderr").Value(p.stderr_value);
-  j.Key("cost").Value(f.cost).Key("termination").Value(f.termination).Key("converged").Value(f.converged);
-  j.Key("usable").Value(f.usable);
-  if (!f.usable) j.Key("unusable_reason").Value(f.unusable_reason);
-  j.Key("iterations")
-      .Value(f.iterations)
-      .Key("rms_error_m")
-      .Value(f.rms_error_m)
-      .Key("relative_rms_error")
-      .Value(f.relative_rms_error);
-  j.Key("covariance_available").Value(f.covariance_available);
-  if (!f.covariance_note.empty()) j.Key("covariance_note").Value(f.covariance_note);
-  j.Key("samples").Value(static_cast<double>(run.samples));
+// A fit with the run it belongs to: printed by fit and match, stored by fit.
+Json FitJson(const catalogue::RigRunInfo& run, const rig::ReferenceFit& f) {
+  Json j = {{"run_id", run.id}, {"run", run.name}};
+  j.update(Json(f));
+  j["samples"] = run.samples;
+  return j;
 }
 
 // The fit of a run: from the record in the catalogue.
@@ -95,19 +82,14 @@ int RunImportRig(const ImportRigOptions& o, std::ostream& out) {
   catalogue::Database db = OpenCatalogueForWriting(CataloguePath(o.db));
   const int64_t id = catalogue::ImportRigRun(db, record, name, o.file, catalogue::Sha256OfFile(o.file));
   if (o.json) {
-    report::JsonWriter j(out);
-    j.BeginObject()
-        .Key("run_id")
-        .Value(static_cast<double>(id))
-        .Key("name")
-        .Value(name)
-        .Key("samples")
-        .Value(static_cast<double>(record.size()));
-    j.Key("sample_rate_hz").Value(record.sample_rate_hz).Key("duration_s").Value(record.duration_s());
-    j.Key("extra_channels").BeginArray();
-    for (const auto& [c, v] : record.extra) j.Value(c);
-    j.EndArray().EndObject();
-    out << '\n';
+    Json j = {{"run_id", id},
+              {"name", name},
+              {"samples", record.size()},
+              {"sample_rate_hz", record.sample_rate_hz},
+              {"duration_s", record.duration_s()},
+              {"extra_channels", Json::array()}};
+    for (const auto& [c, v] : record.extra) j["extra_channels"].push_back(c);
+    out << j.dump() << '\n';
     return kExitOk;
   }
   out << "Imported rig run " << id << " '" << name << "': " << record.size() << " samples at "
@@ -127,18 +109,11 @@ int RunFit(const FitOptions& o, std::ostream& out) {
   catalogue::Database db = OpenCatalogueForWriting(CataloguePath(o.db));
   const catalogue::RigRunInfo run = FindRun(db, o.run);
   const rig::ReferenceFit f = FitRun(db, run, o.model);
-  std::ostringstream json;
-  {
-    report::JsonWriter j(json);
-    j.BeginObject();
-    WriteFit(j, run, f);
-    j.EndObject();
-  }
-  const int64_t fit_id =
-      catalogue::StoreRigFit(db, run.id, o.model, json.str());  // kept with its verdict, usable or not
+  const std::string json = FitJson(run, f).dump();
+  const int64_t fit_id = catalogue::StoreRigFit(db, run.id, o.model, json);  // kept with its verdict, usable or not
   const int code = f.usable ? kExitOk : kExitRuntimeError;
   if (o.json) {
-    out << json.str() << '\n';
+    out << json << '\n';
     return code;
   }
   out << "Rig run " << run.id << " '" << run.name << "' (" << run.samples << " samples at "
@@ -188,30 +163,22 @@ int RunMatch(const MatchOptions& o, std::ostream& out) {
   const std::string measure = "r.m.s. over the record's velocity distribution (" + ToText(v_lo, 3) + " to " +
                               ToText(v_hi, 3) + " m/s at the wheel, 0.5–99.5 %) of MR·F_d(MR·v) − D̄(v), in N";
   if (o.json) {
-    report::JsonWriter j(out);
-    j.BeginObject();
-    j.Key("fit").BeginObject();
-    WriteFit(j, run, f);
-    j.EndObject();
-    j.Key("distance_measure").Value(measure).Key("velocity_min_mps").Value(v_lo).Key("velocity_max_mps").Value(v_hi);
-    j.Key("reference_rms_force_N").Value(m.reference_rms_force_N).Key("motion_ratio").Value(o.motion_ratio);
-    j.Key("matched").Value(matched).Key("max_relative_distance").Value(kMaxRelativeDistance);
-    j.Key("candidates").BeginArray();
+    Json j = {{"fit", FitJson(run, f)},
+              {"distance_measure", measure},
+              {"velocity_min_mps", v_lo},
+              {"velocity_max_mps", v_hi},
+              {"reference_rms_force_N", m.reference_rms_force_N},
+              {"motion_ratio", o.motion_ratio},
+              {"matched", matched},
+              {"max_relative_distance", kMaxRelativeDistance},
+              {"candidates", Json::array()}};
     int rank = 0;
     for (const auto& c : m.candidates) {
-      j.BeginObject()
-          .Key("rank")
-          .Value(++rank)
-          .Key("damper_id")
-          .Value(static_cast<double>(c.damper.value))
-          .Key("damper")
-          .Value(c.damper_name);
-      j.Key("setting").Value(c.setting).Key("optimized").Value(c.optimized).Key("distance_N").Value(c.distance_N);
-      j.Key("relative_distance").Value(c.relative_distance).Key("max_difference_N").Value(c.max_difference_N);
-      j.Key("extrapolated_fraction").Value(c.extrapolated_fraction).EndObject();
+      Json x = {{"rank", ++rank}};
+      x.update(Json(c));
+      j["candidates"].push_back(std::move(x));
     }
-    j.EndArray().EndObject();
-    out << '\n';
+    out << j.dump() << '\n';
     return kExitOk;
   }
   out << "Rig run " << run.id << " '" << run.name << "': " << o.model << " reference (";

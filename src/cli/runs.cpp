@@ -6,6 +6,7 @@
 #include "catalogue/rig_store.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
+#include "report/json.h"
 
 namespace dampsel::cli {
 
@@ -21,12 +22,17 @@ int RunRuns(const RunsOptions& o, std::ostream& out) {
   if (o.show > 0) {
     const auto run = catalogue::LoadRankRun(db, o.show);
     if (!run) throw std::invalid_argument("--show: no rank run " + std::to_string(o.show) + " (see dampsel runs)");
-    out << "{\"id\":" << run->id << ",\"created_at\":\"" << run->created_at << "\",\"dampsel_version\":\"" << run->dampsel_version
-        << "\",\"inputs\":" << run->inputs << ",\"results\":" << run->results << "}\n";
+    const Json j = {{"id", run->id},
+                    {"created_at", run->created_at},
+                    {"dampsel_version", run->dampsel_version},
+                    {"inputs", Json::parse(run->inputs)},
+                    {"results", Json::parse(run->results)}};
+    out << j.dump() << '\n';
     return kExitOk;
   }
   std::vector<std::vector<std::string>> rows;
-  for (const auto& r : catalogue::ListRankRuns(db)) rows.push_back({std::to_string(r.id), r.created_at, r.dampsel_version});
+  for (const auto& r : catalogue::ListRankRuns(db))
+    rows.push_back({std::to_string(r.id), r.created_at, r.dampsel_version});
   out << "Rank runs\n";
   PrintTable(out, {"run", "created (UTC)", "dampsel"}, rows);
   std::vector<std::vector<std::string>> rigs;

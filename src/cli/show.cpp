@@ -14,19 +14,25 @@
 namespace dampsel::cli {
 namespace {
 
-void JsonBranch(report::JsonWriter& j, const catalogue::ParsedBranch& b, double sign) {
-  j.BeginArray();
-  for (std::size_t i = 0; i < b.speed_mps.size(); ++i) j.Pair(sign * b.speed_mps[i], sign * b.force_N[i]);
-  j.EndArray();
+// [[v, F], ...] signed (compression negative).
+Json JsonBranch(const catalogue::ParsedBranch& b, double sign) {
+  Json a = Json::array();
+  for (std::size_t i = 0; i < b.speed_mps.size(); ++i) a.push_back({sign * b.speed_mps[i], sign * b.force_N[i]});
+  return a;
 }
 
-void JsonFigures(report::JsonWriter& j, const damper::BranchFigures& f) {
-  j.BeginObject();
-  j.Key("low_speed_damping_Nspm").Value(f.low_speed_damping_Nspm);
-  j.Key("high_speed_damping_Nspm").Value(f.high_speed_damping_Nspm);
-  j.Key("knee_speed_mps").Value(f.knee_speed_mps);
-  j.Key("knee_force_N").Value(f.knee_force_N);
-  j.EndObject();
+Json JsonFigures(const damper::BranchFigures& f) {
+  return {{"low_speed_damping_Nspm", f.low_speed_damping_Nspm},
+          {"high_speed_damping_Nspm", f.high_speed_damping_Nspm},
+          {"knee_speed_mps", f.knee_speed_mps},
+          {"knee_force_N", f.knee_force_N}};
+}
+
+// A JSON document stored as text (fit parameters, dyno metadata), embedded as
+// JSON; text that is not JSON stays a string.
+Json Embedded(const std::string& text) {
+  Json j = Json::parse(text, nullptr, false);
+  return j.is_discarded() ? Json(text) : j;
 }
 
 std::string Adjusters(const catalogue::SettingRow& s) {
@@ -47,21 +53,17 @@ std::vector<double> SpeedsOrDefault(const ShowOptions& o) {
   return o.speeds_mps.empty() ? std::vector<double>{0.01, 0.025, 0.05, 0.1, 0.15, 0.2, 0.25} : o.speeds_mps;
 }
 
-// points: [{speed_mps, compression_N, rebound_N, extrapolated}], both forces as magnitudes.
-void JsonPoints(report::JsonWriter& j, const damper::Curve& c, const std::vector<double>& speeds) {
-  j.Key("points").BeginArray();
+// [{speed_mps, compression_N, rebound_N, extrapolated}], both forces as magnitudes.
+Json JsonPoints(const damper::Curve& c, const std::vector<double>& speeds) {
+  Json a = Json::array();
   for (double v : speeds) {
     const auto fc = c.At(-v), fr = c.At(v);
-    j.BeginObject()
-        .Key("speed_mps")
-        .Value(v)
-        .Key("compression_N")
-        .Value(-fc.force_N)
-        .Key("rebound_N")
-        .Value(fr.force_N);
-    j.Key("extrapolated").Value(fc.extrapolated || fr.extrapolated).EndObject();
+    a.push_back({{"speed_mps", v},
+                 {"compression_N", -fc.force_N},
+                 {"rebound_N", fr.force_N},
+                 {"extrapolated", fc.extrapolated || fr.extrapolated}});
   }
-  j.EndArray();
+  return a;
 }
 
 int PrintAt(catalogue::Database& db, const catalogue::DamperRow& d, const ShowOptions& o, std::ostream& out) {
@@ -75,17 +77,14 @@ int PrintAt(catalogue::Database& db, const catalogue::DamperRow& d, const ShowOp
   const bool extrapolation = adj->IsAdjusterExtrapolation(position);
   const std::vector<double> speeds = SpeedsOrDefault(o);
   if (o.json) {
-    report::JsonWriter j(out);
-    j.BeginObject().Key("id").Value(static_cast<double>(o.id)).Key("damper").Value(d.info.DisplayName());
-    j.Key("position").BeginObject();
-    for (const auto& [k, v] : position) j.Key(k).Value(v);
-    j.EndObject();
-    j.Key("position_text").Value(damper::FormatPosition(position, adj->ranges()));
-    j.Key("adjuster_extrapolation").Value(extrapolation);
-    j.Key("envelope_excursion").Value(adj->EnvelopeExcursion(c));
-    JsonPoints(j, c, speeds);
-    j.EndObject();
-    out << '\n';
+    const Json j = {{"id", o.id},
+                    {"damper", d.info.DisplayName()},
+                    {"position", position},
+                    {"position_text", damper::FormatPosition(position, adj->ranges())},
+                    {"adjuster_extrapolation", extrapolation},
+                    {"envelope_excursion", adj->EnvelopeExcursion(c)},
+                    {"points", JsonPoints(c, speeds)}};
+    out << j.dump() << '\n';
     return kExitOk;
   }
   out << d.info.DisplayName() << " at " << damper::FormatPosition(position, adj->ranges())
@@ -104,33 +103,31 @@ int PrintAt(catalogue::Database& db, const catalogue::DamperRow& d, const ShowOp
   return kExitOk;
 }
 
-void JsonAdjusters(report::JsonWriter& j, const catalogue::DamperInfo& info,
-                   const std::optional<damper::AdjustableDamper>& adj) {
-  j.Key("adjusters").BeginArray();
+Json JsonAdjusters(const catalogue::DamperInfo& info, const std::optional<damper::AdjustableDamper>& adj) {
+  Json list = Json::array();
   for (const auto& a : info.adjusters) {
-    j.BeginObject().Key("name").Value(a.name).Key("unit").Value(a.unit).Key("meaning").Value(a.meaning);
+    Json j = {{"name", a.name}, {"unit", a.unit}, {"meaning", a.meaning}};
     const damper::AdjusterRange* r = nullptr;
     if (adj) {
       for (const auto& x : adj->ranges())
         if (x.name == a.name) r = &x;
     }
     if (r) {
-      j.Key("min").Value(r->min).Key("max").Value(r->max).Key("step").Value(r->step);
-      j.Key("step_from_measured").Value(r->step_from_measured);
-      j.Key("softer").Value(damper::ToString(r->softer)).Key("softer_from_data").Value(r->softer_from_data);
-      j.Key("measured").BeginArray();
-      for (double v : r->measured) j.Value(v);
-      j.EndArray();
+      j["min"] = r->min;
+      j["max"] = r->max;
+      j["step"] = r->step;
+      j["step_from_measured"] = r->step_from_measured;
+      j["softer"] = damper::ToString(r->softer);
+      j["softer_from_data"] = r->softer_from_data;
+      j["measured"] = r->measured;
     } else {
       // No sweep model (the settings do not form one): what the catalogue says.
-      j.Key("step")
-          .Value(a.step ? *a.step : NAN)
-          .Key("softer")
-          .Value(a.softer ? damper::ToString(*a.softer) : "unknown");
+      j["step"] = a.step ? *a.step : NAN;
+      j["softer"] = a.softer ? damper::ToString(*a.softer) : "unknown";
     }
-    j.EndObject();
+    list.push_back(std::move(j));
   }
-  j.EndArray();
+  return list;
 }
 
 }  // namespace
@@ -187,20 +184,13 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     // One measured setting at exactly the speeds asked.
     const auto& s = settings.front();
     if (!s.complete()) throw std::invalid_argument("--speeds: setting '" + s.label + "' lacks a branch");
-    report::JsonWriter j(out);
-    j.BeginObject()
-        .Key("id")
-        .Value(static_cast<double>(o.id))
-        .Key("damper")
-        .Value(damper->info.DisplayName())
-        .Key("setting")
-        .Value(s.label);
-    j.Key("position").BeginObject();
-    for (const auto& [k, v] : s.adjusters) j.Key(k).Value(v);
-    j.EndObject().Key("adjuster_extrapolation").Value(false);
-    JsonPoints(j, s.ToCurve(), o.speeds_mps);
-    j.EndObject();
-    out << '\n';
+    const Json j = {{"id", o.id},
+                    {"damper", damper->info.DisplayName()},
+                    {"setting", s.label},
+                    {"position", s.adjusters},
+                    {"adjuster_extrapolation", false},
+                    {"points", JsonPoints(s.ToCurve(), o.speeds_mps)}};
+    out << j.dump() << '\n';
     return kExitOk;
   }
   if (o.csv) {
@@ -220,98 +210,76 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
   if (!o.setting.empty()) std::erase_if(fits, [&](const auto& f) { return f.setting != o.setting; });
   const auto repairs = catalogue::LoadRepairs(db, damper->id);
   if (o.json) {
-    report::JsonWriter j(out);
-    j.BeginObject();
-    j.Key("id").Value(static_cast<double>(o.id));
-    j.Key("make").Value(info.make);
-    j.Key("model").Value(info.model);
-    j.Key("valving").Value(info.valving);
-    j.Key("adjustable").Value(info.adjustable);
-    j.Key("kind").Value(info.kind);
-    j.Key("source_repository").Value(info.source_repository);
-    j.Key("source_commit").Value(info.source_commit);
-    j.Key("licence").Value(info.licence);
-    j.Key("notes").Value(info.notes);
-    JsonAdjusters(j, info, catalogue::LoadAdjustable(info, catalogue::MeasuredSettings(settings)));
-    j.Key("settings").BeginArray();
+    Json j = {
+        {"id", o.id},
+        {"make", info.make},
+        {"model", info.model},
+        {"valving", info.valving},
+        {"adjustable", info.adjustable},
+        {"kind", info.kind},
+        {"source_repository", info.source_repository},
+        {"source_commit", info.source_commit},
+        {"licence", info.licence},
+        {"notes", info.notes},
+        {"adjusters", JsonAdjusters(info, catalogue::LoadAdjustable(info, catalogue::MeasuredSettings(settings)))}};
+    Json& list = j["settings"] = Json::array();
     for (const auto& s : settings) {
-      j.BeginObject();
-      j.Key("label").Value(s.label);
-      j.Key("adjusters").BeginObject();
-      for (const auto& [k, v] : s.adjusters) j.Key(k).Value(v);
-      j.EndObject();
-      j.Key("compression");
-      JsonBranch(j, s.compression, -1.0);
-      j.Key("rebound");
-      JsonBranch(j, s.rebound, 1.0);
+      Json x = {{"label", s.label},
+                {"adjusters", s.adjusters},
+                {"compression", JsonBranch(s.compression, -1.0)},
+                {"rebound", JsonBranch(s.rebound, 1.0)}};
       if (s.complete()) {
         const damper::Curve curve = s.ToCurve();
         const damper::CurveFigures f = damper::ComputeFigures(curve);
-        j.Key("figures").BeginObject();
-        j.Key("compression");
-        JsonFigures(j, f.compression);
-        j.Key("rebound");
-        JsonFigures(j, f.rebound);
-        j.Key("critical_damping_ratio_at_0.1mps").Value(Zeta(curve, o));
-        j.Key("at_speeds").BeginArray();
+        Json& fig = x["figures"] = {{"compression", JsonFigures(f.compression)},
+                                    {"rebound", JsonFigures(f.rebound)},
+                                    {"critical_damping_ratio_at_0.1mps", Zeta(curve, o)}};
+        Json& at = fig["at_speeds"] = Json::array();
         for (double v : o.speeds_mps) {
           const auto fc = curve.At(-v), fr = curve.At(v);
-          j.BeginObject().Key("speed_mps").Value(v).Key("compression_force_N").Value(fc.force_N);
-          j.Key("rebound_force_N").Value(fr.force_N).Key("compression_damping_Nspm").Value(fc.force_N / -v);
-          j.Key("rebound_damping_Nspm")
-              .Value(fr.force_N / v)
-              .Key("extrapolated")
-              .Value(fc.extrapolated || fr.extrapolated)
-              .EndObject();
+          at.push_back({{"speed_mps", v},
+                        {"compression_force_N", fc.force_N},
+                        {"rebound_force_N", fr.force_N},
+                        {"compression_damping_Nspm", fc.force_N / -v},
+                        {"rebound_damping_Nspm", fr.force_N / v},
+                        {"extrapolated", fc.extrapolated || fr.extrapolated}});
         }
-        j.EndArray();
-        j.Key("rebound_to_compression").BeginArray();
-        for (std::size_t i = 0; i < f.speeds_mps.size(); ++i) j.Pair(f.speeds_mps[i], f.rebound_to_compression[i]);
-        j.EndArray();
-        j.EndObject();
+        Json& ratio = fig["rebound_to_compression"] = Json::array();
+        for (std::size_t i = 0; i < f.speeds_mps.size(); ++i)
+          ratio.push_back({f.speeds_mps[i], f.rebound_to_compression[i]});
       }
-      j.EndObject();
+      list.push_back(std::move(x));
     }
-    j.EndArray();
-    j.Key("cross_checks").BeginArray();
+    Json& cross = j["cross_checks"] = Json::array();
     for (const auto& c : checks) {
-      j.BeginObject().Key("setting").Value(c.setting).Key("source").Value(c.source).Key("branch").Value(c.branch);
-      j.Key("points").Value(c.points).Key("max_diff_N").Value(c.max_diff_N).Key("max_diff_pct").Value(c.max_diff_pct);
-      j.Key("rms_diff_N").Value(c.rms_diff_N).EndObject();
+      cross.push_back({{"setting", c.setting},
+                       {"source", c.source},
+                       {"branch", c.branch},
+                       {"points", c.points},
+                       {"max_diff_N", c.max_diff_N},
+                       {"max_diff_pct", c.max_diff_pct},
+                       {"rms_diff_N", c.rms_diff_N}});
     }
-    j.EndArray();
-    j.Key("dyno_runs").BeginArray();
+    Json& dyno = j["dyno_runs"] = Json::array();
     for (const auto& r : catalogue::LoadDynoRuns(db, damper->id)) {
-      j.BeginObject().Key("setting").Value(r.setting).Key("sample_rate_hz").Value(r.sample_rate_hz);
-      j.Key("cycles")
-          .Value(r.cycles)
-          .Key("peak_speed_mps")
-          .Value(r.peak_speed_mps)
-          .Key("metadata")
-          .Value(r.metadata)
-          .EndObject();
+      dyno.push_back({{"setting", r.setting},
+                      {"sample_rate_hz", r.sample_rate_hz},
+                      {"cycles", r.cycles},
+                      {"peak_speed_mps", r.peak_speed_mps},
+                      {"metadata", Embedded(r.metadata)}});
     }
-    j.EndArray();
-    j.Key("fits").BeginArray();
+    Json& fit_list = j["fits"] = Json::array();
     for (const auto& f : fits) {
-      j.BeginObject().Key("setting").Value(f.setting).Key("branch").Value(f.branch).Key("model").Value(f.model);
-      j.Key("parameters").Value(f.parameters).Key("rms_residual_N").Value(f.rms_residual_N);
-      j.Key("termination").Value(f.termination).EndObject();
+      fit_list.push_back({{"setting", f.setting},
+                          {"branch", f.branch},
+                          {"model", f.model},
+                          {"parameters", Embedded(f.parameters)},
+                          {"rms_residual_N", f.rms_residual_N},
+                          {"termination", f.termination}});
     }
-    j.EndArray();
-    j.Key("repairs").BeginArray();
-    for (const auto& r : repairs)
-      j.BeginObject()
-          .Key("file")
-          .Value(r.file_name)
-          .Key("rule")
-          .Value(r.rule)
-          .Key("detail")
-          .Value(r.detail)
-          .EndObject();
-    j.EndArray();
-    j.EndObject();
-    out << '\n';
+    Json& rep = j["repairs"] = Json::array();
+    for (const auto& r : repairs) rep.push_back({{"file", r.file_name}, {"rule", r.rule}, {"detail", r.detail}});
+    out << j.dump() << '\n';
     return kExitOk;
   }
   out << "Damper " << o.id << ": " << info.make << " " << info.model << (info.valving.empty() ? "" : " " + info.valving)

@@ -62,22 +62,19 @@ int RunSimulate(const SimulateOptions& o, std::ostream& out) {
   if (!o.csv_path.empty()) WriteCsv(o.csv_path, r);
 
   if (o.json) {
-    report::JsonWriter j(out);
-    j.BeginObject();
-    j.Key("controller").Value(o.controller);
-    j.Key("reference_damping_Nspm").Value(ref.damping_Nspm);
-    j.Key("reference_stiffness_Npm").Value(ref.stiffness_Npm);
-    j.Key("step_m").Value(o.step.height_m);
-    j.Key("duration_s").Value(o.step.duration_s);
-    j.Key("dt_s").Value(o.step.time_step_s);
-    j.Key("samples").Value(static_cast<int>(r.t_s.size()));
-    j.Key("peak_fc_N").Value(s.peak_fc_N);
-    j.Key("time_of_peak_fc_s").Value(s.time_of_peak_fc_s);
-    j.Key("rel_match_error").Value(s.rel_match_error);
-    j.Key("acc_match_error").Value(s.acc_match_error);
-    if (!o.csv_path.empty()) j.Key("csv").Value(o.csv_path);
-    j.EndObject();
-    out << '\n';
+    Json j = {{"controller", o.controller},
+              {"reference_damping_Nspm", ref.damping_Nspm},
+              {"reference_stiffness_Npm", ref.stiffness_Npm},
+              {"step_m", o.step.height_m},
+              {"duration_s", o.step.duration_s},
+              {"dt_s", o.step.time_step_s},
+              {"samples", r.t_s.size()},
+              {"peak_fc_N", s.peak_fc_N},
+              {"time_of_peak_fc_s", s.time_of_peak_fc_s},
+              {"rel_match_error", s.rel_match_error},
+              {"acc_match_error", s.acc_match_error}};
+    if (!o.csv_path.empty()) j["csv"] = o.csv_path;
+    out << j.dump() << '\n';
     return kExitOk;
   }
   out << "Road step " << ToText(o.step.height_m) << " m, " << ToText(o.step.duration_s)

@@ -18,13 +18,14 @@ std::string FlagName(const char* field) {
 }  // namespace
 
 void AddVehicleOptions(CLI::App* app, VehicleOptions* options) {
-  app->add_option("--vehicle", options->file, "Vehicle file (TOML, keys as the flags below with '_'; see schemas/vehicle.md)")
+  app->add_option("--vehicle", options->file,
+                  "Vehicle file (TOML, keys as the flags below with '_'; see schemas/vehicle.md)")
       ->check(CLI::ExistingFile)
       ->group("Vehicle");
   options->given.clear();
   for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f) {
-    CLI::Option* opt = app->add_option(FlagName(f->name), options->flags.*(f->member), f->description)
-                           ->group("Vehicle");
+    CLI::Option* opt =
+        app->add_option(FlagName(f->name), options->flags.*(f->member), f->description)->group("Vehicle");
     options->given.push_back(Finite(opt));
   }
 }
@@ -38,7 +39,8 @@ model::QuarterCar ReadVehicleFile(const std::string& path, model::QuarterCar car
     if (field == nullptr) throw std::invalid_argument(where + ": unknown key '" + item.name + "'");
     if (item.inputs.size() != 1) throw std::invalid_argument(where + ": " + item.name + " must be one number");
     const auto v = ParseDouble(item.inputs[0]);
-    if (!v) throw std::invalid_argument(where + ": " + item.name + " = '" + item.inputs[0] + "' is not a finite number");
+    if (!v)
+      throw std::invalid_argument(where + ": " + item.name + " = '" + item.inputs[0] + "' is not a finite number");
     car.*(field->member) = *v;
     try {
       car.Validate();

@@ -12,9 +12,9 @@
 namespace dampsel::cli {
 
 struct VehicleOptions {
-  std::string file;                          // --vehicle FILE
-  model::QuarterCar flags;                   // values bound to the flags
-  std::vector<const CLI::Option*> given;     // one per field, in field order
+  std::string file;                       // --vehicle FILE
+  model::QuarterCar flags;                // values bound to the flags
+  std::vector<const CLI::Option*> given;  // one per field, in field order
 };
 
 /// Adds --vehicle and one --<field-name> flag per QuarterCar field.

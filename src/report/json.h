@@ -1,39 +1,19 @@
-// A minimal streaming JSON writer for the CLI's --json outputs. Non-finite
-// numbers are written as null, never as NaN.
+// dampsel's JSON: nlohmann's, with keys kept in the order they are written.
+// Each result type has one to_json (report/rank_json.h, report/rig_json.h);
+// non-finite numbers are written as null.
 #pragma once
 
-#include <ostream>
+#include <nlohmann/json.hpp>
 #include <string>
-#include <string_view>
-#include <vector>
 
-namespace dampsel::report {
+namespace dampsel {
 
-class JsonWriter {
- public:
-  explicit JsonWriter(std::ostream& os) : os_(os) {}
-  JsonWriter& BeginObject();
-  JsonWriter& EndObject();
-  JsonWriter& BeginArray();
-  JsonWriter& EndArray();
-  JsonWriter& Key(std::string_view key);
-  JsonWriter& Value(double v);
-  JsonWriter& Value(int v);
-  JsonWriter& Value(bool v);
-  JsonWriter& Value(std::string_view v);
-  JsonWriter& Value(const char* v) { return Value(std::string_view(v)); }
-  /// [a, b] as a two-element array.
-  JsonWriter& Pair(double a, double b);
+using Json = nlohmann::ordered_json;
 
- private:
-  void Separator();
-  void WriteString(std::string_view v);
-  std::ostream& os_;
-  std::vector<bool> first_{true};  // per nesting level: no element written yet
-  bool after_key_ = false;
-};
+namespace report {
 
-/// Shortest round-trip decimal form of v ("null" when not finite).
+/// Shortest round-trip decimal form of v ("null" when not finite), for CSV.
 std::string FormatNumber(double v);
 
-}  // namespace dampsel::report
+}  // namespace report
+}  // namespace dampsel

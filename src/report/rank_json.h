@@ -9,15 +9,9 @@
 // emulation_error, infeasible_reason); from_json ignores them.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include "damper/curve.h"
 #include "rank/rank.h"
-
-namespace dampsel {
-/// Keys keep the order they are written in (rank first, then the damper…).
-using Json = nlohmann::ordered_json;
-}  // namespace dampsel
+#include "report/json.h"
 
 namespace dampsel::damper {
 void to_json(Json& j, const Curve& c);

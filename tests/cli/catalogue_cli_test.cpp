@@ -234,6 +234,22 @@ TEST_F(CatalogueCli, ImportThenReimportIsDetectedByHash) {
   EXPECT_NE(shown.out.find("\"make\":\"Acme\""), std::string::npos) << shown.out;
 }
 
+// Issue 13: when file 2 of 3 fails, the message says exactly what was
+// committed (file 1, in its own transaction) and what was not (2 and 3).
+TEST_F(CatalogueCli, MultiFileImportSaysWhatWasCommittedAndWhatNot) {
+  const std::string a = Write("a.csv", "velocity_mps,force_N\n-0.1,-100\n0.1,120\n");
+  const std::string b = Write("b.csv", "velocity_mps,force_N\n-0.1,-100\n0.1,oops\n");
+  const std::string c = Write("c.csv", "velocity_mps,force_N\n-0.2,-150\n0.2,170\n");
+  const Result r =
+      Invoke({"import", "curves", a, b, c, "--db", db_, "--make", "Acme", "--model", "L", "--setting", "s"});
+  EXPECT_NE(r.code, kExitOk);
+  EXPECT_NE(r.err.find(b + ":3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("committed before the failure: " + a + "\n"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not imported: " + b + ", " + c), std::string::npos) << r.err;
+  catalogue::Database db = catalogue::Database::Open(db_);
+  EXPECT_EQ(catalogue::ListDampers(db).size(), 1u);  // a.csv's damper, and nothing of b or c
+}
+
 TEST_F(CatalogueCli, OneFilePerBranchCompletesASetting) {
   const std::string c = Write("c.csv", "velocity_inps,force_lbf\n-10,-50\n-5,-30\n");
   const std::string r = Write("r.csv", "velocity_inps,force_lbf\n5,40\n10,70\n");

@@ -1,6 +1,3 @@
-#include "cli/app.h"
-#include "invoke.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -8,7 +5,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/app.h"
 #include "cli/common.h"
+#include "invoke.h"
 
 namespace dampsel::cli {
 namespace {
@@ -31,7 +30,7 @@ TEST(Cli, DesignJsonHasTheDocumentedKeys) {
   const Result r = Invoke({"design", "--json", "--sensitivity-at", "200"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
   for (const char* key : {"\"controller_poles\":", "\"controller_zeros\":", "\"controller_gain\":",
-                          "\"closed_loop_h2_norm\":", "\"sensitivity_db\":[[200,"}) {
+                          "\"closed_loop_h2_norm\":", "\"sensitivity_db\":[[200.0,"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
   }
 }
@@ -39,7 +38,7 @@ TEST(Cli, DesignJsonHasTheDocumentedKeys) {
 TEST(Cli, SimulateWritesTheExactCsvHeaderAndSummary) {
   const std::string csv = TempPath("sim.csv");
   const Result r = Invoke({"simulate", "--damping-scale", "0.5", "--stiffness-scale", "1", "--step", "0.01",
-                        "--duration", "0.5", "--dt", "1e-3", "--csv", csv, "--json"});
+                           "--duration", "0.5", "--dt", "1e-3", "--csv", csv, "--json"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
   for (const char* key : {"\"peak_fc_N\":78.0", "\"rel_match_error\":", "\"acc_match_error\":"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;

@@ -8,19 +8,13 @@
 namespace dampsel::report {
 namespace {
 
-TEST(Json, WritesNestedValuesWithCommasAndEscapes) {
-  std::ostringstream os;
-  JsonWriter j(os);
-  j.BeginObject();
-  j.Key("a").Value(1.5);
-  j.Key("b").BeginArray();
-  j.Pair(1.0, -2.0);
-  j.Value("x\"y");
-  j.EndArray();
-  j.Key("c").Value(NAN);
-  j.Key("d").Value(true);
-  j.EndObject();
-  EXPECT_EQ(os.str(), R"({"a":1.5,"b":[[1,-2],"x\"y"],"c":null,"d":true})");
+// What every --json relies on: keys in written order, non-finite numbers
+// as null, exact doubles, int64 ids, escaped strings.
+TEST(Json, KeysKeepTheirOrderAndNonFiniteNumbersAreNull) {
+  const Json j = {
+      {"z", 1.5}, {"a", Json::array({Json::array({1.0, -2.0}), "x\"y"})}, {"c", NAN}, {"id", int64_t{1} << 60}};
+  EXPECT_EQ(j.dump(), R"({"z":1.5,"a":[[1.0,-2.0],"x\"y"],"c":null,"id":1152921504606846976})");
+  EXPECT_EQ(Json::parse(Json(0.1 + 0.2).dump()).get<double>(), 0.1 + 0.2);
 }
 
 TEST(Json, NumbersRoundTrip) {
