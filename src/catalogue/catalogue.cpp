@@ -600,6 +600,119 @@ std::vector<StoredRankRun> ListRankRuns(Database& db) {
   return out;
 }
 
+DeleteKind DeleteKindFromString(const std::string& s) {
+  if (s == "damper") return DeleteKind::kDamper;
+  if (s == "setting") return DeleteKind::kSetting;
+  if (s == "rig-run") return DeleteKind::kRigRun;
+  if (s == "rank-run") return DeleteKind::kRankRun;
+  throw std::invalid_argument("db delete: '" + s + "' is not damper, setting, rig-run or rank-run");
+}
+
+namespace {
+
+int64_t Count(Database& db, const std::string& sql, int64_t id) {
+  Statement st = db.Prepare(sql);
+  st.Bind(1, id);
+  return st.Step() ? st.ColumnInt(0) : 0;
+}
+
+// The settings a delete removes, as a WHERE clause on setting with one parameter.
+std::string SettingsOf(DeleteKind kind) { return kind == DeleteKind::kDamper ? "damper_id = ?1" : "id = ?1"; }
+
+// Import records that only the deleted settings reference: freed with them.
+std::string FreedImports(DeleteKind kind) {
+  return "SELECT id, file_name FROM import_record WHERE id IN (SELECT import_id FROM setting WHERE " +
+         SettingsOf(kind) + ") AND id NOT IN (SELECT import_id FROM setting WHERE import_id IS NOT NULL AND NOT (" +
+         SettingsOf(kind) + "))";
+}
+
+}  // namespace
+
+DeletePlan PlanDelete(Database& db, DeleteKind kind, int64_t id) {
+  DeletePlan p;
+  auto counted = [&](const std::string& sql, const std::string& noun) {
+    const int64_t n = Count(db, sql, id);
+    if (n > 0) p.dependants.push_back(std::to_string(n) + " " + noun);
+  };
+  switch (kind) {
+    case DeleteKind::kDamper:
+    case DeleteKind::kSetting: {
+      Statement st = db.Prepare(kind == DeleteKind::kDamper
+                                    ? "SELECT make || ' ' || model || CASE valving WHEN '' THEN '' ELSE ' ' || valving "
+                                      "END FROM damper WHERE id = ?"
+                                    : "SELECT d.make || ' ' || d.model || ', setting ' || s.label FROM setting s JOIN "
+                                      "damper d ON d.id = s.damper_id WHERE s.id = ?");
+      st.Bind(1, id);
+      if (!st.Step()) {
+        throw std::invalid_argument("db delete: no " + std::string(kind == DeleteKind::kDamper ? "damper" : "setting") +
+                                    " with id " + std::to_string(id) +
+                                    (kind == DeleteKind::kDamper ? " (see dampsel list)" : " (see dampsel show)"));
+      }
+      p.what = std::string(kind == DeleteKind::kDamper ? "damper " : "setting ") + std::to_string(id) + " (" +
+               st.ColumnText(0) + ")";
+      const std::string in = "(SELECT id FROM setting WHERE " + SettingsOf(kind) + ")";
+      counted("SELECT COUNT(*) FROM setting WHERE " + SettingsOf(kind), "settings");
+      counted("SELECT COUNT(*) FROM curve_point WHERE setting_id IN " + in, "curve points");
+      counted("SELECT COUNT(*) FROM curve_fit WHERE setting_id IN " + in, "parametric fits");
+      counted("SELECT COUNT(*) FROM dyno_run WHERE setting_id IN " + in, "dyno runs");
+      counted("SELECT COUNT(*) FROM cross_check WHERE setting_id IN " + in, "cross-checks");
+      Statement imports = db.Prepare(FreedImports(kind));
+      imports.Bind(1, id);
+      std::string files;
+      int n = 0;
+      for (; imports.Step(); ++n) files += (files.empty() ? "" : ", ") + imports.ColumnText(1);
+      if (n > 0) p.dependants.push_back(std::to_string(n) + " import records (" + files + "; importable again)");
+      break;
+    }
+    case DeleteKind::kRigRun: {
+      Statement st = db.Prepare("SELECT name FROM rig_run WHERE id = ?");
+      st.Bind(1, id);
+      if (!st.Step())
+        throw std::invalid_argument("db delete: no rig run with id " + std::to_string(id) + " (see dampsel runs)");
+      p.what = "rig run " + std::to_string(id) + " ('" + st.ColumnText(0) + "')";
+      counted("SELECT COUNT(*) FROM rig_channel WHERE run_id = ?", "channels");
+      counted("SELECT COUNT(*) FROM rig_fit WHERE run_id = ?", "fits");
+      break;
+    }
+    case DeleteKind::kRankRun: {
+      Statement st = db.Prepare("SELECT created_at FROM rank_run WHERE id = ?");
+      st.Bind(1, id);
+      if (!st.Step())
+        throw std::invalid_argument("db delete: no rank run with id " + std::to_string(id) + " (see dampsel runs)");
+      p.what = "rank run " + std::to_string(id) + " (" + st.ColumnText(0) + ")";
+      break;
+    }
+  }
+  return p;
+}
+
+DeletePlan Delete(Database& db, DeleteKind kind, int64_t id) {
+  Transaction t(db);
+  const DeletePlan p = PlanDelete(db, kind, id);
+  auto run = [&db, id](const std::string& sql) { db.Prepare(sql).Bind(1, id).Run(); };
+  switch (kind) {
+    case DeleteKind::kDamper:
+    case DeleteKind::kSetting: {
+      std::vector<int64_t> freed;
+      Statement imports = db.Prepare(FreedImports(kind));
+      imports.Bind(1, id);
+      while (imports.Step()) freed.push_back(imports.ColumnInt(0));
+      run("DELETE FROM setting WHERE " + SettingsOf(kind));  // cascades to points, fits, dyno runs, cross-checks
+      if (kind == DeleteKind::kDamper) run("DELETE FROM damper WHERE id = ?");
+      for (const int64_t i : freed) db.Prepare("DELETE FROM import_record WHERE id = ?").Bind(1, i).Run();
+      break;
+    }
+    case DeleteKind::kRigRun:
+      run("DELETE FROM rig_run WHERE id = ?");
+      break;
+    case DeleteKind::kRankRun:
+      run("DELETE FROM rank_run WHERE id = ?");
+      break;
+  }
+  t.Commit();
+  return p;
+}
+
 std::optional<StoredRankRun> LoadRankRun(Database& db, int64_t id) {
   Statement q = db.Prepare("SELECT id, created_at, dampsel_version, inputs, results FROM rank_run WHERE id = ?");
   q.Bind(1, id);

@@ -187,6 +187,23 @@ struct StoredRankRun {
 std::vector<StoredRankRun> ListRankRuns(Database& db);  // without inputs and results
 std::optional<StoredRankRun> LoadRankRun(Database& db, int64_t id);
 
+/// What `db delete` removes: a damper (its settings, curves, fits, dyno runs
+/// and cross-checks; and the import records of its settings, so that the
+/// files can be imported again), one setting (likewise), a rig run (its
+/// channels and fits) or a rank run.
+enum class DeleteKind { kDamper, kSetting, kRigRun, kRankRun };
+/// "damper" | "setting" | "rig-run" | "rank-run"; throws std::invalid_argument.
+DeleteKind DeleteKindFromString(const std::string& s);
+struct DeletePlan {
+  std::string what;                     // "damper 4 (Öhlins TTX25 …)"
+  std::vector<std::string> dependants;  // "11 settings", "6105 curve points", "2 import records (files: …)"
+};
+/// What Delete would remove, read-only. Throws std::invalid_argument when
+/// there is no such row.
+DeletePlan PlanDelete(Database& db, DeleteKind kind, int64_t id);
+/// Removes it and its dependants in one transaction (nothing on failure).
+DeletePlan Delete(Database& db, DeleteKind kind, int64_t id);
+
 /// PRAGMA integrity_check and foreign_key_check, and the schema version.
 struct CheckReport {
   std::string integrity;  // "ok" when sound

@@ -74,8 +74,9 @@ class Context {
 
 double Number(const Context& ctx, const std::string& cell, int line, int column, const std::string& name) {
   const auto v = ParseNumber(cell);
-  if (!v) ctx.Fail(line, column, "column '" + name + "': '" + cell + "' is not a number");
-  if (!std::isfinite(*v)) ctx.Fail(line, column, "column '" + name + "': '" + cell + "' is not finite");
+  if (!v)
+    ctx.Fail(line, column, "column '" + name + "': " + QuoteCell(cell) + " is not a number" + DecimalCommaHint(cell));
+  if (!std::isfinite(*v)) ctx.Fail(line, column, "column '" + name + "': " + QuoteCell(cell) + " is not finite");
   return *v;
 }
 
@@ -118,7 +119,9 @@ void ParseTwoColumn(Context& ctx, const std::vector<std::pair<int, std::string>>
   for (const auto& [n, line] : lines) {
     const auto f = SplitCsv(line);
     if (f.size() != 2) {
-      ctx.Fail(n, 0, "expected 2 columns (velocity, force) for format two-column, found " + std::to_string(f.size()));
+      ctx.Fail(n, 0,
+               "expected 2 columns (velocity, force) for format two-column, found " + std::to_string(f.size()) +
+                   DelimiterHint(line));
     }
     const double v = Number(ctx, f[0], n, 1, "velocity") * kv, force = Number(ctx, f[1], n, 2, "force") * kf;
     if (force == 0.0) {
@@ -261,7 +264,8 @@ void ParseLong(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
   }
   if (iv < 0 || iforce < 0) {
     ctx.Fail(hline, 0,
-             "long format needs a velocity column and a force column in the header, got '" + lines[0].second + "'");
+             "long format needs a velocity column and a force column in the header, got " + QuoteCell(lines[0].second) +
+                 DelimiterHint(lines[0].second));
   }
   const double kv =
       UnitFromName(ctx, hline, iv + 1, header[static_cast<std::size_t>(iv)], true, ctx.options().velocity_to_mps);
@@ -274,9 +278,11 @@ void ParseLong(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
     auto f = SplitCsv(line);
     while (f.size() > header.size() && f.back().empty()) f.pop_back();
     if (f.size() != header.size()) {
-      ctx.Fail(
-          n, 0,
-          "expected " + std::to_string(header.size()) + " cells as in the header, found " + std::to_string(f.size()));
+      ctx.Fail(n, 0,
+               "expected " + std::to_string(header.size()) + " cells as in the header, found " +
+                   std::to_string(f.size()) +
+                   (f.size() > header.size() ? " (a decimal comma, as in 0,5, splits a number into two cells: use '.')"
+                                             : ""));
     }
     const std::string label = iset >= 0 ? f[static_cast<std::size_t>(iset)] : ctx.options().setting;
     if (!index.count(label)) {

@@ -36,6 +36,9 @@ double LengthUnit(const std::string& unit, const std::string& column) {
   if (u == "mm") return 1e-3;
   if (u == "cm") return 1e-2;
   if (u == "in") return 0.0254;
+  if (!unit.empty())
+    throw std::invalid_argument("--displacement-unit: '" + unit +
+                                "' is not a length unit dampsel knows; give m, mm, cm or in");
   throw std::invalid_argument("--displacement-unit: column '" + column + "' names no unit; give m, mm, cm or in");
 }
 
@@ -46,6 +49,8 @@ double ForceUnit(const std::string& unit, const std::string& column) {
                                                                                                             : "";
   if (u == "N") return 1.0;
   if (u == "lbf") return 4.4482216152605;
+  if (!unit.empty())
+    throw std::invalid_argument("--force-unit: '" + unit + "' is not a force unit dampsel knows; give N or lbf");
   throw std::invalid_argument("--force-unit: column '" + column + "' names no unit; give N or lbf");
 }
 
@@ -93,18 +98,18 @@ DynoFile ReadDynoFile(const std::string& path, const DynoFileOptions& o) {
       Find(header, o.displacement_column, {"Displacement (mm)", "displacement_m", "displacement_mm", "D", "x"});
   const int iforce = Find(header, o.force_column, {"Force (N)", "force_N", "F"});
   const int itemp = Find(header, o.temperature_column, {"Temperature (C)", "temperature_C"});
-  if (it < 0)
-    throw fail(n, 0,
-               o.time_column.empty() ? "no time column (Timestamp, time_s, t); give --time-column"
-                                     : "no column '" + o.time_column + "'");
-  if (ix < 0)
-    throw fail(n, 0,
-               o.displacement_column.empty() ? "no displacement column; give --displacement-column"
-                                             : "no column '" + o.displacement_column + "'");
-  if (iforce < 0)
-    throw fail(n, 0,
-               o.force_column.empty() ? "no force column; give --force-column" : "no column '" + o.force_column + "'");
-  if (itemp == -2) throw fail(n, 0, "no column '" + o.temperature_column + "'");
+  // Every missing column named at once.
+  std::string missing;
+  auto need = [&missing](int index, const std::string& given, const std::string& what) {
+    if (index >= 0) return;
+    if (!missing.empty()) missing += "; ";
+    missing += given.empty() ? "no " + what : "no column '" + given + "'";
+  };
+  need(it, o.time_column, "time column (Timestamp, time_s, t); give --time-column");
+  need(ix, o.displacement_column, "displacement column; give --displacement-column");
+  need(iforce, o.force_column, "force column; give --force-column");
+  if (itemp == -2) need(-1, o.temperature_column, "temperature column");
+  if (!missing.empty()) throw fail(n, 0, missing + DelimiterHint(line));
   DynoFile f;
   f.path = path;
   f.time_column = header[static_cast<std::size_t>(it)];
@@ -127,9 +132,9 @@ DynoFile ReadDynoFile(const std::string& path, const DynoFileOptions& o) {
       const std::string& cell = c[static_cast<std::size_t>(j)];
       const auto v = ParseDouble(cell);
       if (!v)
-        throw fail(
-            n, j + 1,
-            std::string("column '") + header[static_cast<std::size_t>(j)] + "': '" + cell + "' is not a finite number");
+        throw fail(n, j + 1,
+                   std::string("column '") + header[static_cast<std::size_t>(j)] + "': " + QuoteCell(cell) +
+                       " is not a finite number" + DecimalCommaHint(cell));
       return *v;
     };
     double t = 0.0;

@@ -1,9 +1,8 @@
 #include "catalogue/rig_store.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cctype>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "catalogue/catalogue.h"
@@ -20,26 +19,32 @@ const char* UnitOf(const std::string& channel) {
 }
 
 RigRunInfo RunFrom(const Statement& q) {
-  return {q.ColumnInt(0), q.ColumnText(1), q.ColumnText(2), q.ColumnText(3), q.ColumnText(4), q.ColumnDouble(5), q.ColumnInt(6), q.ColumnText(7)};
+  return {q.ColumnInt(0),  q.ColumnText(1),   q.ColumnText(2), q.ColumnText(3),
+          q.ColumnText(4), q.ColumnDouble(5), q.ColumnInt(6),  q.ColumnText(7)};
 }
 
-constexpr const char* kRunColumns = "SELECT id, name, source_path, sha256, imported_at, sample_rate_hz, samples, metadata FROM rig_run";
+constexpr const char* kRunColumns =
+    "SELECT id, name, source_path, sha256, imported_at, sample_rate_hz, samples, metadata FROM rig_run";
 
 }  // namespace
 
-int64_t ImportRigRun(Database& db, const rig::RigRecord& record, const std::string& name, const std::string& source_path,
-                     const std::string& sha256) {
+int64_t ImportRigRun(Database& db, const rig::RigRecord& record, const std::string& name,
+                     const std::string& source_path, const std::string& sha256) {
   if (name.empty()) throw std::invalid_argument("--name: a run needs a name");
   Transaction t(db);
   for (const auto& [column, value] : {std::pair{"name", name}, {"sha256", sha256}}) {
     Statement q = db.Prepare(std::string("SELECT id, name FROM rig_run WHERE ") + column + " = ?");
     q.Bind(1, value);
     if (q.Step()) {
-      throw std::invalid_argument(source_path + ": " + (std::string(column) == "name" ? "a run named '" + name + "'" : std::string("this file")) +
-                                  " is already in the catalogue as run " + std::to_string(q.ColumnInt(0)) + " ('" + q.ColumnText(1) + "')");
+      throw std::invalid_argument(
+          source_path + ": " +
+          (std::string(column) == "name" ? "a run named '" + name + "'" : std::string("this file")) +
+          " is already in the catalogue as run " + std::to_string(q.ColumnInt(0)) + " ('" + q.ColumnText(1) + "')");
     }
   }
-  db.Prepare("INSERT INTO rig_run(name, source_path, sha256, imported_at, sample_rate_hz, samples, metadata) VALUES (?, ?, ?, ?, ?, ?, ?)")
+  db.Prepare(
+        "INSERT INTO rig_run(name, source_path, sha256, imported_at, sample_rate_hz, samples, metadata) VALUES (?, ?, "
+        "?, ?, ?, ?, ?)")
       .Bind(1, name)
       .Bind(2, source_path)
       .Bind(3, sha256)
@@ -71,7 +76,8 @@ std::vector<RigRunInfo> ListRigRuns(Database& db) {
 
 std::optional<RigRunInfo> FindRigRun(Database& db, const std::string& id_or_name) {
   // All digits: an id; anything else: a name.
-  const bool id = !id_or_name.empty() && std::all_of(id_or_name.begin(), id_or_name.end(), [](unsigned char c) { return std::isdigit(c); });
+  const bool id = !id_or_name.empty() &&
+                  std::all_of(id_or_name.begin(), id_or_name.end(), [](unsigned char c) { return std::isdigit(c); });
   Statement q = db.Prepare(std::string(kRunColumns) + (id ? " WHERE id = ?" : " WHERE name = ?"));
   if (id) {
     q.Bind(1, static_cast<int64_t>(std::stoll(id_or_name)));
@@ -100,8 +106,9 @@ rig::RigRecord LoadRigRecord(Database& db, const RigRunInfo& run) {
   }
   for (const std::string& c : rig::RequiredChannels()) {
     if (r.channel(c).size() != static_cast<std::size_t>(run.samples)) {
-      throw std::runtime_error("rig run " + std::to_string(run.id) + ": channel " + c + " has " + std::to_string(r.channel(c).size()) +
-                               " samples, the run " + std::to_string(run.samples));
+      throw std::runtime_error("rig run " + std::to_string(run.id) + ": channel " + c + " has " +
+                               std::to_string(r.channel(c).size()) + " samples, the run " +
+                               std::to_string(run.samples));
     }
   }
   return r;
@@ -117,7 +124,10 @@ int64_t CountRigFits(Database& db, int64_t run_id) {
 int64_t StoreRigFit(Database& db, int64_t run_id, const std::string& model, const std::string& result_json) {
   Transaction t(db);
   db.Prepare("INSERT INTO rig_fit(run_id, created_at, model, result) VALUES (?, ?, ?, ?)")
-      .Bind(1, run_id).Bind(2, NowUtc()).Bind(3, model).Bind(4, result_json)
+      .Bind(1, run_id)
+      .Bind(2, NowUtc())
+      .Bind(3, model)
+      .Bind(4, result_json)
       .Run();
   const int64_t id = db.LastInsertRowId();
   t.Commit();

@@ -23,8 +23,8 @@ struct RigRunInfo {
 /// Stores the run, its metadata and every channel in one transaction.
 /// Throws std::invalid_argument if the name or the file's SHA-256 is
 /// already in the catalogue (naming the run it is), leaving it unchanged.
-int64_t ImportRigRun(Database& db, const rig::RigRecord& record, const std::string& name, const std::string& source_path,
-                     const std::string& sha256);
+int64_t ImportRigRun(Database& db, const rig::RigRecord& record, const std::string& name,
+                     const std::string& source_path, const std::string& sha256);
 
 std::vector<RigRunInfo> ListRigRuns(Database& db);
 /// By id ("3") or by name.

@@ -55,7 +55,7 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   ImportRigOptions import_rig;
   FitOptions fit;
   MatchOptions match;
-  DbOptions db_check, db_build, db_init;
+  DbOptions db_check, db_build, db_init, db_delete;
   std::vector<Command> commands = {SetupDesign(app, &design), SetupSimulate(app, &simulate), SetupPaper(app, &paper),
                                    SetupList(app, &list),     SetupShow(app, &show),         SetupRide(app, &ride),
                                    SetupRank(app, &rank),     SetupRuns(app, &runs),         SetupFit(app, &fit),
@@ -65,7 +65,7 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   commands.push_back(SetupImportCurves(*import, &import_curves));
   commands.push_back(SetupImportDyno(*import, &import_dyno));
   commands.push_back(SetupImportRig(*import, &import_rig));
-  for (Command& c : SetupDb(app, &db_check, &db_build, &db_init)) commands.push_back(std::move(c));
+  for (Command& c : SetupDb(app, &db_check, &db_build, &db_init, &db_delete)) commands.push_back(std::move(c));
   std::vector<std::string> top;
   for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) top.push_back(sub->get_name());
   if (!args.empty() && !args[0].empty() && args[0][0] != '-' &&

@@ -21,7 +21,7 @@ struct ImportCurvesOptions {
   std::string force_unit = "N";
   std::string positive_velocity = "extension";
   std::string make, model, valving, setting, kind = "user", licence = "user data";
-  std::vector<std::string> label_adjusters;
+  std::string label_adjusters_text;  // "LS,HS"
   std::vector<std::string> repairs;
   bool adjustable = false;
   bool cross_check_duplicates = false;
@@ -66,6 +66,9 @@ struct DbOptions {
   std::string db;
   std::string manifest = "db/catalogue.json";
   std::string out;
+  std::string kind;  // db delete: damper | setting | rig-run | rank-run
+  int64_t id = 0;
+  bool yes = false;  // db delete: confirmed
 };
 
 /// `import curves` under the `import` command.
@@ -73,7 +76,7 @@ Command SetupImportCurves(CLI::App& import, ImportCurvesOptions* options);
 Command SetupList(CLI::App& parent, ListOptions* options);
 Command SetupShow(CLI::App& parent, ShowOptions* options);
 /// `db check`, `db build` and `db init`.
-std::vector<Command> SetupDb(CLI::App& parent, DbOptions* check, DbOptions* build, DbOptions* init);
+std::vector<Command> SetupDb(CLI::App& parent, DbOptions* check, DbOptions* build, DbOptions* init, DbOptions* remove);
 
 int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out);
 int RunList(const ListOptions& o, std::ostream& out);
@@ -81,5 +84,6 @@ int RunShow(const ShowOptions& o, std::ostream& out);
 int RunDbCheck(const DbOptions& o, std::ostream& out);
 int RunDbBuild(const DbOptions& o, std::ostream& out);
 int RunDbInit(const DbOptions& o, std::ostream& out);
+int RunDbDelete(const DbOptions& o, std::ostream& out);
 
 }  // namespace dampsel::cli

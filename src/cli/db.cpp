@@ -9,7 +9,7 @@
 
 namespace dampsel::cli {
 
-std::vector<Command> SetupDb(CLI::App& parent, DbOptions* check, DbOptions* build, DbOptions* init) {
+std::vector<Command> SetupDb(CLI::App& parent, DbOptions* check, DbOptions* build, DbOptions* init, DbOptions* remove) {
   CLI::App* db = parent.add_subcommand("db", "Catalogue maintenance");
   db->require_subcommand(1);
   CLI::App* c = db->add_subcommand("check", "integrity_check, foreign_key_check and the schema version");
@@ -21,9 +21,17 @@ std::vector<Command> SetupDb(CLI::App& parent, DbOptions* check, DbOptions* buil
   b->add_option("--out", build->out, "Catalogue file to write (replaced)")->required();
   CLI::App* i = db->add_subcommand("init", "Start your own catalogue as a copy of the shipped one");
   i->add_option("--db", init->db, "New catalogue file")->required();
+  CLI::App* d = db->add_subcommand("delete", "Delete a damper, setting, rig run or rank run and what depends on it");
+  d->add_option("KIND", remove->kind, "damper | setting | rig-run | rank-run")
+      ->required()
+      ->check(CLI::IsMember({"damper", "setting", "rig-run", "rank-run"}));
+  d->add_option("ID", remove->id, "Its id (dampsel list, show, runs)")->required();
+  d->add_option("--db", remove->db, "Your catalogue (the shipped one is read-only)")->required();
+  d->add_flag("--yes", remove->yes, "Delete: without it, dampsel only says what would be deleted");
   return {{c, [check](std::ostream& out) { return RunDbCheck(*check, out); }},
           {b, [build](std::ostream& out) { return RunDbBuild(*build, out); }},
-          {i, [init](std::ostream& out) { return RunDbInit(*init, out); }}};
+          {i, [init](std::ostream& out) { return RunDbInit(*init, out); }},
+          {d, [remove](std::ostream& out) { return RunDbDelete(*remove, out); }}};
 }
 
 int RunDbCheck(const DbOptions& o, std::ostream& out) {
@@ -57,6 +65,23 @@ int RunDbInit(const DbOptions& o, std::ostream& out) {
   catalogue::Database shipped = OpenCatalogueForReading(DefaultCatalogue());
   shipped.Prepare("VACUUM INTO ?").Bind(1, o.db).Run();
   out << "created " << o.db << " from " << DefaultCatalogue() << '\n';
+  return kExitOk;
+}
+
+int RunDbDelete(const DbOptions& o, std::ostream& out) {
+  const catalogue::DeleteKind kind = catalogue::DeleteKindFromString(o.kind);
+  if (!o.yes) {
+    catalogue::Database db = OpenCatalogueForReading(o.db);
+    const catalogue::DeletePlan p = catalogue::PlanDelete(db, kind, o.id);
+    out << Wrap("Would delete " + p.what);
+    for (const auto& d : p.dependants) out << Wrap("  with " + d, 120, "    ");
+    out << "Nothing deleted: add --yes to delete.\n";
+    return kExitUsageError;
+  }
+  catalogue::Database db = OpenCatalogueForWriting(o.db);
+  const catalogue::DeletePlan p = catalogue::Delete(db, kind, o.id);
+  out << Wrap("Deleted " + p.what);
+  for (const auto& d : p.dependants) out << Wrap("  with " + d, 120, "    ");
   return kExitOk;
 }
 

@@ -16,6 +16,17 @@ namespace {
 // A multi-file import stopped at `failed`: the error, then which files are
 // committed and which were not imported. Keeps the exception's kind (usage
 // error or runtime error).
+// "LS,HS" → {"LS", "HS"}; empty names are refused.
+std::vector<std::string> SplitNames(const std::string& text) {
+  std::vector<std::string> names;
+  if (text.empty()) return names;
+  for (const std::string& n : SplitCsv(text)) {
+    if (n.empty()) throw std::invalid_argument("--label-adjusters: empty name in '" + text + "' (give e.g. LS,HS)");
+    names.push_back(n);
+  }
+  return names;
+}
+
 [[noreturn]] void RethrowWithImportState(const std::exception& e, const std::vector<std::string>& files,
                                          const std::string& failed, const std::vector<std::string>& committed,
                                          bool dry_run) {
@@ -58,7 +69,9 @@ Command SetupImportCurves(CLI::App& import, ImportCurvesOptions* o) {
   app->add_option("--model", o->model, "Damper model");
   app->add_option("--valving", o->valving, "Valving or part number");
   app->add_option("--setting", o->setting, "Setting label for files that do not name one");
-  app->add_option("--label-adjusters", o->label_adjusters, "Adjuster names encoded in labels 'a-b' (e.g. LS HS)");
+  // One value, split here: a list option would take the files that follow it for names.
+  app->add_option("--label-adjusters", o->label_adjusters_text,
+                  "Adjuster names encoded in labels 'a-b', comma-separated (e.g. LS,HS)");
   app->add_option("--kind", o->kind,
                   "digitized_chart | dyno_measurement | vehicle_model_table | manufacturer_qc | user")
       ->capture_default_str();
@@ -105,7 +118,7 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
       info.kind = parsed.damper.kind.value_or(o.kind);
       info.licence = o.licence;
       info.source_path = path;
-      info.label_adjusters = o.label_adjusters;
+      info.label_adjusters = SplitNames(o.label_adjusters_text);
       const catalogue::ImportRequest req{&parsed, catalogue::Sha256OfFile(path), options, info,
                                          o.cross_check_duplicates};
       const catalogue::ImportSummary s = catalogue::ImportCurves(db, req, o.dry_run);

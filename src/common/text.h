@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <optional>
 #include <sstream>
@@ -82,6 +83,49 @@ inline std::vector<std::string> SplitCsv(const std::string& line) {
   while (std::getline(ss, cell, ',')) fields.push_back(Trim(cell));
   if (!line.empty() && line.back() == ',') fields.emplace_back();
   return fields;
+}
+
+/// A cell quoted for an error message: 'cell', or for a long one its first
+/// 60 and last 12 characters and its length, so that a 5 MB cell is not
+/// echoed whole.
+inline std::string QuoteCell(const std::string& cell) {
+  constexpr std::size_t kMax = 80;
+  if (cell.size() <= kMax) return "'" + cell + "'";
+  std::string q = "'";
+  q += cell.substr(0, 60);
+  q += "…";
+  q += cell.substr(cell.size() - 12);
+  q += "' (" + std::to_string(cell.size()) + " characters)";
+  return q;
+}
+
+/// Why a header line that is not comma-separated may have failed: a file
+/// delimited by semicolons (a spreadsheet in a locale with decimal commas)
+/// or tabs. Empty when the line splits on commas into two or more fields.
+inline std::string DelimiterHint(const std::string& header_line) {
+  if (SplitCsv(header_line).size() >= 2) return "";
+  for (const auto& [c, name] : {std::pair{';', "semicolons"}, std::pair{'\t', "tabs"}}) {
+    if (header_line.find(c) != std::string::npos) {
+      std::string h = "; the fields look separated by ";
+      h += name;
+      h += c == ';' ? " (a spreadsheet export with decimal commas?)" : "";
+      h += ": save the file as comma-separated values with '.' as the decimal point";
+      return h;
+    }
+  }
+  return "";
+}
+
+/// For a cell that is not a number: a hint when it is one with a decimal
+/// comma ("0,5"); empty otherwise.
+inline std::string DecimalCommaHint(const std::string& cell) {
+  const auto comma = cell.find(',');
+  if (comma == std::string::npos || cell.find(',', comma + 1) != std::string::npos) return "";
+  std::string dot = cell;
+  dot[comma] = '.';
+  char* end = nullptr;
+  std::strtod(dot.c_str(), &end);
+  return end != nullptr && *end == '\0' && !dot.empty() ? " (a decimal comma? write '.' as the decimal point)" : "";
 }
 
 }  // namespace dampsel

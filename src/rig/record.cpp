@@ -158,16 +158,25 @@ RigRecord ReadRigRecord(const std::string& path, const RigReadOptions& options) 
       }
       scale.assign(header.size(), 1.0);
       target.assign(header.size(), nullptr);
+      std::string missing;  // every missing column named at once
+      for (const std::string& name : RequiredChannels()) {
+        std::string source = name;
+        for (const ColumnMapping& m : options.columns)
+          if (m.canonical == name) source = m.source;
+        if (seen.count(source)) continue;
+        missing += missing.empty() ? "'" : ", '";
+        missing += source + "'" + (source == name ? "" : " (mapped to " + name + ")");
+      }
+      if (!missing.empty()) {
+        throw std::invalid_argument(where + "missing column" + (missing.find(", '") == std::string::npos ? " " : "s ") +
+                                    missing + "; the header has: " + QuoteCell(t) + DelimiterHint(t));
+      }
       for (const std::string& name : RequiredChannels()) {
         std::string source = name;
         double s = 1.0;
         for (const ColumnMapping& m : options.columns)
           if (m.canonical == name) source = m.source, s = m.scale;
         const auto it = seen.find(source);
-        if (it == seen.end()) {
-          throw std::invalid_argument(where + "missing column '" + source + "'" +
-                                      (source == name ? "" : " (mapped to " + name + ")") + "; the header has: " + t);
-        }
         if (target[static_cast<std::size_t>(it->second)] != nullptr) {
           throw std::invalid_argument(where + "column '" + source + "' is mapped to two channels");
         }
@@ -186,7 +195,8 @@ RigRecord ReadRigRecord(const std::string& path, const RigReadOptions& options) 
     for (std::size_t c = 0; c < fields.size(); ++c) {
       const auto v = ParseDouble(fields[c]);
       if (!v)
-        throw std::invalid_argument(where + "column '" + header[c] + "': '" + fields[c] + "' is not a finite number");
+        throw std::invalid_argument(where + "column '" + header[c] + "': " + QuoteCell(fields[c]) +
+                                    " is not a finite number" + DecimalCommaHint(fields[c]));
       target[c]->push_back(scale[c] * *v);
     }
     const auto& ts = r.t_s;

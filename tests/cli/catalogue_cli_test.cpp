@@ -250,6 +250,37 @@ TEST_F(CatalogueCli, MultiFileImportSaysWhatWasCommittedAndWhatNot) {
   EXPECT_EQ(catalogue::ListDampers(db).size(), 1u);  // a.csv's damper, and nothing of b or c
 }
 
+// Issue 13: an import can be undone, with its dependants, after a
+// confirmation; the file can then be imported again (its SHA-256 is freed).
+TEST_F(CatalogueCli, DeleteUndoesAnImportAfterConfirmation) {
+  const std::string f = Write("acme.json", kGoodJson);
+  ASSERT_EQ(Invoke({"import", "curves", f, "--db", db_}).code, kExitOk);
+  const std::string before = ContentHash();
+  const Result ask = Invoke({"db", "delete", "damper", "1", "--db", db_});
+  EXPECT_EQ(ask.code, kExitUsageError);
+  EXPECT_NE(ask.out.find("Would delete damper 1 (Acme"), std::string::npos) << ask.out;
+  EXPECT_NE(ask.out.find("with 4 curve points"), std::string::npos) << ask.out;
+  EXPECT_NE(ask.out.find("Nothing deleted: add --yes"), std::string::npos) << ask.out;
+  EXPECT_EQ(ContentHash(), before);
+  const Result none = Invoke({"db", "delete", "setting", "99", "--db", db_, "--yes"});
+  EXPECT_EQ(none.code, kExitUsageError);
+  EXPECT_NE(none.err.find("no setting with id 99"), std::string::npos) << none.err;
+  EXPECT_EQ(ContentHash(), before);
+  const Result done = Invoke({"db", "delete", "damper", "1", "--db", db_, "--yes"});
+  ASSERT_EQ(done.code, kExitOk) << done.err;
+  EXPECT_NE(done.out.find("1 import records (" + f + "; importable again)"), std::string::npos) << done.out;
+  {
+    catalogue::Database db = catalogue::Database::Open(db_);
+    EXPECT_TRUE(catalogue::ListDampers(db).empty());
+    EXPECT_TRUE(catalogue::CheckDatabase(db).ok());
+  }
+  const Result again = Invoke({"import", "curves", f, "--db", db_});
+  ASSERT_EQ(again.code, kExitOk) << again.err;
+  EXPECT_NE(again.out.find("added 1 settings"), std::string::npos) << again.out;
+  EXPECT_NE(Invoke({"db", "delete", "rank-run", "1", "--db", db_, "--yes"}).err.find("no rank run with id 1"),
+            std::string::npos);
+}
+
 TEST_F(CatalogueCli, OneFilePerBranchCompletesASetting) {
   const std::string c = Write("c.csv", "velocity_inps,force_lbf\n-10,-50\n-5,-30\n");
   const std::string r = Write("r.csv", "velocity_inps,force_lbf\n5,40\n10,70\n");
@@ -294,6 +325,17 @@ TEST_F(CatalogueCli, EveryBadInputLeavesTheDatabaseUnchanged) {
        "the rebound branch is empty"},
       {"units.csv", "254, 716\n", {}, "units.csv:1:1: setting 's' compression: speed 254 m/s is impossible"},
       {"format.csv", "10, 50\n", {"--format", "wide"}, "is not in format wide"},
+      // Issue 13: files from other tools get a hint, and a huge cell is not echoed whole.
+      {"semicolon.csv",
+       "velocity_mps;force_N\n-0,1;-100\n",
+       {},
+       "semicolon.csv:1: long format needs a velocity column and a force column in the header, got "
+       "'velocity_mps;force_N'; the fields look separated by semicolons"},
+      {"comma.csv", "velocity_mps,force_N\n-0.1,-100,5\n", {}, "found 3 (a decimal comma, as in 0,5, splits"},
+      {"huge.csv",
+       "10, 50\n20, " + std::string(5000000, '7') + "x\n",
+       {"--velocity-unit", "mm/s"},
+       "huge.csv:2:2: column 'force': '7777777777"},
       // The second setting clashes with the stored one: the first must roll back too.
       {"clash.json",
        R"({"format": "dampsel-curves/1", "damper": {"make": "Acme", "model": "R1"}, "settings": [
@@ -308,7 +350,8 @@ TEST_F(CatalogueCli, EveryBadInputLeavesTheDatabaseUnchanged) {
     args.insert(args.end(), c.extra.begin(), c.extra.end());
     const Result r = Invoke(args);
     EXPECT_EQ(r.code, kExitUsageError) << c.name << ": " << r.out;
-    EXPECT_NE(r.err.find(c.words), std::string::npos) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find(c.words), std::string::npos) << c.name << ": " << r.err.substr(0, 400);
+    EXPECT_LT(r.err.size(), 400u) << c.name;  // no cell echoed whole
     EXPECT_EQ(ContentHash(), before) << c.name;
   }
 }
@@ -328,13 +371,17 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
   const std::string before = ContentHash();
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"nocol.csv", "time_s,position,force_N\n0,1,2\n"},
+      {"none.csv", "a;b;c\n0;1;2\n"},
       {"cell.csv", "time_s,displacement_mm,force_N\n0,1,2\n0.1,abc,3\n"},
       {"time.csv", "time_s,displacement_mm,force_N\n0,1,2\n0,1,3\n"},
       {"extra.csv", "time_s,displacement_mm,force_N\n0,1,2\n0.1,1,2,7\n"},
   };
   const std::vector<std::string> words = {
-      "nocol.csv:1: no displacement column", "cell.csv:3:2: column 'displacement_mm': 'abc'",
-      "time.csv:3:1: time does not increase", "extra.csv:3: 4 fields, the header has 3"};
+      "nocol.csv:1: no displacement column",
+      "none.csv:1: no time column (Timestamp, time_s, t); give --time-column; no displacement column; give "
+      "--displacement-column; no force column; give --force-column; the fields look separated by semicolons",
+      "cell.csv:3:2: column 'displacement_mm': 'abc'", "time.csv:3:1: time does not increase",
+      "extra.csv:3: 4 fields, the header has 3"};
   for (std::size_t i = 0; i < bad.size(); ++i) {
     const Result b =
         Invoke({"import", "dyno", Write(bad[i].first, bad[i].second), "--db", db_, "--make", "Acme", "--model", "D"});
@@ -346,6 +393,17 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
       Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D", "--gas-pressure-psi", "-50"});
   EXPECT_EQ(psi.code, kExitUsageError);
   EXPECT_NE(psi.err.find("must be a charge pressure > 0 psi, got -50"), std::string::npos) << psi.err;
+  const Result furlong =
+      Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D", "--displacement-unit", "furlong"});
+  EXPECT_EQ(furlong.code, kExitUsageError);
+  EXPECT_NE(furlong.err.find("--displacement-unit: 'furlong' is not a length unit dampsel knows; give m, mm, cm or in"),
+            std::string::npos)
+      << furlong.err;
+  // A list option must not take the file that follows it for an adjuster name.
+  const Result names = Invoke({"import", "curves", "--label-adjusters", "LS,HS",
+                               Write("ab.csv", "velocity_mps,force_N\n-0.1,-100\n0.1,120\n"), "--db", db_, "--make",
+                               "Acme", "--model", "E", "--setting", "1-2", "--dry-run"});
+  EXPECT_EQ(names.code, kExitOk) << names.err;
   const Result again = Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D"});
   EXPECT_NE(again.out.find("already imported"), std::string::npos);
   EXPECT_EQ(ContentHash(), before);

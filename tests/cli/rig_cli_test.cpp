@@ -141,6 +141,8 @@ TEST_F(RigCli, EveryBadRecordIsRejectedWithItsLineAndTheCatalogueUnchanged) {
   replace_line(ragged, 50, "0.046,0,0,0");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {Write("nocol.csv", Record(500, "t_s,zr_m,rel_m,load,acc_mps2")), "nocol.csv:3: missing column 'force_N'"},
+      {Write("nocols.csv", Record(500, "t_s,zr_m,x,load,acc_mps2")),
+       "nocols.csv:3: missing columns 'rel_m', 'force_N'; the header has: 't_s,zr_m,x,load,acc_mps2'"},
       {Write("dup.csv", dup),
        "dup.csv:14: time 0.009 s does not increase (previous sample 0.009 s): a duplicated time"},
       {Write("back.csv", back), "back.csv:20: time 0.001 s does not increase"},
