@@ -83,6 +83,7 @@ add_library(dampsel_cli
   cli/ride.cpp
   cli/show.cpp
   cli/vehicle_options.cpp
+  cli/vehicles.cpp
   cli/design.cpp
   cli/emulate.cpp
   cli/simulate.cpp
@@ -92,7 +93,8 @@ target_link_libraries(dampsel_cli PUBLIC dampsel_core dampsel_catalogue dampsel_
                                   PRIVATE Ceres::ceres)  # glog, through Ceres, for SetSolverLogging
 set(DAMPSEL_SHIPPED_CATALOGUE ${PROJECT_BINARY_DIR}/db/dampsel.sqlite)
 target_compile_definitions(dampsel_cli PUBLIC DAMPSEL_VERSION="${PROJECT_VERSION}"
-                                       PRIVATE DAMPSEL_SHIPPED_CATALOGUE="${DAMPSEL_SHIPPED_CATALOGUE}")
+                                       PRIVATE DAMPSEL_SHIPPED_CATALOGUE="${DAMPSEL_SHIPPED_CATALOGUE}"
+                                               DAMPSEL_VEHICLES_DIR="${PROJECT_SOURCE_DIR}/db/vehicles")
 
 add_executable(dampsel cli/main.cpp)
 target_link_libraries(dampsel PRIVATE dampsel_cli)

@@ -17,6 +17,7 @@
 #include "cli/rig.h"
 #include "cli/runs.h"
 #include "cli/simulate.h"
+#include "cli/vehicles.h"
 
 namespace dampsel::cli {
 
@@ -50,16 +51,19 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   RideOptions ride;
   EmulateOptions emulate;
   ReportOptions report;
+  VehiclesOptions vehicles;
   RankCliOptions rank;
   RunsOptions runs;
   ImportRigOptions import_rig;
   FitOptions fit;
   MatchOptions match;
   DbOptions db_check, db_build, db_init, db_delete;
-  std::vector<Command> commands = {SetupDesign(app, &design), SetupSimulate(app, &simulate), SetupPaper(app, &paper),
-                                   SetupList(app, &list),     SetupShow(app, &show),         SetupRide(app, &ride),
-                                   SetupRank(app, &rank),     SetupRuns(app, &runs),         SetupFit(app, &fit),
-                                   SetupMatch(app, &match),   SetupEmulate(app, &emulate),   SetupReport(app, &report)};
+  std::vector<Command> commands = {
+      SetupDesign(app, &design),    SetupSimulate(app, &simulate), SetupPaper(app, &paper),
+      SetupList(app, &list),        SetupShow(app, &show),         SetupRide(app, &ride),
+      SetupRank(app, &rank),        SetupRuns(app, &runs),         SetupFit(app, &fit),
+      SetupMatch(app, &match),      SetupEmulate(app, &emulate),   SetupReport(app, &report),
+      SetupVehicles(app, &vehicles)};
   CLI::App* import = app.add_subcommand("import", "Import curves, dyno runs or rig records into a catalogue");
   import->require_subcommand(1);
   commands.push_back(SetupImportCurves(*import, &import_curves));

@@ -130,7 +130,7 @@ int ConfigLineOf(const std::string& path, const std::string& key) {
   return 0;
 }
 
-void ForEachConfigKey(const std::string& path, const std::string& what, const std::string& table,
+void ForEachConfigKey(const std::string& path, const std::string& what, const std::vector<std::string>& tables,
                       const std::function<void(const CLI::ConfigItem&, const std::string&)>& fn) {
   std::vector<CLI::ConfigItem> items;
   try {
@@ -141,16 +141,20 @@ void ForEachConfigKey(const std::string& path, const std::string& what, const st
   for (const CLI::ConfigItem& item : items) {
     if (item.name == "++" || item.name == "--") continue;  // section markers
     const std::string where = path + ":" + std::to_string(ConfigLineOf(path, item.name));
-    if (!(item.parents.empty() || (item.parents.size() == 1 && item.parents[0] == table))) {
-      throw std::invalid_argument(where + ": unknown table '" + item.fullname() + "' (expected [" + table +
-                                  "] or none)");
+    const bool known = item.parents.empty() || (item.parents.size() == 1 && std::find(tables.begin(), tables.end(),
+                                                                                      item.parents[0]) != tables.end());
+    if (!known) {
+      std::string expected;
+      for (const auto& t : tables) expected += "[" + t + "], ";
+      throw std::invalid_argument(where + ": unknown table '" + item.fullname() + "' (expected " + expected +
+                                  "or none)");
     }
     fn(item, where);
   }
 }
 
 void ApplyJobFile(CLI::App* app, const std::string& path, const std::string& table) {
-  ForEachConfigKey(path, "job file", table, [&](const CLI::ConfigItem& item, const std::string& where) {
+  ForEachConfigKey(path, "job file", {table}, [&](const CLI::ConfigItem& item, const std::string& where) {
     CLI::Option* opt = nullptr;
     try {
       opt = app->get_option("--" + item.name);

@@ -49,7 +49,7 @@ int ConfigLineOf(const std::string& path, const std::string& key);
 /// Calls fn(item, "FILE:LINE") for each key of a TOML file, at the top level
 /// or in the table [`table`]. Throws std::invalid_argument naming `what`
 /// and the file for a syntax error, and file:line for another table.
-void ForEachConfigKey(const std::string& path, const std::string& what, const std::string& table,
+void ForEachConfigKey(const std::string& path, const std::string& what, const std::vector<std::string>& tables,
                       const std::function<void(const CLI::ConfigItem&, const std::string&)>& fn);
 
 /// A job file (TOML): each key names one of the command's options (without

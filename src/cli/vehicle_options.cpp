@@ -1,6 +1,8 @@
 #include "cli/vehicle_options.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -19,8 +21,8 @@ std::string FlagName(const char* field) {
 
 void AddVehicleOptions(CLI::App* app, VehicleOptions* options) {
   app->add_option("--vehicle", options->file,
-                  "Vehicle file (TOML, keys as the flags below with '_'; see schemas/vehicle.md)")
-      ->check(CLI::ExistingFile)
+                  "Vehicle preset (dampsel vehicles lists them) or file (TOML, keys as the flags below with '_'; see "
+                  "schemas/vehicle.md)")
       ->group("Vehicle");
   options->given.clear();
   for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f) {
@@ -31,29 +33,67 @@ void AddVehicleOptions(CLI::App* app, VehicleOptions* options) {
 }
 
 model::QuarterCar ReadVehicleFile(const std::string& path, model::QuarterCar car) {
-  ForEachConfigKey(path, "vehicle file", "vehicle", [&](const CLI::ConfigItem& item, const std::string& where) {
-    const model::QuarterCarField* field = nullptr;
-    for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f) {
-      if (item.name == f->name) field = f;
-    }
-    if (field == nullptr) throw std::invalid_argument(where + ": unknown key '" + item.name + "'");
-    if (item.inputs.size() != 1) throw std::invalid_argument(where + ": " + item.name + " must be one number");
-    const auto v = ParseDouble(item.inputs[0]);
-    if (!v)
-      throw std::invalid_argument(where + ": " + item.name + " = '" + item.inputs[0] + "' is not a finite number");
-    car.*(field->member) = *v;
-    try {
-      car.Validate();
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(where + ": " + e.what());
-    }
-  });
+  ForEachConfigKey(
+      path, "vehicle file", {"vehicle", "preset"}, [&](const CLI::ConfigItem& item, const std::string& where) {
+        if (!item.parents.empty() && item.parents[0] == "preset") return;  // the description (ListVehiclePresets)
+        const model::QuarterCarField* field = nullptr;
+        for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f) {
+          if (item.name == f->name) field = f;
+        }
+        if (field == nullptr) throw std::invalid_argument(where + ": unknown key '" + item.name + "'");
+        if (item.inputs.size() != 1) throw std::invalid_argument(where + ": " + item.name + " must be one number");
+        const auto v = ParseDouble(item.inputs[0]);
+        if (!v)
+          throw std::invalid_argument(where + ": " + item.name + " = '" + item.inputs[0] + "' is not a finite number");
+        car.*(field->member) = *v;
+        try {
+          car.Validate();
+        } catch (const std::invalid_argument& e) {
+          throw std::invalid_argument(where + ": " + e.what());
+        }
+      });
   return car;
+}
+
+std::vector<VehiclePreset> ListVehiclePresets() {
+  std::vector<VehiclePreset> out;
+  const std::filesystem::path dir = DAMPSEL_VEHICLES_DIR;
+  if (!std::filesystem::is_directory(dir)) return out;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".toml") continue;
+    VehiclePreset p;
+    p.name = entry.path().stem().string();
+    p.path = entry.path().string();
+    p.car = ReadVehicleFile(p.path, model::QuarterCar{});
+    ForEachConfigKey(p.path, "vehicle file", {"vehicle", "preset"},
+                     [&](const CLI::ConfigItem& item, const std::string&) {
+                       if (item.parents.empty() || item.parents[0] != "preset" || item.inputs.size() != 1) return;
+                       std::string v = item.inputs[0];
+                       if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
+                       if (item.name == "title") p.title = v;
+                       if (item.name == "source") p.source = v;
+                       if (item.name == "licence") p.licence = v;
+                     });
+    out.push_back(std::move(p));
+  }
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  return out;
+}
+
+std::string VehicleFileOf(const std::string& file_or_preset) {
+  if (std::filesystem::is_regular_file(file_or_preset)) return file_or_preset;
+  std::string names;
+  for (const VehiclePreset& p : ListVehiclePresets()) {
+    if (p.name == file_or_preset) return p.path;
+    names += (names.empty() ? "" : ", ") + p.name;
+  }
+  throw std::invalid_argument("--vehicle: '" + file_or_preset + "' is neither a file nor a preset (presets: " + names +
+                              "; dampsel vehicles describes them)");
 }
 
 model::QuarterCar ResolveVehicle(const VehicleOptions& options) {
   model::QuarterCar car;
-  if (!options.file.empty()) car = ReadVehicleFile(options.file, car);
+  if (!options.file.empty()) car = ReadVehicleFile(VehicleFileOf(options.file), car);
   std::size_t i = 0;
   for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f, ++i) {
     if (i >= options.given.size() || options.given[i]->count() == 0) continue;

@@ -12,7 +12,7 @@
 namespace dampsel::cli {
 
 struct VehicleOptions {
-  std::string file;                       // --vehicle FILE
+  std::string file;                       // --vehicle FILE or preset name
   model::QuarterCar flags;                // values bound to the flags
   std::vector<const CLI::Option*> given;  // one per field, in field order
 };
@@ -25,7 +25,19 @@ void AddVehicleOptions(CLI::App* app, VehicleOptions* options);
 model::QuarterCar ResolveVehicle(const VehicleOptions& options);
 
 /// Reads a vehicle file on top of `base`. Keys are QuarterCar field names,
-/// at the top level or in a [vehicle] table.
+/// at the top level or in a [vehicle] table; a [preset] table describes it.
 model::QuarterCar ReadVehicleFile(const std::string& path, model::QuarterCar base);
+
+/// A shipped vehicle (db/vehicles/NAME.toml): its car and its [preset]
+/// table (title, source, licence).
+struct VehiclePreset {
+  std::string name, path, title, source, licence;
+  model::QuarterCar car;
+};
+/// Every preset, by name.
+std::vector<VehiclePreset> ListVehiclePresets();
+/// The file --vehicle names: an existing file, else the preset of that
+/// name; throws std::invalid_argument listing the presets otherwise.
+std::string VehicleFileOf(const std::string& file_or_preset);
 
 }  // namespace dampsel::cli

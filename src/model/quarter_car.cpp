@@ -1,10 +1,13 @@
 #include "model/quarter_car.h"
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
-
-#include "common/text.h"
 #include <iterator>
 #include <stdexcept>
+#include <vector>
+
+#include "common/text.h"
 
 namespace dampsel::model {
 namespace {
@@ -30,8 +33,8 @@ void QuarterCar::Validate() const {
     const double v = this->*f.member;
     if (!std::isfinite(v)) throw std::invalid_argument(std::string(f.name) + " must be finite, got " + ToText(v));
     if (f.zero_allowed ? v < 0.0 : v <= 0.0) {
-      throw std::invalid_argument(std::string(f.name) + (f.zero_allowed ? " must be >= 0" : " must be > 0") +
-                                  ", got " + ToText(v));
+      throw std::invalid_argument(std::string(f.name) + (f.zero_allowed ? " must be >= 0" : " must be > 0") + ", got " +
+                                  ToText(v));
     }
   }
 }
@@ -41,11 +44,11 @@ SecondOrderForm MatricesOf(const QuarterCar& car) {
   const double bs = car.suspension_damping_Nspm, bus = car.tyre_damping_Nspm;
   const double ks = car.suspension_stiffness_Npm, kus = car.tyre_stiffness_Npm;
   SecondOrderForm f;
-  f.m << ms, 0, 0, mus;                  // eq. (4)
-  f.b << bs, -bs, -bs, bs + bus;         // eq. (5)
-  f.k << ks, -ks, -ks, ks + kus;         // eq. (6)
-  f.l << 0, -1, kus, 1;                  // eq. (7)
-  f.n << 0, 0, bus, 0;                   // eq. (8)
+  f.m << ms, 0, 0, mus;           // eq. (4)
+  f.b << bs, -bs, -bs, bs + bus;  // eq. (5)
+  f.k << ks, -ks, -ks, ks + kus;  // eq. (6)
+  f.l << 0, -1, kus, 1;           // eq. (7)
+  f.n << 0, 0, bus, 0;            // eq. (8)
   return f;
 }
 
@@ -104,6 +107,26 @@ Eigen::Vector2d UndampedNaturalFrequencies(const QuarterCar& car) {
 StaticDeflection StaticDeflectionUnderGravity(const QuarterCar& car, double gravity_mps2) {
   return {car.sprung_mass_kg * gravity_mps2 / car.suspension_stiffness_Npm,
           (car.sprung_mass_kg + car.unsprung_mass_kg) * gravity_mps2 / car.tyre_stiffness_Npm};
+}
+
+Modes NaturalModes(const QuarterCar& car) {
+  car.Validate();
+  const Eigen::VectorXcd l = Eigen::EigenSolver<Eigen::MatrixXd>(PlantModel(car).a).eigenvalues();
+  // Complex pairs (one mode each, upper half-plane) and real roots (paired by size when a mode is overdamped).
+  std::vector<Mode> modes;
+  std::vector<double> real_roots;
+  for (Eigen::Index i = 0; i < l.size(); ++i) {
+    if (std::abs(l(i).imag()) > 1e-9 * std::abs(l(i))) {
+      if (l(i).imag() > 0.0) modes.push_back({std::abs(l(i)) / (2.0 * M_PI), -l(i).real() / std::abs(l(i))});
+    } else {
+      real_roots.push_back(std::abs(l(i).real()));
+    }
+  }
+  std::sort(real_roots.begin(), real_roots.end());
+  for (std::size_t i = 0; i + 1 < real_roots.size(); i += 2) modes.push_back({real_roots[i] / (2.0 * M_PI), 1.0});
+  std::sort(modes.begin(), modes.end(), [](const Mode& a, const Mode& b) { return a.frequency_hz < b.frequency_hz; });
+  if (modes.size() != 2) throw std::runtime_error("NaturalModes: the quarter car did not give two modes");
+  return {modes[0], modes[1]};
 }
 
 }  // namespace dampsel::model

@@ -45,11 +45,11 @@ const QuarterCarField* QuarterCarFieldsEnd();
 
 /// Indices into the outputs of PlantModel().
 enum PlantOutput : int {
-  kRel = 0,              // z_s − z_us [m]
-  kPassiveForce = 1,     // f_r = Ks·rel + Bs·rel̇ [N], eq. (15)
-  kSprungAccel = 2,      // z̈_s [m/s²]
-  kRelVelocity = 3,      // rel̇ [m/s]
-  kTyreDeflection = 4,   // z_us − z_r [m]
+  kRel = 0,             // z_s − z_us [m]
+  kPassiveForce = 1,    // f_r = Ks·rel + Bs·rel̇ [N], eq. (15)
+  kSprungAccel = 2,     // z̈_s [m/s²]
+  kRelVelocity = 3,     // rel̇ [m/s]
+  kTyreDeflection = 4,  // z_us − z_r [m]
   kPlantOutputCount = 5,
 };
 /// Indices into the inputs of PlantModel(), eq. (10).
@@ -76,6 +76,18 @@ Eigen::Matrix2cd TransferMatrix(const QuarterCar& car, std::complex<double> s);
 
 /// Undamped natural frequencies of the two-mass system (rad/s), ascending.
 Eigen::Vector2d UndampedNaturalFrequencies(const QuarterCar& car);
+
+/// A mode of the damped two-mass system: its natural frequency |λ|/2π and
+/// damping ratio −Re λ/|λ| from the eigenvalues λ of eq. (3) without input.
+/// An overdamped mode (two real eigenvalues) reports the slower one's rate as
+/// its frequency and ζ = 1.
+struct Mode {
+  double frequency_hz = 0.0, damping_ratio = 0.0;
+};
+struct Modes {
+  Mode body, wheel_hop;  // the slower and the faster mode
+};
+Modes NaturalModes(const QuarterCar& car);
 
 /// Static deflections under gravity (m): spring and tyre compressions.
 struct StaticDeflection {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli/app.h"
@@ -117,4 +118,38 @@ TEST(Cli, EachBadInputGetsOneClearMessage) {
 }
 
 }  // namespace
+// Issue 14: vehicle presets, listed with their modes and usable by name.
+TEST(VehiclesCli, PresetsAreListedAndUsableByName) {
+  const Result r = Invoke({"vehicles", "--json"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  const auto list = nlohmann::json::parse(r.out);
+  ASSERT_GE(list.size(), 7u);
+  bool bmw = false;
+  for (const auto& v : list) {
+    EXPECT_TRUE(v.at("name").is_string());
+    const double body = v.at("body_frequency_hz").get<double>(), hop = v.at("wheel_hop_frequency_hz").get<double>();
+    EXPECT_GT(body, 0.8) << v.at("name");  // passenger-car corners: body 1–2 Hz, wheel hop 9–13 Hz
+    EXPECT_LT(body, 2.0) << v.at("name");
+    EXPECT_GT(hop, 8.0) << v.at("name");
+    EXPECT_LT(hop, 15.0) << v.at("name");
+    if (v.at("name") == "commonroad-bmw-320i-front") {
+      bmw = true;
+      EXPECT_NEAR(v.at("sprung_mass_kg").get<double>(), 266.38, 0.01);     // 965.71 kg · b/(a + b) / 2
+      EXPECT_NEAR(v.at("unsprung_mass_kg").get<double>(), 31.896, 0.001);  // half the axle's 63.79 kg
+      EXPECT_EQ(v.at("licence"), "BSD-3-Clause");
+    }
+  }
+  EXPECT_TRUE(bmw);
+  const Result paper = Invoke({"ride", "--linear-damping", "1500", "--duration", "20", "--json"});
+  const Result car = Invoke(
+      {"ride", "--vehicle", "commonroad-bmw-320i-front", "--linear-damping", "1500", "--duration", "20", "--json"});
+  ASSERT_EQ(car.code, kExitOk) << car.err;
+  EXPECT_NE(nlohmann::json::parse(car.out).at("aw_mps2"), nlohmann::json::parse(paper.out).at("aw_mps2"));
+  const Result bad = Invoke({"ride", "--vehicle", "trabant", "--linear-damping", "1500"});
+  EXPECT_EQ(bad.code, kExitUsageError);
+  EXPECT_NE(bad.err.find("--vehicle: 'trabant' is neither a file nor a preset (presets: commonroad-bmw-320i-front"),
+            std::string::npos)
+      << bad.err;
+}
+
 }  // namespace dampsel::cli

@@ -64,8 +64,7 @@ TEST(QuarterCar, EigenvaluesOfThePapersCar) {
 
 TEST(QuarterCar, TransferMatrixEqualsStateSpaceAtManyFrequencies) {
   const QuarterCar car;
-  const control::StateSpace h =
-      control::Subsystem(PlantModel(car), {kRel, kPassiveForce}, {kRoad, kActuator});
+  const control::StateSpace h = control::Subsystem(PlantModel(car), {kRel, kPassiveForce}, {kRoad, kActuator});
   for (double w : {0.0, 0.3, 1.0, 7.3, 20.0, 58.0, 200.0, 3000.0}) {
     const std::complex<double> s(0.0, w);
     const Eigen::Matrix2cd direct = TransferMatrix(car, s);
@@ -131,6 +130,31 @@ INSTANTIATE_TEST_SUITE_P(
                                "suspension_damping_Nspm must be finite"},
                       BadField{&QuarterCar::sprung_mass_kg, std::numeric_limits<double>::infinity(),
                                "sprung_mass_kg must be finite"}));
+
+}  // namespace
+}  // namespace dampsel::model
+
+namespace dampsel::model {
+namespace {
+
+// Without damping the modes are the undamped natural frequencies with ζ = 0;
+// a single mass-spring-damper limit (stiff tyre) gives the textbook ζ.
+TEST(NaturalModes, UndampedLimitAndTheTextbookRatio) {
+  QuarterCar car;
+  car.suspension_damping_Nspm = car.tyre_damping_Nspm = 0.0;
+  const Modes m = NaturalModes(car);
+  const Eigen::Vector2d w = UndampedNaturalFrequencies(car);
+  EXPECT_NEAR(m.body.frequency_hz, w(0) / (2 * M_PI), 1e-9 * w(0));
+  EXPECT_NEAR(m.wheel_hop.frequency_hz, w(1) / (2 * M_PI), 1e-9 * w(1));
+  EXPECT_NEAR(m.body.damping_ratio, 0.0, 1e-9);
+  QuarterCar stiff;
+  stiff.tyre_stiffness_Npm = 1e10;
+  stiff.tyre_damping_Nspm = 0.0;
+  const Modes s = NaturalModes(stiff);
+  const double wn = std::sqrt(stiff.suspension_stiffness_Npm / stiff.sprung_mass_kg);
+  EXPECT_NEAR(s.body.frequency_hz, wn / (2 * M_PI), 1e-4 * wn);
+  EXPECT_NEAR(s.body.damping_ratio, stiff.suspension_damping_Nspm / (2 * stiff.sprung_mass_kg * wn), 1e-4);
+}
 
 }  // namespace
 }  // namespace dampsel::model
