@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "control/impedance.h"
+#include "report/emulation_report.h"
+#include "report/html.h"
 #include "report/json.h"
 #include "verify/emulation.h"
 
@@ -59,6 +61,8 @@ Command SetupEmulate(CLI::App& parent, EmulateOptions* o) {
       ->capture_default_str();
   app->add_flag("--json", o->json, "JSON output");
   app->add_option("--csv", o->csv_path, "Write the traces to FILE");
+  app->add_option("--html", o->html,
+                  "Also write the report (inputs, errors, demand, time traces) as one self-contained HTML file");
   return {app, [o](std::ostream& out) { return RunEmulate(*o, out); }};
 }
 
@@ -99,8 +103,27 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
   const road::RoadSignal road = spec.Generate(sampling, o.seed);
   const verify::EmulationResult e = verify::Emulate(v, chosen.force, controller, road, eo);
   if (!o.csv_path.empty()) WriteCsv(o.csv_path, road, e);
-
   const double kbar = std::isnan(o.linear_stiffness_Npm) ? v.car.suspension_stiffness_Npm : o.linear_stiffness_Npm;
+  if (!o.html.empty()) {
+    report::EmulationReportInputs in;
+    in.title = chosen.description + " on " + spec.ToString() + " at " + ToText(o.speed_mps) + " m/s";
+    in.rows = {{"damper", chosen.description},
+               {"reference stiffness K̄ [N/m]", ToText(kbar)},
+               {"road", spec.ToString() + ", seed " + std::to_string(o.seed)},
+               {"speed [m/s]", ToText(o.speed_mps)},
+               {"duration [s]", ToText(o.duration_s)},
+               {"test vehicle", "Ms " + ToText(v.car.sprung_mass_kg) + " kg, Mus " + ToText(v.car.unsprung_mass_kg) +
+                                    " kg, Bs " + ToText(v.car.suspension_damping_Nspm) + " N·s/m, Ks " +
+                                    ToText(v.car.suspension_stiffness_Npm) + " N/m installed"},
+               {"controller", o.controller},
+               {"actuator",
+                ToText(o.force_limit_N) + " N, " + ToText(o.power_limit_W) + " W, " + ToText(o.bandwidth_hz) + " Hz"},
+               {"sensor noise", ToText(o.sensor_noise)},
+               {"dampsel version", DAMPSEL_VERSION}};
+    in.force_limit_N = o.force_limit_N;
+    report::WriteHtmlFile(o.html, [&](std::ostream& f) { report::WriteEmulationHtml(e, in, f); });
+  }
+
   if (o.json) {
     nlohmann::ordered_json j;
     j["damper"] = chosen.description;
@@ -124,6 +147,7 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
     j["sensor_noise"] = o.sensor_noise;
     if (controller.kind == sim::ControllerKind::kTwoDof) j["lead_ratio"] = e.lead_ratio;
     if (!o.csv_path.empty()) j["csv"] = o.csv_path;
+    if (!o.html.empty()) j["html"] = o.html;
     out << j.dump(2) << '\n';
     return kExitOk;
   }
@@ -145,6 +169,7 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
   out << Wrap(e.emulatable ? "Emulatable on this rig."
                            : "Not emulatable on this rig: the " + e.limit_broken + " is reached.");
   if (!o.csv_path.empty()) out << "Traces written to " << o.csv_path << '\n';
+  if (!o.html.empty()) out << "HTML report: " << o.html << '\n';
   return kExitOk;
 }
 

@@ -29,6 +29,7 @@ struct EmulateOptions {
   double lead_ratio = NAN;  // two-dof: N of the lead (τs + 1)/(τs/N + 1); NaN: chosen (EmulationController)
   bool json = false;
   std::string csv_path;
+  std::string html;  // the report with the time traces
 };
 
 inline constexpr const char* kEmulateCsvHeader =

@@ -93,5 +93,13 @@ TEST_F(HtmlReports, DamperReportRendersCurvesAndTheAdjusterMapInChromium) {
   EXPECT_EQ(cli::testing::Invoke({"show", "1", "--html", (dir_ / "no" / "such" / "dir.html").string()}).code, 2);
 }
 
+TEST_F(HtmlReports, EmulationReportRendersItsTracesInChromium) {
+  const std::string html = (dir_ / "emulate.html").string();
+  const auto r =
+      cli::testing::Invoke({"emulate", "--damper", "2", "--setting", "0-4.3", "--duration", "10", "--html", html});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(RenderedPlots(dir_, html), 3);  // body acceleration, working space, actuator force
+}
+
 }  // namespace
 }  // namespace dampsel::report
