@@ -67,7 +67,8 @@ void ImportDynoEntry(Database& db, const std::filesystem::path& base, const json
       PrepareDynoImport((base / rel).string(), {}, po, info, Str(f, "setting", where), adjusters, psi);
   r.path = rel;
   for (const auto& [k, v] : metadata_json.items()) r.metadata[k] = v;
-  const ImportSummary s = ImportDyno(db, r);
+  const ImportSummary s = ImportDyno(db, r);  // fits each new branch
+  report.fits += s.fits_added;
   report.settings += s.settings_added;
   report.points += s.points_added;
   ++report.files;
@@ -123,7 +124,8 @@ BuildReport BuildFromManifest(Database& db, const std::string& manifest_path) {
       options << "format=" << Str(f, "format", fwhere) << " velocity_unit=" << Str(f, "velocity_unit", fwhere)
               << " force_unit=" << Str(f, "force_unit", fwhere) << " repairs=" << repairs;
       ImportRequest req{&parsed, Sha256OfFile((base / rel).string()), options.str(), file_info, true};
-      const ImportSummary s = ImportCurves(db, req);
+      const ImportSummary s = ImportCurves(db, req);  // fits each new branch
+      report.fits += s.fits_added;
       report.settings += s.settings_added;
       report.points += s.points_added;
       report.repairs += static_cast<int>(parsed.repairs.size());
@@ -131,19 +133,6 @@ BuildReport BuildFromManifest(Database& db, const std::string& manifest_path) {
       ++report.files;
     }
     ++report.dampers;
-  }
-  // Parametric fits of every stored branch, with their residuals.
-  for (const DamperRow& d : ListDampers(db)) {
-    for (const SettingRow& s : LoadSettings(db, d.id)) {
-      for (const auto kind : {damper::BranchKind::kCompression, damper::BranchKind::kRebound}) {
-        const ParsedBranch& b = kind == damper::BranchKind::kCompression ? s.compression : s.rebound;
-        if (b.speed_mps.size() < 3) continue;
-        for (const auto model : {damper::FitModel::kBilinear, damper::FitModel::kDigressive}) {
-          StoreFit(db, s.id, kind, damper::FitBranch(b.speed_mps, b.force_N, model));
-          ++report.fits;
-        }
-      }
-    }
   }
   return report;
 }

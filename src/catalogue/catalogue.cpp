@@ -95,6 +95,20 @@ void InsertBranch(Statement& add_point, int64_t setting, damper::BranchKind kind
   }
 }
 
+// The parametric fits of a branch just stored (bilinear and digressive, by
+// Ceres), as the shipped catalogue has them; a branch of fewer than three
+// points is not fitted. Returns the fits stored.
+int FitBranchOnImport(Database& db, int64_t setting, damper::BranchKind kind, const std::vector<double>& speed,
+                      const std::vector<double>& force) {
+  if (speed.size() < 3) return 0;
+  int n = 0;
+  for (const auto model : {damper::FitModel::kBilinear, damper::FitModel::kDigressive}) {
+    StoreFit(db, SettingId{setting}, kind, damper::FitBranch(speed, force, model));
+    ++n;
+  }
+  return n;
+}
+
 std::optional<int64_t> ImportWithHash(Database& db, const std::string& sha) {
   Statement s = db.Prepare("SELECT id FROM import_record WHERE sha256 = ?");
   s.Bind(1, sha);
@@ -281,6 +295,7 @@ ImportSummary ImportCurves(Database& db, const ImportRequest& r, bool dry_run) {
         continue;
       }
       InsertBranch(add_point, sid, kind, b.speed_mps, b.force_N);
+      sum.fits_added += FitBranchOnImport(db, sid, kind, b.speed_mps, b.force_N);
       sum.points_added += static_cast<int>(b.speed_mps.size());
       ++sum.branches_added;
     }
@@ -329,6 +344,7 @@ ImportSummary ImportDyno(Database& db, const DynoImportRequest& r, bool dry_run)
     std::vector<double> v, f;
     for (const auto& p : pts) v.push_back(p.speed_mps), f.push_back(p.force_N);
     InsertBranch(add_point, sid, kind, v, f);
+    sum.fits_added += FitBranchOnImport(db, sid, kind, v, f);
     sum.points_added += static_cast<int>(v.size());
     ++sum.branches_added;
   }

@@ -85,6 +85,7 @@ struct ImportSummary {
   int64_t import_id = 0;
   DamperId damper;
   int settings_added = 0, branches_added = 0, points_added = 0;
+  int fits_added = 0;  // parametric fits of the new branches (bilinear and digressive, Ceres)
   std::vector<CrossCheckRow> cross_checks;
 };
 

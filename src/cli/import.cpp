@@ -129,6 +129,7 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
                          {"damper_id", s.damper.value},
                          {"settings_added", s.settings_added},
                          {"points_added", s.points_added},
+                         {"fits_added", s.fits_added},
                          {"repairs_applied", parsed.repairs.size()},
                          {"cross_checks", s.cross_checks.size()}});
         continue;
@@ -140,6 +141,7 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
       out << path << ": " << (s.outcome == catalogue::ImportOutcome::kDryRun ? "dry run, would add " : "added ")
           << s.settings_added << " settings, " << s.branches_added << " branches, " << s.points_added
           << " points to damper " << s.damper.value << " (" << info.make << " " << info.model << ")";
+      if (s.fits_added > 0) out << "; " << s.fits_added << " parametric fits (Ceres)";
       if (!parsed.repairs.empty()) out << "; " << parsed.repairs.size() << " repairs applied";
       if (!s.cross_checks.empty()) out << "; " << s.cross_checks.size() << " branches cross-checked";
       out << '\n';
@@ -217,7 +219,7 @@ int RunImportDyno(const ImportDynoOptions& o, std::ostream& out) {
       out << path << ": " << (o.dry_run ? "dry run, would add" : "added") << " setting '" << label << "' to damper "
           << s.damper.value << ": " << d.half_cycles_used / 2 << " cycles at " << ToText(d.sample_rate_hz, 4)
           << " Hz, peak " << ToText(d.peak_speed_mps, 3) << " m/s, " << d.binned_compression.size() << "+"
-          << d.binned_rebound.size() << " binned points"
+          << d.binned_rebound.size() << " binned points, " << s.fits_added << " parametric fits"
           << (d.force_reversed ? "; load-cell sign reversed (dissipation)" : "")
           << (po.remove_gas_force ? "; gas force " + ToText(d.gas_force_N, 3) + " N removed" : "")
           << (d.gas_force_pulls ? " (it pulls: check the displacement axis)" : "") << '\n';

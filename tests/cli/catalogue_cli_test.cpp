@@ -281,6 +281,21 @@ TEST_F(CatalogueCli, DeleteUndoesAnImportAfterConfirmation) {
             std::string::npos);
 }
 
+// Issue 13: an imported curve is fitted on import, as the shipped ones are
+// (bilinear and digressive, per branch of three or more points).
+TEST_F(CatalogueCli, ImportedCurvesAreFittedLikeTheShippedOnes) {
+  const std::string f =
+      Write("fit.csv", "velocity_mps,force_N\n-0.3,-700\n-0.1,-450\n-0.05,-300\n0.05,200\n0.1,350\n0.3,600\n");
+  const Result r = Invoke({"import", "curves", f, "--db", db_, "--make", "Acme", "--model", "F", "--setting", "s"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("; 4 parametric fits (Ceres)"), std::string::npos) << r.out;
+  catalogue::Database db = catalogue::Database::Open(db_);
+  const auto fits = catalogue::LoadFits(db, catalogue::ListDampers(db)[0].id);
+  ASSERT_EQ(fits.size(), 4u);
+  for (const auto& fit : fits)
+    EXPECT_LT(fit.rms_residual_N, 0.1 * 700.0) << fit.model << ' ' << fit.branch;  // 10 % of the force
+}
+
 TEST_F(CatalogueCli, OneFilePerBranchCompletesASetting) {
   const std::string c = Write("c.csv", "velocity_inps,force_lbf\n-10,-50\n-5,-30\n");
   const std::string r = Write("r.csv", "velocity_inps,force_lbf\n5,40\n10,70\n");
