@@ -9,6 +9,8 @@
 #include "catalogue/rig_store.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
+#include "report/fit_report.h"
+#include "report/html.h"
 #include "report/json.h"
 #include "report/rig_json.h"
 #include "rig/fit.h"
@@ -37,11 +39,11 @@ Json FitJson(const catalogue::RigRunInfo& run, const rig::ReferenceFit& f) {
   return j;
 }
 
-// The fit of a run: from the record in the catalogue.
-rig::ReferenceFit FitRun(catalogue::Database& db, const catalogue::RigRunInfo& run, const std::string& model) {
+// The fit of a run's record (loaded from the catalogue).
+rig::ReferenceFit FitRun(const rig::RigRecord& record, const std::string& model) {
   rig::ReferenceFitOptions fo;
   fo.model = rig::ReferenceModelFromString(model);
-  return rig::FitReference(catalogue::LoadRigRecord(db, run), fo);
+  return rig::FitReference(record, fo);
 }
 
 // RUN, --db, --model and --json, shared by fit and match.
@@ -102,14 +104,29 @@ int RunImportRig(const ImportRigOptions& o, std::ostream& out) {
 Command SetupFit(CLI::App& parent, FitOptions* o) {
   CLI::App* app = parent.add_subcommand("fit", "Fit the impedance reference to a rig run with Ceres (output error)");
   AddRunOptions(app, &o->run, &o->db, &o->model, &o->json);
+  app->add_option("--html", o->html,
+                  "Also write the report (measured against fitted deflection and force) as one self-contained HTML "
+                  "file");
   return {app, [o](std::ostream& out) { return RunFit(*o, out); }};
 }
 
 int RunFit(const FitOptions& o, std::ostream& out) {
   catalogue::Database db = OpenCatalogueForWriting(CataloguePath(o.db));
   const catalogue::RigRunInfo run = FindRun(db, o.run);
-  const rig::ReferenceFit f = FitRun(db, run, o.model);
+  const rig::RigRecord record = catalogue::LoadRigRecord(db, run);
+  const rig::ReferenceFit f = FitRun(record, o.model);
   const std::string json = FitJson(run, f).dump();
+  if (!o.html.empty()) {
+    report::FitReportInputs in;
+    in.title = "rig run " + std::to_string(run.id) + " '" + run.name + "', " + o.model + " reference";
+    in.rows = {{"run", std::to_string(run.id) + " '" + run.name + "'"},
+               {"source", run.source_path},
+               {"imported (UTC)", run.imported_at},
+               {"samples", std::to_string(run.samples) + " at " + ToText(run.sample_rate_hz, 6) + " Hz"},
+               {"reference model", o.model},
+               {"dampsel version", DAMPSEL_VERSION}};
+    report::WriteHtmlFile(o.html, [&](std::ostream& file) { report::WriteFitHtml(record, f, in, file); });
+  }
   const int64_t fit_id = catalogue::StoreRigFit(db, run.id, o.model, json);  // kept with its verdict, usable or not
   const int code = f.usable ? kExitOk : kExitRuntimeError;
   if (o.json) {
@@ -131,6 +148,7 @@ int RunFit(const FitOptions& o, std::ostream& out) {
     out << "NOT USABLE: " << f.unusable_reason << ".\nStored as fit " << fit_id << " with that verdict.\n";
     return code;
   }
+  if (!o.html.empty()) out << "HTML report: " << o.html << '\n';
   out << "Stored as fit " << fit_id << ". Next: dampsel match " << run.id << " --model " << o.model << " --db "
       << db.path() << '\n';
   return kExitOk;
@@ -147,7 +165,7 @@ Command SetupMatch(CLI::App& parent, MatchOptions* o) {
 int RunMatch(const MatchOptions& o, std::ostream& out) {
   catalogue::Database db = OpenCatalogueForReading(CataloguePath(o.db));
   const catalogue::RigRunInfo run = FindRun(db, o.run);
-  const rig::ReferenceFit f = FitRun(db, run, o.model);
+  const rig::ReferenceFit f = FitRun(catalogue::LoadRigRecord(db, run), o.model);
   if (!f.usable)
     throw std::runtime_error("match: rig run " + std::to_string(run.id) + ": " + f.unusable_reason +
                              ", so there is nothing to match");

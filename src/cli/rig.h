@@ -21,6 +21,7 @@ struct FitOptions {
   std::string run, db;
   std::string model = "asymmetric";
   bool json = false;
+  std::string html;  // the report: measured against fitted deflection and force
 };
 
 struct MatchOptions {

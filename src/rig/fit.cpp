@@ -328,8 +328,7 @@ ReferenceFit Solve(ReferenceModel model, const RigRecord& r, const ReferenceFitO
           (fit.covariance_note.empty() ? "" : "; ") + layout.names[static_cast<std::size_t>(i)] + " is at its bound";
     }
   }
-  std::vector<double> x;
-  SimulateReference(model, theta.data(), r, &x, &fit.reference_velocity_mps);
+  SimulateReference(model, theta.data(), r, &fit.reference_rel_m, &fit.reference_velocity_mps);
   return fit;
 }
 

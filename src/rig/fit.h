@@ -71,6 +71,7 @@ struct ReferenceFit {
   /// The reference's velocity at every sample (from the fitted model), the
   /// range the record covers for matching.
   std::vector<double> reference_velocity_mps;
+  std::vector<double> reference_rel_m;  // the reference's deflection x at every sample (what is compared with rel)
   const FittedParameter& parameter(const std::string& name) const;  // throws std::out_of_range
   /// D̄(v) at the wheel for the fitted parameters.
   double DamperForce(double velocity_mps) const;

@@ -101,5 +101,15 @@ TEST_F(HtmlReports, EmulationReportRendersItsTracesInChromium) {
   EXPECT_EQ(RenderedPlots(dir_, html), 3);  // body acceleration, working space, actuator force
 }
 
+TEST_F(HtmlReports, FitReportRendersDeflectionAndForceInChromium) {
+  const std::string rec = (dir_ / "ride.csv").string(), db = (dir_ / "rig.sqlite").string();
+  const std::string html = (dir_ / "fit.html").string();
+  ASSERT_EQ(cli::testing::Invoke({"ride", "--linear-damping", "1500", "--duration", "20", "--record", rec}).code, 0);
+  ASSERT_EQ(cli::testing::Invoke({"import", "rig", rec, "--db", db, "--name", "ride"}).code, 0);
+  const auto r = cli::testing::Invoke({"fit", "ride", "--db", db, "--model", "linear", "--html", html});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(RenderedPlots(dir_, html), 2);  // deflection over time, force against velocity
+}
+
 }  // namespace
 }  // namespace dampsel::report
