@@ -9,12 +9,35 @@
 #include "catalogue/catalogue.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
+#include "report/html.h"
 #include "report/json.h"
+#include "report/ride_report.h"
+#include "ride/iso2631.h"
 #include "ride/metrics.h"
 #include "ride/stochastic.h"
 #include "rig/record.h"
 
 namespace dampsel::cli {
+namespace {
+
+// The metrics as the text table and the HTML report show them.
+std::vector<std::pair<std::string, std::string>> MetricRows(const ride::RideMetrics& m, const std::string& method) {
+  auto num = [](double x, int p = 4) { return std::isfinite(x) ? ToText(x, p) : std::string("n/a"); };
+  return {{"aw (Wk) [m/s²]", num(m.comfort.aw_mps2)},
+          {"comfort (ISO 2631-1 Annex C)", m.comfort.comfort_label},
+          {"VDV [m/s^1.75]", num(m.comfort.vdv_mps175)},
+          {"MTVV [m/s²]", num(m.comfort.mtvv_mps2)},
+          {"crest factor", num(m.comfort.crest_factor)},
+          {"DLC", num(m.dlc)},
+          {"contact lost (time fraction)", num(m.liftoff_fraction)},
+          {"Gaussian lift-off Φ(−1/DLC)", num(m.liftoff_probability)},
+          {"working space r.m.s. [m]", num(m.rel_rms_m)},
+          {method == "exact" ? "working space 3σ [m]" : "working space peak [m]", num(m.rel_peak_m)},
+          {"beyond travel (time fraction)", num(m.travel_violation_fraction)},
+          {"damper beyond its curve (fraction)", num(m.extrapolated_fraction)}};
+}
+
+}  // namespace
 
 Command SetupRide(CLI::App& parent, RideOptions* o) {
   CLI::App* app = parent.add_subcommand("ride", "Comfort (ISO 2631-1) and road holding of one damper on one road");
@@ -39,6 +62,8 @@ Command SetupRide(CLI::App& parent, RideOptions* o) {
       ->capture_default_str();
   app->add_option("--csv", o->csv_path, "Write the time series (time method)");
   app->add_option("--record", o->record_path, "Write a rig record of the ride (schemas/rig-records.md; time method)");
+  app->add_option("--html", o->html,
+                  "Also write the report (metrics and time traces; time method) as one self-contained HTML file");
   Finite(app->add_option("--noise", o->noise,
                          "Sensor noise of the record, fraction of each channel's r.m.s. (seeded by --seed)"))
       ->capture_default_str();
@@ -79,6 +104,7 @@ int RunRide(const RideOptions& o, std::ostream& out) {
   if (o.method == "exact") {
     if (!random) throw std::invalid_argument("--method exact needs an ISO 8608 road (--road iso8608:CLASS)");
     if (!o.record_path.empty()) throw std::invalid_argument("--record needs --method time (a record is a time series)");
+    if (!o.html.empty()) throw std::invalid_argument("--html needs --method time (the report draws the time traces)");
     const ride::ExactRidePath path(v, spec.iso, o.speed_mps);
     lin = ride::Linearize(path, chosen.force);
     m = path.Evaluate(lin->damper_rate_Nspm);
@@ -89,6 +115,24 @@ int RunRide(const RideOptions& o, std::ostream& out) {
     const sim::RideTrace t = sim::SimulateRide(v, chosen.force, r);
     const double lead = o.lead_in_s >= 0.0 ? o.lead_in_s : (random ? 0.1 * o.duration_s : 0.0);
     m = ride::EvaluateRide(v, t, lead);
+    if (!o.html.empty()) {
+      report::RideReportInputs in;
+      in.title = chosen.description + " on " + spec.ToString() + " at " + ToText(o.speed_mps) + " m/s";
+      in.rows = {{"damper", chosen.description},
+                 {"road", spec.ToString() + ", seed " + std::to_string(o.seed)},
+                 {"speed [m/s]", ToText(o.speed_mps)},
+                 {"duration [s]", ToText(o.duration_s) + " (metrics after " + ToText(lead) + " s of lead-in)"},
+                 {"vehicle", "Ms " + ToText(v.car.sprung_mass_kg) + " kg, Mus " + ToText(v.car.unsprung_mass_kg) +
+                                 " kg, Ks " + ToText(v.car.suspension_stiffness_Npm) + " N/m, Kt " +
+                                 ToText(v.car.tyre_stiffness_Npm) + " N/m, motion ratio " + ToText(v.motion_ratio)},
+                 {"dampsel version", DAMPSEL_VERSION}};
+      for (auto& row : MetricRows(m, o.method)) in.rows.push_back(std::move(row));
+      in.weighted_accel_mps2 = ride::WeightingFilter(ride::Weighting::kWk, 1.0 / o.dt_s).Apply(t.body_accel_mps2);
+      in.travel_m = o.travel_m;
+      in.static_load_N = v.static_tyre_load_N();
+      in.start_s = lead;
+      report::WriteHtmlFile(o.html, [&](std::ostream& f) { report::WriteRideHtml(t, in, f); });
+    }
     if (!o.record_path.empty()) {
       rig::RigRecord record = rig::RecordFromRide(v, r, t);
       record.metadata["damper"] = chosen.description;
@@ -132,27 +176,17 @@ int RunRide(const RideOptions& o, std::ostream& out) {
     out << j.dump() << '\n';
     return kExitOk;
   }
-  auto num = [](double x, int p = 4) { return std::isfinite(x) ? ToText(x, p) : std::string("n/a"); };
   out << "Ride: " << chosen.description << " on " << spec.ToString() << " at " << ToText(o.speed_mps) << " m/s, "
       << ToText(o.duration_s) << " s (" << o.method << " method)\n";
   if (lin)
     out << "  statistical linearization: " << ToText(lin->damper_rate_Nspm, 5) << " N·s/m"
         << (lin->converged ? "" : " (did not converge)") << '\n';
-  PrintTable(out, {"quantity", "value"},
-             {{"aw (Wk) [m/s²]", num(m.comfort.aw_mps2)},
-              {"comfort (ISO 2631-1 Annex C)", m.comfort.comfort_label},
-              {"VDV [m/s^1.75]", num(m.comfort.vdv_mps175)},
-              {"MTVV [m/s²]", num(m.comfort.mtvv_mps2)},
-              {"crest factor", num(m.comfort.crest_factor)},
-              {"DLC", num(m.dlc)},
-              {"contact lost (time fraction)", num(m.liftoff_fraction)},
-              {"Gaussian lift-off Φ(−1/DLC)", num(m.liftoff_probability)},
-              {"working space r.m.s. [m]", num(m.rel_rms_m)},
-              {o.method == "exact" ? "working space 3σ [m]" : "working space peak [m]", num(m.rel_peak_m)},
-              {"beyond travel (time fraction)", num(m.travel_violation_fraction)},
-              {"damper beyond its curve (fraction)", num(m.extrapolated_fraction)}});
+  std::vector<std::vector<std::string>> table;
+  for (const auto& [k, x] : MetricRows(m, o.method)) table.push_back({k, x});
+  PrintTable(out, {"quantity", "value"}, table);
   if (!o.csv_path.empty() && o.method == "time") out << "Time series written to " << o.csv_path << '\n';
   if (!o.record_path.empty() && o.method == "time") out << "Rig record written to " << o.record_path << '\n';
+  if (!o.html.empty()) out << "HTML report: " << o.html << '\n';
   return kExitOk;
 }
 

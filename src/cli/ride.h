@@ -27,6 +27,7 @@ struct RideOptions {
   std::string csv_path;
   std::string record_path;  // a rig record (schemas/rig-records.md) of the ride
   double noise = 0.0;       // sensor noise of the record, fraction of each channel's r.m.s.
+  std::string html;         // the report with the time traces (time method)
   bool json = false;
 };
 

@@ -111,5 +111,16 @@ TEST_F(HtmlReports, FitReportRendersDeflectionAndForceInChromium) {
   EXPECT_EQ(RenderedPlots(dir_, html), 2);  // deflection over time, force against velocity
 }
 
+TEST_F(HtmlReports, RideReportRendersItsTracesInChromium) {
+  const std::string html = (dir_ / "ride.html").string();
+  const auto r =
+      cli::testing::Invoke({"ride", "--damper", "2", "--setting", "0-4.3", "--duration", "20", "--html", html});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(RenderedPlots(dir_, html), 3);  // body acceleration with Wk, working space, tyre force
+  const auto exact = cli::testing::Invoke({"ride", "--linear-damping", "1000", "--method", "exact", "--html", html});
+  EXPECT_EQ(exact.code, 2);
+  EXPECT_NE(exact.err.find("--html needs --method time"), std::string::npos) << exact.err;
+}
+
 }  // namespace
 }  // namespace dampsel::report
