@@ -680,22 +680,21 @@ DeletePlan PlanDelete(Database& db, DeleteKind kind, int64_t id) {
       if (n > 0) p.dependants.push_back(std::to_string(n) + " import records (" + files + "; importable again)");
       break;
     }
-    case DeleteKind::kRigRun: {
-      Statement st = db.Prepare("SELECT name FROM rig_run WHERE id = ?");
-      st.Bind(1, id);
-      if (!st.Step())
-        throw std::invalid_argument("db delete: no rig run with id " + std::to_string(id) + " (see dampsel runs)");
-      p.what = "rig run " + std::to_string(id) + " ('" + st.ColumnText(0) + "')";
-      counted("SELECT COUNT(*) FROM rig_channel WHERE run_id = ?", "channels");
-      counted("SELECT COUNT(*) FROM rig_fit WHERE run_id = ?", "fits");
-      break;
-    }
+    case DeleteKind::kRigRun:
     case DeleteKind::kRankRun: {
-      Statement st = db.Prepare("SELECT created_at FROM rank_run WHERE id = ?");
+      const bool rig = kind == DeleteKind::kRigRun;
+      const std::string noun = rig ? "rig run" : "rank run";
+      Statement st =
+          db.Prepare(rig ? "SELECT name FROM rig_run WHERE id = ?" : "SELECT created_at FROM rank_run WHERE id = ?");
       st.Bind(1, id);
       if (!st.Step())
-        throw std::invalid_argument("db delete: no rank run with id " + std::to_string(id) + " (see dampsel runs)");
-      p.what = "rank run " + std::to_string(id) + " (" + st.ColumnText(0) + ")";
+        throw std::invalid_argument("db delete: no " + noun + " with id " + std::to_string(id) + " (see dampsel runs)");
+      p.what =
+          noun + " " + std::to_string(id) + (rig ? " ('" + st.ColumnText(0) + "')" : " (" + st.ColumnText(0) + ")");
+      if (rig) {
+        counted("SELECT COUNT(*) FROM rig_channel WHERE run_id = ?", "channels");
+        counted("SELECT COUNT(*) FROM rig_fit WHERE run_id = ?", "fits");
+      }
       break;
     }
   }

@@ -74,14 +74,14 @@ int RunDbDelete(const DbOptions& o, std::ostream& out) {
     catalogue::Database db = OpenCatalogueForReading(o.db);
     const catalogue::DeletePlan p = catalogue::PlanDelete(db, kind, o.id);
     out << Wrap("Would delete " + p.what);
-    for (const auto& d : p.dependants) out << Wrap("  with " + d, 120, "    ");
+    for (const auto& d : p.dependants) out << "  " << Wrap("with " + d, 118, "    ");
     out << "Nothing deleted: add --yes to delete.\n";
     return kExitUsageError;
   }
   catalogue::Database db = OpenCatalogueForWriting(o.db);
   const catalogue::DeletePlan p = catalogue::Delete(db, kind, o.id);
   out << Wrap("Deleted " + p.what);
-  for (const auto& d : p.dependants) out << Wrap("  with " + d, 120, "    ");
+  for (const auto& d : p.dependants) out << "  " << Wrap("with " + d, 118, "    ");
   return kExitOk;
 }
 

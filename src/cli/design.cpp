@@ -7,6 +7,7 @@
 #include "control/impedance.h"
 #include "report/json.h"
 #include "sim/closed_loop.h"
+#include "verify/emulation.h"
 
 namespace dampsel::cli {
 namespace {
@@ -126,7 +127,9 @@ int RunDesign(const DesignOptions& o, std::ostream& out) {
       throw std::invalid_argument("--actuator-bandwidth must be >= 0 Hz, got " + ToText(o.actuator_bandwidth_hz));
     sim::LoopOptions loop;
     loop.kind = sim::ControllerKind::kTwoDof;
-    loop.actuator_time_constant_s = o.actuator_bandwidth_hz > 0.0 ? 1.0 / (2.0 * M_PI * o.actuator_bandwidth_hz) : 0.0;
+    verify::ActuatorLimits actuator;
+    actuator.bandwidth_hz = o.actuator_bandwidth_hz;
+    loop.actuator_time_constant_s = actuator.time_constant_s();
     margins = sim::AnalyzeLoop(car, ref, s.controller, loop);
   }
 

@@ -1,7 +1,6 @@
 #include "cli/emulate.h"
 
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "control/impedance.h"
@@ -103,7 +102,7 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
   const road::RoadSignal road = spec.Generate(sampling, o.seed);
   const verify::EmulationResult e = verify::Emulate(v, chosen.force, controller, road, eo);
   if (!o.csv_path.empty()) WriteCsv(o.csv_path, road, e);
-  const double kbar = std::isnan(o.linear_stiffness_Npm) ? v.car.suspension_stiffness_Npm : o.linear_stiffness_Npm;
+  const double kbar = eo.reference_stiffness(v.car);
   if (!o.html.empty()) {
     report::EmulationReportInputs in;
     in.title = chosen.description + " on " + spec.ToString() + " at " + ToText(o.speed_mps) + " m/s";
@@ -125,7 +124,7 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
   }
 
   if (o.json) {
-    nlohmann::ordered_json j;
+    Json j;
     j["damper"] = chosen.description;
     j["reference_stiffness_Npm"] = kbar;
     j["road"] = spec.ToString();

@@ -27,17 +27,16 @@ namespace {
 
 // The inputs of a run, enough to repeat it and to draw its report again
 // (dampsel report RUN_ID reads vehicle, scenario_specs and settings).
-nlohmann::ordered_json Inputs(const RankCliOptions& o, const sim::RideVehicle& v,
-                              const std::vector<rank::Scenario>& scenarios,
-                              const std::vector<std::pair<std::string, std::string>>& settings) {
-  nlohmann::ordered_json j;
-  nlohmann::ordered_json& car = j["vehicle"];
+Json Inputs(const RankCliOptions& o, const sim::RideVehicle& v, const std::vector<rank::Scenario>& scenarios,
+            const std::vector<std::pair<std::string, std::string>>& settings) {
+  Json j;
+  Json& car = j["vehicle"];
   for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f)
     car[f->name] = v.car.*(f->member);
   car["motion_ratio"] = v.motion_ratio;
   car["travel_m"] = o.travel_m;
-  j["scenarios"] = nlohmann::json::array();
-  j["scenario_specs"] = nlohmann::json::array();
+  j["scenarios"] = Json::array();
+  j["scenario_specs"] = Json::array();
   for (const auto& x : scenarios) {
     j["scenarios"].push_back(x.name + " weight " + ToText(x.weight));
     j["scenario_specs"].push_back(x.ToSpec());
@@ -55,7 +54,7 @@ nlohmann::ordered_json Inputs(const RankCliOptions& o, const sim::RideVehicle& v
   j["job"] = o.job;
   j["actuator_bandwidth_hz"] = o.bandwidth_hz;
   j["catalogue"] = o.db.empty() ? DefaultCatalogue() : o.db;
-  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  Json rows = Json::array();
   for (const auto& [name, value] : settings) rows.push_back({name, value});
   j["settings"] = rows;
   return j;
@@ -133,9 +132,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   ro.pareto_points = o.pareto;
   ro.threads = o.threads;
   ro.verify = o.verify;
-  ro.controller = o.controller == "paper"           ? rank::VerificationController::kPaper
-                  : o.controller == "per-candidate" ? rank::VerificationController::kPerCandidate
-                                                    : rank::VerificationController::kTwoDof;
+  ro.controller = rank::VerificationControllerFromString(o.controller);
   ro.actuator = {o.force_limit_N, o.power_limit_W, o.bandwidth_hz};
   const std::string path = o.db.empty() ? DefaultCatalogue() : o.db;
   const bool shipped = IsShippedCatalogue(path);
@@ -155,27 +152,29 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   const int feasible = static_cast<int>(std::count_if(r.candidates.begin(), r.candidates.end(),
                                                       [](const rank::Candidate& c) { return c.score.feasible; }));
   const std::string results = Json(r).dump();
-  const std::vector<std::pair<std::string, std::string>> settings = {
-      {"weights", o.weights},
-      {"liftoff_max", ToText(o.liftoff_max)},
-      {"max_extrapolation", ToText(o.max_extrapolation)},
-      {"allow_adjuster_extrapolation", o.allow_adjuster_extrapolation ? "yes" : "no"},
-      {"top", std::to_string(o.top)},
-      {"verification", o.verify ? o.controller + " controller" : std::string("off")},
-      {"actuator",
-       ToText(o.force_limit_N) + " N, " + ToText(o.power_limit_W) + " W, " + ToText(o.bandwidth_hz) + " Hz"},
-      {"catalogue", path},
-      {"catalogue SHA-256", catalogue::Sha256OfFile(path)},
-      {"dampsel version", DAMPSEL_VERSION}};
+  // Every run is kept with its inputs, in the user's own catalogue.
+  const std::string folder =
+      std::filesystem::path(path).parent_path().empty() ? "." : std::filesystem::path(path).parent_path().string();
+  const bool writable = !shipped && access(path.c_str(), W_OK) == 0 && access(folder.c_str(), W_OK) == 0;
+  std::vector<std::pair<std::string, std::string>> settings;  // of the report and the stored run (hashes the file)
+  if (!o.html.empty() || writable) {
+    settings = {{"weights", o.weights},
+                {"liftoff_max", ToText(o.liftoff_max)},
+                {"max_extrapolation", ToText(o.max_extrapolation)},
+                {"allow_adjuster_extrapolation", o.allow_adjuster_extrapolation ? "yes" : "no"},
+                {"top", std::to_string(o.top)},
+                {"verification", o.verify ? o.controller + " controller" : std::string("off")},
+                {"actuator",
+                 ToText(o.force_limit_N) + " N, " + ToText(o.power_limit_W) + " W, " + ToText(o.bandwidth_hz) + " Hz"},
+                {"catalogue", path},
+                {"catalogue SHA-256", catalogue::Sha256OfFile(path)},
+                {"dampsel version", DAMPSEL_VERSION}};
+  }
   if (!o.html.empty()) {
     const report::RankReportInputs in{v, scenarios, settings, 5};
     report::WriteHtmlFile(o.html, [&](std::ostream& file) { report::WriteRankHtml(r, in, file); });
   }
-  // Every run is kept with its inputs, in the user's own catalogue.
   std::optional<int64_t> run_id;
-  const std::string folder =
-      std::filesystem::path(path).parent_path().empty() ? "." : std::filesystem::path(path).parent_path().string();
-  const bool writable = !shipped && access(path.c_str(), W_OK) == 0 && access(folder.c_str(), W_OK) == 0;
   if (writable) {
     catalogue::Database store = OpenCatalogueForWriting(path);  // the query ran on a read-only connection
     run_id = catalogue::StoreRankRun(store, DAMPSEL_VERSION, Inputs(o, v, scenarios, settings).dump(), results);

@@ -1,6 +1,5 @@
 #include "cli/report.h"
 
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "catalogue/catalogue.h"
@@ -29,9 +28,9 @@ int RunReport(const ReportOptions& o, std::ostream& out) {
   rank::RankResult result;
   report::RankReportInputs in;
   try {
-    const nlohmann::json inputs = nlohmann::json::parse(run->inputs);
+    const Json inputs = Json::parse(run->inputs);
     result = Json::parse(run->results).get<rank::RankResult>();
-    const nlohmann::json& car = inputs.at("vehicle");
+    const Json& car = inputs.at("vehicle");
     for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f)
       in.vehicle.car.*(f->member) = car.at(f->name).get<double>();
     in.vehicle.motion_ratio = car.at("motion_ratio").get<double>();
@@ -41,7 +40,7 @@ int RunReport(const ReportOptions& o, std::ostream& out) {
     in.scenarios = rank::ParseScenarios(specs);
     for (const auto& row : inputs.at("settings"))
       in.settings.emplace_back(row.at(0).get<std::string>(), row.at(1).get<std::string>());
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const Json::exception& e) {
     throw std::runtime_error("rank run " + std::to_string(o.run) + " was stored by dampsel " + run->dampsel_version +
                              " without what the report needs (" + e.what() + "); rank again to report it");
   }

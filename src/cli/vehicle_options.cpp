@@ -32,10 +32,22 @@ void AddVehicleOptions(CLI::App* app, VehicleOptions* options) {
   }
 }
 
-model::QuarterCar ReadVehicleFile(const std::string& path, model::QuarterCar car) {
+namespace {
+
+// One pass over a vehicle file: the [vehicle] keys onto `car`, and the
+// [preset] strings into `preset` when given.
+model::QuarterCar ReadVehicle(const std::string& path, model::QuarterCar car, VehiclePreset* preset) {
   ForEachConfigKey(
       path, "vehicle file", {"vehicle", "preset"}, [&](const CLI::ConfigItem& item, const std::string& where) {
-        if (!item.parents.empty() && item.parents[0] == "preset") return;  // the description (ListVehiclePresets)
+        if (!item.parents.empty() && item.parents[0] == "preset") {
+          if (preset == nullptr || item.inputs.size() != 1) return;
+          std::string v = item.inputs[0];
+          if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
+          if (item.name == "title") preset->title = v;
+          if (item.name == "source") preset->source = v;
+          if (item.name == "licence") preset->licence = v;
+          return;
+        }
         const model::QuarterCarField* field = nullptr;
         for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f) {
           if (item.name == f->name) field = f;
@@ -55,37 +67,41 @@ model::QuarterCar ReadVehicleFile(const std::string& path, model::QuarterCar car
   return car;
 }
 
+// The preset files, sorted by name.
+std::vector<std::filesystem::path> PresetFiles() {
+  std::vector<std::filesystem::path> files;
+  const std::filesystem::path dir = DAMPSEL_VEHICLES_DIR;
+  if (!std::filesystem::is_directory(dir)) return files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().extension() == ".toml") files.push_back(entry.path());
+  std::sort(files.begin(), files.end(), [](const auto& a, const auto& b) { return a.stem() < b.stem(); });
+  return files;
+}
+
+}  // namespace
+
+model::QuarterCar ReadVehicleFile(const std::string& path, const model::QuarterCar& car) {
+  return ReadVehicle(path, car, nullptr);
+}
+
 std::vector<VehiclePreset> ListVehiclePresets() {
   std::vector<VehiclePreset> out;
-  const std::filesystem::path dir = DAMPSEL_VEHICLES_DIR;
-  if (!std::filesystem::is_directory(dir)) return out;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().extension() != ".toml") continue;
+  for (const std::filesystem::path& file : PresetFiles()) {
     VehiclePreset p;
-    p.name = entry.path().stem().string();
-    p.path = entry.path().string();
-    p.car = ReadVehicleFile(p.path, model::QuarterCar{});
-    ForEachConfigKey(p.path, "vehicle file", {"vehicle", "preset"},
-                     [&](const CLI::ConfigItem& item, const std::string&) {
-                       if (item.parents.empty() || item.parents[0] != "preset" || item.inputs.size() != 1) return;
-                       std::string v = item.inputs[0];
-                       if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
-                       if (item.name == "title") p.title = v;
-                       if (item.name == "source") p.source = v;
-                       if (item.name == "licence") p.licence = v;
-                     });
+    p.name = file.stem().string();
+    p.path = file.string();
+    p.car = ReadVehicle(p.path, model::QuarterCar{}, &p);
     out.push_back(std::move(p));
   }
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   return out;
 }
 
 std::string VehicleFileOf(const std::string& file_or_preset) {
   if (std::filesystem::is_regular_file(file_or_preset)) return file_or_preset;
   std::string names;
-  for (const VehiclePreset& p : ListVehiclePresets()) {
-    if (p.name == file_or_preset) return p.path;
-    names += (names.empty() ? "" : ", ") + p.name;
+  for (const std::filesystem::path& file : PresetFiles()) {
+    if (file.stem() == file_or_preset) return file.string();
+    names += (names.empty() ? "" : ", ") + file.stem().string();
   }
   throw std::invalid_argument("--vehicle: '" + file_or_preset + "' is neither a file nor a preset (presets: " + names +
                               "; dampsel vehicles describes them)");

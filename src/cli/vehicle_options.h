@@ -26,7 +26,7 @@ model::QuarterCar ResolveVehicle(const VehicleOptions& options);
 
 /// Reads a vehicle file on top of `base`. Keys are QuarterCar field names,
 /// at the top level or in a [vehicle] table; a [preset] table describes it.
-model::QuarterCar ReadVehicleFile(const std::string& path, model::QuarterCar base);
+model::QuarterCar ReadVehicleFile(const std::string& path, const model::QuarterCar& base);
 
 /// A shipped vehicle (db/vehicles/NAME.toml): its car and its [preset]
 /// table (title, source, licence).

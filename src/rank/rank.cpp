@@ -26,6 +26,14 @@ const char* ToString(VerificationController c) {
   return "?";
 }
 
+VerificationController VerificationControllerFromString(const std::string& s) {
+  for (const auto c :
+       {VerificationController::kTwoDof, VerificationController::kPaper, VerificationController::kPerCandidate}) {
+    if (s == ToString(c)) return c;
+  }
+  throw std::invalid_argument("verification controller '" + s + "': must be two-dof, paper or per-candidate");
+}
+
 void RankOptions::Validate() const {
   weights.Validate();
   constraints.Validate();

@@ -26,6 +26,8 @@ namespace dampsel::rank {
 /// paper's structure designed on each candidate's linearized reference.
 enum class VerificationController { kTwoDof, kPaper, kPerCandidate };
 const char* ToString(VerificationController c);  // "two-dof" | "paper" | "per-candidate"
+/// The inverse of ToString; throws std::invalid_argument naming the value.
+VerificationController VerificationControllerFromString(const std::string& s);
 
 struct RankOptions {
   CostWeights weights;

@@ -41,14 +41,6 @@ void from_json(const Json& j, Curve& c) {
 
 namespace rank {
 
-VerificationController VerificationControllerFromString(const std::string& s) {
-  for (const auto c :
-       {VerificationController::kTwoDof, VerificationController::kPaper, VerificationController::kPerCandidate}) {
-    if (s == ToString(c)) return c;
-  }
-  throw std::invalid_argument("verification controller '" + s + "': must be two-dof, paper or per-candidate");
-}
-
 void to_json(Json& j, const ScenarioScore& s) {
   j = {{"aw_mps2", s.aw_mps2},
        {"dlc", s.dlc},

@@ -37,7 +37,4 @@ void from_json(const Json& j, IdealDamperResult& r);
 void to_json(Json& j, const RankResult& r);
 void from_json(const Json& j, RankResult& r);
 
-/// "two-dof" | "paper" | "per-candidate"; throws std::invalid_argument.
-VerificationController VerificationControllerFromString(const std::string& s);
-
 }  // namespace dampsel::rank

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "common/numeric.h"
 #include "common/text.h"
 
 namespace dampsel::rig {
@@ -190,12 +191,6 @@ class SampleResidual final : public ceres::SizedCostFunction<1, N> {
   Trajectory<N>* trajectory_;
   std::size_t k_;
 };
-
-double Rms(const std::vector<double>& v, double mean = 0.0) {
-  double s = 0.0;
-  for (double x : v) s += (x - mean) * (x - mean);
-  return std::sqrt(s / static_cast<double>(v.size()));
-}
 
 // K̄, B̄, F₀ of the linear reference from the integral form
 // ∫F = K̄·∫rel + B̄·(rel − rel₀) + F₀·t (trapezoids; nothing differentiated):

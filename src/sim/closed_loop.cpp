@@ -54,6 +54,18 @@ void FeedforwardSettings::Validate() const {
   }
 }
 
+double FeedforwardSettings::damping_Nspm(const model::QuarterCar& car) const {
+  return std::isnan(installed_damping_Nspm) ? car.suspension_damping_Nspm : installed_damping_Nspm;
+}
+
+double FeedforwardSettings::stiffness_Npm(const model::QuarterCar& car) const {
+  return std::isnan(installed_stiffness_Npm) ? car.suspension_stiffness_Npm : installed_stiffness_Npm;
+}
+
+double FeedforwardSettings::lead_time_constant_s(double actuator_tau_s) const {
+  return std::isnan(actuator_time_constant_s) ? actuator_tau_s : actuator_time_constant_s;
+}
+
 void LoopOptions::Validate() const {
   feedforward.Validate();
   if (!(std::isfinite(actuator_time_constant_s) && actuator_time_constant_s >= 0.0)) {
@@ -85,7 +97,7 @@ control::StateSpace ImpedanceOpenLoop(const model::QuarterCar& car, const contro
   const FeedforwardSettings& ff = options.feedforward;
   const bool two_dof = options.kind == ControllerKind::kTwoDof;
   const double tau = options.actuator_time_constant_s;
-  const double tau_lead = std::isnan(ff.actuator_time_constant_s) ? tau : ff.actuator_time_constant_s;
+  const double tau_lead = ff.lead_time_constant_s(tau);
   const bool lead = two_dof && tau_lead > 0.0 && ff.lead_ratio > 1.0, actuator = tau > 0.0;
   const control::StateSpace h = model::PlantModel(car);
   const int nk = controller.states();
@@ -110,9 +122,7 @@ control::StateSpace ImpedanceOpenLoop(const model::QuarterCar& car, const contro
   Signal command = fb, feedforward = zero;
   if (two_dof) {
     // F_ff = K̄·rel + B̄·v̂ − f_r, v̂ = (f_r − Ks·rel)/Bs.
-    const double bs = std::isnan(ff.installed_damping_Nspm) ? car.suspension_damping_Nspm : ff.installed_damping_Nspm;
-    const double ks =
-        std::isnan(ff.installed_stiffness_Npm) ? car.suspension_stiffness_Npm : ff.installed_stiffness_Npm;
+    const double bs = ff.damping_Nspm(car), ks = ff.stiffness_Npm(car);
     if (!(bs > 0.0)) throw std::invalid_argument("two-dof controller: the installed damping must be > 0 to estimate v̂");
     const Signal v_hat = (fr - rel * ks) * (1.0 / bs);
     feedforward = rel * reference.stiffness_Npm + v_hat * reference.damping_Nspm - fr;

@@ -49,6 +49,10 @@ struct FeedforwardSettings {
   double actuator_time_constant_s = NAN;  // τ the lead compensates (NaN: the actuator's; 0: no lead)
   double lead_ratio = 4.0;                // N: the actuator's bandwidth is raised N-fold
   void Validate() const;
+  /// What the controller assumes: the given values, or the car's and the actuator's.
+  double damping_Nspm(const model::QuarterCar& car) const;
+  double stiffness_Npm(const model::QuarterCar& car) const;
+  double lead_time_constant_s(double actuator_time_constant_s) const;
 };
 
 struct LoopOptions {

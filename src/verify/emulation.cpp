@@ -6,6 +6,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "common/numeric.h"
 #include "common/text.h"
 #include "model/quarter_car.h"
 #include "ride/iso2631.h"
@@ -34,6 +35,10 @@ void EmulationOptions::Validate() const {
     throw std::invalid_argument("emulation: the reference stiffness must be > 0 N/m, got " +
                                 ToText(reference_stiffness_Npm));
   }
+}
+
+double EmulationOptions::reference_stiffness(const model::QuarterCar& car) const {
+  return std::isnan(reference_stiffness_Npm) ? car.suspension_stiffness_Npm : reference_stiffness_Npm;
 }
 
 InverseDamper::InverseDamper(const sim::DamperForce& damper, double mr, double vmax, int n) {
@@ -72,12 +77,6 @@ double RmsErrorPct(const std::vector<double>& a, const std::vector<double>& b) {
   return s > 0 ? 100.0 * std::sqrt(d / s) : 0.0;
 }
 
-double Rms(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x * x;
-  return v.empty() ? 0.0 : std::sqrt(s / static_cast<double>(v.size()));
-}
-
 struct Run {
   EmulationTrace trace;
   std::vector<double> passive_force_N;  // f_r as measured (noise-free part)
@@ -114,22 +113,17 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
   const Eigen::RowVector4d c_acc = h.c.row(model::kSprungAccel), c_relv = h.c.row(model::kRelVelocity);
   const double d_fr = h.d(model::kPassiveForce, model::kRoad), d_acc_r = h.d(model::kSprungAccel, model::kRoad);
   const double d_acc_f = h.d(model::kSprungAccel, model::kActuator), d_relv = h.d(model::kRelVelocity, model::kRoad);
-  const double kbar =
-      std::isnan(o.reference_stiffness_Npm) ? vehicle.car.suspension_stiffness_Npm : o.reference_stiffness_Npm;
-  const double mr = vehicle.motion_ratio;
+  const double kbar = o.reference_stiffness(vehicle.car), mr = vehicle.motion_ratio;
   const InverseDamper inverse(candidate, mr);
   const double tau = o.actuator.time_constant_s(), flim = o.actuator.force_limit_N;
 
   const bool two_dof = controller.kind == sim::ControllerKind::kTwoDof;
   const sim::FeedforwardSettings& ff = controller.feedforward;
-  const double bs =
-      std::isnan(ff.installed_damping_Nspm) ? vehicle.car.suspension_damping_Nspm : ff.installed_damping_Nspm;
-  const double ks =
-      std::isnan(ff.installed_stiffness_Npm) ? vehicle.car.suspension_stiffness_Npm : ff.installed_stiffness_Npm;
+  const double bs = ff.damping_Nspm(vehicle.car), ks = ff.stiffness_Npm(vehicle.car);
   if (two_dof && !(bs > 0.0)) {
     throw std::invalid_argument("two-dof controller: the installed damping must be > 0 to estimate the velocity");
   }
-  const double tau_lead = std::isnan(ff.actuator_time_constant_s) ? tau : ff.actuator_time_constant_s;
+  const double tau_lead = ff.lead_time_constant_s(tau);
   const double big_n = ff.lead_ratio;
   const bool lead = two_dof && tau_lead > 0.0 && big_n > 1.0;
   const double lead_pole = lead ? big_n / tau_lead : 0.0, lead_residue = lead ? big_n * (big_n - 1.0) / tau_lead : 0.0;
@@ -234,9 +228,7 @@ EmulationResult Emulate(const sim::RideVehicle& vehicle, const sim::DamperForce&
   }
   if (road.size() < 2) throw std::invalid_argument("emulation: the road needs at least two samples");
   // The lead needs an actuator lag to compensate; without one there is no N to choose.
-  const double tau_lead = std::isnan(controller.feedforward.actuator_time_constant_s)
-                              ? o.actuator.time_constant_s()
-                              : controller.feedforward.actuator_time_constant_s;
+  const double tau_lead = controller.feedforward.lead_time_constant_s(o.actuator.time_constant_s());
   const bool choose_lead = controller.kind == sim::ControllerKind::kTwoDof && tau_lead > 0.0;
   if (choose_lead && controller.lead_ratios.empty()) throw std::invalid_argument("emulation: no lead ratio to try");
   EmulationController c = controller;
@@ -268,7 +260,7 @@ EmulationResult Emulate(const sim::RideVehicle& vehicle, const sim::DamperForce&
   sim::RideVehicle passive = vehicle;
   passive.tyre_lift_off = false;
   passive.bump_stops = false;
-  if (!std::isnan(o.reference_stiffness_Npm)) passive.car.suspension_stiffness_Npm = o.reference_stiffness_Npm;
+  passive.car.suspension_stiffness_Npm = o.reference_stiffness(vehicle.car);
   const sim::RideTrace ref = sim::SimulateRide(passive, candidate, road);
   r.reference.rel_m = ref.rel_m;
   r.reference.body_accel_mps2 = ref.body_accel_mps2;
@@ -276,14 +268,11 @@ EmulationResult Emulate(const sim::RideVehicle& vehicle, const sim::DamperForce&
   r.rel_error_pct = RmsErrorPct(r.emulated.rel_m, r.reference.rel_m);
   const ride::WeightingFilter wk(ride::Weighting::kWk, 1.0 / road.time_step_s);
   r.accel_error_wk_pct = RmsErrorPct(wk.Apply(r.emulated.body_accel_mps2), wk.Apply(r.reference.body_accel_mps2));
-  const std::size_t samples = r.emulated.actuator_force_N.size();
-  double sum2 = 0.0;
-  for (std::size_t i = 0; i < samples; ++i) {
+  for (std::size_t i = 0; i < r.emulated.actuator_force_N.size(); ++i) {
     r.peak_force_N = std::max(r.peak_force_N, std::abs(r.emulated.actuator_force_N[i]));
     r.peak_power_W = std::max(r.peak_power_W, std::abs(r.emulated.actuator_power_W[i]));
-    sum2 += r.emulated.actuator_force_N[i] * r.emulated.actuator_force_N[i];
   }
-  r.rms_force_N = std::sqrt(sum2 / static_cast<double>(samples));
+  r.rms_force_N = Rms(r.emulated.actuator_force_N);
   const double flim = o.actuator.force_limit_N;
   if (r.peak_force_N >= flim * (1.0 - 1e-9)) {
     r.emulatable = false;

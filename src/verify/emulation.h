@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "control/state_space.h"
+#include "model/quarter_car.h"
 #include "road/road.h"
 #include "sim/closed_loop.h"
 #include "sim/ride_simulation.h"
@@ -61,6 +62,7 @@ struct EmulationOptions {
   /// K̄ of the reference (NaN: the installed spring Ks, the paper's choice).
   double reference_stiffness_Npm = NAN;
   void Validate() const;
+  double reference_stiffness(const model::QuarterCar& car) const;  // K̄, resolved
 };
 
 /// D̄⁻¹ of a curve at the wheel, from a monotone table; flat stretches of a

@@ -73,6 +73,12 @@ TEST_F(RigCli, GeneratedRecordImportFitMatch) {
   EXPECT_NE(match.out.find("\n1 "), std::string::npos) << match.out;
   const Result mj = Invoke({"match", "1", "--db", db_, "--top", "3", "--json"});
   EXPECT_NE(mj.out.find("\"candidates\":[{\"rank\":1,\"damper_id\":"), std::string::npos) << mj.out;
+  // db delete takes the run with its channels and its two stored fits.
+  const Result ask = Invoke({"db", "delete", "rig-run", "1", "--db", db_});
+  EXPECT_NE(ask.out.find("Would delete rig run 1 ('test ride')\n  with 5 channels\n  with 2 fits\n"), std::string::npos)
+      << ask.out;
+  ASSERT_EQ(Invoke({"db", "delete", "rig-run", "1", "--db", db_, "--yes"}).code, kExitOk);
+  EXPECT_EQ(Invoke({"runs", "--db", db_}).out.find("test ride"), std::string::npos);
 }
 
 // A fit that explains nothing is a failure verdict, not "CONVERGENCE": here
