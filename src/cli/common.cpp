@@ -130,8 +130,44 @@ int ConfigLineOf(const std::string& path, const std::string& key) {
   return 0;
 }
 
+namespace {
+
+// CLI11's TOML reader takes a malformed table header such as "[rank" for a
+// key, or "[rank]]" for a table "rank]", so the message would name the wrong
+// thing at line 0. Table headers are checked here first, outside multi-line
+// arrays: "[name]" or "[a.b]" with letters, digits, '_' and '-', and an
+// optional trailing comment. Arrays of tables ([[name]]) are not job syntax.
+void CheckTableHeaders(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  std::string line;
+  int open_brackets = 0;  // of a multi-line array value
+  for (int n = 1; std::getline(in, line); ++n) {
+    const std::string text = Trim(line.substr(0, line.find('#')));
+    if (open_brackets == 0 && !text.empty() && text.front() == '[') {
+      const auto close = text.find(']');
+      const std::string name = close == std::string::npos ? "" : Trim(text.substr(1, close - 1));
+      const bool valid_name = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.';
+      });
+      if (!valid_name || close + 1 != text.size())
+        throw std::invalid_argument(path + ":" + std::to_string(n) + ": malformed table header " + QuoteCell(text) +
+                                    " in the " + what + " (expected [name])");
+      continue;
+    }
+    bool quoted = false;
+    for (char c : text) {  // bracket depth outside strings, for multi-line arrays
+      if (c == '"' || c == '\'') quoted = !quoted;
+      if (!quoted && c == '[') ++open_brackets;
+      if (!quoted && c == ']') open_brackets = std::max(0, open_brackets - 1);
+    }
+  }
+}
+
+}  // namespace
+
 void ForEachConfigKey(const std::string& path, const std::string& what, const std::vector<std::string>& tables,
                       const std::function<void(const CLI::ConfigItem&, const std::string&)>& fn) {
+  CheckTableHeaders(path, what);
   std::vector<CLI::ConfigItem> items;
   try {
     items = CLI::ConfigTOML().from_file(path);

@@ -126,6 +126,14 @@ TEST(RankCli, JobFileSetsOptionsAndFlagsWin) {
   const Result empty = Invoke({"rank", "--job", job});
   EXPECT_EQ(empty.code, kExitUsageError);
   EXPECT_NE(empty.err.find(job + ":2: top has no value"), std::string::npos) << empty.err;
+  // A malformed table header is named at its own line, not read as a key or an odd table.
+  for (const std::string header : {"[rank", "[rank]]", "[[rank]]", "[]", "[rank] x = 1"}) {
+    std::ofstream(job) << "# a job\nvalues = [1,\n  2]\n" << header << "\ntop = 1\n";
+    const Result malformed = Invoke({"rank", "--job", job});
+    EXPECT_EQ(malformed.code, kExitUsageError) << header;
+    EXPECT_NE(malformed.err.find(job + ":4: malformed table header '" + header + "'"), std::string::npos)
+        << malformed.err;
+  }
   std::filesystem::remove(job);
 }
 
