@@ -3,6 +3,7 @@ project(dampsel VERSION 0.1.0 LANGUAGES CXX)
 
 option(DAMPSEL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DAMPSEL_BUILD_BENCHMARKS "Build the Google Benchmark programs (not run by CI)" ON)
+option(DAMPSEL_FUZZ "Build the libFuzzer targets with ASan and UBSan (clang only; tools/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -24,10 +25,21 @@ find_package(NLopt REQUIRED)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+if(DAMPSEL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DAMPSEL_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  # Every library is instrumented; the fuzz targets link libFuzzer itself.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(src)
 
-if(DAMPSEL_BUILD_TESTS)
+if(DAMPSEL_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(DAMPSEL_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)

@@ -28,3 +28,5 @@ dampsel_add_test(verify_test verify/emulation_test.cpp)
 dampsel_add_test(road_test road/road_test.cpp)
 dampsel_add_test(rank_test rank/rank_test.cpp rank/screening_test.cpp rank/ideal_test.cpp)
 dampsel_add_test(rig_test rig/fit_test.cpp rig/record_test.cpp rig/match_test.cpp)
+
+add_subdirectory(fuzz)

@@ -9,6 +9,7 @@ packages=(
   libslicot-dev liblapacke-dev liblapack-dev libblas-dev gfortran
   nlohmann-json3-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev
   chromium  # the HTML report tests open the reports in headless Chromium
+  clang libclang-rt-14-dev  # tools/fuzz.sh: libFuzzer, AddressSanitizer, UndefinedBehaviorSanitizer
 )
 
 missing=()

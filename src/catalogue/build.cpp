@@ -82,7 +82,7 @@ BuildReport BuildFromManifest(Database& db, const std::string& manifest_path) {
   json m;
   try {
     m = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number that overflows
     throw std::invalid_argument(manifest_path + ": not valid JSON: " + e.what());
   }
   if (m.value("format", "") != "dampsel-catalogue-manifest/1") {

@@ -335,9 +335,13 @@ void ParseJson(Context& ctx, const std::string& text, ParsedDamper& damper, std:
     const int line =
         1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
     ctx.Fail(line, 0, std::string("not valid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {  // a number out of range, for one (found by tests/fuzz)
+    ctx.Fail(0, 0, std::string("not valid JSON: ") + e.what());
   }
   auto fail = [&](const std::string& pointer, const std::string& what) { ctx.Fail(0, 0, pointer + ": " + what); };
-  if (!j.is_object() || j.value("format", "") != "dampsel-curves/1") fail("/format", "must be \"dampsel-curves/1\"");
+  // (value("format", "") would throw a type error for a non-string format: found by tests/fuzz.)
+  if (!j.is_object() || !j.contains("format") || j["format"] != "dampsel-curves/1")
+    fail("/format", "must be \"dampsel-curves/1\"");
   if (j.contains("damper")) {
     const auto& d = j["damper"];
     if (!d.is_object()) fail("/damper", "must be an object");
@@ -463,7 +467,9 @@ ParsedBranch Finish(Context& ctx, const std::string& label, const char* branch, 
     return std::size_t{0};
   };
   if (std::size_t bad = increasing(); bad != 0) {
-    if (pts[bad].speed_mps < pts[bad - 1].speed_mps) {
+    // The first decreasing pair, which may follow a duplicate (found by tests/fuzz).
+    while (bad < pts.size() && !(pts[bad].speed_mps < pts[bad - 1].speed_mps)) ++bad;
+    if (bad < pts.size()) {
       if (!ctx.Enabled(RepairRule::kSort)) {
         ctx.Fail(pts[bad].line, pts[bad].column > 1 ? pts[bad].column - 1 : 1,
                  who + ": velocities are not increasing (" + ToText(pts[bad - 1].speed_mps) + " then " +

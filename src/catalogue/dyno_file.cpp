@@ -76,9 +76,13 @@ bool ParseTimestamp(const std::string& s, double* seconds) {
 
 }  // namespace
 
-DynoFile ReadDynoFile(const std::string& path, const DynoFileOptions& o) {
+DynoFile ReadDynoFile(const std::string& path, const DynoFileOptions& options) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(path + ": cannot open the file");
+  return ParseDynoFile(path, in, options);
+}
+
+DynoFile ParseDynoFile(const std::string& path, std::istream& in, const DynoFileOptions& o) {
   auto fail = [&](int line, int col, const std::string& what) -> std::invalid_argument {
     std::ostringstream where;
     where << path << ':' << line;

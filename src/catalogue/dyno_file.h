@@ -4,6 +4,7 @@
 // command line; units come from the name ("(mm)", "_m", "(N)") or options.
 #pragma once
 
+#include <istream>
 #include <map>
 #include <optional>
 #include <string>
@@ -27,6 +28,8 @@ struct DynoFile {
 
 /// Throws std::invalid_argument with "path:line:column: ..." on bad input.
 DynoFile ReadDynoFile(const std::string& path, const DynoFileOptions& options = {});
+/// The same for text already open; `path` names it in messages.
+DynoFile ParseDynoFile(const std::string& path, std::istream& in, const DynoFileOptions& options = {});
 
 /// Reads, processes (damper/dyno.h) and hashes a run into an import request.
 /// Processing errors are reported against the file.

@@ -124,9 +124,13 @@ void CheckPlausible(const RigRecord& r, const std::string& path, const RigReadOp
 }  // namespace
 
 RigRecord ReadRigRecord(const std::string& path, const RigReadOptions& options) {
-  options.Validate();
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(path + ": cannot open the rig record");
+  return ParseRigRecord(path, in, options);
+}
+
+RigRecord ParseRigRecord(const std::string& path, std::istream& in, const RigReadOptions& options) {
+  options.Validate();
   RigRecord r;
   std::vector<std::string> header;
   std::vector<double> scale;                 // per column, to SI

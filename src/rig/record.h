@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <istream>
 #include <map>
 #include <string>
 #include <vector>
@@ -56,6 +57,8 @@ struct RigReadOptions {
 /// Reads and checks a record. Throws std::invalid_argument "FILE:LINE: …"
 /// for every broken rule of schemas/rig-records.md.
 RigRecord ReadRigRecord(const std::string& path, const RigReadOptions& options = {});
+/// The same for text already open; `path` names it in messages.
+RigRecord ParseRigRecord(const std::string& path, std::istream& in, const RigReadOptions& options = {});
 
 /// Writes the documented format (metadata as comments, the five channels,
 /// then the extra ones), 17 significant digits. Throws std::runtime_error.

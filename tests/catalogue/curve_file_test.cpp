@@ -113,6 +113,13 @@ TEST(CurveFile, EachBadInputClassNamesFileLineAndColumn) {
               "f.csv:3:4: setting 'a' rebound: force has the wrong sign");
   ExpectError("10, 50\n5, 60\n", Mm(), "f.csv:2:1: setting 's' compression: velocities are not increasing");
   ExpectError("10, 50\n10, 60\n", Mm({RepairRule::kSort}), "duplicate velocity");
+  // A duplicate before a decrease still needs the sort (found by tests/fuzz).
+  ExpectError("10, 50\n10, 60\n5, 40\n", Mm({RepairRule::kMergeDuplicates}),
+              "f.csv:3:1: setting 's' compression: velocities are not increasing (0.01 then 0.005 m/s");
+  const auto repaired =
+      ParseCurveFile("f.csv", "10, 50\n10, 60\n5, 40\n", Mm({RepairRule::kSort, RepairRule::kMergeDuplicates}));
+  EXPECT_EQ(repaired.settings[0].compression.speed_mps, (std::vector<double>{0.005, 0.01}));
+  EXPECT_EQ(repaired.settings[0].compression.force_N, (std::vector<double>{40.0, 55.0}));
   ExpectError("(a) V-C,(a) C,(a) V-R,(a) R\n10,50,,\n", Mm(), "setting 'a': the rebound branch is empty");
   CurveFileOptions metres = Mm();
   metres.velocity_to_mps = 1.0;
@@ -123,6 +130,11 @@ TEST(CurveFile, EachBadInputClassNamesFileLineAndColumn) {
   ExpectError("10, 50\n", wide, "f.csv:1: the file is not in format wide (it looks like two-column)");
   ExpectError("10, 50, 3\n", Mm(), "f.csv:1: expected 2 columns");
   ExpectError("{\"format\": \"dampsel-curves/1\", \"settings\": [}", CurveFileOptions{}, "f.csv:1: not valid JSON");
+  ExpectError("{\"format\": \"dampsel-curves/1\", \"settings\": [1e999]}", CurveFileOptions{},
+              "f.csv: not valid JSON: [json.exception.out_of_range.406] number overflow");
+  // A format that is not a string is named, not a JSON library exception (found by tests/fuzz).
+  ExpectError("{\"format\": {\"make\": \"Acme\"}, \"settings\": []}", CurveFileOptions{},
+              "/format: must be \"dampsel-curves/1\"");
   ExpectError(
       R"({"format": "dampsel-curves/1", "settings": [{"label": "x", "compression": [[0.1, 5]], "rebound": []}]})",
       CurveFileOptions{}, "/settings/0/compression/0: a compression velocity must be < 0");
