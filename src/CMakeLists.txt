@@ -11,6 +11,7 @@ add_library(dampsel_core
   damper/curve.cpp
   ride/iso2631.cpp
   ride/metrics.cpp
+  ride/measured.cpp
   ride/stochastic.cpp
   road/road.cpp
   rig/record.cpp
@@ -73,6 +74,7 @@ target_link_libraries(dampsel_report PUBLIC dampsel_core dampsel_rank dampsel_ri
 add_library(dampsel_cli
   cli/app.cpp
   cli/catalogue_access.cpp
+  cli/comfort.cpp
   cli/common.cpp
   cli/db.cpp
   cli/import.cpp

@@ -23,7 +23,7 @@ dampsel_add_test(catalogue_test catalogue/catalogue_test.cpp catalogue/curve_fil
 target_link_libraries(catalogue_test PRIVATE SQLite::SQLite3)
 dampsel_add_test(cli_test cli/catalogue_cli_test.cpp cli/cli_test.cpp cli/ride_cli_test.cpp cli/rig_cli_test.cpp)
 add_dependencies(cli_test catalogue)
-dampsel_add_test(ride_test ride/iso2631_test.cpp ride/linearization_catalogue_test.cpp ride/stochastic_test.cpp)
+dampsel_add_test(ride_test ride/iso2631_test.cpp ride/measured_test.cpp ride/linearization_catalogue_test.cpp ride/stochastic_test.cpp)
 dampsel_add_test(verify_test verify/emulation_test.cpp)
 dampsel_add_test(road_test road/road_test.cpp)
 dampsel_add_test(rank_test rank/rank_test.cpp rank/screening_test.cpp rank/ideal_test.cpp)

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "cli/catalogue_commands.h"
+#include "cli/comfort.h"
 #include "cli/common.h"
 #include "cli/design.h"
 #include "cli/emulate.h"
@@ -52,6 +53,7 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   EmulateOptions emulate;
   ReportOptions report;
   VehiclesOptions vehicles;
+  ComfortOptions comfort;
   RankCliOptions rank;
   RunsOptions runs;
   ImportRigOptions import_rig;
@@ -59,11 +61,11 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   MatchOptions match;
   DbOptions db_check, db_build, db_init, db_delete;
   std::vector<Command> commands = {
-      SetupDesign(app, &design),    SetupSimulate(app, &simulate), SetupPaper(app, &paper),
-      SetupList(app, &list),        SetupShow(app, &show),         SetupRide(app, &ride),
-      SetupRank(app, &rank),        SetupRuns(app, &runs),         SetupFit(app, &fit),
-      SetupMatch(app, &match),      SetupEmulate(app, &emulate),   SetupReport(app, &report),
-      SetupVehicles(app, &vehicles)};
+      SetupDesign(app, &design),     SetupSimulate(app, &simulate), SetupPaper(app, &paper),
+      SetupList(app, &list),         SetupShow(app, &show),         SetupRide(app, &ride),
+      SetupRank(app, &rank),         SetupRuns(app, &runs),         SetupFit(app, &fit),
+      SetupMatch(app, &match),       SetupEmulate(app, &emulate),   SetupReport(app, &report),
+      SetupVehicles(app, &vehicles), SetupComfort(app, &comfort)};
   CLI::App* import = app.add_subcommand("import", "Import curves, dyno runs or rig records into a catalogue");
   import->require_subcommand(1);
   commands.push_back(SetupImportCurves(*import, &import_curves));

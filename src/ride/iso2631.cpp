@@ -48,9 +48,9 @@ control::StateSpace WeightingSystem(Weighting w) {
   const double r2 = std::numbers::sqrt2;
   using control::Rational;
   std::vector<Rational> sections = {
-      {{1.0, 0.0, 0.0}, {1.0, r2 * w1, w1 * w1}},                  // Hh = s²/(s² + √2ω1 s + ω1²)
-      {{w2 * w2}, {1.0, r2 * w2, w2 * w2}},                        // Hl
-      {{w4 * w4 / w3, w4 * w4}, {1.0, w4 / k.q4, w4 * w4}},        // Ht = (ω4²/ω3)(s + ω3)/(s² + ω4/Q4 s + ω4²)
+      {{1.0, 0.0, 0.0}, {1.0, r2 * w1, w1 * w1}},            // Hh = s²/(s² + √2ω1 s + ω1²)
+      {{w2 * w2}, {1.0, r2 * w2, w2 * w2}},                  // Hl
+      {{w4 * w4 / w3, w4 * w4}, {1.0, w4 / k.q4, w4 * w4}},  // Ht = (ω4²/ω3)(s + ω3)/(s² + ω4/Q4 s + ω4²)
   };
   if (k.f5 > 0.0) {
     const double w5 = kTwoPi * k.f5, w6 = kTwoPi * k.f6;
@@ -86,6 +86,25 @@ std::vector<double> WeightingFilter::Apply(const std::vector<double>& a) const {
     }
   }
   return y;
+}
+
+double WeightingFilterDeviation(Weighting w, double sample_rate_hz, double up_to_hz) {
+  const WeightingFilter filter(w, sample_rate_hz);
+  double worst = 0.0;
+  for (double f : {0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 31.5, 63.0, 80.0}) {
+    if (f > up_to_hz) break;
+    // 40 s or 40 periods, the first half left for the filter to settle.
+    const auto n = static_cast<std::size_t>(sample_rate_hz * std::max(40.0, 40.0 / f));
+    std::vector<double> x(n);
+    for (std::size_t i = 0; i < n; ++i)
+      x[i] = std::sin(2.0 * std::numbers::pi * f * static_cast<double>(i) / sample_rate_hz);
+    const std::vector<double> y = filter.Apply(x);
+    double power = 0.0;
+    for (std::size_t i = n / 2; i < n; ++i) power += y[i] * y[i];
+    const double gain = std::sqrt(2.0 * power / static_cast<double>(n - n / 2));
+    worst = std::max(worst, std::abs(gain / std::abs(WeightingResponse(w, f)) - 1.0));
+  }
+  return worst;
 }
 
 std::string ComfortLabel(double aw) {

@@ -39,6 +39,11 @@ class WeightingFilter {
   Eigen::MatrixXd phi_, gamma0_, gamma1_, c_, d_;
 };
 
+/// The worst |gain/|W| − 1| of WeightingFilter at `sample_rate_hz` over the
+/// octave frequencies 0.5 Hz … 63 Hz and 80 Hz, up to `up_to_hz`, measured with sines
+/// (0.07 % at 1 kHz and 1.0 % at 500 Hz up to 80 Hz).
+double WeightingFilterDeviation(Weighting w, double sample_rate_hz, double up_to_hz);
+
 /// Annex C comfort reactions (bands overlap by design; the label is the
 /// highest band whose lower limit aw reaches).
 std::string ComfortLabel(double aw_mps2);

@@ -259,3 +259,40 @@ TEST(EmulateCli, SimulateAndPaperKeepThePaperLoopByDefault) {
 }
 
 }  // namespace dampsel::cli
+
+namespace dampsel::cli {
+namespace {
+
+using testing::Invoke;
+using testing::Result;
+using Json = nlohmann::json;
+
+// comfort rates a record that ride wrote, with ride's keys; a file it cannot
+// rate exits 2 with the file named.
+TEST(ComfortCli, RatesARideRecordWithTheKeysRideUses) {
+  const std::string rec = (std::filesystem::temp_directory_path() / "dampsel_comfort.csv").string();
+  const Result ride = Invoke({"ride", "--linear-damping", "1500", "--duration", "30", "--record", rec});
+  ASSERT_EQ(ride.code, kExitOk) << ride.err;
+  const Result r = Invoke({"comfort", rec, "--json"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  const Json j = Json::parse(r.out);
+  for (const char* key : {"aw_mps2", "vdv_mps175", "mtvv_mps2", "crest_factor", "comfort_label"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["weighting"], "Wk");
+  EXPECT_NEAR(j["sample_rate_hz"].get<double>(), 1000.0, 1e-6);
+  EXPECT_GT(j["aw_mps2"].get<double>(), 0.1);
+  EXPECT_EQ(j["notes"].back().get<std::string>().find("the record lasts 30"), 0u) << j["notes"];
+  const Result text = Invoke({"comfort", rec, "--axis", "y"});
+  EXPECT_NE(text.out.find("axis y, Wd"), std::string::npos) << text.out;
+  const Result bad = Invoke({"comfort", rec, "--column", "acc=force_N:N"});
+  EXPECT_EQ(bad.code, kExitUsageError);
+  EXPECT_NE(bad.err.find("--column 'acc=force_N:N': unit 'N' is not one for acc"), std::string::npos) << bad.err;
+  const Result missing = Invoke({"comfort", rec, "--column", "acc=az"});
+  EXPECT_EQ(missing.code, kExitUsageError);
+  EXPECT_NE(missing.err.find(rec + ":"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("missing column 'az'"), std::string::npos) << missing.err;
+  std::filesystem::remove(rec);
+}
+
+}  // namespace
+}  // namespace dampsel::cli
