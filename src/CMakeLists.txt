@@ -40,6 +40,7 @@ add_library(dampsel_catalogue
   damper/dyno.cpp
   damper/fit.cpp
   catalogue/curve_file.cpp
+  catalogue/exchange.cpp
   catalogue/dyno_file.cpp
   catalogue/database.cpp
   catalogue/catalogue.cpp
@@ -89,6 +90,7 @@ add_library(dampsel_cli
   cli/vehicles.cpp
   cli/design.cpp
   cli/emulate.cpp
+  cli/export.cpp
   cli/simulate.cpp
   cli/paper.cpp
 )

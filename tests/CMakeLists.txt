@@ -19,7 +19,7 @@ dampsel_add_test(sim_test sim/closed_loop_test.cpp sim/discretize_test.cpp sim/r
 dampsel_add_test(report_test report/paper_test.cpp report/json_test.cpp report/svg_test.cpp report/html_reports_test.cpp report/rank_json_test.cpp)
 add_dependencies(report_test catalogue)
 dampsel_add_test(damper_test damper/adjustable_test.cpp damper/curve_test.cpp damper/dyno_test.cpp damper/fit_test.cpp)
-dampsel_add_test(catalogue_test catalogue/catalogue_test.cpp catalogue/curve_file_test.cpp)
+dampsel_add_test(catalogue_test catalogue/catalogue_test.cpp catalogue/curve_file_test.cpp catalogue/exchange_test.cpp)
 target_link_libraries(catalogue_test PRIVATE SQLite::SQLite3)
 dampsel_add_test(cli_test cli/catalogue_cli_test.cpp cli/cli_test.cpp cli/ride_cli_test.cpp cli/rig_cli_test.cpp)
 add_dependencies(cli_test catalogue)

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -431,6 +432,36 @@ DamperRow ReadDamper(Statement& q) {
 
 }  // namespace
 
+std::set<std::string> KindsFromText(const std::string& text, const std::string& option) {
+  static const std::map<std::string, std::string> kAliases = {{"measured", "dyno_measurement"},
+                                                              {"dyno_measurement", "dyno_measurement"},
+                                                              {"digitized", "digitized_chart"},
+                                                              {"digitized_chart", "digitized_chart"},
+                                                              {"vehicle_model", "vehicle_model_table"},
+                                                              {"vehicle_model_table", "vehicle_model_table"},
+                                                              {"manufacturer", "manufacturer_qc"},
+                                                              {"manufacturer_qc", "manufacturer_qc"},
+                                                              {"user", "user"}};
+  std::set<std::string> kinds;
+  for (const std::string& name : SplitCsv(text)) {
+    const auto it = kAliases.find(name);
+    if (it == kAliases.end())
+      throw std::invalid_argument(option + ": '" + name +
+                                  "' is not a kind (measured, digitized, vehicle_model, manufacturer, user)");
+    kinds.insert(it->second);
+  }
+  if (kinds.empty()) throw std::invalid_argument(option + ": no kind given");
+  return kinds;
+}
+
+std::string ShortKind(const std::string& kind) {
+  if (kind == "dyno_measurement") return "measured";
+  if (kind == "digitized_chart") return "digitized";
+  if (kind == "vehicle_model_table") return "vehicle_model";
+  if (kind == "manufacturer_qc") return "manufacturer";
+  return kind;
+}
+
 std::vector<DamperRow> ListDampers(Database& db, const ListFilter& f) {
   std::string sql = std::string("SELECT ") + kDamperColumns + " FROM damper d WHERE 1";
   if (f.adjustable_only) sql += " AND d.adjustable = 1";
@@ -441,7 +472,8 @@ std::vector<DamperRow> ListDampers(Database& db, const ListFilter& f) {
   std::vector<DamperRow> out;
   while (q.Step()) {
     DamperRow r = ReadDamper(q);
-    if (!f.make || FoldForMatching(r.info.make) == make) out.push_back(std::move(r));
+    if ((!f.make || FoldForMatching(r.info.make) == make) && (f.kinds.empty() || f.kinds.count(r.info.kind) > 0))
+      out.push_back(std::move(r));
   }
   return out;
 }

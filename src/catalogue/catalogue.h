@@ -8,6 +8,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -128,7 +129,16 @@ struct DamperRow {
 struct ListFilter {
   std::optional<std::string> make;
   bool adjustable_only = false;
+  std::set<std::string> kinds;  // DamperInfo::kind values; empty: every kind
 };
+
+/// "measured,digitized" as kinds: measured (dyno_measurement), digitized
+/// (digitized_chart), vehicle_model (vehicle_model_table), manufacturer
+/// (manufacturer_qc), user, or the stored names themselves. Throws
+/// std::invalid_argument naming `option` and the kinds for anything else.
+std::set<std::string> KindsFromText(const std::string& text, const std::string& option);
+/// The short name of a stored kind, as --kind takes it ("measured" for dyno_measurement).
+std::string ShortKind(const std::string& kind);
 std::vector<DamperRow> ListDampers(Database& db, const ListFilter& filter = {});
 std::optional<DamperRow> FindDamper(Database& db, DamperId id);
 std::optional<DamperId> FindDamperByName(Database& db, const std::string& make, const std::string& model,

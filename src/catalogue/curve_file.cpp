@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "catalogue/exchange.h"
 #include "common/text.h"
 
 namespace dampsel::catalogue {
@@ -17,11 +18,10 @@ struct Table {
   CurveFormat format;
   const char* name;
 };
-constexpr Table kFormats[] = {{CurveFormat::kAuto, "auto"},
-                              {CurveFormat::kTwoColumn, "two-column"},
-                              {CurveFormat::kWide, "wide"},
-                              {CurveFormat::kLong, "long"},
-                              {CurveFormat::kJson, "json"}};
+constexpr Table kFormats[] = {{CurveFormat::kAuto, "auto"},         {CurveFormat::kTwoColumn, "two-column"},
+                              {CurveFormat::kWide, "wide"},         {CurveFormat::kLong, "long"},
+                              {CurveFormat::kJson, "json"},         {CurveFormat::kChronoJson, "chrono-json"},
+                              {CurveFormat::kAdamsDpr, "adams-dpr"}};
 
 struct RuleName {
   RepairRule rule;
@@ -100,8 +100,14 @@ std::vector<std::pair<int, std::string>> DataLines(const std::string& text) {
 }
 
 CurveFormat Detect(const std::vector<std::pair<int, std::string>>& lines, const std::string& text) {
-  const auto first = text.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && text[first] == '{') return CurveFormat::kJson;
+  // JSON, after any leading comments (Chrono's files have them).
+  std::size_t first = text.find_first_not_of(" \t\r\n");
+  while (first != std::string::npos && text.compare(first, 2, "//") == 0)
+    first = text.find_first_not_of(" \t\r\n", text.find('\n', first));
+  if (first != std::string::npos && text[first] == '{')
+    return text.find("dampsel-curves/") == std::string::npos && LooksLikeChronoJson(text) ? CurveFormat::kChronoJson
+                                                                                          : CurveFormat::kJson;
+  if (LooksLikeAdamsDpr(text)) return CurveFormat::kAdamsDpr;
   if (lines.empty()) return CurveFormat::kTwoColumn;
   const std::vector<std::string> f = SplitCsv(lines[0].second);
   bool numeric = !f.empty();
@@ -562,7 +568,8 @@ ParsedCurveFile ParseCurveFile(const std::string& path, const std::string& text,
   const auto lines = DataLines(text);
   const CurveFormat detected = Detect(lines, text);
   const CurveFormat format = options.format == CurveFormat::kAuto ? detected : options.format;
-  if (format != detected) {
+  const auto json_family = [](CurveFormat f) { return f == CurveFormat::kJson || f == CurveFormat::kChronoJson; };
+  if (format != detected && !(json_family(format) && json_family(detected))) {
     ctx.Fail(
         lines.empty() ? 1 : lines[0].first, 0,
         std::string("the file is not in format ") + ToString(format) + " (it looks like " + ToString(detected) + ")");
@@ -573,6 +580,18 @@ ParsedCurveFile ParseCurveFile(const std::string& path, const std::string& text,
   std::vector<RawSetting> raw;
   if (format == CurveFormat::kJson) {
     ParseJson(ctx, text, out.damper, raw);
+  } else if (format == CurveFormat::kChronoJson || format == CurveFormat::kAdamsDpr) {
+    ExchangeCurve c = format == CurveFormat::kChronoJson ? ParseChronoJson(path, text) : ParseAdamsDpr(path, text);
+    RawSetting r;
+    r.label = options.setting;
+    for (std::size_t i = 0; i < c.velocity_mps.size(); ++i) {  // magnitudes, > 0 in the branch's own sign
+      const double v = c.velocity_mps[i], f = c.force_N[i];
+      (v < 0.0 ? r.compression : r.rebound).push_back({std::abs(v), v < 0.0 ? -f : f, 0, 0});
+    }
+    std::reverse(r.compression.begin(), r.compression.end());
+    if (format == CurveFormat::kChronoJson) out.damper.kind = "vehicle_model_table";
+    out.notes = std::move(c.notes);
+    raw.push_back(std::move(r));
   } else {
     if (lines.empty() || (format != CurveFormat::kTwoColumn && lines.size() < 2))
       ctx.Fail(0, 0, "the file holds no data");

@@ -13,7 +13,7 @@
 
 namespace dampsel::catalogue {
 
-enum class CurveFormat { kAuto, kTwoColumn, kWide, kLong, kJson };
+enum class CurveFormat { kAuto, kTwoColumn, kWide, kLong, kJson, kChronoJson, kAdamsDpr };
 const char* ToString(CurveFormat f);
 CurveFormat CurveFormatFromString(const std::string& s);  // throws std::invalid_argument
 
@@ -77,6 +77,7 @@ struct ParsedCurveFile {
   ParsedDamper damper;
   std::vector<ParsedSetting> settings;
   std::vector<RepairNote> repairs;
+  std::vector<std::string> notes;  // what reading an exchange format did (catalogue/exchange.h)
 };
 
 /// Parses `text` (the contents of `path`). Throws std::invalid_argument with

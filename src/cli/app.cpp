@@ -11,6 +11,7 @@
 #include "cli/common.h"
 #include "cli/design.h"
 #include "cli/emulate.h"
+#include "cli/export.h"
 #include "cli/paper.h"
 #include "cli/rank.h"
 #include "cli/report.h"
@@ -54,6 +55,7 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   ReportOptions report;
   VehiclesOptions vehicles;
   ComfortOptions comfort;
+  ExportOptions export_options;
   RankCliOptions rank;
   RunsOptions runs;
   ImportRigOptions import_rig;
@@ -65,7 +67,7 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
       SetupList(app, &list),         SetupShow(app, &show),         SetupRide(app, &ride),
       SetupRank(app, &rank),         SetupRuns(app, &runs),         SetupFit(app, &fit),
       SetupMatch(app, &match),       SetupEmulate(app, &emulate),   SetupReport(app, &report),
-      SetupVehicles(app, &vehicles), SetupComfort(app, &comfort)};
+      SetupVehicles(app, &vehicles), SetupComfort(app, &comfort),   SetupExport(app, &export_options)};
   CLI::App* import = app.add_subcommand("import", "Import curves, dyno runs or rig records into a catalogue");
   import->require_subcommand(1);
   commands.push_back(SetupImportCurves(*import, &import_curves));

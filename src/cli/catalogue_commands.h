@@ -48,7 +48,8 @@ struct ListOptions {
   std::string db;
   std::string make;
   bool adjustable = false;
-  bool json = false, csv = false;
+  std::string kinds;  // --kind measured,digitized
+  bool json = false, csv = false, wide = false;
 };
 struct ShowOptions {
   std::string db;

@@ -58,7 +58,8 @@ Command SetupImportCurves(CLI::App& import, ImportCurvesOptions* o) {
       ->required()
       ->check(CLI::ExistingFile);
   app->add_option("--db", o->db, "Catalogue to import into (created if missing); not the shipped one");
-  app->add_option("--format", o->format, "auto | two-column | wide | long | json")->capture_default_str();
+  app->add_option("--format", o->format, "auto | two-column | wide | long | json | chrono-json | adams-dpr")
+      ->capture_default_str();
   app->add_option("--velocity-unit", o->velocity_unit, "m/s | mm/s | in/s (long files may name it in the header)")
       ->capture_default_str();
   app->add_option("--force-unit", o->force_unit, "N | lbf")->capture_default_str();
@@ -119,8 +120,9 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
       info.licence = o.licence;
       info.source_path = path;
       info.label_adjusters = SplitNames(o.label_adjusters_text);
-      const catalogue::ImportRequest req{&parsed, catalogue::Sha256OfFile(path), options, info,
-                                         o.cross_check_duplicates};
+      std::string told = options;  // and, stored with it, what reading an exchange format did
+      for (const std::string& n : parsed.notes) told += "; " + n;
+      const catalogue::ImportRequest req{&parsed, catalogue::Sha256OfFile(path), told, info, o.cross_check_duplicates};
       const catalogue::ImportSummary s = catalogue::ImportCurves(db, req, o.dry_run);
       if (s.outcome == catalogue::ImportOutcome::kImported) committed.push_back(path);
       if (o.json) {
@@ -131,6 +133,7 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
                          {"points_added", s.points_added},
                          {"fits_added", s.fits_added},
                          {"repairs_applied", parsed.repairs.size()},
+                         {"notes", parsed.notes},
                          {"cross_checks", s.cross_checks.size()}});
         continue;
       }
@@ -147,6 +150,7 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
       out << '\n';
       for (const auto& r : parsed.repairs)
         out << "  repair " << catalogue::ToString(r.rule) << ": " << r.detail << '\n';
+      for (const std::string& n : parsed.notes) out << "  " << Wrap("note: " + n, 118, "    ");
     } catch (const std::exception& e) {
       RethrowWithImportState(e, o.files, path, committed, o.dry_run);
     }

@@ -52,6 +52,7 @@ Json Inputs(const RankCliOptions& o, const sim::RideVehicle& v, const std::vecto
   j["force_limit_N"] = o.force_limit_N;
   j["power_limit_W"] = o.power_limit_W;
   j["job"] = o.job;
+  j["kinds"] = o.kinds.empty() ? "all" : o.kinds;
   j["actuator_bandwidth_hz"] = o.bandwidth_hz;
   j["catalogue"] = o.db.empty() ? DefaultCatalogue() : o.db;
   Json rows = Json::array();
@@ -78,6 +79,8 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
   app->add_option("--top", o->top, "Candidates checked in the time domain")->capture_default_str();
   app->add_option("--pareto", o->pareto, "Comfort/road front over N weights (0: none)")->capture_default_str();
   app->add_option("--threads", o->threads, "Worker threads (0: one per core)")->capture_default_str();
+  app->add_option("--kind", o->kinds,
+                  "Rank only these kinds, comma-separated: measured, digitized, vehicle_model, manufacturer, user");
   Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
   Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"))
       ->capture_default_str();
@@ -131,6 +134,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   ro.top = o.top;
   ro.pareto_points = o.pareto;
   ro.threads = o.threads;
+  if (!o.kinds.empty()) ro.kinds = catalogue::KindsFromText(o.kinds, "--kind");
   ro.verify = o.verify;
   ro.controller = rank::VerificationControllerFromString(o.controller);
   ro.actuator = {o.force_limit_N, o.power_limit_W, o.bandwidth_hz};

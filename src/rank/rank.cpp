@@ -226,8 +226,12 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
                          const std::function<void(int, int)>& progress) {
   options.Validate();
   const ScreeningEvaluator evaluator(vehicle, scenarios, options.weights, options.constraints);
-  const auto dampers = catalogue::ListDampers(db);
-  if (dampers.empty()) throw std::invalid_argument("the catalogue is empty: nothing to rank (import curves first)");
+  catalogue::ListFilter filter;
+  filter.kinds = options.kinds;
+  const auto dampers = catalogue::ListDampers(db, filter);
+  if (dampers.empty())
+    throw std::invalid_argument(options.kinds.empty() ? "the catalogue is empty: nothing to rank (import curves first)"
+                                                      : "no damper of the kinds asked for (--kind): nothing to rank");
   RankResult result;
   result.threads = ResolveThreads(options.threads);
   for (const Scenario& s : scenarios) result.scenario_names.push_back(s.name);

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -44,9 +45,10 @@ struct RankOptions {
   /// Recommend adjuster positions whose curve leaves the envelope of the
   /// measured settings (damper/adjustable.h); off by default.
   bool allow_adjuster_extrapolation = false;
-  bool ideal = true;      // optimize the ideal parametric damper as the reference
-  int pareto_points = 0;  // weights in the comfort/road sweep (0: no Pareto view; else >= 2)
-  int threads = 0;        // 0: one per hardware thread
+  bool ideal = true;            // optimize the ideal parametric damper as the reference
+  int pareto_points = 0;        // weights in the comfort/road sweep (0: no Pareto view; else >= 2)
+  int threads = 0;              // 0: one per hardware thread
+  std::set<std::string> kinds;  // rank only dampers of these kinds (catalogue::KindsFromText); empty: all
   void Validate() const;
 };
 

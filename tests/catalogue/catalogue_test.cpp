@@ -42,8 +42,11 @@ TEST(Catalogue, EveryShippedRealCurveImportsWithProvenance) {
     }
   }
   EXPECT_EQ(settings, 11 + 11 + 2 + 6);  // charts, FED-Alpha tables, the six USC dyno runs
-  EXPECT_EQ(ListDampers(db, {std::string("Öhlins"), false}).size(), 3u);
-  EXPECT_EQ(ListDampers(db, {std::nullopt, true}).size(), 3u);
+  EXPECT_EQ(ListDampers(db, {std::string("Öhlins"), false, {}}).size(), 3u);
+  EXPECT_EQ(ListDampers(db, {std::nullopt, true, {}}).size(), 3u);
+  EXPECT_EQ(ListDampers(db, {std::nullopt, false, KindsFromText("vehicle_model", "--kind")}).size(), 1u);
+  EXPECT_EQ(ListDampers(db, {std::nullopt, false, KindsFromText("measured,digitized", "--kind")}).size(), 3u);
+  EXPECT_THROW(KindsFromText("measured,bogus", "--kind"), std::invalid_argument);
   const CheckReport check = CheckDatabase(db);
   EXPECT_TRUE(check.ok()) << check.integrity;
 }
@@ -118,7 +121,7 @@ TEST(Catalogue, EveryBranchHasBothParametricFitsStored) {
 TEST(Catalogue, AdjusterInterpolationLeaveOneOutOnRealCharts) {
   Database db = Shipped();
   int dampers = 0;
-  for (const auto& row : ListDampers(db, {std::string("Öhlins"), true})) {
+  for (const auto& row : ListDampers(db, {std::string("Öhlins"), true, {}})) {
     const auto adj = LoadAdjustable(FindDamper(db, row.id)->info, MeasuredSettings(db, row.id));
     if (!adj) continue;  // the dyno runs form no sweeps
     ++dampers;
@@ -142,7 +145,7 @@ TEST(Catalogue, AdjusterInterpolationLeaveOneOutOnRealCharts) {
 TEST(Catalogue, AdjusterModelIsPhysicallyHonestAtEveryRealizablePosition) {
   Database db = Shipped();
   int dampers = 0;
-  for (const auto& row : ListDampers(db, {std::nullopt, true})) {
+  for (const auto& row : ListDampers(db, {std::nullopt, true, {}})) {
     const DamperInfo info = FindDamper(db, row.id)->info;
     const auto measured = MeasuredSettings(db, row.id);
     const auto adj = LoadAdjustable(info, measured);

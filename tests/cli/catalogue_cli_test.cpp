@@ -55,9 +55,12 @@ const char* kGoodJson = R"({"format": "dampsel-curves/1",
                 "rebound": [[0.05, 250], [0.1, 400]]}]})";
 
 TEST_F(CatalogueCli, ListShowAndCheckTheShippedCatalogue) {
-  const Result list = Invoke({"list"});
+  const Result list = Invoke({"list", "--wide"});
   ASSERT_EQ(list.code, kExitOk) << list.err;
   EXPECT_NE(list.out.find("c12/r12"), std::string::npos);
+  const Result narrow = Invoke({"list"});
+  EXPECT_LE(testing::WidestLine(narrow.out), 120u) << narrow.out;
+  EXPECT_GT(testing::WidestLine(list.out), 120u);
   EXPECT_NE(list.out.find("orion-miller/University-of-Guelph-Projects"), std::string::npos);
   EXPECT_NE(list.out.find("projectchrono/chrono"), std::string::npos);
   const Result csv = Invoke({"list", "--adjustable", "--csv"});
@@ -457,6 +460,49 @@ TEST_F(CatalogueCli, DryRunWritesNothingAndTheShippedCatalogueIsNotWritten) {
   const Result shipped = Invoke({"import", "curves", Write("b.json", kGoodJson), "--db", DefaultCatalogue()});
   EXPECT_EQ(shipped.code, kExitUsageError);
   EXPECT_NE(shipped.err.find("is rebuilt from db/ by the build"), std::string::npos) << shipped.err;
+}
+
+// export writes a setting in each exchange format; importing it into a new
+// catalogue and exporting again gives the same points.
+TEST(ExportCli, RoundTripsThroughEveryFormat) {
+  const fs::path dir = fs::temp_directory_path() / "dampsel_export_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const std::string format : {"chrono-json", "adams-dpr", "csv"}) {
+    const std::string file = (dir / ("hf." + format)).string(), db = (dir / (format + ".sqlite")).string();
+    const Result e = Invoke({"export", "3", "--setting", "hf", "--format", format, "--output", file});
+    ASSERT_EQ(e.code, kExitOk) << e.err;
+    const Result i =
+        Invoke({"import", "curves", file, "--setting", "hf", "--make", "Chrono", "--model", "FED", "--db", db});
+    ASSERT_EQ(i.code, kExitOk) << i.err;
+    const Result again = Invoke({"export", "1", "--setting", "hf", "--format", "csv", "--db", db});
+    const Result first = Invoke({"export", "3", "--setting", "hf", "--format", "csv"});
+    ASSERT_EQ(again.code, kExitOk) << again.err;
+    const auto points = [](const std::string& text) { return text.substr(text.find("velocity_mps,force_N")); };
+    EXPECT_EQ(points(again.out), points(first.out)) << format;
+  }
+  const Result both = Invoke({"export", "1", "--setting", "0-4.3", "--at", "LS=3,HS=4.3", "--format", "csv"});
+  EXPECT_EQ(both.code, kExitUsageError);
+  EXPECT_NE(both.err.find("--setting and --at: give one"), std::string::npos) << both.err;
+  const Result at = Invoke({"export", "1", "--at", "LS=3,HS=4.3", "--format", "adams-dpr"});
+  ASSERT_EQ(at.code, kExitOk) << at.err;
+  EXPECT_NE(at.out.find(" LENGTH  =  'mm'"), std::string::npos) << at.out;
+  EXPECT_NE(at.out.find("at LS 3 / HS 4.3"), std::string::npos) << at.out;
+  fs::remove_all(dir);
+}
+
+TEST(ListCli, FiltersByKindAndShowsTheLicence) {
+  const Result r = Invoke({"list", "--kind", "vehicle_model", "--json"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["dampers"].size(), 1u);
+  EXPECT_EQ(j["dampers"][0]["licence"], "BSD-3-Clause");
+  const Result text = Invoke({"list"});
+  EXPECT_NE(text.out.find("licence"), std::string::npos);
+  EXPECT_NE(text.out.find("BSD-3-Clause"), std::string::npos);
+  const Result bad = Invoke({"rank", "--kind", "dyno"});
+  EXPECT_EQ(bad.code, kExitUsageError);
+  EXPECT_NE(bad.err.find("--kind: 'dyno' is not a kind"), std::string::npos) << bad.err;
 }
 
 }  // namespace

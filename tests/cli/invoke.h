@@ -2,6 +2,7 @@
 // catalogue's content to show that a failed command left it unchanged.
 #pragma once
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -23,6 +24,19 @@ inline Result Invoke(const std::vector<std::string>& args) {
   return {code, out.str(), err.str()};
 }
 
+/// The display columns of the widest line of `text` (UTF-8 code points).
+inline std::size_t WidestLine(const std::string& text) {
+  std::size_t widest = 0, w = 0;
+  for (char c : text) {
+    if (c == '\n') {
+      widest = std::max(widest, w), w = 0;
+    } else if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) {
+      ++w;
+    }
+  }
+  return std::max(widest, w);
+}
+
 /// SHA-256 of a canonical dump of every table (schema and rows) of the
 /// catalogue at `db_path`; `scratch` is a file the dump may use.
 inline std::string ContentHash(const std::string& db_path, const std::string& scratch) {
@@ -38,7 +52,8 @@ inline std::string ContentHash(const std::string& db_path, const std::string& sc
     for (auto q = db.Prepare("SELECT name FROM pragma_table_info('" + t + "')"); q.Step();) {
       cols += (cols.empty() ? "quote(" : " || ',' || quote(") + q.ColumnText(0) + ")";
     }
-    for (auto q = db.Prepare("SELECT " + cols + " FROM " + t + " ORDER BY 1"); q.Step();) out << t << ' ' << q.ColumnText(0) << '\n';
+    for (auto q = db.Prepare("SELECT " + cols + " FROM " + t + " ORDER BY 1"); q.Step();)
+      out << t << ' ' << q.ColumnText(0) << '\n';
   }
   out << "user_version " << db.UserVersion() << '\n';
   out.close();

@@ -153,17 +153,7 @@ TEST(RankCli, NoFeasibleDamperNamesTheBestAndItsConstraint) {
 // Every line of the README's main job fits a 120-column terminal (UTF-8
 // display columns); --wide prints the full table.
 TEST(RankCli, DefaultJobFitsOneHundredTwentyColumns) {
-  const auto widest = [](const std::string& text) {
-    std::size_t widest = 0, w = 0;
-    for (char c : text) {
-      if (c == '\n') {
-        widest = std::max(widest, w), w = 0;
-      } else if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) {
-        ++w;
-      }
-    }
-    return std::max(widest, w);
-  };
+  const auto widest = testing::WidestLine;
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"rank", "--verify"},
         std::vector<std::string>{"rank", "--verify", "--max-extrapolation", "1", "--pareto", "3"}}) {

@@ -1,0 +1,54 @@
+// The damper formats engineers exchange: Chrono suspension JSON and
+// Adams/TeimOrbit damper property files (.dpr). Both read into one signed
+// curve in dampsel's convention (velocity > 0 is extension/rebound, force > 0
+// resists it) and write from one, so that export then import gives the
+// same points. Reading says what it did (a formula sampled, a map column
+// taken, an origin point dropped); it never assumes a unit.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "damper/curve.h"
+
+namespace dampsel::catalogue {
+
+struct ExchangeCurve {
+  std::vector<double> velocity_mps, force_N;  // signed, velocity increasing, no point at 0
+  std::string name;                           // what the file calls it, if anything
+  std::vector<std::string> notes;             // what reading it did
+};
+
+/// The speeds at which a Chrono damping law (linear or degressive) is
+/// sampled into points, in each direction.
+const std::vector<double>& ChronoSampleSpeeds();
+
+/// A Chrono damper: a standalone object or the "Shock" object of a
+/// suspension file (comments allowed, as Chrono reads them). One of
+/// "Damping Curve Data" ([[v, F], …]), "Damping Coefficient" (linear, or
+/// degressive with "Degressivity Compression" and "Degressivity Expansion":
+/// F = c·v/(1 + d·|v|)), or "Map Data" against "Deformation" (the column
+/// nearest mid-stroke is taken). Throws std::invalid_argument "path: …".
+ExchangeCurve ParseChronoJson(const std::string& path, const std::string& text);
+
+/// An Adams/TeimOrbit damper property file: its [UNITS] block (LENGTH,
+/// FORCE, TIME; required) and [CURVE] table of velocity and force.
+/// Throws std::invalid_argument "path:line: …".
+ExchangeCurve ParseAdamsDpr(const std::string& path, const std::string& text);
+
+/// Whether text looks like each format (for --format auto).
+bool LooksLikeChronoJson(const std::string& text);
+bool LooksLikeAdamsDpr(const std::string& text);
+
+/// The curve's points (both branches, measured speeds) as an ExchangeCurve.
+ExchangeCurve FromCurve(const damper::Curve& curve, std::string name);
+
+/// {"Name", "Comment", "Damping Curve Data"}: m/s and N, Chrono's convention.
+std::string WriteChronoJson(const ExchangeCurve& curve, const std::string& comment);
+/// A .dpr with [UNITS] mm, newton, second (velocity in mm/s).
+std::string WriteAdamsDpr(const ExchangeCurve& curve, const std::string& comment);
+/// The long format (schemas/curve-files.md): velocity_mps,force_N rows in
+/// dampsel's signed convention; the name in a comment (import with --setting).
+std::string WriteSignedCsv(const ExchangeCurve& curve, const std::string& comment);
+
+}  // namespace dampsel::catalogue
