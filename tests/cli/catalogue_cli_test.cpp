@@ -495,8 +495,8 @@ TEST(ListCli, FiltersByKindAndShowsTheLicence) {
   const Result r = Invoke({"list", "--kind", "vehicle_model", "--json"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j["dampers"].size(), 1u);
-  EXPECT_EQ(j["dampers"][0]["licence"], "BSD-3-Clause");
+  ASSERT_EQ(j["dampers"].size(), 8u);  // FED-Alpha and the seven Chrono vehicle models
+  for (const auto& d : j["dampers"]) EXPECT_EQ(d["licence"].get<std::string>().rfind("BSD-3-Clause", 0), 0u) << d;
   const Result text = Invoke({"list"});
   EXPECT_NE(text.out.find("licence"), std::string::npos);
   EXPECT_NE(text.out.find("BSD-3-Clause"), std::string::npos);

@@ -199,6 +199,7 @@ TEST(Rank, TwoDofVerificationOfTheDefaultJob) {
   RankOptions o;
   o.verify = true;
   o.ideal = false;
+  o.kinds = catalogue::KindsFromText("measured,digitized", "--kind");  // the truck models exceed the actuator
   o.controller = VerificationController::kPaper;
   const RankResult paper = RankCatalogue(db, sim::RideVehicle{}, DefaultScenarios(), o);
   o.controller = VerificationController::kTwoDof;

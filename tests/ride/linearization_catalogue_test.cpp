@@ -47,7 +47,7 @@ TEST(LinearizationOnRealCurves, ErrorAgainstTimeDomain) {
   RecordProperty("worst_aw_pct", std::to_string(100 * worst_aw));
   RecordProperty("worst_dlc_pct", std::to_string(100 * worst_dlc));
   RecordProperty("worst_rel_pct", std::to_string(100 * worst_rel));
-  EXPECT_EQ(curves, 30);
+  EXPECT_EQ(curves, 37);  // 30 measured or digitized and FED-Alpha, 7 Chrono vehicle models
   // Measured (seed 99): aw within 11.8 % (worst: FED-Alpha lf, a truck damper
   // far too stiff for this car), DLC within 7.0 %; the working space is off
   // by up to 86 % (FED-Alpha) and 41 % (Öhlins dyno run, LS 24 clicks): one
