@@ -46,6 +46,12 @@ model::QuarterCar ReadVehicle(const std::string& path, model::QuarterCar car, Ve
           if (item.name == "title") preset->title = v;
           if (item.name == "source") preset->source = v;
           if (item.name == "licence") preset->licence = v;
+          if (item.name == "motion_ratio") {
+            const auto mr = ParseDouble(v);
+            if (!mr || !(*mr > 0.0))
+              throw std::invalid_argument(where + ": motion_ratio = '" + v + "' must be a number > 0");
+            preset->motion_ratio = *mr;
+          }
           return;
         }
         const model::QuarterCarField* field = nullptr;

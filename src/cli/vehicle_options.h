@@ -33,6 +33,7 @@ model::QuarterCar ReadVehicleFile(const std::string& path, const model::QuarterC
 struct VehiclePreset {
   std::string name, path, title, source, licence;
   model::QuarterCar car;
+  double motion_ratio = 1.0;  // damper travel per wheel travel, for --motion-ratio ([preset] motion_ratio)
 };
 /// Every preset, by name.
 std::vector<VehiclePreset> ListVehiclePresets();

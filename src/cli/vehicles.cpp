@@ -27,6 +27,7 @@ int RunVehicles(const VehiclesOptions& o, std::ostream& out) {
       j["body_damping_ratio"] = m.body.damping_ratio;
       j["wheel_hop_frequency_hz"] = m.wheel_hop.frequency_hz;
       j["wheel_hop_damping_ratio"] = m.wheel_hop.damping_ratio;
+      j["motion_ratio"] = p.motion_ratio;
       list.push_back(std::move(j));
     }
     out << list.dump() << '\n';
@@ -39,16 +40,18 @@ int RunVehicles(const VehiclesOptions& o, std::ostream& out) {
                     ToText(std::round(p.car.suspension_stiffness_Npm)),
                     ToText(std::round(p.car.suspension_damping_Nspm)), ToText(std::round(p.car.tyre_stiffness_Npm)),
                     ToText(m.body.frequency_hz, 3), ToText(m.body.damping_ratio, 2),
-                    ToText(m.wheel_hop.frequency_hz, 3), ToText(m.wheel_hop.damping_ratio, 2), p.licence});
+                    ToText(m.wheel_hop.frequency_hz, 3), ToText(m.wheel_hop.damping_ratio, 2),
+                    ToText(p.motion_ratio, 3), p.licence});
   }
   out << "Vehicle presets (--vehicle NAME): quarter-car corners at the wheel, with the installed damper\n";
   PrintTable(out,
              {"name", "Ms [kg]", "Mus [kg]", "Ks [N/m]", "Bs [N·s/m]", "Kt [N/m]", "body [Hz]", "ζ body", "hop [Hz]",
-              "ζ hop", "licence"},
+              "ζ hop", "MR", "licence"},
              rows);
   out << Wrap(
       "Sources and the reduction to a corner are written in each file (db/vehicles/NAME.toml); --json gives "
-      "them in full.");
+      "them in full. Rates are at the wheel; MR is the damper's motion ratio, which a catalogue damper acts "
+      "through: give it to rank and ride as --motion-ratio.");
   return kExitOk;
 }
 

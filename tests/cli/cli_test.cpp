@@ -124,7 +124,7 @@ TEST(VehiclesCli, PresetsAreListedAndUsableByName) {
   ASSERT_EQ(r.code, kExitOk) << r.err;
   const auto list = nlohmann::json::parse(r.out);
   ASSERT_GE(list.size(), 7u);
-  bool bmw = false;
+  bool bmw = false, e90 = false;
   for (const auto& v : list) {
     EXPECT_TRUE(v.at("name").is_string());
     const double body = v.at("body_frequency_hz").get<double>(), hop = v.at("wheel_hop_frequency_hz").get<double>();
@@ -137,9 +137,18 @@ TEST(VehiclesCli, PresetsAreListedAndUsableByName) {
       EXPECT_NEAR(v.at("sprung_mass_kg").get<double>(), 266.38, 0.01);     // 965.71 kg · b/(a + b) / 2
       EXPECT_NEAR(v.at("unsprung_mass_kg").get<double>(), 31.896, 0.001);  // half the axle's 63.79 kg
       EXPECT_EQ(v.at("licence"), "BSD-3-Clause");
+      EXPECT_EQ(v.at("motion_ratio"), 1.0);  // CommonRoad's rates are wheel rates
+    }
+    if (v.at("name") == "chrono-bmw-e90-front") {
+      e90 = true;
+      EXPECT_NEAR(v.at("sprung_mass_kg").get<double>(), 362.51, 0.01);  // 1442.1 kg · 1.38617/2.75717 / 2
+      EXPECT_NEAR(v.at("motion_ratio").get<double>(), 0.930, 1e-9);     // the strut's front-view kinematics
+      // The strut's rates at the wheel: × MR².
+      EXPECT_NEAR(v.at("suspension_stiffness_Npm").get<double>(), 29770 * 0.9302 * 0.9302, 5.0);
     }
   }
   EXPECT_TRUE(bmw);
+  EXPECT_TRUE(e90);
   const Result paper = Invoke({"ride", "--linear-damping", "1500", "--duration", "20", "--json"});
   const Result car = Invoke(
       {"ride", "--vehicle", "commonroad-bmw-320i-front", "--linear-damping", "1500", "--duration", "20", "--json"});
@@ -147,7 +156,8 @@ TEST(VehiclesCli, PresetsAreListedAndUsableByName) {
   EXPECT_NE(nlohmann::json::parse(car.out).at("aw_mps2"), nlohmann::json::parse(paper.out).at("aw_mps2"));
   const Result bad = Invoke({"ride", "--vehicle", "trabant", "--linear-damping", "1500"});
   EXPECT_EQ(bad.code, kExitUsageError);
-  EXPECT_NE(bad.err.find("--vehicle: 'trabant' is neither a file nor a preset (presets: commonroad-bmw-320i-front"),
+  EXPECT_NE(bad.err.find("--vehicle: 'trabant' is neither a file nor a preset (presets: chrono-bmw-e90-front, "
+                         "commonroad-bmw-320i-front"),
             std::string::npos)
       << bad.err;
 }
