@@ -68,7 +68,7 @@ target_link_libraries(dampsel_rig PUBLIC dampsel_core dampsel_catalogue dampsel_
 
 # Reports: HTML pages with inline SVG plots, at the end of the flow.
 add_library(dampsel_report report/svg.cpp report/html.cpp report/rank_report.cpp report/damper_report.cpp report/rank_json.cpp report/rig_json.cpp
-                           report/emulation_report.cpp report/fit_report.cpp report/ride_report.cpp)
+                           report/emulation_report.cpp report/fit_report.cpp report/ride_report.cpp report/match_report.cpp)
 target_link_libraries(dampsel_report PUBLIC dampsel_core dampsel_rank dampsel_rig dampsel_verify nlohmann_json::nlohmann_json)
 
 # The command layer is a library so that tests can call Run(options) without argv.

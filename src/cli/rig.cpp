@@ -12,6 +12,7 @@
 #include "report/fit_report.h"
 #include "report/html.h"
 #include "report/json.h"
+#include "report/match_report.h"
 #include "report/rig_json.h"
 #include "rig/fit.h"
 #include "rig/match.h"
@@ -159,6 +160,9 @@ Command SetupMatch(CLI::App& parent, MatchOptions* o) {
   AddRunOptions(app, &o->run, &o->db, &o->model, &o->json);
   app->add_option("--top", o->top, "How many to list")->capture_default_str();
   Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
+  app->add_option("--html", o->html,
+                  "Also write the report (the nearest dampers' laws against the fitted one, the velocity weights) as "
+                  "one self-contained HTML file");
   return {app, [o](std::ostream& out) { return RunMatch(*o, out); }};
 }
 
@@ -180,6 +184,22 @@ int RunMatch(const MatchOptions& o, std::ostream& out) {
   const bool matched = !m.candidates.empty() && m.candidates.front().relative_distance <= kMaxRelativeDistance;
   const std::string measure = "r.m.s. over the record's velocity distribution (" + ToText(v_lo, 3) + " to " +
                               ToText(v_hi, 3) + " m/s at the wheel, 0.5–99.5 %) of MR·F_d(MR·v) − D̄(v), in N";
+  if (!o.html.empty()) {
+    report::MatchReportInputs in;
+    in.title = "rig run " + std::to_string(run.id) + " '" + run.name + "', " + o.model + " reference";
+    in.rows = {{"run", std::to_string(run.id) + " '" + run.name + "'"},
+               {"reference model", o.model},
+               {"distance", measure},
+               {"motion ratio", ToText(o.motion_ratio)},
+               {"catalogue", std::to_string(m.dampers) + " dampers, " + std::to_string(m.settings) +
+                                 " measured settings (adjustable ones also at their nearest position)"},
+               {"verdict",
+                matched ? "matched: the nearest is within " + ToText(100.0 * kMaxRelativeDistance) +
+                              " % of the reference's r.m.s. force"
+                        : "no catalogue damper matches (none within " + ToText(100.0 * kMaxRelativeDistance) + " %)"},
+               {"dampsel version", DAMPSEL_VERSION}};
+    report::WriteHtmlFile(o.html, [&](std::ostream& file) { report::WriteMatchHtml(f, m, in, file); });
+  }
   if (o.json) {
     Json j = {{"fit", FitJson(run, f)},
               {"distance_measure", measure},

@@ -30,6 +30,7 @@ struct MatchOptions {
   int top = 10;
   double motion_ratio = 1.0;
   bool json = false;
+  std::string html;  // the report: the laws against the reference, the velocity weights
 };
 
 Command SetupImportRig(CLI::App& import, ImportRigOptions* options);

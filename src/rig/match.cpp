@@ -44,10 +44,12 @@ namespace {
 
 struct Distance {
   double rms_N, max_N, extrapolated;
+  std::vector<double> wheel_force_N;
+  std::vector<bool> extrapolated_at;
 };
 
 Distance DistanceOf(const damper::Curve& curve, const ReferenceFit& fit, const VelocityWeights& g, double mr) {
-  Distance d{0.0, 0.0, 0.0};
+  Distance d{0.0, 0.0, 0.0, {}, {}};
   for (std::size_t i = 0; i < g.velocity_mps.size(); ++i) {
     const double v = g.velocity_mps[i];
     const auto at = curve.At(mr * v);
@@ -55,6 +57,8 @@ Distance DistanceOf(const damper::Curve& curve, const ReferenceFit& fit, const V
     d.rms_N += g.weight[i] * diff * diff;
     d.max_N = std::max(d.max_N, std::abs(diff));
     if (at.extrapolated) d.extrapolated += g.weight[i];
+    d.wheel_force_N.push_back(mr * at.force_N);
+    d.extrapolated_at.push_back(at.extrapolated);
   }
   d.rms_N = std::sqrt(d.rms_N);
   return d;
@@ -74,9 +78,18 @@ MatchResult MatchCatalogue(catalogue::Database& db, const ReferenceFit& fit, con
   const double mr = options.motion_ratio;
   auto candidate = [&](const catalogue::DamperId id, const std::string& name, const std::string& setting,
                        bool optimized, const damper::Curve& c) {
-    const Distance d = DistanceOf(c, fit, out.grid, mr);
-    out.candidates.push_back({id, name, setting, optimized, d.rms_N,
-                              d.rms_N / std::max(out.reference_rms_force_N, 1e-12), d.max_N, d.extrapolated});
+    Distance d = DistanceOf(c, fit, out.grid, mr);
+    MatchCandidate m{id,
+                     name,
+                     setting,
+                     optimized,
+                     d.rms_N,
+                     d.rms_N / std::max(out.reference_rms_force_N, 1e-12),
+                     d.max_N,
+                     d.extrapolated,
+                     std::move(d.wheel_force_N),
+                     std::move(d.extrapolated_at)};
+    out.candidates.push_back(std::move(m));
   };
   const auto dampers = catalogue::ListDampers(db);
   if (dampers.empty()) throw std::invalid_argument("the catalogue is empty: nothing to match (import curves first)");

@@ -37,9 +37,11 @@ struct MatchCandidate {
   std::string damper_name, setting;
   bool optimized = false;
   double distance_N = 0.0;
-  double relative_distance = 0.0;   // distance / weighted r.m.s. of D̄ on the grid
-  double max_difference_N = 0.0;    // on the grid
+  double relative_distance = 0.0;      // distance / weighted r.m.s. of D̄ on the grid
+  double max_difference_N = 0.0;       // on the grid
   double extrapolated_fraction = 0.0;  // of the weight where the curve is past its measured speeds
+  std::vector<double> wheel_force_N;   // MR·F_d(MR·v) at each grid velocity (for the report)
+  std::vector<bool> extrapolated_at;   // at each grid velocity: past the curve's measured speeds
 };
 
 struct MatchResult {

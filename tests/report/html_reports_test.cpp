@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "../cli/invoke.h"
@@ -109,6 +110,21 @@ TEST_F(HtmlReports, FitReportRendersDeflectionAndForceInChromium) {
   const auto r = cli::testing::Invoke({"fit", "ride", "--db", db, "--model", "linear", "--html", html});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(RenderedPlots(dir_, html), 2);  // deflection over time, force against velocity
+}
+
+TEST_F(HtmlReports, MatchReportRendersTheLawsAndTheWeightsInChromium) {
+  const std::string rec = (dir_ / "ride.csv").string(), db = (dir_ / "mine.sqlite").string();
+  const std::string html = (dir_ / "match.html").string();
+  ASSERT_EQ(cli::testing::Invoke({"db", "init", "--db", db}).code, 0);
+  ASSERT_EQ(cli::testing::Invoke({"ride", "--linear-damping", "1500", "--duration", "20", "--record", rec}).code, 0);
+  ASSERT_EQ(cli::testing::Invoke({"import", "rig", rec, "--db", db, "--name", "ride"}).code, 0);
+  const auto r = cli::testing::Invoke({"match", "ride", "--db", db, "--top", "4", "--html", html});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(RenderedPlots(dir_, html), 2);  // the laws against the reference, the velocity weights
+  std::ifstream in(html);
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(page.find("fitted reference D̄(v)"), std::string::npos);
+  EXPECT_NE(page.find("Nearest dampers"), std::string::npos);
 }
 
 TEST_F(HtmlReports, RideReportRendersItsTracesInChromium) {
