@@ -35,7 +35,7 @@ Command SetupEmulate(CLI::App& parent, EmulateOptions* o) {
   AddDamperChoiceOptions(app, &o->damper);
   Finite(app->add_option("--linear-stiffness", o->linear_stiffness_Npm,
                          "Reference stiffness K̄ at the wheel [N/m] (default: the installed spring)"));
-  Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
+  AddMotionRatioOption(app, &o->vehicle, &o->motion_ratio);
   app->add_option("--road", o->road, "iso8608:A-H | step:H | bump:H,L | sweep:A,F0,F1 | file:PATH")
       ->capture_default_str();
   Finite(app->add_option("--speed", o->speed_mps, "Vehicle speed [m/s]"))->capture_default_str();
@@ -68,7 +68,7 @@ Command SetupEmulate(CLI::App& parent, EmulateOptions* o) {
 int RunEmulate(const EmulateOptions& o, std::ostream& out) {
   sim::RideVehicle v;
   v.car = ResolveVehicle(o.vehicle);
-  v.motion_ratio = o.motion_ratio;
+  v.motion_ratio = ResolveMotionRatio(o.vehicle, o.motion_ratio);
   v.Validate();
   if (!std::isnan(o.linear_stiffness_Npm) && std::isnan(o.damper.linear_damping_Nspm)) {
     throw std::invalid_argument("--linear-stiffness goes with --linear-damping (a catalogue damper has no spring)");

@@ -81,7 +81,7 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
   app->add_option("--threads", o->threads, "Worker threads (0: one per core)")->capture_default_str();
   app->add_option("--kind", o->kinds,
                   "Rank only these kinds, comma-separated: measured, digitized, vehicle_model, manufacturer, user");
-  Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
+  AddMotionRatioOption(app, &o->vehicle, &o->motion_ratio);
   Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"))
       ->capture_default_str();
   Finite(app->add_option("--liftoff-max", o->liftoff_max, "Largest Gaussian lift-off probability Φ(−1/DLC)"))
@@ -117,7 +117,7 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
 int RunRank(const RankCliOptions& o, std::ostream& out) {
   sim::RideVehicle v;
   v.car = ResolveVehicle(o.vehicle);
-  v.motion_ratio = o.motion_ratio;
+  v.motion_ratio = ResolveMotionRatio(o.vehicle, o.motion_ratio);
   v.travel_compression_m = v.travel_extension_m = o.travel_m;
   v.Validate();
   rank::RankOptions ro;

@@ -44,7 +44,7 @@ Command SetupRide(CLI::App& parent, RideOptions* o) {
   AddVehicleOptions(app, &o->vehicle);
   AddDamperChoiceOptions(app, &o->damper);
   Finite(app->add_option("--stiffness", o->stiffness_Npm, "Spring rate at the wheel [N/m] (default: the vehicle's)"));
-  Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
+  AddMotionRatioOption(app, &o->vehicle, &o->motion_ratio);
   Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"))
       ->capture_default_str();
   app->add_flag("--bump-stops", o->bump_stops, "Stiff bump stops beyond the travel limits");
@@ -78,7 +78,7 @@ int RunRide(const RideOptions& o, std::ostream& out) {
     if (!(o.stiffness_Npm > 0.0)) throw std::invalid_argument("--stiffness must be > 0");
     v.car.suspension_stiffness_Npm = o.stiffness_Npm;
   }
-  v.motion_ratio = o.motion_ratio;
+  v.motion_ratio = ResolveMotionRatio(o.vehicle, o.motion_ratio);
   v.travel_compression_m = v.travel_extension_m = o.travel_m;
   v.bump_stops = o.bump_stops;
   v.Validate();
@@ -156,6 +156,7 @@ int RunRide(const RideOptions& o, std::ostream& out) {
     Json j = {{"damper", chosen.description},
               {"road", spec.ToString()},
               {"speed_mps", o.speed_mps},
+              {"motion_ratio", v.motion_ratio},
               {"method", o.method},
               {"aw_mps2", m.comfort.aw_mps2},
               {"vdv_mps175", m.comfort.vdv_mps175},

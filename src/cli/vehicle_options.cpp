@@ -113,6 +113,19 @@ std::string VehicleFileOf(const std::string& file_or_preset) {
                               "; dampsel vehicles describes them)");
 }
 
+void AddMotionRatioOption(CLI::App* app, VehicleOptions* vehicle, double* value) {
+  vehicle->motion_ratio_flag = Finite(app->add_option(
+      "--motion-ratio", *value, "Damper travel per wheel travel (default: the vehicle preset's, else 1)"));
+}
+
+double ResolveMotionRatio(const VehicleOptions& o, double flag_value) {
+  if (o.motion_ratio_flag != nullptr && o.motion_ratio_flag->count() > 0) return flag_value;
+  if (o.file.empty()) return 1.0;
+  VehiclePreset preset;
+  ReadVehicle(VehicleFileOf(o.file), model::QuarterCar{}, &preset);
+  return preset.motion_ratio;
+}
+
 model::QuarterCar ResolveVehicle(const VehicleOptions& options) {
   model::QuarterCar car;
   if (!options.file.empty()) car = ReadVehicleFile(VehicleFileOf(options.file), car);

@@ -12,9 +12,10 @@
 namespace dampsel::cli {
 
 struct VehicleOptions {
-  std::string file;                       // --vehicle FILE or preset name
-  model::QuarterCar flags;                // values bound to the flags
-  std::vector<const CLI::Option*> given;  // one per field, in field order
+  std::string file;                                // --vehicle FILE or preset name
+  model::QuarterCar flags;                         // values bound to the flags
+  std::vector<const CLI::Option*> given;           // one per field, in field order
+  const CLI::Option* motion_ratio_flag = nullptr;  // AddMotionRatioOption
 };
 
 /// Adds --vehicle and one --<field-name> flag per QuarterCar field.
@@ -23,6 +24,15 @@ void AddVehicleOptions(CLI::App* app, VehicleOptions* options);
 /// Defaults ← file ← flags, then Validate(). Throws std::invalid_argument
 /// naming the file and line, or the flag, that broke a rule.
 model::QuarterCar ResolveVehicle(const VehicleOptions& options);
+
+/// Adds --motion-ratio (damper travel per wheel travel) bound to `value`,
+/// for commands that put a catalogue damper on the car.
+void AddMotionRatioOption(CLI::App* app, VehicleOptions* vehicle, double* value);
+
+/// The damper's motion ratio: --motion-ratio when given, else the vehicle
+/// file's [preset] motion_ratio (a preset whose rates are along a strut),
+/// else 1 (rates at the wheel).
+double ResolveMotionRatio(const VehicleOptions& vehicle, double flag_value);
 
 /// Reads a vehicle file on top of `base`. Keys are QuarterCar field names,
 /// at the top level or in a [vehicle] table; a [preset] table describes it.

@@ -51,7 +51,7 @@ int RunVehicles(const VehiclesOptions& o, std::ostream& out) {
   out << Wrap(
       "Sources and the reduction to a corner are written in each file (db/vehicles/NAME.toml); --json gives "
       "them in full. Rates are at the wheel; MR is the damper's motion ratio, which a catalogue damper acts "
-      "through: give it to rank and ride as --motion-ratio.");
+      "through: rank, ride and emulate take it from the preset unless --motion-ratio is given.");
   return kExitOk;
 }
 

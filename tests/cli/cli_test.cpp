@@ -154,6 +154,15 @@ TEST(VehiclesCli, PresetsAreListedAndUsableByName) {
       {"ride", "--vehicle", "commonroad-bmw-320i-front", "--linear-damping", "1500", "--duration", "20", "--json"});
   ASSERT_EQ(car.code, kExitOk) << car.err;
   EXPECT_NE(nlohmann::json::parse(car.out).at("aw_mps2"), nlohmann::json::parse(paper.out).at("aw_mps2"));
+  // A preset whose rates are along a strut brings its motion ratio; --motion-ratio wins.
+  const Result strut = Invoke({"ride", "--vehicle", "chrono-bmw-e90-front", "--damper", "2", "--setting", "0-4.3",
+                               "--duration", "10", "--json"});
+  ASSERT_EQ(strut.code, kExitOk) << strut.err;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(strut.out).at("motion_ratio").get<double>(), 0.930);
+  const Result flag = Invoke({"ride", "--vehicle", "chrono-bmw-e90-front", "--damper", "2", "--setting", "0-4.3",
+                              "--duration", "10", "--motion-ratio", "1", "--json"});
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(flag.out).at("motion_ratio").get<double>(), 1.0);
+  EXPECT_NE(nlohmann::json::parse(flag.out).at("aw_mps2"), nlohmann::json::parse(strut.out).at("aw_mps2"));
   const Result bad = Invoke({"ride", "--vehicle", "trabant", "--linear-damping", "1500"});
   EXPECT_EQ(bad.code, kExitUsageError);
   EXPECT_NE(bad.err.find("--vehicle: 'trabant' is neither a file nor a preset (presets: chrono-bmw-e90-front, "
