@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-30}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(acceleration_file curve_file dyno_file rig_record scenarios vehicle_file)
+[ ${#targets[@]} -gt 0 ] || targets=(acceleration_file curve_file dyno_file job_file rig_record scenarios vehicle_file weight)
 
 bash tools/install-deps.sh
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DDAMPSEL_FUZZ=ON \

@@ -25,18 +25,6 @@ std::vector<double> ParseCoefficients(const std::string& text, const std::string
   return c;
 }
 
-std::optional<control::Rational> ParseWeight(const std::string& text, const std::string& what) {
-  if (text == "none") return std::nullopt;
-  const auto slash = text.find('/');
-  if (slash == std::string::npos) {
-    throw std::invalid_argument(what + ": expected NUM/DEN with comma-separated coefficients, got '" + text + "'");
-  }
-  control::Rational r{ParseCoefficients(text.substr(0, slash), what + " numerator"),
-                      ParseCoefficients(text.substr(slash + 1), what + " denominator")};
-  r.Validate(what);
-  return r;
-}
-
 void PrintMatrix(std::ostream& out, const char* name, const Eigen::MatrixXd& m) {
   out << "  " << name << " =";
   if (m.size() == 0) out << " []";
@@ -66,6 +54,18 @@ Json JsonComplex(const Eigen::VectorXcd& v) {
 }
 
 }  // namespace
+
+std::optional<control::Rational> ParseWeight(const std::string& text, const std::string& what) {
+  if (text == "none") return std::nullopt;
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) {
+    throw std::invalid_argument(what + ": expected NUM/DEN with comma-separated coefficients, got '" + text + "'");
+  }
+  control::Rational r{ParseCoefficients(text.substr(0, slash), what + " numerator"),
+                      ParseCoefficients(text.substr(slash + 1), what + " denominator")};
+  r.Validate(what);
+  return r;
+}
 
 Command SetupDesign(CLI::App& parent, DesignOptions* o) {
   CLI::App* app = parent.add_subcommand("design", "Design the H2 impedance controller F(s) and report it");

@@ -7,6 +7,7 @@
 
 #include "cli/common.h"
 #include "cli/vehicle_options.h"
+#include "control/rational.h"
 
 namespace dampsel::cli {
 
@@ -30,5 +31,9 @@ struct DesignOptions {
 
 Command SetupDesign(CLI::App& parent, DesignOptions* options);
 int RunDesign(const DesignOptions& options, std::ostream& out);
+
+/// A weight "NUM/DEN" (comma-separated coefficients, descending powers of
+/// s) or "none"; throws std::invalid_argument naming `what` and the rule.
+std::optional<control::Rational> ParseWeight(const std::string& text, const std::string& what);
 
 }  // namespace dampsel::cli

@@ -3,7 +3,7 @@
 #   AddressSanitizer and UndefinedBehaviorSanitizer (tools/fuzz.sh);
 # - otherwise, <name>_fuzz_replay, which ctest runs over the seed corpus so
 #   that every seed and every saved crash input stays a regression test.
-set(DAMPSEL_FUZZ_TARGETS acceleration_file curve_file dyno_file rig_record scenarios vehicle_file)
+set(DAMPSEL_FUZZ_TARGETS acceleration_file curve_file dyno_file job_file rig_record scenarios vehicle_file weight)
 
 foreach(name IN LISTS DAMPSEL_FUZZ_TARGETS)
   if(DAMPSEL_FUZZ)
