@@ -49,10 +49,10 @@ double WeightingFilterDeviation(Weighting w, double sample_rate_hz, double up_to
 std::string ComfortLabel(double aw_mps2);
 
 struct WeightedMetrics {
-  double aw_mps2 = 0;      // r.m.s. of the weighted acceleration
-  double mtvv_mps2 = 0;    // maximum of the running r.m.s. (τ = 1 s, linear integration)
-  double vdv_mps175 = 0;   // (∫ aw⁴ dt)^(1/4)
-  double crest_factor = 0; // max|aw(t)| / aw
+  double aw_mps2 = 0;       // r.m.s. of the weighted acceleration
+  double mtvv_mps2 = 0;     // maximum of the running r.m.s. (τ = 1 s, linear integration)
+  double vdv_mps175 = 0;    // (∫ aw⁴ dt)^(1/4)
+  double crest_factor = 0;  // max|aw(t)| / aw
   std::string comfort_label;
 };
 

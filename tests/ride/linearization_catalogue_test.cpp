@@ -36,8 +36,9 @@ TEST(LinearizationOnRealCurves, ErrorAgainstTimeDomain) {
       const RideMetrics exact = path.Evaluate(lin.damper_rate_Nspm);
       const double e_aw = exact.comfort.aw_mps2 / time.comfort.aw_mps2 - 1.0, e_dlc = exact.dlc / time.dlc - 1.0;
       const double e_rel = exact.rel_rms_m / time.rel_rms_m - 1.0;
-      RecordProperty(d.info.model + " " + setting.label,
-                     "aw " + std::to_string(100 * e_aw) + "% dlc " + std::to_string(100 * e_dlc) + "% rel " + std::to_string(100 * e_rel) + "%");
+      RecordProperty(d.info.model + " " + setting.label, "aw " + std::to_string(100 * e_aw) + "% dlc " +
+                                                             std::to_string(100 * e_dlc) + "% rel " +
+                                                             std::to_string(100 * e_rel) + "%");
       worst_aw = std::max(worst_aw, std::abs(e_aw));
       worst_dlc = std::max(worst_dlc, std::abs(e_dlc));
       worst_rel = std::max(worst_rel, std::abs(e_rel));
