@@ -1,6 +1,7 @@
 #include "catalogue/exchange.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -14,6 +15,14 @@ namespace dampsel::catalogue {
 namespace {
 
 using json = nlohmann::json;
+
+// ASCII case change; a byte outside ASCII is kept (std::toupper of a
+// negative char would be undefined).
+std::string Cased(std::string text, bool upper) {
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x80) c = static_cast<char>(upper ? std::toupper(c) : std::tolower(c));
+  return text;
+}
 
 [[noreturn]] void Fail(const std::string& where, const std::string& what) {
   throw std::invalid_argument(where + ": " + what);
@@ -208,8 +217,7 @@ ExchangeCurve ParseAdamsDpr(const std::string& path, const std::string& text) {
     if (t[0] == '[') {
       const auto close = t.find(']');
       if (close == std::string::npos) Fail(where, "malformed block header " + QuoteCell(t));
-      section = Trim(t.substr(1, close - 1));
-      std::transform(section.begin(), section.end(), section.begin(), ::toupper);
+      section = Cased(Trim(t.substr(1, close - 1)), true);
       in_table = false;
       continue;
     }
@@ -220,11 +228,10 @@ ExchangeCurve ParseAdamsDpr(const std::string& path, const std::string& text) {
     if (section == "UNITS") {
       const auto eq = t.find('=');
       if (eq == std::string::npos) Fail(where, "expected KEY = 'unit' in [UNITS]");
-      std::string key = Trim(t.substr(0, eq)), value = Trim(t.substr(eq + 1));
-      std::transform(key.begin(), key.end(), key.begin(), ::toupper);
+      const std::string key = Cased(Trim(t.substr(0, eq)), true);
+      std::string value = Trim(t.substr(eq + 1));
       value.erase(std::remove(value.begin(), value.end(), '\''), value.end());
-      std::string unit = Trim(value.substr(0, value.find_first_of(" \t$")));
-      std::transform(unit.begin(), unit.end(), unit.begin(), ::tolower);
+      const std::string unit = Cased(Trim(value.substr(0, value.find_first_of(" \t$"))), false);
       const std::map<std::string, double>* table = key == "LENGTH"  ? &kLength
                                                    : key == "FORCE" ? &kForce
                                                    : key == "TIME"  ? &kTime

@@ -10,10 +10,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   using namespace dampsel;
   if (size < 2) return 0;
   catalogue::CurveFileOptions options;
-  const catalogue::CurveFormat formats[] = {catalogue::CurveFormat::kAuto, catalogue::CurveFormat::kTwoColumn,
-                                            catalogue::CurveFormat::kWide, catalogue::CurveFormat::kLong,
-                                            catalogue::CurveFormat::kJson};
-  options.format = formats[(data[0] & 0x7FU) % 5];
+  const catalogue::CurveFormat formats[] = {catalogue::CurveFormat::kAuto,    catalogue::CurveFormat::kTwoColumn,
+                                            catalogue::CurveFormat::kWide,    catalogue::CurveFormat::kLong,
+                                            catalogue::CurveFormat::kJson,    catalogue::CurveFormat::kChronoJson,
+                                            catalogue::CurveFormat::kAdamsDpr};
+  options.format = formats[(data[0] & 0x7FU) % 7];
   if ((data[0] & 0x80U) != 0) options.velocity_to_mps = 1e-3;
   const std::vector<std::string> rules = catalogue::AllRepairRuleNames();
   for (std::size_t i = 0; i < rules.size() && i < 8; ++i)
