@@ -31,7 +31,7 @@ BENCHMARK(BM_Sb10hdOnly)->Unit(benchmark::kMicrosecond);
 
 // Steps per second of the 7-state emulation loop (plant 4 + I1 1 + F 2) and,
 // as the baseline in the same run, the 4-state passive car.
-void SimulateSteps(benchmark::State& state, const control::StateSpace& sys) {
+void SimulateSteps(benchmark::State& state, const lti::StateSpace& sys) {
   const sim::DiscreteLti d = sim::DiscretizeFirstOrderHold(sys, 1e-3);
   const std::vector<double> road(static_cast<std::size_t>(state.range(0)), 0.01);
   for (auto _ : state) benchmark::DoNotOptimize(sim::SimulateSingleInput(d, road));

@@ -109,7 +109,8 @@ void BM_RankTenThousandDampers(benchmark::State& state) {
   o.verify = true;
   int evaluations = 0;
   for (auto _ : state) {
-    const rank::RankResult r = rank::RankCatalogue(db, sim::RideVehicle{}, rank::DefaultScenarios(), o);
+    const rank::RankResult r =
+        rank::RankDampers(catalogue::LoadCandidates(db), sim::RideVehicle{}, rank::DefaultScenarios(), o);
     evaluations = r.evaluations;
     benchmark::DoNotOptimize(r.candidates.data());
   }

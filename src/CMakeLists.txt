@@ -1,32 +1,68 @@
-# Core numerical library: model, control, sim, report. No SQLite, CLI11 or NLopt here.
-add_library(dampsel_core
-  model/quarter_car.cpp
-  control/slicot.cpp
-  control/state_space.cpp
-  control/rational.cpp
-  control/h2_synthesis.cpp
-  control/impedance.cpp
-  sim/discretize.cpp
-  sim/closed_loop.cpp
-  damper/curve.cpp
-  ride/iso2631.cpp
-  ride/metrics.cpp
-  ride/measured.cpp
-  ride/stochastic.cpp
-  road/road.cpp
-  rig/record.cpp
-  sim/ride_simulation.cpp
-  report/json.cpp
-  report/paper.cpp
-)
-target_include_directories(dampsel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_features(dampsel_core PUBLIC cxx_std_20)
-target_link_libraries(dampsel_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE ${SLICOT_LIBRARY} ${LAPACKE_LIBRARY} ${LAPACK_LIBRARIES} gfortran)
-target_include_directories(dampsel_core PRIVATE ${LAPACKE_INCLUDE_DIR})
+# One library per folder, linked as the flow runs (guides/architecture.md):
+#
+#   common ← lti ← model ← control ← sim ← ride ← verify ← rank ← report ← cli
+#   road, damper ← catalogue ← rig;  optimize (NLopt) under rank and rig
+#
+# dampsel_layer(FOLDER [DEPS folder…] [LINK target…] [SOURCES extra…])
+# builds dampsel_FOLDER from FOLDER/*.cpp and links the DEPS' libraries
+# publicly. At configure time it checks every #include "dir/…" of the
+# folder's files against the DEPS and their own: a folder that reaches back
+# up the flow is a configure error, not a review comment.
+function(dampsel_layer folder)
+  cmake_parse_arguments(L "" "" "DEPS;LINK;SOURCES" ${ARGN})
+  set(allowed ${folder} common)
+  foreach(dep IN LISTS L_DEPS)
+    get_property(dep_allowed GLOBAL PROPERTY DAMPSEL_LAYER_${dep})
+    if(NOT dep_allowed)
+      message(FATAL_ERROR "dampsel_layer(${folder}): ${dep} is not defined yet")
+    endif()
+    list(APPEND allowed ${dep_allowed})
+  endforeach()
+  list(REMOVE_DUPLICATES allowed)
+  set_property(GLOBAL PROPERTY DAMPSEL_LAYER_${folder} ${allowed})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.h)
+  foreach(file IN LISTS sources headers)
+    file(STRINGS ${file} includes REGEX "^#include \"[a-z_]+/")
+    foreach(line IN LISTS includes)
+      string(REGEX REPLACE "^#include \"([a-z_]+)/.*" "\\1" dir "${line}")
+      if(NOT dir IN_LIST allowed)
+        file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${file})
+        message(FATAL_ERROR "${rel}: includes ${dir}/, which ${folder}/ may not use (it may use: ${allowed}); "
+                            "see the layering in src/CMakeLists.txt")
+      endif()
+    endforeach()
+  endforeach()
+  set(deps)
+  foreach(dep IN LISTS L_DEPS)
+    list(APPEND deps dampsel_${dep})
+  endforeach()
+  add_library(dampsel_${folder} ${sources} ${L_SOURCES})
+  target_link_libraries(dampsel_${folder} PUBLIC dampsel_common ${deps} PRIVATE ${L_LINK})
+endfunction()
 
-# Damper curves and the catalogue. Only catalogue/ includes sqlite3.h.
+# Header-only base: numerics, text, ids, the thread pool.
+add_library(dampsel_common INTERFACE)
+target_include_directories(dampsel_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(dampsel_common INTERFACE cxx_std_20)
+target_link_libraries(dampsel_common INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+set_property(GLOBAL PROPERTY DAMPSEL_LAYER_common common)
+
+# LTI systems and the only calls into SLICOT and LAPACK.
+dampsel_layer(lti LINK ${SLICOT_LIBRARY} ${LAPACKE_LIBRARY} ${LAPACK_LIBRARIES} gfortran)
+target_include_directories(dampsel_lti PRIVATE ${LAPACKE_INCLUDE_DIR})
+dampsel_layer(model DEPS lti)
+dampsel_layer(control DEPS model lti)
+dampsel_layer(road)
+dampsel_layer(damper LINK Ceres::ceres)
+dampsel_layer(sim DEPS control damper model road)
+dampsel_layer(ride DEPS sim control road)
+# Verification: a candidate emulated by the impedance-controlled test vehicle.
+dampsel_layer(verify DEPS ride sim model)
+# The only code that uses NLopt, under the ranking and the rig match.
+dampsel_layer(optimize DEPS damper LINK NLopt::nlopt)
+
+# The catalogue: the only code that includes sqlite3.h.
 set(MIGRATIONS_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/migrations.cpp)
 file(GLOB MIGRATION_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schemas/migrations/*.sql)
 add_custom_command(
@@ -35,41 +71,14 @@ add_custom_command(
           -P ${PROJECT_SOURCE_DIR}/schemas/embed_migrations.cmake
   DEPENDS ${MIGRATION_FILES} ${PROJECT_SOURCE_DIR}/schemas/embed_migrations.cmake
   COMMENT "Embedding schema migrations")
-add_library(dampsel_catalogue
-  damper/adjustable.cpp
-  damper/dyno.cpp
-  damper/fit.cpp
-  catalogue/curve_file.cpp
-  catalogue/exchange.cpp
-  catalogue/dyno_file.cpp
-  catalogue/database.cpp
-  catalogue/catalogue.cpp
-  catalogue/build.cpp
-  catalogue/rig_store.cpp
-  ${MIGRATIONS_CPP}
-)
-target_include_directories(dampsel_catalogue PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_features(dampsel_catalogue PUBLIC cxx_std_20)
-target_link_libraries(dampsel_catalogue
-  PUBLIC dampsel_core Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE SQLite::SQLite3 OpenSSL::Crypto Ceres::ceres)
+dampsel_layer(catalogue DEPS damper SOURCES ${MIGRATIONS_CPP} LINK SQLite::SQLite3 OpenSSL::Crypto)
 
-# Verification: a candidate emulated by the impedance-controlled test vehicle.
-add_library(dampsel_verify verify/emulation.cpp)
-target_link_libraries(dampsel_verify PUBLIC dampsel_core)
-
-# Ranking: the only code that uses NLopt.
-add_library(dampsel_rank rank/rank.cpp rank/screening.cpp rank/minimize.cpp rank/ideal.cpp)
-target_link_libraries(dampsel_rank PUBLIC dampsel_core dampsel_catalogue dampsel_verify PRIVATE NLopt::nlopt Threads::Threads)
-
-# Rig records fitted with Ceres and matched to the catalogue.
-add_library(dampsel_rig rig/fit.cpp rig/match.cpp)
-target_link_libraries(dampsel_rig PUBLIC dampsel_core dampsel_catalogue dampsel_rank PRIVATE Ceres::ceres)
-
-# Reports: HTML pages with inline SVG plots, at the end of the flow.
-add_library(dampsel_report report/svg.cpp report/html.cpp report/rank_report.cpp report/damper_report.cpp report/rank_json.cpp report/rig_json.cpp
-                           report/emulation_report.cpp report/fit_report.cpp report/ride_report.cpp report/match_report.cpp)
-target_link_libraries(dampsel_report PUBLIC dampsel_core dampsel_rank dampsel_rig dampsel_verify nlohmann_json::nlohmann_json)
+# Ranking: screening, the ideal damper, the time-domain check and verification.
+dampsel_layer(rank DEPS ride verify optimize damper)
+# Rig records, their store, the Ceres impedance fit and the catalogue match.
+dampsel_layer(rig DEPS catalogue sim optimize LINK Ceres::ceres)
+# Reports: JSON, HTML pages with inline SVG plots, at the end of the flow.
+dampsel_layer(report DEPS rank rig verify)
 
 # The command layer is a library so that tests can call Run(options) without argv.
 add_library(dampsel_cli
@@ -94,7 +103,7 @@ add_library(dampsel_cli
   cli/simulate.cpp
   cli/paper.cpp
 )
-target_link_libraries(dampsel_cli PUBLIC dampsel_core dampsel_catalogue dampsel_verify dampsel_rank dampsel_rig dampsel_report CLI11::CLI11
+target_link_libraries(dampsel_cli PUBLIC dampsel_catalogue dampsel_rank dampsel_rig dampsel_report CLI11::CLI11
                                   PRIVATE Ceres::ceres)  # glog, through Ceres, for SetSolverLogging
 set(DAMPSEL_SHIPPED_CATALOGUE ${PROJECT_BINARY_DIR}/db/dampsel.sqlite)
 target_compile_definitions(dampsel_cli PUBLIC DAMPSEL_VERSION="${PROJECT_VERSION}"

@@ -603,6 +603,20 @@ std::optional<damper::AdjustableDamper> LoadAdjustable(const DamperInfo& info,
   }
 }
 
+std::vector<damper::CatalogueDamper> LoadCandidates(Database& db, const ListFilter& filter) {
+  std::vector<damper::CatalogueDamper> out;
+  for (const DamperRow& d : ListDampers(db, filter)) {
+    damper::CatalogueDamper c{d.id, d.info.DisplayName(), MeasuredSettings(db, d.id), std::nullopt, {}};
+    if (d.info.adjustable) {
+      const DamperInfo info = FindDamper(db, d.id)->info;  // the list leaves the adjusters out
+      c.adjusters = info.AdjusterSpecs();
+      c.adjustable = LoadAdjustable(info, c.measured);
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
 std::vector<StoredCrossCheck> LoadCrossChecks(Database& db, DamperId damper) {
   Statement q = db.Prepare(
       "SELECT s.label, c.source, c.branch, c.points, c.max_diff_N, c.max_diff_pct, c.rms_diff_N "
@@ -735,7 +749,7 @@ DeletePlan PlanDelete(Database& db, DeleteKind kind, int64_t id) {
 
 DeletePlan Delete(Database& db, DeleteKind kind, int64_t id) {
   Transaction t(db);
-  const DeletePlan p = PlanDelete(db, kind, id);
+  DeletePlan p = PlanDelete(db, kind, id);
   auto run = [&db, id](const std::string& sql) { db.Prepare(sql).Bind(1, id).Run(); };
   switch (kind) {
     case DeleteKind::kDamper:

@@ -14,6 +14,7 @@
 
 #include "catalogue/curve_file.h"
 #include "catalogue/database.h"
+#include "common/ids.h"
 #include "damper/adjustable.h"
 #include "damper/curve.h"
 #include "damper/dyno.h"
@@ -23,13 +24,8 @@ namespace dampsel::catalogue {
 
 inline constexpr const char* kImporterVersion = "dampsel-import/1";
 
-/// Strong ids for catalogue rows.
-struct DamperId {
-  int64_t value = 0;
-};
-struct SettingId {
-  int64_t value = 0;
-};
+using dampsel::DamperId;
+using dampsel::SettingId;
 
 struct AdjusterInfo {
   std::string name, unit, meaning;
@@ -175,6 +171,11 @@ std::vector<damper::MeasuredSetting> MeasuredSettings(const std::vector<SettingR
 /// settings do not form sweeps (dyno runs at scattered adjuster values).
 std::optional<damper::AdjustableDamper> LoadAdjustable(const DamperInfo& info,
                                                        const std::vector<damper::MeasuredSetting>& settings);
+
+/// Every damper the filter passes, loaded for the ranking and the rig match
+/// (damper::CatalogueDamper): its complete settings and, when they form
+/// sweeps, the adjustable model. Empty when nothing passes.
+std::vector<damper::CatalogueDamper> LoadCandidates(Database& db, const ListFilter& filter = {});
 
 struct StoredCrossCheck {
   std::string setting, source, branch;

@@ -114,8 +114,8 @@ int RunDesign(const DesignOptions& o, std::ostream& out) {
     throw std::invalid_argument(std::string("H2 design failed (") + control::ToString(s.termination) +
                                 "): " + s.message);
   }
-  const control::ZeroPoleGain zpk = control::ToZeroPoleGain(s.controller);
-  const double dc = control::DcGain(s.controller)(0, 0);
+  const lti::ZeroPoleGain zpk = lti::ToZeroPoleGain(s.controller);
+  const double dc = lti::DcGain(s.controller)(0, 0);
   std::vector<std::pair<double, double>> sens;
   for (double w : o.sensitivity_at_rad_s) {
     sens.emplace_back(w, 20.0 * std::log10(std::abs(control::Sensitivity(d, w))));

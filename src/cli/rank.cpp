@@ -134,7 +134,6 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   ro.top = o.top;
   ro.pareto_points = o.pareto;
   ro.threads = o.threads;
-  if (!o.kinds.empty()) ro.kinds = catalogue::KindsFromText(o.kinds, "--kind");
   ro.verify = o.verify;
   ro.controller = rank::VerificationControllerFromString(o.controller);
   ro.actuator = {o.force_limit_N, o.power_limit_W, o.bandwidth_hz};
@@ -142,10 +141,16 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   const bool shipped = IsShippedCatalogue(path);
   catalogue::Database db = OpenCatalogueForReading(path);
   const auto scenarios = rank::ParseScenarios(o.scenarios);
+  catalogue::ListFilter filter;
+  if (!o.kinds.empty()) filter.kinds = catalogue::KindsFromText(o.kinds, "--kind");
+  const std::vector<damper::CatalogueDamper> dampers = catalogue::LoadCandidates(db, filter);
+  if (dampers.empty())
+    throw std::invalid_argument(filter.kinds.empty() ? "the catalogue is empty: nothing to rank (import curves first)"
+                                                     : "no damper of the kinds asked for (--kind): nothing to rank");
   // A progress line on stderr, only for a terminal and only after a second.
   const bool tty = isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();
-  const rank::RankResult r = rank::RankCatalogue(db, v, scenarios, ro, [&](int done, int total) {
+  const rank::RankResult r = rank::RankDampers(dampers, v, scenarios, ro, [&](int done, int total) {
     if (tty && std::chrono::steady_clock::now() - start > std::chrono::seconds(1)) {
       const int width = 30, filled = width * done / total;
       std::cerr << "\rranking [" << std::string(static_cast<std::size_t>(filled), '#')

@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "catalogue/catalogue.h"
-#include "catalogue/rig_store.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
 #include "report/fit_report.h"
@@ -16,14 +15,15 @@
 #include "report/rig_json.h"
 #include "rig/fit.h"
 #include "rig/match.h"
+#include "rig/store.h"
 
 namespace dampsel::cli {
 namespace {
 
 std::string CataloguePath(const std::string& db) { return db.empty() ? DefaultCatalogue() : db; }
 
-catalogue::RigRunInfo FindRun(catalogue::Database& db, const std::string& run) {
-  const auto info = catalogue::FindRigRun(db, run);
+rig::RigRunInfo FindRun(catalogue::Database& db, const std::string& run) {
+  const auto info = rig::FindRigRun(db, run);
   if (!info)
     throw std::invalid_argument("RUN: no rig run '" + run + "' in " + db.path() +
                                 " (import one with dampsel import rig)");
@@ -33,7 +33,7 @@ catalogue::RigRunInfo FindRun(catalogue::Database& db, const std::string& run) {
 std::string Number(double x, int precision = 5) { return std::isfinite(x) ? ToText(x, precision) : std::string("n/a"); }
 
 // A fit with the run it belongs to: printed by fit and match, stored by fit.
-Json FitJson(const catalogue::RigRunInfo& run, const rig::ReferenceFit& f) {
+Json FitJson(const rig::RigRunInfo& run, const rig::ReferenceFit& f) {
   Json j = {{"run_id", run.id}, {"run", run.name}};
   j.update(Json(f));
   j["samples"] = run.samples;
@@ -83,7 +83,7 @@ int RunImportRig(const ImportRigOptions& o, std::ostream& out) {
   const rig::RigRecord record = rig::ReadRigRecord(o.file, ro);  // every rule checked before the database is opened
   const std::string name = o.name.empty() ? std::filesystem::path(o.file).stem().string() : o.name;
   catalogue::Database db = OpenCatalogueForWriting(CataloguePath(o.db));
-  const int64_t id = catalogue::ImportRigRun(db, record, name, o.file, catalogue::Sha256OfFile(o.file));
+  const int64_t id = rig::ImportRigRun(db, record, name, o.file, catalogue::Sha256OfFile(o.file));
   if (o.json) {
     Json j = {{"run_id", id},
               {"name", name},
@@ -113,8 +113,8 @@ Command SetupFit(CLI::App& parent, FitOptions* o) {
 
 int RunFit(const FitOptions& o, std::ostream& out) {
   catalogue::Database db = OpenCatalogueForWriting(CataloguePath(o.db));
-  const catalogue::RigRunInfo run = FindRun(db, o.run);
-  const rig::RigRecord record = catalogue::LoadRigRecord(db, run);
+  const rig::RigRunInfo run = FindRun(db, o.run);
+  const rig::RigRecord record = rig::LoadRigRecord(db, run);
   const rig::ReferenceFit f = FitRun(record, o.model);
   const std::string json = FitJson(run, f).dump();
   if (!o.html.empty()) {
@@ -128,7 +128,7 @@ int RunFit(const FitOptions& o, std::ostream& out) {
                {"dampsel version", DAMPSEL_VERSION}};
     report::WriteHtmlFile(o.html, [&](std::ostream& file) { report::WriteFitHtml(record, f, in, file); });
   }
-  const int64_t fit_id = catalogue::StoreRigFit(db, run.id, o.model, json);  // kept with its verdict, usable or not
+  const int64_t fit_id = rig::StoreRigFit(db, run.id, o.model, json);  // kept with its verdict, usable or not
   const int code = f.usable ? kExitOk : kExitRuntimeError;
   if (o.json) {
     out << json << '\n';
@@ -168,15 +168,15 @@ Command SetupMatch(CLI::App& parent, MatchOptions* o) {
 
 int RunMatch(const MatchOptions& o, std::ostream& out) {
   catalogue::Database db = OpenCatalogueForReading(CataloguePath(o.db));
-  const catalogue::RigRunInfo run = FindRun(db, o.run);
-  const rig::ReferenceFit f = FitRun(catalogue::LoadRigRecord(db, run), o.model);
+  const rig::RigRunInfo run = FindRun(db, o.run);
+  const rig::ReferenceFit f = FitRun(rig::LoadRigRecord(db, run), o.model);
   if (!f.usable)
     throw std::runtime_error("match: rig run " + std::to_string(run.id) + ": " + f.unusable_reason +
                              ", so there is nothing to match");
   rig::MatchOptions mo;
   mo.top = o.top;
   mo.motion_ratio = o.motion_ratio;
-  const rig::MatchResult m = rig::MatchCatalogue(db, f, mo);
+  const rig::MatchResult m = rig::MatchDampers(catalogue::LoadCandidates(db), f, mo);
   const double v_lo = m.grid.velocity_mps.front(), v_hi = m.grid.velocity_mps.back();
   // The nearest damper is a match only if it is nearer than this share of
   // the reference's own r.m.s. force.

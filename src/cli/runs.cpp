@@ -3,10 +3,10 @@
 #include <stdexcept>
 
 #include "catalogue/catalogue.h"
-#include "catalogue/rig_store.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
 #include "report/json.h"
+#include "rig/store.h"
 
 namespace dampsel::cli {
 
@@ -36,9 +36,9 @@ int RunRuns(const RunsOptions& o, std::ostream& out) {
   out << "Rank runs\n";
   PrintTable(out, {"run", "created (UTC)", "dampsel"}, rows);
   std::vector<std::vector<std::string>> rigs;
-  for (const auto& r : catalogue::ListRigRuns(db)) {
+  for (const auto& r : rig::ListRigRuns(db)) {
     rigs.push_back({std::to_string(r.id), r.name, r.imported_at, std::to_string(r.samples), ToText(r.sample_rate_hz, 6),
-                    std::to_string(catalogue::CountRigFits(db, r.id)), r.source_path});
+                    std::to_string(rig::CountRigFits(db, r.id)), r.source_path});
   }
   out << "\nRig runs (dampsel import rig; fit and match them by id or name)\n";
   PrintTable(out, {"run", "name", "imported (UTC)", "samples", "rate [Hz]", "fits", "source"}, rigs);

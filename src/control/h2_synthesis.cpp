@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "control/slicot.h"
+#include "lti/slicot.h"
 
 namespace dampsel::control {
 namespace {
@@ -30,14 +30,22 @@ int Rank(const MatrixXd& m, double rel_tol) {
 
 const char* ToString(H2Termination t) {
   switch (t) {
-    case H2Termination::kSuccess: return "success";
-    case H2Termination::kNotStabilizable: return "not_stabilizable";
-    case H2Termination::kNotDetectable: return "not_detectable";
-    case H2Termination::kD11NotZero: return "d11_not_zero";
-    case H2Termination::kD12RankDeficient: return "d12_rank_deficient";
-    case H2Termination::kD21RankDeficient: return "d21_rank_deficient";
-    case H2Termination::kRiccatiFailed: return "riccati_failed";
-    case H2Termination::kClosedLoopUnstable: return "closed_loop_unstable";
+    case H2Termination::kSuccess:
+      return "success";
+    case H2Termination::kNotStabilizable:
+      return "not_stabilizable";
+    case H2Termination::kNotDetectable:
+      return "not_detectable";
+    case H2Termination::kD11NotZero:
+      return "d11_not_zero";
+    case H2Termination::kD12RankDeficient:
+      return "d12_rank_deficient";
+    case H2Termination::kD21RankDeficient:
+      return "d21_rank_deficient";
+    case H2Termination::kRiccatiFailed:
+      return "riccati_failed";
+    case H2Termination::kClosedLoopUnstable:
+      return "closed_loop_unstable";
   }
   return "unknown";
 }
@@ -50,12 +58,13 @@ void H2Options::Validate() const {
 
 H2Summary SynthesizeH2(const GeneralizedPlant& plant, const H2Options& options) {
   options.Validate();
-  const StateSpace& p = plant.p;
+  const lti::StateSpace& p = plant.p;
   p.CheckShape();
   const int ncon = plant.ncon, nmeas = plant.nmeas;
   const int m1 = p.inputs() - ncon, p1 = p.outputs() - nmeas;
   if (ncon < 1 || nmeas < 1 || m1 < 1 || p1 < 1) {
-    throw std::invalid_argument("SynthesizeH2: need at least one exogenous input, control, error output and measurement");
+    throw std::invalid_argument(
+        "SynthesizeH2: need at least one exogenous input, control, error output and measurement");
   }
   const double tol = options.rank_tolerance;
   const MatrixXd b2 = p.b.rightCols(ncon), c2 = p.c.bottomRows(nmeas);
@@ -70,22 +79,22 @@ H2Summary SynthesizeH2(const GeneralizedPlant& plant, const H2Options& options) 
   if (Rank(d12, tol) < ncon) {
     return Fail(H2Termination::kD12RankDeficient,
                 "D12 must have full column rank (" + std::to_string(ncon) +
-                "); penalize the control at high frequency (a biproper W3·G or a W2 with a feedthrough)");
+                    "); penalize the control at high frequency (a biproper W3·G or a W2 with a feedthrough)");
   }
   if (Rank(d21, tol) < nmeas) {
     return Fail(H2Termination::kD21RankDeficient, "D21 must have full row rank (" + std::to_string(nmeas) + ")");
   }
-  if (!IsStabilizable(p.a, b2, tol)) {
+  if (!lti::IsStabilizable(p.a, b2, tol)) {
     return Fail(H2Termination::kNotStabilizable,
                 "(A, B2) is not stabilizable: a mode on or right of the imaginary axis cannot be moved by the control");
   }
-  if (!IsDetectable(c2, p.a, tol)) {
+  if (!lti::IsDetectable(c2, p.a, tol)) {
     return Fail(H2Termination::kNotDetectable,
                 "(C2, A) is not detectable: a mode on or right of the imaginary axis (for example an integrator in W1) "
                 "is not seen by the measurement");
   }
 
-  const slicot::Sb10hdOutput k = slicot::Sb10hd(p.a, p.b, p.c, p.d, ncon, nmeas, tol);
+  const lti::slicot::Sb10hdOutput k = lti::slicot::Sb10hd(p.a, p.b, p.c, p.d, ncon, nmeas, tol);
   if (!k.status.ok()) {
     const H2Termination t = k.status.info == 1   ? H2Termination::kD12RankDeficient
                             : k.status.info == 2 ? H2Termination::kD21RankDeficient
@@ -96,18 +105,18 @@ H2Summary SynthesizeH2(const GeneralizedPlant& plant, const H2Options& options) 
   s.controller = {k.ak, k.bk, k.ck, k.dk};
   s.full_order = s.controller.states();
   for (int i = 0; i < 4; ++i) s.rcond[i] = k.rcond(i);
-  const StateSpace closed = LowerLft(p, s.controller, ncon, nmeas);
-  if (!IsStable(closed)) {
+  const lti::StateSpace closed = lti::LowerLft(p, s.controller, ncon, nmeas);
+  if (!lti::IsStable(closed)) {
     return Fail(H2Termination::kClosedLoopUnstable, "the SB10HD controller does not stabilize the plant");
   }
-  s.closed_loop_h2_norm = H2Norm(closed);
-  if (options.reduce_controller) s.controller = MinimalRealization(s.controller);
-  s.message = "H2-optimal controller of order " + std::to_string(s.controller.states()) +
-              " (SB10HD order " + std::to_string(s.full_order) + ")";
+  s.closed_loop_h2_norm = lti::H2Norm(closed);
+  if (options.reduce_controller) s.controller = lti::MinimalRealization(s.controller);
+  s.message = "H2-optimal controller of order " + std::to_string(s.controller.states()) + " (SB10HD order " +
+              std::to_string(s.full_order) + ")";
   return s;
 }
 
-GeneralizedPlant AugmentMixedSensitivity(const StateSpace& g, const MixedSensitivityWeights& weights) {
+GeneralizedPlant AugmentMixedSensitivity(const lti::StateSpace& g, const MixedSensitivityWeights& weights) {
   g.CheckShape();
   if (g.inputs() != 1 || g.outputs() != 1) throw std::invalid_argument("mixed sensitivity: the plant G must be SISO");
   weights.w1.Validate("W1");
@@ -121,17 +130,17 @@ GeneralizedPlant AugmentMixedSensitivity(const StateSpace& g, const MixedSensiti
   }
   if (!weights.w2 && !weights.w3) throw std::invalid_argument("mixed sensitivity: give W2, W3 or both");
 
-  const StateSpace w1 = Realize(weights.w1);
-  const StateSpace w2 = weights.w2 ? Realize(*weights.w2) : StateSpace{};
+  const lti::StateSpace w1 = Realize(weights.w1);
+  const lti::StateSpace w2 = weights.w2 ? Realize(*weights.w2) : lti::StateSpace{};
   // W3·G shares G's states; its extra states are those of W3's proper part.
-  const StateSpace w3g = weights.w3 ? WeightTimesPlant(*weights.w3, g, "W3") : StateSpace{};
+  const lti::StateSpace w3g = weights.w3 ? WeightTimesPlant(*weights.w3, g, "W3") : lti::StateSpace{};
   const int n = g.states(), n1 = w1.states(), n2 = weights.w2 ? w2.states() : 0;
   const int n3 = weights.w3 ? w3g.states() - n : 0;
   const int nz = 1 + (weights.w2 ? 1 : 0) + (weights.w3 ? 1 : 0);
   const int nx = n + n1 + n2 + n3;
 
   GeneralizedPlant gp;
-  StateSpace& p = gp.p;
+  lti::StateSpace& p = gp.p;
   p.a = MatrixXd::Zero(nx, nx);
   p.b = MatrixXd::Zero(nx, 2);
   p.c = MatrixXd::Zero(nz + 1, nx);
@@ -173,7 +182,7 @@ GeneralizedPlant AugmentMixedSensitivity(const StateSpace& g, const MixedSensiti
   return gp;
 }
 
-H2Summary MixedSensitivityH2(const StateSpace& g, const MixedSensitivityWeights& weights,
+H2Summary MixedSensitivityH2(const lti::StateSpace& g, const MixedSensitivityWeights& weights,
                              const H2Options& options) {
   return SynthesizeH2(AugmentMixedSensitivity(g, weights), options);
 }

@@ -6,19 +6,19 @@
 #include <string>
 
 #include "control/rational.h"
-#include "control/state_space.h"
+#include "lti/state_space.h"
 
 namespace dampsel::control {
 
 enum class H2Termination {
   kSuccess,
-  kNotStabilizable,        // (A, B2) is not stabilizable
-  kNotDetectable,          // (C2, A) is not detectable
-  kD11NotZero,             // the w → z feedthrough D11 is not zero
-  kD12RankDeficient,       // D12 does not have full column rank
-  kD21RankDeficient,       // D21 does not have full row rank
-  kRiccatiFailed,          // SB10HD could not solve the X- or Y-Riccati equation
-  kClosedLoopUnstable,     // the returned controller does not stabilize P
+  kNotStabilizable,     // (A, B2) is not stabilizable
+  kNotDetectable,       // (C2, A) is not detectable
+  kD11NotZero,          // the w → z feedthrough D11 is not zero
+  kD12RankDeficient,    // D12 does not have full column rank
+  kD21RankDeficient,    // D21 does not have full row rank
+  kRiccatiFailed,       // SB10HD could not solve the X- or Y-Riccati equation
+  kClosedLoopUnstable,  // the returned controller does not stabilize P
 };
 const char* ToString(H2Termination t);
 
@@ -34,7 +34,7 @@ struct H2Options {
 /// A generalized plant P = [A B1 B2; C1 D11 D12; C2 D21 D22] with the last
 /// ncon inputs the controls and the last nmeas outputs the measurements.
 struct GeneralizedPlant {
-  StateSpace p;
+  lti::StateSpace p;
   int ncon = 1;
   int nmeas = 1;
 };
@@ -43,10 +43,10 @@ struct H2Summary {
   H2Termination termination = H2Termination::kSuccess;
   std::string message;
   /// The controller u = K·y (SB10HD's order, then reduced if asked).
-  StateSpace controller;
-  int full_order = 0;                 // controller order returned by SB10HD
-  double closed_loop_h2_norm = 0.0;   // ‖F_l(P, K)‖₂
-  double rcond[4] = {0, 0, 0, 0};     // SB10HD's condition estimates
+  lti::StateSpace controller;
+  int full_order = 0;                // controller order returned by SB10HD
+  double closed_loop_h2_norm = 0.0;  // ‖F_l(P, K)‖₂
+  double rcond[4] = {0, 0, 0, 0};    // SB10HD's condition estimates
   bool IsSolutionUsable() const { return termination == H2Termination::kSuccess; }
 };
 
@@ -66,11 +66,10 @@ struct MixedSensitivityWeights {
 /// y = w − G·u, so that with u = K·y the closed loop w → z is
 /// [W1·S; W2·K·S; W3·T], S = 1/(1 + G·K), T = G·K·S.
 /// Throws std::invalid_argument for a weight of the wrong kind.
-GeneralizedPlant AugmentMixedSensitivity(const StateSpace& g,
-                                         const MixedSensitivityWeights& weights);
+GeneralizedPlant AugmentMixedSensitivity(const lti::StateSpace& g, const MixedSensitivityWeights& weights);
 
 /// Mixed-sensitivity H2 design for a SISO plant G.
-H2Summary MixedSensitivityH2(const StateSpace& g, const MixedSensitivityWeights& weights,
+H2Summary MixedSensitivityH2(const lti::StateSpace& g, const MixedSensitivityWeights& weights,
                              const H2Options& options = {});
 
 }  // namespace dampsel::control

@@ -1,20 +1,18 @@
 #include "control/impedance.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "common/text.h"
-#include <stdexcept>
 
 namespace dampsel::control {
 
 void ImpedanceReference::Validate() const {
   if (!std::isfinite(damping_Nspm) || damping_Nspm <= 0.0) {
-    throw std::invalid_argument("reference damping B̄ must be finite and > 0, got " + ToText(damping_Nspm) +
-                                " N·s/m");
+    throw std::invalid_argument("reference damping B̄ must be finite and > 0, got " + ToText(damping_Nspm) + " N·s/m");
   }
   if (!std::isfinite(stiffness_Npm) || stiffness_Npm <= 0.0) {
-    throw std::invalid_argument("reference stiffness K̄ must be finite and > 0, got " + ToText(stiffness_Npm) +
-                                " N/m");
+    throw std::invalid_argument("reference stiffness K̄ must be finite and > 0, got " + ToText(stiffness_Npm) + " N/m");
   }
 }
 
@@ -29,7 +27,7 @@ ImpedanceReference ImpedanceReference::Scaled(const model::QuarterCar& car, doub
   return {damping_scale * car.suspension_damping_Nspm, stiffness_scale * car.suspension_stiffness_Npm};
 }
 
-StateSpace ReferenceImpedance(const ImpedanceReference& ref) {
+lti::StateSpace ReferenceImpedance(const ImpedanceReference& ref) {
   ref.Validate();
   // B̄·ẋ + K̄·x = f  ⇒  ẋ = −(K̄/B̄)·x + f/B̄, rel_ref = x   (eq. 23)
   return {Eigen::MatrixXd::Constant(1, 1, -ref.stiffness_Npm / ref.damping_Nspm),
@@ -37,22 +35,23 @@ StateSpace ReferenceImpedance(const ImpedanceReference& ref) {
           Eigen::MatrixXd::Zero(1, 1)};
 }
 
-StateSpace DesignPlant(const model::QuarterCar& car, const ImpedanceReference& ref) {
-  const StateSpace h = model::PlantModel(car);
-  const StateSpace p1 = Subsystem(h, {model::kRel}, {model::kActuator});
-  const StateSpace p2 = Subsystem(h, {model::kPassiveForce}, {model::kActuator});
-  const StateSpace i1 = ReferenceImpedance(ref);
+lti::StateSpace DesignPlant(const model::QuarterCar& car, const ImpedanceReference& ref) {
+  const lti::StateSpace h = model::PlantModel(car);
+  const lti::StateSpace p1 = lti::Subsystem(h, {model::kRel}, {model::kActuator});
+  const lti::StateSpace p2 = lti::Subsystem(h, {model::kPassiveForce}, {model::kActuator});
+  const lti::StateSpace i1 = ReferenceImpedance(ref);
   // eq. (24): PP = P1 − P2·I1 − I1
-  const StateSpace pp = Parallel(Parallel(p1, Scaled(Series(p2, i1), -1.0)), Scaled(i1, -1.0));
-  return MinimalRealization(pp);
+  const lti::StateSpace pp =
+      lti::Parallel(lti::Parallel(p1, lti::Scaled(lti::Series(p2, i1), -1.0)), lti::Scaled(i1, -1.0));
+  return lti::MinimalRealization(pp);
 }
 
-StateSpace DisturbancePath(const model::QuarterCar& car, const ImpedanceReference& ref) {
-  const StateSpace h = model::PlantModel(car);
-  const StateSpace r1 = Subsystem(h, {model::kRel}, {model::kRoad});
-  const StateSpace r2 = Subsystem(h, {model::kPassiveForce}, {model::kRoad});
+lti::StateSpace DisturbancePath(const model::QuarterCar& car, const ImpedanceReference& ref) {
+  const lti::StateSpace h = model::PlantModel(car);
+  const lti::StateSpace r1 = lti::Subsystem(h, {model::kRel}, {model::kRoad});
+  const lti::StateSpace r2 = lti::Subsystem(h, {model::kPassiveForce}, {model::kRoad});
   // eq. (25): RR = R2·I1 − R1
-  return MinimalRealization(Parallel(Series(r2, ReferenceImpedance(ref)), Scaled(r1, -1.0)));
+  return lti::MinimalRealization(lti::Parallel(lti::Series(r2, ReferenceImpedance(ref)), lti::Scaled(r1, -1.0)));
 }
 
 MixedSensitivityWeights PaperWeights() {
@@ -76,7 +75,7 @@ ImpedanceDesign DesignImpedanceController(const model::QuarterCar& car, const Im
 std::complex<double> Sensitivity(const ImpedanceDesign& design, double omega_rad_s) {
   const std::complex<double> s(0.0, omega_rad_s);
   const std::complex<double> loop =
-      Evaluate(design.design_plant, s)(0, 0) * Evaluate(design.synthesis.controller, s)(0, 0);
+      lti::Evaluate(design.design_plant, s)(0, 0) * lti::Evaluate(design.synthesis.controller, s)(0, 0);
   return 1.0 / (1.0 + loop);
 }
 

@@ -10,31 +10,30 @@
 #include <string>
 
 #include "control/h2_synthesis.h"
-#include "control/state_space.h"
+#include "lti/state_space.h"
 #include "model/quarter_car.h"
 
 namespace dampsel::control {
 
 /// The reference impedance I1 = 1/(s·B̄ + K̄) of eq. (23).
 struct ImpedanceReference {
-  double damping_Nspm = 370.0;    // B̄ = Bs + Bc
-  double stiffness_Npm = 14671.0; // K̄ = Ks + Kc
+  double damping_Nspm = 370.0;     // B̄ = Bs + Bc
+  double stiffness_Npm = 14671.0;  // K̄ = Ks + Kc
   /// Throws std::invalid_argument: both must be finite and > 0.
   void Validate() const;
   /// B̄ = damping_scale·Bs, K̄ = stiffness_scale·Ks.
-  static ImpedanceReference Scaled(const model::QuarterCar& car, double damping_scale,
-                                   double stiffness_scale);
+  static ImpedanceReference Scaled(const model::QuarterCar& car, double damping_scale, double stiffness_scale);
 };
 
 /// I1 as a one-state system: input the suspension force, output rel.
-StateSpace ReferenceImpedance(const ImpedanceReference& ref);
+lti::StateSpace ReferenceImpedance(const ImpedanceReference& ref);
 
 /// PP of eq. (24), minimal. On the nominal reference (B̄ = Bs, K̄ = Ks) it is
 /// exactly −1/(Bs·s + Ks); otherwise it keeps the car's modes.
-StateSpace DesignPlant(const model::QuarterCar& car, const ImpedanceReference& ref);
+lti::StateSpace DesignPlant(const model::QuarterCar& car, const ImpedanceReference& ref);
 
 /// RR of eq. (25), minimal (zero order on the nominal reference: f_d = 0).
-StateSpace DisturbancePath(const model::QuarterCar& car, const ImpedanceReference& ref);
+lti::StateSpace DisturbancePath(const model::QuarterCar& car, const ImpedanceReference& ref);
 
 /// The paper's weights: W1 = 10³/(0.01s + 1) (eq. 27), W3 = 0.01s + 1 (eq. 28).
 MixedSensitivityWeights PaperWeights();
@@ -42,7 +41,7 @@ MixedSensitivityWeights PaperWeights();
 /// The impedance controller F(s) (F_c = −F·e) and its design data.
 struct ImpedanceDesign {
   ImpedanceReference reference;  // the reference PP was built for
-  StateSpace design_plant;       // PP, minimal
+  lti::StateSpace design_plant;  // PP, minimal
   H2Summary synthesis;           // controller = F(s)
 };
 

@@ -16,8 +16,8 @@ std::vector<double> Trimmed(const std::vector<double>& p) {
 }
 
 // num = q·den + r with deg r < deg den (descending coefficients).
-void Divide(const std::vector<double>& num, const std::vector<double>& den,
-            std::vector<double>* q, std::vector<double>* r) {
+void Divide(const std::vector<double>& num, const std::vector<double>& den, std::vector<double>* q,
+            std::vector<double>* r) {
   std::vector<double> rem = num;
   const std::size_t nd = den.size();
   if (rem.size() < nd) {
@@ -41,8 +41,10 @@ int Rational::DenominatorDegree() const { return static_cast<int>(Trimmed(den).s
 
 void Rational::Validate(const std::string& what) const {
   if (num.empty() || den.empty()) throw std::invalid_argument(what + ": numerator and denominator must not be empty");
-  for (double c : num) if (!std::isfinite(c)) throw std::invalid_argument(what + ": numerator coefficients must be finite");
-  for (double c : den) if (!std::isfinite(c)) throw std::invalid_argument(what + ": denominator coefficients must be finite");
+  for (double c : num)
+    if (!std::isfinite(c)) throw std::invalid_argument(what + ": numerator coefficients must be finite");
+  for (double c : den)
+    if (!std::isfinite(c)) throw std::invalid_argument(what + ": denominator coefficients must be finite");
   bool nonzero = false;
   for (double c : den) nonzero = nonzero || c != 0.0;
   if (!nonzero) throw std::invalid_argument(what + ": the denominator is zero");
@@ -70,15 +72,15 @@ std::string Rational::ToString() const {
   return os.str();
 }
 
-StateSpace Realize(const Rational& w) {
+lti::StateSpace Realize(const Rational& w) {
   w.Validate("weight");
   if (!w.IsProper()) throw std::invalid_argument("Realize: " + w.ToString() + " is improper");
   const std::vector<double> den = Trimmed(w.den);
   std::vector<double> q, r;
   Divide(Trimmed(w.num), den, &q, &r);
   const int n = static_cast<int>(den.size()) - 1;
-  StateSpace s{MatrixXd::Zero(n, n), MatrixXd::Zero(n, 1), MatrixXd::Zero(1, n),
-               MatrixXd::Constant(1, 1, q.back())};
+  lti::StateSpace s{MatrixXd::Zero(n, n), MatrixXd::Zero(n, 1), MatrixXd::Zero(1, n),
+                    MatrixXd::Constant(1, 1, q.back())};
   // Controllable canonical form of r(s)/den(s), den monic after scaling.
   for (int i = 0; i < n; ++i) {
     s.a(0, i) = -den[static_cast<std::size_t>(i) + 1] / den[0];
@@ -91,7 +93,7 @@ StateSpace Realize(const Rational& w) {
   return s;
 }
 
-StateSpace WeightTimesPlant(const Rational& w, const StateSpace& g, const std::string& what) {
+lti::StateSpace WeightTimesPlant(const Rational& w, const lti::StateSpace& g, const std::string& what) {
   w.Validate(what);
   if (g.inputs() != 1 || g.outputs() != 1) throw std::invalid_argument(what + ": the plant must be SISO");
   const std::vector<double> den = Trimmed(w.den);
@@ -99,17 +101,17 @@ StateSpace WeightTimesPlant(const Rational& w, const StateSpace& g, const std::s
   Divide(Trimmed(w.num), den, &q, &r);
   // Proper part: (r/den + q0) = Wp, realized in series after G.
   Rational proper{r.empty() ? std::vector<double>{0.0} : r, den};
-  StateSpace wp = Realize(proper);
+  lti::StateSpace wp = Realize(proper);
   wp.d(0, 0) += q.back();
-  StateSpace wg = Series(g, wp);
+  lti::StateSpace wg = lti::Series(g, wp);
   // Polynomial part Σ_{k≥1} q_k·s^k acting on G, sharing G's states.
   // s^k·G = C·A^k·(sI−A)⁻¹·B + Σ_{j<k} C·A^j·B·s^(k−1−j) + D·s^k, which is
   // proper iff D = 0 and C·A^j·B = 0 for j ≤ k−2 (q is trimmed, so the
   // highest power, order, carries a non-zero coefficient).
   const int order = static_cast<int>(q.size()) - 1;
   auto improper = [&](const std::string& why) {
-    return std::invalid_argument(what + " = " + w.ToString() + " is improper and " + why +
-                                 ", so " + what + " times the plant is improper");
+    return std::invalid_argument(what + " = " + w.ToString() + " is improper and " + why + ", so " + what +
+                                 " times the plant is improper");
   };
   const double scale = std::max(1.0, g.a.norm());
   if (order >= 1 && std::abs(g.d(0, 0)) > 0.0) throw improper("the plant has a feedthrough");
@@ -119,8 +121,8 @@ StateSpace WeightTimesPlant(const Rational& w, const StateSpace& g, const std::s
     if (k < order) {
       const double tol = 1e-10 * g.c.norm() * std::pow(scale, k - 1) * g.b.norm();
       if (std::abs(markov) > tol) {
-        throw improper("the plant's relative degree is " + std::to_string(k) +
-                       " (the weight needs at least " + std::to_string(order) + ")");
+        throw improper("the plant's relative degree is " + std::to_string(k) + " (the weight needs at least " +
+                       std::to_string(order) + ")");
       }
     }
     cak = (cak * g.a).eval();  // C·A^k

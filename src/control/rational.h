@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "control/state_space.h"
+#include "lti/state_space.h"
 
 namespace dampsel::control {
 
@@ -28,14 +28,13 @@ struct Rational {
 };
 
 /// Controllable-canonical realization. Throws std::invalid_argument if improper.
-StateSpace Realize(const Rational& w);
+lti::StateSpace Realize(const Rational& w);
 
 /// W·G as one proper system that shares G's states (G SISO).
 /// For an improper W = P(s)·… the polynomial part Σ qₖ·sᵏ is applied to G
 /// through its Markov parameters: sᵏ·G = (A, B, C·Aᵏ, C·Aᵏ⁻¹·B) when
 /// D = C·B = … = C·Aᵏ⁻²·B = 0. Throws std::invalid_argument (naming `what`)
 /// when W·G is improper.
-StateSpace WeightTimesPlant(const Rational& w, const StateSpace& g,
-                            const std::string& what);
+lti::StateSpace WeightTimesPlant(const Rational& w, const lti::StateSpace& g, const std::string& what);
 
 }  // namespace dampsel::control

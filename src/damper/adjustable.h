@@ -36,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "common/ids.h"
 #include "damper/curve.h"
 
 namespace dampsel::damper {
@@ -151,5 +152,18 @@ std::vector<LeaveOneOutRow> LeaveOneOut(const std::vector<MeasuredSetting>& sett
 /// inner setting to estimate it from.
 double InterpolationErrorPct(const AdjustableDamper& damper, const std::vector<LeaveOneOutRow>& leave_one_out,
                              const AdjusterPosition& position);
+
+/// A catalogue damper as the ranking and the rig match take it
+/// (catalogue::LoadCandidates loads them): they compute on these and never
+/// touch the database.
+struct CatalogueDamper {
+  DamperId id;
+  std::string name;  // make, model and valving
+  std::vector<MeasuredSetting> measured;
+  /// When the settings form one sweep per adjuster; otherwise (dyno runs at
+  /// scattered adjuster values) each measured setting stands alone.
+  std::optional<AdjustableDamper> adjustable;
+  std::vector<AdjusterSpec> adjusters;  // the manufacturer's order, steps and directions
+};
 
 }  // namespace dampsel::damper

@@ -52,13 +52,13 @@ SecondOrderForm MatricesOf(const QuarterCar& car) {
   return f;
 }
 
-control::StateSpace PlantModel(const QuarterCar& car) {
+lti::StateSpace PlantModel(const QuarterCar& car) {
   car.Validate();
   const SecondOrderForm f = MatricesOf(car);
   const Eigen::Matrix2d minv = f.m.inverse();
   // ẋ = M⁻¹ξ₂ + M⁻¹N·u ;  ξ̇₂ = −K·x − B·ẋ + L·u
   const Eigen::Matrix2d vel_u = minv * f.n;
-  control::StateSpace s;
+  lti::StateSpace s;
   s.a = MatrixXd::Zero(4, 4);
   s.a.topRightCorner(2, 2) = minv;
   s.a.bottomLeftCorner(2, 2) = -f.k;

@@ -14,7 +14,7 @@
 #include <complex>
 #include <string>
 
-#include "control/state_space.h"
+#include "lti/state_space.h"
 
 namespace dampsel::model {
 
@@ -68,7 +68,7 @@ SecondOrderForm MatricesOf(const QuarterCar& car);
 /// exactly with the state ξ = [x; M·ẋ − N·u]: then
 ///   ẋ = M⁻¹·ξ₂ + M⁻¹·N·u,   ξ̇₂ = −K·x − B·ẋ + L·u,
 /// which needs no derivative of the road.
-control::StateSpace PlantModel(const QuarterCar& car);
+lti::StateSpace PlantModel(const QuarterCar& car);
 
 /// H(s) of eq. (20): [[R1, P1], [R2, P2]] (rows rel, f_r; columns z_r, F_c),
 /// evaluated directly from M, B, K, L, N.

@@ -23,8 +23,10 @@ damper::Curve IdealDamperParameters::ToCurve() const {
 }
 
 void IdealDamperOptions::Validate() const {
-  if (!(min_damping_Nspm > 0.0 && max_damping_Nspm > min_damping_Nspm)) throw std::invalid_argument("ideal damper: bad damping bounds");
-  if (!(min_knee_mps > 0.0 && max_knee_mps > min_knee_mps)) throw std::invalid_argument("ideal damper: bad knee bounds");
+  if (!(min_damping_Nspm > 0.0 && max_damping_Nspm > min_damping_Nspm))
+    throw std::invalid_argument("ideal damper: bad damping bounds");
+  if (!(min_knee_mps > 0.0 && max_knee_mps > min_knee_mps))
+    throw std::invalid_argument("ideal damper: bad knee bounds");
   if (!(min_high_speed_ratio > 0.0 && max_high_speed_ratio >= min_high_speed_ratio)) {
     throw std::invalid_argument("ideal damper: bad high-speed ratio bounds");
   }
@@ -42,10 +44,10 @@ IdealDamperResult OptimizeIdealDamper(const ScreeningEvaluator& evaluator, doubl
   options.Validate();
   if (!(installed_damper_rate_Nspm > 0.0)) throw std::invalid_argument("ideal damper: the installed rate must be > 0");
   // x = [ln c_comp, ln c_reb, knee, ratio]
-  const std::vector<double> lower = {std::log(options.min_damping_Nspm), std::log(options.min_damping_Nspm), options.min_knee_mps,
-                                     options.min_high_speed_ratio};
-  const std::vector<double> upper = {std::log(options.max_damping_Nspm), std::log(options.max_damping_Nspm), options.max_knee_mps,
-                                     options.max_high_speed_ratio};
+  const std::vector<double> lower = {std::log(options.min_damping_Nspm), std::log(options.min_damping_Nspm),
+                                     options.min_knee_mps, options.min_high_speed_ratio};
+  const std::vector<double> upper = {std::log(options.max_damping_Nspm), std::log(options.max_damping_Nspm),
+                                     options.max_knee_mps, options.max_high_speed_ratio};
   auto parameters = [](const std::vector<double>& x) {
     return IdealDamperParameters{std::exp(x[0]), std::exp(x[1]), x[2], x[3]};
   };
@@ -54,9 +56,9 @@ IdealDamperResult OptimizeIdealDamper(const ScreeningEvaluator& evaluator, doubl
     const double c = std::log(scale * installed_damper_rate_Nspm);
     starts.push_back({c, c + std::log(1.5), 0.1, 0.5});
   }
-  const MinimizeSummary m = MinimizeMultistart(
-      [&](const std::vector<double>& x) { return evaluator.Evaluate(parameters(x).ToCurve()).penalized; }, lower, upper, starts,
-      options.minimizer);
+  const optimize::MinimizeSummary m = optimize::MinimizeMultistart(
+      [&](const std::vector<double>& x) { return evaluator.Evaluate(parameters(x).ToCurve()).penalized; }, lower, upper,
+      starts, options.minimizer);
   if (m.starts == 0) throw std::runtime_error("ideal damper: every NLopt start failed (" + m.termination + ")");
   IdealDamperResult r;
   r.parameters = parameters(m.x);

@@ -28,7 +28,7 @@ struct IdealDamperOptions {
   double min_damping_Nspm = 100.0, max_damping_Nspm = 20000.0;
   double min_knee_mps = 0.02, max_knee_mps = 1.0;
   double min_high_speed_ratio = 0.1, max_high_speed_ratio = 1.0;
-  MinimizeOptions minimizer{250, 1e-4};
+  optimize::MinimizeOptions minimizer{250, 1e-4};
   void Validate() const;
 };
 

@@ -151,7 +151,7 @@ Verification Verify(const sim::RideVehicle& v, const damper::Curve& curve,
 }
 
 struct DamperTask {
-  catalogue::DamperId id;
+  DamperId id;
   std::string name;
   std::vector<damper::MeasuredSetting> measured;
   std::optional<damper::AdjustableDamper> adjustable;  // settings that form sweeps
@@ -221,31 +221,19 @@ std::vector<ParetoPoint> ParetoFront(std::vector<ParetoPoint> points) {
 
 }  // namespace
 
-RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicle,
-                         const std::vector<Scenario>& scenarios, const RankOptions& options,
-                         const std::function<void(int, int)>& progress) {
+RankResult RankDampers(const std::vector<damper::CatalogueDamper>& dampers, const sim::RideVehicle& vehicle,
+                       const std::vector<Scenario>& scenarios, const RankOptions& options,
+                       const std::function<void(int, int)>& progress) {
   options.Validate();
+  if (dampers.empty()) throw std::invalid_argument("no damper to rank (import curves first, or widen --kind)");
   const ScreeningEvaluator evaluator(vehicle, scenarios, options.weights, options.constraints);
-  catalogue::ListFilter filter;
-  filter.kinds = options.kinds;
-  const auto dampers = catalogue::ListDampers(db, filter);
-  if (dampers.empty())
-    throw std::invalid_argument(options.kinds.empty() ? "the catalogue is empty: nothing to rank (import curves first)"
-                                                      : "no damper of the kinds asked for (--kind): nothing to rank");
   RankResult result;
   result.threads = ResolveThreads(options.threads);
   for (const Scenario& s : scenarios) result.scenario_names.push_back(s.name);
-  // Everything is read from the database first; the workers only compute.
   std::vector<DamperTask> tasks;
-  for (const auto& d : dampers) {
-    DamperTask t{d.id, d.info.DisplayName(), catalogue::MeasuredSettings(db, d.id), std::nullopt, {}};
-    // Settings that do not form sweeps (e.g. dyno runs at scattered adjuster
-    // values) are ranked one by one.
-    if (d.info.adjustable) {
-      const catalogue::DamperInfo info = catalogue::FindDamper(db, d.id)->info;  // with its adjusters
-      t.adjustable = catalogue::LoadAdjustable(info, t.measured);
-      if (t.adjustable) t.leave_one_out = damper::LeaveOneOut(t.adjustable->settings(), info.AdjusterSpecs());
-    }
+  for (const damper::CatalogueDamper& d : dampers) {
+    DamperTask t{d.id, d.name, d.measured, d.adjustable, {}};
+    if (t.adjustable) t.leave_one_out = damper::LeaveOneOut(t.adjustable->settings(), d.adjusters);
     tasks.push_back(std::move(t));
   }
   // Work items: each damper at the ranking weights, the ideal damper, and
@@ -306,7 +294,7 @@ RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicl
     for (std::size_t k = 0; k < n_ideal_sweep; ++k) {
       const Score& sc = ideal_swept[k].score;
       if (sc.feasible) {
-        result.ideal_front.push_back({catalogue::DamperId{0}, "ideal parametric", ideal_swept[k].Describe(), true,
+        result.ideal_front.push_back({DamperId{0}, "ideal parametric", ideal_swept[k].Describe(), true,
                                       sc.comfort_index, sc.road_index, sweep[k].weights().comfort});
       }
     }

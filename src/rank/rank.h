@@ -10,11 +10,11 @@
 
 #include <cmath>
 #include <functional>
-#include <set>
 #include <string>
 #include <vector>
 
-#include "catalogue/catalogue.h"
+#include "common/ids.h"
+#include "damper/adjustable.h"
 #include "rank/ideal.h"
 #include "rank/screening.h"
 #include "verify/emulation.h"
@@ -34,7 +34,7 @@ struct RankOptions {
   CostWeights weights;
   Constraints constraints;
   OptimizerOptions optimizer;
-  int top = 10;  // candidates that must pass the time-domain check (see RankCatalogue)
+  int top = 10;  // candidates that must pass the time-domain check (see RankDampers)
   double time_domain_duration_s = 60.0;
   uint64_t seed = 1;
   /// Emulate the top candidates on the test vehicle (the vehicle with its
@@ -45,10 +45,9 @@ struct RankOptions {
   /// Recommend adjuster positions whose curve leaves the envelope of the
   /// measured settings (damper/adjustable.h); off by default.
   bool allow_adjuster_extrapolation = false;
-  bool ideal = true;            // optimize the ideal parametric damper as the reference
-  int pareto_points = 0;        // weights in the comfort/road sweep (0: no Pareto view; else >= 2)
-  int threads = 0;              // 0: one per hardware thread
-  std::set<std::string> kinds;  // rank only dampers of these kinds (catalogue::KindsFromText); empty: all
+  bool ideal = true;      // optimize the ideal parametric damper as the reference
+  int pareto_points = 0;  // weights in the comfort/road sweep (0: no Pareto view; else >= 2)
+  int threads = 0;        // 0: one per hardware thread
   void Validate() const;
 };
 
@@ -70,7 +69,7 @@ struct Verification {
 
 struct Candidate {
   int rank = 0;
-  catalogue::DamperId damper;
+  DamperId damper;
   std::string damper_name;
   std::string setting;  // a measured label, or the recommended position in the manufacturer's notation "LS 3 / HS 4.1"
   bool optimized = false;
@@ -106,7 +105,7 @@ struct Candidate {
 /// optimum for `comfort_weight`, road weight 1 − comfort_weight, when it is
 /// adjustable), not dominated by any other feasible point.
 struct ParetoPoint {
-  catalogue::DamperId damper;
+  DamperId damper;
   std::string damper_name, setting;
   bool optimized = false;
   double comfort_index = 0.0, road_index = 0.0;
@@ -126,15 +125,16 @@ struct RankResult {
   int threads = 1;
 };
 
-/// The list: every candidate that passed the screening and then the time
-/// domain, down to the options.top-th (with each one ruled out by the time
-/// domain on the way), then every candidate the screening ruled out. A
-/// verdict in the list does not depend on options.top.
-/// Throws std::invalid_argument for an empty catalogue or bad options.
-/// progress(done, total) is called after each task, from the worker that
-/// finished it (never two at once).
-RankResult RankCatalogue(catalogue::Database& db, const sim::RideVehicle& vehicle,
-                         const std::vector<Scenario>& scenarios, const RankOptions& options,
-                         const std::function<void(int, int)>& progress = {});
+/// Ranks the dampers (catalogue::LoadCandidates loads them). The list:
+/// every candidate that passed the screening and then the time domain, down
+/// to the options.top-th (with each one ruled out by the time domain on the
+/// way), then every candidate the screening ruled out. A verdict in the list
+/// does not depend on options.top.
+/// Throws std::invalid_argument for no dampers, no complete curve, or bad
+/// options. progress(done, total) is called after each task, from the
+/// worker that finished it (never two at once).
+RankResult RankDampers(const std::vector<damper::CatalogueDamper>& dampers, const sim::RideVehicle& vehicle,
+                       const std::vector<Scenario>& scenarios, const RankOptions& options,
+                       const std::function<void(int, int)>& progress = {});
 
 }  // namespace dampsel::rank

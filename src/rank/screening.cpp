@@ -225,7 +225,7 @@ PositionResult OptimizeAdjusters(const damper::AdjustableDamper& damper, const S
     return evaluator.Evaluate(c).penalized +
            (allow_adjuster_extrapolation ? 0.0 : EnvelopePenalty(damper.EnvelopeExcursion(c)));
   };
-  const PositionSearch m = MinimizeOverPositions(damper, objective, options);
+  const optimize::PositionSearch m = optimize::MinimizeOverPositions(damper, objective, options);
   if (m.summary.starts == 0)
     throw std::runtime_error("adjuster optimization: every NLopt start failed (" + m.summary.termination + ")");
   PositionResult best;

@@ -29,7 +29,7 @@
 #include <vector>
 
 #include "damper/adjustable.h"
-#include "rank/minimize.h"
+#include "optimize/minimize.h"
 #include "ride/stochastic.h"
 
 namespace dampsel::rank {
@@ -110,7 +110,7 @@ class ScreeningEvaluator {
   std::vector<ride::RideMetrics> reference_;               // the installed damper
 };
 
-using OptimizerOptions = MinimizeOptions;
+using OptimizerOptions = optimize::MinimizeOptions;
 
 struct PositionResult {
   damper::AdjusterPosition position;    // the recommendation: realizable (on every adjuster's grid)
@@ -125,7 +125,7 @@ struct PositionResult {
 };
 
 /// Minimizes the penalized cost over the adjusters' continuous ranges
-/// (rank/minimize.h), started from every measured setting: the cost over the
+/// (optimize/minimize.h), started from every measured setting: the cost over the
 /// interpolated positions is smooth but need not be unimodal, and the
 /// measured settings are the natural spread of starts. Unless
 /// allow_adjuster_extrapolation, leaving the measured envelope is penalized

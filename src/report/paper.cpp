@@ -24,7 +24,7 @@ PaperReproduction ReproducePaper(const model::QuarterCar& car, const sim::StepOp
   out.design = control::DesignImpedanceController(car, nominal);
   const control::H2Summary& syn = out.design.synthesis;
   if (!syn.IsSolutionUsable()) throw std::runtime_error("the paper's H2 design failed: " + syn.message);
-  const control::ZeroPoleGain zpk = control::ToZeroPoleGain(syn.controller);
+  const lti::ZeroPoleGain zpk = lti::ToZeroPoleGain(syn.controller);
 
   std::vector<double> poles;
   for (Eigen::Index i = 0; i < zpk.poles.size(); ++i) poles.push_back(zpk.poles(i).real());

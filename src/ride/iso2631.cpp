@@ -42,7 +42,7 @@ std::complex<double> WeightingResponse(Weighting w, double f) {
   return h;
 }
 
-control::StateSpace WeightingSystem(Weighting w) {
+lti::StateSpace WeightingSystem(Weighting w) {
   const Parameters k = Of(w);
   const double w1 = kTwoPi * k.f1, w2 = kTwoPi * k.f2, w3 = kTwoPi * k.f3, w4 = kTwoPi * k.f4;
   const double r2 = std::numbers::sqrt2;
@@ -56,8 +56,8 @@ control::StateSpace WeightingSystem(Weighting w) {
     const double w5 = kTwoPi * k.f5, w6 = kTwoPi * k.f6;
     sections.push_back({{1.0, w5 / k.q5, w5 * w5}, {1.0, w6 / k.q6, w6 * w6}});  // Hs
   }
-  control::StateSpace sys = control::Realize(sections[0]);
-  for (std::size_t i = 1; i < sections.size(); ++i) sys = control::Series(sys, control::Realize(sections[i]));
+  lti::StateSpace sys = control::Realize(sections[0]);
+  for (std::size_t i = 1; i < sections.size(); ++i) sys = lti::Series(sys, control::Realize(sections[i]));
   return sys;
 }
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "control/state_space.h"
+#include "lti/state_space.h"
 
 namespace dampsel::ride {
 
@@ -23,7 +23,7 @@ const char* ToString(Weighting w);
 std::complex<double> WeightingResponse(Weighting w, double frequency_hz);
 
 /// W(s) as one state-space system (a series of second-order sections).
-control::StateSpace WeightingSystem(Weighting w);
+lti::StateSpace WeightingSystem(Weighting w);
 
 /// W applied to a signal sampled at sample_rate_hz. The analog filter is
 /// discretized exactly for a piecewise-linear input (first-order hold), and

@@ -6,7 +6,7 @@
 
 #include "common/text.h"
 #include "damper/adjustable.h"
-#include "rank/minimize.h"
+#include "optimize/minimize.h"
 
 namespace dampsel::rig {
 
@@ -66,7 +66,8 @@ Distance DistanceOf(const damper::Curve& curve, const ReferenceFit& fit, const V
 
 }  // namespace
 
-MatchResult MatchCatalogue(catalogue::Database& db, const ReferenceFit& fit, const MatchOptions& options) {
+MatchResult MatchDampers(const std::vector<damper::CatalogueDamper>& dampers, const ReferenceFit& fit,
+                         const MatchOptions& options) {
   options.Validate();
   MatchResult out;
   out.grid = WeightsOf(fit, options.grid_points);
@@ -76,8 +77,8 @@ MatchResult MatchCatalogue(catalogue::Database& db, const ReferenceFit& fit, con
   }
   out.reference_rms_force_N = std::sqrt(out.reference_rms_force_N);
   const double mr = options.motion_ratio;
-  auto candidate = [&](const catalogue::DamperId id, const std::string& name, const std::string& setting,
-                       bool optimized, const damper::Curve& c) {
+  auto candidate = [&](const DamperId id, const std::string& name, const std::string& setting, bool optimized,
+                       const damper::Curve& c) {
     Distance d = DistanceOf(c, fit, out.grid, mr);
     MatchCandidate m{id,
                      name,
@@ -91,21 +92,17 @@ MatchResult MatchCatalogue(catalogue::Database& db, const ReferenceFit& fit, con
                      std::move(d.extrapolated_at)};
     out.candidates.push_back(std::move(m));
   };
-  const auto dampers = catalogue::ListDampers(db);
   if (dampers.empty()) throw std::invalid_argument("the catalogue is empty: nothing to match (import curves first)");
-  for (const auto& d : dampers) {
-    const std::string name = d.info.DisplayName();
-    const auto measured = catalogue::MeasuredSettings(db, d.id);
+  for (const damper::CatalogueDamper& d : dampers) {
     ++out.dampers;
-    for (const auto& m : measured) {
-      candidate(d.id, name, m.label, false, m.curve);
+    for (const auto& m : d.measured) {
+      candidate(d.id, d.name, m.label, false, m.curve);
       ++out.settings;
     }
-    if (!d.info.adjustable) continue;
     // Settings that do not form sweeps were matched one by one above.
-    const auto adj = catalogue::LoadAdjustable(catalogue::FindDamper(db, d.id)->info, measured);
+    const std::optional<damper::AdjustableDamper>& adj = d.adjustable;
     if (!adj) continue;
-    const rank::PositionSearch s = rank::MinimizeOverPositions(
+    const optimize::PositionSearch s = optimize::MinimizeOverPositions(
         *adj, [&](const damper::Curve& c) { return DistanceOf(c, fit, out.grid, mr).rms_N; }, {});
     if (s.summary.starts == 0) continue;
     // The nearest realizable position around the optimum that stays inside
@@ -119,7 +116,7 @@ MatchResult MatchCatalogue(catalogue::Database& db, const ReferenceFit& fit, con
       const double rms = DistanceOf(curve, fit, out.grid, mr).rms_N;
       if (rms < best_rms) best_rms = rms, best = p;
     }
-    if (best) candidate(d.id, name, damper::FormatPosition(*best, adj->ranges()), true, adj->At(*best));
+    if (best) candidate(d.id, d.name, damper::FormatPosition(*best, adj->ranges()), true, adj->At(*best));
   }
   std::sort(out.candidates.begin(), out.candidates.end(),
             [](const MatchCandidate& a, const MatchCandidate& b) { return a.distance_N < b.distance_N; });

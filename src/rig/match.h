@@ -7,13 +7,14 @@
 // velocity in the record, weighted by how often the record was there (a
 // histogram of the reference velocity, so that the speeds the ride actually
 // used count). Adjustable dampers whose settings form sweeps are also
-// matched at their best continuous position (NLopt BOBYQA, rank/minimize.h).
+// matched at their best continuous position (NLopt BOBYQA, optimize/minimize.h).
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "catalogue/catalogue.h"
+#include "common/ids.h"
+#include "damper/adjustable.h"
 #include "rig/fit.h"
 
 namespace dampsel::rig {
@@ -33,7 +34,7 @@ struct VelocityWeights {
 VelocityWeights WeightsOf(const ReferenceFit& fit, int grid_points);
 
 struct MatchCandidate {
-  catalogue::DamperId damper;
+  DamperId damper;
   std::string damper_name, setting;
   bool optimized = false;
   double distance_N = 0.0;
@@ -51,7 +52,9 @@ struct MatchResult {
   int dampers = 0, settings = 0;
 };
 
-/// Throws std::invalid_argument for an empty catalogue or bad options.
-MatchResult MatchCatalogue(catalogue::Database& db, const ReferenceFit& fit, const MatchOptions& options = {});
+/// Matches the fitted reference to the dampers (catalogue::LoadCandidates
+/// loads them). Throws std::invalid_argument for no dampers or bad options.
+MatchResult MatchDampers(const std::vector<damper::CatalogueDamper>& dampers, const ReferenceFit& fit,
+                         const MatchOptions& options = {});
 
 }  // namespace dampsel::rig

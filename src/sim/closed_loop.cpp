@@ -86,8 +86,8 @@ struct Signal {
 
 }  // namespace
 
-control::StateSpace ImpedanceOpenLoop(const model::QuarterCar& car, const control::ImpedanceReference& reference,
-                                      const control::StateSpace& controller, const LoopOptions& options) {
+lti::StateSpace ImpedanceOpenLoop(const model::QuarterCar& car, const control::ImpedanceReference& reference,
+                                  const lti::StateSpace& controller, const LoopOptions& options) {
   reference.Validate();
   options.Validate();
   controller.CheckShape();
@@ -99,7 +99,7 @@ control::StateSpace ImpedanceOpenLoop(const model::QuarterCar& car, const contro
   const double tau = options.actuator_time_constant_s;
   const double tau_lead = ff.lead_time_constant_s(tau);
   const bool lead = two_dof && tau_lead > 0.0 && ff.lead_ratio > 1.0, actuator = tau > 0.0;
-  const control::StateSpace h = model::PlantModel(car);
+  const lti::StateSpace h = model::PlantModel(car);
   const int nk = controller.states();
   const int ip = 0, ir = 4, ik = 5, iw = ik + nk, ia = iw + (lead ? 1 : 0), n = ia + (actuator ? 1 : 0);
   auto state = [n](int i) {
@@ -135,7 +135,7 @@ control::StateSpace ImpedanceOpenLoop(const model::QuarterCar& car, const contro
     }
   }
 
-  control::StateSpace ol;
+  lti::StateSpace ol;
   ol.a = Eigen::MatrixXd::Zero(n, n);
   ol.b = Eigen::MatrixXd::Zero(n, 2);
   auto set_row = [&ol](int row, const Signal& s) {
@@ -178,23 +178,23 @@ control::StateSpace ImpedanceOpenLoop(const model::QuarterCar& car, const contro
   return ol;
 }
 
-control::StateSpace ImpedanceLoop(const model::QuarterCar& car, const control::ImpedanceReference& reference,
-                                  const control::StateSpace& controller, const LoopOptions& options) {
-  const control::StateSpace ol = ImpedanceOpenLoop(car, reference, controller, options);
-  const control::StateSpace closed = control::LowerLft(ol, control::StaticGain(1.0), 1, 1);
+lti::StateSpace ImpedanceLoop(const model::QuarterCar& car, const control::ImpedanceReference& reference,
+                              const lti::StateSpace& controller, const LoopOptions& options) {
+  const lti::StateSpace ol = ImpedanceOpenLoop(car, reference, controller, options);
+  const lti::StateSpace closed = lti::LowerLft(ol, lti::StaticGain(1.0), 1, 1);
   std::vector<int> outputs(kLoopOutputCount);
   for (int i = 0; i < kLoopOutputCount; ++i) outputs[static_cast<std::size_t>(i)] = i;
-  return control::Subsystem(closed, outputs, {kLoopRoadInput});
+  return lti::Subsystem(closed, outputs, {kLoopRoadInput});
 }
 
 LoopMargins AnalyzeLoop(const model::QuarterCar& car, const control::ImpedanceReference& reference,
-                        const control::StateSpace& controller, const LoopOptions& options) {
+                        const lti::StateSpace& controller, const LoopOptions& options) {
   LoopMargins m;
-  m.stable = control::IsStable(ImpedanceLoop(car, reference, controller, options));
-  const control::StateSpace path =
-      control::Subsystem(ImpedanceOpenLoop(car, reference, controller, options), {kLoopCommand}, {kLoopCommandInput});
+  m.stable = lti::IsStable(ImpedanceLoop(car, reference, controller, options));
+  const lti::StateSpace path =
+      lti::Subsystem(ImpedanceOpenLoop(car, reference, controller, options), {kLoopCommand}, {kLoopCommandInput});
   auto loop_gain = [&path](double log_f) {
-    return -control::Evaluate(path, {0.0, 2.0 * std::numbers::pi * std::pow(10.0, log_f)})(0, 0);
+    return -lti::Evaluate(path, {0.0, 2.0 * std::numbers::pi * std::pow(10.0, log_f)})(0, 0);
   };
   // Bisection in log frequency for the root of g between a and b.
   auto refine = [](auto g, double a, double b) {
@@ -237,12 +237,12 @@ LoopMargins AnalyzeLoop(const model::QuarterCar& car, const control::ImpedanceRe
   return m;
 }
 
-control::StateSpace EquivalentPassiveCar(const model::QuarterCar& car, const control::ImpedanceReference& reference) {
+lti::StateSpace EquivalentPassiveCar(const model::QuarterCar& car, const control::ImpedanceReference& reference) {
   reference.Validate();
   model::QuarterCar passive = car;
   passive.suspension_damping_Nspm = reference.damping_Nspm;
   passive.suspension_stiffness_Npm = reference.stiffness_Npm;
-  return control::Subsystem(model::PlantModel(passive), {model::kRel, model::kSprungAccel}, {model::kRoad});
+  return lti::Subsystem(model::PlantModel(passive), {model::kRel, model::kSprungAccel}, {model::kRoad});
 }
 
 void StepOptions::Validate() const {
@@ -263,7 +263,7 @@ void StepOptions::Validate() const {
 }
 
 StepResponse SimulateStep(const model::QuarterCar& car, const control::ImpedanceReference& reference,
-                          const control::StateSpace& controller, const StepOptions& options,
+                          const lti::StateSpace& controller, const StepOptions& options,
                           const LoopOptions& loop_options) {
   options.Validate();
   const auto samples = static_cast<std::size_t>(std::floor(options.duration_s / options.time_step_s + 1e-9)) + 1;

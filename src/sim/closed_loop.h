@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "control/impedance.h"
-#include "control/state_space.h"
+#include "lti/state_space.h"
 #include "model/quarter_car.h"
 
 namespace dampsel::sim {
@@ -71,15 +71,15 @@ enum LoopInput : int { kLoopRoadInput = 0, kLoopCommandInput = 1 };
 /// LoopOutput and then the command the controller computes (kLoopCommand).
 /// States [plant ξ (4), I1 (1), controller, lead (kTwoDof with τ > 0),
 /// actuator (τ > 0)]. Linear: the reference is I1 = 1/(s·B̄ + K̄).
-control::StateSpace ImpedanceOpenLoop(const model::QuarterCar& car, const control::ImpedanceReference& reference,
-                                      const control::StateSpace& controller, const LoopOptions& options = {});
+lti::StateSpace ImpedanceOpenLoop(const model::QuarterCar& car, const control::ImpedanceReference& reference,
+                                  const lti::StateSpace& controller, const LoopOptions& options = {});
 
 /// The closed loop z_r → LoopOutput (ImpedanceOpenLoop with F_cmd = the
 /// command). With the default options it is the paper's loop: F_c = −F·e,
 /// e = rel − I1·(f_r + F_c), the controller F from a design that may be for
 /// another reference (the paper designs once).
-control::StateSpace ImpedanceLoop(const model::QuarterCar& car, const control::ImpedanceReference& reference,
-                                  const control::StateSpace& controller, const LoopOptions& options = {});
+lti::StateSpace ImpedanceLoop(const model::QuarterCar& car, const control::ImpedanceReference& reference,
+                              const lti::StateSpace& controller, const LoopOptions& options = {});
 
 /// Classical margins of the loop broken at the actuator's command, with the
 /// loop gain L = −(command/F_cmd) so that S = 1/(1 + L).
@@ -95,10 +95,10 @@ struct LoopMargins {
 /// On a logarithmic grid from 0.01 Hz to 10 kHz (2000 points per decade,
 /// crossovers refined by bisection in log frequency).
 LoopMargins AnalyzeLoop(const model::QuarterCar& car, const control::ImpedanceReference& reference,
-                        const control::StateSpace& controller, const LoopOptions& options);
+                        const lti::StateSpace& controller, const LoopOptions& options);
 
 /// The passive car with B̄ and K̄ installed: z_r → [rel, z̈_s].
-control::StateSpace EquivalentPassiveCar(const model::QuarterCar& car, const control::ImpedanceReference& reference);
+lti::StateSpace EquivalentPassiveCar(const model::QuarterCar& car, const control::ImpedanceReference& reference);
 
 struct StepOptions {
   double height_m = 0.01;  // road step at t = 0
@@ -122,7 +122,7 @@ struct StepSummary {
 };
 
 StepResponse SimulateStep(const model::QuarterCar& car, const control::ImpedanceReference& reference,
-                          const control::StateSpace& controller, const StepOptions& options,
+                          const lti::StateSpace& controller, const StepOptions& options,
                           const LoopOptions& loop_options = {});
 StepSummary Summarize(const StepResponse& response);
 

@@ -1,15 +1,15 @@
 #include "sim/discretize.h"
 
 #include <cmath>
-
-#include "common/text.h"
 #include <stdexcept>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "common/text.h"
+
 namespace dampsel::sim {
 
-DiscreteLti DiscretizeFirstOrderHold(const control::StateSpace& g, double step_s) {
+DiscreteLti DiscretizeFirstOrderHold(const lti::StateSpace& g, double step_s) {
   if (!std::isfinite(step_s) || step_s <= 0.0) {
     throw std::invalid_argument("time step dt must be finite and > 0, got " + ToText(step_s) + " s");
   }

@@ -6,7 +6,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "control/state_space.h"
+#include "lti/state_space.h"
 
 namespace dampsel::sim {
 
@@ -20,7 +20,7 @@ struct DiscreteLti {
 };
 
 /// Throws std::invalid_argument if step_s is not finite and > 0.
-DiscreteLti DiscretizeFirstOrderHold(const control::StateSpace& g, double step_s);
+DiscreteLti DiscretizeFirstOrderHold(const lti::StateSpace& g, double step_s);
 
 /// Simulates a single-input system from x(0) = 0 for the input samples u
 /// (u[k] = u(k·h)). Returns an (outputs × samples) matrix: column k holds

@@ -101,7 +101,7 @@ template <int NK>
 Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate, const EmulationController& controller,
              const road::RoadSignal& road, const EmulationOptions& o, double noise_rel_m, double noise_fr_N) {
   using State = LoopState<NK>;
-  const control::StateSpace h = model::PlantModel(vehicle.car);  // ξ form, inputs [z_r, F_c]
+  const lti::StateSpace h = model::PlantModel(vehicle.car);  // ξ form, inputs [z_r, F_c]
   const int nk = controller.feedback.states();
   const Eigen::Matrix<double, NK, NK> ka = controller.feedback.a;
   const Eigen::Matrix<double, NK, 1> kb = controller.feedback.b.col(0);

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "control/state_space.h"
+#include "lti/state_space.h"
 #include "model/quarter_car.h"
 #include "road/road.h"
 #include "sim/closed_loop.h"
@@ -40,7 +40,7 @@ struct ActuatorLimits {
 /// feedback F(s) (F_c = −F·e) it is built on.
 struct EmulationController {
   sim::ControllerKind kind = sim::ControllerKind::kTwoDof;
-  control::StateSpace feedback;
+  lti::StateSpace feedback;
   sim::FeedforwardSettings feedforward;  // kTwoDof: what it assumes (defaults: the car's Bs, Ks, the actuator's τ)
   /// kTwoDof: the lead ratios N tried, largest first (feedforward.lead_ratio
   /// is set to each). The first whose command the force limit clips in at

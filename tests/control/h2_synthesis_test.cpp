@@ -55,12 +55,12 @@ TEST(H2Synthesis, SlicotSb10hdPublishedExample) {
   EXPECT_LT((s.controller.d - dk).cwiseAbs().maxCoeff(), 1e-4);
 }
 
-StateSpace Tf(std::vector<double> num, std::vector<double> den) { return Realize(Rational{num, den}); }
+lti::StateSpace Tf(std::vector<double> num, std::vector<double> den) { return Realize(Rational{num, den}); }
 
-void ExpectSameResponse(const StateSpace& k, const StateSpace& expected) {
+void ExpectSameResponse(const lti::StateSpace& k, const lti::StateSpace& expected) {
   for (double w : {0.0, 0.01, 1.0, 10.0, 100.0, 1e3}) {
     const std::complex<double> s(0.0, w);
-    const auto a = Evaluate(k, s)(0, 0), b = Evaluate(expected, s)(0, 0);
+    const auto a = lti::Evaluate(k, s)(0, 0), b = lti::Evaluate(expected, s)(0, 0);
     EXPECT_NEAR(std::abs(a - b) / std::abs(b), 0.0, 1e-7) << "at w = " << w;
   }
 }
@@ -103,7 +103,7 @@ void ExpectTermination(const H2Summary& s, H2Termination t, const std::string& w
 }
 
 TEST(H2Synthesis, NamesEachFailedAssumption) {
-  const StateSpace g = Tf({1.0}, {1.0, 1.0});
+  const lti::StateSpace g = Tf({1.0}, {1.0, 1.0});
   const GeneralizedPlant good = AugmentMixedSensitivity(g, OracleWeights());
 
   GeneralizedPlant d11 = good;
@@ -124,7 +124,8 @@ TEST(H2Synthesis, NamesEachFailedAssumption) {
   ExpectTermination(MixedSensitivityH2(g, integrator), H2Termination::kNotDetectable, "(C2, A) is not detectable");
 
   // An unstable mode that the control cannot reach.
-  StateSpace hidden{Eigen::MatrixXd(2, 2), Eigen::MatrixXd(2, 1), Eigen::MatrixXd(1, 2), Eigen::MatrixXd::Zero(1, 1)};
+  lti::StateSpace hidden{Eigen::MatrixXd(2, 2), Eigen::MatrixXd(2, 1), Eigen::MatrixXd(1, 2),
+                         Eigen::MatrixXd::Zero(1, 1)};
   hidden.a << 1.0, 0.0, 0.0, -1.0;
   hidden.b << 0.0, 1.0;
   hidden.c << 1.0, 1.0;
@@ -133,7 +134,7 @@ TEST(H2Synthesis, NamesEachFailedAssumption) {
 }
 
 TEST(H2Synthesis, RejectsWeightsOfTheWrongKind) {
-  const StateSpace g = Tf({1.0}, {1.0, 1.0});
+  const lti::StateSpace g = Tf({1.0}, {1.0, 1.0});
   MixedSensitivityWeights w = OracleWeights();
   w.w1 = Rational{{1.0, 0.0}, {1.0, 1.0}};  // biproper W1: D11 ≠ 0
   EXPECT_THROW(AugmentMixedSensitivity(g, w), std::invalid_argument);

@@ -17,10 +17,10 @@ std::complex<double> Eval(const Rational& r, std::complex<double> s) {
 TEST(Rational, RealizeMatchesTheRationalFunction) {
   for (const Rational& r : {Rational{{1e3}, {0.01, 1.0}}, Rational{{2.0, 3.0, 4.0}, {1.0, 5.0, 6.0}},
                             Rational{{0.0, 0.0, 7.0}, {2.0, 1.0}}, Rational{{3.0}, {1.0}}}) {
-    const StateSpace g = Realize(r);
+    const lti::StateSpace g = Realize(r);
     for (double w : {0.0, 0.5, 3.0, 100.0}) {
       const std::complex<double> s(0.0, w);
-      EXPECT_NEAR(std::abs(Evaluate(g, s)(0, 0) - Eval(r, s)), 0.0, 1e-10 * std::max(1.0, std::abs(Eval(r, s))))
+      EXPECT_NEAR(std::abs(lti::Evaluate(g, s)(0, 0) - Eval(r, s)), 0.0, 1e-10 * std::max(1.0, std::abs(Eval(r, s))))
           << r.ToString() << " at " << w;
     }
   }
@@ -28,14 +28,14 @@ TEST(Rational, RealizeMatchesTheRationalFunction) {
 }
 
 TEST(Rational, ImproperWeightTimesStrictlyProperPlantIsOneProperSystem) {
-  const Rational w3{{0.01, 1.0}, {1.0}};                   // the paper's W3
-  const Rational plant{{-1.0}, {370.0, 14671.0}};          // −1/(Bs·s + Ks)
-  const StateSpace g = Realize(plant);
-  const StateSpace wg = WeightTimesPlant(w3, g, "W3");
+  const Rational w3{{0.01, 1.0}, {1.0}};           // the paper's W3
+  const Rational plant{{-1.0}, {370.0, 14671.0}};  // −1/(Bs·s + Ks)
+  const lti::StateSpace g = Realize(plant);
+  const lti::StateSpace wg = WeightTimesPlant(w3, g, "W3");
   EXPECT_EQ(wg.states(), g.states());  // shares the plant's state
   for (double w : {0.0, 1.0, 40.0, 1e4}) {
     const std::complex<double> s(0.0, w);
-    EXPECT_NEAR(std::abs(Evaluate(wg, s)(0, 0) - Eval(w3, s) * Eval(plant, s)), 0.0, 1e-12);
+    EXPECT_NEAR(std::abs(lti::Evaluate(wg, s)(0, 0) - Eval(w3, s) * Eval(plant, s)), 0.0, 1e-12);
   }
   EXPECT_NEAR(wg.d(0, 0), -0.01 / 370.0, 1e-15);  // D12 of targets.md
 }
@@ -43,10 +43,10 @@ TEST(Rational, ImproperWeightTimesStrictlyProperPlantIsOneProperSystem) {
 TEST(Rational, SecondOrderImproperWeightNeedsRelativeDegreeTwo) {
   const Rational w{{1.0, 0.0, 1.0}, {1.0}};  // s² + 1
   const Rational rd2{{1.0}, {1.0, 2.0, 1.0}}, rd1{{1.0, 1.0}, {1.0, 3.0, 2.0}};
-  const StateSpace wg = WeightTimesPlant(w, Realize(rd2), "W3");
+  const lti::StateSpace wg = WeightTimesPlant(w, Realize(rd2), "W3");
   for (double x : {0.5, 2.0}) {
     const std::complex<double> s(0.0, x);
-    EXPECT_NEAR(std::abs(Evaluate(wg, s)(0, 0) - Eval(w, s) * Eval(rd2, s)), 0.0, 1e-12);
+    EXPECT_NEAR(std::abs(lti::Evaluate(wg, s)(0, 0) - Eval(w, s) * Eval(rd2, s)), 0.0, 1e-12);
   }
   EXPECT_THROW(WeightTimesPlant(w, Realize(rd1), "W3"), std::invalid_argument);
   // A plant with a feedthrough cannot take any improper weight.

@@ -49,7 +49,7 @@ TEST(QuarterCar, UndampedNaturalFrequenciesSolveTheCharacteristicQuartic) {
 }
 
 TEST(QuarterCar, EigenvaluesOfThePapersCar) {
-  const Eigen::VectorXcd p = control::Poles(PlantModel(QuarterCar{}));
+  const Eigen::VectorXcd p = lti::Poles(PlantModel(QuarterCar{}));
   std::vector<std::complex<double>> upper;
   for (Eigen::Index i = 0; i < p.size(); ++i) {
     if (p(i).imag() > 0) upper.push_back(p(i));
@@ -64,11 +64,11 @@ TEST(QuarterCar, EigenvaluesOfThePapersCar) {
 
 TEST(QuarterCar, TransferMatrixEqualsStateSpaceAtManyFrequencies) {
   const QuarterCar car;
-  const control::StateSpace h = control::Subsystem(PlantModel(car), {kRel, kPassiveForce}, {kRoad, kActuator});
+  const lti::StateSpace h = lti::Subsystem(PlantModel(car), {kRel, kPassiveForce}, {kRoad, kActuator});
   for (double w : {0.0, 0.3, 1.0, 7.3, 20.0, 58.0, 200.0, 3000.0}) {
     const std::complex<double> s(0.0, w);
     const Eigen::Matrix2cd direct = TransferMatrix(car, s);
-    const Eigen::MatrixXcd ss = control::Evaluate(h, s);
+    const Eigen::MatrixXcd ss = lti::Evaluate(h, s);
     for (int i = 0; i < 2; ++i) {
       for (int j = 0; j < 2; ++j) {
         EXPECT_NEAR(std::abs(ss(i, j) - direct(i, j)), 0.0, 1e-10 * std::max(1.0, std::abs(direct(i, j))))
@@ -83,7 +83,7 @@ TEST(QuarterCar, RoadFeedthroughIsTheExactTyreDampingImpulse) {
   // the deflection velocity jumps by −Bus·h/Mus; the body acceleration
   // jumps by Bs·Bus·h/(Ms·Mus). No road derivative is taken anywhere.
   const QuarterCar car;
-  const control::StateSpace p = PlantModel(car);
+  const lti::StateSpace p = PlantModel(car);
   EXPECT_NEAR(p.d(kRelVelocity, kRoad), -414.0 / 40.0, 1e-12);
   EXPECT_NEAR(p.d(kSprungAccel, kRoad), 370.0 * 414.0 / (243.0 * 40.0), 1e-12);
   EXPECT_NEAR(p.d(kSprungAccel, kActuator), -1.0 / 243.0, 1e-15);  // eq. (1)
@@ -92,7 +92,7 @@ TEST(QuarterCar, RoadFeedthroughIsTheExactTyreDampingImpulse) {
 
 TEST(QuarterCar, DcGainsFollowFromStatics) {
   const QuarterCar car;
-  const Eigen::MatrixXd dc = control::DcGain(PlantModel(car));
+  const Eigen::MatrixXd dc = lti::DcGain(PlantModel(car));
   EXPECT_NEAR(dc(kRel, kActuator), -1.0 / car.suspension_stiffness_Npm, 1e-15);  // F_c pulls the masses together
   EXPECT_NEAR(dc(kRel, kRoad), 0.0, 1e-12);
   EXPECT_NEAR(dc(kTyreDeflection, kRoad), 0.0, 1e-12);

@@ -53,7 +53,7 @@ TEST(Rank, SyntheticCatalogueOfLinearDampersComesOutInOrder) {
   catalogue::Database db = LinearCatalogue({2.5, 1.0, 0.5, 1.6, 0.75}, BestLinearRate(e));
   RankOptions o;
   o.top = 5;  // every candidate passes through the time-domain check
-  const RankResult r = RankCatalogue(db, sim::RideVehicle{}, DefaultScenarios(), o);
+  const RankResult r = RankDampers(catalogue::LoadCandidates(db), sim::RideVehicle{}, DefaultScenarios(), o);
   ASSERT_EQ(r.candidates.size(), 5u);
   std::vector<std::string> order;
   for (const auto& c : r.candidates) order.push_back(c.damper_name);
@@ -75,7 +75,7 @@ TEST(Rank, ParetoFrontOfLinearDampersIsTheirOrderBySoftness) {
   o.top = 5;  // every candidate passes through the time-domain check
   o.pareto_points = 3;
   o.ideal = false;
-  const RankResult r = RankCatalogue(db, sim::RideVehicle{}, DefaultScenarios(), o);
+  const RankResult r = RankDampers(catalogue::LoadCandidates(db), sim::RideVehicle{}, DefaultScenarios(), o);
   ASSERT_FALSE(r.pareto.empty());
   for (std::size_t i = 1; i < r.pareto.size(); ++i) {
     EXPECT_GT(r.pareto[i].comfort_index, r.pareto[i - 1].comfort_index);
@@ -103,9 +103,9 @@ TEST(Rank, ThreadsDoNotChangeTheResult) {
   o.verify = true;
   const auto scenarios = ParseScenarios("iso8608:C@20,bump:0.05@10");
   o.threads = 1;
-  const RankResult one = RankCatalogue(db, sim::RideVehicle{}, scenarios, o);
+  const RankResult one = RankDampers(catalogue::LoadCandidates(db), sim::RideVehicle{}, scenarios, o);
   o.threads = 2;
-  const RankResult two = RankCatalogue(db, sim::RideVehicle{}, scenarios, o);
+  const RankResult two = RankDampers(catalogue::LoadCandidates(db), sim::RideVehicle{}, scenarios, o);
   EXPECT_EQ(two.threads, 2);
   ASSERT_EQ(one.candidates.size(), two.candidates.size());
   EXPECT_EQ(one.evaluations, two.evaluations);
@@ -137,7 +137,7 @@ TEST(Rank, VerdictsDoNotDependOnTop) {
   int checked_infeasible = 0;
   for (const int top : {10, 3, 1}) {
     o.top = top;
-    const RankResult r = RankCatalogue(db, vehicle, DefaultScenarios(), o);
+    const RankResult r = RankDampers(catalogue::LoadCandidates(db), vehicle, DefaultScenarios(), o);
     int feasible = 0;
     for (const Candidate& c : r.candidates) {
       const std::string key = std::to_string(c.damper.value) + " " + c.setting;
@@ -165,7 +165,8 @@ TEST(Rank, VerdictsDoNotDependOnTop) {
 
 TEST(Rank, EmptyCatalogueAndBadOptionsAreErrors) {
   catalogue::Database db = catalogue::Database::Open(":memory:");
-  EXPECT_THROW(RankCatalogue(db, sim::RideVehicle{}, DefaultScenarios(), {}), std::invalid_argument);
+  EXPECT_THROW(RankDampers(catalogue::LoadCandidates(db), sim::RideVehicle{}, DefaultScenarios(), {}),
+               std::invalid_argument);
   RankOptions zero;
   zero.weights = {0.0, 0.0};
   EXPECT_THROW(zero.Validate(), std::invalid_argument);
@@ -199,11 +200,13 @@ TEST(Rank, TwoDofVerificationOfTheDefaultJob) {
   RankOptions o;
   o.verify = true;
   o.ideal = false;
-  o.kinds = catalogue::KindsFromText("measured,digitized", "--kind");  // the truck models exceed the actuator
+  catalogue::ListFilter filter;
+  filter.kinds = catalogue::KindsFromText("measured,digitized", "--kind");  // the truck models exceed the actuator
+  const std::vector<damper::CatalogueDamper> dampers = catalogue::LoadCandidates(db, filter);
   o.controller = VerificationController::kPaper;
-  const RankResult paper = RankCatalogue(db, sim::RideVehicle{}, DefaultScenarios(), o);
+  const RankResult paper = RankDampers(dampers, sim::RideVehicle{}, DefaultScenarios(), o);
   o.controller = VerificationController::kTwoDof;
-  const RankResult two = RankCatalogue(db, sim::RideVehicle{}, DefaultScenarios(), o);
+  const RankResult two = RankDampers(dampers, sim::RideVehicle{}, DefaultScenarios(), o);
   ASSERT_EQ(paper.candidates.size(), two.candidates.size());
   int emulatable = 0;
   for (std::size_t i = 0; i < two.candidates.size(); ++i) {

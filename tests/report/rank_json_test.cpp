@@ -24,7 +24,7 @@ RankResult SmallRanking() {
   o.top = 2;
   o.verify = true;
   o.pareto_points = 2;
-  return RankCatalogue(db, sim::RideVehicle{}, ParseScenarios("iso8608:C@20,bump:0.05@10"), o);
+  return RankDampers(catalogue::LoadCandidates(db), sim::RideVehicle{}, ParseScenarios("iso8608:C@20,bump:0.05@10"), o);
 }
 
 TEST(RankJson, EveryResultTypeRoundTripsThroughItsText) {

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <numbers>
+#include <string>
 
 namespace dampsel::ride {
 namespace {
@@ -13,17 +13,19 @@ namespace {
 TEST(Iso2631, WeightingTestVectors) {
   const double f[] = {0.5, 1, 2, 4, 8, 16, 31.5, 80};
   const double wk[] = {0.41825, 0.48247, 0.53141, 0.96718, 1.03637, 0.76870, 0.40475, 0.13237};
-  for (int i = 0; i < 8; ++i) EXPECT_NEAR(std::abs(WeightingResponse(Weighting::kWk, f[i])), wk[i], 5e-6) << f[i] << " Hz";
+  for (int i = 0; i < 8; ++i)
+    EXPECT_NEAR(std::abs(WeightingResponse(Weighting::kWk, f[i])), wk[i], 5e-6) << f[i] << " Hz";
   const double fd[] = {1, 4, 10};
   const double wd[] = {1.01102, 0.51191, 0.20171};
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(std::abs(WeightingResponse(Weighting::kWd, fd[i])), wd[i], 5e-6) << fd[i] << " Hz";
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(std::abs(WeightingResponse(Weighting::kWd, fd[i])), wd[i], 5e-6) << fd[i] << " Hz";
 }
 
 TEST(Iso2631, StateSpaceEqualsTheFormula) {
   for (Weighting w : {Weighting::kWk, Weighting::kWd}) {
-    const control::StateSpace sys = WeightingSystem(w);
+    const lti::StateSpace sys = WeightingSystem(w);
     for (double f : {0.1, 0.5, 2.0, 8.0, 50.0, 400.0}) {
-      const auto ss = control::Evaluate(sys, {0.0, 2.0 * std::numbers::pi * f})(0, 0);
+      const auto ss = lti::Evaluate(sys, {0.0, 2.0 * std::numbers::pi * f})(0, 0);
       const auto formula = WeightingResponse(w, f);
       EXPECT_NEAR(std::abs(ss - formula) / std::abs(formula), 0.0, 1e-9) << ToString(w) << " " << f;
     }

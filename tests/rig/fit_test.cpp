@@ -7,7 +7,7 @@
 #include <random>
 
 #include "control/impedance.h"
-#include "rank/minimize.h"
+#include "optimize/minimize.h"
 #include "sim/closed_loop.h"
 #include "sim/discretize.h"
 #include "verify/emulation.h"
@@ -119,7 +119,7 @@ TEST(ReferenceFit, EmulationLoopRecordRecoversTheAchievedImpedance) {
   const auto design = control::DesignImpedanceController(car, control::ImpedanceReference::Scaled(car, 1.0, 1.0));
   ASSERT_TRUE(design.synthesis.IsSolutionUsable());
   const auto reference = control::ImpedanceReference::Scaled(car, 4.0, 1.0);
-  const control::StateSpace loop = sim::ImpedanceLoop(car, reference, design.synthesis.controller);
+  const lti::StateSpace loop = sim::ImpedanceLoop(car, reference, design.synthesis.controller);
   const double dt = 1e-3;
   road::Iso8608 c;
   const road::RoadSignal road = road::SynthesizeIso8608(c, {20.0, 30.0, dt}, 3);
@@ -144,10 +144,10 @@ TEST(ReferenceFit, EmulationLoopRecordRecoversTheAchievedImpedance) {
     omega.push_back(2 * M_PI * f_hz), weight.push_back(f_hz / (f_hz * f_hz));
   std::vector<std::complex<double>> t_rel, t_force;
   for (double w : omega) {
-    const Eigen::MatrixXcd h = control::Evaluate(loop, {0.0, w});
+    const Eigen::MatrixXcd h = lti::Evaluate(loop, {0.0, w});
     t_rel.push_back(h(sim::kLoopRel, 0)), t_force.push_back(h(sim::kLoopForce, 0));
   }
-  const auto oracle = rank::MinimizeMultistart(
+  const auto oracle = optimize::MinimizeMultistart(
       [&](const std::vector<double>& x) {
         double j = 0.0;
         for (std::size_t i = 0; i < omega.size(); ++i)

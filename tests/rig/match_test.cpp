@@ -24,14 +24,15 @@ TEST(Match, RecordOfACatalogueSettingMatchesThatSettingFirst) {
   RigRecord r = RecordFromRide(v, road, sim::SimulateRide(v, sim::DamperForce::FromCurve(chosen.curve), road));
   AddSensorNoise(&r, 0.01, 2);
   const ReferenceFit f = FitReference(r, {ReferenceModel::kBilinear});
-  const MatchResult m = MatchCatalogue(db, f, {});
+  const MatchResult m = MatchDampers(catalogue::LoadCandidates(db), f, {});
   ASSERT_FALSE(m.candidates.empty());
   RecordProperty("chosen", chosen.label);
   RecordProperty("first", m.candidates[0].setting);
   RecordProperty("distance_N", std::to_string(m.candidates[0].distance_N));
   // The measured setting itself, or an interpolated position of the same damper at least as near.
   EXPECT_EQ(m.candidates[0].damper.value, id->value);
-  const auto same = std::find_if(m.candidates.begin(), m.candidates.end(), [&](const MatchCandidate& x) { return x.setting == chosen.label; });
+  const auto same = std::find_if(m.candidates.begin(), m.candidates.end(),
+                                 [&](const MatchCandidate& x) { return x.setting == chosen.label; });
   ASSERT_NE(same, m.candidates.end());
   EXPECT_LT(same->relative_distance, 0.1);
   double weight = 0.0;

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "catalogue/rig_store.h"
+#include "rig/store.h"
 
 namespace dampsel::rig {
 namespace {
@@ -38,11 +38,11 @@ TEST(RigRecord, RoundTripThroughTheFileAndTheCatalogue) {
   for (const std::string& c : RequiredChannels()) EXPECT_EQ(a.channel(c), b.channel(c)) << c;
   EXPECT_EQ(a.extra, b.extra);
   catalogue::Database db = catalogue::Database::Open(":memory:");
-  const int64_t id = catalogue::ImportRigRun(db, b, "run", path, "abc");
-  const auto info = catalogue::FindRigRun(db, "run");
+  const int64_t id = rig::ImportRigRun(db, b, "run", path, "abc");
+  const auto info = rig::FindRigRun(db, "run");
   ASSERT_TRUE(info);
   EXPECT_EQ(info->id, id);
-  const RigRecord c = catalogue::LoadRigRecord(db, *info);
+  const RigRecord c = rig::LoadRigRecord(db, *info);
   for (const std::string& ch : RequiredChannels()) EXPECT_EQ(a.channel(ch), c.channel(ch)) << ch;
   EXPECT_EQ(a.extra, c.extra);
   EXPECT_EQ(c.metadata, b.metadata);

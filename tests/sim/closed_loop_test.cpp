@@ -9,8 +9,8 @@ namespace {
 
 const model::QuarterCar kCar;
 
-const control::StateSpace& NominalController() {
-  static const control::StateSpace k =
+const lti::StateSpace& NominalController() {
+  static const lti::StateSpace k =
       control::DesignImpedanceController(kCar, control::ImpedanceReference::Scaled(kCar, 1.0, 1.0))
           .synthesis.controller;
   return k;
@@ -50,12 +50,12 @@ TEST(ClosedLoop, NominalReferenceNeedsNoActuatorForce) {
 }
 
 TEST(ClosedLoop, LoopIsStableAndHasSevenStates) {
-  const control::StateSpace loop =
+  const lti::StateSpace loop =
       ImpedanceLoop(kCar, control::ImpedanceReference::Scaled(kCar, 0.5, 1.0), NominalController());
   EXPECT_EQ(loop.states(), 7);
-  EXPECT_TRUE(control::IsStable(loop));
+  EXPECT_TRUE(lti::IsStable(loop));
   // At DC the deflection settles where the spring balances the step: 0.
-  EXPECT_NEAR(control::DcGain(loop)(kLoopRel, 0), 0.0, 1e-9);
+  EXPECT_NEAR(lti::DcGain(loop)(kLoopRel, 0), 0.0, 1e-9);
 }
 
 TEST(ClosedLoop, ResultsDoNotDependOnTheSampleTime) {

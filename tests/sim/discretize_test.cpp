@@ -11,7 +11,7 @@ namespace {
 
 TEST(Discretize, FirstOrderHoldIsExactForPiecewiseLinearInput) {
   // Double integrator driven by a ramp u = t: y = t³/6 exactly, for any step.
-  const control::StateSpace g = control::Realize(control::Rational{{1.0}, {1.0, 0.0, 0.0}});
+  const lti::StateSpace g = control::Realize(control::Rational{{1.0}, {1.0, 0.0, 0.0}});
   for (double h : {0.3, 0.01}) {
     const DiscreteLti d = DiscretizeFirstOrderHold(g, h);
     std::vector<double> u;
@@ -23,7 +23,7 @@ TEST(Discretize, FirstOrderHoldIsExactForPiecewiseLinearInput) {
 }
 
 TEST(Discretize, StepResponseOfAFirstOrderLagDoesNotDependOnTheStep) {
-  const control::StateSpace g = control::Realize(control::Rational{{5.0}, {1.0, 5.0}});  // 5/(s+5)
+  const lti::StateSpace g = control::Realize(control::Rational{{5.0}, {1.0, 5.0}});  // 5/(s+5)
   for (double h : {0.2, 1e-3}) {
     const int n = static_cast<int>(std::round(1.0 / h));
     const Eigen::MatrixXd y = SimulateSingleInput(DiscretizeFirstOrderHold(g, h), std::vector<double>(n + 1, 1.0));
@@ -32,7 +32,7 @@ TEST(Discretize, StepResponseOfAFirstOrderLagDoesNotDependOnTheStep) {
 }
 
 TEST(Discretize, RejectsNonPositiveStep) {
-  const control::StateSpace g = control::Realize(control::Rational{{1.0}, {1.0, 1.0}});
+  const lti::StateSpace g = control::Realize(control::Rational{{1.0}, {1.0, 1.0}});
   EXPECT_THROW(DiscretizeFirstOrderHold(g, 0.0), std::invalid_argument);
   EXPECT_THROW(DiscretizeFirstOrderHold(g, -1e-3), std::invalid_argument);
   EXPECT_THROW(DiscretizeFirstOrderHold(g, NAN), std::invalid_argument);

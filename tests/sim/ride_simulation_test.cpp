@@ -22,8 +22,8 @@ TEST(RideSimulation, Rk4MatchesTheExactLinearSolution) {
   const road::RoadSignal r = road::SynthesizeIso8608(iso, s, 5);
   model::QuarterCar car = v.car;
   car.suspension_damping_Nspm = 1000.0;
-  const control::StateSpace plant =
-      control::Subsystem(model::PlantModel(car), {model::kRel, model::kSprungAccel}, {model::kRoad});
+  const lti::StateSpace plant =
+      lti::Subsystem(model::PlantModel(car), {model::kRel, model::kSprungAccel}, {model::kRoad});
   const Eigen::MatrixXd exact = SimulateSingleInput(DiscretizeFirstOrderHold(plant, s.time_step_s), r.z_m);
   const RideTrace t = SimulateRide(v, DamperForce::Linear(1000.0), r);
   double max_rel = 0, max_acc = 0, err_rel = 0, err_acc = 0;
@@ -75,7 +75,8 @@ TEST(RideSimulation, TyreCannotPullAndBumpStopsCatchTheWheel) {
 }
 
 TEST(RideSimulation, CurveTableFollowsTheCurve) {
-  const damper::Curve c{damper::Branch({0.05, 0.1, 0.3}, {200, 300, 500}), damper::Branch({0.05, 0.1, 0.3}, {100, 200, 450})};
+  const damper::Curve c{damper::Branch({0.05, 0.1, 0.3}, {200, 300, 500}),
+                        damper::Branch({0.05, 0.1, 0.3}, {100, 200, 450})};
   const DamperForce d = DamperForce::FromCurve(c);
   for (double v : {-0.29, -0.07, -0.001, 0.0, 0.02, 0.2}) EXPECT_NEAR(d(v), c.At(v).force_N, 0.05) << v;
   EXPECT_NEAR(d(0.6), c.At(0.6).force_N, 1e-12);  // extrapolated by the curve itself

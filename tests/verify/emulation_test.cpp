@@ -18,9 +18,9 @@ using sim::RideVehicle;
 using sim::StepOptions;
 using sim::StepResponse;
 
-const control::StateSpace& Feedback() {
+const lti::StateSpace& Feedback() {
   static const model::QuarterCar car;
-  static const control::StateSpace k =
+  static const lti::StateSpace k =
       control::DesignImpedanceController(car, control::ImpedanceReference::Scaled(car, 1.0, 1.0)).synthesis.controller;
   return k;
 }

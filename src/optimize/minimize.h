@@ -1,5 +1,6 @@
-// Bound-constrained derivative-free minimization with multistart, shared by
-// the adjuster optimization and the ideal damper. NLopt's LN_BOBYQA builds
+// Bound-constrained derivative-free minimization with multistart, the only
+// code that calls NLopt. It serves the ranking's adjuster optimization and
+// ideal damper, and the rig match's position search, so it sits under both. NLopt's LN_BOBYQA builds
 // quadratic models from function values inside the bounds: the costs here
 // are smooth in the parameters but their derivatives are not available
 // (each value is a linearization fixed point or a simulation), and a few
@@ -12,7 +13,7 @@
 
 #include "damper/adjustable.h"
 
-namespace dampsel::rank {
+namespace dampsel::optimize {
 
 struct MinimizeOptions {
   int max_evaluations_per_start = 150;
@@ -21,19 +22,19 @@ struct MinimizeOptions {
 };
 
 struct MinimizeSummary {
-  std::vector<double> x;     // the best point over the starts
+  std::vector<double> x;  // the best point over the starts
   double value = 0.0;
-  int evaluations = 0;       // over all starts
-  int starts = 0;            // that finished
-  std::string termination;   // of the best start: x_tolerance, f_tolerance, max_evaluations, roundoff_limited, success
+  int evaluations = 0;      // over all starts
+  int starts = 0;           // that finished
+  std::string termination;  // of the best start: x_tolerance, f_tolerance, max_evaluations, roundoff_limited, success
 };
 
 /// Minimizes f over [lower, upper] from each start (clamped into the box).
 /// A start that NLopt reports as failed is skipped; if every start fails,
 /// the summary has starts == 0 and termination says why.
-MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<double>&)>& f, const std::vector<double>& lower,
-                                   const std::vector<double>& upper, const std::vector<std::vector<double>>& starts,
-                                   const MinimizeOptions& options);
+MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<double>&)>& f,
+                                   const std::vector<double>& lower, const std::vector<double>& upper,
+                                   const std::vector<std::vector<double>>& starts, const MinimizeOptions& options);
 
 struct PositionSearch {
   damper::AdjusterPosition position;  // the best one found
@@ -44,7 +45,8 @@ struct PositionSearch {
 /// started from every measured setting (the natural spread of starts for a
 /// cost that is smooth in the positions but need not be unimodal).
 /// summary.starts == 0 when every start failed.
-PositionSearch MinimizeOverPositions(const damper::AdjustableDamper& damper, const std::function<double(const damper::Curve&)>& f,
+PositionSearch MinimizeOverPositions(const damper::AdjustableDamper& damper,
+                                     const std::function<double(const damper::Curve&)>& f,
                                      const MinimizeOptions& options);
 
-}  // namespace dampsel::rank
+}  // namespace dampsel::optimize

@@ -1,20 +1,18 @@
-#include "control/state_space.h"
+#include "lti/state_space.h"
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
-#include "control/slicot.h"
+#include "lti/slicot.h"
 
-namespace dampsel::control {
+namespace dampsel::lti {
 namespace {
 
 using Eigen::MatrixXd;
 
-std::string Dims(const MatrixXd& m) {
-  return std::to_string(m.rows()) + "x" + std::to_string(m.cols());
-}
+std::string Dims(const MatrixXd& m) { return std::to_string(m.rows()) + "x" + std::to_string(m.cols()); }
 
 // The PBH test: rank [A − λI, B] = n for every λ with Re λ ≥ 0.
 bool PbhFullRank(const MatrixXd& a, const MatrixXd& b, double rel_tol) {
@@ -25,8 +23,7 @@ bool PbhFullRank(const MatrixXd& a, const MatrixXd& b, double rel_tol) {
   for (Eigen::Index i = 0; i < n; ++i) {
     if (lambda(i).real() < -rel_tol * scale) continue;
     Eigen::MatrixXcd m(n, n + b.cols());
-    m.leftCols(n) = a.cast<std::complex<double>>() -
-                    lambda(i) * Eigen::MatrixXcd::Identity(n, n);
+    m.leftCols(n) = a.cast<std::complex<double>>() - lambda(i) * Eigen::MatrixXcd::Identity(n, n);
     m.rightCols(b.cols()) = b.cast<std::complex<double>>();
     const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXcd>(m).singularValues();
     if (sv(n - 1) <= rel_tol * scale) return false;
@@ -38,11 +35,9 @@ bool PbhFullRank(const MatrixXd& a, const MatrixXd& b, double rel_tol) {
 
 void StateSpace::CheckShape() const {
   const auto n = a.rows();
-  if (a.cols() != n || b.rows() != n || c.cols() != n || d.rows() != c.rows() ||
-      d.cols() != b.cols()) {
-    throw std::invalid_argument("state space: inconsistent dimensions A " +
-                                Dims(a) + ", B " + Dims(b) + ", C " + Dims(c) +
-                                ", D " + Dims(d));
+  if (a.cols() != n || b.rows() != n || c.cols() != n || d.rows() != c.rows() || d.cols() != b.cols()) {
+    throw std::invalid_argument("state space: inconsistent dimensions A " + Dims(a) + ", B " + Dims(b) + ", C " +
+                                Dims(c) + ", D " + Dims(d));
   }
 }
 
@@ -50,12 +45,10 @@ StateSpace StaticGain(double k) {
   return {MatrixXd(0, 0), MatrixXd(0, 1), MatrixXd(1, 0), MatrixXd::Constant(1, 1, k)};
 }
 
-StateSpace Subsystem(const StateSpace& g, const std::vector<int>& outputs,
-                     const std::vector<int>& inputs) {
+StateSpace Subsystem(const StateSpace& g, const std::vector<int>& outputs, const std::vector<int>& inputs) {
   StateSpace s{g.a, MatrixXd(g.states(), static_cast<Eigen::Index>(inputs.size())),
                MatrixXd(static_cast<Eigen::Index>(outputs.size()), g.states()),
-               MatrixXd(static_cast<Eigen::Index>(outputs.size()),
-                        static_cast<Eigen::Index>(inputs.size()))};
+               MatrixXd(static_cast<Eigen::Index>(outputs.size()), static_cast<Eigen::Index>(inputs.size()))};
   for (std::size_t j = 0; j < inputs.size(); ++j) s.b.col(static_cast<Eigen::Index>(j)) = g.b.col(inputs[j]);
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     s.c.row(static_cast<Eigen::Index>(i)) = g.c.row(outputs[i]);
@@ -68,9 +61,8 @@ StateSpace Subsystem(const StateSpace& g, const std::vector<int>& outputs,
 
 StateSpace Series(const StateSpace& first, const StateSpace& second) {
   if (first.outputs() != second.inputs()) {
-    throw std::invalid_argument("Series: first has " + std::to_string(first.outputs()) +
-                                " outputs, second has " + std::to_string(second.inputs()) +
-                                " inputs");
+    throw std::invalid_argument("Series: first has " + std::to_string(first.outputs()) + " outputs, second has " +
+                                std::to_string(second.inputs()) + " inputs");
   }
   const int n1 = first.states(), n2 = second.states();
   StateSpace s;
@@ -103,9 +95,7 @@ StateSpace Parallel(const StateSpace& g1, const StateSpace& g2) {
   return s;
 }
 
-StateSpace Scaled(const StateSpace& g, double k) {
-  return {g.a, g.b, k * g.c, k * g.d};
-}
+StateSpace Scaled(const StateSpace& g, double k) { return {g.a, g.b, k * g.c, k * g.d}; }
 
 StateSpace MinimalRealization(const StateSpace& g, double tol) {
   StateSpace m = g;
@@ -116,8 +106,7 @@ StateSpace MinimalRealization(const StateSpace& g, double tol) {
 Eigen::MatrixXcd Evaluate(const StateSpace& g, std::complex<double> s) {
   const int n = g.states();
   const Eigen::MatrixXcd si_a = s * Eigen::MatrixXcd::Identity(n, n) - g.a.cast<std::complex<double>>();
-  return g.c.cast<std::complex<double>>() *
-             si_a.partialPivLu().solve(g.b.cast<std::complex<double>>()) +
+  return g.c.cast<std::complex<double>>() * si_a.partialPivLu().solve(g.b.cast<std::complex<double>>()) +
          g.d.cast<std::complex<double>>();
 }
 
@@ -134,9 +123,7 @@ bool IsStable(const StateSpace& g, double margin) {
   return true;
 }
 
-bool IsStabilizable(const MatrixXd& a, const MatrixXd& b, double rel_tol) {
-  return PbhFullRank(a, b, rel_tol);
-}
+bool IsStabilizable(const MatrixXd& a, const MatrixXd& b, double rel_tol) { return PbhFullRank(a, b, rel_tol); }
 
 bool IsDetectable(const MatrixXd& c, const MatrixXd& a, double rel_tol) {
   return PbhFullRank(a.transpose(), c.transpose(), rel_tol);
@@ -144,8 +131,7 @@ bool IsDetectable(const MatrixXd& c, const MatrixXd& a, double rel_tol) {
 
 ZeroPoleGain ToZeroPoleGain(const StateSpace& g) {
   if (g.inputs() != 1 || g.outputs() != 1) {
-    throw std::invalid_argument("ToZeroPoleGain: the system is " +
-                                std::to_string(g.outputs()) + "x" +
+    throw std::invalid_argument("ToZeroPoleGain: the system is " + std::to_string(g.outputs()) + "x" +
                                 std::to_string(g.inputs()) + ", not SISO");
   }
   const StateSpace m = MinimalRealization(g);
@@ -183,8 +169,7 @@ double H2Norm(const StateSpace& g) {
   }
   if (g.states() == 0) return 0.0;
   if (!IsStable(g)) return std::numeric_limits<double>::infinity();
-  const slicot::LyapunovOutput gram =
-      slicot::Sb03mdControllabilityGramian(g.a, g.b * g.b.transpose());
+  const slicot::LyapunovOutput gram = slicot::Sb03mdControllabilityGramian(g.a, g.b * g.b.transpose());
   if (!gram.status.ok()) return std::numeric_limits<double>::infinity();
   return std::sqrt(std::max(0.0, (g.c * gram.x * g.c.transpose()).trace()));
 }
@@ -193,9 +178,9 @@ StateSpace LowerLft(const StateSpace& p, const StateSpace& k, int ncon, int nmea
   const int n = p.states(), nk = k.states();
   const int m1 = p.inputs() - ncon, p1 = p.outputs() - nmeas;
   if (k.inputs() != nmeas || k.outputs() != ncon) {
-    throw std::invalid_argument("LowerLft: the controller is " + std::to_string(k.outputs()) +
-                                "x" + std::to_string(k.inputs()) + ", expected " +
-                                std::to_string(ncon) + "x" + std::to_string(nmeas));
+    throw std::invalid_argument("LowerLft: the controller is " + std::to_string(k.outputs()) + "x" +
+                                std::to_string(k.inputs()) + ", expected " + std::to_string(ncon) + "x" +
+                                std::to_string(nmeas));
   }
   const MatrixXd b1 = p.b.leftCols(m1), b2 = p.b.rightCols(ncon);
   const MatrixXd c1 = p.c.topRows(p1), c2 = p.c.bottomRows(nmeas);
@@ -220,4 +205,4 @@ StateSpace LowerLft(const StateSpace& p, const StateSpace& k, int ncon, int nmea
   return cl;
 }
 
-}  // namespace dampsel::control
+}  // namespace dampsel::lti

@@ -1,4 +1,4 @@
-#include "catalogue/rig_store.h"
+#include "rig/store.h"
 
 #include <algorithm>
 #include <cctype>
@@ -7,7 +7,11 @@
 
 #include "catalogue/catalogue.h"
 
-namespace dampsel::catalogue {
+namespace dampsel::rig {
+
+using catalogue::Database;
+using catalogue::Statement;
+using catalogue::Transaction;
 
 namespace {
 
@@ -28,8 +32,8 @@ constexpr const char* kRunColumns =
 
 }  // namespace
 
-int64_t ImportRigRun(Database& db, const rig::RigRecord& record, const std::string& name,
-                     const std::string& source_path, const std::string& sha256) {
+int64_t ImportRigRun(Database& db, const RigRecord& record, const std::string& name, const std::string& source_path,
+                     const std::string& sha256) {
   if (name.empty()) throw std::invalid_argument("--name: a run needs a name");
   Transaction t(db);
   for (const auto& [column, value] : {std::pair{"name", name}, {"sha256", sha256}}) {
@@ -48,14 +52,14 @@ int64_t ImportRigRun(Database& db, const rig::RigRecord& record, const std::stri
       .Bind(1, name)
       .Bind(2, source_path)
       .Bind(3, sha256)
-      .Bind(4, NowUtc())
+      .Bind(4, catalogue::NowUtc())
       .Bind(5, record.sample_rate_hz)
       .Bind(6, static_cast<int64_t>(record.size()))
       .Bind(7, nlohmann::json(record.metadata).dump())
       .Run();
   const int64_t id = db.LastInsertRowId();
   Statement channel = db.Prepare("INSERT INTO rig_channel(run_id, name, unit, data) VALUES (?, ?, ?, ?)");
-  for (const std::string& c : rig::RequiredChannels()) {
+  for (const std::string& c : RequiredChannels()) {
     channel.Bind(1, id).Bind(2, c).Bind(3, UnitOf(c)).BindDoubles(4, record.channel(c)).Run();
     channel.Reset();
   }
@@ -88,8 +92,8 @@ std::optional<RigRunInfo> FindRigRun(Database& db, const std::string& id_or_name
   return RunFrom(q);
 }
 
-rig::RigRecord LoadRigRecord(Database& db, const RigRunInfo& run) {
-  rig::RigRecord r;
+RigRecord LoadRigRecord(Database& db, const RigRunInfo& run) {
+  RigRecord r;
   r.sample_rate_hz = run.sample_rate_hz;
   const nlohmann::json metadata = nlohmann::json::parse(run.metadata_json);
   for (const auto& [k, v] : metadata.items()) r.metadata[k] = v.get<std::string>();
@@ -97,14 +101,14 @@ rig::RigRecord LoadRigRecord(Database& db, const RigRunInfo& run) {
   q.Bind(1, run.id);
   while (q.Step()) {
     const std::string name = q.ColumnText(0);
-    const auto& required = rig::RequiredChannels();
+    const auto& required = RequiredChannels();
     if (std::find(required.begin(), required.end(), name) != required.end()) {
       r.channel(name) = q.ColumnDoubles(2);
     } else {
       r.extra[name] = q.ColumnDoubles(2);
     }
   }
-  for (const std::string& c : rig::RequiredChannels()) {
+  for (const std::string& c : RequiredChannels()) {
     if (r.channel(c).size() != static_cast<std::size_t>(run.samples)) {
       throw std::runtime_error("rig run " + std::to_string(run.id) + ": channel " + c + " has " +
                                std::to_string(r.channel(c).size()) + " samples, the run " +
@@ -125,7 +129,7 @@ int64_t StoreRigFit(Database& db, int64_t run_id, const std::string& model, cons
   Transaction t(db);
   db.Prepare("INSERT INTO rig_fit(run_id, created_at, model, result) VALUES (?, ?, ?, ?)")
       .Bind(1, run_id)
-      .Bind(2, NowUtc())
+      .Bind(2, catalogue::NowUtc())
       .Bind(3, model)
       .Bind(4, result_json)
       .Run();
@@ -134,4 +138,4 @@ int64_t StoreRigFit(Database& db, int64_t run_id, const std::string& model, cons
   return id;
 }
 
-}  // namespace dampsel::catalogue
+}  // namespace dampsel::rig

@@ -1,5 +1,7 @@
 // Rig runs in the catalogue (schema v4, schemas/rig-records.md): a record's
-// channels stored atomically, read back, and the fits made on them.
+// channels stored atomically, read back, and the fits made on them. It lives
+// in rig/ and talks to SQLite only through catalogue::Database, so the
+// catalogue knows nothing of rig records.
 #pragma once
 
 #include <cstdint>
@@ -10,7 +12,7 @@
 #include "catalogue/database.h"
 #include "rig/record.h"
 
-namespace dampsel::catalogue {
+namespace dampsel::rig {
 
 struct RigRunInfo {
   int64_t id = 0;
@@ -23,18 +25,18 @@ struct RigRunInfo {
 /// Stores the run, its metadata and every channel in one transaction.
 /// Throws std::invalid_argument if the name or the file's SHA-256 is
 /// already in the catalogue (naming the run it is), leaving it unchanged.
-int64_t ImportRigRun(Database& db, const rig::RigRecord& record, const std::string& name,
+int64_t ImportRigRun(catalogue::Database& db, const RigRecord& record, const std::string& name,
                      const std::string& source_path, const std::string& sha256);
 
-std::vector<RigRunInfo> ListRigRuns(Database& db);
+std::vector<RigRunInfo> ListRigRuns(catalogue::Database& db);
 /// By id ("3") or by name.
-std::optional<RigRunInfo> FindRigRun(Database& db, const std::string& id_or_name);
+std::optional<RigRunInfo> FindRigRun(catalogue::Database& db, const std::string& id_or_name);
 /// The record as imported (metadata, channels, extra columns).
-rig::RigRecord LoadRigRecord(Database& db, const RigRunInfo& run);
+RigRecord LoadRigRecord(catalogue::Database& db, const RigRunInfo& run);
 
 /// How many fits are stored for the run.
-int64_t CountRigFits(Database& db, int64_t run_id);
+int64_t CountRigFits(catalogue::Database& db, int64_t run_id);
 
-int64_t StoreRigFit(Database& db, int64_t run_id, const std::string& model, const std::string& result_json);
+int64_t StoreRigFit(catalogue::Database& db, int64_t run_id, const std::string& model, const std::string& result_json);
 
-}  // namespace dampsel::catalogue
+}  // namespace dampsel::rig

@@ -1,4 +1,4 @@
-#include "control/state_space.h"
+#include "lti/state_space.h"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,12 @@
 
 #include "control/rational.h"
 
-namespace dampsel::control {
+namespace dampsel::lti {
 namespace {
+
+// Test systems are built from transfer functions (control/rational.h).
+using control::Rational;
+using control::Realize;
 
 StateSpace FirstOrder(double pole, double gain) {  // gain/(s − pole)
   return Realize(Rational{{gain}, {1.0, -pole}});
@@ -56,7 +60,7 @@ TEST(StateSpace, ZeroPoleGainOfAKnownTransferFunction) {
 TEST(StateSpace, H2NormOfFirstOrderSystem) {
   // ‖k/(s + a)‖₂ = k/√(2a)
   EXPECT_NEAR(H2Norm(FirstOrder(-4.0, 3.0)), 3.0 / std::sqrt(8.0), 1e-12);
-  EXPECT_TRUE(std::isinf(H2Norm(FirstOrder(1.0, 1.0))));                   // unstable
+  EXPECT_TRUE(std::isinf(H2Norm(FirstOrder(1.0, 1.0))));                       // unstable
   EXPECT_TRUE(std::isinf(H2Norm(Realize(Rational{{1.0, 0.0}, {1.0, 1.0}}))));  // D ≠ 0
 }
 
@@ -99,4 +103,4 @@ TEST(StateSpace, CheckShapeNamesTheDimensions) {
 }
 
 }  // namespace
-}  // namespace dampsel::control
+}  // namespace dampsel::lti

@@ -7,7 +7,7 @@
 #include <complex>
 #include <string>
 
-namespace dampsel::control::slicot {
+namespace dampsel::lti::slicot {
 
 /// Result of a wrapped call: info is the routine's INFO, message names the
 /// routine and explains a non-zero INFO.
@@ -24,14 +24,12 @@ struct Sb10hdOutput {
   Eigen::Vector4d rcond = Eigen::Vector4d::Zero();
   CallStatus status;
 };
-Sb10hdOutput Sb10hd(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                    const Eigen::MatrixXd& c, const Eigen::MatrixXd& d,
-                    int ncon, int nmeas, double tol);
+Sb10hdOutput Sb10hd(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& c,
+                    const Eigen::MatrixXd& d, int ncon, int nmeas, double tol);
 
 /// TB01PD (JOB = 'M', EQUIL = 'S'): minimal realization (A, B, C) in place.
 /// Returns the reduced order; the matrices are resized to it.
-int Tb01pdMinimal(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c,
-                  double tol);
+int Tb01pdMinimal(Eigen::MatrixXd& a, Eigen::MatrixXd& b, Eigen::MatrixXd& c, double tol);
 
 /// SB03MD (continuous, JOB = 'X'): solves A·X + X·Aᵀ = -Q for X (A stable).
 /// On failure status.info != 0 and X is undefined.
@@ -39,11 +37,9 @@ struct LyapunovOutput {
   Eigen::MatrixXd x;
   CallStatus status;
 };
-LyapunovOutput Sb03mdControllabilityGramian(const Eigen::MatrixXd& a,
-                                            const Eigen::MatrixXd& q);
+LyapunovOutput Sb03mdControllabilityGramian(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q);
 
 /// LAPACK dggev: finite generalized eigenvalues of the pencil (A, E).
-Eigen::VectorXcd FiniteGeneralizedEigenvalues(const Eigen::MatrixXd& a,
-                                              const Eigen::MatrixXd& e);
+Eigen::VectorXcd FiniteGeneralizedEigenvalues(const Eigen::MatrixXd& a, const Eigen::MatrixXd& e);
 
-}  // namespace dampsel::control::slicot
+}  // namespace dampsel::lti::slicot

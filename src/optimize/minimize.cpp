@@ -1,21 +1,20 @@
-#include "rank/minimize.h"
-
-#include <nlopt.hpp>
+#include "optimize/minimize.h"
 
 #include <algorithm>
 #include <cmath>
+#include <nlopt.hpp>
 #include <stdexcept>
 
-namespace dampsel::rank {
+namespace dampsel::optimize {
 
 void MinimizeOptions::Validate() const {
   if (max_evaluations_per_start < 4) throw std::invalid_argument("optimizer: at least 4 evaluations per start");
   if (!(relative_tolerance > 0.0)) throw std::invalid_argument("optimizer: tolerance must be > 0");
 }
 
-MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<double>&)>& f, const std::vector<double>& lower,
-                                   const std::vector<double>& upper, const std::vector<std::vector<double>>& starts,
-                                   const MinimizeOptions& options) {
+MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<double>&)>& f,
+                                   const std::vector<double>& lower, const std::vector<double>& upper,
+                                   const std::vector<std::vector<double>>& starts, const MinimizeOptions& options) {
   options.Validate();
   const std::size_t n = lower.size();
   if (n == 0 || upper.size() != n) throw std::invalid_argument("optimizer: bounds of different or zero size");
@@ -51,8 +50,10 @@ MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<
     std::string termination;
     try {
       const nlopt::result r = opt.optimize(x, value);
-      termination = r == nlopt::MAXEVAL_REACHED ? "max_evaluations" : r == nlopt::XTOL_REACHED ? "x_tolerance"
-                    : r == nlopt::FTOL_REACHED ? "f_tolerance" : "success";
+      termination = r == nlopt::MAXEVAL_REACHED ? "max_evaluations"
+                    : r == nlopt::XTOL_REACHED  ? "x_tolerance"
+                    : r == nlopt::FTOL_REACHED  ? "f_tolerance"
+                                                : "success";
     } catch (const nlopt::roundoff_limited&) {
       termination = "roundoff_limited";  // the best point found so far is still in x
       value = objective(static_cast<unsigned>(n), x.data(), nullptr, &ctx);
@@ -72,7 +73,8 @@ MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<
   return best;
 }
 
-PositionSearch MinimizeOverPositions(const damper::AdjustableDamper& damper, const std::function<double(const damper::Curve&)>& f,
+PositionSearch MinimizeOverPositions(const damper::AdjustableDamper& damper,
+                                     const std::function<double(const damper::Curve&)>& f,
                                      const MinimizeOptions& options) {
   const auto& ranges = damper.ranges();
   std::vector<double> lower, upper;
@@ -91,9 +93,10 @@ PositionSearch MinimizeOverPositions(const damper::AdjustableDamper& damper, con
     starts.push_back(std::move(x));
   }
   PositionSearch out;
-  out.summary = MinimizeMultistart([&](const std::vector<double>& x) { return f(damper.At(position_of(x))); }, lower, upper, starts, options);
+  out.summary = MinimizeMultistart([&](const std::vector<double>& x) { return f(damper.At(position_of(x))); }, lower,
+                                   upper, starts, options);
   if (out.summary.starts > 0) out.position = position_of(out.summary.x);
   return out;
 }
 
-}  // namespace dampsel::rank
+}  // namespace dampsel::optimize

@@ -7,7 +7,7 @@
 #include <complex>
 #include <vector>
 
-namespace dampsel::control {
+namespace dampsel::lti {
 
 /// ẋ = A·x + B·u, y = C·x + D·u. Dimensions: A n×n, B n×m, C p×n, D p×m.
 struct StateSpace {
@@ -24,8 +24,7 @@ struct StateSpace {
 StateSpace StaticGain(double k);
 
 /// The sub-system from the chosen inputs to the chosen outputs.
-StateSpace Subsystem(const StateSpace& g, const std::vector<int>& outputs,
-                     const std::vector<int>& inputs);
+StateSpace Subsystem(const StateSpace& g, const std::vector<int>& outputs, const std::vector<int>& inputs);
 
 /// second ∘ first: u → first → second → y. first.outputs() == second.inputs().
 StateSpace Series(const StateSpace& first, const StateSpace& second);
@@ -53,10 +52,8 @@ bool IsStable(const StateSpace& g, double margin = 0.0);
 
 /// (A, B) stabilizable / (C, A) detectable by the PBH rank test on the
 /// eigenvalues with non-negative real part. rel_tol scales the rank test.
-bool IsStabilizable(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                    double rel_tol = 1e-9);
-bool IsDetectable(const Eigen::MatrixXd& c, const Eigen::MatrixXd& a,
-                  double rel_tol = 1e-9);
+bool IsStabilizable(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double rel_tol = 1e-9);
+bool IsDetectable(const Eigen::MatrixXd& c, const Eigen::MatrixXd& a, double rel_tol = 1e-9);
 
 /// Zeros, poles and gain of a SISO system: G(s) = k·Π(s − zᵢ)/Π(s − pᵢ).
 /// The realization is made minimal first, so the zeros are transmission zeros.
@@ -78,7 +75,6 @@ double H2Norm(const StateSpace& g);
 /// Lower linear fractional transformation: P with the last nmeas outputs and
 /// ncon inputs closed by u = K·y. Throws std::domain_error if I − D22·DK is
 /// singular (the loop is ill-posed).
-StateSpace LowerLft(const StateSpace& p, const StateSpace& k, int ncon,
-                    int nmeas);
+StateSpace LowerLft(const StateSpace& p, const StateSpace& k, int ncon, int nmeas);
 
-}  // namespace dampsel::control
+}  // namespace dampsel::lti
