@@ -61,7 +61,8 @@ struct ShowOptions {
   // ζ at the wheel (the paper's car by default) through a motion ratio.
   double motion_ratio = 1.0, wheel_rate_Npm = 14671.0, sprung_mass_kg = 243.0;
   bool json = false, csv = false;
-  std::string html;  // write the HTML report to this file
+  bool wide = false;  // every column and line in full (the default fits 120 columns)
+  std::string html;   // write the HTML report to this file
 };
 struct DbOptions {
   std::string db;

@@ -67,26 +67,68 @@ std::string Wrap(const std::string& text, std::size_t width, const std::string& 
   return out;
 }
 
-void PrintTable(std::ostream& os, const std::vector<std::string>& header,
-                const std::vector<std::vector<std::string>>& rows) {
+// A header cell's lines ("C low\n[N·s/m]": the name over its unit).
+std::vector<std::string> HeaderLines(const std::string& cell) {
+  std::vector<std::string> lines;
+  std::stringstream ss(cell);
+  for (std::string l; std::getline(ss, l, '\n');) lines.push_back(l);
+  if (lines.empty()) lines.emplace_back();
+  return lines;
+}
+
+std::vector<std::size_t> ColumnWidths(const std::vector<std::string>& header,
+                                      const std::vector<std::vector<std::string>>& rows) {
   std::vector<std::size_t> width(header.size());
-  for (std::size_t c = 0; c < header.size(); ++c) width[c] = Width(header[c]);
+  for (std::size_t c = 0; c < header.size(); ++c)
+    for (const std::string& l : HeaderLines(header[c])) width[c] = std::max(width[c], Width(l));
   for (const auto& r : rows) {
     for (std::size_t c = 0; c < r.size() && c < width.size(); ++c) width[c] = std::max(width[c], Width(r[c]));
   }
+  return width;
+}
+
+void PrintTable(std::ostream& os, const std::vector<std::string>& header,
+                const std::vector<std::vector<std::string>>& rows) {
+  const std::vector<std::size_t> width = ColumnWidths(header, rows);
   auto line = [&](const std::vector<std::string>& cells) {
+    std::string text;
     for (std::size_t c = 0; c < cells.size(); ++c) {
-      os << (c ? "  " : "") << cells[c];
-      if (c + 1 < cells.size()) os << std::string(width[c] - Width(cells[c]), ' ');
+      text += (c ? "  " : "") + cells[c];
+      if (c + 1 < cells.size()) text += std::string(width[c] - Width(cells[c]), ' ');
     }
-    os << '\n';
+    os << text.substr(0, text.find_last_not_of(' ') + 1) << '\n';
   };
-  line(header);
+  // Header cells of several lines are written top-aligned, a line per row.
+  std::vector<std::vector<std::string>> head;
+  std::size_t lines = 1;
+  for (const std::string& h : header) {
+    head.push_back(HeaderLines(h));
+    lines = std::max(lines, head.back().size());
+  }
+  for (std::size_t k = 0; k < lines; ++k) {
+    std::vector<std::string> cells;
+    for (const auto& h : head) cells.push_back(k < h.size() ? h[k] : "");
+    line(cells);
+  }
   std::vector<std::string> rule;
   rule.reserve(width.size());
   for (std::size_t w : width) rule.emplace_back(w, '-');
   line(rule);
   for (const auto& r : rows) line(r);
+}
+
+void FitColumn(const std::vector<std::string>& header, std::vector<std::vector<std::string>>* rows, std::size_t column,
+               std::size_t width, std::size_t min_width) {
+  const std::vector<std::size_t> widths = ColumnWidths(header, *rows);
+  std::size_t total = 2 * (widths.size() - 1);
+  for (std::size_t w : widths) total += w;
+  if (total <= width || column >= widths.size()) return;
+  const std::size_t excess = total - width;
+  const std::size_t keep = std::max(
+      {min_width, ColumnWidths({header[column]}, {}).front(), widths[column] > excess ? widths[column] - excess : 0});
+  for (auto& r : *rows) {
+    if (column < r.size()) r[column] = Truncate(r[column], keep, /*middle=*/true);
+  }
 }
 
 std::map<std::string, double> ParseAssignments(const std::string& text, const std::string& option) {

@@ -35,10 +35,59 @@ Json Embedded(const std::string& text) {
   return j.is_discarded() ? Json(text) : j;
 }
 
+// Stored fit parameters {"c_low_Nspm": 4006.563…, …} as "c_low_Nspm=4007 …"
+// (4 significant figures; --json keeps them whole).
+std::string ParameterText(const std::string& text) {
+  const Json j = Embedded(text);
+  if (!j.is_object()) return text;
+  std::string out;
+  for (const auto& [k, v] : j.items())
+    out += (out.empty() ? "" : " ") + k + "=" + (v.is_number() ? ToText(v.get<double>(), 4) : v.dump());
+  return out;
+}
+
 std::string Adjusters(const catalogue::SettingRow& s) {
   std::string a;
   for (const auto& [k, v] : s.adjusters) a += (a.empty() ? "" : " ") + k + "=" + ToText(v);
   return a;
+}
+
+// The settings table's adjuster column: "adjusters" over "HS=4.3 LS=10", or,
+// when every setting has the same adjusters, their names in the
+// manufacturer's order over the values ("LS/HS" over "10/4.3").
+struct AdjusterColumn {
+  std::string header = "adjusters";
+  std::vector<std::string> cells;
+};
+AdjusterColumn AdjusterCells(const catalogue::DamperInfo& info, const std::vector<catalogue::SettingRow>& settings) {
+  AdjusterColumn col;
+  std::vector<std::string> names;
+  for (const auto& a : info.adjusters) names.push_back(a.name);
+  auto has_names = [&](const catalogue::SettingRow& s) {
+    return s.adjusters.size() == names.size() &&
+           std::all_of(names.begin(), names.end(), [&](const std::string& n) { return s.adjusters.count(n) > 0; });
+  };
+  const bool same = !names.empty() && std::all_of(settings.begin(), settings.end(), has_names);
+  if (same) {
+    col.header.clear();
+    for (const std::string& n : names) {
+      if (!col.header.empty()) col.header += '/';
+      col.header += n;
+    }
+  }
+  for (const auto& s : settings) {
+    if (!same) {
+      col.cells.push_back(Adjusters(s));
+      continue;
+    }
+    std::string a;
+    for (const std::string& n : names) {
+      if (!a.empty()) a += '/';
+      a += ToText(s.adjusters.at(n));
+    }
+    col.cells.push_back(a);
+  }
+  return col;
 }
 
 // ζ at the wheel of the mean equivalent damping of both branches at 0.1 m/s.
@@ -147,6 +196,7 @@ Command SetupShow(CLI::App& parent, ShowOptions* o) {
   app->add_option("--at", o->at, "Interpolated curve at an adjuster position, e.g. LS=3,HS=4.3 (adjustable dampers)");
   auto* json = app->add_flag("--json", o->json, "JSON output (all points)");
   app->add_flag("--csv", o->csv, "CSV of the points: setting,branch,velocity_mps,force_N")->excludes(json);
+  app->add_flag("--wide", o->wide, "Every column and line in full (the default fits 120 columns)");
   app->add_option("--html", o->html, "Also write the damper's report as one self-contained HTML file (plots in SVG)");
   return {app, [o](std::ostream& out) { return RunShow(*o, out); }};
 }
@@ -282,33 +332,45 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     out << j.dump() << '\n';
     return kExitOk;
   }
-  out << "Damper " << o.id << ": " << info.make << " " << info.model << (info.valving.empty() ? "" : " " + info.valving)
-      << (info.adjustable ? " (adjustable)" : "") << "\n  kind: " << info.kind
-      << "\n  source: " << info.source_repository << " @ " << info.source_commit << "\n  licence: " << info.licence
-      << "\n  notes: " << info.notes << '\n';
+  // Prose lines wrap at 120 columns and long table cells are shortened,
+  // unless --wide; --json and --csv always carry everything.
+  auto line = [&](const std::string& text) { out << "  " << (o.wide ? text + "\n" : Wrap(text, 118, "    ")); };
+  auto table = [&](const std::vector<std::string>& header, std::vector<std::vector<std::string>> rows,
+                   std::size_t shrink) {
+    if (!o.wide) FitColumn(header, &rows, shrink);
+    PrintTable(out, header, rows);
+  };
+  out << "Damper " << o.id << ": " << info.DisplayName() << (info.adjustable ? " (adjustable)" : "") << '\n';
+  line("kind: " + info.kind);
+  line("source: " + info.source_repository + " @ " + info.source_commit);
+  line("licence: " + info.licence);
+  line("notes: " + info.notes);
   const auto adj = info.adjustable && o.setting.empty()
                        ? catalogue::LoadAdjustable(info, catalogue::MeasuredSettings(settings))
                        : std::nullopt;
   for (const auto& a : info.adjusters) {
-    out << "  adjuster " << a.name << " [" << a.unit << "]: " << a.meaning;
+    std::string text = "adjuster " + a.name + " [" + a.unit + "]: " + a.meaning;
     if (adj) {
       for (const auto& r : adj->ranges()) {
         if (r.name != a.name) continue;
-        out << "; " << ToText(r.min) << " to " << ToText(r.max) << " in steps of " << ToText(r.step)
-            << (r.step_from_measured
-                    ? " (the manufacturer's step is not known: the coarsest step that holds every measured value)"
-                    : "")
-            << ", softer " << (r.softer == damper::Softer::kIncreasing ? "upwards" : "downwards")
-            << (r.softer_from_data ? " (from the data)" : "");
+        text += "; " + ToText(r.min) + " to " + ToText(r.max) + " in steps of " + ToText(r.step) +
+                (r.step_from_measured
+                     ? " (the manufacturer's step is not known: the coarsest step that holds every measured value)"
+                     : "") +
+                ", softer " + (r.softer == damper::Softer::kIncreasing ? "upwards" : "downwards") +
+                (r.softer_from_data ? " (from the data)" : "");
       }
     }
-    out << '\n';
+    line(text);
   }
-  out << "\nSettings (force carries the sign of the velocity; figures from the measured points):\n";
+  out << "\nSettings (force carries the sign of the velocity; figures from the measured points; R/C and ζ at "
+         "0.1 m/s):\n";
+  const AdjusterColumn adjusters = o.wide ? AdjusterColumn{"adjusters", {}} : AdjusterCells(info, settings);
   std::vector<std::vector<std::string>> rows;
-  for (const auto& s : settings) {
+  for (std::size_t i = 0; i < settings.size(); ++i) {
+    const catalogue::SettingRow& s = settings[i];
     std::vector<std::string> row{
-        s.label, Adjusters(s),
+        s.label, o.wide ? Adjusters(s) : adjusters.cells[i],
         std::to_string(s.compression.speed_mps.size()) + "/" + std::to_string(s.rebound.speed_mps.size())};
     if (s.complete()) {
       const damper::Curve curve = s.ToCurve();
@@ -323,10 +385,10 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     }
     rows.push_back(row);
   }
-  PrintTable(out,
-             {"setting", "adjusters", "points C/R", "C low [N·s/m]", "C high", "C knee [m/s]", "R low [N·s/m]",
-              "R high", "R knee [m/s]", "R/C @0.1 m/s", "ζ @0.1 m/s"},
-             rows);
+  // Each setting label stays whole: it is what --setting takes.
+  table({"setting", adjusters.header, "points\nC/R", "C low\n[N·s/m]", "C high\n[N·s/m]", "C knee\n[m/s]",
+         "R low\n[N·s/m]", "R high\n[N·s/m]", "R knee\n[m/s]", "R/C", "ζ"},
+        rows, 1);
   if (!o.speeds_mps.empty()) {
     out << "\nAt given speeds (* = extrapolated past the measured range):\n";
     std::vector<std::vector<std::string>> t;
@@ -359,7 +421,7 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
       c.push_back({x.setting, x.branch, x.source, std::to_string(x.points), ToText(x.max_diff_N, 4),
                    ToText(x.max_diff_pct, 3), ToText(x.rms_diff_N, 4)});
     }
-    PrintTable(out, {"setting", "branch", "other source", "points", "max diff [N]", "at [%]", "rms [N]"}, c);
+    table({"setting", "branch", "other source", "points", "max diff [N]", "at [%]", "rms [N]"}, c, 2);
   }
   if (const auto runs = catalogue::LoadDynoRuns(db, damper->id); !runs.empty()) {
     out << "\nDyno runs (binned median curves; peak-velocity points in --json):\n";
@@ -375,14 +437,20 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
                t);
   }
   if (!fits.empty()) {
-    out << "\nParametric fits (Ceres; parameters in SI units):\n";
+    out << "\nParametric fits (Ceres; parameters in SI units, the unit in each name; --json gives every digit):\n";
     std::vector<std::vector<std::string>> t;
     t.reserve(fits.size());
     for (const auto& f : fits)
-      t.push_back({f.setting, f.branch, f.model, f.parameters, ToText(f.rms_residual_N, 4), f.termination});
-    PrintTable(out, {"setting", "branch", "model", "parameters", "rms residual [N]", "termination"}, t);
+      t.push_back({f.setting, f.branch, f.model, o.wide ? f.parameters : ParameterText(f.parameters),
+                   ToText(f.rms_residual_N, 4), f.termination});
+    table({"setting", "branch", "model", "parameters", "rms residual [N]", "termination"}, t, 3);
   }
-  if (o.validate && info.adjustable && o.setting.empty()) {
+  if (o.validate && info.adjustable && o.setting.empty() && !adj) {
+    out << '\n'
+        << Wrap(
+               "No leave-one-out check: the settings do not form one sweep per adjuster (for example two runs at "
+               "the same adjusters), so each is used on its own and none is interpolated.");
+  } else if (o.validate && adj) {
     const auto measured = catalogue::MeasuredSettings(settings);
     out << "\nAdjuster interpolation, leave-one-out (each inner sweep setting predicted from the others):\n";
     std::vector<std::vector<std::string>> t;

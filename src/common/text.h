@@ -12,11 +12,19 @@
 
 namespace dampsel {
 
-/// v with `precision` significant digits ("-3", "0.0001", "1.5e+09").
+/// v with `precision` significant digits as %g writes them ("-3", "0.0001",
+/// "1.5e+09"), except that a number from 1 to 10⁶ is written out ("10000"
+/// where %g would write "1e+04").
 inline std::string ToText(double v, int precision = 6) {
   std::ostringstream os;
   os << std::setprecision(precision) << v;
-  return os.str();
+  std::string text = os.str();
+  if (std::abs(v) >= 1.0 && std::abs(v) < 1e6 && text.find('e') != std::string::npos) {
+    std::ostringstream fixed;  // %g's rounding, written out
+    fixed << std::fixed << std::setprecision(0) << std::stod(text);
+    text = fixed.str();
+  }
+  return text;
 }
 
 /// The whole of `text` as a number ("1e3", "-0.5", "+2", also "nan" and

@@ -89,6 +89,35 @@ TEST_F(CatalogueCli, ListShowAndCheckTheShippedCatalogue) {
   EXPECT_NE(missing.err.find("no damper with id 999"), std::string::npos);
 }
 
+// show fits a 120-column terminal for every shipped damper: prose wraps, the
+// adjusters' names go to the header, units go under the names, long sources
+// and fit parameters are shortened (never a setting label, which --setting
+// takes); --wide gives everything whole. The stored fit parameters are shown
+// at 4 significant figures rather than as 17-digit JSON.
+TEST_F(CatalogueCli, ShowFitsA120ColumnTerminal) {
+  const Result list = Invoke({"list", "--csv"});
+  const auto dampers = std::count(list.out.begin(), list.out.end(), '\n') - 1;
+  ASSERT_GE(dampers, 11);
+  for (long id = 1; id <= dampers; ++id) {
+    const Result r = Invoke({"show", std::to_string(id), "--validate"});
+    ASSERT_EQ(r.code, kExitOk) << id << ": " << r.err;
+    EXPECT_LE(testing::WidestLine(r.out), 120u) << r.out;
+    EXPECT_EQ(r.out.find(" \n"), std::string::npos) << "trailing blanks: " << r.out;
+  }
+  const Result ohlins = Invoke({"show", "1"});
+  EXPECT_NE(ohlins.out.find("LS/HS"), std::string::npos) << ohlins.out;  // the manufacturer's order, as in "0-4.3"
+  EXPECT_NE(ohlins.out.find("0-4.3    0/4.3"), std::string::npos) << ohlins.out;
+  EXPECT_NE(ohlins.out.find("c_high_Nspm=174 c_low_Nspm=4007"), std::string::npos) << ohlins.out;
+  const Result wide = Invoke({"show", "1", "--wide"});
+  EXPECT_GT(testing::WidestLine(wide.out), 120u);
+  EXPECT_NE(wide.out.find("HS=4.3 LS=0"), std::string::npos);
+  EXPECT_NE(wide.out.find("4006.563111358073"), std::string::npos);  // the stored parameters whole
+  // The USC dyno runs include two at the same adjusters: no sweep model, said.
+  const Result usc = Invoke({"show", "4", "--validate"});
+  EXPECT_NE(usc.out.find("No leave-one-out check"), std::string::npos) << usc.out;
+  EXPECT_NE(usc.out.find("t1_2_2_24_24_s5_n10_100psi"), std::string::npos);
+}
+
 // show --at prints exactly the speeds asked, as JSON too, and says whether the
 // position leaves the envelope of the measured settings; show --json lists
 // each adjuster's range, step, unit and softer direction.
