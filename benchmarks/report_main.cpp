@@ -57,6 +57,20 @@ std::string Rate(double per_s, const std::string& unit) {
   return dampsel::ToText(per_s, 3) + " " + unit;
 }
 
+// A run's name without the segments Google Benchmark adds for its own
+// settings ("BM_Job/0/iterations:3/real_time" → "BM_Job/0"), as targets.json
+// names it.
+std::string BaseName(const std::string& run_name) {
+  std::string out;
+  std::stringstream ss(run_name);
+  for (std::string part; std::getline(ss, part, '/');) {
+    if (part.find(':') != std::string::npos || part == "real_time" || part == "process_time" || part == "manual_time")
+      continue;
+    out += (out.empty() ? "" : "/") + part;
+  }
+  return out;
+}
+
 json ReadJson(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(path + ": cannot open");
@@ -123,7 +137,7 @@ int main(int argc, char** argv) try {
     const std::string program = j.at("context").value("executable", path);
     for (const json& b : j.at("benchmarks")) {
       if (b.value("run_type", "") != "aggregate") continue;
-      const std::string name = b.at("run_name");
+      const std::string name = BaseName(b.at("run_name"));
       const std::string aggregate = b.at("aggregate_name");
       Measured& m = measured[name];
       if (m.program.empty()) order.push_back(name);
