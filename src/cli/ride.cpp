@@ -107,9 +107,7 @@ int RunRide(const RideOptions& o, std::ostream& out) {
     if (!o.html.empty()) throw std::invalid_argument("--html needs --method time (the report draws the time traces)");
     const ride::ExactRidePath path(v, spec.iso, o.speed_mps);
     lin = ride::Linearize(path, chosen.force);
-    m = path.Evaluate(lin->damper_rate_Nspm);
-    m.comfort.vdv_mps175 = m.comfort.aw_mps2 * std::pow(3.0 * o.duration_s, 0.25);  // Gaussian: E[a⁴] = 3σ⁴
-    m.comfort.mtvv_mps2 = m.comfort.crest_factor = std::numeric_limits<double>::quiet_NaN();
+    m = path.EvaluateOver(lin->damper_rate_Nspm, o.duration_s);
   } else {
     const road::RoadSignal r = spec.Generate(sampling, o.seed);
     const sim::RideTrace t = sim::SimulateRide(v, chosen.force, r);

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <numbers>
@@ -102,6 +103,14 @@ RideMetrics ExactRidePath::Evaluate(double rate) const {
   const double limit = std::min(vehicle_.travel_compression_m, vehicle_.travel_extension_m);
   r.travel_violation_fraction = std::erfc(limit / (r.rel_rms_m * std::sqrt(2.0)));
   return r;
+}
+
+RideMetrics ExactRidePath::EvaluateOver(double damper_rate_Nspm, double duration_s) const {
+  if (!(duration_s > 0.0)) throw std::invalid_argument("duration must be > 0 s, got " + ToText(duration_s));
+  RideMetrics m = Evaluate(damper_rate_Nspm);
+  m.comfort.vdv_mps175 = m.comfort.aw_mps2 * std::pow(3.0 * duration_s, 0.25);
+  m.comfort.mtvv_mps2 = m.comfort.crest_factor = std::numeric_limits<double>::quiet_NaN();
+  return m;
 }
 
 double ExactRidePath::DamperVelocityRms(double rate) const {

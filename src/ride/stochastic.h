@@ -35,6 +35,10 @@ class ExactRidePath {
   /// follow from a Gaussian response (crest factor and MTVV are left 0:
   /// they are properties of a record, not of a spectrum).
   RideMetrics Evaluate(double damper_rate_Nspm) const;
+  /// Evaluate(damper_rate_Nspm) as a record of `duration_s` would give it:
+  /// VDV = aw·(3T)^¼, since E[a⁴] = 3σ⁴ for a Gaussian response; MTVV and
+  /// the crest factor are properties of a record, not of a spectrum: NaN.
+  RideMetrics EvaluateOver(double damper_rate_Nspm, double duration_s) const;
   /// r.m.s. damper velocity [m/s] (MR·rel̇) for a linear damper.
   double DamperVelocityRms(double damper_rate_Nspm) const;
   std::size_t nodes() const { return omega_.size(); }

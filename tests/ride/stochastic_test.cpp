@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace dampsel::ride {
 namespace {
 
@@ -33,17 +35,31 @@ TEST_P(ExactVersusTime, AgreeWithinThreePercent) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PapersCar, ExactVersusTime,
-                         ::testing::Values(Case{370, 'B', 10}, Case{370, 'C', 30}, Case{1000, 'B', 30}, Case{1000, 'C', 10},
-                                           Case{2000, 'B', 10}, Case{2000, 'C', 30}, Case{370, 'B', 30}, Case{2000, 'C', 10}));
+                         ::testing::Values(Case{370, 'B', 10}, Case{370, 'C', 30}, Case{1000, 'B', 30},
+                                           Case{1000, 'C', 10}, Case{2000, 'B', 10}, Case{2000, 'C', 30},
+                                           Case{370, 'B', 30}, Case{2000, 'C', 10}));
 
 TEST(ExactPath, QuadratureHasConverged) {
   sim::RideVehicle v;
   road::Iso8608 iso;
   ExactPathOptions fine;
   fine.panels_per_decade = 256;
-  const RideMetrics a = ExactRidePath(v, iso, 20.0).Evaluate(370.0), b = ExactRidePath(v, iso, 20.0, fine).Evaluate(370.0);
+  const RideMetrics a = ExactRidePath(v, iso, 20.0).Evaluate(370.0),
+                    b = ExactRidePath(v, iso, 20.0, fine).Evaluate(370.0);
   EXPECT_NEAR(a.comfort.aw_mps2 / b.comfort.aw_mps2, 1.0, 1e-4);
   EXPECT_NEAR(a.dlc / b.dlc, 1.0, 1e-4);
+}
+
+// Over a duration, the Gaussian record's VDV is aw·(3T)^¼ (E[a⁴] = 3σ⁴),
+// and MTVV and the crest factor, which a spectrum does not define, are NaN.
+TEST(ExactPath, EvaluateOverADurationGivesTheGaussianVdv) {
+  const ExactRidePath path(sim::RideVehicle{}, road::Iso8608{}, 20.0);
+  const RideMetrics m = path.EvaluateOver(370.0, 120.0);
+  EXPECT_DOUBLE_EQ(m.comfort.aw_mps2, path.Evaluate(370.0).comfort.aw_mps2);
+  EXPECT_NEAR(m.comfort.vdv_mps175, m.comfort.aw_mps2 * std::pow(360.0, 0.25), 1e-12);
+  EXPECT_TRUE(std::isnan(m.comfort.mtvv_mps2));
+  EXPECT_TRUE(std::isnan(m.comfort.crest_factor));
+  EXPECT_THROW(path.EvaluateOver(370.0, 0.0), std::invalid_argument);
 }
 
 TEST(Linearization, LinearDamperIsItsOwnLinearization) {
