@@ -363,7 +363,8 @@ ImportSummary ImportDyno(Database& db, const DynoImportRequest& r, bool dry_run)
   db.Prepare(
         "INSERT INTO dyno_run(setting_id, import_id, sample_rate_hz, duration_s, cycles, peak_speed_mps, "
         "gas_pressure_psi, "
-        "temperature_min_C, temperature_max_C, metadata) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
+        "temperature_min_C, temperature_max_C, metadata, loop_displacement_m, loop_velocity_mps, loop_force_N) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
       .Bind(1, sid)
       .Bind(2, sum.import_id)
       .Bind(3, d.sample_rate_hz)
@@ -374,6 +375,9 @@ ImportSummary ImportDyno(Database& db, const DynoImportRequest& r, bool dry_run)
       .Bind(8, d.has_temperature ? std::optional<double>(d.temperature_min_C) : std::nullopt)
       .Bind(9, d.has_temperature ? std::optional<double>(d.temperature_max_C) : std::nullopt)
       .Bind(10, meta.dump())
+      .BindDoubles(11, d.loop_displacement_m)
+      .BindDoubles(12, d.loop_velocity_mps)
+      .BindDoubles(13, d.loop_force_N)
       .Run();
   sum.settings_added = 1;
   if (dry_run) {
@@ -387,14 +391,15 @@ ImportSummary ImportDyno(Database& db, const DynoImportRequest& r, bool dry_run)
 std::vector<StoredDynoRun> LoadDynoRuns(Database& db, DamperId damper) {
   Statement q = db.Prepare(
       "SELECT s.label, r.sample_rate_hz, r.duration_s, r.cycles, r.peak_speed_mps, r.gas_pressure_psi, "
-      "r.temperature_min_C, r.temperature_max_C, r.metadata FROM dyno_run r JOIN setting s ON s.id = r.setting_id "
+      "r.temperature_min_C, r.temperature_max_C, r.metadata, r.loop_displacement_m, r.loop_velocity_mps, "
+      "r.loop_force_N FROM dyno_run r JOIN setting s ON s.id = r.setting_id "
       "WHERE s.damper_id = ? ORDER BY r.id");
   q.Bind(1, damper.value);
   std::vector<StoredDynoRun> out;
   while (q.Step()) {
-    StoredDynoRun r{q.ColumnText(0),   q.ColumnDouble(1), q.ColumnDouble(2), static_cast<int>(q.ColumnInt(3)),
-                    q.ColumnDouble(4), std::nullopt,      std::nullopt,      std::nullopt,
-                    q.ColumnText(8)};
+    StoredDynoRun r{q.ColumnText(0),   q.ColumnDouble(1),  q.ColumnDouble(2),   static_cast<int>(q.ColumnInt(3)),
+                    q.ColumnDouble(4), std::nullopt,       std::nullopt,        std::nullopt,
+                    q.ColumnText(8),   q.ColumnDoubles(9), q.ColumnDoubles(10), q.ColumnDoubles(11)};
     if (!q.ColumnIsNull(5)) r.gas_pressure_psi = q.ColumnDouble(5);
     if (!q.ColumnIsNull(6)) r.temperature_min_C = q.ColumnDouble(6);
     if (!q.ColumnIsNull(7)) r.temperature_max_C = q.ColumnDouble(7);

@@ -113,6 +113,8 @@ struct StoredDynoRun {
   double peak_speed_mps;
   std::optional<double> gas_pressure_psi, temperature_min_C, temperature_max_C;
   std::string metadata;
+  /// DynoResult's loops; empty for runs imported before schema 6.
+  std::vector<double> loop_displacement_m, loop_velocity_mps, loop_force_N;
 };
 std::vector<StoredDynoRun> LoadDynoRuns(Database& db, DamperId damper);
 

@@ -227,6 +227,11 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     in.settings = catalogue::MeasuredSettings(settings);
     const auto adj = o.setting.empty() ? catalogue::LoadAdjustable(info, in.settings) : std::nullopt;
     if (adj) in.adjustable = &*adj;
+    for (auto& r : catalogue::LoadDynoRuns(db, damper->id)) {
+      if (!o.setting.empty() && r.setting != o.setting) continue;
+      in.dyno_runs.push_back(
+          {r.setting, std::move(r.loop_displacement_m), std::move(r.loop_velocity_mps), std::move(r.loop_force_N)});
+    }
     report::WriteHtmlFile(o.html, [&in](std::ostream& file) { report::WriteDamperHtml(in, file); });
   }
   if (!o.at.empty()) return PrintAt(db, *damper, o, out);
@@ -437,13 +442,22 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
                t);
   }
   if (!fits.empty()) {
-    out << "\nParametric fits (Ceres; parameters in SI units, the unit in each name; --json gives every digit):\n";
+    // Narrow, a termination column that only says CONVERGENCE goes into the title.
+    const bool all_converged =
+        std::all_of(fits.begin(), fits.end(), [](const auto& f) { return f.termination == "CONVERGENCE"; });
+    const bool terminations = o.wide || !all_converged;
+    out << "\nParametric fits (Ceres; SI units in the names; rms residual in N; --json has every digit"
+        << (terminations ? "" : "; every fit converged") << "):\n";
     std::vector<std::vector<std::string>> t;
     t.reserve(fits.size());
-    for (const auto& f : fits)
+    for (const auto& f : fits) {
       t.push_back({f.setting, f.branch, f.model, o.wide ? f.parameters : ParameterText(f.parameters),
-                   ToText(f.rms_residual_N, 4), f.termination});
-    table({"setting", "branch", "model", "parameters", "rms residual [N]", "termination"}, t, 3);
+                   ToText(f.rms_residual_N, 4)});
+      if (terminations) t.back().push_back(f.termination);
+    }
+    std::vector<std::string> header{"setting", "branch", "model", "parameters", "rms [N]"};
+    if (terminations) header.emplace_back("termination");
+    table(header, t, 3);
   }
   if (o.validate && info.adjustable && o.setting.empty() && !adj) {
     out << '\n'

@@ -43,7 +43,8 @@ void DynoOptions::Validate() const {
 
 std::vector<double> FiltFiltButterworth2(const std::vector<double>& x, double fc, double fs) {
   if (!(fc > 0.0 && fc < 0.5 * fs)) {
-    throw std::invalid_argument("filter: cutoff " + ToText(fc) + " Hz must be below the Nyquist frequency " + ToText(0.5 * fs) + " Hz");
+    throw std::invalid_argument("filter: cutoff " + ToText(fc) + " Hz must be below the Nyquist frequency " +
+                                ToText(0.5 * fs) + " Hz");
   }
   // Bilinear transform with prewarping: K = tan(π·fc/fs).
   const double k = std::tan(std::numbers::pi * fc / fs), k2 = k * k, s2 = std::numbers::sqrt2;
@@ -79,7 +80,8 @@ DynoResult ProcessDynoRun(const DynoSamples& s, const DynoOptions& o) {
   for (std::size_t i = 0; i < dt.size(); ++i) {
     if (std::abs(dt[i] - h) > o.max_jitter * h) {
       throw std::invalid_argument("dyno: sample interval " + ToText(dt[i]) + " s at sample " + std::to_string(i + 2) +
-                                  " deviates from the median " + ToText(h) + " s by more than " + ToText(100 * o.max_jitter) + " %");
+                                  " deviates from the median " + ToText(h) + " s by more than " +
+                                  ToText(100 * o.max_jitter) + " %");
     }
   }
   DynoResult r;
@@ -103,7 +105,8 @@ DynoResult ProcessDynoRun(const DynoSamples& s, const DynoOptions& o) {
   // Half-cycles with hysteresis: a new one starts when v crosses ±threshold.
   std::vector<double> speeds(v.size());
   for (std::size_t i = 0; i < n; ++i) speeds[i] = std::abs(v[i]);
-  std::nth_element(speeds.begin(), speeds.begin() + static_cast<std::ptrdiff_t>(0.95 * static_cast<double>(n)), speeds.end());
+  std::nth_element(speeds.begin(), speeds.begin() + static_cast<std::ptrdiff_t>(0.95 * static_cast<double>(n)),
+                   speeds.end());
   const double threshold = 0.1 * speeds[static_cast<std::size_t>(0.95 * static_cast<double>(n))];
   struct Half {
     std::size_t begin, end;
@@ -155,9 +158,27 @@ DynoResult ProcessDynoRun(const DynoSamples& s, const DynoOptions& o) {
     r.gas_force_pulls = r.gas_force_N > 0.0;
     for (double& fi : f) fi -= r.gas_force_N;
   }
+  // The loops: the used half-cycles, displacement about their mean.
+  double x_sum = 0.0, x_count = 0.0;
+  for (const Half& hc : used) {
+    for (std::size_t k = hc.begin; k < hc.end; ++k) x_sum += x[k], x_count += 1.0;
+  }
+  const double x_mean = x_sum / x_count;
+  for (std::size_t h = 0; h < used.size(); ++h) {
+    if (h > 0 && used[h].begin != used[h - 1].end) {
+      for (auto* loop : {&r.loop_displacement_m, &r.loop_velocity_mps, &r.loop_force_N}) loop->push_back(NAN);
+    }
+    for (std::size_t k = used[h].begin; k < used[h].end; ++k) {
+      r.loop_displacement_m.push_back(x[k] - x_mean);
+      r.loop_velocity_mps.push_back(v[k]);
+      r.loop_force_N.push_back(f[k]);
+    }
+  }
   // Peak-velocity/peak-force points and the binned curve.
-  std::vector<std::vector<double>> comp_bins(static_cast<std::size_t>(o.bins)), reb_bins(static_cast<std::size_t>(o.bins));
-  std::vector<std::vector<double>> comp_speed(static_cast<std::size_t>(o.bins)), reb_speed(static_cast<std::size_t>(o.bins));
+  std::vector<std::vector<double>> comp_bins(static_cast<std::size_t>(o.bins)),
+      reb_bins(static_cast<std::size_t>(o.bins));
+  std::vector<std::vector<double>> comp_speed(static_cast<std::size_t>(o.bins)),
+      reb_speed(static_cast<std::size_t>(o.bins));
   for (const Half& hc : used) {
     std::size_t at = hc.begin;
     for (std::size_t k = hc.begin; k < hc.end; ++k) {

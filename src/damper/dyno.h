@@ -27,11 +27,11 @@ struct DynoSamples {
 };
 
 struct DynoOptions {
-  double cutoff_hz = 15.0;        // the USC team's own filter
-  int bins = 12;                  // per branch
+  double cutoff_hz = 15.0;  // the USC team's own filter
+  int bins = 12;            // per branch
   bool remove_gas_force = true;
-  double max_jitter = 0.05;       // allowed relative deviation of a sample interval from the median
-  void Validate() const;          // throws std::invalid_argument
+  double max_jitter = 0.05;  // allowed relative deviation of a sample interval from the median
+  void Validate() const;     // throws std::invalid_argument
 };
 
 struct DynoPoint {
@@ -43,14 +43,19 @@ struct DynoResult {
   double duration_s = 0.0;
   int half_cycles_used = 0;
   int half_cycles_trimmed = 0;
-  double peak_speed_mps = 0.0;     // median over the half-cycles used
-  double gas_force_N = 0.0;        // removed from the force (0 if not removed)
+  double peak_speed_mps = 0.0;  // median over the half-cycles used
+  double gas_force_N = 0.0;     // removed from the force (0 if not removed)
   bool force_reversed = false;
-  bool gas_force_pulls = false;    // inconsistent sign: check the displacement axis
+  bool gas_force_pulls = false;  // inconsistent sign: check the displacement axis
   double temperature_min_C = 0.0, temperature_max_C = 0.0;
   bool has_temperature = false;
   std::vector<DynoPoint> peak_compression, peak_rebound;      // one per half-cycle
   std::vector<DynoPoint> binned_compression, binned_rebound;  // increasing speed
+  /// The used half-cycles as processed, for the F–x and F–v loops: the
+  /// filtered displacement (from the mean of these samples), velocity and
+  /// force (sign fixed, gas force removed), one entry per sample, with a NaN
+  /// in all three between half-cycles that are not contiguous.
+  std::vector<double> loop_displacement_m, loop_velocity_mps, loop_force_N;
 };
 
 /// Throws std::invalid_argument for too short, non-monotone or jittery time,

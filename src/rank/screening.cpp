@@ -261,4 +261,17 @@ PositionResult OptimizeAdjusters(const damper::AdjustableDamper& damper, const S
   return best;
 }
 
+std::vector<double> BumpDamperVelocity(const sim::RideVehicle& vehicle, const Scenario& bump,
+                                       const damper::Curve& curve) {
+  if (bump.kind != Scenario::Kind::kBump) throw std::invalid_argument("scenario " + bump.name + " is not a bump");
+  const sim::RideTrace t = sim::SimulateRide(vehicle, sim::DamperForce::FromCurve(curve), bump.BumpSignal());
+  const std::size_t n = t.rel_m.size();
+  std::vector<double> v(n, 0.0);
+  for (std::size_t i = 0; i < n && n > 1; ++i) {
+    const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 == n ? n - 1 : i + 1;
+    v[i] = vehicle.motion_ratio * (t.rel_m[b] - t.rel_m[a]) / (static_cast<double>(b - a) * t.time_step_s);
+  }
+  return v;
+}
+
 }  // namespace dampsel::rank

@@ -135,4 +135,11 @@ struct PositionResult {
 PositionResult OptimizeAdjusters(const damper::AdjustableDamper& damper, const ScreeningEvaluator& evaluator,
                                  const OptimizerOptions& options = {}, bool allow_adjuster_extrapolation = false);
 
+/// The damper velocity [m/s] at the damper (MR·d rel/dt, central
+/// differences) of the vehicle with `curve` over the bump scenario, one
+/// sample per time step of the simulation the screening runs. Throws
+/// std::invalid_argument when the scenario is not a bump.
+std::vector<double> BumpDamperVelocity(const sim::RideVehicle& vehicle, const Scenario& bump,
+                                       const damper::Curve& curve);
+
 }  // namespace dampsel::rank

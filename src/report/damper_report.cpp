@@ -83,6 +83,46 @@ void WriteDamperHtml(const DamperReportInputs& in, std::ostream& out) {
                            "realizable in steps of " + ToText(r.step) + " " + r.unit + ".");
     }
   }
+  if (!in.dyno_runs.empty()) {
+    page.Heading("Dyno runs");
+    Plot fx{"Force against displacement (work loops)",
+            {"displacement from the mean [mm] (negative: compressed)"},
+            {"force [N] (tension positive)"},
+            {},
+            {}};
+    Plot fv_loop{"Force against velocity, every sample of the used half-cycles",
+                 {"damper velocity [m/s] (negative: compression)"},
+                 {"force [N] (tension positive)"},
+                 {},
+                 {}};
+    std::vector<std::string> missing;
+    color = 0;
+    for (const DynoLoop& run : in.dyno_runs) {
+      if (run.force_N.empty()) {
+        missing.push_back(run.setting);
+        continue;
+      }
+      PlotSeries x{run.setting, {}, run.force_N, PlotSeries::Style::kLine, color};
+      for (double d : run.displacement_m) x.x.push_back(1e3 * d);
+      fx.series.push_back(std::move(x));
+      fv_loop.series.push_back({run.setting, run.velocity_mps, run.force_N, PlotSeries::Style::kLine, color++});
+    }
+    if (!fx.series.empty()) {
+      page.Figure(fx,
+                  "Filtered as imported, the force's sign fixed and the gas force removed; the area of a loop is "
+                  "the energy the damper dissipates per cycle.");
+      page.Figure(fv_loop,
+                  "The same samples against velocity: the spread about the binned curve is the hysteresis "
+                  "and the run-to-run scatter the binned median removes.");
+    }
+    if (!missing.empty()) {
+      std::string list;
+      for (const std::string& m : missing) list += (list.empty() ? "" : ", ") + m;
+      page.Paragraph("No samples stored for " + list +
+                     ": imported before catalogue schema 6. To draw their loops, delete those settings (dampsel db "
+                     "delete setting ID --db FILE --yes) and import the dyno files again.");
+    }
+  }
   page.Write(out);
 }
 

@@ -215,6 +215,72 @@ void WriteRankHtml(const rank::RankResult& r, const RankReportInputs& in, std::o
                split);
   }
 
+  // The damper-velocity histogram over each bump, from the simulation the
+  // screening runs (rank::BumpDamperVelocity): the share of the time spent in
+  // each velocity bin, as a density.
+  for (std::size_t i = 0; i < in.scenarios.size(); ++i) {
+    const rank::Scenario& scenario = in.scenarios[i];
+    if (scenario.kind != rank::Scenario::Kind::kBump) continue;
+    std::vector<std::vector<double>> velocities;
+    double v_max = 0.0;
+    for (const auto* c : shown) {
+      velocities.push_back(rank::BumpDamperVelocity(in.vehicle, scenario, c->curve));
+      for (double v : velocities.back()) v_max = std::max(v_max, std::abs(v));
+    }
+    if (!(v_max > 0.0)) continue;
+    constexpr int kBins = 80;
+    const double width = 2.0 * v_max / kBins;
+    Plot hist{"Damper velocity over " + scenario.name,
+              {"damper velocity [m/s] (negative: compression)"},
+              {"time share density [s/m]", true},
+              {},
+              {}};
+    std::vector<std::vector<std::string>> split;
+    color = 0;
+    for (std::size_t k = 0; k < shown.size(); ++k) {
+      const rank::Candidate& c = *shown[k];
+      const std::vector<double>& vel = velocities[k];
+      std::vector<double> count(kBins, 0.0);
+      for (double v : vel)
+        count[std::min<std::size_t>(kBins - 1, static_cast<std::size_t>((v + v_max) / width))] += 1.0;
+      const double vc = c.curve.compression.max_speed_mps(), vr = c.curve.rebound.max_speed_mps();
+      PlotSeries inside{Label(c), {}, {}, PlotSeries::Style::kLine, color},
+          beyond{"", {}, {}, PlotSeries::Style::kDashed, color};
+      for (int b = 0; b < kBins; ++b) {
+        const double v = -v_max + (b + 0.5) * width, density = count[b] / (static_cast<double>(vel.size()) * width);
+        const bool in_range = v >= -vc && v <= vr;
+        (in_range ? inside : beyond).x.push_back(v), (in_range ? inside : beyond).y.push_back(density);
+        (in_range ? beyond : inside).x.push_back(NAN), (in_range ? beyond : inside).y.push_back(NAN);
+      }
+      hist.series.push_back(std::move(inside));
+      hist.series.push_back(std::move(beyond));
+      const auto fig = damper::ComputeFigures(c.curve);
+      const double kc = fig.compression.knee_speed_mps, kr = fig.rebound.knee_speed_mps;
+      auto share = [&](auto&& in_bin) {
+        return static_cast<double>(std::count_if(vel.begin(), vel.end(), in_bin)) / static_cast<double>(vel.size());
+      };
+      split.push_back(
+          {Label(c), ToText(v_max, 3), ToText(kc, 3) + " / " + ToText(kr, 3),
+           Pct(share([&](double v) { return v < 0.0 && v >= -kc; })), Pct(share([&](double v) { return v < -kc; })),
+           Pct(share([&](double v) { return v > 0.0 && v <= kr; })), Pct(share([&](double v) { return v > kr; })),
+           Pct(share([&](double v) { return v < -vc || v > vr; }))});
+      if (color == 0)
+        hist.markers = {{-vc, "data end (#" + std::to_string(c.rank) + ")"},
+                        {vr, "data end (#" + std::to_string(c.rank) + ")"}};
+      ++color;
+    }
+    page.Heading("Velocity distribution: " + scenario.name);
+    page.Figure(hist, "The damper velocity of each candidate over the simulated bump (" +
+                          ToText(scenario.bump_height_m) + " m at " + ToText(scenario.speed_mps) +
+                          " m/s, 3 s at 1 kHz): the share of the time in each of " + std::to_string(kBins) +
+                          " bins (log scale: the car is near rest most of the time), dashed beyond the curve's "
+                          "measured speeds. Rules: the first "
+                          "candidate's data range.");
+    page.Table({"candidate", "largest |v| [m/s]", "knee C / R [m/s]", "low-speed compression [%]",
+                "high-speed compression [%]", "low-speed rebound [%]", "high-speed rebound [%]", "beyond data [%]"},
+               split);
+  }
+
   // Transmissibilities at each candidate's mean linearized rate over the random roads.
   Plot body{"Body acceleration per road velocity |z̈s/żr|", {"frequency [Hz]", true}, {"|z̈s/żr| [1/s]", true}, {}, {}};
   Plot tyre{"Dynamic tyre force per road velocity |F_tyre/żr|",

@@ -328,6 +328,10 @@ TEST(Catalogue, DynoRunsBecomeCurvesWithTheirRunRecords) {
     EXPECT_NEAR(r.sample_rate_hz, 300.0, 1.0) << r.setting;
     EXPECT_GE(r.cycles, 9) << r.setting;
     ASSERT_TRUE(r.gas_pressure_psi && r.temperature_min_C && r.temperature_max_C);
+    // The processed samples are stored for the report's loops (schema 6).
+    EXPECT_GT(r.loop_force_N.size(), 10u * 300u / 2u) << r.setting;  // about 10 cycles at 300 Hz, >= half kept
+    EXPECT_EQ(r.loop_displacement_m.size(), r.loop_force_N.size());
+    EXPECT_EQ(r.loop_velocity_mps.size(), r.loop_force_N.size());
   }
   for (const SettingRow& s : LoadSettings(db, *id)) {
     const damper::Curve c = s.ToCurve();

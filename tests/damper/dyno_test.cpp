@@ -56,6 +56,32 @@ TEST(Dyno, RecoversTheDampingOfASyntheticRun) {
   EXPECT_NEAR(r.temperature_max_C, 26.0, 0.01);
 }
 
+// The loops keep the used half-cycles as processed: the displacement about
+// its mean with the stroke's amplitude, and a force whose work over the
+// samples, ∮F dx, is the energy the synthetic damper dissipates: c·π·A²·ω/2
+// per half-cycle, 1500 N·s/m in compression and 900 in rebound.
+TEST(Dyno, KeepsTheLoopsOfTheUsedHalfCycles) {
+  const double a = 0.019, speed = 0.127, w = speed / a;
+  const DynoResult r = ProcessDynoRun(Synthetic(speed));
+  const auto n = r.loop_force_N.size();
+  ASSERT_GT(n, 100u);
+  ASSERT_EQ(r.loop_displacement_m.size(), n);
+  ASSERT_EQ(r.loop_velocity_mps.size(), n);
+  double x_max = 0.0, work = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (std::isnan(r.loop_force_N[k])) continue;
+    x_max = std::max(x_max, std::abs(r.loop_displacement_m[k]));
+    if (k + 1 < n && !std::isnan(r.loop_force_N[k + 1]))
+      work +=
+          0.5 * (r.loop_force_N[k] + r.loop_force_N[k + 1]) * (r.loop_displacement_m[k + 1] - r.loop_displacement_m[k]);
+  }
+  EXPECT_NEAR(x_max, a, 0.03 * a);
+  const double expected =
+      (static_cast<double>(r.peak_compression.size()) * 1500.0 + static_cast<double>(r.peak_rebound.size()) * 900.0) *
+      std::numbers::pi * a * a * w / 2.0;
+  EXPECT_NEAR(std::abs(work), expected, 0.05 * expected);
+}
+
 TEST(Dyno, FilterPassesTheStrokeAndStopsNoise) {
   const double fs = 300.0;
   std::vector<double> slow, fast;

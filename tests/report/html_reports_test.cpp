@@ -79,8 +79,12 @@ TEST_F(HtmlReports, RankReportRendersEveryPlotInChromium) {
   const auto r =
       cli::testing::Invoke({"rank", "--max-extrapolation", "1", "--pareto", "3", "--top", "3", "--html", html});
   ASSERT_EQ(r.code, 0) << r.err;
-  // F–v, the Pareto front, three velocity distributions, two transmissibilities.
-  EXPECT_EQ(RenderedPlots(dir_, html), 7);
+  // F–v, the Pareto front, three velocity distributions of the random roads,
+  // the bump's velocity histogram, two transmissibilities.
+  EXPECT_EQ(RenderedPlots(dir_, html), 8);
+  std::ifstream page(html);
+  const std::string text((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("Damper velocity over 50 mm bump at 10 m/s"), std::string::npos);
 }
 
 TEST_F(HtmlReports, DamperReportRendersCurvesAndTheAdjusterMapInChromium) {
@@ -91,6 +95,12 @@ TEST_F(HtmlReports, DamperReportRendersCurvesAndTheAdjusterMapInChromium) {
   const auto fixed = cli::testing::Invoke({"show", "3", "--html", html});
   ASSERT_EQ(fixed.code, 0) << fixed.err;
   EXPECT_EQ(RenderedPlots(dir_, html), 1);  // not adjustable: no adjuster map
+  const auto dyno = cli::testing::Invoke({"show", "4", "--html", html});
+  ASSERT_EQ(dyno.code, 0) << dyno.err;
+  EXPECT_EQ(RenderedPlots(dir_, html), 3);  // every run's curve, the F–x loops, the F–v loops
+  std::ifstream page(html);
+  const std::string text((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("Force against displacement"), std::string::npos);
   EXPECT_EQ(cli::testing::Invoke({"show", "1", "--html", (dir_ / "no" / "such" / "dir.html").string()}).code, 2);
 }
 
