@@ -259,6 +259,7 @@ ImportSummary ImportCurves(Database& db, const ImportRequest& r, bool dry_run) {
   Statement add_check = db.Prepare(
       "INSERT INTO cross_check(setting_id, import_id, source, branch, points, max_diff_N, "
       "max_diff_pct, rms_diff_N) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+  Statement link = db.Prepare("INSERT OR IGNORE INTO setting_import(setting_id, import_id) VALUES (?, ?)");
   for (const ParsedSetting& s : r.parsed->settings) {
     find.Bind(1, sum.damper.value).Bind(2, s.label);
     int64_t sid = 0;
@@ -293,8 +294,10 @@ ImportSummary ImportCurves(Database& db, const ImportRequest& r, bool dry_run) {
             .Bind(8, row.rms_diff_N)
             .Run();
         sum.cross_checks.push_back(row);
+        link.Bind(1, sid).Bind(2, sum.import_id).Run();
         continue;
       }
+      link.Bind(1, sid).Bind(2, sum.import_id).Run();
       InsertBranch(add_point, sid, kind, b.speed_mps, b.force_N);
       sum.fits_added += FitBranchOnImport(db, sid, kind, b.speed_mps, b.force_N);
       sum.points_added += static_cast<int>(b.speed_mps.size());
@@ -336,6 +339,10 @@ ImportSummary ImportDyno(Database& db, const DynoImportRequest& r, bool dry_run)
       .Bind(3, sum.import_id)
       .Run();
   const int64_t sid = db.LastInsertRowId();
+  db.Prepare("INSERT INTO setting_import(setting_id, import_id) VALUES (?, ?)")
+      .Bind(1, sid)
+      .Bind(2, sum.import_id)
+      .Run();
   Statement add_adj = db.Prepare("INSERT INTO setting_adjuster(setting_id, name, value) VALUES (?, ?, ?)");
   for (const auto& [name, value] : r.adjusters) add_adj.Bind(1, sid).Bind(2, name).Bind(3, value).Run();
   Statement add_point =
@@ -686,11 +693,13 @@ int64_t Count(Database& db, const std::string& sql, int64_t id) {
 // The settings a delete removes, as a WHERE clause on setting with one parameter.
 std::string SettingsOf(DeleteKind kind) { return kind == DeleteKind::kDamper ? "damper_id = ?1" : "id = ?1"; }
 
-// Import records that only the deleted settings reference: freed with them.
+// Import records that only the deleted settings reference (each import that
+// created, completed or cross-checked one; schema 7): freed with them.
 std::string FreedImports(DeleteKind kind) {
-  return "SELECT id, file_name FROM import_record WHERE id IN (SELECT import_id FROM setting WHERE " +
-         SettingsOf(kind) + ") AND id NOT IN (SELECT import_id FROM setting WHERE import_id IS NOT NULL AND NOT (" +
-         SettingsOf(kind) + "))";
+  const std::string deleted = "(SELECT id FROM setting WHERE " + SettingsOf(kind) + ")";
+  return "SELECT id, file_name FROM import_record WHERE id IN (SELECT import_id FROM setting_import WHERE setting_id "
+         "IN " +
+         deleted + ") AND id NOT IN (SELECT import_id FROM setting_import WHERE setting_id NOT IN " + deleted + ")";
 }
 
 }  // namespace

@@ -341,6 +341,17 @@ TEST_F(CatalogueCli, OneFilePerBranchCompletesASetting) {
   ASSERT_EQ(settings.size(), 1u);
   EXPECT_TRUE(settings[0].complete());
   EXPECT_NEAR(settings[0].rebound.speed_mps[0], 0.127, 1e-12);
+  // Deleting the setting frees both files' import records, the completing
+  // one's too (schema 7), so both import again.
+  const Result del = Invoke({"db", "delete", "setting", std::to_string(settings[0].id.value), "--db", db_, "--yes"});
+  ASSERT_EQ(del.code, kExitOk) << del.err;
+  EXPECT_NE(del.out.find("with 2 import records ("), std::string::npos) << del.out;
+  EXPECT_NE(del.out.find("r.csv; importable again)"), std::string::npos) << del.out;
+  for (const auto& f : {c, r}) {
+    const Result res =
+        Invoke({"import", "curves", f, "--db", db_, "--make", "Acme", "--model", "L", "--setting", "std"});
+    EXPECT_EQ(res.code, kExitOk) << res.err;
+  }
 }
 
 TEST_F(CatalogueCli, EveryBadInputLeavesTheDatabaseUnchanged) {
