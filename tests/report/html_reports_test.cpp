@@ -32,10 +32,17 @@ int RunCommand(const std::string& command, std::string* out) {
 int RenderedPlots(const fs::path& dir, const std::string& html) {
   const std::string log = (dir / "chromium.log").string();
   std::string dom;
-  const int status = RunCommand(
-      "chromium --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir=" + (dir / "profile").string() +
-          " --enable-logging=stderr --v=0 --dump-dom file://" + html + " 2>" + log,
-      &dom);
+  int status = 0;
+  // Under heavy load headless Chromium has once exited 0 with an empty DOM
+  // (seen in session 5): an empty dump is Chromium's, not the page's, so it
+  // is tried again, at most twice. A page that renders wrong still fails.
+  for (int attempt = 0; attempt < 3 && dom.find("</html>") == std::string::npos; ++attempt) {
+    dom.clear();
+    status = RunCommand(
+        "chromium --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir=" + (dir / "profile").string() +
+            " --enable-logging=stderr --v=0 --dump-dom file://" + html + " 2>" + log,
+        &dom);
+  }
   EXPECT_EQ(status, 0) << "chromium failed (tools/install-deps.sh installs it); its log: " << log;
   int plots = 0;
   for (auto p = dom.find("<svg"); p != std::string::npos; p = dom.find("<svg", p + 1)) {
