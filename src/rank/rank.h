@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,16 @@ struct Verification {
   double peak_actuator_force_N = 0, rms_actuator_force_N = 0, peak_actuator_power_W = 0;
   bool emulatable = true;
   std::string limit_broken;
+  /// The scenario with the largest body-acceleration error, its first
+  /// kTraceSeconds, for the report: reference against emulated body
+  /// acceleration and the actuator's force. Not stored with a rank run.
+  struct Traces {
+    static constexpr double kTraceSeconds = 5.0;
+    std::string scenario;
+    double time_step_s = 0.0;
+    std::vector<double> reference_accel_mps2, emulated_accel_mps2, actuator_force_N;
+  };
+  std::optional<Traces> traces;
 };
 
 struct Candidate {

@@ -306,6 +306,38 @@ void WriteRankHtml(const rank::RankResult& r, const RankReportInputs& in, std::o
     page.Figure(body);
     page.Figure(tyre);
   }
+
+  // The verified candidates' emulation on the test vehicle: each one's worst
+  // scenario for body acceleration (rank --verify; a stored run has no traces).
+  Plot accel{"Body acceleration: reference (dashed) and emulated (solid)", {"time [s]"}, {"z̈s [m/s²]"}, {}, {}};
+  Plot force{"Actuator force", {"time [s]"}, {"force [N]"}, {}, {}};
+  std::vector<std::vector<std::string>> traced;
+  color = 0;
+  for (const rank::Candidate& c : r.candidates) {
+    if (!c.verification || !c.verification->traces || color >= 3) continue;
+    const rank::Verification& v = *c.verification;
+    const rank::Verification::Traces& t = *v.traces;
+    std::vector<double> time(t.reference_accel_mps2.size());
+    for (std::size_t k = 0; k < time.size(); ++k) time[k] = static_cast<double>(k) * t.time_step_s;
+    accel.series.push_back({Label(c), time, t.emulated_accel_mps2, PlotSeries::Style::kLine, color});
+    accel.series.push_back({"", time, t.reference_accel_mps2, PlotSeries::Style::kDashed, color});
+    force.series.push_back({Label(c), time, t.actuator_force_N, PlotSeries::Style::kLine, color});
+    traced.push_back({Label(c), t.scenario, ToText(v.accel_error_pct, 3), ToText(v.accel_error_wk_pct, 3),
+                      ToText(v.rel_error_pct, 3), ToText(v.peak_actuator_force_N, 4),
+                      ToText(v.peak_actuator_power_W, 4), v.emulatable ? "yes" : "no: " + v.limit_broken});
+    ++color;
+  }
+  if (!accel.series.empty()) {
+    page.Heading("Verification: the emulation on the test vehicle");
+    page.Paragraph("The first " + ToText(rank::Verification::Traces::kTraceSeconds) +
+                   " s of each verified candidate's worst scenario for body acceleration (up to three candidates). "
+                   "The errors are the worst over every scenario.");
+    page.Figure(accel);
+    page.Figure(force);
+    page.Table({"candidate", "traced scenario", "acc error [%]", "acc error Wk [%]", "ws error [%]", "peak force [N]",
+                "peak power [W]", "emulatable"},
+               traced);
+  }
   page.Write(out);
 }
 

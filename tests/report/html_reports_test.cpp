@@ -92,6 +92,15 @@ TEST_F(HtmlReports, RankReportRendersEveryPlotInChromium) {
   std::ifstream page(html);
   const std::string text((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("Damper velocity over 50 mm bump at 10 m/s"), std::string::npos);
+  // With --verify: the emulation traces of the verified candidates too.
+  const auto v = cli::testing::Invoke(
+      {"rank", "--max-extrapolation", "1", "--top", "2", "--kind", "measured,digitized", "--verify", "--html", html});
+  ASSERT_EQ(v.code, 0) << v.err;
+  // No --pareto this time: 8 − 1 plots, then the reference against the emulated acceleration and the actuator force.
+  EXPECT_EQ(RenderedPlots(dir_, html), 9);
+  std::ifstream verified(html);
+  const std::string vtext((std::istreambuf_iterator<char>(verified)), std::istreambuf_iterator<char>());
+  EXPECT_NE(vtext.find("Verification: the emulation on the test vehicle"), std::string::npos);
 }
 
 TEST_F(HtmlReports, DamperReportRendersCurvesAndTheAdjusterMapInChromium) {
