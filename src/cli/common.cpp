@@ -118,7 +118,7 @@ void PrintTable(std::ostream& os, const std::vector<std::string>& header,
 }
 
 void FitColumn(const std::vector<std::string>& header, std::vector<std::vector<std::string>>* rows, std::size_t column,
-               std::size_t width, std::size_t min_width) {
+               std::size_t width, std::size_t min_width, bool middle) {
   const std::vector<std::size_t> widths = ColumnWidths(header, *rows);
   std::size_t total = 2 * (widths.size() - 1);
   for (std::size_t w : widths) total += w;
@@ -127,7 +127,7 @@ void FitColumn(const std::vector<std::string>& header, std::vector<std::vector<s
   const std::size_t keep = std::max(
       {min_width, ColumnWidths({header[column]}, {}).front(), widths[column] > excess ? widths[column] - excess : 0});
   for (auto& r : *rows) {
-    if (column < r.size()) r[column] = Truncate(r[column], keep, /*middle=*/true);
+    if (column < r.size()) r[column] = Truncate(r[column], keep, middle);
   }
 }
 

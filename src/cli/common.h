@@ -37,11 +37,11 @@ std::string Wrap(const std::string& text, std::size_t width = 120, const std::st
 /// ("C low\n[N·s/m]").
 void PrintTable(std::ostream& os, const std::vector<std::string>& header,
                 const std::vector<std::vector<std::string>>& rows);
-/// Shortens the cells of `column` in the middle ("…"), just enough that
-/// PrintTable writes the table in at most `width` display columns; the
-/// column keeps at least its header's width and `min_width`.
+/// Shortens the cells of `column` ("…" in the middle, or at the end), just
+/// enough that PrintTable writes the table in at most `width` display
+/// columns; the column keeps at least its header's width and `min_width`.
 void FitColumn(const std::vector<std::string>& header, std::vector<std::vector<std::string>>* rows, std::size_t column,
-               std::size_t width = 120, std::size_t min_width = 12);
+               std::size_t width = 120, std::size_t min_width = 12, bool middle = true);
 
 /// "A=1,B=2.5" (or one "A=1") as a map; throws std::invalid_argument naming
 /// `option` for anything else.

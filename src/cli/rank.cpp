@@ -288,10 +288,11 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
                       ToText(c.mean_dlc(), 3), ToText(1e3 * c.max_rel_rms_m(), 3), pct(c.score.extrapolated_fraction),
                       interp(c), c.score.feasible ? "yes" : c.score.violated, td, ver});
     } else {
-      rows.push_back({std::to_string(c.rank), Truncate(std::to_string(c.damper.value) + " " + c.damper_name, 20),
-                      Truncate(c.setting, 22, true), ToText(c.score.cost, 4), ToText(c.mean_aw_mps2(), 3),
-                      ToText(c.mean_dlc(), 3), pct(c.score.extrapolated_fraction), interp(c), verdict(c),
-                      emulation(c)});
+      // The setting stays whole (two USC runs differ only at its end); the
+      // damper's name is shortened to fit below.
+      rows.push_back({std::to_string(c.rank), std::to_string(c.damper.value) + " " + c.damper_name, c.setting,
+                      ToText(c.score.cost, 4), ToText(c.mean_aw_mps2(), 3), ToText(c.mean_dlc(), 3),
+                      pct(c.score.extrapolated_fraction), interp(c), verdict(c), emulation(c)});
     }
   }
   if (o.wide) {
@@ -300,9 +301,10 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
                 "interp. error [%]", "feasible", "time domain", "verification (emulated on the test vehicle)"},
                rows);
   } else {
-    PrintTable(out,
-               {"rank", "damper", "setting", "cost", "aw m/s²", "DLC", "beyond", "interp.", "verdict", "emulation"},
-               rows);
+    const std::vector<std::string> header{"rank",      "damper",      "setting",      "cost",    "mean aw\n[m/s²]",
+                                          "mean\nDLC", "beyond\n[%]", "interp.\n[%]", "verdict", "emulation\nerror"};
+    FitColumn(header, &rows, 1, 120, 14, /*middle=*/false);
+    PrintTable(out, header, rows);
     // The full reasons, one line per reason with the ranks it applies to.
     std::vector<std::pair<std::string, std::string>> reasons;
     for (const auto& c : r.candidates) {
