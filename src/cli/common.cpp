@@ -100,6 +100,7 @@ void PrintTable(std::ostream& os, const std::vector<std::string>& header,
   };
   // Header cells of several lines are written top-aligned, a line per row.
   std::vector<std::vector<std::string>> head;
+  head.reserve(header.size());
   std::size_t lines = 1;
   for (const std::string& h : header) {
     head.push_back(HeaderLines(h));
@@ -107,6 +108,7 @@ void PrintTable(std::ostream& os, const std::vector<std::string>& header,
   }
   for (std::size_t k = 0; k < lines; ++k) {
     std::vector<std::string> cells;
+    cells.reserve(head.size());
     for (const auto& h : head) cells.push_back(k < h.size() ? h[k] : "");
     line(cells);
   }
