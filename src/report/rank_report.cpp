@@ -44,6 +44,21 @@ void AddBranch(Plot& plot, const damper::Branch& b, double sign, double limit_mp
 
 double Phi(double x) { return 0.5 * std::erfc(-x / std::numbers::sqrt2); }
 
+// A velocity distribution as two series of one colour: solid inside the
+// curve's measured speeds [−vc, vr], dashed beyond (NaN gaps keep them apart).
+void AddSplitByRange(Plot* plot, const std::string& name, int color, const std::vector<double>& v,
+                     const std::vector<double>& y, double vc, double vr) {
+  PlotSeries inside{name, {}, {}, PlotSeries::Style::kLine, color},
+      beyond{"", {}, {}, PlotSeries::Style::kDashed, color};
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const bool in_range = v[k] >= -vc && v[k] <= vr;
+    (in_range ? inside : beyond).x.push_back(v[k]), (in_range ? inside : beyond).y.push_back(y[k]);
+    (in_range ? beyond : inside).x.push_back(NAN), (in_range ? beyond : inside).y.push_back(NAN);
+  }
+  plot->series.push_back(std::move(inside));
+  plot->series.push_back(std::move(beyond));
+}
+
 }  // namespace
 
 void WriteRankHtml(const rank::RankResult& r, const RankReportInputs& in, std::ostream& out) {
@@ -184,17 +199,13 @@ void WriteRankHtml(const rank::RankResult& r, const RankReportInputs& in, std::o
       const double sigma = c->score.scenarios[i].damper_velocity_rms_mps;
       if (!(sigma > 0.0)) continue;
       const double vc = c->curve.compression.max_speed_mps(), vr = c->curve.rebound.max_speed_mps();
-      PlotSeries inside{Label(*c), {}, {}, PlotSeries::Style::kLine, color},
-          beyond{"", {}, {}, PlotSeries::Style::kDashed, color};
+      std::vector<double> vs, pdf;
       for (int k = -200; k <= 200; ++k) {
-        const double v = 4.0 * sigma * k / 200.0,
-                     pdf = std::exp(-0.5 * v * v / (sigma * sigma)) / (sigma * std::sqrt(2.0 * std::numbers::pi));
-        const bool in_range = v >= -vc && v <= vr;
-        (in_range ? inside : beyond).x.push_back(v), (in_range ? inside : beyond).y.push_back(pdf);
-        (in_range ? beyond : inside).x.push_back(NAN), (in_range ? beyond : inside).y.push_back(NAN);
+        const double v = 4.0 * sigma * k / 200.0;
+        vs.push_back(v);
+        pdf.push_back(std::exp(-0.5 * v * v / (sigma * sigma)) / (sigma * std::sqrt(2.0 * std::numbers::pi)));
       }
-      hist.series.push_back(std::move(inside));
-      hist.series.push_back(std::move(beyond));
+      AddSplitByRange(&hist, Label(*c), color, vs, pdf, vc, vr);
       const auto fig = damper::ComputeFigures(c->curve);
       const double kc = fig.compression.knee_speed_mps, kr = fig.rebound.knee_speed_mps;
       split.push_back({Label(*c), ToText(sigma, 3), ToText(kc, 3) + " / " + ToText(kr, 3), Pct(0.5 - Phi(-kc / sigma)),
@@ -244,16 +255,12 @@ void WriteRankHtml(const rank::RankResult& r, const RankReportInputs& in, std::o
       for (double v : vel)
         count[std::min<std::size_t>(kBins - 1, static_cast<std::size_t>((v + v_max) / width))] += 1.0;
       const double vc = c.curve.compression.max_speed_mps(), vr = c.curve.rebound.max_speed_mps();
-      PlotSeries inside{Label(c), {}, {}, PlotSeries::Style::kLine, color},
-          beyond{"", {}, {}, PlotSeries::Style::kDashed, color};
+      std::vector<double> centre, density;
       for (int b = 0; b < kBins; ++b) {
-        const double v = -v_max + (b + 0.5) * width, density = count[b] / (static_cast<double>(vel.size()) * width);
-        const bool in_range = v >= -vc && v <= vr;
-        (in_range ? inside : beyond).x.push_back(v), (in_range ? inside : beyond).y.push_back(density);
-        (in_range ? beyond : inside).x.push_back(NAN), (in_range ? beyond : inside).y.push_back(NAN);
+        centre.push_back(-v_max + (b + 0.5) * width);
+        density.push_back(count[b] / (static_cast<double>(vel.size()) * width));
       }
-      hist.series.push_back(std::move(inside));
-      hist.series.push_back(std::move(beyond));
+      AddSplitByRange(&hist, Label(c), color, centre, density, vc, vr);
       const auto fig = damper::ComputeFigures(c.curve);
       const double kc = fig.compression.knee_speed_mps, kr = fig.rebound.knee_speed_mps;
       auto share = [&](auto&& in_bin) {
