@@ -16,7 +16,7 @@ dampsel_add_test(lti_test lti/state_space_test.cpp LINK dampsel_control)
 dampsel_add_test(control_test control/rational_test.cpp control/h2_synthesis_test.cpp control/impedance_test.cpp
                  LINK dampsel_control)
 dampsel_add_test(sim_test sim/closed_loop_test.cpp sim/discretize_test.cpp sim/ride_simulation_test.cpp LINK dampsel_sim)
-dampsel_add_test(report_test report/paper_test.cpp report/json_test.cpp report/svg_test.cpp report/html_reports_test.cpp report/rank_json_test.cpp
+dampsel_add_test(report_test report/paper_test.cpp report/json_test.cpp report/svg_test.cpp report/html_reports_test.cpp report/rank_json_test.cpp report/output_test.cpp
                  LINK dampsel_report dampsel_cli)  # the HTML reports are checked as the commands write them
 add_dependencies(report_test catalogue)
 dampsel_add_test(damper_test damper/adjustable_test.cpp damper/curve_test.cpp damper/dyno_test.cpp damper/fit_test.cpp LINK dampsel_damper)

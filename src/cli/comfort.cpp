@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-#include "report/json.h"
+#include "report/comfort_output.h"
 #include "ride/measured.h"
 
 namespace dampsel::cli {
@@ -37,42 +37,7 @@ int RunComfort(const ComfortOptions& o, std::ostream& out) {
   mo.axis = ride::AxisFromString(o.axis);
   mo.allow_partial_band = o.allow_partial_band;
   const ride::MeasuredComfort m = ride::RateMeasured(record, mo);
-  if (o.json) {
-    const Json j = {{"file", o.file},
-                    {"column", record.acc_column},
-                    {"time_column", record.time_column},
-                    {"axis", ride::ToString(m.axis)},
-                    {"weighting", ride::ToString(m.weighting)},
-                    {"multiplying_factor", 1.0},
-                    {"samples", m.samples},
-                    {"sample_rate_hz", m.sample_rate_hz},
-                    {"duration_s", m.duration_s},
-                    {"mean_removed_mps2", m.mean_removed_mps2},
-                    {"band_complete", m.band_complete},
-                    {"weighting_deviation_pct", m.weighting_deviation_pct},
-                    {"aw_mps2", m.metrics.aw_mps2},
-                    {"vdv_mps175", m.metrics.vdv_mps175},
-                    {"mtvv_mps2", m.metrics.mtvv_mps2},
-                    {"crest_factor", m.metrics.crest_factor},
-                    {"comfort_label", m.metrics.comfort_label},
-                    {"notes", m.notes}};
-    out << j.dump() << '\n';
-    return kExitOk;
-  }
-  out << "ISO 2631-1 comfort of " << o.file << " (column " << record.acc_column << ", axis " << ride::ToString(m.axis)
-      << ", " << ride::ToString(m.weighting) << ", k = 1)\n";
-  PrintTable(out, {"quantity", "value"},
-             {{"samples", std::to_string(m.samples)},
-              {"sample rate [Hz]", ToText(m.sample_rate_hz, 6)},
-              {"duration [s]", ToText(m.duration_s, 4)},
-              {"mean removed [m/s²]", ToText(m.mean_removed_mps2, 4)},
-              {"aw [m/s²]", ToText(m.metrics.aw_mps2, 4)},
-              {"comfort (ISO 2631-1 Annex C)", m.metrics.comfort_label},
-              {"VDV [m/s^1.75]", ToText(m.metrics.vdv_mps175, 4)},
-              {"MTVV [m/s²]", ToText(m.metrics.mtvv_mps2, 4)},
-              {"crest factor", ToText(m.metrics.crest_factor, 3)},
-              {"band 0.5–80 Hz complete", m.band_complete ? "yes" : "no"}});
-  for (const std::string& note : m.notes) out << Wrap("note: " + note, 120, "  ");
+  report::Write(report::ComfortOutput{o.file, record.acc_column, record.time_column, m}, report::FormatOf(o.json), out);
   return kExitOk;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "common/text.h"
+#include "report/table.h"
 
 namespace dampsel::cli {
 
@@ -25,23 +26,11 @@ struct Command {
 /// "−39.6514" or "−0.617 + 7.326j".
 std::string FormatComplex(std::complex<double> z, int precision = 6);
 
-/// Writes a plain-text table with aligned columns.
-/// `text` cut to `width` display columns, "…" marking the cut: at the end,
-/// or in the middle (keeping both ends of a label such as a run name).
-std::string Truncate(const std::string& text, std::size_t width, bool middle = false);
-/// `text` wrapped at spaces to lines of at most `width` display columns
-/// (a longer word stands alone), continuation lines indented; ends in '\n'.
-std::string Wrap(const std::string& text, std::size_t width = 120, const std::string& indent = "");
-
-/// A header cell may have several lines, such as a name over its unit
-/// ("C low\n[N·s/m]").
-void PrintTable(std::ostream& os, const std::vector<std::string>& header,
-                const std::vector<std::vector<std::string>>& rows);
-/// Shortens the cells of `column` ("…" in the middle, or at the end), just
-/// enough that PrintTable writes the table in at most `width` display
-/// columns; the column keeps at least its header's width and `min_width`.
-void FitColumn(const std::vector<std::string>& header, std::vector<std::vector<std::string>>* rows, std::size_t column,
-               std::size_t width = 120, std::size_t min_width = 12, bool middle = true);
+// The text helpers of the report layer, which every command's output uses.
+using report::FitColumn;
+using report::PrintTable;
+using report::Truncate;
+using report::Wrap;
 
 /// "A=1,B=2.5" (or one "A=1") as a map; throws std::invalid_argument naming
 /// `option` for anything else.

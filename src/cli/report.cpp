@@ -7,6 +7,7 @@
 #include "cli/catalogue_commands.h"
 #include "report/html.h"
 #include "report/rank_json.h"
+#include "report/rank_output.h"
 #include "report/rank_report.h"
 
 namespace dampsel::cli {
@@ -28,18 +29,11 @@ int RunReport(const ReportOptions& o, std::ostream& out) {
   rank::RankResult result;
   report::RankReportInputs in;
   try {
-    const Json inputs = Json::parse(run->inputs);
+    const auto inputs = Json::parse(run->inputs).get<report::RankRunInputs>();
     result = Json::parse(run->results).get<rank::RankResult>();
-    const Json& car = inputs.at("vehicle");
-    for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f)
-      in.vehicle.car.*(f->member) = car.at(f->name).get<double>();
-    in.vehicle.motion_ratio = car.at("motion_ratio").get<double>();
-    in.vehicle.travel_compression_m = in.vehicle.travel_extension_m = car.at("travel_m").get<double>();
-    std::string specs;
-    for (const auto& s : inputs.at("scenario_specs")) specs += (specs.empty() ? "" : ",") + s.get<std::string>();
-    in.scenarios = rank::ParseScenarios(specs);
-    for (const auto& row : inputs.at("settings"))
-      in.settings.emplace_back(row.at(0).get<std::string>(), row.at(1).get<std::string>());
+    in.vehicle = inputs.vehicle;
+    in.scenarios = inputs.scenarios;
+    in.settings = inputs.settings;
   } catch (const Json::exception& e) {
     throw std::runtime_error("rank run " + std::to_string(o.run) + " was stored by dampsel " + run->dampsel_version +
                              " without what the report needs (" + e.what() + "); rank again to report it");

@@ -10,7 +10,7 @@
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
 #include "report/html.h"
-#include "report/json.h"
+#include "report/ride_output.h"
 #include "report/ride_report.h"
 #include "ride/iso2631.h"
 #include "ride/metrics.h"
@@ -18,26 +18,6 @@
 #include "rig/record.h"
 
 namespace dampsel::cli {
-namespace {
-
-// The metrics as the text table and the HTML report show them.
-std::vector<std::pair<std::string, std::string>> MetricRows(const ride::RideMetrics& m, const std::string& method) {
-  auto num = [](double x, int p = 4) { return std::isfinite(x) ? ToText(x, p) : std::string("n/a"); };
-  return {{"aw (Wk) [m/s²]", num(m.comfort.aw_mps2)},
-          {"comfort (ISO 2631-1 Annex C)", m.comfort.comfort_label},
-          {"VDV [m/s^1.75]", num(m.comfort.vdv_mps175)},
-          {"MTVV [m/s²]", num(m.comfort.mtvv_mps2)},
-          {"crest factor", num(m.comfort.crest_factor)},
-          {"DLC", num(m.dlc)},
-          {"contact lost (time fraction)", num(m.liftoff_fraction)},
-          {"Gaussian lift-off Φ(−1/DLC)", num(m.liftoff_probability)},
-          {"working space r.m.s. [m]", num(m.rel_rms_m)},
-          {method == "exact" ? "working space 3σ [m]" : "working space peak [m]", num(m.rel_peak_m)},
-          {"beyond travel (time fraction)", num(m.travel_violation_fraction)},
-          {"damper beyond its curve (fraction)", num(m.extrapolated_fraction)}};
-}
-
-}  // namespace
 
 Command SetupRide(CLI::App& parent, RideOptions* o) {
   CLI::App* app = parent.add_subcommand("ride", "Comfort (ISO 2631-1) and road holding of one damper on one road");
@@ -99,15 +79,25 @@ int RunRide(const RideOptions& o, std::ostream& out) {
   sampling.Validate();
   const ChosenDamper chosen = ChooseDamper(o.damper);
   const bool random = spec.kind == road::RoadSpec::Kind::kIso8608;
-  ride::RideMetrics m;
-  std::optional<ride::LinearizationSummary> lin;
+  report::RideOutput result;
+  result.damper = chosen.description;
+  result.road = spec.ToString();
+  result.speed_mps = o.speed_mps;
+  result.duration_s = o.duration_s;
+  result.motion_ratio = v.motion_ratio;
+  result.method = o.method;
+  result.csv_path = o.csv_path;
+  result.record_path = o.record_path;
+  result.html_path = o.html;
+  ride::RideMetrics& m = result.metrics;
   if (o.method == "exact") {
     if (!random) throw std::invalid_argument("--method exact needs an ISO 8608 road (--road iso8608:CLASS)");
     if (!o.record_path.empty()) throw std::invalid_argument("--record needs --method time (a record is a time series)");
+    if (!o.csv_path.empty()) throw std::invalid_argument("--csv needs --method time (it writes the time series)");
     if (!o.html.empty()) throw std::invalid_argument("--html needs --method time (the report draws the time traces)");
     const ride::ExactRidePath path(v, spec.iso, o.speed_mps);
-    lin = ride::Linearize(path, chosen.force);
-    m = path.EvaluateOver(lin->damper_rate_Nspm, o.duration_s);
+    result.linearization = ride::Linearize(path, chosen.force);
+    m = path.EvaluateOver(result.linearization->damper_rate_Nspm, o.duration_s);
   } else {
     const road::RoadSignal r = spec.Generate(sampling, o.seed);
     const sim::RideTrace t = sim::SimulateRide(v, chosen.force, r);
@@ -124,7 +114,7 @@ int RunRide(const RideOptions& o, std::ostream& out) {
                                  " kg, Ks " + ToText(v.car.suspension_stiffness_Npm) + " N/m, Kt " +
                                  ToText(v.car.tyre_stiffness_Npm) + " N/m, motion ratio " + ToText(v.motion_ratio)},
                  {"dampsel version", DAMPSEL_VERSION}};
-      for (auto& row : MetricRows(m, o.method)) in.rows.push_back(std::move(row));
+      for (auto& row : report::RideMetricRows(m, o.method)) in.rows.push_back(std::move(row));
       in.weighted_accel_mps2 = ride::WeightingFilter(ride::Weighting::kWk, 1.0 / o.dt_s).Apply(t.body_accel_mps2);
       in.travel_m = o.travel_m;
       in.static_load_N = v.static_tyre_load_N();
@@ -142,50 +132,10 @@ int RunRide(const RideOptions& o, std::ostream& out) {
     if (!o.csv_path.empty()) {
       std::ofstream f(o.csv_path);
       if (!f) throw std::invalid_argument("--csv: cannot open '" + o.csv_path + "' for writing");
-      f << "t_s,zr_m,rel_m,acc_mps2,tyre_force_dyn_N,in_contact\n";
-      for (std::size_t k = 0; k < r.size(); ++k) {
-        f << report::FormatNumber(static_cast<double>(k) * o.dt_s) << ',' << report::FormatNumber(r.z_m[k]) << ','
-          << report::FormatNumber(t.rel_m[k]) << ',' << report::FormatNumber(t.body_accel_mps2[k]) << ','
-          << report::FormatNumber(t.tyre_force_dyn_N[k]) << ',' << static_cast<int>(t.in_contact[k]) << '\n';
-      }
+      report::WriteRideSeriesCsv(r, t, o.dt_s, f);
     }
   }
-  if (o.json) {
-    Json j = {{"damper", chosen.description},
-              {"road", spec.ToString()},
-              {"speed_mps", o.speed_mps},
-              {"motion_ratio", v.motion_ratio},
-              {"method", o.method},
-              {"aw_mps2", m.comfort.aw_mps2},
-              {"vdv_mps175", m.comfort.vdv_mps175},
-              {"mtvv_mps2", m.comfort.mtvv_mps2},
-              {"crest_factor", m.comfort.crest_factor},
-              {"comfort_label", m.comfort.comfort_label},
-              {"dlc", m.dlc},
-              {"liftoff_fraction", m.liftoff_fraction},
-              {"liftoff_probability_gaussian", m.liftoff_probability},
-              {"rel_rms_m", m.rel_rms_m},
-              {"rel_peak_m", m.rel_peak_m},
-              {"travel_violation_fraction", m.travel_violation_fraction},
-              {"damper_extrapolated_fraction", m.extrapolated_fraction}};
-    if (lin) {
-      j["linearized_damping_Nspm"] = lin->damper_rate_Nspm;
-      j["linearization_converged"] = lin->converged;
-    }
-    out << j.dump() << '\n';
-    return kExitOk;
-  }
-  out << "Ride: " << chosen.description << " on " << spec.ToString() << " at " << ToText(o.speed_mps) << " m/s, "
-      << ToText(o.duration_s) << " s (" << o.method << " method)\n";
-  if (lin)
-    out << "  statistical linearization: " << ToText(lin->damper_rate_Nspm, 5) << " N·s/m"
-        << (lin->converged ? "" : " (did not converge)") << '\n';
-  std::vector<std::vector<std::string>> table;
-  for (const auto& [k, x] : MetricRows(m, o.method)) table.push_back({k, x});
-  PrintTable(out, {"quantity", "value"}, table);
-  if (!o.csv_path.empty() && o.method == "time") out << "Time series written to " << o.csv_path << '\n';
-  if (!o.record_path.empty() && o.method == "time") out << "Rig record written to " << o.record_path << '\n';
-  if (!o.html.empty()) out << "HTML report: " << o.html << '\n';
+  report::Write(result, report::FormatOf(o.json), out);
   return kExitOk;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "model/quarter_car.h"
+#include "model/vehicle_preset.h"
 
 namespace dampsel::cli {
 
@@ -40,11 +41,7 @@ model::QuarterCar ReadVehicleFile(const std::string& path, const model::QuarterC
 
 /// A shipped vehicle (db/vehicles/NAME.toml): its car and its [preset]
 /// table (title, source, licence).
-struct VehiclePreset {
-  std::string name, path, title, source, licence;
-  model::QuarterCar car;
-  double motion_ratio = 1.0;  // damper travel per wheel travel, for --motion-ratio ([preset] motion_ratio)
-};
+using model::VehiclePreset;
 /// Every preset, by name.
 std::vector<VehiclePreset> ListVehiclePresets();
 /// The file --vehicle names: an existing file, else the preset of that

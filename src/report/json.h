@@ -3,6 +3,7 @@
 // non-finite numbers are written as null.
 #pragma once
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -14,6 +15,20 @@ namespace report {
 
 /// Shortest round-trip decimal form of v ("null" when not finite), for CSV.
 std::string FormatNumber(double v);
+
+/// For from_json: the number at `key`, NaN when it is missing or null (a
+/// non-finite number is written as null).
+inline double Num(const Json& j, const char* key) {
+  const auto it = j.find(key);
+  return it == j.end() || it->is_null() ? NAN : it->get<double>();
+}
+
+/// For from_json: the value at `key`, or `fallback` when missing or null.
+template <typename T>
+T Get(const Json& j, const char* key, T fallback) {
+  const auto it = j.find(key);
+  return it == j.end() || it->is_null() ? fallback : it->get<T>();
+}
 
 }  // namespace report
 }  // namespace dampsel

@@ -4,21 +4,9 @@
 #include <stdexcept>
 
 namespace dampsel {
-namespace {
 
-// A number that may have been written as null (non-finite): NaN.
-double Num(const Json& j, const char* key) {
-  const auto it = j.find(key);
-  return it == j.end() || it->is_null() ? NAN : it->get<double>();
-}
-
-template <typename T>
-T Get(const Json& j, const char* key, T fallback) {
-  const auto it = j.find(key);
-  return it == j.end() || it->is_null() ? fallback : it->get<T>();
-}
-
-}  // namespace
+using report::Get;
+using report::Num;
 
 namespace damper {
 

@@ -1,0 +1,48 @@
+// The report layer's one way out: every command builds a typed result and
+// hands it to report::Write, which writes it as text (120 columns, or every
+// column whole with --wide), CSV or JSON. Each result type has, in one place
+// (report/<command>_output.h):
+//   void to_json(Json&, const T&)      --json, and what is stored
+//   void from_json(const Json&, T&)    read back (round-trip tested)
+//   void WriteText(const T&, const TextOptions&, std::ostream&)
+//   void WriteCsv(const T&, std::ostream&)   where a table makes sense
+#pragma once
+
+#include <ostream>
+#include <stdexcept>
+
+#include "report/json.h"
+
+namespace dampsel::report {
+
+enum class Format { kText, kCsv, kJson };
+
+/// Format from a command's --json and --csv flags (text when neither).
+inline Format FormatOf(bool json, bool csv = false) {
+  return json ? Format::kJson : csv ? Format::kCsv : Format::kText;
+}
+
+struct TextOptions {
+  bool wide = false;  ///< every column whole, lines may pass 120 columns
+};
+
+template <class Result>
+void Write(const Result& result, Format format, std::ostream& out, const TextOptions& text = {}) {
+  switch (format) {
+    case Format::kJson:
+      out << Json(result).dump() << '\n';
+      return;
+    case Format::kCsv:
+      if constexpr (requires { WriteCsv(result, out); }) {
+        WriteCsv(result, out);
+        return;
+      } else {
+        throw std::invalid_argument("--csv: this command's result is not a table; use --json");
+      }
+    case Format::kText:
+      WriteText(result, text, out);
+      return;
+  }
+}
+
+}  // namespace dampsel::report

@@ -1,0 +1,58 @@
+// The result of `dampsel rank`: the ranking with the inputs that produced it,
+// and its text, CSV and JSON (report/output.h). The inputs are what a stored
+// rank run keeps beside its results (catalogue rank_runs.inputs), enough to
+// repeat the run and to draw its report again (`dampsel report RUN_ID`).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rank/rank.h"
+#include "report/json.h"
+#include "report/output.h"
+#include "report/rank_json.h"
+#include "sim/ride_simulation.h"
+
+namespace dampsel::report {
+
+struct RankRunInputs {
+  sim::RideVehicle vehicle;  // the car, the motion ratio and the travel (both ways the same)
+  std::vector<rank::Scenario> scenarios;
+  std::string weights;  // --weights, as given
+  int top = 10, pareto = 0;
+  double liftoff_max = 0.0, max_extrapolation = 0.0;
+  bool allow_adjuster_extrapolation = false;
+  bool verify = false;
+  std::string controller;
+  double force_limit_N = 0.0, power_limit_W = 0.0, actuator_bandwidth_hz = 0.0;
+  std::string job, kinds, catalogue;
+  /// name → value rows for the report: weights, limits, the catalogue's
+  /// SHA-256, the dampsel version.
+  std::vector<std::pair<std::string, std::string>> settings;
+};
+
+void to_json(Json& j, const RankRunInputs& in);
+/// Throws Json::exception when a key the report needs is missing.
+void from_json(const Json& j, RankRunInputs& in);
+
+struct RankOutput {
+  RankRunInputs inputs;
+  rank::RankResult result;
+  std::optional<int64_t> run_id;  // where it was stored
+  std::string not_stored_reason;  // why not, when run_id is empty
+  std::string html_path;          // the report also written, if any
+};
+
+/// The ranking's JSON (report/rank_json.h), with "inputs" and "run_id".
+void to_json(Json& j, const RankOutput& r);
+void from_json(const Json& j, RankOutput& r);
+/// 120 columns, or every column whole with text.wide.
+void WriteText(const RankOutput& r, const TextOptions& text, std::ostream& out);
+/// A row per candidate: rank, damper id, setting, cost, aw, DLC, r.m.s. working space, feasible.
+void WriteCsv(const RankOutput& r, std::ostream& out);
+
+}  // namespace dampsel::report

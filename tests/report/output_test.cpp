@@ -1,0 +1,135 @@
+// Every command's result type: its JSON reads back into the same result
+// (to_json → from_json → to_json gives the same text), and report::Write
+// sends each format to the one place that writes it.
+#include "report/output.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "report/comfort_output.h"
+#include "report/rank_output.h"
+#include "report/ride_output.h"
+
+namespace dampsel::report {
+namespace {
+
+template <class T>
+void ExpectRoundTrip(const T& value) {
+  const std::string text = Json(value).dump();
+  const T back = Json::parse(text).get<T>();
+  EXPECT_EQ(Json(back).dump(), text);
+}
+
+RideOutput SampleRide(bool exact) {
+  RideOutput r;
+  r.damper = "linear 1500 N·s/m";
+  r.road = "iso8608:C";
+  r.speed_mps = 20.0;
+  r.duration_s = 60.0;
+  r.motion_ratio = 0.62;
+  r.method = exact ? "exact" : "time";
+  r.metrics.comfort = {0.71, 1.3, 2.9, 3.4, "fairly uncomfortable"};
+  r.metrics.dlc = 0.23;
+  r.metrics.liftoff_fraction = 1e-4;
+  r.metrics.liftoff_probability = NAN;  // written as null, read back as NaN
+  r.metrics.rel_rms_m = 0.012;
+  r.metrics.rel_peak_m = 0.041;
+  r.metrics.extrapolated_fraction = 0.02;
+  if (exact) r.linearization = ride::LinearizationSummary{1234.5, 0.17, 7, true};
+  if (!exact) r.csv_path = "ride.csv";
+  return r;
+}
+
+TEST(Output, RideRoundTrips) {
+  ExpectRoundTrip(SampleRide(true));
+  ExpectRoundTrip(SampleRide(false));
+  const RideOutput back = Json(SampleRide(true)).get<RideOutput>();
+  EXPECT_TRUE(std::isnan(back.metrics.liftoff_probability));
+  ASSERT_TRUE(back.linearization);
+  EXPECT_EQ(back.linearization->iterations, 7);
+  EXPECT_EQ(back.metrics.comfort.comfort_label, "fairly uncomfortable");
+}
+
+TEST(Output, ComfortRoundTrips) {
+  ComfortOutput c;
+  c.file = "seat.csv";
+  c.column = "az_g";
+  c.time_column = "time_ms";
+  c.comfort.axis = ride::Axis::kX;
+  c.comfort.weighting = ride::Weighting::kWd;
+  c.comfort.metrics = {0.4, 0.9, 1.1, 4.2, "a little uncomfortable"};
+  c.comfort.samples = 12000;
+  c.comfort.sample_rate_hz = 200.0;
+  c.comfort.duration_s = 60.0;
+  c.comfort.mean_removed_mps2 = 9.79;
+  c.comfort.band_complete = true;
+  c.comfort.weighting_deviation_pct = 0.8;
+  c.comfort.notes = {"a note"};
+  ExpectRoundTrip(c);
+}
+
+TEST(Output, VehiclesRoundTripAsAListOfObjectsWithName) {
+  VehiclesOutput v;
+  model::VehiclePreset p;
+  p.name = "test-front";
+  p.title = "A test corner";
+  p.source = "none";
+  p.licence = "BSD-3-Clause";
+  p.path = "db/vehicles/test-front.toml";
+  p.car.sprung_mass_kg = 400.0;
+  p.motion_ratio = 0.7;
+  v.presets = {p, p};
+  v.presets[1].name = "test-rear";
+  ExpectRoundTrip(v);
+  const Json j = v;
+  ASSERT_TRUE(j.is_array());
+  EXPECT_EQ(j.at(1).at("name"), "test-rear");
+  EXPECT_GT(j.at(0).at("body_frequency_hz").get<double>(), 0.5);
+}
+
+TEST(Output, RankInputsRoundTrip) {
+  RankOutput r;
+  r.inputs.vehicle.car.sprung_mass_kg = 300.0;
+  r.inputs.vehicle.motion_ratio = 0.8;
+  r.inputs.vehicle.travel_compression_m = r.inputs.vehicle.travel_extension_m = 0.07;
+  r.inputs.scenarios = rank::ParseScenarios("iso8608:B@30*2,bump:0.05@10");
+  r.inputs.weights = "comfort=1,road=2";
+  r.inputs.top = 4;
+  r.inputs.verify = true;
+  r.inputs.controller = "two-dof";
+  r.inputs.force_limit_N = 2000.0;
+  r.inputs.kinds = "measured";
+  r.inputs.settings = {{"catalogue SHA-256", "ab12"}};
+  r.run_id = int64_t{1} << 40;
+  ExpectRoundTrip(r);
+  r.run_id.reset();
+  r.not_stored_reason = "read-only";
+  ExpectRoundTrip(r);
+  const RankOutput back = Json(r).get<RankOutput>();
+  ASSERT_EQ(back.inputs.scenarios.size(), 2u);
+  EXPECT_EQ(back.inputs.scenarios[0].weight, 2.0);
+  EXPECT_EQ(back.inputs.vehicle.travel_extension_m, 0.07);
+}
+
+TEST(Output, WriteSendsEachFormatToItsWriter) {
+  const RideOutput r = SampleRide(false);
+  std::ostringstream json, text;
+  Write(r, Format::kJson, json);
+  EXPECT_EQ(Json::parse(json.str()).at("aw_mps2").get<double>(), 0.71);
+  Write(r, Format::kText, text);
+  EXPECT_NE(text.str().find("Time series written to ride.csv"), std::string::npos) << text.str();
+  std::ostringstream csv;
+  EXPECT_THROW(Write(r, Format::kCsv, csv), std::invalid_argument);  // a ride is not a table
+  RankOutput rank;
+  rank.result.candidates.resize(1);
+  rank.result.candidates[0].rank = 1;
+  rank.result.candidates[0].setting = "c12";
+  Write(rank, Format::kCsv, csv);
+  EXPECT_EQ(csv.str().substr(0, 5), "rank,");
+  EXPECT_NE(csv.str().find("\n1,0,\"c12\","), std::string::npos) << csv.str();
+}
+
+}  // namespace
+}  // namespace dampsel::report
