@@ -4,30 +4,12 @@
 #include <stdexcept>
 
 #include "control/impedance.h"
+#include "report/emulate_output.h"
 #include "report/emulation_report.h"
 #include "report/html.h"
-#include "report/json.h"
 #include "verify/emulation.h"
 
 namespace dampsel::cli {
-namespace {
-
-void WriteCsv(const std::string& path, const road::RoadSignal& road, const verify::EmulationResult& e) {
-  std::ofstream f(path);
-  if (!f) throw std::invalid_argument("--csv: cannot open '" + path + "' for writing");
-  f << kEmulateCsvHeader << '\n';
-  for (std::size_t k = 0; k < road.size(); ++k) {
-    f << report::FormatNumber(static_cast<double>(k) * road.time_step_s) << ',' << report::FormatNumber(road.z_m[k])
-      << ',' << report::FormatNumber(e.emulated.body_accel_mps2[k]) << ','
-      << report::FormatNumber(e.reference.body_accel_mps2[k]) << ',' << report::FormatNumber(e.emulated.rel_m[k]) << ','
-      << report::FormatNumber(e.reference.rel_m[k]) << ',' << report::FormatNumber(e.emulated.actuator_force_N[k])
-      << '\n';
-  }
-  if (!f.flush()) throw std::runtime_error("--csv: writing '" + path + "' failed");
-}
-
-}  // namespace
-
 Command SetupEmulate(CLI::App& parent, EmulateOptions* o) {
   CLI::App* app = parent.add_subcommand(
       "emulate", "The test vehicle emulates one damper on one road: emulation errors and the actuator's demand");
@@ -100,8 +82,15 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
     controller.lead_ratios = {o.lead_ratio};
   }
   const road::RoadSignal road = spec.Generate(sampling, o.seed);
-  const verify::EmulationResult e = verify::Emulate(v, chosen.force, controller, road, eo);
-  if (!o.csv_path.empty()) WriteCsv(o.csv_path, road, e);
+  report::EmulateOutput output;
+  output.emulation = verify::Emulate(v, chosen.force, controller, road, eo);
+  const verify::EmulationResult& e = output.emulation;
+  if (!o.csv_path.empty()) {
+    std::ofstream f(o.csv_path);
+    if (!f) throw std::invalid_argument("--csv: cannot open '" + o.csv_path + "' for writing");
+    report::WriteEmulationSeriesCsv(road, e, f);
+    if (!f.flush()) throw std::runtime_error("--csv: writing '" + o.csv_path + "' failed");
+  }
   const double kbar = eo.reference_stiffness(v.car);
   if (!o.html.empty()) {
     report::EmulationReportInputs in;
@@ -123,52 +112,19 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
     report::WriteHtmlFile(o.html, [&](std::ostream& f) { report::WriteEmulationHtml(e, in, f); });
   }
 
-  if (o.json) {
-    Json j;
-    j["damper"] = chosen.description;
-    j["reference_stiffness_Npm"] = kbar;
-    j["road"] = spec.ToString();
-    j["speed_mps"] = o.speed_mps;
-    j["duration_s"] = o.duration_s;
-    j["controller"] = sim::ToString(e.controller);
-    j["accel_error_pct"] = e.accel_error_pct;
-    j["accel_error_wk_pct"] = e.accel_error_wk_pct;
-    j["rel_error_pct"] = e.rel_error_pct;
-    j["peak_actuator_force_N"] = e.peak_force_N;
-    j["rms_actuator_force_N"] = e.rms_force_N;
-    j["peak_actuator_power_W"] = e.peak_power_W;
-    j["peak_command_N"] = e.peak_command_N;
-    j["command_saturated_fraction"] = e.command_saturated_fraction;
-    j["emulatable"] = e.emulatable;
-    if (!e.emulatable) j["limit_broken"] = e.limit_broken;
-    j["actuator"] = {
-        {"force_limit_N", o.force_limit_N}, {"power_limit_W", o.power_limit_W}, {"bandwidth_hz", o.bandwidth_hz}};
-    j["sensor_noise"] = o.sensor_noise;
-    if (controller.kind == sim::ControllerKind::kTwoDof) j["lead_ratio"] = e.lead_ratio;
-    if (!o.csv_path.empty()) j["csv"] = o.csv_path;
-    if (!o.html.empty()) j["html"] = o.html;
-    out << j.dump(2) << '\n';
-    return kExitOk;
-  }
-  out << Wrap("Emulation: " + chosen.description + " (K̄ = " + ToText(kbar) + " N/m) on " + spec.ToString() + " at " +
-              ToText(o.speed_mps) + " m/s, " + ToText(o.duration_s) + " s; the test vehicle with Bs = " +
-              ToText(v.car.suspension_damping_Nspm) + " N·s/m, Ks = " + ToText(v.car.suspension_stiffness_Npm) +
-              " N/m installed, " + o.controller + " controller, actuator " + ToText(o.force_limit_N) + " N, " +
-              ToText(o.power_limit_W) + " W, " + ToText(o.bandwidth_hz) + " Hz");
-  PrintTable(out, {"quantity", "value"},
-             {{"body acceleration error [%]", ToText(e.accel_error_pct, 3)},
-              {"body acceleration error, Wk-weighted [%]", ToText(e.accel_error_wk_pct, 3)},
-              {"working-space error [%]", ToText(e.rel_error_pct, 3)},
-              {"actuator force peak / r.m.s. [N]", ToText(e.peak_force_N, 4) + " / " + ToText(e.rms_force_N, 4)},
-              {"actuator power peak [W]", ToText(e.peak_power_W, 4)},
-              {"command peak [N]", ToText(e.peak_command_N, 4)},
-              {"lead ratio N (two-dof)", controller.kind == sim::ControllerKind::kTwoDof ? ToText(e.lead_ratio) : "-"},
-              {"command clipped by the force limit [% of time]", ToText(100.0 * e.command_saturated_fraction, 3)}});
-  out << Wrap("Errors: r.m.s. difference against the passive car with the damper installed, relative to its r.m.s.");
-  out << Wrap(e.emulatable ? "Emulatable on this rig."
-                           : "Not emulatable on this rig: the " + e.limit_broken + " is reached.");
-  if (!o.csv_path.empty()) out << "Traces written to " << o.csv_path << '\n';
-  if (!o.html.empty()) out << "HTML report: " << o.html << '\n';
+  output.damper = chosen.description;
+  output.road = spec.ToString();
+  output.reference_stiffness_Npm = kbar;
+  output.speed_mps = o.speed_mps;
+  output.duration_s = o.duration_s;
+  output.installed_damping_Nspm = v.car.suspension_damping_Nspm;
+  output.installed_stiffness_Npm = v.car.suspension_stiffness_Npm;
+  output.actuator = eo.actuator;
+  output.sensor_noise = o.sensor_noise;
+  output.csv_path = o.csv_path;
+  output.html_path = o.html;
+  output.emulation.emulated = output.emulation.reference = {};  // written above; not part of the output
+  report::Write(output, report::FormatOf(o.json), out);
   return kExitOk;
 }
 

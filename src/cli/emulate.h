@@ -32,9 +32,6 @@ struct EmulateOptions {
   std::string html;  // the report with the time traces
 };
 
-inline constexpr const char* kEmulateCsvHeader =
-    "t_s,zr_m,acc_emulated_mps2,acc_reference_mps2,rel_emulated_m,rel_reference_m,actuator_force_N";
-
 Command SetupEmulate(CLI::App& parent, EmulateOptions* options);
 int RunEmulate(const EmulateOptions& options, std::ostream& out);
 

@@ -12,7 +12,7 @@
 #include "report/html.h"
 #include "report/json.h"
 #include "report/match_report.h"
-#include "report/rig_json.h"
+#include "report/rig_output.h"
 #include "rig/fit.h"
 #include "rig/match.h"
 #include "rig/store.h"
@@ -28,16 +28,6 @@ rig::RigRunInfo FindRun(catalogue::Database& db, const std::string& run) {
     throw std::invalid_argument("RUN: no rig run '" + run + "' in " + db.path() +
                                 " (import one with dampsel import rig)");
   return *info;
-}
-
-std::string Number(double x, int precision = 5) { return std::isfinite(x) ? ToText(x, precision) : std::string("n/a"); }
-
-// A fit with the run it belongs to: printed by fit and match, stored by fit.
-Json FitJson(const rig::RigRunInfo& run, const rig::ReferenceFit& f) {
-  Json j = {{"run_id", run.id}, {"run", run.name}};
-  j.update(Json(f));
-  j["samples"] = run.samples;
-  return j;
 }
 
 // The fit of a run's record (loaded from the catalogue).
@@ -56,10 +46,6 @@ void AddRunOptions(CLI::App* app, std::string* run, std::string* db, std::string
       ->capture_default_str();
   app->add_flag("--json", *json, "JSON output");
 }
-
-const char* kFormulation =
-    "output error: K̄·x + D̄(ẋ) = F − F₀ simulated from the measured force (RK4), compared with the measured deflection; "
-    "Ceres, Huber loss, bounded parameters; stderr from Ceres' covariance";
 
 }  // namespace
 
@@ -84,21 +70,16 @@ int RunImportRig(const ImportRigOptions& o, std::ostream& out) {
   const std::string name = o.name.empty() ? std::filesystem::path(o.file).stem().string() : o.name;
   catalogue::Database db = OpenCatalogueForWriting(CataloguePath(o.db));
   const int64_t id = rig::ImportRigRun(db, record, name, o.file, catalogue::Sha256OfFile(o.file));
-  if (o.json) {
-    Json j = {{"run_id", id},
-              {"name", name},
-              {"samples", record.size()},
-              {"sample_rate_hz", record.sample_rate_hz},
-              {"duration_s", record.duration_s()},
-              {"extra_channels", Json::array()}};
-    for (const auto& [c, v] : record.extra) j["extra_channels"].push_back(c);
-    out << j.dump() << '\n';
-    return kExitOk;
-  }
-  out << "Imported rig run " << id << " '" << name << "': " << record.size() << " samples at "
-      << ToText(record.sample_rate_hz, 6) << " Hz (" << ToText(record.duration_s(), 6) << " s), "
-      << record.metadata.size() << " metadata keys, " << record.extra.size() << " extra channels, into " << db.path()
-      << "\nNext: dampsel fit " << id << " --db " << db.path() << '\n';
+  report::ImportRigOutput result;
+  result.run_id = id;
+  result.name = name;
+  result.db_path = db.path();
+  result.samples = static_cast<int64_t>(record.size());
+  result.sample_rate_hz = record.sample_rate_hz;
+  result.duration_s = record.duration_s();
+  result.metadata_keys = static_cast<int>(record.metadata.size());
+  for (const auto& [c, v] : record.extra) result.extra_channels.push_back(c);
+  report::Write(result, report::FormatOf(o.json), out);
   return kExitOk;
 }
 
@@ -115,8 +96,11 @@ int RunFit(const FitOptions& o, std::ostream& out) {
   catalogue::Database db = OpenCatalogueForWriting(CataloguePath(o.db));
   const rig::RigRunInfo run = FindRun(db, o.run);
   const rig::RigRecord record = rig::LoadRigRecord(db, run);
-  const rig::ReferenceFit f = FitRun(record, o.model);
-  const std::string json = FitJson(run, f).dump();
+  report::FitOutput result;
+  result.run = run;
+  result.fit = FitRun(record, o.model);
+  result.db_path = db.path();
+  const rig::ReferenceFit& f = result.fit;
   if (!o.html.empty()) {
     report::FitReportInputs in;
     in.title = "rig run " + std::to_string(run.id) + " '" + run.name + "', " + o.model + " reference";
@@ -128,36 +112,17 @@ int RunFit(const FitOptions& o, std::ostream& out) {
                {"dampsel version", DAMPSEL_VERSION}};
     report::WriteHtmlFile(o.html, [&](std::ostream& file) { report::WriteFitHtml(record, f, in, file); });
   }
-  const int64_t fit_id = rig::StoreRigFit(db, run.id, o.model, json);  // kept with its verdict, usable or not
-  const int code = f.usable ? kExitOk : kExitRuntimeError;
-  if (o.json) {
-    out << json << '\n';
-    return code;
-  }
-  out << "Rig run " << run.id << " '" << run.name << "' (" << run.samples << " samples at "
-      << ToText(run.sample_rate_hz, 6) << " Hz), " << o.model << " reference\n"
-      << kFormulation << "\n\n";
-  std::vector<std::vector<std::string>> rows;
-  rows.reserve(f.parameters.size());
-  for (const auto& p : f.parameters) rows.push_back({p.name, Number(p.value, 6), Number(p.stderr_value, 3)});
-  PrintTable(out, {"parameter", "value", "stderr"}, rows);
-  out << "\ndeflection error r.m.s. " << Number(1e3 * f.rms_error_m, 4) << " mm ("
-      << Number(100.0 * f.relative_rms_error, 3) << " % of the deflection r.m.s.); cost " << Number(f.cost, 6) << "; "
-      << f.iterations << " iterations; Ceres: " << f.termination << (f.converged ? "" : " (did not converge)") << '\n';
-  if (!f.covariance_note.empty()) out << "note: " << f.covariance_note << '\n';
-  if (!f.usable) {
-    out << "NOT USABLE: " << f.unusable_reason << ".\nStored as fit " << fit_id << " with that verdict.\n";
-    return code;
-  }
-  if (!o.html.empty()) out << "HTML report: " << o.html << '\n';
-  out << "Stored as fit " << fit_id << ". Next: dampsel match " << run.id << " --model " << o.model << " --db "
-      << db.path() << '\n';
-  return kExitOk;
+  // Kept with its verdict, usable or not.
+  result.fit_id = rig::StoreRigFit(db, run.id, o.model, Json(result).dump());
+  if (!o.html.empty()) result.html_path = o.html;
+  report::Write(result, report::FormatOf(o.json), out);
+  return f.usable ? kExitOk : kExitRuntimeError;
 }
 
 Command SetupMatch(CLI::App& parent, MatchOptions* o) {
   CLI::App* app = parent.add_subcommand("match", "Catalogue dampers nearest to the reference fitted to a rig run");
   AddRunOptions(app, &o->run, &o->db, &o->model, &o->json);
+  app->add_flag("--csv", o->csv, "CSV output: a row per candidate, nearest first")->excludes("--json");
   app->add_option("--top", o->top, "How many to list")->capture_default_str();
   Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
   app->add_option("--html", o->html,
@@ -169,79 +134,37 @@ Command SetupMatch(CLI::App& parent, MatchOptions* o) {
 int RunMatch(const MatchOptions& o, std::ostream& out) {
   catalogue::Database db = OpenCatalogueForReading(CataloguePath(o.db));
   const rig::RigRunInfo run = FindRun(db, o.run);
-  const rig::ReferenceFit f = FitRun(rig::LoadRigRecord(db, run), o.model);
+  report::MatchOutput result;
+  result.fit.run = run;
+  result.fit.fit = FitRun(rig::LoadRigRecord(db, run), o.model);
+  result.fit.db_path = CataloguePath(o.db);
+  result.motion_ratio = o.motion_ratio;
+  const rig::ReferenceFit& f = result.fit.fit;
   if (!f.usable)
     throw std::runtime_error("match: rig run " + std::to_string(run.id) + ": " + f.unusable_reason +
                              ", so there is nothing to match");
   rig::MatchOptions mo;
   mo.top = o.top;
   mo.motion_ratio = o.motion_ratio;
-  const rig::MatchResult m = rig::MatchDampers(catalogue::LoadCandidates(db), f, mo);
-  const double v_lo = m.grid.velocity_mps.front(), v_hi = m.grid.velocity_mps.back();
-  // The nearest damper is a match only if it is nearer than this share of
-  // the reference's own r.m.s. force.
-  constexpr double kMaxRelativeDistance = 0.25;
-  const bool matched = !m.candidates.empty() && m.candidates.front().relative_distance <= kMaxRelativeDistance;
-  const std::string measure = "r.m.s. over the record's velocity distribution (" + ToText(v_lo, 3) + " to " +
-                              ToText(v_hi, 3) + " m/s at the wheel, 0.5–99.5 %) of MR·F_d(MR·v) − D̄(v), in N";
+  result.match = rig::MatchDampers(catalogue::LoadCandidates(db), f, mo);
+  const rig::MatchResult& m = result.match;
   if (!o.html.empty()) {
     report::MatchReportInputs in;
     in.title = "rig run " + std::to_string(run.id) + " '" + run.name + "', " + o.model + " reference";
     in.rows = {{"run", std::to_string(run.id) + " '" + run.name + "'"},
                {"reference model", o.model},
-               {"distance", measure},
+               {"distance", report::MatchDistanceMeasure(m)},
                {"motion ratio", ToText(o.motion_ratio)},
                {"catalogue", std::to_string(m.dampers) + " dampers, " + std::to_string(m.settings) +
                                  " measured settings (adjustable ones also at their nearest position)"},
-               {"verdict",
-                matched ? "matched: the nearest is within " + ToText(100.0 * kMaxRelativeDistance) +
-                              " % of the reference's r.m.s. force"
-                        : "no catalogue damper matches (none within " + ToText(100.0 * kMaxRelativeDistance) + " %)"},
+               {"verdict", m.matched ? "matched: the nearest is within " + ToText(100.0 * m.max_relative_distance) +
+                                           " % of the reference's r.m.s. force"
+                                     : "no catalogue damper matches (none within " +
+                                           ToText(100.0 * m.max_relative_distance) + " %)"},
                {"dampsel version", DAMPSEL_VERSION}};
     report::WriteHtmlFile(o.html, [&](std::ostream& file) { report::WriteMatchHtml(f, m, in, file); });
   }
-  if (o.json) {
-    Json j = {{"fit", FitJson(run, f)},
-              {"distance_measure", measure},
-              {"velocity_min_mps", v_lo},
-              {"velocity_max_mps", v_hi},
-              {"reference_rms_force_N", m.reference_rms_force_N},
-              {"motion_ratio", o.motion_ratio},
-              {"matched", matched},
-              {"max_relative_distance", kMaxRelativeDistance},
-              {"candidates", Json::array()}};
-    int rank = 0;
-    for (const auto& c : m.candidates) {
-      Json x = {{"rank", ++rank}};
-      x.update(Json(c));
-      j["candidates"].push_back(std::move(x));
-    }
-    out << j.dump() << '\n';
-    return kExitOk;
-  }
-  out << "Rig run " << run.id << " '" << run.name << "': " << o.model << " reference (";
-  for (std::size_t i = 0; i < f.parameters.size(); ++i)
-    out << (i ? ", " : "") << f.parameters[i].name << " " << Number(f.parameters[i].value, 5);
-  out << ")\ndistance: " << measure << "; the reference's r.m.s. force there is " << Number(m.reference_rms_force_N, 4)
-      << " N\n"
-      << m.dampers << " dampers, " << m.settings
-      << " measured settings, adjustable ones also at their nearest position (NLopt BOBYQA)\n\n";
-  std::vector<std::vector<std::string>> rows;
-  int rank = 0;
-  for (const auto& c : m.candidates) {
-    rows.push_back({std::to_string(++rank), std::to_string(c.damper.value) + " " + c.damper_name,
-                    c.setting + (c.optimized ? " (opt)" : ""), Number(c.distance_N, 4),
-                    Number(100.0 * c.relative_distance, 3), Number(c.max_difference_N, 4),
-                    Number(100.0 * c.extrapolated_fraction, 3)});
-  }
-  PrintTable(out, {"rank", "damper", "setting", "distance [N]", "relative [%]", "max diff [N]", "extrapolated [%]"},
-             rows);
-  if (!matched) {
-    out << "\nNo catalogue damper matches: even the nearest is "
-        << Number(100.0 * m.candidates.front().relative_distance, 3)
-        << " % of the reference's r.m.s. force away (a match is within " << Number(100.0 * kMaxRelativeDistance, 3)
-        << " %).\n";
-  }
+  report::Write(result, report::FormatOf(o.json, o.csv), out);
   return kExitOk;
 }
 

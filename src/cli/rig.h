@@ -29,7 +29,7 @@ struct MatchOptions {
   std::string model = "asymmetric";
   int top = 10;
   double motion_ratio = 1.0;
-  bool json = false;
+  bool json = false, csv = false;
   std::string html;  // the report: the laws against the reference, the velocity weights
 };
 

@@ -1,5 +1,5 @@
 // dampsel's JSON: nlohmann's, with keys kept in the order they are written.
-// Each result type has one to_json (report/rank_json.h, report/rig_json.h);
+// Each result type has one to_json (report/rank_json.h, report/rig_output.h);
 // non-finite numbers are written as null.
 #pragma once
 

@@ -94,7 +94,7 @@ void from_json(const Json& j, RankOutput& r) {
 void WriteCsv(const RankOutput& output, std::ostream& out) {
   out << "rank,damper_id,setting,cost,aw_mps2,dlc,rel_rms_m,feasible\n";
   for (const auto& c : output.result.candidates) {
-    out << c.rank << ',' << c.damper.value << ",\"" << c.setting << "\"," << FormatNumber(c.score.cost) << ','
+    out << c.rank << ',' << c.damper.value << ',' << CsvField(c.setting) << ',' << FormatNumber(c.score.cost) << ','
         << FormatNumber(c.mean_aw_mps2()) << ',' << FormatNumber(c.mean_dlc()) << ',' << FormatNumber(c.max_rel_rms_m())
         << ',' << (c.score.feasible ? 1 : 0) << '\n';
   }

@@ -53,6 +53,15 @@ std::string Wrap(const std::string& text, std::size_t width, const std::string& 
   return out;
 }
 
+std::string CsvField(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + '"';
+}
+
 namespace {
 
 // A header cell's lines ("C low\n[N·s/m]": the name over its unit).

@@ -20,6 +20,9 @@ std::string Truncate(const std::string& text, std::size_t width, bool middle = f
 /// (a longer word stands alone), continuation lines indented; ends in '\n'.
 std::string Wrap(const std::string& text, std::size_t width = 120, const std::string& indent = "");
 
+/// A CSV field: `text` in double quotes, its own quotes doubled (RFC 4180).
+std::string CsvField(const std::string& text);
+
 /// Writes a plain-text table with aligned columns. A header cell may have
 /// several lines, such as a name over its unit ("C low\n[N·s/m]").
 void PrintTable(std::ostream& os, const std::vector<std::string>& header,

@@ -15,6 +15,7 @@ void MatchOptions::Validate() const {
     throw std::invalid_argument("--motion-ratio must be finite and > 0");
   if (grid_points < 5) throw std::invalid_argument("match: at least 5 grid points");
   if (top < 1) throw std::invalid_argument("--top must be >= 1");
+  if (!(max_relative_distance > 0.0)) throw std::invalid_argument("match: max_relative_distance must be > 0");
 }
 
 VelocityWeights WeightsOf(const ReferenceFit& fit, int grid_points) {
@@ -122,6 +123,8 @@ MatchResult MatchDampers(const std::vector<damper::CatalogueDamper>& dampers, co
             [](const MatchCandidate& a, const MatchCandidate& b) { return a.distance_N < b.distance_N; });
   if (out.candidates.size() > static_cast<std::size_t>(options.top))
     out.candidates.resize(static_cast<std::size_t>(options.top));
+  out.max_relative_distance = options.max_relative_distance;
+  out.matched = !out.candidates.empty() && out.candidates.front().relative_distance <= options.max_relative_distance;
   return out;
 }
 

@@ -23,6 +23,9 @@ struct MatchOptions {
   double motion_ratio = 1.0;  // damper travel per wheel travel
   int grid_points = 41;
   int top = 10;
+  /// The nearest damper is a match only if it is nearer than this share of
+  /// the reference's own r.m.s. force (MatchResult::matched).
+  double max_relative_distance = 0.25;
   void Validate() const;
 };
 
@@ -50,6 +53,8 @@ struct MatchResult {
   double reference_rms_force_N = 0.0;
   std::vector<MatchCandidate> candidates;  // nearest first, at most options.top
   int dampers = 0, settings = 0;
+  double max_relative_distance = 0.0;  // options.max_relative_distance
+  bool matched = false;                // the nearest is within it
 };
 
 /// Matches the fitted reference to the dampers (catalogue::LoadCandidates

@@ -10,6 +10,7 @@
 #include "cli/common.h"
 #include "cli/emulate.h"
 #include "invoke.h"
+#include "report/emulate_output.h"
 
 namespace dampsel::cli {
 namespace {
@@ -207,7 +208,7 @@ TEST(EmulateCli, ReportsBothErrorMeasuresAndTheActuatorDemand) {
   std::ifstream f(csv);
   std::string header, row;
   std::getline(f, header);
-  EXPECT_EQ(header, kEmulateCsvHeader);
+  EXPECT_EQ(header, report::kEmulateCsvHeader);
   int rows = 0;
   while (std::getline(f, row)) ++rows;
   EXPECT_EQ(rows, 20001);

@@ -9,8 +9,10 @@
 #include <sstream>
 
 #include "report/comfort_output.h"
+#include "report/emulate_output.h"
 #include "report/rank_output.h"
 #include "report/ride_output.h"
+#include "report/rig_output.h"
 
 namespace dampsel::report {
 namespace {
@@ -111,6 +113,82 @@ TEST(Output, RankInputsRoundTrip) {
   ASSERT_EQ(back.inputs.scenarios.size(), 2u);
   EXPECT_EQ(back.inputs.scenarios[0].weight, 2.0);
   EXPECT_EQ(back.inputs.vehicle.travel_extension_m, 0.07);
+}
+
+TEST(Output, EmulateRoundTrips) {
+  EmulateOutput e;
+  e.damper = "3 Öhlins TTX25 at c12/r12";
+  e.road = "iso8608:C";
+  e.reference_stiffness_Npm = 20000.0;
+  e.speed_mps = 20.0;
+  e.duration_s = 200.0;
+  e.installed_damping_Nspm = 1500.0;
+  e.installed_stiffness_Npm = 20000.0;
+  e.sensor_noise = 0.01;
+  e.emulation.accel_error_pct = 0.9;
+  e.emulation.accel_error_wk_pct = 0.3;
+  e.emulation.rel_error_pct = 0.2;
+  e.emulation.peak_force_N = 1800.0;
+  e.emulation.lead_ratio = 4.0;
+  ExpectRoundTrip(e);
+  e.emulation.controller = sim::ControllerKind::kPaper;
+  e.emulation.emulatable = false;
+  e.emulation.limit_broken = "power limit 2000 W";
+  e.csv_path = "e.csv";
+  ExpectRoundTrip(e);
+  EXPECT_FALSE(Json(e).contains("lead_ratio"));  // the paper's controller has no lead
+}
+
+FitOutput SampleFit() {
+  FitOutput f;
+  f.run.id = 3;
+  f.run.name = "rig \"A\"";
+  f.run.samples = 30000;
+  f.run.sample_rate_hz = 1000.0;
+  f.fit.model = rig::ReferenceModel::kBilinear;
+  f.fit.parameters = {{"stiffness_Npm", 20100.0, 12.0}, {"damping_Nspm", 1490.0, NAN}};
+  f.fit.cost = 0.5;
+  f.fit.termination = "CONVERGENCE";
+  f.fit.converged = true;
+  f.fit.iterations = 12;
+  f.fit.rms_error_m = 1e-4;
+  f.fit.relative_rms_error = 0.01;
+  return f;
+}
+
+TEST(Output, RigResultsRoundTrip) {
+  FitOutput f = SampleFit();
+  ExpectRoundTrip(f);
+  f.fit_id = 9;
+  f.fit.usable = false;
+  f.fit.unusable_reason = "the deflection error is 98 % of the deflection";
+  ExpectRoundTrip(f);
+  const FitOutput back = Json(f).get<FitOutput>();
+  ASSERT_EQ(back.fit.parameters.size(), 2u);
+  EXPECT_EQ(back.fit.parameters[1].name, "damping_Nspm");
+  EXPECT_TRUE(std::isnan(back.fit.parameters[1].stderr_value));
+
+  MatchOutput m;
+  m.fit = SampleFit();
+  m.motion_ratio = 0.7;
+  m.match.grid = {{-0.5, 0.0, 0.5}, {0.25, 0.5, 0.25}};
+  m.match.reference_rms_force_N = 400.0;
+  m.match.max_relative_distance = 0.25;
+  m.match.matched = true;
+  m.match.dampers = 2;
+  m.match.settings = 5;
+  m.match.candidates.resize(2);
+  m.match.candidates[0].damper.value = 4;
+  m.match.candidates[0].damper_name = "USC \"x\"";
+  m.match.candidates[0].setting = "t1";
+  m.match.candidates[1].optimized = true;
+  ExpectRoundTrip(m);
+  std::ostringstream csv;
+  Write(m, Format::kCsv, csv);
+  EXPECT_NE(csv.str().find("\n1,4,\"USC \"\"x\"\"\",\"t1\",0,"), std::string::npos) << csv.str();
+
+  ImportRigOutput i{5, "run", "cat.sqlite", 1000, 500.0, 2.0, 3, {"acc_mps2"}};
+  ExpectRoundTrip(i);
 }
 
 TEST(Output, WriteSendsEachFormatToItsWriter) {

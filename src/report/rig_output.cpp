@@ -1,0 +1,237 @@
+#include "report/rig_output.h"
+
+#include <cmath>
+
+#include "common/text.h"
+#include "report/table.h"
+
+namespace dampsel {
+namespace rig {
+
+void to_json(Json& j, const ReferenceFit& f) {
+  j = {{"model", ToString(f.model)}};
+  for (const auto& p : f.parameters) {
+    j[p.name] = p.value;
+    j[p.name + "_stderr"] = p.stderr_value;
+  }
+  j["cost"] = f.cost;
+  j["termination"] = f.termination;
+  j["converged"] = f.converged;
+  j["usable"] = f.usable;
+  if (!f.usable) j["unusable_reason"] = f.unusable_reason;
+  j["iterations"] = f.iterations;
+  j["rms_error_m"] = f.rms_error_m;
+  j["relative_rms_error"] = f.relative_rms_error;
+  j["covariance_available"] = f.covariance_available;
+  if (!f.covariance_note.empty()) j["covariance_note"] = f.covariance_note;
+}
+
+void from_json(const Json& j, ReferenceFit& f) {
+  f.model = ReferenceModelFromString(j.at("model").get<std::string>());
+  f.parameters.clear();
+  for (const auto& [key, value] : j.items()) {  // in written order: every name with a name_stderr
+    if (j.contains(key + "_stderr"))
+      f.parameters.push_back({key, report::Num(j, key.c_str()), report::Num(j, (key + "_stderr").c_str())});
+  }
+  f.cost = report::Num(j, "cost");
+  f.termination = j.at("termination").get<std::string>();
+  f.converged = j.at("converged").get<bool>();
+  f.usable = j.at("usable").get<bool>();
+  f.unusable_reason = report::Get(j, "unusable_reason", std::string());
+  f.iterations = j.at("iterations").get<int>();
+  f.rms_error_m = report::Num(j, "rms_error_m");
+  f.relative_rms_error = report::Num(j, "relative_rms_error");
+  f.covariance_available = j.at("covariance_available").get<bool>();
+  f.covariance_note = report::Get(j, "covariance_note", std::string());
+}
+
+void to_json(Json& j, const MatchCandidate& c) {
+  j = {{"damper_id", c.damper.value},
+       {"damper", c.damper_name},
+       {"setting", c.setting},
+       {"optimized", c.optimized},
+       {"distance_N", c.distance_N},
+       {"relative_distance", c.relative_distance},
+       {"max_difference_N", c.max_difference_N},
+       {"extrapolated_fraction", c.extrapolated_fraction}};
+}
+
+void from_json(const Json& j, MatchCandidate& c) {
+  c.damper.value = j.at("damper_id").get<int64_t>();
+  c.damper_name = j.at("damper").get<std::string>();
+  c.setting = j.at("setting").get<std::string>();
+  c.optimized = j.at("optimized").get<bool>();
+  c.distance_N = report::Num(j, "distance_N");
+  c.relative_distance = report::Num(j, "relative_distance");
+  c.max_difference_N = report::Num(j, "max_difference_N");
+  c.extrapolated_fraction = report::Num(j, "extrapolated_fraction");
+}
+
+}  // namespace rig
+
+namespace report {
+namespace {
+
+std::string Number(double x, int precision = 5) { return std::isfinite(x) ? ToText(x, precision) : std::string("n/a"); }
+
+const char* kFormulation =
+    "output error: K̄·x + D̄(ẋ) = F − F₀ simulated from the measured force (RK4), compared with the measured deflection; "
+    "Ceres, Huber loss, bounded parameters; stderr from Ceres' covariance";
+
+}  // namespace
+
+void to_json(Json& j, const ImportRigOutput& r) {
+  j = {{"run_id", r.run_id},
+       {"name", r.name},
+       {"samples", r.samples},
+       {"sample_rate_hz", r.sample_rate_hz},
+       {"duration_s", r.duration_s},
+       {"metadata_keys", r.metadata_keys},
+       {"extra_channels", r.extra_channels},
+       {"db", r.db_path}};
+}
+
+void from_json(const Json& j, ImportRigOutput& r) {
+  r.run_id = j.at("run_id").get<int64_t>();
+  r.name = j.at("name").get<std::string>();
+  r.samples = j.at("samples").get<int64_t>();
+  r.sample_rate_hz = Num(j, "sample_rate_hz");
+  r.duration_s = Num(j, "duration_s");
+  r.metadata_keys = j.at("metadata_keys").get<int>();
+  r.extra_channels = j.at("extra_channels").get<std::vector<std::string>>();
+  r.db_path = j.at("db").get<std::string>();
+}
+
+void WriteText(const ImportRigOutput& r, const TextOptions&, std::ostream& out) {
+  out << "Imported rig run " << r.run_id << " '" << r.name << "': " << r.samples << " samples at "
+      << ToText(r.sample_rate_hz, 6) << " Hz (" << ToText(r.duration_s, 6) << " s), " << r.metadata_keys
+      << " metadata keys, " << r.extra_channels.size() << " extra channels, into " << r.db_path
+      << "\nNext: dampsel fit " << r.run_id << " --db " << r.db_path << '\n';
+}
+
+void to_json(Json& j, const FitOutput& f) {
+  j = {{"run_id", f.run.id}, {"run", f.run.name}};
+  j.update(Json(f.fit));
+  j["samples"] = f.run.samples;
+  j["sample_rate_hz"] = f.run.sample_rate_hz;
+  if (f.fit_id) j["fit_id"] = *f.fit_id;
+}
+
+void from_json(const Json& j, FitOutput& f) {
+  f.run.id = j.at("run_id").get<int64_t>();
+  f.run.name = j.at("run").get<std::string>();
+  f.fit = j.get<rig::ReferenceFit>();
+  f.run.samples = j.at("samples").get<int64_t>();
+  f.run.sample_rate_hz = Num(j, "sample_rate_hz");
+  f.fit_id.reset();
+  if (j.contains("fit_id")) f.fit_id = j.at("fit_id").get<int64_t>();
+}
+
+void WriteText(const FitOutput& o, const TextOptions&, std::ostream& out) {
+  const rig::ReferenceFit& f = o.fit;
+  const std::string model = rig::ToString(f.model);
+  out << "Rig run " << o.run.id << " '" << o.run.name << "' (" << o.run.samples << " samples at "
+      << ToText(o.run.sample_rate_hz, 6) << " Hz), " << model << " reference\n"
+      << kFormulation << "\n\n";
+  std::vector<std::vector<std::string>> rows;
+  rows.reserve(f.parameters.size());
+  for (const auto& p : f.parameters) rows.push_back({p.name, Number(p.value, 6), Number(p.stderr_value, 3)});
+  PrintTable(out, {"parameter", "value", "stderr"}, rows);
+  out << "\ndeflection error r.m.s. " << Number(1e3 * f.rms_error_m, 4) << " mm ("
+      << Number(100.0 * f.relative_rms_error, 3) << " % of the deflection r.m.s.); cost " << Number(f.cost, 6) << "; "
+      << f.iterations << " iterations; Ceres: " << f.termination << (f.converged ? "" : " (did not converge)") << '\n';
+  if (!f.covariance_note.empty()) out << "note: " << f.covariance_note << '\n';
+  const std::string stored = o.fit_id ? "Stored as fit " + std::to_string(*o.fit_id) : std::string("Not stored");
+  if (!f.usable) {
+    out << "NOT USABLE: " << f.unusable_reason << ".\n" << stored << " with that verdict.\n";
+    return;
+  }
+  if (!o.html_path.empty()) out << "HTML report: " << o.html_path << '\n';
+  out << stored << ". Next: dampsel match " << o.run.id << " --model " << model << " --db " << o.db_path << '\n';
+}
+
+std::string MatchDistanceMeasure(const rig::MatchResult& m) {
+  const double lo = m.grid.velocity_mps.empty() ? NAN : m.grid.velocity_mps.front();
+  const double hi = m.grid.velocity_mps.empty() ? NAN : m.grid.velocity_mps.back();
+  return "r.m.s. over the record's velocity distribution (" + ToText(lo, 3) + " to " + ToText(hi, 3) +
+         " m/s at the wheel, 0.5–99.5 %) of MR·F_d(MR·v) − D̄(v), in N";
+}
+
+void to_json(Json& j, const MatchOutput& o) {
+  const rig::MatchResult& m = o.match;
+  j = {{"fit", o.fit},
+       {"distance_measure", MatchDistanceMeasure(m)},
+       {"velocity_min_mps", m.grid.velocity_mps.empty() ? NAN : m.grid.velocity_mps.front()},
+       {"velocity_max_mps", m.grid.velocity_mps.empty() ? NAN : m.grid.velocity_mps.back()},
+       {"reference_rms_force_N", m.reference_rms_force_N},
+       {"motion_ratio", o.motion_ratio},
+       {"matched", m.matched},
+       {"max_relative_distance", m.max_relative_distance},
+       {"dampers", m.dampers},
+       {"settings", m.settings},
+       {"velocity_grid_mps", m.grid.velocity_mps},
+       {"velocity_weights", m.grid.weight},
+       {"candidates", Json::array()}};
+  int rank = 0;
+  for (const auto& c : m.candidates) {
+    Json x = {{"rank", ++rank}};
+    x.update(Json(c));
+    j["candidates"].push_back(std::move(x));
+  }
+}
+
+void from_json(const Json& j, MatchOutput& o) {
+  rig::MatchResult& m = o.match;
+  o.fit = j.at("fit").get<FitOutput>();
+  m.reference_rms_force_N = Num(j, "reference_rms_force_N");
+  o.motion_ratio = Num(j, "motion_ratio");
+  m.matched = j.at("matched").get<bool>();
+  m.max_relative_distance = Num(j, "max_relative_distance");
+  m.dampers = j.at("dampers").get<int>();
+  m.settings = j.at("settings").get<int>();
+  m.grid.velocity_mps = j.at("velocity_grid_mps").get<std::vector<double>>();
+  m.grid.weight = j.at("velocity_weights").get<std::vector<double>>();
+  m.candidates = j.at("candidates").get<std::vector<rig::MatchCandidate>>();
+}
+
+void WriteText(const MatchOutput& o, const TextOptions&, std::ostream& out) {
+  const rig::ReferenceFit& f = o.fit.fit;
+  const rig::MatchResult& m = o.match;
+  out << "Rig run " << o.fit.run.id << " '" << o.fit.run.name << "': " << rig::ToString(f.model) << " reference (";
+  for (std::size_t i = 0; i < f.parameters.size(); ++i)
+    out << (i ? ", " : "") << f.parameters[i].name << " " << Number(f.parameters[i].value, 5);
+  out << ")\ndistance: " << MatchDistanceMeasure(m) << "; the reference's r.m.s. force there is "
+      << Number(m.reference_rms_force_N, 4) << " N\n"
+      << m.dampers << " dampers, " << m.settings
+      << " measured settings, adjustable ones also at their nearest position (NLopt BOBYQA)\n\n";
+  std::vector<std::vector<std::string>> rows;
+  int rank = 0;
+  for (const auto& c : m.candidates) {
+    rows.push_back({std::to_string(++rank), std::to_string(c.damper.value) + " " + c.damper_name,
+                    c.setting + (c.optimized ? " (opt)" : ""), Number(c.distance_N, 4),
+                    Number(100.0 * c.relative_distance, 3), Number(c.max_difference_N, 4),
+                    Number(100.0 * c.extrapolated_fraction, 3)});
+  }
+  PrintTable(out, {"rank", "damper", "setting", "distance [N]", "relative [%]", "max diff [N]", "extrapolated [%]"},
+             rows);
+  if (!m.matched && !m.candidates.empty()) {
+    out << "\nNo catalogue damper matches: even the nearest is "
+        << Number(100.0 * m.candidates.front().relative_distance, 3)
+        << " % of the reference's r.m.s. force away (a match is within " << Number(100.0 * m.max_relative_distance, 3)
+        << " %).\n";
+  }
+}
+
+void WriteCsv(const MatchOutput& o, std::ostream& out) {
+  out << "rank,damper_id,damper,setting,optimized,distance_N,relative_distance,max_difference_N,extrapolated_"
+         "fraction\n";
+  int rank = 0;
+  for (const auto& c : o.match.candidates) {
+    out << ++rank << ',' << c.damper.value << ',' << CsvField(c.damper_name) << ',' << CsvField(c.setting) << ','
+        << (c.optimized ? 1 : 0) << ',' << FormatNumber(c.distance_N) << ',' << FormatNumber(c.relative_distance) << ','
+        << FormatNumber(c.max_difference_N) << ',' << FormatNumber(c.extrapolated_fraction) << '\n';
+  }
+}
+
+}  // namespace report
+}  // namespace dampsel

@@ -1,0 +1,72 @@
+// The results of `import rig`, `fit` and `match`, with their text and JSON
+// (report/output.h). A fit's JSON is also what the catalogue stores with the
+// rig run.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "report/json.h"
+#include "report/output.h"
+#include "rig/fit.h"
+#include "rig/match.h"
+#include "rig/store.h"
+
+namespace dampsel::rig {
+
+/// The model, each parameter with its standard error (name, name_stderr),
+/// Ceres' outcome and the verdict. The per-sample series are not written.
+void to_json(Json& j, const ReferenceFit& f);
+void from_json(const Json& j, ReferenceFit& f);
+void to_json(Json& j, const MatchCandidate& c);
+void from_json(const Json& j, MatchCandidate& c);
+
+}  // namespace dampsel::rig
+
+namespace dampsel::report {
+
+struct ImportRigOutput {
+  int64_t run_id = 0;
+  std::string name, db_path;
+  int64_t samples = 0;
+  double sample_rate_hz = 0.0, duration_s = 0.0;
+  int metadata_keys = 0;
+  std::vector<std::string> extra_channels;
+};
+
+void to_json(Json& j, const ImportRigOutput& r);
+void from_json(const Json& j, ImportRigOutput& r);
+void WriteText(const ImportRigOutput& r, const TextOptions& text, std::ostream& out);
+
+/// A fit with the run it belongs to.
+struct FitOutput {
+  rig::RigRunInfo run;  // id, name, samples, sample rate
+  rig::ReferenceFit fit;
+  std::optional<int64_t> fit_id;  // once stored
+  std::string db_path, html_path;
+};
+
+/// run_id, run, the fit's keys, samples (what is stored), then fit_id.
+void to_json(Json& j, const FitOutput& f);
+void from_json(const Json& j, FitOutput& f);
+void WriteText(const FitOutput& f, const TextOptions& text, std::ostream& out);
+
+struct MatchOutput {
+  FitOutput fit;  // not stored by match
+  rig::MatchResult match;
+  double motion_ratio = 1.0;
+};
+
+void to_json(Json& j, const MatchOutput& m);
+void from_json(const Json& j, MatchOutput& m);
+void WriteText(const MatchOutput& m, const TextOptions& text, std::ostream& out);
+/// A row per candidate, nearest first.
+void WriteCsv(const MatchOutput& m, std::ostream& out);
+
+/// "r.m.s. over the record's velocity distribution (…) of MR·F_d(MR·v) − D̄(v), in N".
+std::string MatchDistanceMeasure(const rig::MatchResult& m);
+
+}  // namespace dampsel::report
