@@ -5,7 +5,7 @@
 #include "catalogue/catalogue.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
-#include "report/json.h"
+#include "report/rig_output.h"
 #include "rig/store.h"
 
 namespace dampsel::cli {
@@ -14,6 +14,8 @@ Command SetupRuns(CLI::App& parent, RunsOptions* o) {
   CLI::App* app = parent.add_subcommand("runs", "Stored rank runs and rig runs: list them, or show a rank run again");
   app->add_option("--db", o->db, "Catalogue the runs were stored in");
   app->add_option("--show", o->show, "Print run ID: its inputs and results as JSON");
+  app->add_flag("--json", o->json, "JSON output of the list");
+  app->add_flag("--wide", o->wide, "Every column in full (the default fits 120 columns)");
   return {app, [o](std::ostream& out) { return RunRuns(*o, out); }};
 }
 
@@ -30,18 +32,11 @@ int RunRuns(const RunsOptions& o, std::ostream& out) {
     out << j.dump() << '\n';
     return kExitOk;
   }
-  std::vector<std::vector<std::string>> rows;
-  for (const auto& r : catalogue::ListRankRuns(db))
-    rows.push_back({std::to_string(r.id), r.created_at, r.dampsel_version});
-  out << "Rank runs\n";
-  PrintTable(out, {"run", "created (UTC)", "dampsel"}, rows);
-  std::vector<std::vector<std::string>> rigs;
-  for (const auto& r : rig::ListRigRuns(db)) {
-    rigs.push_back({std::to_string(r.id), r.name, r.imported_at, std::to_string(r.samples), ToText(r.sample_rate_hz, 6),
-                    std::to_string(rig::CountRigFits(db, r.id)), r.source_path});
-  }
-  out << "\nRig runs (dampsel import rig; fit and match them by id or name)\n";
-  PrintTable(out, {"run", "name", "imported (UTC)", "samples", "rate [Hz]", "fits", "source"}, rigs);
+  report::RunsOutput result;
+  for (const auto& r : catalogue::ListRankRuns(db)) result.rank_runs.push_back({r.id, r.created_at, r.dampsel_version});
+  for (const auto& r : rig::ListRigRuns(db))
+    result.rig_runs.push_back({r, static_cast<int>(rig::CountRigFits(db, r.id))});
+  report::Write(result, report::FormatOf(o.json), out, {o.wide});
   return kExitOk;
 }
 

@@ -12,6 +12,7 @@ namespace dampsel::cli {
 struct RunsOptions {
   std::string db;
   int64_t show = 0;
+  bool json = false, wide = false;
 };
 
 Command SetupRuns(CLI::App& parent, RunsOptions* options);

@@ -4,26 +4,9 @@
 #include <stdexcept>
 
 #include "control/impedance.h"
-#include "report/json.h"
+#include "report/simulate_output.h"
 
 namespace dampsel::cli {
-namespace {
-
-void WriteCsv(const std::string& path, const sim::StepResponse& r) {
-  std::ofstream f(path);
-  if (!f) throw std::invalid_argument("--csv: cannot open '" + path + "' for writing");
-  f << kSimulateCsvHeader << '\n';
-  for (std::size_t k = 0; k < r.t_s.size(); ++k) {
-    f << report::FormatNumber(r.t_s[k]) << ',' << report::FormatNumber(r.zr_m[k]) << ','
-      << report::FormatNumber(r.rel_m[k]) << ',' << report::FormatNumber(r.acc_mps2[k]) << ','
-      << report::FormatNumber(r.fc_N[k]) << ',' << report::FormatNumber(r.rel_ref_m[k]) << ','
-      << report::FormatNumber(r.acc_ref_mps2[k]) << '\n';
-  }
-  if (!f.flush()) throw std::runtime_error("--csv: writing '" + path + "' failed");
-}
-
-}  // namespace
-
 Command SetupSimulate(CLI::App& parent, SimulateOptions* o) {
   CLI::App* app =
       parent.add_subcommand("simulate", "Road-step response of the emulation loop against the equivalent passive car");
@@ -58,36 +41,23 @@ int RunSimulate(const SimulateOptions& o, std::ostream& out) {
   sim::LoopOptions loop;
   loop.kind = sim::ParseControllerKind(o.controller);
   const sim::StepResponse r = sim::SimulateStep(car, ref, design.synthesis.controller, o.step, loop);
-  const sim::StepSummary s = sim::Summarize(r);
-  if (!o.csv_path.empty()) WriteCsv(o.csv_path, r);
-
-  if (o.json) {
-    Json j = {{"controller", o.controller},
-              {"reference_damping_Nspm", ref.damping_Nspm},
-              {"reference_stiffness_Npm", ref.stiffness_Npm},
-              {"step_m", o.step.height_m},
-              {"duration_s", o.step.duration_s},
-              {"dt_s", o.step.time_step_s},
-              {"samples", r.t_s.size()},
-              {"peak_fc_N", s.peak_fc_N},
-              {"time_of_peak_fc_s", s.time_of_peak_fc_s},
-              {"rel_match_error", s.rel_match_error},
-              {"acc_match_error", s.acc_match_error}};
-    if (!o.csv_path.empty()) j["csv"] = o.csv_path;
-    out << j.dump() << '\n';
-    return kExitOk;
+  if (!o.csv_path.empty()) {
+    std::ofstream f(o.csv_path);
+    if (!f) throw std::invalid_argument("--csv: cannot open '" + o.csv_path + "' for writing");
+    report::WriteStepResponseCsv(r, f);
+    if (!f.flush()) throw std::runtime_error("--csv: writing '" + o.csv_path + "' failed");
   }
-  out << "Road step " << ToText(o.step.height_m) << " m, " << ToText(o.step.duration_s)
-      << " s at dt = " << ToText(o.step.time_step_s) << " s (" << r.t_s.size() << " samples)\n";
-  out << "Emulating B̄ = " << ToText(ref.damping_Nspm) << " N·s/m, K̄ = " << ToText(ref.stiffness_Npm)
-      << " N/m on the car with Bs = " << ToText(car.suspension_damping_Nspm)
-      << " N·s/m, Ks = " << ToText(car.suspension_stiffness_Npm) << " N/m installed\n";
-  PrintTable(out, {"quantity", "value"},
-             {{"peak |F_c| [N]", ToText(s.peak_fc_N)},
-              {"time of peak [s]", ToText(s.time_of_peak_fc_s)},
-              {"rel matching error [%]", ToText(100.0 * s.rel_match_error, 4)},
-              {"acc matching error [%]", ToText(100.0 * s.acc_match_error, 4)}});
-  if (!o.csv_path.empty()) out << "Time series written to " << o.csv_path << '\n';
+  report::SimulateOutput result;
+  result.controller = o.controller;
+  result.reference_damping_Nspm = ref.damping_Nspm;
+  result.reference_stiffness_Npm = ref.stiffness_Npm;
+  result.installed_damping_Nspm = car.suspension_damping_Nspm;
+  result.installed_stiffness_Npm = car.suspension_stiffness_Npm;
+  result.step = o.step;
+  result.samples = r.t_s.size();
+  result.summary = sim::Summarize(r);
+  result.csv_path = o.csv_path;
+  report::Write(result, report::FormatOf(o.json), out);
   return kExitOk;
 }
 

@@ -24,6 +24,5 @@ Command SetupSimulate(CLI::App& parent, SimulateOptions* options);
 int RunSimulate(const SimulateOptions& options, std::ostream& out);
 
 /// The exact CSV header of `simulate --csv`.
-inline constexpr const char* kSimulateCsvHeader = "t_s,zr_m,rel_m,acc_mps2,fc_N,rel_ref_m,acc_ref_mps2";
 
 }  // namespace dampsel::cli

@@ -233,5 +233,56 @@ void WriteCsv(const MatchOutput& o, std::ostream& out) {
   }
 }
 
+void to_json(Json& j, const RunsOutput& r) {
+  j = {{"rank_runs", Json::array()}, {"rig_runs", Json::array()}};
+  for (const auto& x : r.rank_runs)
+    j["rank_runs"].push_back({{"id", x.id}, {"created_at", x.created_at}, {"dampsel_version", x.dampsel_version}});
+  for (const auto& x : r.rig_runs) {
+    j["rig_runs"].push_back({{"id", x.info.id},
+                             {"name", x.info.name},
+                             {"imported_at", x.info.imported_at},
+                             {"samples", x.info.samples},
+                             {"sample_rate_hz", x.info.sample_rate_hz},
+                             {"fits", x.fits},
+                             {"source", x.info.source_path}});
+  }
+}
+
+void from_json(const Json& j, RunsOutput& r) {
+  r.rank_runs.clear();
+  r.rig_runs.clear();
+  for (const Json& x : j.at("rank_runs")) {
+    r.rank_runs.push_back(
+        {x.at("id").get<int64_t>(), x.at("created_at").get<std::string>(), x.at("dampsel_version").get<std::string>()});
+  }
+  for (const Json& x : j.at("rig_runs")) {
+    RunsOutput::RigRun run;
+    run.info.id = x.at("id").get<int64_t>();
+    run.info.name = x.at("name").get<std::string>();
+    run.info.imported_at = x.at("imported_at").get<std::string>();
+    run.info.samples = x.at("samples").get<int64_t>();
+    run.info.sample_rate_hz = Num(x, "sample_rate_hz");
+    run.fits = x.at("fits").get<int>();
+    run.info.source_path = x.at("source").get<std::string>();
+    r.rig_runs.push_back(std::move(run));
+  }
+}
+
+void WriteText(const RunsOutput& r, const TextOptions& text, std::ostream& out) {
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& x : r.rank_runs) rows.push_back({std::to_string(x.id), x.created_at, x.dampsel_version});
+  out << "Rank runs\n";
+  PrintTable(out, {"run", "created (UTC)", "dampsel"}, rows);
+  std::vector<std::vector<std::string>> rigs;
+  for (const auto& x : r.rig_runs) {
+    rigs.push_back({std::to_string(x.info.id), x.info.name, x.info.imported_at, std::to_string(x.info.samples),
+                    ToText(x.info.sample_rate_hz, 6), std::to_string(x.fits), x.info.source_path});
+  }
+  const std::vector<std::string> header{"run", "name", "imported (UTC)", "samples", "rate [Hz]", "fits", "source"};
+  if (!text.wide) FitColumn(header, &rigs, 6);  // the source path, in the middle
+  out << "\nRig runs (dampsel import rig; fit and match them by id or name)\n";
+  PrintTable(out, header, rigs);
+}
+
 }  // namespace report
 }  // namespace dampsel

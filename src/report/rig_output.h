@@ -70,3 +70,25 @@ void WriteCsv(const MatchOutput& m, std::ostream& out);
 std::string MatchDistanceMeasure(const rig::MatchResult& m);
 
 }  // namespace dampsel::report
+
+namespace dampsel::report {
+
+/// `dampsel runs`: the stored rank runs and rig runs of a catalogue.
+struct RunsOutput {
+  struct RankRun {
+    int64_t id = 0;
+    std::string created_at, dampsel_version;
+  };
+  struct RigRun {
+    rig::RigRunInfo info;
+    int fits = 0;
+  };
+  std::vector<RankRun> rank_runs;
+  std::vector<RigRun> rig_runs;
+};
+
+void to_json(Json& j, const RunsOutput& r);
+void from_json(const Json& j, RunsOutput& r);
+void WriteText(const RunsOutput& r, const TextOptions& text, std::ostream& out);
+
+}  // namespace dampsel::report

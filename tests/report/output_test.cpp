@@ -10,9 +10,11 @@
 
 #include "report/comfort_output.h"
 #include "report/emulate_output.h"
+#include "report/list_output.h"
 #include "report/rank_output.h"
 #include "report/ride_output.h"
 #include "report/rig_output.h"
+#include "report/simulate_output.h"
 
 namespace dampsel::report {
 namespace {
@@ -189,6 +191,35 @@ TEST(Output, RigResultsRoundTrip) {
 
   ImportRigOutput i{5, "run", "cat.sqlite", 1000, 500.0, 2.0, 3, {"acc_mps2"}};
   ExpectRoundTrip(i);
+}
+
+TEST(Output, ListSimulateAndRunsRoundTrip) {
+  ListOutput l;
+  l.dampers.resize(2);
+  l.dampers[0].id.value = int64_t{1} << 40;
+  l.dampers[0].info.make = "Öhlins";
+  l.dampers[0].info.model = "TTX25 \"MkII\"";
+  l.dampers[0].info.adjustable = true;
+  l.dampers[0].settings = 7;
+  l.dampers[1].info.licence = "BSD-3-Clause; see LICENSE";
+  ExpectRoundTrip(l);
+  std::ostringstream csv;
+  Write(l, Format::kCsv, csv);
+  EXPECT_NE(csv.str().find(",\"Öhlins\",\"TTX25 \"\"MkII\"\"\","), std::string::npos) << csv.str();
+
+  SimulateOutput s;
+  s.controller = "paper";
+  s.reference_damping_Nspm = 3000.0;
+  s.samples = 20001;
+  s.summary = {812.0, 0.01, 0.03, NAN};
+  ExpectRoundTrip(s);
+
+  RunsOutput r;
+  r.rank_runs = {{1, "2026-12-16 10:00:00", "0.7.0"}};
+  r.rig_runs.resize(1);
+  r.rig_runs[0].info.name = "sweep";
+  r.rig_runs[0].fits = 2;
+  ExpectRoundTrip(r);
 }
 
 TEST(Output, WriteSendsEachFormatToItsWriter) {
