@@ -8,7 +8,7 @@ namespace dampsel::cli {
 
 /// `dampsel paper`: the reproduction table of the seed paper.
 struct PaperOptions {
-  bool json = false;
+  bool json = false, wide = false;
   std::string controller = "paper";  // paper | two-dof: the loop of the step tests
 };
 

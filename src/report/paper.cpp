@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/text.h"
+#include "report/table.h"
 
 namespace dampsel::report {
 
@@ -57,6 +58,70 @@ PaperReproduction ReproducePaper(const model::QuarterCar& car, const sim::StepOp
                     100.0 * s.rel_match_error, "max|rel - rel_ref| / max|rel_ref| over the run"});
   }
   return out;
+}
+
+void to_json(Json& j, const PaperOutput& p) {
+  Json rows = Json::array();
+  for (const auto& r : p.rows) {
+    Json x = {{"item", r.item}, {"unit", r.unit}};
+    x["paper"] = r.paper_value ? Json(*r.paper_value) : Json(r.paper_text);
+    x["paper_text"] = r.paper_text;
+    x["dampsel"] = r.dampsel_value;
+    if (r.paper_value) x["difference"] = r.dampsel_value - *r.paper_value;
+    x["note"] = r.note;
+    rows.push_back(std::move(x));
+  }
+  j = {{"controller", p.controller}, {"rows", rows}};
+}
+
+void from_json(const Json& j, PaperOutput& p) {
+  p.controller = j.at("controller").get<std::string>();
+  p.rows.clear();
+  for (const Json& x : j.at("rows")) {
+    PaperRow r;
+    r.item = x.at("item").get<std::string>();
+    r.unit = x.at("unit").get<std::string>();
+    const Json& paper = x.at("paper");
+    if (paper.is_number()) r.paper_value = paper.get<double>();
+    r.paper_text = x.at("paper_text").get<std::string>();
+    r.dampsel_value = Num(x, "dampsel");
+    r.note = x.at("note").get<std::string>();
+    p.rows.push_back(std::move(r));
+  }
+}
+
+void WriteText(const PaperOutput& p, const TextOptions& text, std::ostream& out) {
+  out << "Reproduction of 'Impedance control applied to the selection of a passive shock absorber'\n"
+         "Quarter car of the paper (Ms 243 kg, Mus 40 kg, Bs 370 N·s/m, Bus 414 N·s/m, Ks 14671 N/m, "
+         "Kus 124660 N/m);\nH2 mixed sensitivity, W1 = 1e3/(0.01s + 1), W3 = 0.01s + 1, designed on the nominal "
+         "reference;\nstep tests: 10 mm road step, 2 s, controller fixed, reference I1 changed at run time";
+  if (p.controller != "paper") out << ", through the " << p.controller << " controller (not the paper's)";
+  out << ".\n\n";
+  // 120 columns: the difference relative to the paper's number (absolute
+  // when that is 0), and the notes under the table; --wide: all in the table.
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> notes;
+  for (const auto& r : p.rows) {
+    std::string diff = "-";
+    if (r.paper_value) {
+      const double d = r.dampsel_value - *r.paper_value;
+      const std::string pct =
+          *r.paper_value != 0.0 ? ToText(100.0 * d / std::abs(*r.paper_value), 3) + " %" : std::string();
+      diff = text.wide ? ToText(d, 4) + (pct.empty() ? "" : " (" + pct + ")") : pct.empty() ? ToText(d, 3) : pct;
+    }
+    std::string note = r.note;
+    if (!text.wide && !note.empty()) {
+      note = '[';
+      note += std::to_string(notes.size() + 1);
+      note += ']';
+      notes.push_back(note + ' ' + r.item + ": " + r.note);
+    }
+    rows.push_back(
+        {r.item + (r.unit.empty() ? "" : " [" + r.unit + "]"), r.paper_text, ToText(r.dampsel_value, 7), diff, note});
+  }
+  PrintTable(out, {"item", "paper", "dampsel", "difference", "note"}, rows);
+  if (!notes.empty()) out << '\n';
+  for (const std::string& n : notes) out << Wrap(n, 120, "    ");
 }
 
 }  // namespace dampsel::report

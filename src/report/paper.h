@@ -3,11 +3,14 @@
 #pragma once
 
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
 #include "control/impedance.h"
 #include "model/quarter_car.h"
+#include "report/json.h"
+#include "report/output.h"
 #include "sim/closed_loop.h"
 
 namespace dampsel::report {
@@ -40,5 +43,18 @@ const std::vector<PaperStepTest>& PaperStepTests();
 /// The step tests run through `loop` (default: the paper's loop).
 PaperReproduction ReproducePaper(const model::QuarterCar& car = {}, const sim::StepOptions& options = {},
                                  const sim::LoopOptions& loop = {});
+
+/// The result of `dampsel paper`: the rows, and the controller the step
+/// tests ran through.
+struct PaperOutput {
+  std::string controller;  // paper | two-dof
+  std::vector<PaperRow> rows;
+};
+
+/// {"controller", "rows": [{item, unit, paper (its number, else its words),
+/// paper_text, dampsel, difference, note}]}
+void to_json(Json& j, const PaperOutput& p);
+void from_json(const Json& j, PaperOutput& p);
+void WriteText(const PaperOutput& p, const TextOptions& text, std::ostream& out);
 
 }  // namespace dampsel::report

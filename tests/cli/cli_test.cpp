@@ -60,6 +60,12 @@ TEST(Cli, PaperPrintsTheReproductionTable) {
   EXPECT_NE(r.out.find("controller zero"), std::string::npos);
   EXPECT_NE(r.out.find("-39.65"), std::string::npos);
   EXPECT_NE(r.out.find("78.067"), std::string::npos);
+  // 120 columns, the notes under the table; --wide keeps them in it.
+  EXPECT_LE(testing::WidestLine(r.out), 120u) << r.out;
+  EXPECT_NE(r.out.find("cannot give -56.6"), std::string::npos) << r.out;
+  const Result wide = Invoke({"paper", "--wide"});
+  ASSERT_EQ(wide.code, kExitOk) << wide.err;
+  EXPECT_GT(testing::WidestLine(wide.out), 120u);
 }
 
 TEST(Cli, HelpAndVersionSucceed) {

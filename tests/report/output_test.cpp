@@ -11,6 +11,7 @@
 #include "report/comfort_output.h"
 #include "report/emulate_output.h"
 #include "report/list_output.h"
+#include "report/paper.h"
 #include "report/rank_output.h"
 #include "report/ride_output.h"
 #include "report/rig_output.h"
@@ -220,6 +221,14 @@ TEST(Output, ListSimulateAndRunsRoundTrip) {
   r.rig_runs[0].info.name = "sweep";
   r.rig_runs[0].fits = 2;
   ExpectRoundTrip(r);
+}
+
+TEST(Output, PaperRoundTrips) {
+  PaperOutput p{"paper", {}};
+  p.rows.push_back({"peak |F_c|", "N", 812.0, "about 812", 811.7, "step test 1"});
+  p.rows.push_back({"closed loop", "", std::nullopt, "stable", 1.0, ""});
+  ExpectRoundTrip(p);
+  EXPECT_EQ(Json(p).at("rows").at(1).at("paper"), "stable");
 }
 
 TEST(Output, WriteSendsEachFormatToItsWriter) {
