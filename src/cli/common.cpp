@@ -8,12 +8,6 @@
 
 namespace dampsel::cli {
 
-std::string FormatComplex(std::complex<double> z, int precision) {
-  const double tiny = 1e-9 * std::max(1.0, std::abs(z));
-  if (std::abs(z.imag()) <= tiny) return ToText(z.real(), precision);
-  return ToText(z.real(), precision) + (z.imag() < 0 ? " - " : " + ") + ToText(std::abs(z.imag()), precision) + "j";
-}
-
 std::map<std::string, double> ParseAssignments(const std::string& text, const std::string& option) {
   std::map<std::string, double> out;
   std::stringstream ss(text);

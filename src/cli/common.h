@@ -23,11 +23,9 @@ struct Command {
   std::function<int(std::ostream&)> run;
 };
 
-/// "−39.6514" or "−0.617 + 7.326j".
-std::string FormatComplex(std::complex<double> z, int precision = 6);
-
 // The text helpers of the report layer, which every command's output uses.
 using report::FitColumn;
+using report::FormatComplex;
 using report::PrintTable;
 using report::Truncate;
 using report::Wrap;

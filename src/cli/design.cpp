@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "control/impedance.h"
-#include "report/json.h"
+#include "report/design_output.h"
 #include "sim/closed_loop.h"
 #include "verify/emulation.h"
 
@@ -23,34 +23,6 @@ std::vector<double> ParseCoefficients(const std::string& text, const std::string
   }
   if (c.empty()) throw std::invalid_argument(what + ": no coefficients");
   return c;
-}
-
-void PrintMatrix(std::ostream& out, const char* name, const Eigen::MatrixXd& m) {
-  out << "  " << name << " =";
-  if (m.size() == 0) out << " []";
-  out << '\n';
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    out << "   ";
-    for (Eigen::Index j = 0; j < m.cols(); ++j) out << ' ' << ToText(m(i, j), 8);
-    out << '\n';
-  }
-}
-
-Json JsonMatrix(const Eigen::MatrixXd& m) {
-  Json rows = Json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    Json row = Json::array();
-    for (Eigen::Index k = 0; k < m.cols(); ++k) row.push_back(m(i, k));
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
-// [[re, im], ...]
-Json JsonComplex(const Eigen::VectorXcd& v) {
-  Json a = Json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back({v(i).real(), v(i).imag()});
-  return a;
 }
 
 }  // namespace
@@ -114,14 +86,22 @@ int RunDesign(const DesignOptions& o, std::ostream& out) {
     throw std::invalid_argument(std::string("H2 design failed (") + control::ToString(s.termination) +
                                 "): " + s.message);
   }
-  const lti::ZeroPoleGain zpk = lti::ToZeroPoleGain(s.controller);
-  const double dc = lti::DcGain(s.controller)(0, 0);
-  std::vector<std::pair<double, double>> sens;
-  for (double w : o.sensitivity_at_rad_s) {
-    sens.emplace_back(w, 20.0 * std::log10(std::abs(control::Sensitivity(d, w))));
-  }
-
-  std::optional<sim::LoopMargins> margins;
+  report::DesignOutput result;
+  result.controller = o.controller;
+  result.reference_damping_Nspm = ref.damping_Nspm;
+  result.reference_stiffness_Npm = ref.stiffness_Npm;
+  result.w1 = weights.w1.ToString();
+  result.w2 = weights.w2 ? weights.w2->ToString() : "none";
+  result.w3 = weights.w3 ? weights.w3->ToString() : "none";
+  result.design_plant_order = d.design_plant.states();
+  result.termination = control::ToString(s.termination);
+  result.sb10hd_order = s.full_order;
+  result.feedback = s.controller;
+  result.zpk = lti::ToZeroPoleGain(s.controller);
+  result.dc_gain = lti::DcGain(s.controller)(0, 0);
+  result.closed_loop_h2_norm = s.closed_loop_h2_norm;
+  for (double w : o.sensitivity_at_rad_s)
+    result.sensitivity_db.emplace_back(w, 20.0 * std::log10(std::abs(control::Sensitivity(d, w))));
   if (o.controller == "two-dof") {
     if (!(o.actuator_bandwidth_hz >= 0.0))
       throw std::invalid_argument("--actuator-bandwidth must be >= 0 Hz, got " + ToText(o.actuator_bandwidth_hz));
@@ -130,78 +110,10 @@ int RunDesign(const DesignOptions& o, std::ostream& out) {
     verify::ActuatorLimits actuator;
     actuator.bandwidth_hz = o.actuator_bandwidth_hz;
     loop.actuator_time_constant_s = actuator.time_constant_s();
-    margins = sim::AnalyzeLoop(car, ref, s.controller, loop);
+    result.margins = sim::AnalyzeLoop(car, ref, s.controller, loop);
+    result.actuator_bandwidth_hz = o.actuator_bandwidth_hz;
   }
-
-  if (o.json) {
-    Json j = {{"controller", o.controller},
-              {"reference_damping_Nspm", ref.damping_Nspm},
-              {"reference_stiffness_Npm", ref.stiffness_Npm},
-              {"design_plant_order", d.design_plant.states()},
-              {"termination", control::ToString(s.termination)},
-              {"sb10hd_order", s.full_order},
-              {"controller_order", s.controller.states()},
-              {"controller_a", JsonMatrix(s.controller.a)},
-              {"controller_b", JsonMatrix(s.controller.b)},
-              {"controller_c", JsonMatrix(s.controller.c)},
-              {"controller_d", JsonMatrix(s.controller.d)},
-              {"controller_poles", JsonComplex(zpk.poles)},
-              {"controller_zeros", JsonComplex(zpk.zeros)},
-              {"controller_gain", zpk.gain},
-              {"controller_dc_gain", dc},
-              {"closed_loop_h2_norm", s.closed_loop_h2_norm}};
-    if (margins) {
-      j["loop_margins"] = {{"actuator_bandwidth_hz", o.actuator_bandwidth_hz},
-                           {"stable", margins->stable},
-                           {"gain_margin_dB", margins->gain_margin_dB},
-                           {"gain_margin_frequency_hz", margins->gain_margin_frequency_hz},
-                           {"phase_margin_deg", margins->phase_margin_deg},
-                           {"phase_margin_frequency_hz", margins->phase_margin_frequency_hz},
-                           {"sensitivity_peak", margins->sensitivity_peak},
-                           {"sensitivity_peak_frequency_hz", margins->sensitivity_peak_frequency_hz}};
-    }
-    Json& sj = j["sensitivity_db"] = Json::array();
-    for (const auto& [w, db] : sens) sj.push_back({w, db});
-    out << j.dump() << '\n';
-    return kExitOk;
-  }
-
-  out << "H2 mixed-sensitivity impedance controller F(s), with F_c = -F(s)·e\n";
-  out << "  reference I1 = 1/(s·B̄ + K̄): B̄ = " << ToText(ref.damping_Nspm) << " N·s/m, K̄ = " << ToText(ref.stiffness_Npm)
-      << " N/m\n";
-  out << "  W1 = " << weights.w1.ToString() << ", W2 = " << (weights.w2 ? weights.w2->ToString() : "none")
-      << ", W3 = " << (weights.w3 ? weights.w3->ToString() : "none") << '\n';
-  out << "  design plant PP (eq. 24): minimal order " << d.design_plant.states() << '\n';
-  out << "  controller order " << s.controller.states() << " (SB10HD returned " << s.full_order << ")\n\n";
-  out << "State space (ẋ = A·x + B·(−e), F_c = C·x + D·(−e)):\n";
-  PrintMatrix(out, "A", s.controller.a);
-  PrintMatrix(out, "B", s.controller.b);
-  PrintMatrix(out, "C", s.controller.c);
-  PrintMatrix(out, "D", s.controller.d);
-  out << "\nPoles [rad/s]:";
-  for (Eigen::Index i = 0; i < zpk.poles.size(); ++i) out << "  " << FormatComplex(zpk.poles(i));
-  out << "\nZeros [rad/s]:";
-  for (Eigen::Index i = 0; i < zpk.zeros.size(); ++i) out << "  " << FormatComplex(zpk.zeros(i));
-  out << "\nGain k (F = k·Π(s−z)/Π(s−p)): " << ToText(zpk.gain, 8);
-  out << "\nDC gain F(0) [N/m]: " << ToText(dc, 8);
-  out << "\nClosed-loop H2 norm ‖[W1·S; W2·F·S; W3·T]‖₂: " << ToText(s.closed_loop_h2_norm, 8) << "\n\n";
-  std::vector<std::vector<std::string>> rows;
-  rows.reserve(sens.size());
-  for (const auto& [w, db] : sens) rows.push_back({ToText(w), ToText(db, 6)});
-  PrintTable(out, {"omega_rad_s", "|S| dB"}, rows);
-  if (margins) {
-    auto at = [](double v, const char* unit, double f_hz) {
-      return std::isfinite(v) ? ToText(v, 4) + " " + unit + " at " + ToText(f_hz, 4) + " Hz" : std::string("none");
-    };
-    out << "\nTwo-dof loop (feedback plus feedforward), broken at the actuator command, actuator "
-        << ToText(o.actuator_bandwidth_hz) << " Hz:\n";
-    PrintTable(
-        out, {"quantity", "value"},
-        {{"closed loop", margins->stable ? "stable" : "UNSTABLE"},
-         {"gain margin", at(margins->gain_margin_dB, "dB", margins->gain_margin_frequency_hz)},
-         {"phase margin", at(margins->phase_margin_deg, "deg", margins->phase_margin_frequency_hz)},
-         {"sensitivity peak max|S|", at(margins->sensitivity_peak, "", margins->sensitivity_peak_frequency_hz)}});
-  }
+  report::Write(result, report::FormatOf(o.json), out);
   return kExitOk;
 }
 

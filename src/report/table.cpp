@@ -1,9 +1,18 @@
 #include "report/table.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
+#include "common/text.h"
+
 namespace dampsel::report {
+
+std::string FormatComplex(std::complex<double> z, int precision) {
+  const double tiny = 1e-9 * std::max(1.0, std::abs(z));
+  if (std::abs(z.imag()) <= tiny) return ToText(z.real(), precision);
+  return ToText(z.real(), precision) + (z.imag() < 0 ? " - " : " + ") + ToText(std::abs(z.imag()), precision) + "j";
+}
 
 std::size_t DisplayWidth(const std::string& text) {
   return static_cast<std::size_t>(

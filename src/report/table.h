@@ -3,12 +3,16 @@
 // these (report/output.h).
 #pragma once
 
+#include <complex>
 #include <cstddef>
 #include <ostream>
 #include <string>
 #include <vector>
 
 namespace dampsel::report {
+
+/// "−39.6514" or "−0.617 + 7.326j".
+std::string FormatComplex(std::complex<double> z, int precision = 6);
 
 /// Display columns of UTF-8 text (continuation bytes take none).
 std::size_t DisplayWidth(const std::string& text);

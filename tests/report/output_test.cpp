@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "report/comfort_output.h"
+#include "report/design_output.h"
 #include "report/emulate_output.h"
 #include "report/list_output.h"
 #include "report/paper.h"
@@ -229,6 +230,36 @@ TEST(Output, PaperRoundTrips) {
   p.rows.push_back({"closed loop", "", std::nullopt, "stable", 1.0, ""});
   ExpectRoundTrip(p);
   EXPECT_EQ(Json(p).at("rows").at(1).at("paper"), "stable");
+}
+
+TEST(Output, DesignRoundTrips) {
+  DesignOutput d;
+  d.controller = "two-dof";
+  d.w1 = "1000/(0.01s + 1)";
+  d.w2 = "none";
+  d.w3 = "(0.01s + 1)/1";
+  d.termination = "success";
+  d.sb10hd_order = 4;
+  d.feedback.a = Eigen::MatrixXd{{-4374.4, 0.0}, {1.0, -100.0}};
+  d.feedback.b = Eigen::MatrixXd{{1.0}, {0.5}};
+  d.feedback.c = Eigen::MatrixXd{{2.0, 3.0}};
+  d.feedback.d = Eigen::MatrixXd{{0.0}};
+  d.zpk.poles = Eigen::VectorXcd{{{-4374.4, 0.0}, {-100.0, 0.0}}};
+  d.zpk.zeros = Eigen::VectorXcd{{{-0.6, 7.3}}};
+  d.zpk.gain = 2.5e6;
+  d.sensitivity_db = {{1.0, -40.0}, {200.0, -20.2}};
+  d.margins = sim::LoopMargins{true, INFINITY, NAN, 61.0, 12.0, 1.3, 30.0};
+  d.actuator_bandwidth_hz = 50.0;
+  ExpectRoundTrip(d);
+  const DesignOutput back = Json(d).get<DesignOutput>();
+  EXPECT_EQ(back.feedback.a, d.feedback.a);
+  EXPECT_EQ(back.zpk.zeros(0), d.zpk.zeros(0));
+  d.feedback.a.resize(0, 0);  // a static gain: order 0, B is 0×1, C 1×0
+  d.feedback.b.resize(0, 1);
+  d.feedback.c.resize(1, 0);
+  d.margins.reset();
+  ExpectRoundTrip(d);
+  EXPECT_EQ(Json(d).get<DesignOutput>().feedback.c.rows(), 1);
 }
 
 TEST(Output, WriteSendsEachFormatToItsWriter) {
