@@ -39,7 +39,7 @@ struct ImportDynoOptions {
   bool keep_gas_force = false;
   std::string time_column, displacement_column, force_column, temperature_column;
   std::string displacement_unit, force_unit;
-  bool dry_run = false;
+  bool dry_run = false, json = false;
 };
 Command SetupImportDyno(CLI::App& import, ImportDynoOptions* options);
 int RunImportDyno(const ImportDynoOptions& o, std::ostream& out);

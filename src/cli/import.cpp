@@ -8,7 +8,7 @@
 #include "catalogue/dyno_file.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
-#include "report/json.h"
+#include "report/import_output.h"
 
 namespace dampsel::cli {
 namespace {
@@ -48,6 +48,16 @@ std::vector<std::string> SplitNames(const std::string& text) {
   msg += "\n  not imported: " + list(not_imported) + " (fix " + failed + " and import these again)";
   if (dynamic_cast<const std::invalid_argument*>(&e)) throw std::invalid_argument(msg);
   throw std::runtime_error(msg);
+}
+
+// A file's result: its text at once (a later file may fail), or kept for
+// the JSON of all files.
+void WriteImported(report::ImportedFile file, bool json, report::ImportOutput* all, std::ostream& out) {
+  if (json) {
+    all->files.push_back(std::move(file));
+  } else {
+    report::Write(report::ImportOutput{{std::move(file)}}, report::Format::kText, out);
+  }
 }
 
 }  // namespace
@@ -102,7 +112,7 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
   for (const std::string& r : o.repairs) options += " repair=" + r;
 
   catalogue::Database db = OpenCatalogueForImport(o.db.empty() ? DefaultCatalogue() : o.db, o.dry_run);
-  Json files = Json::array();
+  report::ImportOutput result;  // every file, for --json; the text is written file by file
   // Each file is imported in a transaction of its own: a bad file changes
   // nothing and the message names it; the files before it stay imported,
   // the ones after it are not tried, and the message says which are which.
@@ -125,37 +135,15 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
       const catalogue::ImportRequest req{&parsed, catalogue::Sha256OfFile(path), told, info, o.cross_check_duplicates};
       const catalogue::ImportSummary s = catalogue::ImportCurves(db, req, o.dry_run);
       if (s.outcome == catalogue::ImportOutcome::kImported) committed.push_back(path);
-      if (o.json) {
-        files.push_back({{"file", path},
-                         {"outcome", catalogue::ToString(s.outcome)},
-                         {"damper_id", s.damper.value},
-                         {"settings_added", s.settings_added},
-                         {"points_added", s.points_added},
-                         {"fits_added", s.fits_added},
-                         {"repairs_applied", parsed.repairs.size()},
-                         {"notes", parsed.notes},
-                         {"cross_checks", s.cross_checks.size()}});
-        continue;
-      }
-      if (s.outcome == catalogue::ImportOutcome::kAlreadyImported) {
-        out << path << ": already imported (same SHA-256, import #" << s.import_id << "); nothing changed\n";
-        continue;
-      }
-      out << path << ": " << (s.outcome == catalogue::ImportOutcome::kDryRun ? "dry run, would add " : "added ")
-          << s.settings_added << " settings, " << s.branches_added << " branches, " << s.points_added
-          << " points to damper " << s.damper.value << " (" << info.make << " " << info.model << ")";
-      if (s.fits_added > 0) out << "; " << s.fits_added << " parametric fits (Ceres)";
-      if (!parsed.repairs.empty()) out << "; " << parsed.repairs.size() << " repairs applied";
-      if (!s.cross_checks.empty()) out << "; " << s.cross_checks.size() << " branches cross-checked";
-      out << '\n';
-      for (const auto& r : parsed.repairs)
-        out << "  repair " << catalogue::ToString(r.rule) << ": " << r.detail << '\n';
-      for (const std::string& n : parsed.notes) out << "  " << Wrap("note: " + n, 118, "    ");
+      report::ImportedFile file = report::ImportedFileOf(path, s, info.make + " " + info.model);
+      file.repairs = parsed.repairs;
+      file.notes = parsed.notes;
+      WriteImported(std::move(file), o.json, &result, out);
     } catch (const std::exception& e) {
       RethrowWithImportState(e, o.files, path, committed, o.dry_run);
     }
   }
-  if (o.json) out << Json{{"files", files}}.dump() << '\n';
+  if (o.json) report::Write(result, report::Format::kJson, out);
   return kExitOk;
 }
 
@@ -186,6 +174,7 @@ Command SetupImportDyno(CLI::App& import, ImportDynoOptions* o) {
   app->add_option("--force-unit", o->force_unit, "N | lbf (default: from the column name)");
   app->add_option("--licence", o->licence, "Licence of the data")->capture_default_str();
   app->add_flag("--dry-run", o->dry_run, "Check everything, write nothing");
+  app->add_flag("--json", o->json, "Print the result as JSON");
   return {app, [o](std::ostream& out) { return RunImportDyno(*o, out); }};
 }
 
@@ -206,6 +195,7 @@ int RunImportDyno(const ImportDynoOptions& o, std::ostream& out) {
   info.kind = "dyno_measurement";
   info.licence = o.licence;
   catalogue::Database db = OpenCatalogueForImport(o.db.empty() ? DefaultCatalogue() : o.db, o.dry_run);
+  report::ImportOutput result;  // every file, for --json; the text is written file by file
   std::vector<std::string> committed;
   for (const std::string& path : o.files) {
     try {
@@ -215,23 +205,24 @@ int RunImportDyno(const ImportDynoOptions& o, std::ostream& out) {
           path, fo, po, info, label, adjusters,
           o.gas_pressure_psi >= 0 ? std::optional<double>(o.gas_pressure_psi) : std::nullopt);
       const catalogue::ImportSummary s = catalogue::ImportDyno(db, req, o.dry_run);
-      if (s.outcome == catalogue::ImportOutcome::kAlreadyImported) {
-        out << path << ": already imported (same SHA-256, import #" << s.import_id << "); nothing changed\n";
-        continue;
-      }
       const damper::DynoResult& d = req.result;
-      out << path << ": " << (o.dry_run ? "dry run, would add" : "added") << " setting '" << label << "' to damper "
-          << s.damper.value << ": " << d.half_cycles_used / 2 << " cycles at " << ToText(d.sample_rate_hz, 4)
-          << " Hz, peak " << ToText(d.peak_speed_mps, 3) << " m/s, " << d.binned_compression.size() << "+"
-          << d.binned_rebound.size() << " binned points, " << s.fits_added << " parametric fits"
-          << (d.force_reversed ? "; load-cell sign reversed (dissipation)" : "")
-          << (po.remove_gas_force ? "; gas force " + ToText(d.gas_force_N, 3) + " N removed" : "")
-          << (d.gas_force_pulls ? " (it pulls: check the displacement axis)" : "") << '\n';
+      report::ImportedFile file = report::ImportedFileOf(path, s, info.make + " " + info.model);
+      file.dyno = report::DynoImportFigures{label,
+                                            d.half_cycles_used / 2,
+                                            d.sample_rate_hz,
+                                            d.peak_speed_mps,
+                                            static_cast<int>(d.binned_compression.size()),
+                                            static_cast<int>(d.binned_rebound.size()),
+                                            d.force_reversed,
+                                            po.remove_gas_force ? d.gas_force_N : NAN,
+                                            d.gas_force_pulls};
+      WriteImported(std::move(file), o.json, &result, out);
       if (s.outcome == catalogue::ImportOutcome::kImported) committed.push_back(path);
     } catch (const std::exception& e) {
       RethrowWithImportState(e, o.files, path, committed, o.dry_run);
     }
   }
+  if (o.json) report::Write(result, report::Format::kJson, out);
   return kExitOk;
 }
 

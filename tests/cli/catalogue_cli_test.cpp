@@ -422,6 +422,15 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
     run += ToText(t, 10) + "," + ToText(x, 10) + "," + ToText((v < 0 ? 1500 : 900) * v, 10) + "\n";
   }
   const std::string good = Write("run.csv", run);
+  const Result dry = Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D", "--adjuster",
+                             "clicks=4", "--dry-run", "--json"});
+  ASSERT_EQ(dry.code, kExitOk) << dry.err;
+  const nlohmann::json file = nlohmann::json::parse(dry.out).at("files").at(0);
+  EXPECT_EQ(file.at("outcome"), "dry_run") << dry.out;
+  const int cycles = file.at("dyno").at("cycles").get<int>();  // 10 s at 1 Hz, less the ends the processing drops
+  EXPECT_GE(cycles, 8) << dry.out;
+  EXPECT_LE(cycles, 10) << dry.out;
+  EXPECT_NEAR(file.at("dyno").at("peak_speed_mps").get<double>(), 0.019 * 2.0 * 3.14159265358979, 0.01) << dry.out;
   const Result r =
       Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D", "--adjuster", "clicks=4"});
   ASSERT_EQ(r.code, kExitOk) << r.err;

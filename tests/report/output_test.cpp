@@ -11,6 +11,7 @@
 #include "report/comfort_output.h"
 #include "report/design_output.h"
 #include "report/emulate_output.h"
+#include "report/import_output.h"
 #include "report/list_output.h"
 #include "report/paper.h"
 #include "report/rank_output.h"
@@ -260,6 +261,28 @@ TEST(Output, DesignRoundTrips) {
   d.margins.reset();
   ExpectRoundTrip(d);
   EXPECT_EQ(Json(d).get<DesignOutput>().feedback.c.rows(), 1);
+}
+
+TEST(Output, ImportRoundTrips) {
+  ImportOutput i;
+  i.files.resize(3);
+  i.files[0].file = "a.csv";
+  i.files[0].damper = "Öhlins TTX25";
+  i.files[0].settings_added = 2;
+  i.files[0].repairs = {{catalogue::RepairRuleFromString("merge-duplicates"), "c12: 2 points"}};
+  i.files[0].notes = {"a note"};
+  i.files[1].file = "b.csv";
+  i.files[1].outcome = catalogue::ImportOutcome::kAlreadyImported;
+  i.files[1].import_id = 4;
+  i.files[2].file = "run.csv";
+  i.files[2].outcome = catalogue::ImportOutcome::kDryRun;
+  i.files[2].dyno = DynoImportFigures{"s1", 5, 1000.0, 0.52, 12, 12, true, NAN, false};
+  ExpectRoundTrip(i);
+  std::ostringstream text;
+  Write(i, Format::kText, text);
+  EXPECT_NE(text.str().find("b.csv: already imported (same SHA-256, import #4)"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("run.csv: dry run, would add setting 's1'"), std::string::npos) << text.str();
+  EXPECT_EQ(text.str().find("gas force"), std::string::npos) << text.str();  // kept: NaN
 }
 
 TEST(Output, WriteSendsEachFormatToItsWriter) {
