@@ -17,6 +17,7 @@
 #include "report/rank_output.h"
 #include "report/ride_output.h"
 #include "report/rig_output.h"
+#include "report/show_output.h"
 #include "report/simulate_output.h"
 
 namespace dampsel::report {
@@ -283,6 +284,65 @@ TEST(Output, ImportRoundTrips) {
   EXPECT_NE(text.str().find("b.csv: already imported (same SHA-256, import #4)"), std::string::npos) << text.str();
   EXPECT_NE(text.str().find("run.csv: dry run, would add setting 's1'"), std::string::npos) << text.str();
   EXPECT_EQ(text.str().find("gas force"), std::string::npos) << text.str();  // kept: NaN
+}
+
+TEST(Output, ShowRoundTrips) {
+  ShowOutput s;
+  s.id = 1;
+  s.info.make = "Öhlins";
+  s.info.model = "TTX25";
+  s.info.adjustable = true;
+  s.info.adjusters = {{"LS", "clicks", "low-speed bleed", 1.0, damper::Softer::kIncreasing},
+                      {"HS", "turns", "high-speed preload", std::nullopt, std::nullopt}};
+  damper::AdjusterRange ls;
+  ls.name = "LS";
+  ls.unit = "clicks";
+  ls.min = 0.0;
+  ls.max = 24.0;
+  ls.softer_from_data = true;
+  ls.measured = {0.0, 12.0, 24.0};
+  s.ranges = {ls};  // HS has no range: what the catalogue says is written instead
+  catalogue::SettingRow x;
+  x.label = "0-4.3";
+  x.adjusters = {{"LS", 0.0}, {"HS", 4.3}};
+  x.compression = {{0.05, 0.1, 0.25}, {150.0, 260.0, 480.0}};
+  x.rebound = {{0.05, 0.1, 0.25}, {300.0, 520.0, 900.0}};
+  s.settings = {x};
+  x.label = "one branch";
+  x.rebound = {};
+  s.settings.push_back(x);
+  s.speeds_mps = {0.1, 0.5};
+  s.corner.motion_ratio = 0.7;
+  s.cross_checks = {{"0-4.3", "other chart", "rebound", 6, 12.0, 3.1, 5.0}};
+  catalogue::StoredDynoRun run{"s1", 1000.0, 10.0, 9, 0.12, 100.0, std::nullopt, 41.0, R"({"rig":"A"})", {}, {}, {}};
+  s.dyno_runs = {run};
+  s.fits = {{"0-4.3", "rebound", "bilinear", R"({"c_low_Nspm":4006.5,"knee_mps":0.08})", 3.2, "CONVERGENCE"}};
+  s.repairs = {{"a.csv", "sort", "2 points"}};
+  s.validate = true;
+  s.leave_one_out = {{"12-4.3", "LS", 12.0, 20.0, 8.0, 4.5}};
+  ExpectRoundTrip(s);
+  const ShowOutput back = Json(s).get<ShowOutput>();
+  ASSERT_EQ(back.settings.size(), 2u);
+  EXPECT_EQ(back.settings[0].compression.force_N, s.settings[0].compression.force_N);  // magnitudes again
+  EXPECT_FALSE(back.info.adjusters[1].step.has_value());
+  EXPECT_FALSE(back.dyno_runs[0].temperature_min_C.has_value());
+  std::ostringstream csv, text;
+  Write(s, Format::kCsv, csv);
+  EXPECT_NE(csv.str().find("\"0-4.3\",compression,-0.25,-480\n"), std::string::npos) << csv.str();
+  Write(s, Format::kText, text);
+  EXPECT_NE(text.str().find("LS/HS"), std::string::npos) << text.str();  // the names in the header, in order
+
+  CurvePointsOutput c;
+  c.id = 1;
+  c.damper = "Öhlins TTX25";
+  c.position = {{"LS", 3.0}, {"HS", 4.3}};
+  c.position_text = "LS 3 / HS 4.3";
+  c.adjuster_extrapolation = true;
+  c.envelope_excursion = 0.04;
+  c.points = {{0.1, 250.0, 500.0, false, true}};
+  ExpectRoundTrip(c);
+  c.setting = "0-4.3";
+  ExpectRoundTrip(c);
 }
 
 TEST(Output, WriteSendsEachFormatToItsWriter) {
