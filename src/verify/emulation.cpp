@@ -42,31 +42,29 @@ double EmulationOptions::reference_stiffness(const model::QuarterCar& car) const
 }
 
 InverseDamper::InverseDamper(const sim::DamperForce& damper, double mr, double vmax, int n) {
+  std::vector<double> v, f;
   for (int i = 0; i < n; ++i) {
-    const double v = -vmax + 2.0 * vmax * i / (n - 1);
-    double f = mr * damper(mr * v);
-    if (!f_.empty()) f = std::max(f, f_.back() + 1.0 * (v - v_.back()));  // floor slope 1 N·s/m
-    v_.push_back(v);
-    f_.push_back(f);
+    const double vi = -vmax + 2.0 * vmax * i / (n - 1);
+    double fi = mr * damper(mr * vi);
+    if (!f.empty()) fi = std::max(fi, f.back() + 1.0 * (vi - v.back()));  // floor slope 1 N·s/m
+    v.push_back(vi);
+    f.push_back(fi);
   }
-  // Buckets uniform in force, each holding the index of the segment its
-  // lower edge falls in: Velocity() then searches a step or two, not log n.
-  bucket_scale_ = static_cast<double>(n - 1) / (f_.back() - f_.front());
+  for (int i = 0; i + 1 < n; ++i) segment_.push_back({f[i], v[i], (v[i + 1] - v[i]) / (f[i + 1] - f[i])});
+  // Beyond the last point the last segment goes on; Velocity() finds it
+  // because no later segment starts below the force.
+  // Buckets uniform in force (four per segment), each holding the index of
+  // the segment its lower edge falls in: Velocity() then steps at most once
+  // or twice, not log n.
+  f0_ = f.front();
+  const int buckets = 4 * n;
+  bucket_scale_ = static_cast<double>(buckets) / (f.back() - f.front());
   std::size_t i = 0;
-  for (int b = 0; b < n; ++b) {
-    const double edge = f_.front() + b / bucket_scale_;
-    while (i + 2 < f_.size() && f_[i + 1] <= edge) ++i;
+  for (int b = 0; b < buckets; ++b) {
+    const double edge = f0_ + b / bucket_scale_;
+    while (i + 1 < segment_.size() && segment_[i + 1].f <= edge) ++i;
     bucket_.push_back(i);
   }
-}
-
-double InverseDamper::Velocity(double force) const {
-  const std::size_t n = f_.size();
-  if (force <= f_.front()) return v_.front() + (force - f_.front()) * (v_[1] - v_[0]) / (f_[1] - f_[0]);
-  if (force >= f_.back()) return v_.back() + (force - f_.back()) * (v_[n - 1] - v_[n - 2]) / (f_[n - 1] - f_[n - 2]);
-  std::size_t i = bucket_[std::min(bucket_.size() - 1, static_cast<std::size_t>((force - f_.front()) * bucket_scale_))];
-  while (i + 2 < n && f_[i + 1] <= force) ++i;
-  return v_[i] + (force - f_[i]) * (v_[i + 1] - v_[i]) / (f_[i + 1] - f_[i]);
 }
 
 namespace {
@@ -116,6 +114,7 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
   const double kbar = o.reference_stiffness(vehicle.car), mr = vehicle.motion_ratio;
   const InverseDamper inverse(candidate, mr);
   const double tau = o.actuator.time_constant_s(), flim = o.actuator.force_limit_N;
+  const double inv_tau = tau > 0.0 ? 1.0 / tau : 0.0;
 
   const bool two_dof = controller.kind == sim::ControllerKind::kTwoDof;
   const sim::FeedforwardSettings& ff = controller.feedforward;
@@ -127,6 +126,7 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
   const double big_n = ff.lead_ratio;
   const bool lead = two_dof && tau_lead > 0.0 && big_n > 1.0;
   const double lead_pole = lead ? big_n / tau_lead : 0.0, lead_residue = lead ? big_n * (big_n - 1.0) / tau_lead : 0.0;
+  const double inv_bs = two_dof ? 1.0 / bs : 0.0;
 
   double n_rel = 0.0, n_fr = 0.0;  // the sensor noise of the current road sample
   struct Measured {
@@ -143,7 +143,7 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
     const double e = m.rel - x.r;
     Command c{kc.dot(x.k) - kd * e, 0.0};
     if (two_dof) {
-      const double v_hat = (m.fr - ks * m.rel) / bs;  // the installed damper's law, inverted
+      const double v_hat = (m.fr - ks * m.rel) * inv_bs;  // the installed damper's law, inverted
       c.feedforward = kbar * m.rel + mr * candidate(mr * v_hat) - m.fr;
       c.value += lead ? big_n * c.feedforward - lead_residue * x.w : c.feedforward;
     }
@@ -154,8 +154,7 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
     const Command c = command(x, m);
     const double e = m.rel - x.r;
     return State{a * x.p + b_road * zr + b_act * x.a, inverse.Velocity(m.fr + x.a - kbar * x.r), ka * x.k - kb * e,
-                 lead ? c.feedforward - lead_pole * x.w : 0.0,
-                 tau > 0.0 ? (std::clamp(c.value, -flim, flim) - x.a) / tau : 0.0};
+                 lead ? c.feedforward - lead_pole * x.w : 0.0, (std::clamp(c.value, -flim, flim) - x.a) * inv_tau};
   };
   std::mt19937_64 rng(o.noise_seed);
   std::normal_distribution<double> gauss;

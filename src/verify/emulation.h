@@ -70,11 +70,24 @@ struct EmulationOptions {
 class InverseDamper {
  public:
   InverseDamper(const sim::DamperForce& damper, double motion_ratio, double speed_limit_mps = 3.0, int points = 6001);
-  double Velocity(double force_N) const;  // ẋ with D̄(ẋ) = force
+  /// ẋ with D̄(ẋ) = force: exact on the table's segments, linear beyond
+  /// its ends. Inline: the emulation loop calls it four times a substep.
+  double Velocity(double force_N) const {
+    const double b = (force_N - f0_) * bucket_scale_;
+    if (!(b > 0.0)) return segment_.front().At(force_N);  // below the table, or NaN
+    std::size_t i = bucket_[std::min(bucket_.size() - 1, static_cast<std::size_t>(b))];
+    while (i + 1 < segment_.size() && segment_[i + 1].f <= force_N) ++i;
+    return segment_[i].At(force_N);
+  }
 
  private:
-  std::vector<double> v_, f_;
+  struct Segment {
+    double f, v, slope;  // from (f, v) on, dv/df
+    double At(double force_N) const { return v + (force_N - f) * slope; }
+  };
+  std::vector<Segment> segment_;     // in increasing force
   std::vector<std::size_t> bucket_;  // segment index at each force bucket's lower edge
+  double f0_ = 0.0;                  // the table's first force
   double bucket_scale_ = 0.0;        // buckets per newton
 };
 
