@@ -154,8 +154,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
                    {"dampsel version", DAMPSEL_VERSION}};
   }
   if (!o.html.empty()) {
-    const report::RankReportInputs report_inputs{v, scenarios, in.settings, 5};
-    report::WriteHtmlFile(o.html, [&](std::ostream& file) { report::WriteRankHtml(r, report_inputs, file); });
+    report::WriteHtmlFile(o.html, [&](std::ostream& file) { report::WriteRankHtml(r, in, file); });
     output.html_path = o.html;
   }
   if (writable) {

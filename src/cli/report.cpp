@@ -27,13 +27,10 @@ int RunReport(const ReportOptions& o, std::ostream& out) {
   if (!run)
     throw std::invalid_argument("RUN_ID: no rank run " + std::to_string(o.run) + " in " + path + " (see dampsel runs)");
   rank::RankResult result;
-  report::RankReportInputs in;
+  report::RankRunInputs in;
   try {
-    const auto inputs = Json::parse(run->inputs).get<report::RankRunInputs>();
+    in = Json::parse(run->inputs).get<report::RankRunInputs>();
     result = Json::parse(run->results).get<rank::RankResult>();
-    in.vehicle = inputs.vehicle;
-    in.scenarios = inputs.scenarios;
-    in.settings = inputs.settings;
   } catch (const Json::exception& e) {
     throw std::runtime_error("rank run " + std::to_string(o.run) + " was stored by dampsel " + run->dampsel_version +
                              " without what the report needs (" + e.what() + "); rank again to report it");

@@ -137,7 +137,7 @@ int RunMatch(const MatchOptions& o, std::ostream& out) {
   report::MatchOutput result;
   result.fit.run = run;
   result.fit.fit = FitRun(rig::LoadRigRecord(db, run), o.model);
-  result.fit.db_path = CataloguePath(o.db);
+  result.fit.db_path = db.path();
   result.motion_ratio = o.motion_ratio;
   const rig::ReferenceFit& f = result.fit.fit;
   if (!f.usable)

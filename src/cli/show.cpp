@@ -20,9 +20,10 @@ std::vector<double> SpeedsOrDefault(const ShowOptions& o) {
   return o.speeds_mps.empty() ? std::vector<double>{0.01, 0.025, 0.05, 0.1, 0.15, 0.2, 0.25} : o.speeds_mps;
 }
 
-int PrintAt(catalogue::Database& db, const catalogue::DamperRow& d, const ShowOptions& o, std::ostream& out) {
+// `adj`: the sweep model of every measured setting of `d`, if they form one.
+int PrintAt(const catalogue::DamperRow& d, const std::optional<damper::AdjustableDamper>& adj, const ShowOptions& o,
+            std::ostream& out) {
   if (!d.info.adjustable) throw std::invalid_argument("--at: damper " + std::to_string(o.id) + " is not adjustable");
-  const auto adj = catalogue::LoadAdjustable(d.info, catalogue::MeasuredSettings(db, d.id));
   if (!adj)
     throw std::invalid_argument("--at: the settings of damper " + std::to_string(o.id) +
                                 " do not form one sweep per adjuster");
@@ -75,6 +76,9 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     if (!(v > 0.0)) throw std::invalid_argument("--speeds: speeds must be > 0, got " + ToText(v));
   }
   const auto& info = damper->info;
+  // One sweep model of every setting, for the report, --at and the output.
+  const auto measured = catalogue::MeasuredSettings(settings);
+  const auto adj = o.setting.empty() ? catalogue::LoadAdjustable(info, measured) : std::nullopt;
   if (!o.html.empty()) {
     report::DamperReportInputs in;
     in.name = info.DisplayName();
@@ -84,8 +88,7 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
                 {"licence", info.licence},
                 {"notes", info.notes}};
     for (const auto& a : info.adjusters) in.facts.push_back({"adjuster " + a.name + " [" + a.unit + "]", a.meaning});
-    in.settings = catalogue::MeasuredSettings(settings);
-    const auto adj = o.setting.empty() ? catalogue::LoadAdjustable(info, in.settings) : std::nullopt;
+    in.settings = measured;
     if (adj) in.adjustable = &*adj;
     for (auto& r : catalogue::LoadDynoRuns(db, damper->id)) {
       if (!o.setting.empty() && r.setting != o.setting) continue;
@@ -94,7 +97,11 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     }
     report::WriteHtmlFile(o.html, [&in](std::ostream& file) { report::WriteDamperHtml(in, file); });
   }
-  if (!o.at.empty()) return PrintAt(db, *damper, o, out);
+  if (!o.at.empty()) {  // every measured setting, also with --setting
+    return PrintAt(
+        *damper, o.setting.empty() ? adj : catalogue::LoadAdjustable(info, catalogue::MeasuredSettings(db, damper->id)),
+        o, out);
+  }
   if (o.json && !o.setting.empty() && !o.speeds_mps.empty()) {
     // One measured setting at exactly the speeds asked.
     const auto& s = settings.front();
@@ -114,8 +121,6 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
   result.setting_filter = o.setting;
   result.speeds_mps = o.speeds_mps;
   result.corner = {o.motion_ratio, o.wheel_rate_Npm, o.sprung_mass_kg};
-  const auto measured = catalogue::MeasuredSettings(settings);
-  const auto adj = info.adjustable && o.setting.empty() ? catalogue::LoadAdjustable(info, measured) : std::nullopt;
   if (adj) result.ranges = adj->ranges();
   result.validate = o.validate;
   if (o.validate && adj) result.leave_one_out = damper::LeaveOneOut(measured, info.AdjusterSpecs());

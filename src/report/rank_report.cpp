@@ -61,15 +61,16 @@ void AddSplitByRange(Plot* plot, const std::string& name, int color, const std::
 
 }  // namespace
 
-void WriteRankHtml(const rank::RankResult& r, const RankReportInputs& in, std::ostream& out) {
+void WriteRankHtml(const rank::RankResult& r, const RankRunInputs& in, std::ostream& out) {
+  constexpr int kPlotted = 5;  // candidates drawn in the plots
   HtmlPage page("dampsel rank report");
   // The candidates drawn: the first feasible ones, else the first ones.
   std::vector<const rank::Candidate*> shown;
   for (const auto& c : r.candidates)
-    if (c.score.feasible && static_cast<int>(shown.size()) < in.plotted) shown.push_back(&c);
+    if (c.score.feasible && static_cast<int>(shown.size()) < kPlotted) shown.push_back(&c);
   if (shown.empty()) {
     for (const auto& c : r.candidates)
-      if (static_cast<int>(shown.size()) < in.plotted) shown.push_back(&c);
+      if (static_cast<int>(shown.size()) < kPlotted) shown.push_back(&c);
   }
   const int feasible = static_cast<int>(
       std::count_if(r.candidates.begin(), r.candidates.end(), [](const auto& c) { return c.score.feasible; }));

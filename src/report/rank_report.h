@@ -11,17 +11,13 @@
 #include <vector>
 
 #include "rank/rank.h"
+#include "report/rank_output.h"
 
 namespace dampsel::report {
 
-struct RankReportInputs {
-  sim::RideVehicle vehicle;
-  std::vector<rank::Scenario> scenarios;
-  /// name → value rows: weights, limits, catalogue and its SHA-256, version.
-  std::vector<std::pair<std::string, std::string>> settings;
-  int plotted = 5;  // candidates drawn in the plots (the first feasible ones, else the first ones)
-};
-
-void WriteRankHtml(const rank::RankResult& result, const RankReportInputs& inputs, std::ostream& out);
+/// The report of `result`, from the run's inputs (its vehicle, scenarios and
+/// settings rows); the plots draw the first five feasible candidates, else
+/// the first five.
+void WriteRankHtml(const rank::RankResult& result, const RankRunInputs& inputs, std::ostream& out);
 
 }  // namespace dampsel::report
