@@ -71,6 +71,7 @@ struct DbOptions {
   std::string kind;  // db delete: damper | setting | rig-run | rank-run
   int64_t id = 0;
   bool yes = false;  // db delete: confirmed
+  bool json = false;
 };
 
 /// `import curves` under the `import` command.

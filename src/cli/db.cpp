@@ -6,6 +6,7 @@
 #include "catalogue/catalogue.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
+#include "report/db_output.h"
 
 namespace dampsel::cli {
 
@@ -14,13 +15,16 @@ std::vector<Command> SetupDb(CLI::App& parent, DbOptions* check, DbOptions* buil
   db->require_subcommand(1);
   CLI::App* c = db->add_subcommand("check", "integrity_check, foreign_key_check and the schema version");
   c->add_option("--db", check->db, "Catalogue (default: the shipped one)");
+  c->add_flag("--json", check->json, "JSON output");
   CLI::App* b = db->add_subcommand("build", "Build a catalogue from a manifest (the build runs this for db/)");
   b->add_option("--manifest", build->manifest, "Manifest (JSON, see schemas/catalogue-manifest.md)")
       ->check(CLI::ExistingFile)
       ->capture_default_str();
   b->add_option("--out", build->out, "Catalogue file to write (replaced)")->required();
+  b->add_flag("--json", build->json, "JSON output (with the cross-checked branches)");
   CLI::App* i = db->add_subcommand("init", "Start your own catalogue as a copy of the shipped one");
   i->add_option("--db", init->db, "New catalogue file")->required();
+  i->add_flag("--json", init->json, "JSON output");
   CLI::App* d = db->add_subcommand("delete", "Delete a damper, setting, rig run or rank run and what depends on it");
   d->add_option("KIND", remove->kind, "damper | setting | rig-run | rank-run")
       ->required()
@@ -28,6 +32,7 @@ std::vector<Command> SetupDb(CLI::App& parent, DbOptions* check, DbOptions* buil
   d->add_option("ID", remove->id, "Its id (dampsel list, show, runs)")->required();
   d->add_option("--db", remove->db, "Your catalogue (the shipped one is read-only)")->required();
   d->add_flag("--yes", remove->yes, "Delete: without it, dampsel only says what would be deleted");
+  d->add_flag("--json", remove->json, "JSON output (\"deleted\": false for what would be deleted)");
   return {{c, [check](std::ostream& out) { return RunDbCheck(*check, out); }},
           {b, [build](std::ostream& out) { return RunDbBuild(*build, out); }},
           {i, [init](std::ostream& out) { return RunDbInit(*init, out); }},
@@ -35,28 +40,19 @@ std::vector<Command> SetupDb(CLI::App& parent, DbOptions* check, DbOptions* buil
 }
 
 int RunDbCheck(const DbOptions& o, std::ostream& out) {
-  catalogue::Database db = catalogue::Database::OpenRaw(o.db.empty() ? DefaultCatalogue() : o.db, false);
-  const catalogue::CheckReport r = catalogue::CheckDatabase(db);
-  out << "integrity_check: " << r.integrity << "\nforeign_key_check: "
-      << (r.foreign_key_violations.empty() ? "ok" : std::to_string(r.foreign_key_violations.size()) + " violations")
-      << '\n';
-  for (const auto& v : r.foreign_key_violations) out << "  " << v << '\n';
-  out << "schema version: " << r.schema_version << " (this dampsel: " << r.latest_schema_version << ")";
-  if (r.schema_version > r.latest_schema_version)
-    out << ": newer than this dampsel; use the dampsel that wrote it, or a newer one";
-  if (r.schema_version < r.latest_schema_version)
-    out << ": older; any query of a writable catalogue migrates it (dampsel list --db FILE)";
-  out << '\n' << (r.ok() ? "ok" : "not ok") << '\n';
-  return r.ok() ? kExitOk : kExitRuntimeError;
+  report::DbCheckOutput result;
+  result.db_path = o.db.empty() ? DefaultCatalogue() : o.db;
+  catalogue::Database db = catalogue::Database::OpenRaw(result.db_path, false);
+  result.check = catalogue::CheckDatabase(db);
+  report::Write(result, report::FormatOf(o.json), out);
+  return result.check.ok() ? kExitOk : kExitRuntimeError;
 }
 
 int RunDbBuild(const DbOptions& o, std::ostream& out) {
   const auto start = std::chrono::steady_clock::now();
   const catalogue::BuildReport r = catalogue::BuildCatalogueFile(o.manifest, o.out);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  out << o.out << ": " << r.dampers << " dampers, " << r.settings << " settings, " << r.points << " points from "
-      << r.files << " files; " << r.repairs << " repairs logged; " << r.fits << " parametric fits; "
-      << r.cross_checks.size() << " cross-checked branches (" << ToText(ms, 3) << " ms)\n";
+  report::Write(report::DbBuildOutput(o.manifest, o.out, r, ms), report::FormatOf(o.json), out);
   return kExitOk;
 }
 
@@ -64,25 +60,24 @@ int RunDbInit(const DbOptions& o, std::ostream& out) {
   if (std::filesystem::exists(o.db)) throw std::invalid_argument("--db: '" + o.db + "' exists already");
   catalogue::Database shipped = OpenCatalogueForReading(DefaultCatalogue());
   shipped.Prepare("VACUUM INTO ?").Bind(1, o.db).Run();
-  out << "created " << o.db << " from " << DefaultCatalogue() << '\n';
+  report::Write(report::DbInitOutput{o.db, DefaultCatalogue()}, report::FormatOf(o.json), out);
   return kExitOk;
 }
 
 int RunDbDelete(const DbOptions& o, std::ostream& out) {
   const catalogue::DeleteKind kind = catalogue::DeleteKindFromString(o.kind);
+  report::DbDeleteOutput result;
+  result.db_path = o.db;
+  result.deleted = o.yes;
   if (!o.yes) {
     catalogue::Database db = OpenCatalogueForReading(o.db);
-    const catalogue::DeletePlan p = catalogue::PlanDelete(db, kind, o.id);
-    out << Wrap("Would delete " + p.what);
-    for (const auto& d : p.dependants) out << "  " << Wrap("with " + d, 118, "    ");
-    out << "Nothing deleted: add --yes to delete.\n";
-    return kExitUsageError;
+    result.plan = catalogue::PlanDelete(db, kind, o.id);
+  } else {
+    catalogue::Database db = OpenCatalogueForWriting(o.db);
+    result.plan = catalogue::Delete(db, kind, o.id);
   }
-  catalogue::Database db = OpenCatalogueForWriting(o.db);
-  const catalogue::DeletePlan p = catalogue::Delete(db, kind, o.id);
-  out << Wrap("Deleted " + p.what);
-  for (const auto& d : p.dependants) out << "  " << Wrap("with " + d, 118, "    ");
-  return kExitOk;
+  report::Write(result, report::FormatOf(o.json), out);
+  return o.yes ? kExitOk : kExitUsageError;
 }
 
 }  // namespace dampsel::cli

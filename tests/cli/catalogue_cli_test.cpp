@@ -250,6 +250,11 @@ TEST_F(CatalogueCli, WrongDatabaseFilesAreNamed) {
   const Result check = Invoke({"db", "check", "--db", db_});
   EXPECT_EQ(check.code, kExitRuntimeError);
   EXPECT_NE(check.out.find("newer than this dampsel"), std::string::npos) << check.out;
+  const Result check_json = Invoke({"db", "check", "--db", db_, "--json"});
+  EXPECT_EQ(check_json.code, kExitRuntimeError);
+  EXPECT_NE(check_json.out.find("\"schema_version\":99,\"latest_schema_version\":"), std::string::npos)
+      << check_json.out;
+  EXPECT_NE(check_json.out.find("\"ok\":false"), std::string::npos) << check_json.out;
 }
 
 TEST_F(CatalogueCli, ImportThenReimportIsDetectedByHash) {

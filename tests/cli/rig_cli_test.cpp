@@ -77,7 +77,14 @@ TEST_F(RigCli, GeneratedRecordImportFitMatch) {
   const Result ask = Invoke({"db", "delete", "rig-run", "1", "--db", db_});
   EXPECT_NE(ask.out.find("Would delete rig run 1 ('test ride')\n  with 5 channels\n  with 2 fits\n"), std::string::npos)
       << ask.out;
-  ASSERT_EQ(Invoke({"db", "delete", "rig-run", "1", "--db", db_, "--yes"}).code, kExitOk);
+  const Result ask_json = Invoke({"db", "delete", "rig-run", "1", "--db", db_, "--json"});
+  EXPECT_EQ(ask_json.code, kExitUsageError);
+  EXPECT_NE(ask_json.out.find("\"deleted\":false,\"what\":\"rig run 1 ('test ride')\",\"dependants\":[\"5 channels\""),
+            std::string::npos)
+      << ask_json.out;
+  const Result deleted = Invoke({"db", "delete", "rig-run", "1", "--db", db_, "--yes", "--json"});
+  ASSERT_EQ(deleted.code, kExitOk) << deleted.err;
+  EXPECT_NE(deleted.out.find("\"deleted\":true"), std::string::npos) << deleted.out;
   EXPECT_EQ(Invoke({"runs", "--db", db_}).out.find("test ride"), std::string::npos);
 }
 

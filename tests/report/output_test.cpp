@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "report/comfort_output.h"
+#include "report/db_output.h"
 #include "report/design_output.h"
 #include "report/emulate_output.h"
 #include "report/import_output.h"
@@ -343,6 +344,40 @@ TEST(Output, ShowRoundTrips) {
   ExpectRoundTrip(c);
   c.setting = "0-4.3";
   ExpectRoundTrip(c);
+}
+
+TEST(Output, DbResultsRoundTrip) {
+  DbCheckOutput check;
+  check.db_path = "mine.sqlite";
+  check.check = {"ok", {"setting 3: damper 9 missing"}, 6, 7};
+  ExpectRoundTrip(check);
+  EXPECT_FALSE(Json(check).at("ok").get<bool>());  // a violation and an old schema
+  std::ostringstream text;
+  WriteText(check, {}, text);
+  EXPECT_NE(text.str().find("foreign_key_check: 1 violations\n  setting 3: damper 9 missing\n"), std::string::npos);
+  EXPECT_NE(text.str().find("schema version: 6 (this dampsel: 7): older"), std::string::npos) << text.str();
+  EXPECT_EQ(text.str().substr(text.str().size() - 7), "not ok\n");
+  catalogue::BuildReport built;
+  built.dampers = 11;
+  built.points = 6914;
+  built.cross_checks.resize(27);
+  const DbBuildOutput build("db/catalogue.json", "out.sqlite", built, 141.5);
+  ExpectRoundTrip(build);
+  EXPECT_EQ(Json(build).at("cross_checked_branches").get<int>(), 27);
+  ExpectRoundTrip(DbInitOutput{"mine.sqlite", "shipped.sqlite"});
+  DbDeleteOutput plan;
+  plan.db_path = "mine.sqlite";
+  plan.plan = {"damper 4 (Öhlins TTX25)", {"6 settings", "144 curve points"}};
+  ExpectRoundTrip(plan);
+  std::ostringstream would;
+  WriteText(plan, {}, would);
+  EXPECT_EQ(would.str(),
+            "Would delete damper 4 (Öhlins TTX25)\n  with 6 settings\n  with 144 curve points\n"
+            "Nothing deleted: add --yes to delete.\n");
+  plan.deleted = true;
+  std::ostringstream done;
+  WriteText(plan, {}, done);
+  EXPECT_EQ(done.str(), "Deleted damper 4 (Öhlins TTX25)\n  with 6 settings\n  with 144 curve points\n");
 }
 
 TEST(Output, WriteSendsEachFormatToItsWriter) {
