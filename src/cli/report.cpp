@@ -26,17 +26,8 @@ int RunReport(const ReportOptions& o, std::ostream& out) {
   const auto run = catalogue::LoadRankRun(db, o.run);
   if (!run)
     throw std::invalid_argument("RUN_ID: no rank run " + std::to_string(o.run) + " in " + path + " (see dampsel runs)");
-  rank::RankResult result;
-  report::RankRunInputs in;
-  try {
-    in = Json::parse(run->inputs).get<report::RankRunInputs>();
-    result = Json::parse(run->results).get<rank::RankResult>();
-  } catch (const Json::exception& e) {
-    throw std::runtime_error("rank run " + std::to_string(o.run) + " was stored by dampsel " + run->dampsel_version +
-                             " without what the report needs (" + e.what() + "); rank again to report it");
-  }
-  in.settings.emplace_back("rank run", std::to_string(run->id) + ", " + run->created_at + " UTC");
-  report::WriteHtmlFile(o.html, [&](std::ostream& file) { report::WriteRankHtml(result, in, file); });
+  const report::RankOutput stored = report::FromStoredRun(*run);
+  report::WriteHtmlFile(o.html, [&](std::ostream& file) { report::WriteRankHtml(stored.result, stored.inputs, file); });
   out << "HTML report of rank run " << run->id << " (" << run->created_at << ") written to " << o.html << '\n';
   return kExitOk;
 }

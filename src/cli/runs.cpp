@@ -5,6 +5,7 @@
 #include "catalogue/catalogue.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
+#include "report/rank_output.h"
 #include "report/rig_output.h"
 #include "rig/store.h"
 
@@ -13,7 +14,8 @@ namespace dampsel::cli {
 Command SetupRuns(CLI::App& parent, RunsOptions* o) {
   CLI::App* app = parent.add_subcommand("runs", "Stored rank runs and rig runs: list them, or show a rank run again");
   app->add_option("--db", o->db, "Catalogue the runs were stored in");
-  app->add_option("--show", o->show, "Print run ID: its inputs and results as JSON");
+  app->add_option("--show", o->show,
+                  "Show rank run ID again: its ranking as rank printed it (--json: its stored inputs and results)");
   app->add_flag("--json", o->json, "JSON output of the list");
   app->add_flag("--wide", o->wide, "Every column in full (the default fits 120 columns)");
   return {app, [o](std::ostream& out) { return RunRuns(*o, out); }};
@@ -24,12 +26,17 @@ int RunRuns(const RunsOptions& o, std::ostream& out) {
   if (o.show > 0) {
     const auto run = catalogue::LoadRankRun(db, o.show);
     if (!run) throw std::invalid_argument("--show: no rank run " + std::to_string(o.show) + " (see dampsel runs)");
-    const Json j = {{"id", run->id},
-                    {"created_at", run->created_at},
-                    {"dampsel_version", run->dampsel_version},
-                    {"inputs", Json::parse(run->inputs)},
-                    {"results", Json::parse(run->results)}};
-    out << j.dump() << '\n';
+    if (o.json) {
+      const Json j = {{"id", run->id},
+                      {"created_at", run->created_at},
+                      {"dampsel_version", run->dampsel_version},
+                      {"inputs", Json::parse(run->inputs)},
+                      {"results", Json::parse(run->results)}};
+      out << j.dump() << '\n';
+    } else {
+      out << "Rank run " << run->id << ", " << run->created_at << ", dampsel " << run->dampsel_version << "\n\n";
+      report::Write(report::FromStoredRun(*run), report::Format::kText, out, {o.wide});
+    }
     return kExitOk;
   }
   report::RunsOutput result;

@@ -74,6 +74,20 @@ void from_json(const Json& j, RankRunInputs& in) {
     in.settings.emplace_back(row.at(0).get<std::string>(), row.at(1).get<std::string>());
 }
 
+RankOutput FromStoredRun(const catalogue::StoredRankRun& run) {
+  RankOutput r;
+  try {
+    r.inputs = Json::parse(run.inputs).get<RankRunInputs>();
+    r.result = Json::parse(run.results).get<rank::RankResult>();
+  } catch (const Json::exception& e) {
+    throw std::runtime_error("rank run " + std::to_string(run.id) + " was stored by dampsel " + run.dampsel_version +
+                             " without what the report needs (" + e.what() + "); rank again to report it");
+  }
+  r.run_id = run.id;
+  r.inputs.settings.emplace_back("rank run", std::to_string(run.id) + ", " + run.created_at);
+  return r;
+}
+
 void to_json(Json& j, const RankOutput& r) {
   j = Json(r.result);
   j["inputs"] = r.inputs;

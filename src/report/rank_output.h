@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "catalogue/catalogue.h"
 #include "rank/rank.h"
 #include "report/json.h"
 #include "report/output.h"
@@ -46,6 +47,11 @@ struct RankOutput {
   std::string not_stored_reason;  // why not, when run_id is empty
   std::string html_path;          // the report also written, if any
 };
+
+/// A stored rank run read back (catalogue rank_runs): its inputs, results
+/// and id. Throws std::runtime_error naming the run when it was stored
+/// without what the report needs (by an older dampsel).
+RankOutput FromStoredRun(const catalogue::StoredRankRun& run);
 
 /// The ranking's JSON (report/rank_json.h), with "inputs" and "run_id".
 void to_json(Json& j, const RankOutput& r);

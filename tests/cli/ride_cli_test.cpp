@@ -177,7 +177,13 @@ TEST(RankCli, RunsAreStoredInYourOwnCatalogueAndShownAgain) {
   EXPECT_NE(r.out.find("Stored as run #1"), std::string::npos) << r.out;
   const Result list = Invoke({"runs", "--db", db});
   EXPECT_NE(list.out.find("0.1.0"), std::string::npos) << list.out;
-  const Result shown = Invoke({"runs", "--db", db, "--show", "1"});
+  // Shown again, the run prints what rank printed, under a line naming it.
+  const Result again = Invoke({"runs", "--db", db, "--show", "1"});
+  ASSERT_EQ(again.code, kExitOk) << again.err;
+  EXPECT_EQ(again.out.rfind("Rank run 1, ", 0), 0u) << again.out;
+  ASSERT_NE(again.out.find("\n\n"), std::string::npos);
+  EXPECT_EQ(again.out.substr(again.out.find("\n\n") + 2), r.out);
+  const Result shown = Invoke({"runs", "--db", db, "--show", "1", "--json"});
   ASSERT_EQ(shown.code, kExitOk) << shown.err;
   for (const char* key :
        {"\"inputs\":{\"vehicle\":", "\"weights\":\"comfort=1,road=1\"", "\"results\":{", "\"candidates\":"}) {
