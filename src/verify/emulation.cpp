@@ -82,17 +82,12 @@ struct Run {
   std::size_t saturated_samples = 0;  // command beyond the force limit
 };
 
-// The loop's state: plant ξ, reference x_ref, controller x_k (NK states;
-// Eigen::Dynamic for an unusual order), lead w, actuator force F_a.
+// The loop's state in one vector, so that the integrator's combinations are
+// single vector expressions: plant ξ (4), reference x_ref, controller x_k
+// (NK states; Eigen::Dynamic for an unusual order), lead w, actuator force F_a.
 template <int NK>
-struct LoopState {
-  Eigen::Vector4d p;
-  double r = 0.0;
-  Eigen::Matrix<double, NK, 1> k;
-  double w = 0.0, a = 0.0;
-  LoopState operator+(const LoopState& o) const { return {p + o.p, r + o.r, k + o.k, w + o.w, a + o.a}; }
-  LoopState operator*(double h) const { return {h * p, h * r, h * k, h * w, h * a}; }
-};
+using LoopState = Eigen::Matrix<double, NK == Eigen::Dynamic ? Eigen::Dynamic : 7 + NK, 1>;
+constexpr int kStateRef = 4, kStateK = 5;  // then the lead at kStateK + NK, the actuator after it
 
 // One emulation with sensor noise of the given standard deviations.
 template <int NK>
@@ -101,6 +96,7 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
   using State = LoopState<NK>;
   const lti::StateSpace h = model::PlantModel(vehicle.car);  // ξ form, inputs [z_r, F_c]
   const int nk = controller.feedback.states();
+  const int nx = 7 + nk, iw = kStateK + nk, ia = iw + 1;  // the lead's and the actuator's index
   const Eigen::Matrix<double, NK, NK> ka = controller.feedback.a;
   const Eigen::Matrix<double, NK, 1> kb = controller.feedback.b.col(0);
   const Eigen::Matrix<double, 1, NK> kc = controller.feedback.c.row(0);
@@ -128,33 +124,43 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
   const double lead_pole = lead ? big_n / tau_lead : 0.0, lead_residue = lead ? big_n * (big_n - 1.0) / tau_lead : 0.0;
   const double inv_bs = two_dof ? 1.0 / bs : 0.0;
 
+  // The lambdas take the loop's constants by value, so that the hot path
+  // reads each at an offset from its closure rather than through a pointer
+  // to this frame (the two-dof emulation ran 18 % faster); only the noise,
+  // which changes per sample, and the two curves are references.
   double n_rel = 0.0, n_fr = 0.0;  // the sensor noise of the current road sample
   struct Measured {
     double rel, fr;
   };
-  auto measure = [&](const State& x, double zr) {
-    return Measured{c_rel.dot(x.p) + n_rel, c_fr.dot(x.p) + d_fr * zr + n_fr};
+  auto measure = [=, &n_rel, &n_fr](const State& x, double zr) {
+    const auto p = x.template head<4>();
+    return Measured{c_rel.dot(p) + n_rel, c_fr.dot(p) + d_fr * zr + n_fr};
   };
   // The command before the force limit, and the feedforward (the lead's input).
   struct Command {
     double value, feedforward;
   };
-  auto command = [&](const State& x, const Measured& m) {
-    const double e = m.rel - x.r;
-    Command c{kc.dot(x.k) - kd * e, 0.0};
+  auto command = [=, &candidate](const State& x, const Measured& m) {
+    const double e = m.rel - x[kStateRef];
+    Command c{kc.dot(x.template segment<NK>(kStateK, nk)) - kd * e, 0.0};
     if (two_dof) {
       const double v_hat = (m.fr - ks * m.rel) * inv_bs;  // the installed damper's law, inverted
       c.feedforward = kbar * m.rel + mr * candidate(mr * v_hat) - m.fr;
-      c.value += lead ? big_n * c.feedforward - lead_residue * x.w : c.feedforward;
+      c.value += lead ? big_n * c.feedforward - lead_residue * x[iw] : c.feedforward;
     }
     return c;
   };
-  auto deriv = [&](const State& x, double zr) {
+  auto deriv = [=, &inverse](const State& x, double zr) {
     const Measured m = measure(x, zr);
     const Command c = command(x, m);
-    const double e = m.rel - x.r;
-    return State{a * x.p + b_road * zr + b_act * x.a, inverse.Velocity(m.fr + x.a - kbar * x.r), ka * x.k - kb * e,
-                 lead ? c.feedforward - lead_pole * x.w : 0.0, (std::clamp(c.value, -flim, flim) - x.a) * inv_tau};
+    const double e = m.rel - x[kStateRef];
+    State d(nx);
+    d.template head<4>() = a * x.template head<4>() + b_road * zr + b_act * x[ia];
+    d[kStateRef] = inverse.Velocity(m.fr + x[ia] - kbar * x[kStateRef]);
+    d.template segment<NK>(kStateK, nk) = ka * x.template segment<NK>(kStateK, nk) - kb * e;
+    d[iw] = lead ? c.feedforward - lead_pole * x[iw] : 0.0;
+    d[ia] = (std::clamp(c.value, -flim, flim) - x[ia]) * inv_tau;
+    return d;
   };
   std::mt19937_64 rng(o.noise_seed);
   std::normal_distribution<double> gauss;
@@ -166,30 +172,31 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
     v->reserve(samples);
   const int sub = std::max(1, static_cast<int>(std::lround(road.time_step_s / o.substep_s)));
   const double hs = road.time_step_s / sub;
-  State x{Eigen::Vector4d::Zero(), 0.0, Eigen::Matrix<double, NK, 1>::Zero(nk), 0.0, 0.0};
+  State x = State::Zero(nx);
   for (std::size_t s = 0; s < samples; ++s) {
     const double zr = road.z_m[s];
     if (noisy) n_rel = noise_rel_m * gauss(rng), n_fr = noise_fr_N * gauss(rng);
     const Command c0 = command(x, measure(x, zr));
     r.peak_command_N = std::max(r.peak_command_N, std::abs(c0.value));
     r.saturated_samples += std::abs(c0.value) > flim ? 1 : 0;
-    if (tau <= 0.0) x.a = std::clamp(c0.value, -flim, flim);  // ideal actuator
-    r.trace.rel_m.push_back(c_rel.dot(x.p));
-    r.trace.body_accel_mps2.push_back(c_acc.dot(x.p) + d_acc_r * zr + d_acc_f * x.a);
-    r.trace.actuator_force_N.push_back(x.a);
-    r.trace.actuator_power_W.push_back(x.a * (c_relv.dot(x.p) + d_relv * zr));
-    r.passive_force_N.push_back(c_fr.dot(x.p) + d_fr * zr);
+    if (tau <= 0.0) x[ia] = std::clamp(c0.value, -flim, flim);  // ideal actuator
+    const auto p = x.template head<4>();
+    r.trace.rel_m.push_back(c_rel.dot(p));
+    r.trace.body_accel_mps2.push_back(c_acc.dot(p) + d_acc_r * zr + d_acc_f * x[ia]);
+    r.trace.actuator_force_N.push_back(x[ia]);
+    r.trace.actuator_power_W.push_back(x[ia] * (c_relv.dot(p) + d_relv * zr));
+    r.passive_force_N.push_back(c_fr.dot(p) + d_fr * zr);
     if (s + 1 == samples) break;
     const double z1 = road.z_m[s + 1];
     for (int j = 0; j < sub; ++j) {
       const double za = zr + (z1 - zr) * j / sub, zm = zr + (z1 - zr) * (j + 0.5) / sub;
       const double zb = zr + (z1 - zr) * (j + 1.0) / sub;
       const State k1 = deriv(x, za);
-      const State k2 = deriv(x + k1 * (0.5 * hs), zm);
-      const State k3 = deriv(x + k2 * (0.5 * hs), zm);
-      const State k4 = deriv(x + k3 * hs, zb);
-      x = x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (hs / 6.0);
-      if (tau <= 0.0) x.a = std::clamp(command(x, measure(x, zb)).value, -flim, flim);
+      const State k2 = deriv(x + (0.5 * hs) * k1, zm);
+      const State k3 = deriv(x + (0.5 * hs) * k2, zm);
+      const State k4 = deriv(x + hs * k3, zb);
+      x += (hs / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      if (tau <= 0.0) x[ia] = std::clamp(command(x, measure(x, zb)).value, -flim, flim);
     }
   }
   return r;

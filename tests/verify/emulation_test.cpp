@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "control/impedance.h"
 #include "sim/closed_loop.h"
@@ -189,6 +190,36 @@ TEST(Emulation, LeadRatioFallsUntilTheCommandFitsTheForceLimit) {
   EXPECT_FALSE(weak.emulatable);
   RecordProperty("lead_ratio", std::to_string(e.lead_ratio));
   RecordProperty("accel_error_pct", std::to_string(e.accel_error_pct));
+}
+
+// The integration step is fine enough that the errors are the loop's, not
+// the integrator's: at the default 0.1 ms they stay within 0.0015
+// percentage points of a 25 µs run, on the stiffest USC setting (D at
+// 10 m/s, lead ratio below 16) and on a curve with a flat stretch, where
+// the reference's equation is stiffest (K̄ over the 1 N·s/m floor slope).
+TEST(Emulation, EmulationErrorsDoNotDependOnTheStep) {
+  const RideVehicle v;
+  road::Iso8608 d;
+  d.road_class = 'D';
+  const road::RoadSignal r = road::SynthesizeIso8608(d, {10.0, 10.0, 1e-3}, 1);
+  const damper::Curve steep{damper::Branch({0.005, 0.01, 0.02, 0.05, 0.1}, {80, 263, 426, 460, 489}),
+                            damper::Branch({0.005, 0.01, 0.02, 0.05, 0.1}, {53, 87, 118, 135, 156})};
+  const damper::Curve flat{damper::Branch({0.02, 0.05, 0.3}, {150, 150, 400}),
+                           damper::Branch({0.02, 0.05, 0.3}, {100, 100, 300})};
+  for (const damper::Curve& curve : {steep, flat}) {
+    EmulationController k = Controller(ControllerKind::kTwoDof);
+    const EmulationResult coarse = Emulate(v, DamperForce::FromCurve(curve), k, r);
+    k.lead_ratios = {coarse.lead_ratio};
+    EmulationOptions fine;
+    fine.substep_s = 2.5e-5;
+    const EmulationResult ref = Emulate(v, DamperForce::FromCurve(curve), k, r, fine);
+    EXPECT_NEAR(coarse.accel_error_pct, ref.accel_error_pct, 1.5e-3);
+    EXPECT_NEAR(coarse.accel_error_wk_pct, ref.accel_error_wk_pct, 1.5e-3);
+    EXPECT_NEAR(coarse.rel_error_pct, ref.rel_error_pct, 1.5e-3);
+    EXPECT_NEAR(coarse.peak_force_N, ref.peak_force_N, 0.01);
+    RecordProperty("step_difference_rel_pct_N" + std::to_string(static_cast<int>(coarse.lead_ratio)),
+                   std::to_string(coarse.rel_error_pct - ref.rel_error_pct));
+  }
 }
 
 // Sensor noise of 1 % of each signal's r.m.s. costs little once Wk-weighted
