@@ -67,6 +67,32 @@ WeightingFilter::WeightingFilter(Weighting w, double fs) {
   phi_ = d.phi, gamma0_ = d.gamma0, gamma1_ = d.gamma1, c_ = d.c, d_ = d.d;
 }
 
+namespace {
+
+// The filter's recursion x⁺ = Φx + Γ0·u[k] + Γ1·u[k+1], y = Cx + D·u[k],
+// with matrices of N states (Eigen::Dynamic for another order): Wk has 8
+// states and Wd 6, and at a fixed size the step is unrolled (the ride and
+// the emulation weight every trace they rate).
+template <int N>
+std::vector<double> Recurse(const Eigen::MatrixXd& phi_in, const Eigen::MatrixXd& g0_in, const Eigen::MatrixXd& g1_in,
+                            const Eigen::MatrixXd& c_in, double d, const std::vector<double>& u) {
+  // The copy converts to a fixed size.
+  // NOLINTNEXTLINE(performance-unnecessary-copy-initialization)
+  const Eigen::Matrix<double, N, N> phi = phi_in;
+  const Eigen::Matrix<double, N, 1> g0 = g0_in.col(0), g1 = g1_in.col(0);
+  const Eigen::Matrix<double, 1, N> c = c_in.row(0);
+  const std::size_t n = u.size();
+  std::vector<double> y(n);
+  Eigen::Matrix<double, N, 1> x = Eigen::Matrix<double, N, 1>::Zero(phi.rows());
+  for (std::size_t k = 0; k < n; ++k) {
+    y[k] = c.dot(x) + d * u[k];
+    if (k + 1 < n) x = phi * x + g0 * u[k] + g1 * u[k + 1];
+  }
+  return y;
+}
+
+}  // namespace
+
 std::vector<double> WeightingFilter::Apply(const std::vector<double>& a) const {
   const std::size_t n = a.size();
   // Pre-emphasis [−1/12, 7/6, −1/12] (centred; ends use the nearest sample).
@@ -75,17 +101,14 @@ std::vector<double> WeightingFilter::Apply(const std::vector<double>& a) const {
     const double prev = a[i == 0 ? 0 : i - 1], next = a[i + 1 < n ? i + 1 : n - 1];
     u[i] = (7.0 / 6.0) * a[i] - (prev + next) / 12.0;
   }
-  std::vector<double> y(n);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(phi_.rows()), next(phi_.rows());
-  for (std::size_t k = 0; k < n; ++k) {
-    y[k] = (c_ * x)(0) + d_(0, 0) * u[k];
-    if (k + 1 < n) {
-      next.noalias() = phi_ * x;
-      next += gamma0_.col(0) * u[k] + gamma1_.col(0) * u[k + 1];
-      x.swap(next);
-    }
+  switch (phi_.rows()) {
+    case 8:
+      return Recurse<8>(phi_, gamma0_, gamma1_, c_, d_(0, 0), u);
+    case 6:
+      return Recurse<6>(phi_, gamma0_, gamma1_, c_, d_(0, 0), u);
+    default:
+      return Recurse<Eigen::Dynamic>(phi_, gamma0_, gamma1_, c_, d_(0, 0), u);
   }
-  return y;
 }
 
 double WeightingFilterDeviation(Weighting w, double sample_rate_hz, double up_to_hz) {
@@ -99,9 +122,10 @@ double WeightingFilterDeviation(Weighting w, double sample_rate_hz, double up_to
     for (std::size_t i = 0; i < n; ++i)
       x[i] = std::sin(2.0 * std::numbers::pi * f * static_cast<double>(i) / sample_rate_hz);
     const std::vector<double> y = filter.Apply(x);
+    const std::size_t settled = n / 2;  // the samples after the first half
     double power = 0.0;
-    for (std::size_t i = n / 2; i < n; ++i) power += y[i] * y[i];
-    const double gain = std::sqrt(2.0 * power / static_cast<double>(n - n / 2));
+    for (std::size_t i = settled; i < n; ++i) power += y[i] * y[i];
+    const double gain = std::sqrt(2.0 * power / static_cast<double>(n - settled));
     worst = std::max(worst, std::abs(gain / std::abs(WeightingResponse(w, f)) - 1.0));
   }
   return worst;

@@ -24,6 +24,7 @@ DamperForce DamperForce::FromCurve(const damper::Curve& curve, int n) {
   d.rebound_limit_ = curve.rebound.max_speed_mps();
   d.vmax_ = std::min(d.compression_limit_, d.rebound_limit_);
   d.inv_step_ = static_cast<double>(n - 1) / (2.0 * d.vmax_);
+  d.last_index_ = static_cast<double>(n - 1);
   d.table_.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) d.table_[static_cast<std::size_t>(i)] = curve.At(-d.vmax_ + i / d.inv_step_).force_N;
   return d;

@@ -8,6 +8,7 @@
 // with rel = z_s − z_us at the wheel and MR = damper travel per wheel travel.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -28,10 +29,11 @@ class DamperForce {
   double operator()(double v) const {
     if (table_.empty()) return linear_ * v;
     const double x = (v + vmax_) * inv_step_;
-    if (x < 0.0 || x >= static_cast<double>(table_.size() - 1)) return Extrapolate(v);
-    const auto i = static_cast<std::size_t>(x);
+    if (!(x >= 0.0 && x < last_index_)) return Extrapolate(v);  // beyond the table, or NaN
+    const auto i = static_cast<std::int64_t>(x);
     const double t = x - static_cast<double>(i);
-    return table_[i] + t * (table_[i + 1] - table_[i]);
+    const double* f = table_.data() + i;
+    return f[0] + t * (f[1] - f[0]);
   }
   bool is_linear() const { return table_.empty(); }
   /// v beyond the curve's measured speeds (never for a linear rate).
@@ -49,6 +51,7 @@ class DamperForce {
   std::optional<damper::Curve> curve_;
   std::vector<double> table_;
   double vmax_ = 0.0, inv_step_ = 0.0;
+  double last_index_ = 0.0;  // table_.size() − 1: operator() is on the emulation's hot path
   double compression_limit_ = 0.0, rebound_limit_ = 0.0;  // the measured speeds of each branch
 };
 

@@ -59,10 +59,12 @@ InverseDamper::InverseDamper(const sim::DamperForce& damper, double mr, double v
   f0_ = f.front();
   const int buckets = 4 * n;
   bucket_scale_ = static_cast<double>(buckets) / (f.back() - f.front());
-  std::size_t i = 0;
+  last_bucket_ = buckets - 1;
+  std::int32_t i = 0;
   for (int b = 0; b < buckets; ++b) {
     const double edge = f0_ + b / bucket_scale_;
-    while (i + 1 < segment_.size() && segment_[i + 1].f <= edge) ++i;
+    while (static_cast<std::size_t>(i) + 1 < segment_.size() && segment_[static_cast<std::size_t>(i) + 1].f <= edge)
+      ++i;
     bucket_.push_back(i);
   }
 }

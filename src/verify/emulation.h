@@ -75,9 +75,10 @@ class InverseDamper {
   double Velocity(double force_N) const {
     const double b = (force_N - f0_) * bucket_scale_;
     if (!(b > 0.0)) return segment_.front().At(force_N);  // below the table, or NaN
-    std::size_t i = bucket_[std::min(bucket_.size() - 1, static_cast<std::size_t>(b))];
-    while (i + 1 < segment_.size() && segment_[i + 1].f <= force_N) ++i;
-    return segment_[i].At(force_N);
+    const Segment* s = segment_.data() + bucket_[b < last_bucket_ ? static_cast<std::int64_t>(b) : bucket_.size() - 1];
+    const Segment* const last = segment_.data() + (segment_.size() - 1);
+    while (s < last && s[1].f <= force_N) ++s;
+    return s->At(force_N);
   }
 
  private:
@@ -85,10 +86,11 @@ class InverseDamper {
     double f, v, slope;  // from (f, v) on, dv/df
     double At(double force_N) const { return v + (force_N - f) * slope; }
   };
-  std::vector<Segment> segment_;     // in increasing force
-  std::vector<std::size_t> bucket_;  // segment index at each force bucket's lower edge
-  double f0_ = 0.0;                  // the table's first force
-  double bucket_scale_ = 0.0;        // buckets per newton
+  std::vector<Segment> segment_;      // in increasing force
+  std::vector<std::int32_t> bucket_;  // segment index at each force bucket's lower edge
+  double f0_ = 0.0;                   // the table's first force
+  double bucket_scale_ = 0.0;         // buckets per newton
+  double last_bucket_ = 0.0;          // bucket_.size() − 1
 };
 
 struct EmulationTrace {
