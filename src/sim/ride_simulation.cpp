@@ -13,6 +13,7 @@ DamperForce DamperForce::Linear(double c) {
     throw std::invalid_argument("linear damping must be finite and >= 0, got " + ToText(c));
   DamperForce d;
   d.linear_ = c;
+  d.max_slope_ = c;
   return d;
 }
 
@@ -27,6 +28,11 @@ DamperForce DamperForce::FromCurve(const damper::Curve& curve, int n) {
   d.last_index_ = static_cast<double>(n - 1);
   d.table_.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) d.table_[static_cast<std::size_t>(i)] = curve.At(-d.vmax_ + i / d.inv_step_).force_N;
+  for (std::size_t i = 0; i + 1 < d.table_.size(); ++i)
+    d.max_slope_ = std::max(d.max_slope_, std::abs(d.table_[i + 1] - d.table_[i]) * d.inv_step_);
+  for (const double v : {-d.compression_limit_, d.rebound_limit_}) {  // the extrapolation, to twice the speed
+    d.max_slope_ = std::max(d.max_slope_, std::abs(curve.At(2.0 * v).force_N - curve.At(v).force_N) / std::abs(v));
+  }
   return d;
 }
 
@@ -57,7 +63,21 @@ struct State {
   double zs, zu, vs, vu;
 };
 
+State Step(const State& s, const State& d, double a) {
+  return State{s.zs + a * d.zs, s.zu + a * d.zu, s.vs + a * d.vs, s.vu + a * d.vu};
+}
+
 }  // namespace
+
+int RideSubsteps(const RideVehicle& veh, const DamperForce& damper, double h) {
+  const model::QuarterCar& c = veh.car;
+  const double stiffness =
+      c.tyre_stiffness_Npm + c.suspension_stiffness_Npm + (veh.bump_stops ? veh.bump_stop_rate_Npm : 0.0);
+  const double lambda = veh.motion_ratio * veh.motion_ratio * damper.max_slope_Nspm() *
+                            (1.0 / c.sprung_mass_kg + 1.0 / c.unsprung_mass_kg) +
+                        c.tyre_damping_Nspm / c.unsprung_mass_kg + std::sqrt(stiffness / c.unsprung_mass_kg);
+  return std::max(1, static_cast<int>(std::ceil(h * lambda / 2.0)));
+}
 
 RideTrace SimulateRide(const RideVehicle& veh, const DamperForce& damper, const road::RoadSignal& road) {
   veh.Validate();
@@ -93,6 +113,8 @@ RideTrace SimulateRide(const RideVehicle& veh, const DamperForce& damper, const 
   tr.tyre_force_dyn_N.resize(n);
   tr.in_contact.resize(n);
   State x{0.0, 0.0, 0.0, bt * road.z_m[0] / mu};  // the step onto z_r(0): its tyre-damping impulse
+  const int sub = RideSubsteps(veh, damper, h);
+  const double hs = h / sub;
   for (std::size_t k = 0; k < n; ++k) {
     const double zr = road.z_m[k], vr = road.zdot_mps[k];
     const Out o = deriv(x, zr, vr);
@@ -103,18 +125,22 @@ RideTrace SimulateRide(const RideVehicle& veh, const DamperForce& damper, const 
     tr.extrapolated_samples += o.extrapolated ? 1 : 0;
     if (k + 1 == n) break;
     const double zr1 = road.z_m[k + 1], vr1 = road.zdot_mps[k + 1];
-    const double zm = 0.5 * (zr + zr1), vm = 0.5 * (vr + vr1);
-    auto step = [](const State& s, const State& d, double a) {
-      return State{s.zs + a * d.zs, s.zu + a * d.zu, s.vs + a * d.vs, s.vu + a * d.vu};
-    };
-    const State k1 = o.d;
-    const State k2 = deriv(step(x, k1, 0.5 * h), zm, vm).d;
-    const State k3 = deriv(step(x, k2, 0.5 * h), zm, vm).d;
-    const State k4 = deriv(step(x, k3, h), zr1, vr1).d;
-    x.zs += h / 6.0 * (k1.zs + 2 * k2.zs + 2 * k3.zs + k4.zs);
-    x.zu += h / 6.0 * (k1.zu + 2 * k2.zu + 2 * k3.zu + k4.zu);
-    x.vs += h / 6.0 * (k1.vs + 2 * k2.vs + 2 * k3.vs + k4.vs);
-    x.vu += h / 6.0 * (k1.vu + 2 * k2.vu + 2 * k3.vu + k4.vu);
+    for (int j = 0; j < sub; ++j) {  // the road linear between samples
+      const double a = static_cast<double>(j) / sub, b = (j + 1.0) / sub, m = 0.5 * (a + b);
+      const double za = zr + a * (zr1 - zr), va = vr + a * (vr1 - vr);
+      // One substep keeps the midpoint as it always was, bit for bit.
+      const double zm = sub == 1 ? 0.5 * (zr + zr1) : zr + m * (zr1 - zr);
+      const double vm = sub == 1 ? 0.5 * (vr + vr1) : vr + m * (vr1 - vr);
+      const double zb = j + 1 == sub ? zr1 : zr + b * (zr1 - zr), vb = j + 1 == sub ? vr1 : vr + b * (vr1 - vr);
+      const State k1 = j == 0 ? o.d : deriv(x, za, va).d;
+      const State k2 = deriv(Step(x, k1, 0.5 * hs), zm, vm).d;
+      const State k3 = deriv(Step(x, k2, 0.5 * hs), zm, vm).d;
+      const State k4 = deriv(Step(x, k3, hs), zb, vb).d;
+      x.zs += hs / 6.0 * (k1.zs + 2 * k2.zs + 2 * k3.zs + k4.zs);
+      x.zu += hs / 6.0 * (k1.zu + 2 * k2.zu + 2 * k3.zu + k4.zu);
+      x.vs += hs / 6.0 * (k1.vs + 2 * k2.vs + 2 * k3.vs + k4.vs);
+      x.vu += hs / 6.0 * (k1.vu + 2 * k2.vu + 2 * k3.vu + k4.vu);
+    }
   }
   return tr;
 }

@@ -42,6 +42,10 @@ class DamperForce {
   /// velocity v ~ N(0, sigma²); 0 for a linear rate.
   double ExtrapolatedProbability(double sigma_mps) const;
   double linear_rate() const { return linear_; }
+  /// The steepest dF/dv [N·s/m] of the table, and of the curve to twice the
+  /// table's speed beyond it; the rate of a linear damper. It sets the
+  /// fastest mode an integrator of the ride must follow.
+  double max_slope_Nspm() const { return max_slope_; }
   const std::optional<damper::Curve>& curve() const { return curve_; }
   double table_limit_mps() const { return vmax_; }
 
@@ -52,6 +56,7 @@ class DamperForce {
   std::vector<double> table_;
   double vmax_ = 0.0, inv_step_ = 0.0;
   double last_index_ = 0.0;  // table_.size() − 1: operator() is on the emulation's hot path
+  double max_slope_ = 0.0;
   double compression_limit_ = 0.0, rebound_limit_ = 0.0;  // the measured speeds of each branch
 };
 
@@ -77,6 +82,16 @@ struct RideTrace {
 /// Integrates from rest at static equilibrium with the road at 0. A road that
 /// starts at z_r(0) ≠ 0 steps there at t = 0: the tyre-damping impulse
 /// Bus·z_r(0) goes into the wheel's momentum, as in eq. (3)'s exact solution.
+/// RK4 at the road's step, split into RideSubsteps() equal substeps (the
+/// road linear between samples) when a stiff damper would make it unstable.
+/// Outputs are at the road's samples.
 RideTrace SimulateRide(const RideVehicle& vehicle, const DamperForce& damper, const road::RoadSignal& road);
+
+/// Substeps of SimulateRide per road step h: the least n with h/n·λ ≤ 2
+/// (RK4 is stable to 2.78 on the real axis), for the fastest mode
+/// λ = MR²·max_slope·(1/Ms + 1/Mus) + Bt/Mus + √((Kt + Ks + bump stops)/Mus).
+/// 1 for every damper a car carries at 1 ms (up to about 65 kN·s/m at the
+/// wheel on the paper's car); more for the truck dampers of the catalogue.
+int RideSubsteps(const RideVehicle& vehicle, const DamperForce& damper, double time_step_s);
 
 }  // namespace dampsel::sim

@@ -43,6 +43,46 @@ TEST(RideSimulation, Rk4MatchesTheExactLinearSolution) {
   for (char c : t.in_contact) EXPECT_TRUE(c);
 }
 
+// A truck's damper on the paper's car (the catalogue's KrAZ tractor rear,
+// 163 kN·s/m): its overdamped mode, c·(1/Ms + 1/Mus) = 4760 s⁻¹, made RK4
+// at the road's 1 ms step diverge (the ride's aw came out NaN). The step is
+// split until h·λ ≤ 2, and the trace follows the exact solution again; a
+// car's damper keeps one substep.
+TEST(RideSimulation, AStiffDamperIsIntegratedInSubsteps) {
+  RideVehicle v;
+  v.tyre_lift_off = false;  // the linear eq. (3), which has an exact solution
+  EXPECT_EQ(RideSubsteps(v, DamperForce::Linear(v.car.suspension_damping_Nspm), 1e-3), 1);
+  EXPECT_EQ(RideSubsteps(v, DamperForce::Linear(20000.0), 1e-3), 1);
+  const double c = 163362.818;
+  EXPECT_EQ(RideSubsteps(v, DamperForce::Linear(c), 1e-3), 3);
+  road::SamplingOptions s;
+  s.speed_mps = 20.0;
+  s.duration_s = 20.0;
+  const road::RoadSignal r = road::SynthesizeIso8608(road::Iso8608{}, s, 5);
+  model::QuarterCar car = v.car;
+  car.suspension_damping_Nspm = c;
+  const lti::StateSpace plant =
+      lti::Subsystem(model::PlantModel(car), {model::kRel, model::kSprungAccel}, {model::kRoad});
+  const Eigen::MatrixXd exact = SimulateSingleInput(DiscretizeFirstOrderHold(plant, s.time_step_s), r.z_m);
+  const RideTrace t = SimulateRide(v, DamperForce::Linear(c), r);
+  double max_acc = 0, err_acc = 0, sum_sq = 0, sum_sq_err = 0;
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    ASSERT_TRUE(std::isfinite(t.body_accel_mps2[k])) << k;
+    const double e = exact(1, static_cast<Eigen::Index>(k));
+    max_acc = std::max(max_acc, std::abs(e));
+    err_acc = std::max(err_acc, std::abs(t.body_accel_mps2[k] - e));
+    sum_sq += e * e;
+    sum_sq_err += (t.body_accel_mps2[k] - e) * (t.body_accel_mps2[k] - e);
+  }
+  // Measured: 1.05 % of the peak at the worst sample, 0.44 % in r.m.s.:
+  // the body's acceleration is c·(relative velocity)/Ms here, the stiff
+  // mode itself, which three substeps follow at h·λ = 1.6.
+  RecordProperty("acc_peak_error", std::to_string(err_acc / max_acc));
+  RecordProperty("acc_rms_error", std::to_string(std::sqrt(sum_sq_err / sum_sq)));
+  EXPECT_LT(err_acc / max_acc, 0.02);
+  EXPECT_LT(std::sqrt(sum_sq_err / sum_sq), 5e-3);
+}
+
 TEST(RideSimulation, TyreCannotPullAndBumpStopsCatchTheWheel) {
   RideVehicle v;
   v.bump_stops = true;
