@@ -106,6 +106,7 @@ BuildReport BuildFromManifest(Database& db, const std::string& manifest_path) {
       o.velocity_to_mps = VelocityUnitToMps(Str(f, "velocity_unit", fwhere));
       o.force_to_N = ForceUnitToN(Str(f, "force_unit", fwhere));
       o.setting = Str(f, "setting", fwhere, false);
+      o.row = Str(f, "row", fwhere, false);
       o.positive_velocity_is_extension = Str(f, "positive_velocity", fwhere, false) != "compression";
       std::string repairs;
       for (const auto& r : f.value("repairs", json::array())) {
@@ -123,7 +124,8 @@ BuildReport BuildFromManifest(Database& db, const std::string& manifest_path) {
       std::ostringstream options;
       options << "format=" << Str(f, "format", fwhere) << " velocity_unit=" << Str(f, "velocity_unit", fwhere)
               << " force_unit=" << Str(f, "force_unit", fwhere) << " repairs=" << repairs;
-      ImportRequest req{&parsed, Sha256OfFile((base / rel).string()), options.str(), file_info, true};
+      if (!o.row.empty()) options << " row=" << o.row;
+      ImportRequest req{&parsed, ImportHash((base / rel).string(), o.row), options.str(), file_info, true};
       const ImportSummary s = ImportCurves(db, req);  // fits each new branch
       report.fits += s.fits_added;
       report.settings += s.settings_added;

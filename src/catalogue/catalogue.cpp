@@ -179,7 +179,7 @@ void DamperInfo::Validate() const {
   if (stroke_m && !(*stroke_m > 0 && std::isfinite(*stroke_m))) throw std::invalid_argument("stroke_m must be > 0");
 }
 
-std::string Sha256OfFile(const std::string& path) {
+std::string Sha256OfFile(const std::string& path, const std::string& suffix) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::invalid_argument(path + ": cannot open the file");
   std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
@@ -192,6 +192,8 @@ std::string Sha256OfFile(const std::string& path) {
       throw std::runtime_error("OpenSSL SHA-256 update failed");
     }
   }
+  if (!suffix.empty() && EVP_DigestUpdate(ctx.get(), suffix.data(), suffix.size()) != 1)
+    throw std::runtime_error("OpenSSL SHA-256 update failed");
   unsigned char md[EVP_MAX_MD_SIZE];
   unsigned int len = 0;
   if (EVP_DigestFinal_ex(ctx.get(), md, &len) != 1) throw std::runtime_error("OpenSSL SHA-256 final failed");
@@ -202,6 +204,10 @@ std::string Sha256OfFile(const std::string& path) {
     out += hex[md[i] & 0xF];
   }
   return out;
+}
+
+std::string ImportHash(const std::string& path, const std::string& row) {
+  return Sha256OfFile(path, row.empty() ? std::string() : "\nrow=" + row);
 }
 
 const char* ToString(ImportOutcome o) {

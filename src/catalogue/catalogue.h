@@ -55,7 +55,13 @@ struct DamperInfo {
 std::string NowUtc();
 
 /// SHA-256 of a file's bytes, lowercase hex (OpenSSL).
-std::string Sha256OfFile(const std::string& path);
+/// `suffix` is hashed after the file's bytes: an import of one row of a
+/// table file (chrono-models-csv) hashes "\nrow=ID" after it, so that each
+/// row is its own import and imports once.
+std::string Sha256OfFile(const std::string& path, const std::string& suffix = "");
+/// What an import of `path` is known by: Sha256OfFile, with the row of a
+/// table file when one is chosen (empty: the whole file).
+std::string ImportHash(const std::string& path, const std::string& row);
 
 struct ImportRequest {
   const ParsedCurveFile* parsed = nullptr;

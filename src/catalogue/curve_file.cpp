@@ -18,10 +18,10 @@ struct Table {
   CurveFormat format;
   const char* name;
 };
-constexpr Table kFormats[] = {{CurveFormat::kAuto, "auto"},         {CurveFormat::kTwoColumn, "two-column"},
-                              {CurveFormat::kWide, "wide"},         {CurveFormat::kLong, "long"},
-                              {CurveFormat::kJson, "json"},         {CurveFormat::kChronoJson, "chrono-json"},
-                              {CurveFormat::kAdamsDpr, "adams-dpr"}};
+constexpr Table kFormats[] = {{CurveFormat::kAuto, "auto"},          {CurveFormat::kTwoColumn, "two-column"},
+                              {CurveFormat::kWide, "wide"},          {CurveFormat::kLong, "long"},
+                              {CurveFormat::kJson, "json"},          {CurveFormat::kChronoJson, "chrono-json"},
+                              {CurveFormat::kAdamsDpr, "adams-dpr"}, {CurveFormat::kChronoModels, "chrono-models-csv"}};
 
 struct RuleName {
   RepairRule rule;
@@ -108,6 +108,7 @@ CurveFormat Detect(const std::vector<std::pair<int, std::string>>& lines, const 
     return text.find("dampsel-curves/") == std::string::npos && LooksLikeChronoJson(text) ? CurveFormat::kChronoJson
                                                                                           : CurveFormat::kJson;
   if (LooksLikeAdamsDpr(text)) return CurveFormat::kAdamsDpr;
+  if (LooksLikeChronoModelTable(text)) return CurveFormat::kChronoModels;
   if (lines.empty()) return CurveFormat::kTwoColumn;
   const std::vector<std::string> f = SplitCsv(lines[0].second);
   bool numeric = !f.empty();
@@ -574,14 +575,21 @@ ParsedCurveFile ParseCurveFile(const std::string& path, const std::string& text,
         lines.empty() ? 1 : lines[0].first, 0,
         std::string("the file is not in format ") + ToString(format) + " (it looks like " + ToString(detected) + ")");
   }
+  if (format != CurveFormat::kChronoModels && !options.row.empty())
+    ctx.Fail(0, 0, "--row chooses a row of a chrono-models-csv table; this file is " + std::string(ToString(format)));
   ParsedCurveFile out;
   out.path = path;
   out.format = format;
   std::vector<RawSetting> raw;
   if (format == CurveFormat::kJson) {
     ParseJson(ctx, text, out.damper, raw);
-  } else if (format == CurveFormat::kChronoJson || format == CurveFormat::kAdamsDpr) {
-    ExchangeCurve c = format == CurveFormat::kChronoJson ? ParseChronoJson(path, text) : ParseAdamsDpr(path, text);
+  } else if (format == CurveFormat::kChronoJson || format == CurveFormat::kAdamsDpr ||
+             format == CurveFormat::kChronoModels) {
+    if (format == CurveFormat::kChronoModels && options.row.empty())
+      ctx.Fail(0, 0, "the file is a table of Chrono damping laws, one damper per row: give --row ID");
+    ExchangeCurve c = format == CurveFormat::kChronoJson ? ParseChronoJson(path, text)
+                      : format == CurveFormat::kAdamsDpr ? ParseAdamsDpr(path, text)
+                                                         : ParseChronoModelRow(path, text, options.row);
     RawSetting r;
     r.label = options.setting;
     for (std::size_t i = 0; i < c.velocity_mps.size(); ++i) {  // magnitudes, > 0 in the branch's own sign
@@ -589,7 +597,7 @@ ParsedCurveFile ParseCurveFile(const std::string& path, const std::string& text,
       (v < 0.0 ? r.compression : r.rebound).push_back({std::abs(v), v < 0.0 ? -f : f, 0, 0});
     }
     std::reverse(r.compression.begin(), r.compression.end());
-    if (format == CurveFormat::kChronoJson) out.damper.kind = "vehicle_model_table";
+    if (format != CurveFormat::kAdamsDpr) out.damper.kind = "vehicle_model_table";
     out.notes = std::move(c.notes);
     raw.push_back(std::move(r));
   } else {

@@ -13,7 +13,7 @@
 
 namespace dampsel::catalogue {
 
-enum class CurveFormat { kAuto, kTwoColumn, kWide, kLong, kJson, kChronoJson, kAdamsDpr };
+enum class CurveFormat { kAuto, kTwoColumn, kWide, kLong, kJson, kChronoJson, kAdamsDpr, kChronoModels };
 const char* ToString(CurveFormat f);
 CurveFormat CurveFormatFromString(const std::string& s);  // throws std::invalid_argument
 
@@ -39,6 +39,8 @@ struct CurveFileOptions {
   bool positive_velocity_is_extension = true;
   /// Setting label for files that do not name one (two-column).
   std::string setting;
+  /// chrono-models-csv: the id of the row (one damper) to import.
+  std::string row;
   std::set<RepairRule> repairs;
 };
 /// "mm/s" | "in/s" | "m/s" → factor to m/s; "N" | "lbf" → factor to N.

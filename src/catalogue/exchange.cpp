@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -85,6 +86,22 @@ std::vector<std::pair<double, double>> PairsAt(const std::string& path, const js
     out.push_back({p[0].get<double>(), p[1].get<double>()});
   }
   return out;
+}
+
+// Chrono's damping law F = c·v/(1 + d·|v|) (linear when d = 0), per
+// direction, at ChronoSampleSpeeds(); compression at negative velocity.
+std::vector<std::pair<double, double>> SampleChronoLaw(double c_comp, double d_comp, double c_reb, double d_reb) {
+  std::vector<std::pair<double, double>> points;
+  for (double v : ChronoSampleSpeeds()) {
+    points.push_back({-v, -c_comp * v / (1.0 + d_comp * v)});
+    points.push_back({v, c_reb * v / (1.0 + d_reb * v)});
+  }
+  return points;
+}
+
+std::string SampledAt() {
+  return " sampled at " + std::to_string(ChronoSampleSpeeds().size()) + " speeds up to " +
+         ToText(ChronoSampleSpeeds().back()) + " m/s each way";
 }
 
 }  // namespace
@@ -169,18 +186,84 @@ ExchangeCurve ParseChronoJson(const std::string& path, const std::string& text) 
     const double dc = degressive ? NumberAt(path, s, "Degressivity Compression", at) : 0.0;
     const double de = degressive ? NumberAt(path, s, "Degressivity Expansion", at) : 0.0;
     if (dc < 0.0 || de < 0.0) Fail(path, at + ": a degressivity must be >= 0 s/m");
-    for (double v : ChronoSampleSpeeds()) {
-      points.push_back({-v, -coefficient * v / (1.0 + dc * v)});
-      points.push_back({v, coefficient * v / (1.0 + de * v)});
-    }
+    points = SampleChronoLaw(coefficient, dc, coefficient, de);
     c.notes.push_back(
         std::string(degressive ? "Chrono's degressive law F = c·v/(1 + d·|v|), c = " + ToText(coefficient) +
                                      " N·s/m, d = " + ToText(dc) + " (compression), " + ToText(de) + " (extension) s/m,"
                                : "Chrono's linear law F = c·v, c = " + ToText(coefficient) + " N·s/m,") +
-        " sampled at " + std::to_string(ChronoSampleSpeeds().size()) + " speeds up to " +
-        ToText(ChronoSampleSpeeds().back()) + " m/s each way");
+        SampledAt());
   }
   return Finish(path, std::move(points), std::move(c));
+}
+
+bool LooksLikeChronoModelTable(const std::string& text) {
+  const std::string header = text.substr(0, text.find('\n'));
+  return header.rfind("id,", 0) == 0 && header.find("c_comp_Ns_per_m") != std::string::npos;
+}
+
+ExchangeCurve ParseChronoModelRow(const std::string& path, const std::string& text, const std::string& id) {
+  static const std::vector<std::string> kColumns = {
+      "id", "model", "c_comp_Ns_per_m", "degr_comp_s_per_m", "c_reb_Ns_per_m", "degr_reb_s_per_m"};
+  std::istringstream in(text);
+  std::string line;
+  std::vector<std::string> header;
+  std::map<std::string, std::size_t> column;
+  std::vector<std::string> ids;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (Trim(line).empty()) continue;
+    const std::string where = path + ":" + std::to_string(n);
+    std::vector<std::string> f;
+    try {
+      f = SplitQuotedCsv(line);
+    } catch (const std::invalid_argument& e) {
+      Fail(where, e.what());
+    }
+    if (header.empty()) {
+      header = f;
+      for (std::size_t k = 0; k < header.size(); ++k) column[header[k]] = k;
+      for (const std::string& name : kColumns)
+        if (!column.contains(name)) Fail(where, "the header has no column '" + name + "'");
+      continue;
+    }
+    if (f.size() != header.size())
+      Fail(where, std::to_string(f.size()) + " fields where the header has " + std::to_string(header.size()));
+    ids.push_back(f[column["id"]]);
+    if (f[column["id"]] != id) continue;
+    const auto number = [&](const std::string& name) {
+      const std::optional<double> v = ParseNumber(f[column[name]]);
+      if (!v || !std::isfinite(*v) || *v < 0.0)
+        Fail(where, name + " must be a number >= 0, got " + QuoteCell(f[column[name]]));
+      return *v;
+    };
+    const double cc = number("c_comp_Ns_per_m"), dc = number("degr_comp_s_per_m");
+    const double cr = number("c_reb_Ns_per_m"), dr = number("degr_reb_s_per_m");
+    if (!(cc > 0.0) || !(cr > 0.0)) Fail(where, "the damping coefficients must be > 0 N·s/m");
+    const std::string model = f[column["model"]];
+    ExchangeCurve c;
+    c.name = column.contains("vehicle") ? f[column["vehicle"]] : id;
+    if (model == "linear" || model == "bilinear_midstroke") {
+      if (dc != 0.0 || dr != 0.0)
+        Fail(where, "a " + model + " model has no degressivity, got " + ToText(dc) + ", " + ToText(dr));
+    } else if (model != "degressive") {
+      Fail(where, "model must be linear, degressive or bilinear_midstroke, got " + QuoteCell(model));
+    }
+    std::string law = "Chrono's " + model + " law F = c·v" + (model == "degressive" ? "/(1 + d·|v|)" : "") +
+                      ", c = " + ToText(cc) + " (compression), " + ToText(cr) + " (extension) N·s/m";
+    if (model == "degressive") law += ", d = " + ToText(dc) + " (compression), " + ToText(dr) + " (extension) s/m";
+    c.notes.push_back("row " + id + " (" + where + "): " + law + "," + SampledAt());
+    if (model == "bilinear_midstroke")
+      c.notes.push_back(
+          "the mid-stroke rates only: the model's position-dependent end zones (hydraulic bump stops) "
+          "are not carried");
+    return Finish(where, SampleChronoLaw(cc, dc, cr, dr), std::move(c));
+  }
+  if (header.empty()) Fail(path, "the file holds no header");
+  std::string list;
+  for (const std::string& x : ids) list += (list.empty() ? "" : ", ") + x;
+  Fail(path, "no row with id " + QuoteCell(id) + " (the rows: " + list + ")");
 }
 
 ExchangeCurve ParseAdamsDpr(const std::string& path, const std::string& text) {

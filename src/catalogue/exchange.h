@@ -31,6 +31,15 @@ const std::vector<double>& ChronoSampleSpeeds();
 /// nearest mid-stroke is taken). Throws std::invalid_argument "path: …".
 ExchangeCurve ParseChronoJson(const std::string& path, const std::string& text);
 
+/// One row, chosen by its id, of a table of Chrono damping laws read out of
+/// Chrono's vehicle models (chrono_damper_models.csv: id, model = linear |
+/// degressive | bilinear_midstroke, c_comp_Ns_per_m, degr_comp_s_per_m,
+/// c_reb_Ns_per_m, degr_reb_s_per_m, and others kept as provenance; SI,
+/// quoted fields allowed). The law is sampled as for "Damping Coefficient".
+/// Throws std::invalid_argument "path:line: …", or "path: …" naming the
+/// rows when there is no such id.
+ExchangeCurve ParseChronoModelRow(const std::string& path, const std::string& text, const std::string& id);
+
 /// An Adams/TeimOrbit damper property file: its [UNITS] block (LENGTH,
 /// FORCE, TIME; required) and [CURVE] table of velocity and force.
 /// Throws std::invalid_argument "path:line: …".
@@ -39,6 +48,7 @@ ExchangeCurve ParseAdamsDpr(const std::string& path, const std::string& text);
 /// Whether text looks like each format (for --format auto).
 bool LooksLikeChronoJson(const std::string& text);
 bool LooksLikeAdamsDpr(const std::string& text);
+bool LooksLikeChronoModelTable(const std::string& text);
 
 /// The curve's points (both branches, measured speeds) as an ExchangeCurve.
 ExchangeCurve FromCurve(const damper::Curve& curve, std::string name);

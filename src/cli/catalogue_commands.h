@@ -21,6 +21,7 @@ struct ImportCurvesOptions {
   std::string force_unit = "N";
   std::string positive_velocity = "extension";
   std::string make, model, valving, setting, kind = "user", licence = "user data";
+  std::string row;                   // chrono-models-csv: the row's id
   std::string label_adjusters_text;  // "LS,HS"
   std::vector<std::string> repairs;
   bool adjustable = false;

@@ -68,7 +68,8 @@ Command SetupImportCurves(CLI::App& import, ImportCurvesOptions* o) {
       ->required()
       ->check(CLI::ExistingFile);
   app->add_option("--db", o->db, "Catalogue to import into (created if missing); not the shipped one");
-  app->add_option("--format", o->format, "auto | two-column | wide | long | json | chrono-json | adams-dpr")
+  app->add_option("--format", o->format,
+                  "auto | two-column | wide | long | json | chrono-json | adams-dpr | chrono-models-csv")
       ->capture_default_str();
   app->add_option("--velocity-unit", o->velocity_unit, "m/s | mm/s | in/s (long files may name it in the header)")
       ->capture_default_str();
@@ -80,6 +81,7 @@ Command SetupImportCurves(CLI::App& import, ImportCurvesOptions* o) {
   app->add_option("--model", o->model, "Damper model");
   app->add_option("--valving", o->valving, "Valving or part number");
   app->add_option("--setting", o->setting, "Setting label for files that do not name one");
+  app->add_option("--row", o->row, "chrono-models-csv: the id of the row (one damper) to import");
   // One value, split here: a list option would take the files that follow it for names.
   app->add_option("--label-adjusters", o->label_adjusters_text,
                   "Adjuster names encoded in labels 'a-b', comma-separated (e.g. LS,HS)");
@@ -104,12 +106,14 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
   fo.force_to_N = catalogue::ForceUnitToN(o.force_unit);
   fo.positive_velocity_is_extension = o.positive_velocity == "extension";
   fo.setting = o.setting;
+  fo.row = o.row;
   for (const std::string& r : o.repairs) fo.repairs.insert(catalogue::RepairRuleFromString(r));
   std::string options = "format=" + o.format;
   options += " velocity_unit=" + o.velocity_unit;
   options += " force_unit=" + o.force_unit;
   options += " positive_velocity=" + o.positive_velocity;
   for (const std::string& r : o.repairs) options += " repair=" + r;
+  if (!o.row.empty()) options += " row=" + o.row;
 
   catalogue::Database db = OpenCatalogueForImport(o.db.empty() ? DefaultCatalogue() : o.db, o.dry_run);
   report::ImportOutput result;  // every file, for --json; the text is written file by file
@@ -132,7 +136,8 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
       info.label_adjusters = SplitNames(o.label_adjusters_text);
       std::string told = options;  // and, stored with it, what reading an exchange format did
       for (const std::string& n : parsed.notes) told += "; " + n;
-      const catalogue::ImportRequest req{&parsed, catalogue::Sha256OfFile(path), told, info, o.cross_check_duplicates};
+      const catalogue::ImportRequest req{&parsed, catalogue::ImportHash(path, o.row), told, info,
+                                         o.cross_check_duplicates};
       const catalogue::ImportSummary s = catalogue::ImportCurves(db, req, o.dry_run);
       if (s.outcome == catalogue::ImportOutcome::kImported) committed.push_back(path);
       report::ImportedFile file = report::ImportedFileOf(path, s, info.make + " " + info.model);

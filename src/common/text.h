@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,30 @@ inline std::vector<std::string> SplitCsv(const std::string& line) {
   std::string cell;
   while (std::getline(ss, cell, ',')) fields.push_back(Trim(cell));
   if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+/// A CSV line whose fields may be quoted (RFC 4180: "a, b" is one field, a
+/// doubled quote inside is a quote); fields trimmed. Throws
+/// std::invalid_argument for a quote left open.
+inline std::vector<std::string> SplitQuotedCsv(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      fields.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  if (quoted) throw std::invalid_argument("a quoted field is not closed");
+  for (std::string& f : fields) f = Trim(f);
   return fields;
 }
 

@@ -27,7 +27,7 @@ Database Shipped() {
 TEST(Catalogue, EveryShippedRealCurveImportsWithProvenance) {
   Database db = Shipped();
   const auto dampers = ListDampers(db);
-  ASSERT_EQ(dampers.size(), 11u);
+  ASSERT_EQ(dampers.size(), 30u);
   int settings = 0;
   for (const auto& d : dampers) {
     EXPECT_FALSE(d.info.source_repository.empty()) << d.info.model;
@@ -41,10 +41,11 @@ TEST(Catalogue, EveryShippedRealCurveImportsWithProvenance) {
       EXPECT_GT(c.At(0.1).force_N, 0.0);
     }
   }
-  EXPECT_EQ(settings, 11 + 11 + 2 + 6 + 7);  // charts, FED-Alpha tables, the six USC dyno runs, seven Chrono models
+  // charts, FED-Alpha tables, the six USC dyno runs, seven Chrono JSON files, 19 rows of Chrono's damping laws
+  EXPECT_EQ(settings, 11 + 11 + 2 + 6 + 7 + 19);
   EXPECT_EQ(ListDampers(db, {std::string("Öhlins"), false, {}}).size(), 3u);
   EXPECT_EQ(ListDampers(db, {std::nullopt, true, {}}).size(), 3u);
-  EXPECT_EQ(ListDampers(db, {std::nullopt, false, KindsFromText("vehicle_model", "--kind")}).size(), 8u);
+  EXPECT_EQ(ListDampers(db, {std::nullopt, false, KindsFromText("vehicle_model", "--kind")}).size(), 27u);
   EXPECT_EQ(ListDampers(db, {std::nullopt, false, KindsFromText("measured,digitized", "--kind")}).size(), 3u);
   EXPECT_THROW(KindsFromText("measured,bogus", "--kind"), std::invalid_argument);
   const CheckReport check = CheckDatabase(db);
@@ -111,7 +112,7 @@ TEST(Catalogue, EveryBranchHasBothParametricFitsStored) {
     }
   }
   // Every branch, two models each; the HMMWV map shock's two-point branches are too few to fit.
-  EXPECT_EQ(fits, 30 * 2 * 2 + 6 * 2 * 2);
+  EXPECT_EQ(fits, 49 * 2 * 2 + 6 * 2 * 2);
 }
 
 // Leave-one-out on the real charts, measured on the shipped data (dampsel

@@ -87,6 +87,54 @@ TEST(Exchange, BadChronoFilesAreNamed) {
   ExpectError("{\"Shock\": {\"Spring Coefficient\": 1}}", "no Chrono damper", CurveFormat::kChronoJson);
 }
 
+// chrono_damper_models.csv: one damper per row, chosen by its id; quoted
+// fields may hold commas; the law is sampled per direction as Chrono's
+// "Damping Coefficient" is.
+TEST(Exchange, ChronoModelTableImportsTheChosenRow) {
+  const std::string table =
+      "id,vehicle,position,model,c_comp_Ns_per_m,degr_comp_s_per_m,c_reb_Ns_per_m,degr_reb_s_per_m,source_path,"
+      "provenance,notes\n"
+      "jeep_rear,\"Jeep Cherokee (XJ), rear\",rear,degressive,3821.138,3.0,8189.49,1.0,a.cpp,MODELLED,\"asymmetric, "
+      "\"\"tuned\"\"\"\n"
+      "sedan,generic sedan,front,linear,15054.537,0,15054.537,0,b.cpp,MODELLED,\n"
+      "bad,x,front,cubic,1,0,1,0,c.cpp,MODELLED,\n";
+  CurveFileOptions o;
+  o.setting = "modelled";
+  o.row = "jeep_rear";
+  const ParsedCurveFile jeep = ParseCurveFile("t.csv", table, o);
+  EXPECT_EQ(jeep.format, CurveFormat::kChronoModels);  // detected from the header
+  EXPECT_EQ(*jeep.damper.kind, "vehicle_model_table");
+  const ParsedSetting& s = jeep.settings.at(0);
+  EXPECT_NEAR(s.compression.force_N[3], 3821.138 * 0.1 / 1.3, 1e-9);  // 0.1 m/s
+  EXPECT_NEAR(s.rebound.force_N[3], 8189.49 * 0.1 / 1.1, 1e-9);
+  EXPECT_NE(jeep.notes.back().find("row jeep_rear (t.csv:2): Chrono's degressive law"), std::string::npos)
+      << jeep.notes.back();
+  o.row = "sedan";
+  EXPECT_NEAR(ParseCurveFile("t.csv", table, o).settings.at(0).rebound.force_N[3], 1505.4537, 1e-9);
+  const auto error = [&](const std::string& row, const std::string& text) {
+    CurveFileOptions e = o;
+    e.row = row;
+    try {
+      ParseCurveFile("t.csv", text, e);
+      ADD_FAILURE() << "no error for row '" << row << "'";
+      return std::string();
+    } catch (const std::invalid_argument& x) {
+      return std::string(x.what());
+    }
+  };
+  EXPECT_NE(error("nope", table).find("t.csv: no row with id 'nope' (the rows: jeep_rear, sedan, bad)"),
+            std::string::npos);
+  EXPECT_NE(error("bad", table).find("t.csv:4: model must be linear, degressive or bilinear_midstroke, got 'cubic'"),
+            std::string::npos);
+  EXPECT_NE(error("", table).find("one damper per row: give --row ID"), std::string::npos);
+  std::string negative = table;
+  negative.replace(negative.find("15054.537,0,"), 12, "-15054.537,0,");
+  EXPECT_NE(error("sedan", negative).find("t.csv:3: c_comp_Ns_per_m must be a number >= 0, got '-15054.537'"),
+            std::string::npos);
+  EXPECT_NE(error("sedan", "velocity_mps,force_N\n0.1,100\n").find("--row chooses a row of a chrono-models-csv"),
+            std::string::npos);
+}
+
 TEST(Exchange, AdamsUnitsAreHonouredAndNeverAssumed) {
   const std::string body = "[CURVE]\n{ vel force }\n-10 -100\n10 150\n";
   const ParsedCurveFile f =

@@ -549,7 +549,7 @@ TEST(ListCli, FiltersByKindAndShowsTheLicence) {
   const Result r = Invoke({"list", "--kind", "vehicle_model", "--json"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j["dampers"].size(), 8u);  // FED-Alpha and the seven Chrono vehicle models
+  ASSERT_EQ(j["dampers"].size(), 27u);  // FED-Alpha, seven Chrono JSON files and 19 rows of Chrono's damping laws
   for (const auto& d : j["dampers"]) EXPECT_EQ(d["licence"].get<std::string>().rfind("BSD-3-Clause", 0), 0u) << d;
   const Result text = Invoke({"list"});
   EXPECT_NE(text.out.find("licence"), std::string::npos);

@@ -48,12 +48,15 @@ TEST(LinearizationOnRealCurves, ErrorAgainstTimeDomain) {
   RecordProperty("worst_aw_pct", std::to_string(100 * worst_aw));
   RecordProperty("worst_dlc_pct", std::to_string(100 * worst_dlc));
   RecordProperty("worst_rel_pct", std::to_string(100 * worst_rel));
-  EXPECT_EQ(curves, 37);  // 30 measured or digitized and FED-Alpha, 7 Chrono vehicle models
-  // Measured (seed 99): aw within 11.8 % (worst: FED-Alpha lf, a truck damper
-  // far too stiff for this car), DLC within 7.0 %; the working space is off
-  // by up to 86 % (FED-Alpha) and 41 % (Öhlins dyno run, LS 24 clicks): one
-  // equivalent rate cannot carry a curve with very stiff low-speed damping,
-  // so the working-space constraint needs the time domain.
+  EXPECT_EQ(curves, 56);  // 30 measured or digitized and FED-Alpha, 7 Chrono JSON files, 19 Chrono damping laws
+  // Measured (seed 99): aw within 10.2 % and DLC within 5.8 % (worst: the
+  // KrAZ tractor's rear damper, 163 kN·s/m, a truck's damper on a 243 kg
+  // body; FED-Alpha lf 6.1 %, which was 11.8 % while the time domain took
+  // RK4 at 1 ms through its stiff mode, sim::RideSubsteps); the working
+  // space is off by up to 97 % (the truck dampers) and 45 % (Öhlins dyno
+  // run, LS 24 clicks): one equivalent rate cannot carry a curve with very
+  // stiff low-speed damping, so the working-space constraint needs the time
+  // domain.
   EXPECT_LT(worst_aw, 0.125);
   EXPECT_LT(worst_dlc, 0.075);
 }
