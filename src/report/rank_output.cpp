@@ -136,23 +136,33 @@ void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& 
               "at a measured setting; "
               "'off': off the measured cross). --wide prints every column in full.")
       << '\n';
+  bool said = feasible == 0;  // a line on the verdict before the table
   if (feasible == 0) {
     const rank::Candidate& best = r.candidates.front();
     out << Wrap("No feasible damper: every candidate breaks a constraint. The best infeasible one is " +
                 best.damper_name + " at " + best.setting + ": " + best.score.violated + ".");
-    const auto beyond = std::count_if(r.candidates.begin(), r.candidates.end(), [](const rank::Candidate& c) {
-      return c.score.violated.rfind("curve used beyond", 0) == 0;
-    });
-    if (beyond > 0) {
-      out << Wrap(std::to_string(beyond) + " of " + std::to_string(r.candidates.size()) +
-                  " candidates are ruled out because the damper would run beyond its measured speeds for more than " +
-                  ToText(100.0 * in.max_extrapolation) +
-                  " % of a scenario (column 'beyond'): their ranking would rest on the extrapolation rule, not on "
-                  "data. Measure the curves to "
-                  "higher speeds, rank on scenarios they cover, or accept more with --max-extrapolation F.");
+  } else {
+    const rank::Candidate& best = *std::find_if(r.candidates.begin(), r.candidates.end(),
+                                                [](const rank::Candidate& c) { return c.score.feasible; });
+    said = best.score.cost >= 1.0;
+    if (said) {
+      out << Wrap("No feasible candidate improves on the installed " + ToText(in.vehicle.car.suspension_damping_Nspm) +
+                  " N·s/m damper: the best, " + best.damper_name + " at " + best.setting + ", costs " +
+                  ToText(best.score.cost, 4) + " (1 = as delivered).");
     }
-    out << '\n';
   }
+  const auto beyond = std::count_if(r.candidates.begin(), r.candidates.end(), [](const rank::Candidate& c) {
+    return c.score.violated.rfind("curve used beyond", 0) == 0;
+  });
+  if (beyond > 0) {
+    out << Wrap(std::to_string(beyond) + " of " + std::to_string(r.candidates.size()) +
+                " candidates are ruled out because the damper would run beyond its measured speeds for more than " +
+                ToText(100.0 * in.max_extrapolation) +
+                " % of a scenario (column 'beyond'): their ranking would rest on the extrapolation rule, not on "
+                "data. Measure the curves to "
+                "higher speeds, rank on scenarios they cover, or accept more with --max-extrapolation F.");
+  }
+  if (said || beyond > 0) out << '\n';
   const auto pct = [](double f) { return f < 5e-4 ? std::string("0") : ToText(100.0 * f, 2); };
   const auto interp = [](const rank::Candidate& c) {
     return std::isnan(c.interpolation_error_pct)

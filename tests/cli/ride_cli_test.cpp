@@ -175,6 +175,10 @@ TEST(RankCli, RunsAreStoredInYourOwnCatalogueAndShownAgain) {
   const Result r = Invoke({"rank", "--db", db, "--top", "1"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
   EXPECT_NE(r.out.find("Stored as run #1"), std::string::npos) << r.out;
+  // On the paper's car the feasible candidates (two Chrono laws) are worse than the installed damper, and rank says so.
+  EXPECT_NE(r.out.find("No feasible candidate improves on the installed 370 N·s/m damper: the best, "),
+            std::string::npos)
+      << r.out;
   const Result list = Invoke({"runs", "--db", db});
   EXPECT_NE(list.out.find("0.1.0"), std::string::npos) << list.out;
   // Shown again, the run prints what rank printed, under a line naming it.
