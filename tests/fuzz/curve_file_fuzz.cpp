@@ -1,6 +1,6 @@
 // Curve files in every layout (catalogue/curve_file.h). The first byte picks
-// the layout (and, bit 7, velocities in mm/s), the second the repair rules;
-// the rest is the file.
+// the layout (bits 0-5; bit 6: --row r, for a chrono-models-csv table; bit 7:
+// velocities in mm/s), the second the repair rules; the rest is the file.
 #include <stdexcept>
 
 #include "catalogue/curve_file.h"
@@ -10,11 +10,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   using namespace dampsel;
   if (size < 2) return 0;
   catalogue::CurveFileOptions options;
-  const catalogue::CurveFormat formats[] = {catalogue::CurveFormat::kAuto,    catalogue::CurveFormat::kTwoColumn,
-                                            catalogue::CurveFormat::kWide,    catalogue::CurveFormat::kLong,
-                                            catalogue::CurveFormat::kJson,    catalogue::CurveFormat::kChronoJson,
-                                            catalogue::CurveFormat::kAdamsDpr};
-  options.format = formats[(data[0] & 0x7FU) % 7];
+  const catalogue::CurveFormat formats[] = {catalogue::CurveFormat::kAuto,     catalogue::CurveFormat::kTwoColumn,
+                                            catalogue::CurveFormat::kWide,     catalogue::CurveFormat::kLong,
+                                            catalogue::CurveFormat::kJson,     catalogue::CurveFormat::kChronoJson,
+                                            catalogue::CurveFormat::kAdamsDpr, catalogue::CurveFormat::kChronoModels};
+  options.format = formats[(data[0] & 0x3FU) % 8];
+  if ((data[0] & 0x40U) != 0) options.row = "r";
   if ((data[0] & 0x80U) != 0) options.velocity_to_mps = 1e-3;
   const std::vector<std::string> rules = catalogue::AllRepairRuleNames();
   for (std::size_t i = 0; i < rules.size() && i < 8; ++i)
