@@ -114,7 +114,7 @@ RideTrace SimulateRide(const RideVehicle& veh, const DamperForce& damper, const 
   tr.in_contact.resize(n);
   State x{0.0, 0.0, 0.0, bt * road.z_m[0] / mu};  // the step onto z_r(0): its tyre-damping impulse
   const int sub = RideSubsteps(veh, damper, h);
-  const double hs = h / sub;
+  const double hs = h / sub, inv_sub = 1.0 / sub;
   for (std::size_t k = 0; k < n; ++k) {
     const double zr = road.z_m[k], vr = road.zdot_mps[k];
     const Out o = deriv(x, zr, vr);
@@ -126,7 +126,7 @@ RideTrace SimulateRide(const RideVehicle& veh, const DamperForce& damper, const 
     if (k + 1 == n) break;
     const double zr1 = road.z_m[k + 1], vr1 = road.zdot_mps[k + 1];
     for (int j = 0; j < sub; ++j) {  // the road linear between samples
-      const double a = static_cast<double>(j) / sub, b = (j + 1.0) / sub, m = 0.5 * (a + b);
+      const double a = j * inv_sub, b = (j + 1.0) * inv_sub, m = 0.5 * (a + b);
       const double za = zr + a * (zr1 - zr), va = vr + a * (vr1 - vr);
       // One substep keeps the midpoint as it always was, bit for bit.
       const double zm = sub == 1 ? 0.5 * (zr + zr1) : zr + m * (zr1 - zr);

@@ -128,8 +128,9 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
 
   // The lambdas take the loop's constants by value, so that the hot path
   // reads each at an offset from its closure rather than through a pointer
-  // to this frame (the two-dof emulation ran 18 % faster); only the noise,
-  // which changes per sample, and the two curves are references.
+  // to this frame (3 % fewer instructions under callgrind; no wall-time gain
+  // resolved on the noisy benchmark machine); only the noise, which changes
+  // per sample, and the two curves are references.
   double n_rel = 0.0, n_fr = 0.0;  // the sensor noise of the current road sample
   struct Measured {
     double rel, fr;

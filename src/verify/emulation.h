@@ -11,8 +11,8 @@
 // the two-degree-of-freedom one of sim/closed_loop.h, which adds
 // L(s)·[K̄·rel + D̄(v̂) − f_r] with v̂ from the installed damper's law. The
 // actuator follows F_cmd through a first-order lag and a force limit. Plant
-// eq. (3) in the ξ form (exact for a piecewise-linear road), Kutta's
-// third-order method at a fine step.
+// eq. (3) in the ξ form (exact for a piecewise-linear road), RK4 at a fine
+// step.
 #pragma once
 
 #include <cmath>
@@ -52,7 +52,7 @@ struct EmulationController {
 };
 
 struct EmulationOptions {
-  double substep_s = 1e-4;  // integration step inside each road sample
+  double substep_s = 1e-4;  // RK4 step inside each road sample
   ActuatorLimits actuator;
   /// White noise on the two measured signals, rel and f_r, each with a
   /// standard deviation of this fraction of the signal's r.m.s. (held over
@@ -71,7 +71,7 @@ class InverseDamper {
  public:
   InverseDamper(const sim::DamperForce& damper, double motion_ratio, double speed_limit_mps = 3.0, int points = 6001);
   /// ẋ with D̄(ẋ) = force: exact on the table's segments, linear beyond
-  /// its ends. Inline: the emulation loop calls it three times a substep.
+  /// its ends. Inline: the emulation loop calls it four times a substep.
   double Velocity(double force_N) const {
     const double b = (force_N - f0_) * bucket_scale_;
     if (!(b > 0.0)) return segment_.front().At(force_N);  // below the table, or NaN
