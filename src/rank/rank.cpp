@@ -239,6 +239,8 @@ RankResult RankDampers(const std::vector<damper::CatalogueDamper>& dampers, cons
   const ScreeningEvaluator evaluator(vehicle, scenarios, options.weights, options.constraints);
   RankResult result;
   result.threads = ResolveThreads(options.threads);
+  const double installed = vehicle.car.suspension_damping_Nspm / (vehicle.motion_ratio * vehicle.motion_ratio);
+  result.installed = evaluator.Evaluate(sim::DamperForce::Linear(installed));
   for (const Scenario& s : scenarios) result.scenario_names.push_back(s.name);
   std::vector<DamperTask> tasks;
   for (const damper::CatalogueDamper& d : dampers) {
@@ -262,7 +264,6 @@ RankResult RankDampers(const std::vector<damper::CatalogueDamper>& dampers, cons
   std::vector<std::vector<Candidate>> ranked(n_rank), swept(n_sweep);
   std::vector<IdealDamperResult> ideal_swept(n_ideal_sweep);
   std::vector<int> evaluations(n_items, 0);
-  const double installed = vehicle.car.suspension_damping_Nspm / (vehicle.motion_ratio * vehicle.motion_ratio);
   std::mutex progress_mutex;
   int done = 0;
   ParallelFor(n_items, options.threads, [&](std::size_t i) {

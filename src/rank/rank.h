@@ -134,6 +134,11 @@ struct RankResult {
   /// domain: not checked, so not listed.
   int unchecked_candidates = 0;
   int threads = 1;
+  /// The installed damper's own screening score (cost 1 by construction):
+  /// whether the vehicle as delivered meets the constraints. When it breaks
+  /// one, no damper may meet it either; rank says so. Empty in a run stored
+  /// by an older dampsel.
+  std::optional<Score> installed;
 };
 
 /// Ranks the dampers (catalogue::LoadCandidates loads them). The list:

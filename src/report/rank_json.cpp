@@ -231,6 +231,7 @@ void to_json(Json& j, const RankResult& r) {
   if (r.ideal) j["ideal"] = *r.ideal;
   if (!r.pareto.empty()) j["pareto"] = r.pareto;
   if (!r.ideal_front.empty()) j["ideal_front"] = r.ideal_front;
+  if (r.installed) j["installed"] = *r.installed;
 }
 
 void from_json(const Json& j, RankResult& r) {
@@ -242,6 +243,7 @@ void from_json(const Json& j, RankResult& r) {
   if (j.contains("ideal")) r.ideal = j.at("ideal").get<IdealDamperResult>();
   r.pareto = Get(j, "pareto", std::vector<ParetoPoint>{});
   r.ideal_front = Get(j, "ideal_front", std::vector<ParetoPoint>{});
+  if (j.contains("installed")) r.installed = j.at("installed").get<Score>();
 }
 
 }  // namespace rank

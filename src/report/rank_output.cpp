@@ -114,6 +114,31 @@ void WriteCsv(const RankOutput& output, std::ostream& out) {
   }
 }
 
+std::string InstalledVerdict(const rank::RankResult& r, const RankRunInputs& in) {
+  const std::optional<rank::Score>& installed = r.installed;
+  if (!installed || installed->feasible) return {};
+  // The figures behind the verdict: the worst lift-off probability and working space.
+  double liftoff = 0.0, rel = 0.0;
+  for (const rank::ScenarioScore& s : installed->scenarios) {
+    if (!s.bump) liftoff = std::max(liftoff, s.liftoff_probability);
+    rel = std::max(rel, s.rel_peak_m);
+  }
+  const double travel = std::min(in.vehicle.travel_compression_m, in.vehicle.travel_extension_m);
+  std::string figures;
+  if (liftoff > in.liftoff_max)
+    figures +=
+        "; lift-off probability " + ToText(100.0 * liftoff, 3) + " %, limit " + ToText(100.0 * in.liftoff_max) + " %";
+  if (rel > travel)
+    figures += "; working space " + ToText(1e3 * rel, 3) + " mm, travel " + ToText(1e3 * travel, 3) + " mm";
+  const bool none =
+      std::none_of(r.candidates.begin(), r.candidates.end(), [](const rank::Candidate& c) { return c.score.feasible; });
+  return "The vehicle as delivered breaks a constraint itself: the installed " +
+         ToText(in.vehicle.car.suspension_damping_Nspm) + " N·s/m damper gives " + installed->violated + figures +
+         (none ? ". No candidate meets the limits either: they may be out of reach on this vehicle. Check its "
+                 "parameters, or rank without that scenario or with the limit relaxed (--liftoff-max, --travel)."
+               : ". The feasible candidates meet the limits it breaks.");
+}
+
 void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& out) {
   const rank::RankResult& r = output.result;
   const RankRunInputs& in = output.inputs;
@@ -151,6 +176,9 @@ void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& 
                   ToText(best.score.cost, 4) + " (1 = as delivered).");
     }
   }
+  const std::string installed = InstalledVerdict(r, in);
+  if (!installed.empty()) out << Wrap(installed);
+  said = said || !installed.empty();
   const auto beyond = std::count_if(r.candidates.begin(), r.candidates.end(), [](const rank::Candidate& c) {
     return c.score.violated.rfind("curve used beyond", 0) == 0;
   });

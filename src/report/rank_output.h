@@ -56,6 +56,10 @@ RankOutput FromStoredRun(const catalogue::StoredRankRun& run);
 /// The ranking's JSON (report/rank_json.h), with "inputs" and "run_id".
 void to_json(Json& j, const RankOutput& r);
 void from_json(const Json& j, RankOutput& r);
+/// The line on a vehicle whose installed damper breaks a constraint itself
+/// (rank::RankResult::installed); empty when it meets them all, or when the
+/// run does not say. Text and HTML report give it.
+std::string InstalledVerdict(const rank::RankResult& r, const RankRunInputs& in);
 /// 120 columns, or every column whole with text.wide.
 void WriteText(const RankOutput& r, const TextOptions& text, std::ostream& out);
 /// A row per candidate: rank, damper id, setting, cost, aw, DLC, r.m.s. working space, feasible.

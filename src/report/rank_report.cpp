@@ -93,6 +93,7 @@ void WriteRankHtml(const rank::RankResult& r, const RankRunInputs& in, std::ostr
   } else {
     page.Paragraph(std::to_string(feasible) + " feasible candidates.");
   }
+  if (const std::string installed = InstalledVerdict(r, in); !installed.empty()) page.Paragraph(installed);
   if (r.unchecked_candidates > 0) {
     page.Paragraph(std::to_string(r.unchecked_candidates) +
                    " more candidates passed the screening below these and were not checked in the time domain.");

@@ -163,6 +163,34 @@ TEST(Rank, VerdictsDoNotDependOnTop) {
   EXPECT_GT(checked_infeasible, 0);  // the case the issue found is still decided, now for every --top
 }
 
+// The installed damper is scored like a candidate: cost 1 by construction,
+// feasible on the paper's car, and infeasible, with the constraint named,
+// when a limit is one the vehicle as delivered cannot meet.
+TEST(Rank, TheInstalledDamperIsScoredAndItsBrokenConstraintNamed) {
+  // The paper's car as delivered needs 80.2 mm of travel (3σ on ISO 8608 D
+  // at 10 m/s) against its 80 mm: with 10 mm more it meets every limit.
+  sim::RideVehicle car;
+  car.travel_compression_m = car.travel_extension_m = 0.09;
+  const ScreeningEvaluator e(car, DefaultScenarios(), CostWeights{});
+  catalogue::Database db = LinearCatalogue({1.0}, BestLinearRate(e));
+  RankOptions o;
+  o.top = 1;
+  const RankResult r = RankDampers(catalogue::LoadCandidates(db), car, DefaultScenarios(), o);
+  ASSERT_TRUE(r.installed);
+  EXPECT_TRUE(r.installed->feasible);
+  EXPECT_NEAR(r.installed->cost, 1.0, 1e-12);
+  ASSERT_EQ(r.installed->scenarios.size(), DefaultScenarios().size());
+  double liftoff = 0.0;
+  for (const ScenarioScore& s : r.installed->scenarios) liftoff = std::max(liftoff, s.liftoff_probability);
+  ASSERT_GT(liftoff, 0.0);
+  o.constraints.liftoff_probability_max = liftoff / 2.0;  // below what the car reaches as delivered
+  const RankResult tight = RankDampers(catalogue::LoadCandidates(db), car, DefaultScenarios(), o);
+  ASSERT_TRUE(tight.installed);
+  EXPECT_FALSE(tight.installed->feasible);
+  EXPECT_EQ(tight.installed->violated.rfind("lift-off probability above its limit", 0), 0u)
+      << tight.installed->violated;
+}
+
 TEST(Rank, EmptyCatalogueAndBadOptionsAreErrors) {
   catalogue::Database db = catalogue::Database::Open(":memory:");
   EXPECT_THROW(RankDampers(catalogue::LoadCandidates(db), sim::RideVehicle{}, DefaultScenarios(), {}),

@@ -122,6 +122,37 @@ TEST(Output, RankInputsRoundTrip) {
   EXPECT_EQ(back.inputs.vehicle.travel_extension_m, 0.07);
 }
 
+// The line on a vehicle that breaks a constraint as delivered: absent when
+// the installed damper is feasible or the run does not say, else with the
+// constraint and the lift-off figure against its limit; kept by the JSON.
+TEST(Output, RankSaysWhenTheInstalledDamperBreaksAConstraint) {
+  RankOutput r;
+  r.inputs.vehicle.car.suspension_damping_Nspm = 3766.0;
+  r.inputs.liftoff_max = 1e-3;
+  r.inputs.vehicle.travel_compression_m = r.inputs.vehicle.travel_extension_m = 0.08;
+  EXPECT_EQ(InstalledVerdict(r.result, r.inputs), "");
+  rank::Score installed;
+  installed.cost = 1.0;
+  r.result.installed = installed;
+  EXPECT_EQ(InstalledVerdict(r.result, r.inputs), "");
+  installed.feasible = false;
+  installed.violated = "lift-off probability above its limit (ISO 8608 D at 10 m/s)";
+  installed.scenarios.push_back({1.7, 0.4, 0.01, 0.00882, 3000.0, true, 0.03, false, 0.0, 0.2});
+  r.result.installed = installed;
+  const std::string line = InstalledVerdict(r.result, r.inputs);
+  EXPECT_NE(line.find("installed 3766 N·s/m damper gives lift-off probability above its limit (ISO 8608 D at 10 m/s); "
+                      "lift-off probability 0.882 %, limit 0.1 %. No candidate meets"),
+            std::string::npos)
+      << line;
+  EXPECT_EQ(line.find("working space"), std::string::npos) << line;  // within the travel: not a figure to give
+  r.inputs.vehicle.travel_compression_m = r.inputs.vehicle.travel_extension_m = 0.025;
+  EXPECT_NE(InstalledVerdict(r.result, r.inputs).find("; working space 30 mm, travel 25 mm"), std::string::npos);
+  const rank::RankResult back = Json(r.result).get<rank::RankResult>();
+  ASSERT_TRUE(back.installed);
+  EXPECT_FALSE(back.installed->feasible);
+  EXPECT_EQ(back.installed->violated, installed.violated);
+}
+
 TEST(Output, EmulateRoundTrips) {
   EmulateOutput e;
   e.damper = "3 Öhlins TTX25 at c12/r12";
