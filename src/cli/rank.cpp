@@ -140,6 +140,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   in.job = o.job;
   in.kinds = o.kinds;
   in.catalogue = path;
+  in.vehicle_caveat = VehicleCaveat(o.vehicle);
   if (!o.html.empty() || writable) {  // the report's rows (hashes the catalogue file)
     in.settings = {{"weights", o.weights},
                    {"liftoff_max", ToText(o.liftoff_max)},

@@ -80,6 +80,7 @@ int RunRide(const RideOptions& o, std::ostream& out) {
   const ChosenDamper chosen = ChooseDamper(o.damper);
   const bool random = spec.kind == road::RoadSpec::Kind::kIso8608;
   report::RideOutput result;
+  result.vehicle_caveat = VehicleCaveat(o.vehicle);
   result.damper = chosen.description;
   result.road = spec.ToString();
   result.speed_mps = o.speed_mps;

@@ -17,6 +17,19 @@ std::string FlagName(const char* field) {
   return "--" + s;
 }
 
+const model::QuarterCarField* FieldNamed(const std::string& name) {
+  for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f)
+    if (name == f->name) return f;
+  return nullptr;
+}
+
+std::string FieldNames() {
+  std::string names;
+  for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f)
+    names += (names.empty() ? "" : ", ") + std::string(f->name);
+  return names;
+}
+
 }  // namespace
 
 void AddVehicleOptions(CLI::App* app, VehicleOptions* options) {
@@ -40,9 +53,23 @@ model::QuarterCar ReadVehicle(const std::string& path, model::QuarterCar car, Ve
   ForEachConfigKey(
       path, "vehicle file", {"vehicle", "preset"}, [&](const CLI::ConfigItem& item, const std::string& where) {
         if (!item.parents.empty() && item.parents[0] == "preset") {
-          if (preset == nullptr || item.inputs.size() != 1) return;
-          std::string v = item.inputs[0];
-          if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
+          if (preset == nullptr) return;
+          auto unquote = [](std::string v) {
+            return v.size() >= 2 && v.front() == '"' && v.back() == '"' ? v.substr(1, v.size() - 2) : v;
+          };
+          if (item.name == "placeholders") {
+            preset->placeholders.clear();
+            for (const std::string& input : item.inputs) {
+              const std::string name = unquote(input);
+              if (FieldNamed(name) == nullptr)
+                throw std::invalid_argument(where + ": placeholders: '" + name + "' is not a vehicle key (" +
+                                            FieldNames() + ")");
+              preset->placeholders.push_back(name);
+            }
+            return;
+          }
+          if (item.inputs.size() != 1) return;
+          const std::string v = unquote(item.inputs[0]);
           if (item.name == "title") preset->title = v;
           if (item.name == "source") preset->source = v;
           if (item.name == "licence") preset->licence = v;
@@ -54,10 +81,7 @@ model::QuarterCar ReadVehicle(const std::string& path, model::QuarterCar car, Ve
           }
           return;
         }
-        const model::QuarterCarField* field = nullptr;
-        for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f) {
-          if (item.name == f->name) field = f;
-        }
+        const model::QuarterCarField* field = FieldNamed(item.name);
         if (field == nullptr) throw std::invalid_argument(where + ": unknown key '" + item.name + "'");
         if (item.inputs.size() != 1) throw std::invalid_argument(where + ": " + item.name + " must be one number");
         const auto v = ParseDouble(item.inputs[0]);
@@ -111,6 +135,31 @@ std::string VehicleFileOf(const std::string& file_or_preset) {
   }
   throw std::invalid_argument("--vehicle: '" + file_or_preset + "' is neither a file nor a preset (presets: " + names +
                               "; dampsel vehicles describes them)");
+}
+
+std::string VehicleCaveat(const VehicleOptions& o) {
+  if (o.file.empty()) return {};
+  const std::string path = VehicleFileOf(o.file);
+  VehiclePreset preset;
+  ReadVehicle(path, model::QuarterCar{}, &preset);
+  std::vector<std::string> left;  // the placeholders no flag replaced
+  for (const std::string& name : preset.placeholders) {
+    std::size_t i = 0;
+    for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f, ++i)
+      if (name == f->name && (i >= o.given.size() || o.given[i]->count() == 0)) left.push_back(name);
+  }
+  if (left.empty()) return {};
+  std::string list, flags;
+  for (std::size_t i = 0; i < left.size(); ++i) {
+    const char* sep = i == 0 ? "" : i + 1 == left.size() ? " and " : ", ";
+    list += sep + left[i];
+    flags += sep + FlagName(left[i].c_str());
+  }
+  const bool one = left.size() == 1;
+  return "vehicle " + o.file + ": " + list + (one ? " is a placeholder" : " are placeholders") +
+         " in its source, not vehicle data (" + path + " says why), so the figures that depend on " +
+         (one ? "it" : "them") + " are indicative only; give " + (one ? "a measured value" : "measured values") +
+         " with " + flags + ".";
 }
 
 void AddMotionRatioOption(CLI::App* app, VehicleOptions* vehicle, double* value) {

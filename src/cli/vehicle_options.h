@@ -44,6 +44,10 @@ model::QuarterCar ReadVehicleFile(const std::string& path, const model::QuarterC
 using model::VehiclePreset;
 /// Every preset, by name.
 std::vector<VehiclePreset> ListVehiclePresets();
+/// The line every output on this vehicle carries when its preset (or file)
+/// flags values as placeholders ([preset] placeholders) that no flag
+/// overrides; empty otherwise.
+std::string VehicleCaveat(const VehicleOptions& options);
 /// The file --vehicle names: an existing file, else the preset of that
 /// name; throws std::invalid_argument listing the presets otherwise.
 std::string VehicleFileOf(const std::string& file_or_preset);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "model/quarter_car.h"
 
@@ -12,6 +13,9 @@ struct VehiclePreset {
   std::string name, path, title, source, licence;
   QuarterCar car;
   double motion_ratio = 1.0;  // damper travel per wheel travel, for --motion-ratio ([preset] motion_ratio)
+  /// QuarterCar field names whose values are placeholders in the source,
+  /// not vehicle data ([preset] placeholders); the file says why.
+  std::vector<std::string> placeholders;
 };
 
 }  // namespace dampsel::model

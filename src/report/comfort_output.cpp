@@ -76,6 +76,7 @@ void to_json(Json& j, const VehiclesOutput& v) {
     e["wheel_hop_frequency_hz"] = m.wheel_hop.frequency_hz;
     e["wheel_hop_damping_ratio"] = m.wheel_hop.damping_ratio;
     e["motion_ratio"] = p.motion_ratio;
+    e["placeholders"] = p.placeholders;
     j.push_back(std::move(e));
   }
 }
@@ -93,17 +94,27 @@ void from_json(const Json& j, VehiclesOutput& v) {
     for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f)
       p.car.*(f->member) = e.at(f->name).get<double>();
     p.motion_ratio = e.at("motion_ratio").get<double>();
+    p.placeholders = Get(e, "placeholders", std::vector<std::string>{});
     v.presets.push_back(std::move(p));
   }
 }
 
 void WriteText(const VehiclesOutput& v, const TextOptions&, std::ostream& out) {
   std::vector<std::vector<std::string>> rows;
+  bool any_placeholder = false;
   for (const model::VehiclePreset& p : v.presets) {
     const model::Modes m = model::NaturalModes(p.car);
-    rows.push_back({p.name, ToText(p.car.sprung_mass_kg, 4), ToText(p.car.unsprung_mass_kg, 3),
-                    ToText(std::round(p.car.suspension_stiffness_Npm)),
-                    ToText(std::round(p.car.suspension_damping_Nspm)), ToText(std::round(p.car.tyre_stiffness_Npm)),
+    // A value the source gives as a placeholder is marked, and so are the modes.
+    auto cell = [&](const char* field, const std::string& text) {
+      const bool flagged = std::find(p.placeholders.begin(), p.placeholders.end(), field) != p.placeholders.end();
+      any_placeholder = any_placeholder || flagged;
+      return flagged ? text + "*" : text;
+    };
+    rows.push_back({p.name, cell("sprung_mass_kg", ToText(p.car.sprung_mass_kg, 4)),
+                    cell("unsprung_mass_kg", ToText(p.car.unsprung_mass_kg, 3)),
+                    cell("suspension_stiffness_Npm", ToText(std::round(p.car.suspension_stiffness_Npm))),
+                    cell("suspension_damping_Nspm", ToText(std::round(p.car.suspension_damping_Nspm))),
+                    cell("tyre_stiffness_Npm", ToText(std::round(p.car.tyre_stiffness_Npm))),
                     ToText(m.body.frequency_hz, 3), ToText(m.body.damping_ratio, 2),
                     ToText(m.wheel_hop.frequency_hz, 3), ToText(m.wheel_hop.damping_ratio, 2),
                     ToText(p.motion_ratio, 3), p.licence});
@@ -117,6 +128,11 @@ void WriteText(const VehiclesOutput& v, const TextOptions&, std::ostream& out) {
       "Sources and the reduction to a corner are written in each file (db/vehicles/NAME.toml); --json gives "
       "them in full. Rates are at the wheel; MR is the damper's motion ratio, which a catalogue damper acts "
       "through: rank, ride and emulate take it from the preset unless --motion-ratio is given.");
+  if (any_placeholder) {
+    out << Wrap(
+        "*: a placeholder in the source, not vehicle data (the file says why; the modes computed from it are as "
+        "uncertain). rank, ride and emulate on such a preset say so; give measured values with the flags.");
+  }
 }
 
 }  // namespace dampsel::report

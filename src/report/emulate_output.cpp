@@ -30,6 +30,7 @@ void to_json(Json& j, const EmulateOutput& o) {
   if (e.controller == sim::ControllerKind::kTwoDof) j["lead_ratio"] = e.lead_ratio;
   j["installed_damping_Nspm"] = o.installed_damping_Nspm;
   j["installed_stiffness_Npm"] = o.installed_stiffness_Npm;
+  if (!o.vehicle_caveat.empty()) j["vehicle_caveat"] = o.vehicle_caveat;
   if (!o.csv_path.empty()) j["csv"] = o.csv_path;
   if (!o.html_path.empty()) j["html"] = o.html_path;
 }
@@ -58,6 +59,7 @@ void from_json(const Json& j, EmulateOutput& o) {
   e.lead_ratio = Get(j, "lead_ratio", 1.0);
   o.installed_damping_Nspm = Num(j, "installed_damping_Nspm");
   o.installed_stiffness_Npm = Num(j, "installed_stiffness_Npm");
+  o.vehicle_caveat = Get(j, "vehicle_caveat", std::string());
   o.csv_path = Get(j, "csv", std::string());
   o.html_path = Get(j, "html", std::string());
 }
@@ -71,6 +73,7 @@ void WriteText(const EmulateOutput& o, const TextOptions&, std::ostream& out) {
               " N·s/m, Ks = " + ToText(o.installed_stiffness_Npm) + " N/m installed, " + sim::ToString(e.controller) +
               " controller, actuator " + ToText(o.actuator.force_limit_N) + " N, " + ToText(o.actuator.power_limit_W) +
               " W, " + ToText(o.actuator.bandwidth_hz) + " Hz");
+  if (!o.vehicle_caveat.empty()) out << Wrap("caveat: " + o.vehicle_caveat);
   PrintTable(out, {"quantity", "value"},
              {{"body acceleration error [%]", ToText(e.accel_error_pct, 3)},
               {"body acceleration error, Wk-weighted [%]", ToText(e.accel_error_wk_pct, 3)},

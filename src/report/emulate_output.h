@@ -22,6 +22,7 @@ struct EmulateOutput {
   /// The errors and the actuator's demand; its traces are not part of the
   /// output (they go to --csv and --html).
   verify::EmulationResult emulation;
+  std::string vehicle_caveat;  // cli::VehicleCaveat: the vehicle's placeholder values, if any
   std::string csv_path, html_path;
 };
 

@@ -37,6 +37,7 @@ void to_json(Json& j, const RankRunInputs& in) {
   j["kinds"] = in.kinds.empty() ? "all" : in.kinds;
   j["actuator_bandwidth_hz"] = in.actuator_bandwidth_hz;
   j["catalogue"] = in.catalogue;
+  if (!in.vehicle_caveat.empty()) j["vehicle_caveat"] = in.vehicle_caveat;
   Json rows = Json::array();
   for (const auto& [name, value] : in.settings) rows.push_back({name, value});
   j["settings"] = rows;
@@ -58,6 +59,7 @@ void from_json(const Json& j, RankRunInputs& in) {
   in.top = Get(j, "top", 0);
   in.pareto = Get(j, "pareto", 0);
   in.liftoff_max = Num(j, "liftoff_max");
+  in.vehicle_caveat = Get(j, "vehicle_caveat", std::string());
   in.max_extrapolation = Num(j, "max_extrapolation");
   in.allow_adjuster_extrapolation = Get(j, "allow_adjuster_extrapolation", false);
   in.verify = Get(j, "verify", false);
@@ -161,6 +163,7 @@ void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& 
               "at a measured setting; "
               "'off': off the measured cross). --wide prints every column in full.")
       << '\n';
+  if (!in.vehicle_caveat.empty()) out << Wrap("caveat: " + in.vehicle_caveat) << '\n';
   bool said = feasible == 0;  // a line on the verdict before the table
   if (feasible == 0) {
     const rank::Candidate& best = r.candidates.front();

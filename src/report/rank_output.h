@@ -31,6 +31,7 @@ struct RankRunInputs {
   std::string controller;
   double force_limit_N = 0.0, power_limit_W = 0.0, actuator_bandwidth_hz = 0.0;
   std::string job, kinds, catalogue;
+  std::string vehicle_caveat;  // cli::VehicleCaveat: the vehicle's placeholder values, if any
   /// name → value rows for the report: weights, limits, the catalogue's
   /// SHA-256, the dampsel version.
   std::vector<std::pair<std::string, std::string>> settings;

@@ -85,6 +85,7 @@ void WriteRankHtml(const rank::RankResult& r, const RankRunInputs& in, std::ostr
   for (const auto& [k, v] : in.settings) rows.push_back({k, v});
   page.Table({"input", "value"}, rows);
 
+  if (!in.vehicle_caveat.empty()) page.Paragraph("Caveat: " + in.vehicle_caveat);
   page.Heading("Ranking");
   if (feasible == 0) {
     page.Paragraph(

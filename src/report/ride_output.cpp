@@ -58,6 +58,7 @@ void to_json(Json& j, const RideOutput& r) {
     j["linearization_iterations"] = r.linearization->iterations;
     j["linearization_converged"] = r.linearization->converged;
   }
+  if (!r.vehicle_caveat.empty()) j["vehicle_caveat"] = r.vehicle_caveat;
   PutPath(j, "csv", r.csv_path);
   PutPath(j, "record", r.record_path);
   PutPath(j, "html", r.html_path);
@@ -70,6 +71,7 @@ void from_json(const Json& j, RideOutput& r) {
   r.duration_s = Num(j, "duration_s");
   r.motion_ratio = Num(j, "motion_ratio");
   r.method = j.at("method").get<std::string>();
+  r.vehicle_caveat = Get(j, "vehicle_caveat", std::string());
   ride::RideMetrics& m = r.metrics;
   m.comfort = j.get<ride::WeightedMetrics>();
   m.dlc = Num(j, "dlc");
@@ -109,6 +111,7 @@ std::vector<std::pair<std::string, std::string>> RideMetricRows(const ride::Ride
 void WriteText(const RideOutput& r, const TextOptions&, std::ostream& out) {
   out << "Ride: " << r.damper << " on " << r.road << " at " << ToText(r.speed_mps) << " m/s, " << ToText(r.duration_s)
       << " s (" << r.method << " method)\n";
+  if (!r.vehicle_caveat.empty()) out << Wrap("caveat: " + r.vehicle_caveat, 120, "  ");
   if (r.linearization)
     out << "  statistical linearization: " << ToText(r.linearization->damper_rate_Nspm, 5) << " N·s/m"
         << (r.linearization->converged ? "" : " (did not converge)") << '\n';

@@ -28,7 +28,8 @@ struct RideOutput {
   std::string damper;  ///< what was rated, as the user named it
   std::string road;    ///< road::RoadSpec::ToString()
   double speed_mps = 0.0, duration_s = 0.0, motion_ratio = 1.0;
-  std::string method;  ///< "time" or "exact"
+  std::string method;          ///< "time" or "exact"
+  std::string vehicle_caveat;  ///< cli::VehicleCaveat: the vehicle's placeholder values, if any
   ride::RideMetrics metrics;
   std::optional<ride::LinearizationSummary> linearization;  ///< the exact method's
   std::string csv_path, record_path, html_path;             ///< files also written, if any

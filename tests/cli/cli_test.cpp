@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -134,9 +135,10 @@ TEST(VehiclesCli, PresetsAreListedAndUsableByName) {
   for (const auto& v : list) {
     EXPECT_TRUE(v.at("name").is_string());
     const double body = v.at("body_frequency_hz").get<double>(), hop = v.at("wheel_hop_frequency_hz").get<double>();
-    EXPECT_GT(body, 0.8) << v.at("name");  // passenger-car corners: body 1–2 Hz, wheel hop 9–13 Hz
+    // passenger-car corners: body 1–2 Hz, wheel hop 9–13 Hz (the Cherokee's solid front axle, 114 kg a wheel: 7.1 Hz)
+    EXPECT_GT(body, 0.8) << v.at("name");
     EXPECT_LT(body, 2.0) << v.at("name");
-    EXPECT_GT(hop, 8.0) << v.at("name");
+    EXPECT_GT(hop, 7.0) << v.at("name");
     EXPECT_LT(hop, 15.0) << v.at("name");
     if (v.at("name") == "commonroad-bmw-320i-front") {
       bmw = true;
@@ -172,9 +174,58 @@ TEST(VehiclesCli, PresetsAreListedAndUsableByName) {
   const Result bad = Invoke({"ride", "--vehicle", "trabant", "--linear-damping", "1500"});
   EXPECT_EQ(bad.code, kExitUsageError);
   EXPECT_NE(bad.err.find("--vehicle: 'trabant' is neither a file nor a preset (presets: chrono-bmw-e90-front, "
-                         "commonroad-bmw-320i-front"),
+                         "chrono-bmw-e90-rear, chrono-jeep-cherokee-front"),
             std::string::npos)
       << bad.err;
+}
+
+// Values a source gives as placeholders are flagged in the preset ([preset]
+// placeholders), marked in `vehicles`, and named by every ride, emulation
+// and ranking on the preset, unless a flag replaces them.
+TEST(VehiclesCli, PlaceholderValuesAreFlaggedWhereverThePresetIsUsed) {
+  const Result list = Invoke({"vehicles", "--json"});
+  ASSERT_EQ(list.code, kExitOk) << list.err;
+  std::map<std::string, std::vector<std::string>> flagged;
+  for (const auto& v : nlohmann::json::parse(list.out))
+    flagged[v.at("name")] = v.at("placeholders").get<std::vector<std::string>>();
+  EXPECT_EQ(flagged.at("chrono-jeep-cherokee-front"),
+            (std::vector<std::string>{"suspension_stiffness_Npm", "suspension_damping_Nspm", "tyre_stiffness_Npm"}));
+  EXPECT_EQ(flagged.at("chrono-bmw-e90-rear"), std::vector<std::string>{"unsprung_mass_kg"});
+  EXPECT_TRUE(flagged.at("commonroad-bmw-320i-front").empty());
+  const Result text = Invoke({"vehicles"});
+  EXPECT_NE(text.out.find("24708*"), std::string::npos) << text.out;  // the Cherokee front's spring
+  EXPECT_NE(text.out.find("*: a placeholder in the source"), std::string::npos);
+
+  const std::vector<std::string> ride = {
+      "ride", "--vehicle", "chrono-bmw-e90-rear", "--linear-damping", "1500", "--duration", "5", "--json"};
+  const Result flagged_ride = Invoke(ride);
+  ASSERT_EQ(flagged_ride.code, kExitOk) << flagged_ride.err;
+  const std::string caveat = nlohmann::json::parse(flagged_ride.out).at("vehicle_caveat");
+  EXPECT_EQ(caveat.rfind("vehicle chrono-bmw-e90-rear: unsprung_mass_kg is a placeholder in its source", 0), 0u)
+      << caveat;
+  EXPECT_NE(caveat.find("--unsprung-mass-kg"), std::string::npos) << caveat;
+  std::vector<std::string> measured = ride;
+  measured.insert(measured.end(), {"--unsprung-mass-kg", "45"});
+  EXPECT_FALSE(nlohmann::json::parse(Invoke(measured).out).contains("vehicle_caveat"));
+  const Result emulate = Invoke(
+      {"emulate", "--vehicle", "chrono-jeep-cherokee-rear", "--linear-damping", "3000", "--duration", "5", "--json"});
+  ASSERT_EQ(emulate.code, kExitOk) << emulate.err;
+  EXPECT_NE(nlohmann::json::parse(emulate.out)
+                .at("vehicle_caveat")
+                .get<std::string>()
+                .find("suspension_stiffness_Npm, suspension_damping_Nspm and tyre_stiffness_Npm are placeholders"),
+            std::string::npos);
+  const Result rank = Invoke(
+      {"rank", "--vehicle", "chrono-jeep-cherokee-front", "--scenarios", "iso8608:C@20", "--top", "1", "--json"});
+  ASSERT_EQ(rank.code, kExitOk) << rank.err;
+  EXPECT_TRUE(nlohmann::json::parse(rank.out).at("inputs").contains("vehicle_caveat"));
+
+  const std::string path = TempPath("placeholder.toml");
+  std::ofstream(path) << "[preset]\nplaceholders = [\"sprung_mass_kg\", \"spring_rate\"]\n";
+  const Result bad = Invoke({"ride", "--vehicle", path, "--linear-damping", "1500"});
+  EXPECT_EQ(bad.code, kExitUsageError);
+  EXPECT_NE(bad.err.find(path + ":2: placeholders: 'spring_rate' is not a vehicle key"), std::string::npos) << bad.err;
+  std::filesystem::remove(path);
 }
 
 }  // namespace dampsel::cli

@@ -48,6 +48,7 @@ RideOutput SampleRide(bool exact) {
   r.metrics.extrapolated_fraction = 0.02;
   if (exact) r.linearization = ride::LinearizationSummary{1234.5, 0.17, 7, true};
   if (!exact) r.csv_path = "ride.csv";
+  if (!exact) r.vehicle_caveat = "vehicle x: unsprung_mass_kg is a placeholder in its source";
   return r;
 }
 
@@ -111,6 +112,7 @@ TEST(Output, RankInputsRoundTrip) {
   r.inputs.force_limit_N = 2000.0;
   r.inputs.kinds = "measured";
   r.inputs.settings = {{"catalogue SHA-256", "ab12"}};
+  r.inputs.vehicle_caveat = "vehicle x: unsprung_mass_kg is a placeholder in its source";
   r.run_id = int64_t{1} << 40;
   ExpectRoundTrip(r);
   r.run_id.reset();
@@ -168,6 +170,8 @@ TEST(Output, EmulateRoundTrips) {
   e.emulation.rel_error_pct = 0.2;
   e.emulation.peak_force_N = 1800.0;
   e.emulation.lead_ratio = 4.0;
+  ExpectRoundTrip(e);
+  e.vehicle_caveat = "vehicle x: tyre_stiffness_Npm is a placeholder in its source";
   ExpectRoundTrip(e);
   e.emulation.controller = sim::ControllerKind::kPaper;
   e.emulation.emulatable = false;
