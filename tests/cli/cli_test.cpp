@@ -171,6 +171,19 @@ TEST(VehiclesCli, PresetsAreListedAndUsableByName) {
                               "--duration", "10", "--motion-ratio", "1", "--json"});
   EXPECT_DOUBLE_EQ(nlohmann::json::parse(flag.out).at("motion_ratio").get<double>(), 1.0);
   EXPECT_NE(nlohmann::json::parse(flag.out).at("aw_mps2"), nlohmann::json::parse(strut.out).at("aw_mps2"));
+  // The reduction to the wheel agrees with the catalogue: the E90 rear's own Chrono damper (5810.4 N·s/m along the
+  // damper) acts through the preset's motion ratio 0.842 as the installed 4117.9 N·s/m, so its cost is 1.
+  const Result own = Invoke({"rank", "--vehicle", "chrono-bmw-e90-rear", "--unsprung-mass-kg", "45", "--scenarios",
+                             "iso8608:C@20", "--top", "100", "--json"});
+  ASSERT_EQ(own.code, kExitOk) << own.err;
+  bool found = false;
+  const auto ranked = nlohmann::json::parse(own.out);
+  for (const auto& c : ranked.at("candidates")) {
+    if (c.at("damper") != "BMW E90 330i Chrono model: rear double wishbone") continue;
+    found = true;
+    EXPECT_NEAR(c.at("cost").get<double>(), 1.0, 2e-4);
+  }
+  EXPECT_TRUE(found);
   const Result bad = Invoke({"ride", "--vehicle", "trabant", "--linear-damping", "1500"});
   EXPECT_EQ(bad.code, kExitUsageError);
   EXPECT_NE(bad.err.find("--vehicle: 'trabant' is neither a file nor a preset (presets: chrono-bmw-e90-front, "
