@@ -73,6 +73,16 @@ void AddDamperChoiceOptions(CLI::App* app, DamperChoice* o) {
   Finite(app->add_option("--linear-damping", o->linear_damping_Nspm, "A linear damper instead [N·s/m at the damper]"));
 }
 
+namespace {
+
+std::string Labels(const std::vector<catalogue::SettingRow>& settings) {
+  std::string labels;
+  for (const auto& s : settings) labels += (labels.empty() ? "" : ", ") + s.label;
+  return labels;
+}
+
+}  // namespace
+
 ChosenDamper ChooseDamper(const DamperChoice& o) {
   const bool linear = !std::isnan(o.linear_damping_Nspm);
   if (linear && !(o.linear_damping_Nspm > 0.0)) {
@@ -103,17 +113,20 @@ ChosenDamper ChooseDamper(const DamperChoice& o) {
                      : "")};
   }
   if (o.setting.empty() && settings.size() != 1) {
-    std::string labels;
-    for (const auto& s : settings) labels += (labels.empty() ? "" : ", ") + s.label;
     throw std::invalid_argument("--setting: damper " + std::to_string(o.damper_id) + " has several settings (" +
-                                labels + "); choose one, or --at for an adjuster position");
+                                Labels(settings) + "); choose one, or --at for an adjuster position");
   }
   for (const auto& s : settings) {
     if (o.setting.empty() || s.label == o.setting)
       return {sim::DamperForce::FromCurve(s.ToCurve()), name + " " + s.label};
   }
-  throw std::invalid_argument("--setting: damper " + std::to_string(o.damper_id) + " has no setting '" + o.setting +
-                              "'");
+  throw NoSuchSetting(o.damper_id, o.setting, settings);
+}
+
+std::invalid_argument NoSuchSetting(int64_t damper_id, const std::string& label,
+                                    const std::vector<catalogue::SettingRow>& settings) {
+  return std::invalid_argument("--setting: damper " + std::to_string(damper_id) + " has no setting '" + label +
+                               "' (its settings: " + Labels(settings) + ")");
 }
 
 }  // namespace dampsel::cli

@@ -3,8 +3,11 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "catalogue/catalogue.h"
 #include "catalogue/database.h"
 #include "sim/ride_simulation.h"
 
@@ -39,5 +42,9 @@ struct ChosenDamper {
 };
 /// Throws std::invalid_argument naming the option that is wrong or missing.
 ChosenDamper ChooseDamper(const DamperChoice& choice);
+
+/// The --setting error for a label the damper does not have, listing the ones it has.
+std::invalid_argument NoSuchSetting(int64_t damper_id, const std::string& label,
+                                    const std::vector<catalogue::SettingRow>& settings);
 
 }  // namespace dampsel::cli

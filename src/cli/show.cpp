@@ -68,9 +68,9 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
   if (!damper) throw std::invalid_argument("show: no damper with id " + std::to_string(o.id) + " (see dampsel list)");
   std::vector<catalogue::SettingRow> settings = catalogue::LoadSettings(db, damper->id);
   if (!o.setting.empty()) {
+    const std::vector<catalogue::SettingRow> all = settings;
     std::erase_if(settings, [&](const auto& s) { return s.label != o.setting; });
-    if (settings.empty())
-      throw std::invalid_argument("--setting: damper " + std::to_string(o.id) + " has no setting '" + o.setting + "'");
+    if (settings.empty()) throw NoSuchSetting(o.id, o.setting, all);
   }
   for (double v : o.speeds_mps) {
     if (!(v > 0.0)) throw std::invalid_argument("--speeds: speeds must be > 0, got " + ToText(v));

@@ -538,6 +538,16 @@ TEST(ExportCli, RoundTripsThroughEveryFormat) {
   const Result both = Invoke({"export", "1", "--setting", "0-4.3", "--at", "LS=3,HS=4.3", "--format", "csv"});
   EXPECT_EQ(both.code, kExitUsageError);
   EXPECT_NE(both.err.find("--setting and --at: give one"), std::string::npos) << both.err;
+  // A setting the damper does not have is named, with the ones it has (export and show alike).
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"export", "3", "--setting", "c12", "--format", "csv"},
+        std::vector<std::string>{"show", "3", "--setting", "c12"}}) {
+    const Result wrong = Invoke(args);
+    EXPECT_EQ(wrong.code, kExitUsageError);
+    EXPECT_NE(wrong.err.find("--setting: damper 3 has no setting 'c12' (its settings: "), std::string::npos)
+        << wrong.err;
+    EXPECT_NE(wrong.err.find("hf"), std::string::npos) << wrong.err;
+  }
   const Result at = Invoke({"export", "1", "--at", "LS=3,HS=4.3", "--format", "adams-dpr"});
   ASSERT_EQ(at.code, kExitOk) << at.err;
   EXPECT_NE(at.out.find(" LENGTH  =  'mm'"), std::string::npos) << at.out;
