@@ -21,6 +21,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     } catch (const std::invalid_argument&) {
       fuzz::Require(false, "an accepted vehicle is valid");
     }
+    // The [preset] table as --vehicle FILE reads it: the motion ratio and the placeholders.
+    cli::VehicleOptions options;
+    options.file = path;
+    fuzz::Require(cli::ResolveMotionRatio(options, 1.0) > 0.0, "an accepted motion ratio is > 0");
+    const std::string caveat = cli::VehicleCaveat(options);
+    fuzz::Require(caveat.empty() || caveat.find("placeholder") != std::string::npos, "a caveat names placeholders");
   } catch (const std::invalid_argument& e) {
     fuzz::RequireMessage(e.what(), path);
   }
