@@ -136,8 +136,9 @@ struct RankResult {
   int threads = 1;
   /// The installed damper's own screening score (cost 1 by construction):
   /// whether the vehicle as delivered meets the constraints. When it breaks
-  /// one, no damper may meet it either; rank says so. Empty in a run stored
-  /// by an older dampsel.
+  /// one, rank says so (report::InstalledVerdict): with no feasible
+  /// candidate either, the limit may be out of reach on this vehicle. Empty
+  /// in a run stored by an older dampsel.
   std::optional<Score> installed;
 };
 

@@ -1,5 +1,6 @@
 #include "report/comfort_output.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -104,7 +105,7 @@ void WriteText(const VehiclesOutput& v, const TextOptions&, std::ostream& out) {
   bool any_placeholder = false;
   for (const model::VehiclePreset& p : v.presets) {
     const model::Modes m = model::NaturalModes(p.car);
-    // A value the source gives as a placeholder is marked, and so are the modes.
+    // A value the source gives as a placeholder is marked; the footnote says the modes inherit it.
     auto cell = [&](const char* field, const std::string& text) {
       const bool flagged = std::find(p.placeholders.begin(), p.placeholders.end(), field) != p.placeholders.end();
       any_placeholder = any_placeholder || flagged;
