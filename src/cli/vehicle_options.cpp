@@ -97,6 +97,17 @@ model::QuarterCar ReadVehicle(const std::string& path, model::QuarterCar car, Ve
   return car;
 }
 
+// A vehicle file with its [preset] table (the car on the defaults).
+VehiclePreset ReadPreset(const std::string& path) {
+  VehiclePreset p;
+  p.path = path;
+  p.car = ReadVehicle(path, model::QuarterCar{}, &p);
+  return p;
+}
+
+// Whether the flag of the i-th QuarterCar field was given.
+bool FlagGiven(const VehicleOptions& o, std::size_t i) { return i < o.given.size() && o.given[i]->count() > 0; }
+
 // The preset files, sorted by name.
 std::vector<std::filesystem::path> PresetFiles() {
   std::vector<std::filesystem::path> files;
@@ -117,10 +128,8 @@ model::QuarterCar ReadVehicleFile(const std::string& path, const model::QuarterC
 std::vector<VehiclePreset> ListVehiclePresets() {
   std::vector<VehiclePreset> out;
   for (const std::filesystem::path& file : PresetFiles()) {
-    VehiclePreset p;
+    VehiclePreset p = ReadPreset(file.string());
     p.name = file.stem().string();
-    p.path = file.string();
-    p.car = ReadVehicle(p.path, model::QuarterCar{}, &p);
     out.push_back(std::move(p));
   }
   return out;
@@ -140,13 +149,10 @@ std::string VehicleFileOf(const std::string& file_or_preset) {
 std::string VehicleCaveat(const VehicleOptions& o) {
   if (o.file.empty()) return {};
   const std::string path = VehicleFileOf(o.file);
-  VehiclePreset preset;
-  ReadVehicle(path, model::QuarterCar{}, &preset);
   std::vector<std::string> left;  // the placeholders no flag replaced
-  for (const std::string& name : preset.placeholders) {
-    std::size_t i = 0;
-    for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f, ++i)
-      if (name == f->name && (i >= o.given.size() || o.given[i]->count() == 0)) left.push_back(name);
+  for (const std::string& name : ReadPreset(path).placeholders) {
+    const auto i = static_cast<std::size_t>(FieldNamed(name) - model::QuarterCarFieldsBegin());
+    if (!FlagGiven(o, i)) left.push_back(name);
   }
   if (left.empty()) return {};
   std::string list, flags;
@@ -170,9 +176,7 @@ void AddMotionRatioOption(CLI::App* app, VehicleOptions* vehicle, double* value)
 double ResolveMotionRatio(const VehicleOptions& o, double flag_value) {
   if (o.motion_ratio_flag != nullptr && o.motion_ratio_flag->count() > 0) return flag_value;
   if (o.file.empty()) return 1.0;
-  VehiclePreset preset;
-  ReadVehicle(VehicleFileOf(o.file), model::QuarterCar{}, &preset);
-  return preset.motion_ratio;
+  return ReadPreset(VehicleFileOf(o.file)).motion_ratio;
 }
 
 model::QuarterCar ResolveVehicle(const VehicleOptions& options) {
@@ -180,7 +184,7 @@ model::QuarterCar ResolveVehicle(const VehicleOptions& options) {
   if (!options.file.empty()) car = ReadVehicleFile(VehicleFileOf(options.file), car);
   std::size_t i = 0;
   for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f, ++i) {
-    if (i >= options.given.size() || options.given[i]->count() == 0) continue;
+    if (!FlagGiven(options, i)) continue;
     car.*(f->member) = options.flags.*(f->member);
     try {
       car.Validate();
