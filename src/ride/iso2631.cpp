@@ -86,7 +86,12 @@ std::vector<double> Recurse(const Eigen::MatrixXd& phi_in, const Eigen::MatrixXd
   Eigen::Matrix<double, N, 1> x = Eigen::Matrix<double, N, 1>::Zero(phi.rows());
   for (std::size_t k = 0; k < n; ++k) {
     y[k] = c.dot(x) + d * u[k];
-    if (k + 1 < n) x = phi * x + g0 * u[k] + g1 * u[k + 1];
+    if (k + 1 < n) {
+      // lazyProduct: unrolled at a fixed size (the plain product calls a
+      // general matrix-vector kernel); it reads x, so not into x itself.
+      const Eigen::Matrix<double, N, 1> next = phi.lazyProduct(x) + g0 * u[k] + g1 * u[k + 1];
+      x = next;
+    }
   }
   return y;
 }

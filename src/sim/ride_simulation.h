@@ -26,7 +26,9 @@ class DamperForce {
   static DamperForce Linear(double damping_Nspm);
   static DamperForce FromCurve(const damper::Curve& curve, int table_points = 4001);
   /// Force [N] at the damper for damper velocity v [m/s] (sign of v).
-  double operator()(double v) const {
+  /// Always inlined: GCC otherwise calls it out of line from the emulation's
+  /// derivative, four times a substep.
+  [[gnu::always_inline]] double operator()(double v) const {
     if (table_.empty()) return linear_ * v;
     const double x = (v + vmax_) * inv_step_;
     if (!(x >= 0.0 && x < last_index_)) return Extrapolate(v);  // beyond the table, or NaN

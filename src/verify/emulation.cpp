@@ -98,7 +98,8 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
   using State = LoopState<NK>;
   const lti::StateSpace h = model::PlantModel(vehicle.car);  // ξ form, inputs [z_r, F_c]
   const int nk = controller.feedback.states();
-  const int nx = 7 + nk, iw = kStateK + nk, ia = iw + 1;  // the lead's and the actuator's index
+  // The lead's and the actuator's index (compile-time constants for a fixed order).
+  const int nx = 7 + nk, iw = kStateK + (NK == Eigen::Dynamic ? nk : NK), ia = iw + 1;
   const Eigen::Matrix<double, NK, NK> ka = controller.feedback.a;
   const Eigen::Matrix<double, NK, 1> kb = controller.feedback.b.col(0);
   const Eigen::Matrix<double, 1, NK> kc = controller.feedback.c.row(0);

@@ -71,8 +71,8 @@ class InverseDamper {
  public:
   InverseDamper(const sim::DamperForce& damper, double motion_ratio, double speed_limit_mps = 3.0, int points = 6001);
   /// ẋ with D̄(ẋ) = force: exact on the table's segments, linear beyond
-  /// its ends. Inline: the emulation loop calls it four times a substep.
-  double Velocity(double force_N) const {
+  /// its ends. Always inlined: the emulation loop calls it four times a substep.
+  [[gnu::always_inline]] double Velocity(double force_N) const {
     const double b = (force_N - f0_) * bucket_scale_;
     if (!(b > 0.0)) return segment_.front().At(force_N);  // below the table, or NaN
     const Segment* s = segment_.data() + bucket_[b < last_bucket_ ? static_cast<std::int64_t>(b) : bucket_.size() - 1];
