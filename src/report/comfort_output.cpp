@@ -122,8 +122,8 @@ void WriteText(const VehiclesOutput& v, const TextOptions&, std::ostream& out) {
   }
   out << "Vehicle presets (--vehicle NAME): quarter-car corners at the wheel, with the installed damper\n";
   PrintTable(out,
-             {"name", "Ms [kg]", "Mus [kg]", "Ks [N/m]", "Bs [N·s/m]", "Kt [N/m]", "body [Hz]", "ζ body", "hop [Hz]",
-              "ζ hop", "MR", "licence"},
+             {"name", "Ms\n[kg]", "Mus\n[kg]", "Ks\n[N/m]", "Bs\n[N·s/m]", "Kt\n[N/m]", "body\n[Hz]", "ζ\nbody",
+              "hop\n[Hz]", "ζ\nhop", "MR", "licence"},
              rows);
   out << Wrap(
       "Sources and the reduction to a corner are written in each file (db/vehicles/NAME.toml); --json gives "

@@ -207,6 +207,7 @@ TEST(VehiclesCli, PlaceholderValuesAreFlaggedWhereverThePresetIsUsed) {
   EXPECT_TRUE(flagged.at("commonroad-bmw-320i-front").empty());
   const Result text = Invoke({"vehicles"});
   EXPECT_NE(text.out.find("24708*"), std::string::npos) << text.out;  // the Cherokee front's spring
+  EXPECT_LE(testing::WidestLine(text.out), 120u) << text.out;         // units under the names
   EXPECT_NE(text.out.find("*: a placeholder in the source"), std::string::npos);
 
   const std::vector<std::string> ride = {
