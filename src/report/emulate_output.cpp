@@ -28,6 +28,19 @@ void to_json(Json& j, const EmulateOutput& o) {
                    {"bandwidth_hz", o.actuator.bandwidth_hz}};
   j["sensor_noise"] = o.sensor_noise;
   if (e.controller == sim::ControllerKind::kTwoDof) j["lead_ratio"] = e.lead_ratio;
+  if (!e.lead_trials.empty()) {
+    Json trials = Json::array();
+    for (const verify::LeadTrial& t : e.lead_trials) {
+      trials.push_back({{"lead_ratio", t.lead_ratio},
+                        {"command_saturated_fraction", t.command_saturated_fraction},
+                        {"accel_error_pct", t.accel_error_pct},
+                        {"accel_error_wk_pct", t.accel_error_wk_pct},
+                        {"rel_error_pct", t.rel_error_pct},
+                        {"peak_actuator_force_N", t.peak_force_N},
+                        {"peak_actuator_power_W", t.peak_power_W}});
+    }
+    j["lead_trials"] = trials;
+  }
   j["installed_damping_Nspm"] = o.installed_damping_Nspm;
   j["installed_stiffness_Npm"] = o.installed_stiffness_Npm;
   if (!o.vehicle_caveat.empty()) j["vehicle_caveat"] = o.vehicle_caveat;
@@ -57,6 +70,14 @@ void from_json(const Json& j, EmulateOutput& o) {
   o.actuator = {Num(a, "force_limit_N"), Num(a, "power_limit_W"), Num(a, "bandwidth_hz")};
   o.sensor_noise = Num(j, "sensor_noise");
   e.lead_ratio = Get(j, "lead_ratio", 1.0);
+  e.lead_trials.clear();
+  if (j.contains("lead_trials")) {
+    for (const Json& t : j.at("lead_trials")) {
+      e.lead_trials.push_back({Num(t, "lead_ratio"), Num(t, "command_saturated_fraction"), Num(t, "accel_error_pct"),
+                               Num(t, "accel_error_wk_pct"), Num(t, "rel_error_pct"), Num(t, "peak_actuator_force_N"),
+                               Num(t, "peak_actuator_power_W")});
+    }
+  }
   o.installed_damping_Nspm = Num(j, "installed_damping_Nspm");
   o.installed_stiffness_Npm = Num(j, "installed_stiffness_Npm");
   o.vehicle_caveat = Get(j, "vehicle_caveat", std::string());
@@ -84,10 +105,27 @@ void WriteText(const EmulateOutput& o, const TextOptions&, std::ostream& out) {
               {"lead ratio N (two-dof)", two_dof ? ToText(e.lead_ratio) : "-"},
               {"command clipped by the force limit [% of time]", ToText(100.0 * e.command_saturated_fraction, 3)}});
   out << Wrap("Errors: r.m.s. difference against the passive car with the damper installed, relative to its r.m.s.");
+  if (const std::string trials = LeadTrialsText(e); !trials.empty()) out << Wrap(trials);
   out << Wrap(e.emulatable ? "Emulatable on this rig."
                            : "Not emulatable on this rig: the " + e.limit_broken + " is reached.");
   if (!o.csv_path.empty()) out << "Traces written to " << o.csv_path << '\n';
   if (!o.html_path.empty()) out << "HTML report: " << o.html_path << '\n';
+}
+
+std::string LeadTrialsText(const verify::EmulationResult& e) {
+  if (e.lead_trials.size() < 2) return "";
+  std::string text = "Lead ratio " + ToText(e.lead_ratio) +
+                     " kept: the largest tried whose command the force limit clips in at most " +
+                     ToText(100.0 * verify::EmulationController::kMaxClippedFraction) + " % of the samples.";
+  for (std::size_t i = 0; i + 1 < e.lead_trials.size(); ++i) {
+    const verify::LeadTrial& t = e.lead_trials[i];
+    text += (i ? "; " : " ") + ToText(t.lead_ratio) + (i ? ": " : " would clip it in ") +
+            ToText(100.0 * t.command_saturated_fraction, 2) + (i ? " %, " : " % and give ") +
+            ToText(t.accel_error_pct, 3) + " % / " + ToText(t.accel_error_wk_pct, 3) + " % Wk / " +
+            ToText(t.rel_error_pct, 3) + (i ? " %, " : " % working space, with ") + ToText(t.peak_force_N, 4) +
+            (i ? " N, " : " N and ") + ToText(t.peak_power_W, 4) + (i ? " W" : " W at the actuator");
+  }
+  return text + " (--lead-ratio N runs one).";
 }
 
 void WriteEmulationSeriesCsv(const road::RoadSignal& road, const verify::EmulationResult& e, std::ostream& out) {

@@ -32,6 +32,11 @@ void to_json(Json& j, const EmulateOutput& e);
 void from_json(const Json& j, EmulateOutput& e);
 void WriteText(const EmulateOutput& e, const TextOptions& text, std::ostream& out);
 
+/// When the lead-ratio search rejected ratios: the one kept, and what each
+/// larger one would give (its clipping, errors and actuator demand); empty
+/// otherwise. The text and the HTML report print it.
+std::string LeadTrialsText(const verify::EmulationResult& e);
+
 inline constexpr const char* kEmulateCsvHeader =
     "t_s,zr_m,acc_emulated_mps2,acc_reference_mps2,rel_emulated_m,rel_reference_m,actuator_force_N";
 /// Time, road, emulated and reference body accelerations and deflections,

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/text.h"
+#include "report/emulate_output.h"
 #include "report/html.h"
 
 namespace dampsel::report {
@@ -27,6 +28,7 @@ void WriteEmulationHtml(const verify::EmulationResult& r, const EmulationReportI
               {"command clipped by the force limit [% of time]", ToText(100.0 * r.command_saturated_fraction, 3)},
               {"lead ratio N", r.controller == sim::ControllerKind::kTwoDof ? ToText(r.lead_ratio) : "-"},
               {"verdict", r.emulatable ? "emulatable on this rig" : "not emulatable: the " + r.limit_broken}});
+  if (const std::string trials = LeadTrialsText(r); !trials.empty()) page.Paragraph(trials);
 
   // The window: centred on the largest acceleration difference.
   const std::size_t n = r.emulated.body_accel_mps2.size();

@@ -241,28 +241,6 @@ EmulationResult Emulate(const sim::RideVehicle& vehicle, const sim::DamperForce&
   const double tau_lead = controller.feedforward.lead_time_constant_s(o.actuator.time_constant_s());
   const bool choose_lead = controller.kind == sim::ControllerKind::kTwoDof && tau_lead > 0.0;
   if (choose_lead && controller.lead_ratios.empty()) throw std::invalid_argument("emulation: no lead ratio to try");
-  EmulationController c = controller;
-  if (!choose_lead) c.feedforward.lead_ratio = 1.0;
-  Run run;
-  for (std::size_t i = 0; i < (choose_lead ? controller.lead_ratios.size() : 1); ++i) {
-    if (choose_lead) c.feedforward.lead_ratio = controller.lead_ratios[i];
-    c.feedforward.Validate();
-    run = SimulateAnyOrder(vehicle, candidate, c, road, o, 0.0, 0.0);
-    if (o.sensor_noise_fraction > 0.0) {
-      run = SimulateAnyOrder(vehicle, candidate, c, road, o, o.sensor_noise_fraction * Rms(run.trace.rel_m),
-                             o.sensor_noise_fraction * Rms(run.passive_force_N));
-    }
-    if (static_cast<double>(run.saturated_samples) <=
-        EmulationController::kMaxClippedFraction * static_cast<double>(road.size()))
-      break;
-  }
-  EmulationResult r;
-  r.lead_ratio = c.feedforward.lead_ratio;
-  r.controller = controller.kind;
-  r.time_step_s = road.time_step_s;
-  r.emulated = std::move(run.trace);
-  r.peak_command_N = run.peak_command_N;
-  r.command_saturated_fraction = static_cast<double>(run.saturated_samples) / static_cast<double>(road.size());
   // The passive car with the candidate installed, on the same road and with
   // the emulation plant's own tyre and stops: the linear tyre of eq. (3) and
   // none, so that the error is the emulation's alone (contact loss and bump
@@ -272,16 +250,54 @@ EmulationResult Emulate(const sim::RideVehicle& vehicle, const sim::DamperForce&
   passive.bump_stops = false;
   passive.car.suspension_stiffness_Npm = o.reference_stiffness(vehicle.car);
   const sim::RideTrace ref = sim::SimulateRide(passive, candidate, road);
+  const ride::WeightingFilter wk(ride::Weighting::kWk, 1.0 / road.time_step_s);
+  const std::vector<double> ref_accel_wk = wk.Apply(ref.body_accel_mps2);
+  auto score = [&](const Run& run, double lead_ratio) {
+    LeadTrial t;
+    t.lead_ratio = lead_ratio;
+    t.command_saturated_fraction = static_cast<double>(run.saturated_samples) / static_cast<double>(road.size());
+    t.accel_error_pct = RmsErrorPct(run.trace.body_accel_mps2, ref.body_accel_mps2);
+    t.accel_error_wk_pct = RmsErrorPct(wk.Apply(run.trace.body_accel_mps2), ref_accel_wk);
+    t.rel_error_pct = RmsErrorPct(run.trace.rel_m, ref.rel_m);
+    for (std::size_t i = 0; i < run.trace.actuator_force_N.size(); ++i) {
+      t.peak_force_N = std::max(t.peak_force_N, std::abs(run.trace.actuator_force_N[i]));
+      t.peak_power_W = std::max(t.peak_power_W, std::abs(run.trace.actuator_power_W[i]));
+    }
+    return t;
+  };
+
+  EmulationController c = controller;
+  if (!choose_lead) c.feedforward.lead_ratio = 1.0;
+  EmulationResult r;
+  Run run;
+  LeadTrial kept;
+  for (std::size_t i = 0; i < (choose_lead ? controller.lead_ratios.size() : 1); ++i) {
+    if (choose_lead) c.feedforward.lead_ratio = controller.lead_ratios[i];
+    c.feedforward.Validate();
+    run = SimulateAnyOrder(vehicle, candidate, c, road, o, 0.0, 0.0);
+    if (o.sensor_noise_fraction > 0.0) {
+      run = SimulateAnyOrder(vehicle, candidate, c, road, o, o.sensor_noise_fraction * Rms(run.trace.rel_m),
+                             o.sensor_noise_fraction * Rms(run.passive_force_N));
+    }
+    kept = score(run, c.feedforward.lead_ratio);
+    if (choose_lead) r.lead_trials.push_back(kept);
+    if (static_cast<double>(run.saturated_samples) <=
+        EmulationController::kMaxClippedFraction * static_cast<double>(road.size()))
+      break;
+  }
+  r.lead_ratio = kept.lead_ratio;
+  r.controller = controller.kind;
+  r.time_step_s = road.time_step_s;
+  r.emulated = std::move(run.trace);
+  r.peak_command_N = run.peak_command_N;
+  r.command_saturated_fraction = kept.command_saturated_fraction;
   r.reference.rel_m = ref.rel_m;
   r.reference.body_accel_mps2 = ref.body_accel_mps2;
-  r.accel_error_pct = RmsErrorPct(r.emulated.body_accel_mps2, r.reference.body_accel_mps2);
-  r.rel_error_pct = RmsErrorPct(r.emulated.rel_m, r.reference.rel_m);
-  const ride::WeightingFilter wk(ride::Weighting::kWk, 1.0 / road.time_step_s);
-  r.accel_error_wk_pct = RmsErrorPct(wk.Apply(r.emulated.body_accel_mps2), wk.Apply(r.reference.body_accel_mps2));
-  for (std::size_t i = 0; i < r.emulated.actuator_force_N.size(); ++i) {
-    r.peak_force_N = std::max(r.peak_force_N, std::abs(r.emulated.actuator_force_N[i]));
-    r.peak_power_W = std::max(r.peak_power_W, std::abs(r.emulated.actuator_power_W[i]));
-  }
+  r.accel_error_pct = kept.accel_error_pct;
+  r.accel_error_wk_pct = kept.accel_error_wk_pct;
+  r.rel_error_pct = kept.rel_error_pct;
+  r.peak_force_N = kept.peak_force_N;
+  r.peak_power_W = kept.peak_power_W;
   r.rms_force_N = Rms(r.emulated.actuator_force_N);
   const double flim = o.actuator.force_limit_N;
   if (r.peak_force_N >= flim * (1.0 - 1e-9)) {

@@ -97,6 +97,15 @@ struct EmulationTrace {
   std::vector<double> rel_m, body_accel_mps2, actuator_force_N, actuator_power_W;
 };
 
+/// One run of the lead-ratio search (EmulationController::lead_ratios): what
+/// the ratio gives, so that a user can weigh a larger one against its clipping.
+struct LeadTrial {
+  double lead_ratio = 1.0;
+  double command_saturated_fraction = 0.0;  // the share of samples the force limit clipped the command in
+  double accel_error_pct = 0, accel_error_wk_pct = 0, rel_error_pct = 0;  // as in EmulationResult
+  double peak_force_N = 0, peak_power_W = 0;                              // the actuator's
+};
+
 struct EmulationResult {
   sim::ControllerKind controller = sim::ControllerKind::kTwoDof;
   // reference: the passive car with the candidate installed, with the same
@@ -113,6 +122,9 @@ struct EmulationResult {
   // whether the candidate is emulatable.
   double peak_command_N = 0, command_saturated_fraction = 0;
   double lead_ratio = 1.0;  // kTwoDof: the N kept (EmulationController::lead_ratios)
+  /// kTwoDof with an actuator lag: every ratio tried, largest first; the
+  /// last is the one kept (empty when there was no ratio to choose).
+  std::vector<LeadTrial> lead_trials;
   bool emulatable = true;
   std::string limit_broken;
 };

@@ -227,6 +227,22 @@ TEST(EmulateCli, ReportsBothErrorMeasuresAndTheActuatorDemand) {
   ASSERT_EQ(paper.code, kExitOk) << paper.err;
   EXPECT_GT(nlohmann::json::parse(paper.out).at("accel_error_pct").get<double>(),
             3.0 * j.at("accel_error_pct").get<double>());
+  // The USC dyno's stiffest run keeps N = 8, and says what 16 and 12 would give.
+  const std::vector<std::string> usc = {"emulate", "--damper",  "4",       "--setting", "t1_2_2_24_24_s5_n10_100psi",
+                                        "--road",  "iso8608:D", "--speed", "10",        "--duration",
+                                        "10"};
+  const Result steep = Invoke(usc);
+  ASSERT_EQ(steep.code, kExitOk) << steep.err;
+  EXPECT_NE(steep.out.find("Lead ratio 8 kept: the largest tried whose command the force limit clips in at most 0.1 %"),
+            std::string::npos)
+      << steep.out;
+  std::vector<std::string> usc_json = usc;
+  usc_json.push_back("--json");
+  const auto trials = nlohmann::json::parse(Invoke(usc_json).out).at("lead_trials");
+  ASSERT_EQ(trials.size(), 3u);
+  EXPECT_EQ(trials[0].at("lead_ratio"), 16.0);
+  EXPECT_GT(trials[0].at("command_saturated_fraction").get<double>(), 1e-3);
+  EXPECT_LT(trials[0].at("accel_error_pct").get<double>(), trials[2].at("accel_error_pct").get<double>());
   const Result weak = Invoke({"emulate", "--damper", "2", "--setting", "0-4.3", "--force-limit", "50"});
   ASSERT_EQ(weak.code, kExitOk) << weak.err;
   EXPECT_NE(weak.out.find("Not emulatable on this rig: the actuator force limit 50 N"), std::string::npos) << weak.out;

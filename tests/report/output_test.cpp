@@ -171,6 +171,14 @@ TEST(Output, EmulateRoundTrips) {
   e.emulation.peak_force_N = 1800.0;
   e.emulation.lead_ratio = 4.0;
   ExpectRoundTrip(e);
+  e.emulation.lead_trials = {{8.0, 0.002, 0.7, 0.25, 0.15, 1900.0, 1700.0}, {4.0, 0.0, 0.9, 0.3, 0.2, 1800.0, 1600.0}};
+  ExpectRoundTrip(e);
+  EXPECT_EQ(Json(e).at("lead_trials").size(), 2u);
+  EXPECT_NE(LeadTrialsText(e.emulation).find("8 would clip it in 0.2 % and give 0.7 % / 0.25 % Wk / 0.15 % working"),
+            std::string::npos)
+      << LeadTrialsText(e.emulation);
+  e.emulation.lead_trials.resize(1);  // the first ratio kept: nothing to say
+  EXPECT_EQ(LeadTrialsText(e.emulation), "");
   e.vehicle_caveat = "vehicle x: tyre_stiffness_Npm is a placeholder in its source";
   ExpectRoundTrip(e);
   e.emulation.controller = sim::ControllerKind::kPaper;

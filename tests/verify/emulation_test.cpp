@@ -182,10 +182,29 @@ TEST(Emulation, LeadRatioFallsUntilTheCommandFitsTheForceLimit) {
   EXPECT_GE(e.lead_ratio, 4.0);
   EXPECT_LE(e.command_saturated_fraction, EmulationController::kMaxClippedFraction);
   EXPECT_TRUE(e.emulatable) << e.limit_broken;
+  // Every ratio tried is reported, largest first; the last is the one kept,
+  // the ones before it clipped too often but would have followed closer.
+  const std::vector<double> ladder = EmulationController{}.lead_ratios;
+  ASSERT_GE(e.lead_trials.size(), 2u);
+  for (std::size_t i = 0; i < e.lead_trials.size(); ++i) {
+    EXPECT_DOUBLE_EQ(e.lead_trials[i].lead_ratio, ladder[i]);
+    if (i + 1 < e.lead_trials.size()) {
+      EXPECT_GT(e.lead_trials[i].command_saturated_fraction, EmulationController::kMaxClippedFraction);
+    }
+  }
+  const LeadTrial& kept = e.lead_trials.back();
+  EXPECT_DOUBLE_EQ(kept.lead_ratio, e.lead_ratio);
+  EXPECT_DOUBLE_EQ(kept.accel_error_pct, e.accel_error_pct);
+  EXPECT_DOUBLE_EQ(kept.accel_error_wk_pct, e.accel_error_wk_pct);
+  EXPECT_DOUBLE_EQ(kept.rel_error_pct, e.rel_error_pct);
+  EXPECT_DOUBLE_EQ(kept.peak_force_N, e.peak_force_N);
+  EXPECT_LT(e.lead_trials.front().accel_error_pct, e.accel_error_pct);
+  EXPECT_TRUE(Emulate(v, DamperForce::FromCurve(steep), Controller(), r).lead_trials.empty());  // paper: no lead
   EmulationOptions o;
   o.actuator.force_limit_N = 200.0;
   const EmulationResult weak = Emulate(v, DamperForce::FromCurve(steep), Controller(ControllerKind::kTwoDof), r, o);
   EXPECT_DOUBLE_EQ(weak.lead_ratio, 1.0);
+  EXPECT_EQ(weak.lead_trials.size(), ladder.size());
   EXPECT_GT(weak.command_saturated_fraction, EmulationController::kMaxClippedFraction);
   EXPECT_FALSE(weak.emulatable);
   RecordProperty("lead_ratio", std::to_string(e.lead_ratio));
