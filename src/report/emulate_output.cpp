@@ -105,7 +105,10 @@ void WriteText(const EmulateOutput& o, const TextOptions&, std::ostream& out) {
               {"lead ratio N (two-dof)", two_dof ? ToText(e.lead_ratio) : "-"},
               {"command clipped by the force limit [% of time]", ToText(100.0 * e.command_saturated_fraction, 3)}});
   out << Wrap("Errors: r.m.s. difference against the passive car with the damper installed, relative to its r.m.s.");
-  if (const std::string trials = LeadTrialsText(e); !trials.empty()) out << Wrap(trials);
+  if (const std::string trials = LeadTrialsText(e); !trials.empty()) {
+    out << Wrap(trials);
+    PrintTable(out, LeadTrialsHeader(), LeadTrialsRows(e));
+  }
   out << Wrap(e.emulatable ? "Emulatable on this rig."
                            : "Not emulatable on this rig: the " + e.limit_broken + " is reached.");
   if (!o.csv_path.empty()) out << "Traces written to " << o.csv_path << '\n';
@@ -114,18 +117,32 @@ void WriteText(const EmulateOutput& o, const TextOptions&, std::ostream& out) {
 
 std::string LeadTrialsText(const verify::EmulationResult& e) {
   if (e.lead_trials.size() < 2) return "";
-  std::string text = "Lead ratio " + ToText(e.lead_ratio) +
-                     " kept: the largest tried whose command the force limit clips in at most " +
-                     ToText(100.0 * verify::EmulationController::kMaxClippedFraction) + " % of the samples.";
-  for (std::size_t i = 0; i + 1 < e.lead_trials.size(); ++i) {
-    const verify::LeadTrial& t = e.lead_trials[i];
-    text += (i ? "; " : " ") + ToText(t.lead_ratio) + (i ? ": " : " would clip it in ") +
-            ToText(100.0 * t.command_saturated_fraction, 2) + (i ? " %, " : " % and give ") +
-            ToText(t.accel_error_pct, 3) + " % / " + ToText(t.accel_error_wk_pct, 3) + " % Wk / " +
-            ToText(t.rel_error_pct, 3) + (i ? " %, " : " % working space, with ") + ToText(t.peak_force_N, 4) +
-            (i ? " N, " : " N and ") + ToText(t.peak_power_W, 4) + (i ? " W" : " W at the actuator");
+  const std::string limit = ToText(100.0 * verify::EmulationController::kMaxClippedFraction) + " % of the samples";
+  const bool none = e.lead_trials.back().command_saturated_fraction > verify::EmulationController::kMaxClippedFraction;
+  return "Lead ratios tried: " + ToText(e.lead_ratio) +
+         (none ? " was kept, the smallest; each ratio's command is clipped by the force limit in more than " + limit
+               : " was kept, the largest whose command the force limit clips in at most " + limit) +
+         " (--lead-ratio N runs another).";
+}
+
+std::vector<std::string> LeadTrialsHeader() {
+  return {"N",
+          "command\nclipped [%]",
+          "accel error\n[%]",
+          "Wk error\n[%]",
+          "working space\nerror [%]",
+          "actuator force\npeak [N]",
+          "actuator power\npeak [W]"};
+}
+
+std::vector<std::vector<std::string>> LeadTrialsRows(const verify::EmulationResult& e) {
+  std::vector<std::vector<std::string>> rows;
+  for (const verify::LeadTrial& t : e.lead_trials) {
+    rows.push_back({ToText(t.lead_ratio), ToText(100.0 * t.command_saturated_fraction, 2), ToText(t.accel_error_pct, 3),
+                    ToText(t.accel_error_wk_pct, 3), ToText(t.rel_error_pct, 3), ToText(t.peak_force_N, 4),
+                    ToText(t.peak_power_W, 4)});
   }
-  return text + " (--lead-ratio N runs one).";
+  return rows;
 }
 
 void WriteEmulationSeriesCsv(const road::RoadSignal& road, const verify::EmulationResult& e, std::ostream& out) {

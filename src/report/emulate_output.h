@@ -5,6 +5,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "report/json.h"
 #include "report/output.h"
@@ -32,10 +33,13 @@ void to_json(Json& j, const EmulateOutput& e);
 void from_json(const Json& j, EmulateOutput& e);
 void WriteText(const EmulateOutput& e, const TextOptions& text, std::ostream& out);
 
-/// When the lead-ratio search rejected ratios: the one kept, and what each
-/// larger one would give (its clipping, errors and actuator demand); empty
-/// otherwise. The text and the HTML report print it.
+/// When the lead-ratio search rejected ratios: which one was kept and why
+/// (empty otherwise), and a table of what each ratio tried gives: its
+/// clipping, errors and actuator demand. The text and the HTML report print
+/// both.
 std::string LeadTrialsText(const verify::EmulationResult& e);
+std::vector<std::string> LeadTrialsHeader();
+std::vector<std::vector<std::string>> LeadTrialsRows(const verify::EmulationResult& e);
 
 inline constexpr const char* kEmulateCsvHeader =
     "t_s,zr_m,acc_emulated_mps2,acc_reference_mps2,rel_emulated_m,rel_reference_m,actuator_force_N";

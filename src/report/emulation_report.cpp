@@ -28,7 +28,10 @@ void WriteEmulationHtml(const verify::EmulationResult& r, const EmulationReportI
               {"command clipped by the force limit [% of time]", ToText(100.0 * r.command_saturated_fraction, 3)},
               {"lead ratio N", r.controller == sim::ControllerKind::kTwoDof ? ToText(r.lead_ratio) : "-"},
               {"verdict", r.emulatable ? "emulatable on this rig" : "not emulatable: the " + r.limit_broken}});
-  if (const std::string trials = LeadTrialsText(r); !trials.empty()) page.Paragraph(trials);
+  if (const std::string trials = LeadTrialsText(r); !trials.empty()) {
+    page.Paragraph(trials);
+    page.Table(LeadTrialsHeader(), LeadTrialsRows(r));
+  }
 
   // The window: centred on the largest acceleration difference.
   const std::size_t n = r.emulated.body_accel_mps2.size();

@@ -233,7 +233,7 @@ TEST(EmulateCli, ReportsBothErrorMeasuresAndTheActuatorDemand) {
                                         "10"};
   const Result steep = Invoke(usc);
   ASSERT_EQ(steep.code, kExitOk) << steep.err;
-  EXPECT_NE(steep.out.find("Lead ratio 8 kept: the largest tried whose command the force limit clips in at most 0.1 %"),
+  EXPECT_NE(steep.out.find("Lead ratios tried: 8 was kept, the largest whose command the force limit clips in at most"),
             std::string::npos)
       << steep.out;
   std::vector<std::string> usc_json = usc;

@@ -174,7 +174,13 @@ TEST(Output, EmulateRoundTrips) {
   e.emulation.lead_trials = {{8.0, 0.002, 0.7, 0.25, 0.15, 1900.0, 1700.0}, {4.0, 0.0, 0.9, 0.3, 0.2, 1800.0, 1600.0}};
   ExpectRoundTrip(e);
   EXPECT_EQ(Json(e).at("lead_trials").size(), 2u);
-  EXPECT_NE(LeadTrialsText(e.emulation).find("8 would clip it in 0.2 % and give 0.7 % / 0.25 % Wk / 0.15 % working"),
+  EXPECT_EQ(LeadTrialsText(e.emulation),
+            "Lead ratios tried: 4 was kept, the largest whose command the force limit clips in at most 0.1 % of the "
+            "samples (--lead-ratio N runs another).");
+  EXPECT_EQ(LeadTrialsRows(e.emulation).front(),
+            (std::vector<std::string>{"8", "0.2", "0.7", "0.25", "0.15", "1900", "1700"}));
+  e.emulation.lead_trials.back().command_saturated_fraction = 0.01;  // no ratio met the rule: the last is kept
+  EXPECT_NE(LeadTrialsText(e.emulation).find("4 was kept, the smallest; each ratio's command is clipped"),
             std::string::npos)
       << LeadTrialsText(e.emulation);
   e.emulation.lead_trials.resize(1);  // the first ratio kept: nothing to say
