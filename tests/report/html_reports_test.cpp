@@ -126,6 +126,16 @@ TEST_F(HtmlReports, EmulationReportRendersItsTracesInChromium) {
       cli::testing::Invoke({"emulate", "--damper", "2", "--setting", "0-4.3", "--duration", "10", "--html", html});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(RenderedPlots(dir_, html), 3);  // body acceleration, working space, actuator force
+  // A lead-ratio search that gave ratios up says which it kept and tabulates them.
+  const std::string steep = (dir_ / "emulate_usc.html").string();
+  ASSERT_EQ(cli::testing::Invoke({"emulate", "--damper", "4", "--setting", "t1_2_2_24_24_s5_n10_100psi", "--road",
+                                  "iso8608:D", "--speed", "10", "--duration", "10", "--html", steep})
+                .code,
+            0);
+  std::ifstream in(steep);
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(page.find("Lead ratios tried: 8 was kept"), std::string::npos);
+  EXPECT_NE(page.find("<td>16</td><td>0.16</td><td>2.44</td>"), std::string::npos);
 }
 
 TEST_F(HtmlReports, FitReportRendersDeflectionAndForceInChromium) {
