@@ -145,6 +145,7 @@ Verification Verify(const sim::RideVehicle& v, const damper::Curve& curve,
       };
       out.traces = Verification::Traces{scenarios[i].name, e.time_step_s, head(e.reference.body_accel_mps2),
                                         head(e.emulated.body_accel_mps2), head(e.emulated.actuator_force_N)};
+      out.lead_ratio = e.controller == sim::ControllerKind::kTwoDof ? e.lead_ratio : 0.0;
     }
     out.accel_error_pct = std::max(out.accel_error_pct, e.accel_error_pct);
     out.accel_error_wk_pct = std::max(out.accel_error_wk_pct, e.accel_error_wk_pct);

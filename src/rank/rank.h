@@ -64,6 +64,9 @@ struct Verification {
   // worst over the scenarios: body acceleration unweighted and Wk-weighted, working space
   double accel_error_pct = 0, accel_error_wk_pct = 0, rel_error_pct = 0;
   double peak_actuator_force_N = 0, rms_actuator_force_N = 0, peak_actuator_power_W = 0;
+  /// two-dof: the lead ratio N kept on the scenario with the largest body-
+  /// acceleration error (verify::EmulationResult::lead_ratio; 0 otherwise).
+  double lead_ratio = 0;
   bool emulatable = true;
   std::string limit_broken;
   /// The scenario with the largest body-acceleration error, its first

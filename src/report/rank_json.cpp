@@ -108,6 +108,7 @@ void to_json(Json& j, const Verification& v) {
        {"peak_actuator_power_W", v.peak_actuator_power_W},
        {"emulatable", v.emulatable}};
   if (!v.emulatable) j["limit_broken"] = v.limit_broken;
+  if (v.lead_ratio > 0.0) j["lead_ratio"] = v.lead_ratio;
 }
 
 void from_json(const Json& j, Verification& v) {
@@ -121,6 +122,7 @@ void from_json(const Json& j, Verification& v) {
   v.peak_actuator_power_W = Num(j, "peak_actuator_power_W");
   v.emulatable = Get(j, "emulatable", false);
   v.limit_broken = Get<std::string>(j, "limit_broken", "");
+  v.lead_ratio = Get(j, "lead_ratio", 0.0);
 }
 
 void to_json(Json& j, const Candidate& c) {

@@ -237,7 +237,8 @@ void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& 
         const auto& x = *c.verification;
         ver = x.emulatable ? "error " + ToText(x.emulation_error_pct, 3) + " % (Wk " + ToText(x.accel_error_wk_pct, 3) +
                                  " %), peak " + ToText(x.peak_actuator_force_N, 4) + " N, " +
-                                 ToText(x.peak_actuator_power_W, 3) + " W"
+                                 ToText(x.peak_actuator_power_W, 3) + " W" +
+                                 (x.lead_ratio > 0.0 ? ", N = " + ToText(x.lead_ratio) : "")
                            : "not emulatable on this rig: " + x.limit_broken;
       }
       rows.push_back({std::to_string(c.rank), std::to_string(c.damper.value) + " " + c.damper_name,

@@ -334,7 +334,8 @@ void WriteRankHtml(const rank::RankResult& r, const RankRunInputs& in, std::ostr
     force.series.push_back({Label(c), time, t.actuator_force_N, PlotSeries::Style::kLine, color});
     traced.push_back({Label(c), t.scenario, ToText(v.accel_error_pct, 3), ToText(v.accel_error_wk_pct, 3),
                       ToText(v.rel_error_pct, 3), ToText(v.peak_actuator_force_N, 4),
-                      ToText(v.peak_actuator_power_W, 4), v.emulatable ? "yes" : "no: " + v.limit_broken});
+                      ToText(v.peak_actuator_power_W, 4), v.lead_ratio > 0.0 ? ToText(v.lead_ratio) : "-",
+                      v.emulatable ? "yes" : "no: " + v.limit_broken});
     ++color;
   }
   if (!accel.series.empty()) {
@@ -345,7 +346,7 @@ void WriteRankHtml(const rank::RankResult& r, const RankRunInputs& in, std::ostr
     page.Figure(accel);
     page.Figure(force);
     page.Table({"candidate", "traced scenario", "acc error [%]", "acc error Wk [%]", "ws error [%]", "peak force [N]",
-                "peak power [W]", "emulatable"},
+                "peak power [W]", "lead ratio N", "emulatable"},
                traced);
   }
   page.Write(out);

@@ -243,6 +243,8 @@ TEST(Rank, TwoDofVerificationOfTheDefaultJob) {
     const Verification& t = *two.candidates[i].verification;
     EXPECT_EQ(p.controller, VerificationController::kPaper);
     EXPECT_EQ(t.controller, VerificationController::kTwoDof);
+    EXPECT_EQ(p.lead_ratio, 0.0);  // the paper's loop has no lead
+    EXPECT_GE(t.lead_ratio, 1.0);
     EXPECT_LT(t.accel_error_pct, p.accel_error_pct) << two.candidates[i].setting;
     if (!t.emulatable) continue;
     ++emulatable;

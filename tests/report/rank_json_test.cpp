@@ -54,6 +54,8 @@ TEST(RankJson, EveryResultTypeRoundTripsThroughItsText) {
       verified = true;
       EXPECT_EQ(b.verification->controller, a.verification->controller);
       EXPECT_EQ(b.verification->accel_error_wk_pct, a.verification->accel_error_wk_pct);
+      EXPECT_GE(a.verification->lead_ratio, 1.0);  // two-dof, the default: the N kept is reported
+      EXPECT_EQ(b.verification->lead_ratio, a.verification->lead_ratio);
     }
   }
   EXPECT_TRUE(nan_seen);
