@@ -118,7 +118,7 @@ void WriteText(const EmulateOutput& o, const TextOptions&, std::ostream& out) {
 std::string LeadTrialsText(const verify::EmulationResult& e) {
   if (e.lead_trials.size() < 2) return "";
   const std::string limit = ToText(100.0 * verify::EmulationController::kMaxClippedFraction) + " % of the samples";
-  const bool none = e.lead_trials.back().command_saturated_fraction > verify::EmulationController::kMaxClippedFraction;
+  const bool none = !verify::EmulationController::ClippingAllowed(e.lead_trials.back().command_saturated_fraction);
   return "Lead ratios tried: " + ToText(e.lead_ratio) +
          (none ? " was kept, the smallest; each ratio's command is clipped by the force limit in more than " + limit
                : " was kept, the largest whose command the force limit clips in at most " + limit) +

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <random>
 #include <stdexcept>
+#include <utility>
 
 #include "common/numeric.h"
 #include "common/text.h"
@@ -249,7 +250,7 @@ EmulationResult Emulate(const sim::RideVehicle& vehicle, const sim::DamperForce&
   passive.tyre_lift_off = false;
   passive.bump_stops = false;
   passive.car.suspension_stiffness_Npm = o.reference_stiffness(vehicle.car);
-  const sim::RideTrace ref = sim::SimulateRide(passive, candidate, road);
+  sim::RideTrace ref = sim::SimulateRide(passive, candidate, road);  // moved into the result at the end
   const ride::WeightingFilter wk(ride::Weighting::kWk, 1.0 / road.time_step_s);
   const std::vector<double> ref_accel_wk = wk.Apply(ref.body_accel_mps2);
   auto score = [&](const Run& run, double lead_ratio) {
@@ -281,9 +282,7 @@ EmulationResult Emulate(const sim::RideVehicle& vehicle, const sim::DamperForce&
     }
     kept = score(run, c.feedforward.lead_ratio);
     if (choose_lead) r.lead_trials.push_back(kept);
-    if (static_cast<double>(run.saturated_samples) <=
-        EmulationController::kMaxClippedFraction * static_cast<double>(road.size()))
-      break;
+    if (EmulationController::ClippingAllowed(kept.command_saturated_fraction)) break;
   }
   r.lead_ratio = kept.lead_ratio;
   r.controller = controller.kind;
@@ -291,8 +290,8 @@ EmulationResult Emulate(const sim::RideVehicle& vehicle, const sim::DamperForce&
   r.emulated = std::move(run.trace);
   r.peak_command_N = run.peak_command_N;
   r.command_saturated_fraction = kept.command_saturated_fraction;
-  r.reference.rel_m = ref.rel_m;
-  r.reference.body_accel_mps2 = ref.body_accel_mps2;
+  r.reference.rel_m = std::move(ref.rel_m);
+  r.reference.body_accel_mps2 = std::move(ref.body_accel_mps2);
   r.accel_error_pct = kept.accel_error_pct;
   r.accel_error_wk_pct = kept.accel_error_wk_pct;
   r.rel_error_pct = kept.rel_error_pct;

@@ -49,6 +49,8 @@ struct EmulationController {
   /// about as 1/N), but raises the command's high-frequency part N-fold.
   std::vector<double> lead_ratios = {16, 12, 8, 6, 4, 3, 2, 1};
   static constexpr double kMaxClippedFraction = 1e-3;
+  /// The search's rule: a ratio whose command is clipped in this share of the samples may be kept.
+  static bool ClippingAllowed(double saturated_fraction) { return saturated_fraction <= kMaxClippedFraction; }
 };
 
 struct EmulationOptions {
