@@ -2,8 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <nlopt.hpp>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
+#include <string>
+
+#include "common/text.h"
 
 namespace dampsel::optimize {
 
@@ -18,18 +24,44 @@ MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<
   options.Validate();
   const std::size_t n = lower.size();
   if (n == 0 || upper.size() != n) throw std::invalid_argument("optimizer: bounds of different or zero size");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(std::isfinite(lower[i]) && std::isfinite(upper[i]) && lower[i] < upper[i])) {
+      throw std::invalid_argument("optimizer: bounds of parameter " + std::to_string(i) +
+                                  " must be finite with lower < upper, got [" + ToText(lower[i]) + ", " +
+                                  ToText(upper[i]) + "]");
+    }
+  }
+  // What the objective saw in the current start: its best finite value (so
+  // that every way a start ends keeps the best point evaluated), the first
+  // non-finite value, and an exception of f, which stops the start through
+  // NLopt's forced stop and then reaches the caller as f threw it.
   struct Context {
     const std::function<double(const std::vector<double>&)>* f;
     const std::vector<double>*lower, *upper;
-    std::vector<double> clamped;
+    std::vector<double> clamped, best_x;
+    double best_value = INFINITY;
+    std::optional<double> non_finite;
+    std::exception_ptr error;
     int evaluations = 0;
-  } ctx{&f, &lower, &upper, std::vector<double>(n)};
+  } ctx{&f, &lower, &upper, std::vector<double>(n), {}, INFINITY, std::nullopt, nullptr, 0};
   auto objective = [](unsigned dim, const double* x, double* grad, void* data) -> double {
     (void)grad;  // derivative-free
     auto* c = static_cast<Context*>(data);
     for (unsigned i = 0; i < dim; ++i) c->clamped[i] = std::clamp(x[i], (*c->lower)[i], (*c->upper)[i]);
     ++c->evaluations;
-    return (*c->f)(c->clamped);
+    double value = 0.0;
+    try {
+      value = (*c->f)(c->clamped);
+    } catch (...) {
+      c->error = std::current_exception();
+      throw nlopt::forced_stop();
+    }
+    if (!std::isfinite(value)) {  // BOBYQA's quadratic models cannot use it
+      c->non_finite = value;
+      throw nlopt::forced_stop();
+    }
+    if (value < c->best_value) c->best_value = value, c->best_x = c->clamped;
+    return value;
   };
   std::vector<double> step(n);
   for (std::size_t i = 0; i < n; ++i) step[i] = 0.1 * (upper[i] - lower[i]);
@@ -46,26 +78,34 @@ MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<
     opt.set_xtol_rel(options.relative_tolerance);
     opt.set_maxeval(options.max_evaluations_per_start);
     opt.set_initial_step(step);
-    double value = INFINITY;
+    ctx.best_value = INFINITY;
+    ctx.non_finite.reset();
     std::string termination;
     try {
+      double value = INFINITY;
       const nlopt::result r = opt.optimize(x, value);
       termination = r == nlopt::MAXEVAL_REACHED ? "max_evaluations"
                     : r == nlopt::XTOL_REACHED  ? "x_tolerance"
                     : r == nlopt::FTOL_REACHED  ? "f_tolerance"
                                                 : "success";
     } catch (const nlopt::roundoff_limited&) {
-      termination = "roundoff_limited";  // the best point found so far is still in x
-      value = objective(static_cast<unsigned>(n), x.data(), nullptr, &ctx);
+      termination = "roundoff_limited";  // the best point evaluated stands
+    } catch (const nlopt::forced_stop&) {
+      if (ctx.error) std::rethrow_exception(ctx.error);
+      std::ostringstream at;
+      for (std::size_t i = 0; i < n; ++i) at << (i ? ", " : "") << ToText(ctx.clamped[i]);
+      if (best.starts == 0) {
+        best.termination = "failure: the objective is " + ToText(*ctx.non_finite) + " at [" + at.str() + "]";
+      }
+      continue;
     } catch (const std::runtime_error& e) {
       if (best.starts == 0) best.termination = std::string("failure: ") + e.what();
       continue;
     }
     ++best.starts;
-    if (value < best.value) {
-      for (std::size_t i = 0; i < n; ++i) x[i] = std::clamp(x[i], lower[i], upper[i]);
-      best.x = x;
-      best.value = value;
+    if (ctx.best_value < best.value) {
+      best.x = ctx.best_x;
+      best.value = ctx.best_value;
       best.termination = termination;
     }
   }

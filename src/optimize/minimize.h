@@ -26,12 +26,17 @@ struct MinimizeSummary {
   double value = 0.0;
   int evaluations = 0;      // over all starts
   int starts = 0;           // that finished
-  std::string termination;  // of the best start: x_tolerance, f_tolerance, max_evaluations, roundoff_limited, success
+  std::string termination;  // of the best start: x_tolerance, f_tolerance, max_evaluations, roundoff_limited, success;
+                            // with no start finished: "no start" or "failure: ..."
 };
 
-/// Minimizes f over [lower, upper] from each start (clamped into the box).
-/// A start that NLopt reports as failed is skipped; if every start fails,
-/// the summary has starts == 0 and termination says why.
+/// Minimizes f over [lower, upper] (finite, lower < upper) from each start
+/// (clamped into the box). A start that NLopt reports as failed, or in which
+/// f returns a value that is not finite (BOBYQA cannot model it), is
+/// skipped; if every start fails, the summary has starts == 0 and
+/// termination says why (for a non-finite value: the value and the point).
+/// An exception thrown by f ends the search and reaches the caller as f
+/// threw it.
 MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<double>&)>& f,
                                    const std::vector<double>& lower, const std::vector<double>& upper,
                                    const std::vector<std::vector<double>>& starts, const MinimizeOptions& options);
