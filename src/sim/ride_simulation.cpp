@@ -76,7 +76,16 @@ int RideSubsteps(const RideVehicle& veh, const DamperForce& damper, double h) {
   const double lambda = veh.motion_ratio * veh.motion_ratio * damper.max_slope_Nspm() *
                             (1.0 / c.sprung_mass_kg + 1.0 / c.unsprung_mass_kg) +
                         c.tyre_damping_Nspm / c.unsprung_mass_kg + std::sqrt(stiffness / c.unsprung_mass_kg);
-  return std::max(1, static_cast<int>(std::ceil(h * lambda / 2.0)));
+  const double substeps = std::ceil(h * lambda / 2.0);
+  if (!(substeps <= kMaxRideSubsteps)) {  // also NaN; and before the cast, which could overflow
+    throw std::invalid_argument("ride: too stiff to simulate: the damper's steepest rate, " +
+                                ToText(damper.max_slope_Nspm(), 3) + " N·s/m, and the wheel's springs, " +
+                                ToText(stiffness, 3) +
+                                " N/m (tyre, suspension and bump stops), make the fastest mode " + ToText(lambda, 3) +
+                                " 1/s, which needs " + ToText(substeps, 3) + " RK4 substeps per road step of " +
+                                ToText(h) + " s (at most " + ToText(kMaxRideSubsteps) + ")");
+  }
+  return std::max(1, static_cast<int>(substeps));
 }
 
 RideTrace SimulateRide(const RideVehicle& veh, const DamperForce& damper, const road::RoadSignal& road) {

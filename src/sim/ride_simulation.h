@@ -94,6 +94,10 @@ RideTrace SimulateRide(const RideVehicle& vehicle, const DamperForce& damper, co
 /// λ = MR²·max_slope·(1/Ms + 1/Mus) + Bt/Mus + √((Kt + Ks + bump stops)/Mus).
 /// 1 for every damper a car carries at 1 ms (up to about 65 kN·s/m at the
 /// wheel on the paper's car); more for the truck dampers of the catalogue.
+/// Throws std::invalid_argument, with the rate, beyond kMaxRideSubsteps
+/// (about 69 MN·s/m on the paper's car at 1 ms): such a damper locks the suspension,
+/// and its ride would take hours.
+inline constexpr int kMaxRideSubsteps = 1000;
 int RideSubsteps(const RideVehicle& vehicle, const DamperForce& damper, double time_step_s);
 
 }  // namespace dampsel::sim

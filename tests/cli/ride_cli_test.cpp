@@ -261,6 +261,17 @@ TEST(EmulateCli, ReportsBothErrorMeasuresAndTheActuatorDemand) {
 }
 
 // The paper's commands keep the paper's loop unless asked.
+// A damper too stiff for any car was accepted and ran for hours (the ride's
+// substeps grow with its rate); it is now refused at once, with the rate.
+TEST(EmulateCli, ADamperTooStiffToSimulateIsAnInputError) {
+  for (const char* command : {"emulate", "ride"}) {
+    const Result r = Invoke({command, "--linear-damping", "1e12"});
+    EXPECT_EQ(r.code, kExitUsageError) << command;
+    EXPECT_NE(r.err.find("too stiff to simulate: the damper's steepest rate, 1e+12 N·s/m"), std::string::npos)
+        << command << ": " << r.err;
+  }
+}
+
 TEST(EmulateCli, SimulateAndPaperKeepThePaperLoopByDefault) {
   const Result p = Invoke({"simulate", "--damping-scale", "0.5", "--json"});
   const Result t = Invoke({"simulate", "--damping-scale", "0.5", "--controller", "two-dof", "--json"});

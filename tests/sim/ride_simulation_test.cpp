@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
+#include "common/text.h"
 #include "sim/discretize.h"
 
 namespace dampsel::sim {
@@ -48,6 +50,34 @@ TEST(RideSimulation, Rk4MatchesTheExactLinearSolution) {
 // at the road's 1 ms step diverge (the ride's aw came out NaN). The step is
 // split until h·λ ≤ 2, and the trace follows the exact solution again; a
 // car's damper keeps one substep.
+// A damper beyond any car's (a linear 1e12 N·s/m was accepted, and the ride
+// asked for 1.5e7 substeps per road step: hours) is refused with its rate.
+TEST(RideSimulation, ADamperTooStiffToSimulateIsRefusedWithItsRate) {
+  const RideVehicle v;
+  const model::QuarterCar& car = v.car;
+  const double lambda = 6e7 * (1.0 / car.sprung_mass_kg + 1.0 / car.unsprung_mass_kg) +
+                        car.tyre_damping_Nspm / car.unsprung_mass_kg +
+                        std::sqrt((car.tyre_stiffness_Npm + car.suspension_stiffness_Npm) / car.unsprung_mass_kg);
+  EXPECT_EQ(RideSubsteps(v, DamperForce::Linear(6e7), 1e-3), static_cast<int>(std::ceil(1e-3 * lambda / 2.0)));
+  EXPECT_GT(RideSubsteps(v, DamperForce::Linear(6e7), 1e-3), 800);  // near the limit
+  for (const double c : {7e7, 1e12, 1e300}) {
+    try {
+      RideSubsteps(v, DamperForce::Linear(c), 1e-3);
+      FAIL() << c << " N·s/m was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(
+          std::string(e.what()).find("too stiff to simulate: the damper's steepest rate, " + ToText(c, 3) + " N·s/m"),
+          std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("(at most 1000)"), std::string::npos) << e.what();
+    }
+  }
+  road::SamplingOptions s;
+  s.duration_s = 1.0;
+  EXPECT_THROW(SimulateRide(v, DamperForce::Linear(1e12), road::SynthesizeIso8608(road::Iso8608{}, s, 1)),
+               std::invalid_argument);
+}
+
 TEST(RideSimulation, AStiffDamperIsIntegratedInSubsteps) {
   RideVehicle v;
   v.tyre_lift_off = false;  // the linear eq. (3), which has an exact solution
