@@ -103,12 +103,11 @@ int RunDesign(const DesignOptions& o, std::ostream& out) {
   for (double w : o.sensitivity_at_rad_s)
     result.sensitivity_db.emplace_back(w, 20.0 * std::log10(std::abs(control::Sensitivity(d, w))));
   if (o.controller == "two-dof") {
-    if (!(o.actuator_bandwidth_hz >= 0.0))
-      throw std::invalid_argument("--actuator-bandwidth must be >= 0 Hz, got " + ToText(o.actuator_bandwidth_hz));
     sim::LoopOptions loop;
     loop.kind = sim::ControllerKind::kTwoDof;
     verify::ActuatorLimits actuator;
     actuator.bandwidth_hz = o.actuator_bandwidth_hz;
+    actuator.Validate();
     loop.actuator_time_constant_s = actuator.time_constant_s();
     result.margins = sim::AnalyzeLoop(car, ref, s.controller, loop);
     result.actuator_bandwidth_hz = o.actuator_bandwidth_hz;

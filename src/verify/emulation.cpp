@@ -15,8 +15,13 @@
 namespace dampsel::verify {
 
 void ActuatorLimits::Validate() const {
-  if (!(force_limit_N > 0.0) || !(power_limit_W > 0.0) || !std::isfinite(bandwidth_hz)) {
-    throw std::invalid_argument("actuator limits: force and power limits must be > 0, bandwidth finite");
+  if (!(force_limit_N > 0.0))
+    throw std::invalid_argument("actuator: the force limit must be > 0 N, got " + ToText(force_limit_N));
+  if (!(power_limit_W > 0.0))
+    throw std::invalid_argument("actuator: the power limit must be > 0 W, got " + ToText(power_limit_W));
+  if (!(std::isfinite(bandwidth_hz) && bandwidth_hz >= 0.0)) {
+    throw std::invalid_argument("actuator: the bandwidth must be finite and >= 0 Hz (0: ideal), got " +
+                                ToText(bandwidth_hz));
   }
 }
 

@@ -31,7 +31,7 @@ namespace dampsel::verify {
 struct ActuatorLimits {
   double force_limit_N = 2000.0;
   double power_limit_W = 2000.0;
-  double bandwidth_hz = 50.0;  // first-order lag; <= 0: ideal
+  double bandwidth_hz = 50.0;  // first-order lag; 0: ideal
   void Validate() const;
   double time_constant_s() const;  // 1/(2π·bandwidth), 0 when ideal
 };

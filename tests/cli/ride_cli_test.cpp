@@ -90,7 +90,7 @@ TEST(RankCli, RanksTheShippedCatalogue) {
             std::string::npos);
   for (const auto& [args, words] : std::vector<std::pair<std::vector<std::string>, std::string>>{
            {{"rank", "--weights", "comfort=0,road=0"}, "weights are all zero"},
-           {{"rank", "--verify", "--force-limit", "0"}, "actuator limits"},
+           {{"rank", "--verify", "--force-limit", "0"}, "actuator: the force limit must be > 0 N, got 0"},
            {{"rank", "--scenarios", "cobbles@10"}, "unknown scenario 'cobbles@10'"},
            {{"rank", "--scenarios", "iso8608:C@0"}, "the speed must be a number > 0"},
            {{"rank", "--scenarios", "iso8608:Z@20"}, "ISO 8608 class must be A to H"},
@@ -269,6 +269,23 @@ TEST(EmulateCli, ADamperTooStiffToSimulateIsAnInputError) {
     EXPECT_EQ(r.code, kExitUsageError) << command;
     EXPECT_NE(r.err.find("too stiff to simulate: the damper's steepest rate, 1e+12 N·s/m"), std::string::npos)
         << command << ": " << r.err;
+  }
+}
+
+// A negative bandwidth was taken as an ideal actuator by emulate and rank
+// (design refused it); each limit is now refused by its rule, with the value.
+TEST(EmulateCli, ActuatorLimitsAreCheckedOneByOne) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"emulate", "--linear-damping", "1000", "--force-limit", "-1"}, "the force limit must be > 0 N, got -1"},
+      {{"emulate", "--linear-damping", "1000", "--power-limit", "0"}, "the power limit must be > 0 W, got 0"},
+      {{"emulate", "--linear-damping", "1000", "--actuator-bandwidth", "-5"},
+       "the bandwidth must be finite and >= 0 Hz (0: ideal), got -5"},
+      {{"design", "--controller", "two-dof", "--actuator-bandwidth", "-5"}, "got -5"}};
+  for (const auto& [args, message] : cases) {
+    const Result r = Invoke(args);
+    EXPECT_EQ(r.code, kExitUsageError) << args.back();
+    EXPECT_NE(r.err.find("error: actuator: the "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
   }
 }
 
