@@ -36,7 +36,8 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
          "iso8608:CLASS@SPEED[*WEIGHT] and bump:HEIGHT_M@SPEED[*WEIGHT], comma-separated, or a file of one per line")
       ->capture_default_str();
   app->add_option("--top", o->top, "Candidates checked in the time domain")->capture_default_str();
-  app->add_option("--pareto", o->pareto, "Comfort/road front over N weights (0: none)")->capture_default_str();
+  app->add_option("--pareto", o->pareto, "Comfort/road front over N weights (0: none; else 2 to 101)")
+      ->capture_default_str();
   app->add_option("--threads", o->threads, "Worker threads (0: one per core)")->capture_default_str();
   app->add_option("--kind", o->kinds,
                   "Rank only these kinds, comma-separated: measured, digitized, vehicle_model, manufacturer, user");

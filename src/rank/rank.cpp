@@ -6,6 +6,7 @@
 #include <iterator>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 
 #include "common/parallel.h"
 #include "common/text.h"
@@ -43,6 +44,10 @@ void RankOptions::Validate() const {
   actuator.Validate();
   if (pareto_points == 1 || pareto_points < 0)
     throw std::invalid_argument("--pareto: at least 2 weights (or 0 for none)");
+  if (pareto_points > kMaxParetoPoints) {  // each weight costs a ranking of the adjustable dampers (about 0.5 s)
+    throw std::invalid_argument("--pareto: at most " + std::to_string(kMaxParetoPoints) +
+                                " weights (steps of 1 % in the comfort weight), got " + std::to_string(pareto_points));
+  }
   if (threads < 0 || threads > 256) throw std::invalid_argument("--threads must be in [0, 256] (0: one per core)");
 }
 

@@ -47,8 +47,9 @@ struct RankOptions {
   /// measured settings (damper/adjustable.h); off by default.
   bool allow_adjuster_extrapolation = false;
   bool ideal = true;      // optimize the ideal parametric damper as the reference
-  int pareto_points = 0;  // weights in the comfort/road sweep (0: no Pareto view; else >= 2)
-  int threads = 0;        // 0: one per hardware thread
+  int pareto_points = 0;  // weights in the comfort/road sweep (0: no Pareto view; else 2 to kMaxParetoPoints)
+  static constexpr int kMaxParetoPoints = 101;
+  int threads = 0;  // 0: one per hardware thread
   void Validate() const;
 };
 

@@ -98,6 +98,8 @@ TEST(RankCli, RanksTheShippedCatalogue) {
            {{"rank", "--weights", "noise=1"}, "unknown weight 'noise'"},
            {{"rank", "--db", "/nonexistent/x.sqlite"}, "--db: no catalogue"},
            {{"rank", "--threads", "100000"}, "--threads must be in [0, 256]"},
+           {{"rank", "--pareto", "1000000"},
+            "--pareto: at most 101 weights (steps of 1 % in the comfort weight), got 1000000"},
            {{"ride", "--linear-damping", "-100"}, "--linear-damping must be > 0 N·s/m, got -100"}}) {
     const Result bad = Invoke(args);
     EXPECT_EQ(bad.code, kExitUsageError) << words;
