@@ -65,9 +65,12 @@ double Iso8608::Variance() const {
 }
 
 void SamplingOptions::Validate() const {
-  if (!(speed_mps > 0.0) || !std::isfinite(speed_mps)) throw std::invalid_argument("speed must be finite and > 0, got " + ToText(speed_mps) + " m/s");
-  if (!(duration_s > 0.0) || !std::isfinite(duration_s)) throw std::invalid_argument("duration must be finite and > 0, got " + ToText(duration_s) + " s");
-  if (!(time_step_s > 0.0) || !std::isfinite(time_step_s)) throw std::invalid_argument("time step must be finite and > 0, got " + ToText(time_step_s) + " s");
+  if (!(speed_mps > 0.0) || !std::isfinite(speed_mps))
+    throw std::invalid_argument("speed must be finite and > 0, got " + ToText(speed_mps) + " m/s");
+  if (!(duration_s > 0.0) || !std::isfinite(duration_s))
+    throw std::invalid_argument("duration must be finite and > 0, got " + ToText(duration_s) + " s");
+  if (!(time_step_s > 0.0) || !std::isfinite(time_step_s))
+    throw std::invalid_argument("time step must be finite and > 0, got " + ToText(time_step_s) + " s");
   if (duration_s / time_step_s > 5e7) throw std::invalid_argument("duration/time step gives more than 5e7 samples");
 }
 
@@ -78,10 +81,12 @@ RoadSignal SynthesizeIso8608(const Iso8608& road, const SamplingOptions& s, uint
   const double period_s = static_cast<double>(n) * s.time_step_s, length_m = s.speed_mps * period_s;
   if (road.band_high_cycpm * s.speed_mps > 0.5 / s.time_step_s) {
     throw std::invalid_argument("ISO 8608 band reaches " + ToText(road.band_high_cycpm * s.speed_mps) +
-                                " Hz at this speed, above the Nyquist frequency " + ToText(0.5 / s.time_step_s) + " Hz; lower the time step");
+                                " Hz at this speed, above the Nyquist frequency " + ToText(0.5 / s.time_step_s) +
+                                " Hz; lower the time step");
   }
   if (road.band_low_cycpm * length_m < 1.0) {
-    throw std::invalid_argument("the record (" + ToText(length_m) + " m) is too short for the band's lowest wavelength; run longer");
+    throw std::invalid_argument("the record (" + ToText(length_m) +
+                                " m) is too short for the band's lowest wavelength; run longer");
   }
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> phase(0.0, kTwoPi);
@@ -120,7 +125,18 @@ RoadSignal Step(double height_m, const SamplingOptions& s) {
 RoadSignal Bump(double h, double length, const SamplingOptions& s, double lead_in_s) {
   s.Validate();
   if (!std::isfinite(h)) throw std::invalid_argument("bump height must be finite");
-  if (!(length > 0.0) || !std::isfinite(length)) throw std::invalid_argument("bump length must be finite and > 0, got " + ToText(length) + " m");
+  if (!(length > 0.0) || !std::isfinite(length))
+    throw std::invalid_argument("bump length must be finite and > 0, got " + ToText(length) + " m");
+  const double passage_s = length / s.speed_mps;
+  if (passage_s < kMinBumpSteps * s.time_step_s) {  // sampled more coarsely, the bump is missed or shapeless
+    throw std::invalid_argument("bump: at " + ToText(s.speed_mps) + " m/s the " + ToText(length) +
+                                " m bump passes in " + ToText(passage_s) + " s, fewer than " + ToText(kMinBumpSteps) +
+                                " time steps of " + ToText(s.time_step_s) + " s; lengthen it or lower the speed");
+  }
+  if (lead_in_s + passage_s > s.duration_s) {
+    throw std::invalid_argument("bump: it ends at " + ToText(lead_in_s + passage_s) + " s, after the record's " +
+                                ToText(s.duration_s) + " s; run longer");
+  }
   RoadSignal r;
   r.time_step_s = s.time_step_s;
   const std::size_t n = Samples(s);
@@ -137,7 +153,12 @@ RoadSignal Bump(double h, double length, const SamplingOptions& s, double lead_i
 
 RoadSignal SineSweep(double a, double f0, double f1, const SamplingOptions& s) {
   s.Validate();
-  if (!std::isfinite(a) || !(f0 > 0.0) || !(f1 > 0.0)) throw std::invalid_argument("sweep: amplitude finite, frequencies > 0");
+  if (!std::isfinite(a) || !(f0 > 0.0) || !(f1 > 0.0))
+    throw std::invalid_argument("sweep: amplitude finite, frequencies > 0");
+  if (std::max(f0, f1) > 0.5 / s.time_step_s) {  // beyond it the samples alias to a lower frequency
+    throw std::invalid_argument("sweep: " + ToText(std::max(f0, f1)) + " Hz is above the Nyquist frequency " +
+                                ToText(0.5 / s.time_step_s) + " Hz of the time step " + ToText(s.time_step_s) + " s");
+  }
   RoadSignal r;
   r.time_step_s = s.time_step_s;
   const std::size_t n = Samples(s);
@@ -167,7 +188,8 @@ RoadSignal MeasuredProfile(const std::string& path, const SamplingOptions& s) {
     while (std::getline(ss, c, ',')) header.push_back(c.substr(0, c.find_last_not_of(" \r") + 1));
   }
   if (header.size() != 2 || (header[0] != "distance_m" && header[0] != "time_s") || header[1] != "height_m") {
-    throw std::invalid_argument(path + ":" + std::to_string(n) + ": header must be 'distance_m,height_m' or 'time_s,height_m'");
+    throw std::invalid_argument(path + ":" + std::to_string(n) +
+                                ": header must be 'distance_m,height_m' or 'time_s,height_m'");
   }
   const bool by_distance = header[0] == "distance_m";
   const double max_gap = by_distance ? 1.0 : 0.1;
@@ -176,7 +198,8 @@ RoadSignal MeasuredProfile(const std::string& path, const SamplingOptions& s) {
     ++n;
     if (line.empty() || line == "\r" || line[0] == '#') continue;
     const auto comma = line.find(',');
-    if (comma == std::string::npos) throw std::invalid_argument(path + ":" + std::to_string(n) + ": expected two columns");
+    if (comma == std::string::npos)
+      throw std::invalid_argument(path + ":" + std::to_string(n) + ": expected two columns");
     std::string a = line.substr(0, comma), b = line.substr(comma + 1);
     if (!b.empty() && b.back() == '\r') b.pop_back();
     double xv = 0.0, zv = 0.0;
@@ -187,11 +210,12 @@ RoadSignal MeasuredProfile(const std::string& path, const SamplingOptions& s) {
       throw std::invalid_argument(path + ":" + std::to_string(n) + ": " + e.what());
     }
     if (!x.empty() && !(xv > x.back())) {
-      throw std::invalid_argument(path + ":" + std::to_string(n) + ": " + header[0] + " " + ToText(xv) + " does not increase");
+      throw std::invalid_argument(path + ":" + std::to_string(n) + ": " + header[0] + " " + ToText(xv) +
+                                  " does not increase");
     }
     if (!x.empty() && xv - x.back() > max_gap) {
-      throw std::invalid_argument(path + ":" + std::to_string(n) + ": gap of " + ToText(xv - x.back()) + (by_distance ? " m" : " s") +
-                                  " (more than " + ToText(max_gap) + ")");
+      throw std::invalid_argument(path + ":" + std::to_string(n) + ": gap of " + ToText(xv - x.back()) +
+                                  (by_distance ? " m" : " s") + " (more than " + ToText(max_gap) + ")");
     }
     x.push_back(xv);
     z.push_back(zv);
@@ -200,8 +224,8 @@ RoadSignal MeasuredProfile(const std::string& path, const SamplingOptions& s) {
   const double rate = by_distance ? s.speed_mps : 1.0;  // d(x)/dt
   const double needed = rate * s.duration_s + x.front();
   if (x.back() < needed - 1e-9) {
-    throw std::invalid_argument(path + ": the profile covers " + ToText(x.back() - x.front()) + (by_distance ? " m" : " s") +
-                                ", the run needs " + ToText(needed - x.front()));
+    throw std::invalid_argument(path + ": the profile covers " + ToText(x.back() - x.front()) +
+                                (by_distance ? " m" : " s") + ", the run needs " + ToText(needed - x.front()));
   }
   RoadSignal r;
   r.time_step_s = s.time_step_s;
@@ -227,7 +251,8 @@ RoadSpec RoadSpec::Parse(const std::string& text) {
   }
   RoadSpec r;
   if (kind == "iso8608") {
-    if (arg.size() != 1) throw std::invalid_argument("--road iso8608:CLASS needs one class letter A-H, got '" + arg + "'");
+    if (arg.size() != 1)
+      throw std::invalid_argument("--road iso8608:CLASS needs one class letter A-H, got '" + arg + "'");
     r.kind = Kind::kIso8608;
     r.iso.road_class = arg[0];
     r.iso.Validate();
@@ -248,29 +273,40 @@ RoadSpec RoadSpec::Parse(const std::string& text) {
     r.kind = Kind::kFile;
     r.path = arg;
   } else {
-    throw std::invalid_argument("--road: unknown road '" + text + "' (iso8608:A-H, step:H, bump:H,L, sweep:A,F0,F1, file:PATH)");
+    throw std::invalid_argument("--road: unknown road '" + text +
+                                "' (iso8608:A-H, step:H, bump:H,L, sweep:A,F0,F1, file:PATH)");
   }
   return r;
 }
 
 RoadSignal RoadSpec::Generate(const SamplingOptions& s, uint64_t seed) const {
   switch (kind) {
-    case Kind::kIso8608: return SynthesizeIso8608(iso, s, seed);
-    case Kind::kStep: return Step(height_m, s);
-    case Kind::kBump: return Bump(height_m, length_m, s);
-    case Kind::kSweep: return SineSweep(height_m, f0_hz, f1_hz, s);
-    case Kind::kFile: return MeasuredProfile(path, s);
+    case Kind::kIso8608:
+      return SynthesizeIso8608(iso, s, seed);
+    case Kind::kStep:
+      return Step(height_m, s);
+    case Kind::kBump:
+      return Bump(height_m, length_m, s);
+    case Kind::kSweep:
+      return SineSweep(height_m, f0_hz, f1_hz, s);
+    case Kind::kFile:
+      return MeasuredProfile(path, s);
   }
   throw std::logic_error("road kind");
 }
 
 std::string RoadSpec::ToString() const {
   switch (kind) {
-    case Kind::kIso8608: return std::string("iso8608:") + iso.road_class;
-    case Kind::kStep: return "step:" + ToText(height_m);
-    case Kind::kBump: return "bump:" + ToText(height_m) + "," + ToText(length_m);
-    case Kind::kSweep: return "sweep:" + ToText(height_m) + "," + ToText(f0_hz) + "," + ToText(f1_hz);
-    case Kind::kFile: return "file:" + path;
+    case Kind::kIso8608:
+      return std::string("iso8608:") + iso.road_class;
+    case Kind::kStep:
+      return "step:" + ToText(height_m);
+    case Kind::kBump:
+      return "bump:" + ToText(height_m) + "," + ToText(length_m);
+    case Kind::kSweep:
+      return "sweep:" + ToText(height_m) + "," + ToText(f0_hz) + "," + ToText(f1_hz);
+    case Kind::kFile:
+      return "file:" + path;
   }
   return "?";
 }

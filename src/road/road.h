@@ -12,7 +12,7 @@
 namespace dampsel::road {
 
 /// ISO 8608 classes A–H: Gd(n0) = 16·4^k ·10⁻⁶ m³, n0 = 0.1 cycle/m, w = 2.
-double Iso8608Gd0(char road_class);  // throws std::invalid_argument for another letter
+double Iso8608Gd0(char road_class);        // throws std::invalid_argument for another letter
 inline constexpr double kIso8608N0 = 0.1;  // cycle/m
 
 struct Iso8608 {
@@ -51,8 +51,12 @@ RoadSignal SynthesizeIso8608(const Iso8608& road, const SamplingOptions& samplin
 
 RoadSignal Step(double height_m, const SamplingOptions& sampling);
 /// Half-sine (1 − cos) bump of height and length, starting at t = lead_in_s.
+/// Throws std::invalid_argument if it passes in fewer than kMinBumpSteps
+/// time steps (the samples would miss it) or ends after the record.
+inline constexpr int kMinBumpSteps = 10;
 RoadSignal Bump(double height_m, double length_m, const SamplingOptions& sampling, double lead_in_s = 0.5);
-/// Sine of amplitude with frequency swept linearly f0 → f1 over the duration.
+/// Sine of amplitude with frequency swept linearly f0 → f1 over the duration
+/// (both at most the Nyquist frequency of the time step).
 RoadSignal SineSweep(double amplitude_m, double f0_hz, double f1_hz, const SamplingOptions& sampling);
 /// A measured profile CSV with a header: distance_m (or time_s) and height_m
 /// columns; linear between points. Distance/time must increase strictly and

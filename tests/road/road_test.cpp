@@ -42,7 +42,8 @@ TEST(Iso8608, SynthesisIsReproducibleAndHasTheBandVariance) {
   SamplingOptions s;
   s.speed_mps = 20.0;
   s.duration_s = 300.0;
-  const RoadSignal a = SynthesizeIso8608(road, s, 7), b = SynthesizeIso8608(road, s, 7), c = SynthesizeIso8608(road, s, 8);
+  const RoadSignal a = SynthesizeIso8608(road, s, 7), b = SynthesizeIso8608(road, s, 7),
+                   c = SynthesizeIso8608(road, s, 8);
   EXPECT_EQ(a.z_m, b.z_m);
   EXPECT_NE(a.z_m, c.z_m);
   EXPECT_NEAR(std::sqrt(Variance(a.z_m)) / std::sqrt(road.Variance()), 1.0, 0.01);
@@ -79,7 +80,8 @@ TEST(Iso8608, SpectrumMatchesTheTargetPsd) {
     for (std::size_t i = 0; i < seg; ++i) x[i] = r.z_m[k * seg + i] * w[i];
     std::vector<std::complex<double>> X;
     fft.fwd(X, x);
-    for (std::size_t i = 1; i <= seg / 2; ++i) psd[i] += 2.0 * std::norm(X[i]) / (fs * wsum) / static_cast<double>(segments);
+    for (std::size_t i = 1; i <= seg / 2; ++i)
+      psd[i] += 2.0 * std::norm(X[i]) / (fs * wsum) / static_cast<double>(segments);
   }
   const double df = fs / seg, g0 = Iso8608Gd0('B'), n0 = kIso8608N0;
   int bands = 0;
@@ -108,6 +110,32 @@ TEST(Road, DeterministicProfiles) {
   EXPECT_NEAR(sweep.zdot_mps[0], 0.01 * 2 * M_PI * 1.0, 1e-12);
 }
 
+// A bump shorter than the sampling (bump:0.05,1e-9 gave aw 0: no sample
+// fell on it), one cut off by the record's end, and a sweep beyond the
+// Nyquist frequency (aliased to a lower one) are refused, each with its numbers.
+TEST(Road, ProfilesTheSamplesCannotCarryAreRefused) {
+  SamplingOptions s;
+  s.speed_mps = 10.0;
+  s.duration_s = 2.0;
+  auto message = [](auto make) {
+    try {
+      make();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message([&] { Bump(0.05, 1e-9, s); }),
+            "bump: at 10 m/s the 1e-09 m bump passes in 1e-10 s, fewer than 10 time steps of 0.001 s; lengthen it or "
+            "lower the speed");
+  EXPECT_EQ(Bump(0.05, 0.1, s).z_m.size(), 2001u);  // 10 steps: the least accepted
+  EXPECT_EQ(message([&] { Bump(0.05, 20.0, s); }), "bump: it ends at 2.5 s, after the record's 2 s; run longer");
+  EXPECT_EQ(message([&] { SineSweep(0.01, 0.1, 1e9, s); }),
+            "sweep: 1e+09 Hz is above the Nyquist frequency 500 Hz of the time step 0.001 s");
+  EXPECT_EQ(message([&] { SineSweep(0.01, 600.0, 1.0, s); }).rfind("sweep: 600 Hz is above", 0), 0u);
+  EXPECT_EQ(SineSweep(0.01, 1.0, 500.0, s).z_m.size(), 2001u);
+}
+
 TEST(Road, MeasuredProfileRules) {
   const std::string p = (std::filesystem::temp_directory_path() / "dampsel_profile.csv").string();
   {
@@ -119,7 +147,7 @@ TEST(Road, MeasuredProfileRules) {
   s.speed_mps = 10.0;
   s.duration_s = 2.0;
   const RoadSignal r = MeasuredProfile(p, s);
-  EXPECT_NEAR(r.z_m[550], 0.0055, 1e-12);    // 5.5 m
+  EXPECT_NEAR(r.z_m[550], 0.0055, 1e-12);     // 5.5 m
   EXPECT_NEAR(r.zdot_mps[550], 0.01, 1e-12);  // 1 mm/m at 10 m/s
   std::ofstream(p) << "distance_m,height_m\n0,0\n1,0.01\n0.5,0\n";
   EXPECT_THROW(MeasuredProfile(p, s), std::invalid_argument);  // does not increase
