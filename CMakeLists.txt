@@ -3,6 +3,7 @@ project(dampsel VERSION 0.1.0 LANGUAGES CXX)
 
 option(DAMPSEL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DAMPSEL_BUILD_BENCHMARKS "Build the Google Benchmark programs (not run by CI)" ON)
+option(DAMPSEL_SANITIZE "Instrument everything with ASan and UBSan (tools/sanitize.sh; not run by CI)" OFF)
 option(DAMPSEL_FUZZ "Build the libFuzzer targets with ASan and UBSan (clang only; tools/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -25,6 +26,16 @@ find_package(NLopt REQUIRED)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+if(DAMPSEL_SANITIZE)
+  # tools/sanitize.sh: the whole suite under AddressSanitizer and
+  # UndefinedBehaviorSanitizer. Eigen frees through its own aligned allocator
+  # when it sees ASan, but Debian's libceres.a, built without it, resizes with
+  # plain malloc; both must use malloc (16-byte aligned on x86-64 glibc and
+  # under ASan), or a matrix Ceres resized is freed wrongly.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+                      -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(DAMPSEL_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "DAMPSEL_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
