@@ -92,9 +92,9 @@ MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<
       termination = "roundoff_limited";  // the best point evaluated stands
     } catch (const nlopt::forced_stop&) {
       if (ctx.error) std::rethrow_exception(ctx.error);
-      std::ostringstream at;
-      for (std::size_t i = 0; i < n; ++i) at << (i ? ", " : "") << ToText(ctx.clamped[i]);
       if (best.starts == 0) {
+        std::ostringstream at;
+        for (std::size_t i = 0; i < n; ++i) at << (i ? ", " : "") << ToText(ctx.clamped[i]);
         best.termination = "failure: the objective is " + ToText(*ctx.non_finite) + " at [" + at.str() + "]";
       }
       continue;
@@ -102,6 +102,7 @@ MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<
       if (best.starts == 0) best.termination = std::string("failure: ") + e.what();
       continue;
     }
+    if (!std::isfinite(ctx.best_value)) continue;  // nothing evaluated: a finished start always has its point
     ++best.starts;
     if (ctx.best_value < best.value) {
       best.x = ctx.best_x;
