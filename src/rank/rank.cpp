@@ -174,6 +174,22 @@ struct DamperTask {
   std::vector<damper::LeaveOneOutRow> leave_one_out;   // of the adjustable model
 };
 
+// f() for one damper, its error prefixed with the damper, so that the one
+// curve of a catalogue that cannot be evaluated is named.
+template <typename F>
+auto ForDamper(DamperId id, const std::string& name, const std::string& setting, const F& f) {
+  const auto who = [&] {
+    return "damper " + std::to_string(id.value) + " (" + name + (setting.empty() ? "" : ", " + setting) + "): ";
+  };
+  try {
+    return f();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(who() + e.what());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(who() + e.what());
+  }
+}
+
 // One damper screened: its best realizable position if adjustable, else each measured setting.
 std::vector<Candidate> ScreenDamper(const DamperTask& d, const ScreeningEvaluator& evaluator,
                                     const RankOptions& options, int* evaluations) {
@@ -274,14 +290,16 @@ RankResult RankDampers(const std::vector<damper::CatalogueDamper>& dampers, cons
   int done = 0;
   ParallelFor(n_items, options.threads, [&](std::size_t i) {
     if (i < n_rank) {
-      ranked[i] = ScreenDamper(tasks[i], evaluator, options, &evaluations[i]);
+      ranked[i] = ForDamper(tasks[i].id, tasks[i].name, "",
+                            [&] { return ScreenDamper(tasks[i], evaluator, options, &evaluations[i]); });
     } else if (i < n_rank + n_ideal) {
       result.ideal = OptimizeIdealDamper(evaluator, installed);
       evaluations[i] = result.ideal->evaluations;
     } else if (i < n_rank + n_ideal + n_sweep) {
       const std::size_t j = i - n_rank - n_ideal;
-      swept[j] = ScreenDamper(tasks[adjustable[j % adjustable.size()]], sweep[j / adjustable.size()], options,
-                              &evaluations[i]);
+      const DamperTask& t = tasks[adjustable[j % adjustable.size()]];
+      swept[j] = ForDamper(t.id, t.name, "",
+                           [&] { return ScreenDamper(t, sweep[j / adjustable.size()], options, &evaluations[i]); });
     } else {
       const std::size_t k = i - n_rank - n_ideal - n_sweep;
       ideal_swept[k] = OptimizeIdealDamper(sweep[k], installed);
@@ -349,7 +367,8 @@ RankResult RankDampers(const std::vector<damper::CatalogueDamper>& dampers, cons
     const std::size_t n = std::min(batch, screened_feasible - checked);
     ParallelFor(n, options.threads, [&](std::size_t k) {
       Candidate& e = entries[checked + k];
-      e.time_domain = CheckInTimeDomain(vehicle, e.curve, scenarios, roads);
+      e.time_domain = ForDamper(e.damper, e.damper_name, e.setting,
+                                [&] { return CheckInTimeDomain(vehicle, e.curve, scenarios, roads); });
     });
     for (std::size_t k = checked; k < checked + n && passed < static_cast<std::size_t>(options.top); ++k) {
       Candidate& c = entries[k];
@@ -397,7 +416,9 @@ RankResult RankDampers(const std::vector<damper::CatalogueDamper>& dampers, cons
         const auto own = control::DesignImpedanceController(vehicle.car, ref);
         if (own.synthesis.IsSolutionUsable()) controller.feedback = own.synthesis.controller;
       }
-      entries[i].verification = Verify(vehicle, entries[i].curve, controller, scenarios, options);
+      const Candidate& e = entries[i];
+      entries[i].verification = ForDamper(e.damper, e.damper_name, e.setting,
+                                          [&] { return Verify(vehicle, e.curve, controller, scenarios, options); });
     });
   }
   for (std::size_t i = 0; i < entries.size(); ++i) {

@@ -95,9 +95,10 @@ RideTrace SimulateRide(const RideVehicle& vehicle, const DamperForce& damper, co
 /// 1 for every damper a car carries at 1 ms (up to about 65 kN·s/m at the
 /// wheel on the paper's car); more for the truck dampers of the catalogue.
 /// Throws std::invalid_argument, with the rate, beyond kMaxRideSubsteps
-/// (about 69 MN·s/m on the paper's car at 1 ms): such a damper locks the suspension,
-/// and its ride would take hours.
-inline constexpr int kMaxRideSubsteps = 1000;
+/// (about 690 MN·s/m on the paper's car at 1 ms, some 10⁵ times a car's
+/// damper: a 6 s ride just below it took 5 s, so a 60 s one about a minute;
+/// a linear 1e12 N·s/m would have taken about 20 hours).
+inline constexpr int kMaxRideSubsteps = 10000;
 int RideSubsteps(const RideVehicle& vehicle, const DamperForce& damper, double time_step_s);
 
 }  // namespace dampsel::sim

@@ -94,6 +94,25 @@ TEST(Rank, ParetoFrontOfLinearDampersIsTheirOrderBySoftness) {
   }
 }
 
+// A curve that cannot be simulated (here 200 kN within 10 µm/s of rest:
+// ride::SimulateRide refuses its rate) stops the ranking with the damper
+// named, so that the one bad entry of a catalogue can be found.
+TEST(Rank, AnErrorNamesTheDamper) {
+  const damper::Branch locked({1e-5, 0.01}, {1.99e5, 2e5});
+  std::vector<damper::CatalogueDamper> dampers(1);
+  dampers[0].id = DamperId{7};
+  dampers[0].name = "Test Locked";
+  dampers[0].measured.push_back({"only", {}, {locked, locked}});
+  RankOptions o;
+  o.ideal = false;
+  try {
+    RankDampers(dampers, sim::RideVehicle{}, ParseScenarios("bump:0.05@10"), o);
+    FAIL() << "ranked";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("damper 7 (Test Locked): ride: too stiff to simulate", 0), 0u) << e.what();
+  }
+}
+
 // Parallel screening is a schedule, not a different answer.
 TEST(Rank, ThreadsDoNotChangeTheResult) {
   catalogue::Database db = catalogue::Database::Open(":memory:");

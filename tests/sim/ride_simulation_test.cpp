@@ -55,12 +55,12 @@ TEST(RideSimulation, Rk4MatchesTheExactLinearSolution) {
 TEST(RideSimulation, ADamperTooStiffToSimulateIsRefusedWithItsRate) {
   const RideVehicle v;
   const model::QuarterCar& car = v.car;
-  const double lambda = 6e7 * (1.0 / car.sprung_mass_kg + 1.0 / car.unsprung_mass_kg) +
+  const double lambda = 6e8 * (1.0 / car.sprung_mass_kg + 1.0 / car.unsprung_mass_kg) +
                         car.tyre_damping_Nspm / car.unsprung_mass_kg +
                         std::sqrt((car.tyre_stiffness_Npm + car.suspension_stiffness_Npm) / car.unsprung_mass_kg);
-  EXPECT_EQ(RideSubsteps(v, DamperForce::Linear(6e7), 1e-3), static_cast<int>(std::ceil(1e-3 * lambda / 2.0)));
-  EXPECT_GT(RideSubsteps(v, DamperForce::Linear(6e7), 1e-3), 800);  // near the limit
-  for (const double c : {7e7, 1e12, 1e300}) {
+  EXPECT_EQ(RideSubsteps(v, DamperForce::Linear(6e8), 1e-3), static_cast<int>(std::ceil(1e-3 * lambda / 2.0)));
+  EXPECT_GT(RideSubsteps(v, DamperForce::Linear(6e8), 1e-3), 8000);  // near the limit
+  for (const double c : {7e8, 1e12, 1e300}) {
     try {
       RideSubsteps(v, DamperForce::Linear(c), 1e-3);
       FAIL() << c << " N·s/m was accepted";
@@ -69,7 +69,7 @@ TEST(RideSimulation, ADamperTooStiffToSimulateIsRefusedWithItsRate) {
           std::string(e.what()).find("too stiff to simulate: the damper's steepest rate, " + ToText(c, 3) + " N·s/m"),
           std::string::npos)
           << e.what();
-      EXPECT_NE(std::string(e.what()).find("(at most 1000)"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("(at most 10000)"), std::string::npos) << e.what();
     }
   }
   road::SamplingOptions s;
