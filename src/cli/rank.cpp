@@ -10,6 +10,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <string>
 #include <stdexcept>
 
 #include "catalogue/catalogue.h"
@@ -36,7 +37,9 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
          "iso8608:CLASS@SPEED[*WEIGHT] and bump:HEIGHT_M@SPEED[*WEIGHT], comma-separated, or a file of one per line")
       ->capture_default_str();
   app->add_option("--top", o->top, "Candidates checked in the time domain")->capture_default_str();
-  app->add_option("--pareto", o->pareto, "Comfort/road front over N weights (0: none; else 2 to 101)")
+  app->add_option("--pareto", o->pareto,
+                  "Comfort/road front over N weights (0: none; else 2 to " +
+                      std::to_string(rank::RankOptions::kMaxParetoPoints) + ")")
       ->capture_default_str();
   app->add_option("--threads", o->threads, "Worker threads (0: one per core)")->capture_default_str();
   app->add_option("--kind", o->kinds,

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <exception>
 #include <nlopt.hpp>
-#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -40,10 +39,10 @@ MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<
     const std::vector<double>*lower, *upper;
     std::vector<double> clamped, best_x;
     double best_value = INFINITY;
-    std::optional<double> non_finite;
+    double non_finite = 0.0;  // the value that stopped the start, when f did not throw
     std::exception_ptr error;
     int evaluations = 0;
-  } ctx{&f, &lower, &upper, std::vector<double>(n), {}, INFINITY, std::nullopt, nullptr, 0};
+  } ctx{&f, &lower, &upper, std::vector<double>(n), {}, INFINITY, 0.0, nullptr, 0};
   auto objective = [](unsigned dim, const double* x, double* grad, void* data) -> double {
     (void)grad;  // derivative-free
     auto* c = static_cast<Context*>(data);
@@ -79,7 +78,6 @@ MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<
     opt.set_maxeval(options.max_evaluations_per_start);
     opt.set_initial_step(step);
     ctx.best_value = INFINITY;
-    ctx.non_finite.reset();
     std::string termination;
     try {
       double value = INFINITY;
@@ -95,7 +93,7 @@ MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<
       if (best.starts == 0) {
         std::ostringstream at;
         for (std::size_t i = 0; i < n; ++i) at << (i ? ", " : "") << ToText(ctx.clamped[i]);
-        best.termination = "failure: the objective is " + ToText(*ctx.non_finite) + " at [" + at.str() + "]";
+        best.termination = "failure: the objective is " + ToText(ctx.non_finite) + " at [" + at.str() + "]";
       }
       continue;
     } catch (const std::runtime_error& e) {

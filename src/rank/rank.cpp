@@ -44,7 +44,7 @@ void RankOptions::Validate() const {
   actuator.Validate();
   if (pareto_points == 1 || pareto_points < 0)
     throw std::invalid_argument("--pareto: at least 2 weights (or 0 for none)");
-  if (pareto_points > kMaxParetoPoints) {  // each weight costs a ranking of the adjustable dampers (about 0.5 s)
+  if (pareto_points > kMaxParetoPoints) {  // each weight costs a ranking of the adjustable dampers (0.64 s measured)
     throw std::invalid_argument("--pareto: at most " + std::to_string(kMaxParetoPoints) +
                                 " weights (steps of 1 % in the comfort weight), got " + std::to_string(pareto_points));
   }
