@@ -105,7 +105,7 @@ ChosenDamper ChooseDamper(const DamperChoice& o) {
     if (!adj)
       throw std::invalid_argument("--at: damper " + std::to_string(o.damper_id) +
                                   " has no adjuster model (not adjustable, or its settings form no sweeps)");
-    const damper::AdjusterPosition p = ParseAssignments(o.at, "--at");
+    const damper::AdjusterPosition p = ParseSettablePosition(o.at, *adj);
     return {sim::DamperForce::FromCurve(adj->At(p)),
             name + " at " + damper::FormatPosition(p, adj->ranges()) +
                 (adj->IsAdjusterExtrapolation(p)
@@ -121,6 +121,16 @@ ChosenDamper ChooseDamper(const DamperChoice& o) {
       return {sim::DamperForce::FromCurve(s.ToCurve()), name + " " + s.label};
   }
   throw NoSuchSetting(o.damper_id, o.setting, settings);
+}
+
+damper::AdjusterPosition ParseSettablePosition(const std::string& text, const damper::AdjustableDamper& adjustable) {
+  damper::AdjusterPosition p = ParseAssignments(text, "--at");
+  try {
+    adjustable.RequireSettable(p);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--at: ") + e.what());
+  }
+  return p;
 }
 
 std::invalid_argument NoSuchSetting(int64_t damper_id, const std::string& label,

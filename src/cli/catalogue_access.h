@@ -9,6 +9,7 @@
 
 #include "catalogue/catalogue.h"
 #include "catalogue/database.h"
+#include "damper/adjustable.h"
 #include "sim/ride_simulation.h"
 
 namespace dampsel::cli {
@@ -42,6 +43,11 @@ struct ChosenDamper {
 };
 /// Throws std::invalid_argument naming the option that is wrong or missing.
 ChosenDamper ChooseDamper(const DamperChoice& choice);
+
+/// The --at text ("LS=3,HS=4.3") as a position one can set on `adjustable`
+/// (damper::AdjustableDamper::RequireSettable); throws std::invalid_argument
+/// naming --at otherwise.
+damper::AdjusterPosition ParseSettablePosition(const std::string& text, const damper::AdjustableDamper& adjustable);
 
 /// The --setting error for a label the damper does not have, listing the ones it has.
 std::invalid_argument NoSuchSetting(int64_t damper_id, const std::string& label,

@@ -14,10 +14,11 @@ std::map<std::string, double> ParseAssignments(const std::string& text, const st
   std::string item;
   while (std::getline(ss, item, ',')) {
     const auto eq = item.find('=');
-    const auto v = eq == std::string::npos ? std::nullopt : ParseDouble(item.substr(eq + 1));
-    if (eq == 0 || !v)
+    const std::string name = eq == std::string::npos ? std::string() : Trim(item.substr(0, eq));
+    const auto v = eq == std::string::npos ? std::nullopt : ParseDouble(Trim(item.substr(eq + 1)));
+    if (name.empty() || !v)
       throw std::invalid_argument(option + ": expected NAME=number[,NAME=number…], got '" + item + "'");
-    out[item.substr(0, eq)] = *v;
+    if (!out.emplace(name, *v).second) throw std::invalid_argument(option + ": " + name + " is given twice");
   }
   if (out.empty()) throw std::invalid_argument(option + ": expected NAME=number[,NAME=number…]");
   return out;

@@ -184,8 +184,10 @@ Command SetupImportDyno(CLI::App& import, ImportDynoOptions* o) {
 }
 
 int RunImportDyno(const ImportDynoOptions& o, std::ostream& out) {
-  std::map<std::string, double> adjusters;
-  for (const std::string& a : o.adjusters) adjusters.merge(ParseAssignments(a, "--adjuster"));
+  std::string all;  // the repeated options as one list, so that a name given twice is refused
+  for (const std::string& a : o.adjusters) all += (all.empty() ? "" : ",") + a;
+  const std::map<std::string, double> adjusters =
+      all.empty() ? std::map<std::string, double>{} : ParseAssignments(all, "--adjuster");
   catalogue::DynoFileOptions fo{o.time_column,        o.displacement_column, o.force_column,
                                 o.temperature_column, o.displacement_unit,   o.force_unit};
   damper::DynoOptions po;

@@ -30,7 +30,7 @@ int PrintAt(const catalogue::DamperRow& d, const std::optional<damper::Adjustabl
   report::CurvePointsOutput result;
   result.id = o.id;
   result.damper = d.info.DisplayName();
-  result.position = ParseAssignments(o.at, "--at");
+  result.position = ParseSettablePosition(o.at, *adj);
   result.position_text = damper::FormatPosition(result.position, adj->ranges());
   const damper::Curve c = adj->At(result.position);
   result.adjuster_extrapolation = adj->IsAdjusterExtrapolation(result.position);

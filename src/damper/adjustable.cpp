@@ -223,16 +223,48 @@ AdjustableDamper::AdjustableDamper(std::vector<MeasuredSetting> settings, const 
   }
 }
 
-Curve AdjustableDamper::At(const AdjusterPosition& position) const {
+void AdjustableDamper::CheckPosition(const AdjusterPosition& position) const {
+  auto names = [&] {  // only for a message: At is on the optimizer's path
+    std::string s;
+    for (const AdjusterRange& r : ranges_) s += (s.empty() ? "" : ", ") + r.name;
+    return s;
+  };
+  for (const auto& given : position) {
+    if (std::none_of(ranges_.begin(), ranges_.end(), [&](const AdjusterRange& r) { return r.name == given.first; })) {
+      throw std::invalid_argument("adjuster position: no adjuster '" + given.first + "' (the adjusters: " + names() +
+                                  ")");
+    }
+  }
   for (const AdjusterRange& r : ranges_) {
     const auto it = position.find(r.name);
-    if (it == position.end()) throw std::invalid_argument("adjuster position: " + r.name + " is not given");
+    if (it == position.end())
+      throw std::invalid_argument("adjuster position: " + r.name + " is not given (the adjusters: " + names() + ")");
     if (!(it->second >= r.min && it->second <= r.max)) {
       throw std::invalid_argument("adjuster position: " + r.name + " = " + ToText(it->second) +
                                   " is outside the measured range [" + ToText(r.min) + ", " + ToText(r.max) + "]");
     }
   }
-  if (position.size() != ranges_.size()) throw std::invalid_argument("adjuster position: unknown adjuster given");
+}
+
+void AdjustableDamper::RequireSettable(const AdjusterPosition& position) const {
+  CheckPosition(position);
+  for (const AdjusterRange& r : ranges_) {
+    const double x = position.at(r.name);
+    const std::vector<double> near = r.Neighbours(x);
+    if (near.size() == 1) continue;
+    const std::string unit = r.unit.empty() ? "" : " " + r.unit;
+    throw std::invalid_argument(
+        "adjuster position: " + r.name + " = " + ToText(x) + " cannot be set: " + r.name + " moves in steps of " +
+        ToText(r.step) + unit + " from " + ToText(r.min) + " to " + ToText(r.max) +
+        (r.step_from_measured ? " (the manufacturer's step is not known: the coarsest step that holds every measured "
+                                "value)"
+                              : "") +
+        "; the nearest values are " + ToText(near[0]) + " and " + ToText(near[1]));
+  }
+}
+
+Curve AdjustableDamper::At(const AdjusterPosition& position) const {
+  CheckPosition(position);
   std::vector<double> comp = base_comp_, reb = base_reb_;
   for (std::size_t k = 0; k < sweeps_.size(); ++k) {
     const double value = position.at(ranges_[k].name);

@@ -98,9 +98,14 @@ class AdjustableDamper {
   const AdjusterPosition& base() const { return settings_[base_].position; }
   const std::vector<MeasuredSetting>& settings() const { return settings_; }
 
-  /// The curve at a position (every adjuster given, inside its range).
-  /// Throws std::invalid_argument naming the adjuster otherwise.
+  /// The curve at a position (every adjuster given, inside its range; the
+  /// optimizer's continuous positions too). Throws std::invalid_argument
+  /// naming the adjuster otherwise.
   Curve At(const AdjusterPosition& position) const;
+  /// What a person can set on the damper: At's rules, and every value on its
+  /// adjuster's grid (a click, or a measured value). Throws
+  /// std::invalid_argument naming the adjuster, its step and the nearest values.
+  void RequireSettable(const AdjusterPosition& position) const;
 
   /// How far a curve leaves the measured envelope: the largest
   /// |ln(F/F_envelope)| over the grid speeds where F is outside it, 0 inside.
@@ -120,6 +125,7 @@ class AdjustableDamper {
   std::vector<AdjusterPosition> RealizableNeighbours(const AdjusterPosition& position) const;
 
  private:
+  void CheckPosition(const AdjusterPosition& position) const;  // At's rules
   struct Sweep {
     std::vector<Pchip> comp, reb;  // per grid speed: ln force against the adjuster value
   };

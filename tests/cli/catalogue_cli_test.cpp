@@ -122,7 +122,7 @@ TEST_F(CatalogueCli, ShowFitsA120ColumnTerminal) {
 // position leaves the envelope of the measured settings; show --json lists
 // each adjuster's range, step, unit and softer direction.
 TEST_F(CatalogueCli, ShowAtAPositionWithSpeedsAndAdjusters) {
-  const Result at = Invoke({"show", "1", "--at", "LS=0.992,HS=0.864", "--speeds", "0.01", "0.025", "0.3", "--json"});
+  const Result at = Invoke({"show", "1", "--at", "LS=1,HS=0.9", "--speeds", "0.01", "0.025", "0.3", "--json"});
   ASSERT_EQ(at.code, kExitOk) << at.err;
   const auto j = nlohmann::json::parse(at.out);
   ASSERT_EQ(j["points"].size(), 3u);
@@ -161,6 +161,34 @@ TEST_F(CatalogueCli, ShowAtAPositionWithSpeedsAndAdjusters) {
 // Every rank candidate says where its recommendation stands: a realizable
 // position, the share of the ride beyond its data, its interpolation error,
 // and why it is infeasible when it is.
+// --at takes what can be set on the damper, for show and for the commands
+// that simulate or export it: whole clicks, each adjuster once, by its name.
+TEST_F(CatalogueCli, AtTakesOnlyPositionsThatCanBeSet) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{"show", "1", "--at", "LS=3.5,HS=1"},
+       "--at: adjuster position: LS = 3.5 cannot be set: LS moves in steps of 1 clicks from 0 to 25; the nearest "
+       "values are 3 and 4"},
+      {{"export", "1", "--at", "LS=3,HS=1.05", "--format", "csv"}, "HS = 1.05 cannot be set"},
+      {{"ride", "--damper", "1", "--at", "LS=3,HS=1,LS=4"}, "--at: LS is given twice"},
+      {{"emulate", "--damper", "1", "--at", "LS=3,HS=1,XX=4"},
+       "--at: adjuster position: no adjuster 'XX' (the adjusters: LS, HS)"},
+      {{"show", "1", "--at", "ls=3,hs=1"}, "no adjuster 'hs' (the adjusters: LS, HS)"},
+  };
+  for (const Case& c : cases) {
+    const Result r = Invoke(c.args);
+    EXPECT_EQ(r.code, kExitUsageError) << c.args[0];
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+  }
+  // Spaces around the names and values are allowed.
+  const Result spaced = Invoke({"show", "1", "--at", "LS = 3, HS = 1", "--json"});
+  ASSERT_EQ(spaced.code, kExitOk) << spaced.err;
+  EXPECT_EQ(nlohmann::json::parse(spaced.out)["position"]["HS"], 1.0);
+}
+
 TEST_F(CatalogueCli, RankCandidatesCarryPositionExtrapolationAndReasons) {
   const Result r = Invoke({"rank", "--json", "--top", "10", "--max-extrapolation", "1"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
@@ -471,6 +499,17 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
   EXPECT_NE(furlong.err.find("--displacement-unit: 'furlong' is not a length unit dampsel knows; give m, mm, cm or in"),
             std::string::npos)
       << furlong.err;
+  // An adjuster given twice, in one --adjuster or in two, is refused (the second was dropped).
+  for (const std::vector<std::string>& twice :
+       {std::vector<std::string>{"--adjuster", "clicks=4,clicks=5"},
+        std::vector<std::string>{"--adjuster", "clicks=4", "--adjuster", "clicks=5"}}) {
+    std::vector<std::string> args = {"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D"};
+    args.insert(args.end(), twice.begin(), twice.end());
+    const Result b = Invoke(args);
+    EXPECT_EQ(b.code, kExitUsageError);
+    EXPECT_NE(b.err.find("--adjuster: clicks is given twice"), std::string::npos) << b.err;
+    EXPECT_EQ(ContentHash(), before);
+  }
   // A list option must not take the file that follows it for an adjuster name.
   const Result names = Invoke({"import", "curves", "--label-adjusters", "LS,HS",
                                Write("ab.csv", "velocity_mps,force_N\n-0.1,-100\n0.1,120\n"), "--db", db_, "--make",

@@ -87,6 +87,33 @@ TEST(Adjustable, RangesStepsAndTheManufacturersOrder) {
   EXPECT_THROW(AdjustableDamper({Make(0, 2), Make(5, 1)}), std::invalid_argument);
 }
 
+// What a person can set: clicks and measured values, not the optimizer's
+// continuous positions; each refusal names the adjuster and what it takes.
+TEST(Adjustable, OnlyPositionsOnTheGridCanBeSet) {
+  const AdjustableDamper d(Cross(), kSpecs);
+  EXPECT_NO_THROW(d.RequireSettable({{"HS", 1}, {"LS", 3}}));
+  EXPECT_NO_THROW(d.At({{"HS", 1.25}, {"LS", 3.4}}));  // the model itself is continuous
+  auto message = [&](const AdjusterPosition& p) {
+    try {
+      d.RequireSettable(p);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message({{"HS", 1}, {"LS", 3.5}}),
+            "adjuster position: LS = 3.5 cannot be set: LS moves in steps of 1 clicks from 0 to 10; the nearest "
+            "values are 3 and 4");
+  EXPECT_NE(message({{"HS", 1.25}, {"LS", 3}})
+                .find("HS = 1.25 cannot be set: HS moves in steps of 1 turns from 0 to 2 "
+                      "(the manufacturer's step is not known"),
+            std::string::npos);
+  EXPECT_EQ(message({{"HS", 1}, {"LS", 3}, {"XX", 4}}), "adjuster position: no adjuster 'XX' (the adjusters: LS, HS)");
+  EXPECT_EQ(message({{"hs", 1}, {"LS", 3}}), "adjuster position: no adjuster 'hs' (the adjusters: LS, HS)");
+  EXPECT_EQ(message({{"LS", 3}}), "adjuster position: HS is not given (the adjusters: LS, HS)");
+  EXPECT_EQ(message({{"HS", 1}, {"LS", 11}}), "adjuster position: LS = 11 is outside the measured range [0, 10]");
+}
+
 TEST(Adjustable, StepOfMeasuredTurnsHoldsEveryMeasuredValue) {
   // Öhlins' HS sweep: 0, 1, 2, 3, 4.3 turns, no published step.
   std::vector<MeasuredSetting> s{Make(0, 4.3), Make(5, 4.3)};
