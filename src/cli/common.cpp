@@ -37,6 +37,14 @@ CLI::Option* Finite(CLI::Option* opt) {
       "FINITE"));
 }
 
+CLI::Option* NotNegative(CLI::Option* opt) {
+  return opt->check(CLI::Validator(
+      [](std::string& in) -> std::string {
+        return Trim(in).rfind('-', 0) == 0 ? "'" + in + "' is negative; give a whole number >= 0" : std::string();
+      },
+      "UINT"));
+}
+
 int ConfigLineOf(const std::string& path, const std::string& key) {
   std::ifstream in(path);
   std::string line;

@@ -36,6 +36,9 @@ std::map<std::string, double> ParseAssignments(const std::string& text, const st
 
 /// Adds the validator that rejects NaN and ±inf for a floating-point option.
 CLI::Option* Finite(CLI::Option* opt);
+/// Adds the validator that rejects a negative value for an unsigned option
+/// (CLI11 takes "-1" modulo 2^64).
+CLI::Option* NotNegative(CLI::Option* opt);
 
 /// Line number of the first line of a TOML file that assigns `key`, 0 if none (for messages).
 int ConfigLineOf(const std::string& path, const std::string& key);

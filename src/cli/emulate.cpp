@@ -23,7 +23,8 @@ Command SetupEmulate(CLI::App& parent, EmulateOptions* o) {
   Finite(app->add_option("--speed", o->speed_mps, "Vehicle speed [m/s]"))->capture_default_str();
   Finite(app->add_option("--duration", o->duration_s, "Emulated time [s]"))->capture_default_str();
   Finite(app->add_option("--dt", o->dt_s, "Sample time of the road and the traces [s]"))->capture_default_str();
-  app->add_option("--seed", o->seed, "Seed of the random road and of the sensor noise")->capture_default_str();
+  NotNegative(app->add_option("--seed", o->seed, "Seed of the random road and of the sensor noise"))
+      ->capture_default_str();
   app->add_option("--controller", o->controller,
                   "two-dof (the paper's feedback plus a feedforward of the reference's force) | paper (the paper's H2 "
                   "feedback alone)")
@@ -115,6 +116,7 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
 
   output.damper = chosen.description;
   output.road = spec.ToString();
+  if (spec.kind == road::RoadSpec::Kind::kIso8608 || o.sensor_noise > 0.0) output.seed = o.seed;
   output.reference_stiffness_Npm = kbar;
   output.speed_mps = o.speed_mps;
   output.duration_s = o.duration_s;

@@ -36,7 +36,7 @@ Command SetupRide(CLI::App& parent, RideOptions* o) {
   Finite(app->add_option("--dt", o->dt_s, "Time step [s]"))->capture_default_str();
   Finite(app->add_option("--lead-in", o->lead_in_s,
                          "Seconds left out of the metrics (default: 10 % of a random road, else 0)"));
-  app->add_option("--seed", o->seed, "Seed of the random road")->capture_default_str();
+  NotNegative(app->add_option("--seed", o->seed, "Seed of the random road"))->capture_default_str();
   app->add_option("--method", o->method, "time (simulate) | exact (ISO 8608 roads; nonlinear dampers linearized)")
       ->check(CLI::IsMember({"time", "exact"}))
       ->capture_default_str();
@@ -87,6 +87,7 @@ int RunRide(const RideOptions& o, std::ostream& out) {
   result.duration_s = o.duration_s;
   result.motion_ratio = v.motion_ratio;
   result.method = o.method;
+  if ((random && o.method == "time") || (!o.record_path.empty() && o.noise > 0.0)) result.seed = o.seed;
   result.csv_path = o.csv_path;
   result.record_path = o.record_path;
   result.html_path = o.html;

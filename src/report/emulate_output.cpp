@@ -1,6 +1,7 @@
 #include "report/emulate_output.h"
 
 #include "common/text.h"
+#include "report/ride_output.h"
 #include "report/table.h"
 
 namespace dampsel::report {
@@ -27,6 +28,7 @@ void to_json(Json& j, const EmulateOutput& o) {
                    {"power_limit_W", o.actuator.power_limit_W},
                    {"bandwidth_hz", o.actuator.bandwidth_hz}};
   j["sensor_noise"] = o.sensor_noise;
+  if (o.seed) j["seed"] = *o.seed;
   if (e.controller == sim::ControllerKind::kTwoDof) j["lead_ratio"] = e.lead_ratio;
   if (!e.lead_trials.empty()) {
     Json trials = Json::array();
@@ -69,6 +71,7 @@ void from_json(const Json& j, EmulateOutput& o) {
   const Json& a = j.at("actuator");
   o.actuator = {Num(a, "force_limit_N"), Num(a, "power_limit_W"), Num(a, "bandwidth_hz")};
   o.sensor_noise = Num(j, "sensor_noise");
+  o.seed = Maybe<std::uint64_t>(j, "seed");
   e.lead_ratio = Get(j, "lead_ratio", 1.0);
   e.lead_trials.clear();
   if (j.contains("lead_trials")) {
@@ -88,8 +91,8 @@ void from_json(const Json& j, EmulateOutput& o) {
 void WriteText(const EmulateOutput& o, const TextOptions&, std::ostream& out) {
   const verify::EmulationResult& e = o.emulation;
   const bool two_dof = e.controller == sim::ControllerKind::kTwoDof;
-  out << Wrap("Emulation: " + o.damper + " (K̄ = " + ToText(o.reference_stiffness_Npm) + " N/m) on " + o.road + " at " +
-              ToText(o.speed_mps) + " m/s, " + ToText(o.duration_s) +
+  out << Wrap("Emulation: " + o.damper + " (K̄ = " + ToText(o.reference_stiffness_Npm) + " N/m) on " +
+              RoadWithSeed(o.road, o.seed) + " at " + ToText(o.speed_mps) + " m/s, " + ToText(o.duration_s) +
               " s; the test vehicle with Bs = " + ToText(o.installed_damping_Nspm) +
               " N·s/m, Ks = " + ToText(o.installed_stiffness_Npm) + " N/m installed, " + sim::ToString(e.controller) +
               " controller, actuator " + ToText(o.actuator.force_limit_N) + " N, " + ToText(o.actuator.power_limit_W) +

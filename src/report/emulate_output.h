@@ -3,6 +3,8 @@
 // writes with --csv.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -16,6 +18,7 @@ namespace dampsel::report {
 
 struct EmulateOutput {
   std::string damper, road;
+  std::optional<std::uint64_t> seed;  // of the random road and the sensor noise, when either was drawn
   double reference_stiffness_Npm = 0.0, speed_mps = 0.0, duration_s = 0.0;
   double installed_damping_Nspm = 0.0, installed_stiffness_Npm = 0.0;  // of the test vehicle
   verify::ActuatorLimits actuator;

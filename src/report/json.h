@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 namespace dampsel {
@@ -28,6 +29,13 @@ template <typename T>
 T Get(const Json& j, const char* key, T fallback) {
   const auto it = j.find(key);
   return it == j.end() || it->is_null() ? fallback : it->get<T>();
+}
+
+/// For from_json: the value at `key`, or nothing when it is missing or null.
+template <typename T>
+std::optional<T> Maybe(const Json& j, const char* key) {
+  const auto it = j.find(key);
+  return it == j.end() || it->is_null() ? std::nullopt : std::optional<T>(it->get<T>());
 }
 
 }  // namespace report

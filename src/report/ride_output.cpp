@@ -44,6 +44,7 @@ void to_json(Json& j, const RideOutput& r) {
        {"duration_s", r.duration_s},
        {"motion_ratio", r.motion_ratio},
        {"method", r.method}};
+  if (r.seed) j["seed"] = *r.seed;
   j.update(Json(m.comfort));
   j.update({{"dlc", m.dlc},
             {"liftoff_fraction", m.liftoff_fraction},
@@ -71,6 +72,7 @@ void from_json(const Json& j, RideOutput& r) {
   r.duration_s = Num(j, "duration_s");
   r.motion_ratio = Num(j, "motion_ratio");
   r.method = j.at("method").get<std::string>();
+  r.seed = Maybe<std::uint64_t>(j, "seed");
   r.vehicle_caveat = Get(j, "vehicle_caveat", std::string());
   ride::RideMetrics& m = r.metrics;
   m.comfort = j.get<ride::WeightedMetrics>();
@@ -92,6 +94,10 @@ void from_json(const Json& j, RideOutput& r) {
   r.html_path = Get(j, "html", std::string());
 }
 
+std::string RoadWithSeed(const std::string& road, const std::optional<std::uint64_t>& seed) {
+  return seed ? road + " (seed " + std::to_string(*seed) + ")" : road;
+}
+
 std::vector<std::pair<std::string, std::string>> RideMetricRows(const ride::RideMetrics& m, const std::string& method) {
   auto num = [](double x, int p = 4) { return std::isfinite(x) ? ToText(x, p) : std::string("n/a"); };
   return {{"aw (Wk) [m/s²]", num(m.comfort.aw_mps2)},
@@ -109,8 +115,8 @@ std::vector<std::pair<std::string, std::string>> RideMetricRows(const ride::Ride
 }
 
 void WriteText(const RideOutput& r, const TextOptions&, std::ostream& out) {
-  out << "Ride: " << r.damper << " on " << r.road << " at " << ToText(r.speed_mps) << " m/s, " << ToText(r.duration_s)
-      << " s (" << r.method << " method)\n";
+  out << "Ride: " << r.damper << " on " << RoadWithSeed(r.road, r.seed) << " at " << ToText(r.speed_mps) << " m/s, "
+      << ToText(r.duration_s) << " s (" << r.method << " method)\n";
   if (!r.vehicle_caveat.empty()) out << Wrap("caveat: " + r.vehicle_caveat, 120, "  ");
   if (r.linearization)
     out << "  statistical linearization: " << ToText(r.linearization->damper_rate_Nspm, 5) << " N·s/m"

@@ -2,6 +2,7 @@
 // and time-series CSV (report/output.h).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -25,8 +26,9 @@ void from_json(const Json& j, WeightedMetrics& m);
 namespace dampsel::report {
 
 struct RideOutput {
-  std::string damper;  ///< what was rated, as the user named it
-  std::string road;    ///< road::RoadSpec::ToString()
+  std::string damper;                 ///< what was rated, as the user named it
+  std::string road;                   ///< road::RoadSpec::ToString()
+  std::optional<std::uint64_t> seed;  ///< of the random road (and the record's noise), when one was drawn
   double speed_mps = 0.0, duration_s = 0.0, motion_ratio = 1.0;
   std::string method;          ///< "time" or "exact"
   std::string vehicle_caveat;  ///< cli::VehicleCaveat: the vehicle's placeholder values, if any
@@ -38,6 +40,10 @@ struct RideOutput {
 void to_json(Json& j, const RideOutput& r);
 void from_json(const Json& j, RideOutput& r);
 void WriteText(const RideOutput& r, const TextOptions& text, std::ostream& out);
+
+/// "iso8608:C (seed 1)": the road as the text forms name it, with the seed
+/// that drew it, if any.
+std::string RoadWithSeed(const std::string& road, const std::optional<std::uint64_t>& seed);
 
 /// The metrics as the text table and the HTML report show them: label, value.
 std::vector<std::pair<std::string, std::string>> RideMetricRows(const ride::RideMetrics& m, const std::string& method);

@@ -29,11 +29,22 @@ TEST(RideCli, JsonHasTheDocumentedKeysForBothMethods) {
       EXPECT_NE(r.out.find(key), std::string::npos) << method << " " << key;
     }
     EXPECT_EQ(r.out.find("nan"), std::string::npos);
+    // The random road's seed, so that the result can be drawn again; the exact method draws none.
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.contains("seed"), std::string(method) == "time") << method;
+    if (j.contains("seed")) {
+      EXPECT_EQ(j.at("seed"), 1);
+    }
   }
   const Result lin =
       Invoke({"ride", "--linear-damping", "1000", "--road", "bump:0.05,2", "--speed", "10", "--duration", "3"});
   ASSERT_EQ(lin.code, kExitOk) << lin.err;
   EXPECT_NE(lin.out.find("aw (Wk)"), std::string::npos);
+  EXPECT_EQ(lin.out.find("seed"), std::string::npos) << lin.out;  // a bump is not drawn
+  const Result seeded =
+      Invoke({"ride", "--linear-damping", "1000", "--road", "iso8608:C", "--duration", "5", "--seed", "7"});
+  ASSERT_EQ(seeded.code, kExitOk) << seeded.err;
+  EXPECT_NE(seeded.out.find("on iso8608:C (seed 7) at 20 m/s"), std::string::npos) << seeded.out;
 }
 
 TEST(RideCli, EachBadInputGetsAClearError) {
@@ -55,6 +66,9 @@ TEST(RideCli, EachBadInputGetsAClearError) {
       {{"ride", "--linear-damping", "1000", "--road", "file:" + profile, "--speed", "10", "--duration", "1"},
        ":3: gap of 5 m"},
       {{"ride", "--linear-damping", "1000", "--road", "cobbles"}, "unknown road 'cobbles'"},
+      // A negative seed was taken modulo 2^64.
+      {{"ride", "--linear-damping", "1000", "--seed", "-1"}, "--seed: '-1' is negative; give a whole number >= 0"},
+      {{"emulate", "--linear-damping", "1000", "--seed", " -3"}, "--seed: ' -3' is negative"},
   };
   std::ofstream(profile) << "distance_m,height_m\n0,0\n5,0.01\n10,0\n";
   for (const Case& c : cases) {
@@ -217,6 +231,7 @@ TEST(EmulateCli, ReportsBothErrorMeasuresAndTheActuatorDemand) {
     EXPECT_TRUE(j.at(key).is_number()) << key;
   }
   EXPECT_TRUE(j.at("emulatable").get<bool>());
+  EXPECT_EQ(j.at("seed"), 1);  // of the default ISO 8608 road
   std::ifstream f(csv);
   std::string header, row;
   std::getline(f, header);
