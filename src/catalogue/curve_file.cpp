@@ -65,11 +65,31 @@ class Context {
   void Note(RepairRule r, const std::string& detail) { notes_.push_back({r, detail}); }
   const CurveFileOptions& options() const { return options_; }
   std::vector<RepairNote>& notes() { return notes_; }
+  /// The factor to SI for a column that names no unit: the option's, or 1
+  /// (m/s, N), which is then remembered for the import's notes.
+  double VelocityFactor() {
+    if (!options_.velocity_to_mps) assumed_velocity_unit_ = true;
+    return options_.velocity_to_mps.value_or(1.0);
+  }
+  double ForceFactor() {
+    if (!options_.force_to_N) assumed_force_unit_ = true;
+    return options_.force_to_N.value_or(1.0);
+  }
+  /// What VelocityFactor and ForceFactor took without being told.
+  std::vector<std::string> AssumedUnits() const {
+    std::vector<std::string> out;
+    if (assumed_velocity_unit_)
+      out.push_back("velocity read in m/s: the file names no unit for it and --velocity-unit was not given");
+    if (assumed_force_unit_)
+      out.push_back("force read in N: the file names no unit for it and --force-unit was not given");
+    return out;
+  }
 
  private:
   std::string path_;
   const CurveFileOptions& options_;
   std::vector<RepairNote> notes_;
+  bool assumed_velocity_unit_ = false, assumed_force_unit_ = false;
 };
 
 double Number(const Context& ctx, const std::string& cell, int line, int column, const std::string& name) {
@@ -122,7 +142,7 @@ CurveFormat Detect(const std::vector<std::pair<int, std::string>>& lines, const 
 void ParseTwoColumn(Context& ctx, const std::vector<std::pair<int, std::string>>& lines, std::vector<RawSetting>& out) {
   RawSetting s;
   s.label = ctx.options().setting;
-  const double kv = ctx.options().velocity_to_mps, kf = ctx.options().force_to_N;
+  const double kv = ctx.VelocityFactor(), kf = ctx.ForceFactor();
   for (const auto& [n, line] : lines) {
     const auto f = SplitCsv(line);
     if (f.size() != 2) {
@@ -179,7 +199,7 @@ void ParseWide(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
     (comp ? s.compression_declared : s.rebound_declared) = true;
     pairs.push_back({index[label], comp, fname});
   }
-  const double kv = ctx.options().velocity_to_mps, kf = ctx.options().force_to_N;
+  const double kv = ctx.VelocityFactor(), kf = ctx.ForceFactor();
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const auto& [n, line] = lines[i];
     const auto f = SplitCsv(line);
@@ -207,7 +227,7 @@ void ParseWide(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
 // "speed_in_per_s", "force [kN]"), to SI; the flag's unit when the name has
 // none. A unit that is not recognized is an error naming the column: read as
 // SI it would be silently wrong.
-double UnitFromName(const Context& ctx, int line, int column, const std::string& name, bool velocity, double fallback) {
+double UnitFromName(Context& ctx, int line, int column, const std::string& name, bool velocity) {
   std::string l = Lower(name);
   for (const char* word :
        velocity ? std::vector<const char*>{"velocity", "speed", "v"} : std::vector<const char*>{"force", "f"}) {
@@ -225,7 +245,7 @@ double UnitFromName(const Context& ctx, int line, int column, const std::string&
     unit += '/';
     unit += denominator;
   }
-  if (unit.empty()) return fallback;
+  if (unit.empty()) return velocity ? ctx.VelocityFactor() : ctx.ForceFactor();
   static const std::vector<std::pair<std::string, double>> kVelocity = {
       {"m/s", 1.0},        {"mps", 1.0},       {"ms1", 1.0},        {"mm/s", 1e-3},  {"mmps", 1e-3},   {"cm/s", 1e-2},
       {"cmps", 1e-2},      {"in/s", 0.0254},   {"inps", 0.0254},    {"ips", 0.0254}, {"ft/s", 0.3048}, {"ftps", 0.3048},
@@ -274,10 +294,8 @@ void ParseLong(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
              "long format needs a velocity column and a force column in the header, got " + QuoteCell(lines[0].second) +
                  DelimiterHint(lines[0].second));
   }
-  const double kv =
-      UnitFromName(ctx, hline, iv + 1, header[static_cast<std::size_t>(iv)], true, ctx.options().velocity_to_mps);
-  const double kf =
-      UnitFromName(ctx, hline, iforce + 1, header[static_cast<std::size_t>(iforce)], false, ctx.options().force_to_N);
+  const double kv = UnitFromName(ctx, hline, iv + 1, header[static_cast<std::size_t>(iv)], true);
+  const double kf = UnitFromName(ctx, hline, iforce + 1, header[static_cast<std::size_t>(iforce)], false);
   const bool pos_ext = ctx.options().positive_velocity_is_extension;
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 1; i < lines.size(); ++i) {
@@ -626,6 +644,7 @@ ParsedCurveFile ParseCurveFile(const std::string& path, const std::string& text,
     out.settings.push_back(std::move(s));
   }
   out.repairs = std::move(ctx.notes());
+  for (std::string& n : ctx.AssumedUnits()) out.notes.push_back(std::move(n));
   return out;
 }
 

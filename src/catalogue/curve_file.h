@@ -33,8 +33,10 @@ std::vector<std::string> AllRepairRuleNames();
 
 struct CurveFileOptions {
   CurveFormat format = CurveFormat::kAuto;
-  double velocity_to_mps = 1.0;  // from --velocity-unit: mm/s 1e-3, in/s 0.0254, m/s 1
-  double force_to_N = 1.0;       // from --force-unit: N 1, lbf 4.4482216152605
+  /// From --velocity-unit (mm/s 1e-3, in/s 0.0254, m/s 1) and --force-unit
+  /// (N 1, lbf 4.4482216152605). Unset: not given; a file that names no unit
+  /// is then read in m/s and N, and ParsedCurveFile::notes says so.
+  std::optional<double> velocity_to_mps, force_to_N;
   /// Long format: which sign of the velocity column is extension.
   bool positive_velocity_is_extension = true;
   /// Setting label for files that do not name one (two-column).

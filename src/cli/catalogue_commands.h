@@ -17,8 +17,8 @@ struct ImportCurvesOptions {
   std::vector<std::string> files;
   std::string db;
   std::string format = "auto";
-  std::string velocity_unit = "m/s";
-  std::string force_unit = "N";
+  std::string velocity_unit;  // empty: not given
+  std::string force_unit;     // empty: not given
   std::string positive_velocity = "extension";
   std::string make, model, valving, setting, kind = "user", licence = "user data";
   std::string row;                   // chrono-models-csv: the row's id

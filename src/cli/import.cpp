@@ -71,9 +71,10 @@ Command SetupImportCurves(CLI::App& import, ImportCurvesOptions* o) {
   app->add_option("--format", o->format,
                   "auto | two-column | wide | long | json | chrono-json | adams-dpr | chrono-models-csv")
       ->capture_default_str();
-  app->add_option("--velocity-unit", o->velocity_unit, "m/s | mm/s | in/s (long files may name it in the header)")
-      ->capture_default_str();
-  app->add_option("--force-unit", o->force_unit, "N | lbf")->capture_default_str();
+  app->add_option("--velocity-unit", o->velocity_unit,
+                  "m/s | mm/s | in/s, for columns that name no unit (long files may name it in the header); not "
+                  "given: m/s, and the import says so");
+  app->add_option("--force-unit", o->force_unit, "N | lbf, likewise; not given: N, and the import says so");
   app->add_option("--positive-velocity", o->positive_velocity, "long files: the sign that is extension or compression")
       ->check(CLI::IsMember({"extension", "compression"}))
       ->capture_default_str();
@@ -102,15 +103,15 @@ Command SetupImportCurves(CLI::App& import, ImportCurvesOptions* o) {
 int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
   catalogue::CurveFileOptions fo;
   fo.format = catalogue::CurveFormatFromString(o.format);
-  fo.velocity_to_mps = catalogue::VelocityUnitToMps(o.velocity_unit);
-  fo.force_to_N = catalogue::ForceUnitToN(o.force_unit);
+  if (!o.velocity_unit.empty()) fo.velocity_to_mps = catalogue::VelocityUnitToMps(o.velocity_unit);
+  if (!o.force_unit.empty()) fo.force_to_N = catalogue::ForceUnitToN(o.force_unit);
   fo.positive_velocity_is_extension = o.positive_velocity == "extension";
   fo.setting = o.setting;
   fo.row = o.row;
   for (const std::string& r : o.repairs) fo.repairs.insert(catalogue::RepairRuleFromString(r));
   std::string options = "format=" + o.format;
-  options += " velocity_unit=" + o.velocity_unit;
-  options += " force_unit=" + o.force_unit;
+  if (!o.velocity_unit.empty()) options += " velocity_unit=" + o.velocity_unit;
+  if (!o.force_unit.empty()) options += " force_unit=" + o.force_unit;
   options += " positive_velocity=" + o.positive_velocity;
   for (const std::string& r : o.repairs) options += " repair=" + r;
   if (!o.row.empty()) options += " row=" + o.row;

@@ -33,6 +33,27 @@ TEST(CurveFile, TwoColumnInterleavedBranchesBySign) {
   EXPECT_EQ(f.settings[0].rebound.force_N, (std::vector<double>{40.0, 70.0}));
 }
 
+// A unit neither the file nor an option names is read as SI, and the notes
+// say so; a unit in the column name or an option given leaves no note.
+TEST(CurveFile, AUnitNobodyNamedIsSaid) {
+  CurveFileOptions none;
+  none.setting = "s";
+  const auto bare = ParseCurveFile("f.csv", "0.1, 50\n0.1, -40\n", none);
+  EXPECT_EQ(bare.settings[0].compression.speed_mps, (std::vector<double>{0.1}));
+  EXPECT_EQ(bare.notes, (std::vector<std::string>{
+                            "velocity read in m/s: the file names no unit for it and --velocity-unit was not given",
+                            "force read in N: the file names no unit for it and --force-unit was not given"}));
+  EXPECT_EQ(
+      ParseCurveFile("f.csv", "10, 50\n", Mm()).notes,
+      (std::vector<std::string>{"force read in N: the file names no unit for it and --force-unit was not given"}));
+  const auto named = ParseCurveFile("f.csv", "velocity_mm/s,force_lbf\n-100,-10\n100,12\n", none);
+  EXPECT_TRUE(named.notes.empty());
+  EXPECT_NEAR(named.settings[0].rebound.force_N[0], 12 * 4.4482216152605, 1e-9);
+  const auto half = ParseCurveFile("f.csv", "velocity,force_N\n-0.1,-10\n0.1,12\n", none);
+  EXPECT_EQ(half.notes, (std::vector<std::string>{
+                            "velocity read in m/s: the file names no unit for it and --velocity-unit was not given"}));
+}
+
 TEST(CurveFile, WideRaggedColumns) {
   const std::string text =
       "(0-1) V-C,(0-1) C,(0-1) V-R,(0-1) R\n"
