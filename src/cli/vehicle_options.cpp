@@ -83,7 +83,10 @@ model::QuarterCar ReadVehicle(const std::string& path, model::QuarterCar car, Ve
         }
         const model::QuarterCarField* field = FieldNamed(item.name);
         if (field == nullptr) throw std::invalid_argument(where + ": unknown key '" + item.name + "'");
-        if (item.inputs.size() != 1) throw std::invalid_argument(where + ": " + item.name + " must be one number");
+        if (item.inputs.size() != 1) {
+          throw std::invalid_argument(where + ": " + item.name + " must be one number, given once; the file gives " +
+                                      std::to_string(item.inputs.size()) + " values (a key repeated, or a list)");
+        }
         const auto v = ParseDouble(item.inputs[0]);
         if (!v)
           throw std::invalid_argument(where + ": " + item.name + " = '" + item.inputs[0] + "' is not a finite number");

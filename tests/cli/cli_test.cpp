@@ -97,6 +97,9 @@ TEST(Cli, BadVehicleFileNamesFileAndLine) {
   ExpectUsageError({"simulate", "--vehicle", path}, path + ":2: unknown key 'wheelbase_m'");
   std::ofstream(path) << "sprung_mass_kg = heavy\n";
   ExpectUsageError({"simulate", "--vehicle", path}, path + ":1: sprung_mass_kg = 'heavy' is not a finite number");
+  std::ofstream(path) << "sprung_mass_kg = 243\nsprung_mass_kg = 300\n";
+  ExpectUsageError({"simulate", "--vehicle", path},
+                   path + ":1: sprung_mass_kg must be one number, given once; the file gives 2 values");
   std::remove(path.c_str());
   ExpectUsageError({"simulate", "--vehicle", TempPath("does_not_exist.toml")}, "--vehicle");
 }
