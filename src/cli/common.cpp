@@ -130,6 +130,10 @@ void ApplyJobFile(CLI::App* app, const std::string& path, const std::string& tab
     const bool empty = item.inputs.empty() || std::all_of(item.inputs.begin(), item.inputs.end(),
                                                           [](const std::string& v) { return Trim(v).empty(); });
     if (empty) throw std::invalid_argument(where + ": " + item.name + " has no value");
+    if (item.inputs.size() > 1 && opt->get_items_expected_max() <= 1) {
+      throw std::invalid_argument(where + ": " + item.name + " takes one value; the file gives " +
+                                  std::to_string(item.inputs.size()) + " (a key repeated, or a list)");
+    }
     try {
       for (const std::string& v : item.inputs) opt->add_result(v);
       opt->run_callback();

@@ -139,6 +139,12 @@ TEST(RankCli, JobFileSetsOptionsAndFlagsWin) {
   const Result bad = Invoke({"rank", "--job", job});
   EXPECT_EQ(bad.code, kExitUsageError);
   EXPECT_NE(bad.err.find(job + ":2: unknown key 'wieghts'"), std::string::npos) << bad.err;
+  std::ofstream(job) << "top = 3\ntop = 4\n";
+  const Result twice = Invoke({"rank", "--job", job});
+  EXPECT_EQ(twice.code, kExitUsageError);
+  EXPECT_NE(twice.err.find(job + ":1: top takes one value; the file gives 2 (a key repeated, or a list)"),
+            std::string::npos)
+      << twice.err;
   std::ofstream(job) << "pareto = 3\ntop = \n";  // a key without a value is an error, not the default
   const Result empty = Invoke({"rank", "--job", job});
   EXPECT_EQ(empty.code, kExitUsageError);
