@@ -23,8 +23,8 @@ Command SetupRuns(CLI::App& parent, RunsOptions* o) {
 
 int RunRuns(const RunsOptions& o, std::ostream& out) {
   catalogue::Database db = OpenCatalogueForReading(o.db.empty() ? DefaultCatalogue() : o.db);
-  if (o.show > 0) {
-    const auto run = catalogue::LoadRankRun(db, o.show);
+  if (o.show != RunsOptions::kNotGiven) {
+    const auto run = o.show > 0 ? catalogue::LoadRankRun(db, o.show) : std::nullopt;
     if (!run) throw std::invalid_argument("--show: no rank run " + std::to_string(o.show) + " (see dampsel runs)");
     if (o.json) {
       const Json j = {{"id", run->id},

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <ostream>
 #include <string>
 
@@ -11,7 +12,8 @@ namespace dampsel::cli {
 /// `dampsel runs`: the rank runs stored in a catalogue.
 struct RunsOptions {
   std::string db;
-  int64_t show = 0;
+  int64_t show = kNotGiven;
+  static constexpr int64_t kNotGiven = std::numeric_limits<int64_t>::min();
   bool json = false, wide = false;
 };
 

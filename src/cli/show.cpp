@@ -75,6 +75,12 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
   for (double v : o.speeds_mps) {
     if (!(v > 0.0)) throw std::invalid_argument("--speeds: speeds must be > 0, got " + ToText(v));
   }
+  // Checked before anything is written: the ζ of the figures comes late.
+  for (const auto& [flag, value] :
+       {std::pair{"--motion-ratio", o.motion_ratio}, std::pair{"--wheel-rate-Npm", o.wheel_rate_Npm},
+        std::pair{"--sprung-mass-kg", o.sprung_mass_kg}}) {
+    if (!(value > 0.0)) throw std::invalid_argument(std::string(flag) + " must be > 0, got " + ToText(value));
+  }
   const auto& info = damper->info;
   // One sweep model of every setting, for the report, --at and the output.
   const auto measured = catalogue::MeasuredSettings(settings);

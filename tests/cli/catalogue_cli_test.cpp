@@ -94,6 +94,16 @@ TEST_F(CatalogueCli, ListShowAndCheckTheShippedCatalogue) {
 // and fit parameters are shortened (never a setting label, which --setting
 // takes); --wide gives everything whole. The stored fit parameters are shown
 // at 4 significant figures rather than as 17-digit JSON.
+// The corner for ζ is checked before anything is written (half the text, then the error, before).
+TEST_F(CatalogueCli, ShowChecksTheCornerFirst) {
+  for (const char* flag : {"--motion-ratio", "--wheel-rate-Npm", "--sprung-mass-kg"}) {
+    const Result r = Invoke({"show", "1", flag, "0"});
+    EXPECT_EQ(r.code, kExitUsageError) << flag;
+    EXPECT_NE(r.err.find(std::string(flag) + " must be > 0, got 0"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out.substr(0, 200);
+  }
+}
+
 TEST_F(CatalogueCli, ShowFitsA120ColumnTerminal) {
   const Result list = Invoke({"list", "--csv"});
   const auto dampers = std::count(list.out.begin(), list.out.end(), '\n') - 1;

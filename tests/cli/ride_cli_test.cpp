@@ -218,6 +218,11 @@ TEST(RankCli, RunsAreStoredInYourOwnCatalogueAndShownAgain) {
   const Result missing = Invoke({"runs", "--db", db, "--show", "99"});
   EXPECT_EQ(missing.code, kExitUsageError);
   EXPECT_NE(missing.err.find("no rank run 99"), std::string::npos);
+  for (const char* id : {"0", "-1"}) {  // were taken for "not given": the list, exit 0
+    const Result none = Invoke({"runs", "--db", db, "--show", id});
+    EXPECT_EQ(none.code, kExitUsageError) << id;
+    EXPECT_NE(none.err.find(std::string("--show: no rank run ") + id), std::string::npos) << none.err;
+  }
   const Result shipped = Invoke({"rank", "--top", "0"});
   EXPECT_NE(shipped.out.find("Not stored: the shipped catalogue is read-only"), std::string::npos);
   for (const char* s : {"", "-wal", "-shm"}) std::filesystem::remove(db + s);
