@@ -11,7 +11,8 @@ Command SetupComfort(CLI::App& parent, ComfortOptions* o) {
   CLI::App* app = parent.add_subcommand(
       "comfort", "ISO 2631-1 comfort of a measured acceleration record (seat or body accelerometer, rig acc channel)");
   app->add_option("FILE", o->file, "CSV with a header: a time column (t_s) and an acceleration column (acc_mps2)")
-      ->required();
+      ->required()
+      ->check(CLI::ExistingFile);
   app->add_option("--column", o->columns,
                   "acc=NAME[:UNIT] (mps2, g, mg, ft/s2) or t=NAME[:UNIT] (s, ms, us); a unit in the name "
                   "(az_g, time_ms) is read, any other must be given")

@@ -41,7 +41,8 @@ int RunExport(const ExportOptions& o, std::ostream& out) {
     return kExitOk;
   }
   std::ofstream f(o.output, std::ios::binary);
-  if (!f || !(f << text) || !f.flush()) throw std::runtime_error("--output: cannot write '" + o.output + "'");
+  if (!f) throw std::invalid_argument("--output: cannot write '" + o.output + "'");  // as report::WriteHtmlFile
+  if (!(f << text) || !f.flush()) throw std::runtime_error("--output: writing '" + o.output + "' failed");
   out << "wrote " << chosen.description << " (" << c.velocity_mps.size() << " points) to " << o.output << " as "
       << o.format << '\n';
   return kExitOk;

@@ -140,7 +140,7 @@ AccelerationRecord ParseAccelerationFile(const std::string& path, std::istream& 
                                   ToText(t[t.size() - 2], 12) + " s)");
     line_of.push_back(n);
   }
-  if (header.empty()) throw std::invalid_argument(path + ": no header row");
+  if (header.empty()) throw std::invalid_argument(path + ": no header row (the file is empty, or comments only)");
   if (r.acc_mps2.size() < 2)
     throw std::invalid_argument(path + ": " + std::to_string(r.acc_mps2.size()) + " samples, at least 2 needed");
   if (!timed) {

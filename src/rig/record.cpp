@@ -211,7 +211,7 @@ RigRecord ParseRigRecord(const std::string& path, std::istream& in, const RigRea
     }
     line_of_row.push_back(n);
   }
-  if (header.empty()) throw std::invalid_argument(path + ":" + std::to_string(n) + ": no header row");
+  if (header.empty()) throw std::invalid_argument(path + ": no header row (the file is empty, or comments only)");
   if (r.size() < options.min_samples) {
     throw std::invalid_argument(path + ":" + std::to_string(n) + ": " + std::to_string(r.size()) +
                                 " samples, at least " + std::to_string(options.min_samples) + " needed");

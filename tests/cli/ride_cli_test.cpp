@@ -364,6 +364,10 @@ TEST(ComfortCli, RatesARideRecordWithTheKeysRideUses) {
   EXPECT_EQ(missing.code, kExitUsageError);
   EXPECT_NE(missing.err.find(rec + ":"), std::string::npos) << missing.err;
   EXPECT_NE(missing.err.find("missing column 'az'"), std::string::npos) << missing.err;
+  // A directory is not a record (it read as an empty file: "no header row").
+  const Result dir = Invoke({"comfort", ::testing::TempDir()});
+  EXPECT_EQ(dir.code, kExitUsageError);
+  EXPECT_NE(dir.err.find("directory"), std::string::npos) << dir.err;
   std::filesystem::remove(rec);
 }
 
