@@ -114,7 +114,9 @@ RoadSignal SynthesizeIso8608(const Iso8608& road, const SamplingOptions& s, uint
 
 RoadSignal Step(double height_m, const SamplingOptions& s) {
   s.Validate();
-  if (!std::isfinite(height_m)) throw std::invalid_argument("step height must be finite");
+  if (!std::isfinite(height_m) || height_m == 0.0)
+    throw std::invalid_argument("step height must be finite and non-zero (a flat road excites nothing), got " +
+                                ToText(height_m) + " m");
   RoadSignal r;
   r.time_step_s = s.time_step_s;
   r.z_m.assign(Samples(s), height_m);
@@ -124,7 +126,9 @@ RoadSignal Step(double height_m, const SamplingOptions& s) {
 
 RoadSignal Bump(double h, double length, const SamplingOptions& s, double lead_in_s) {
   s.Validate();
-  if (!std::isfinite(h)) throw std::invalid_argument("bump height must be finite");
+  if (!std::isfinite(h) || h == 0.0)
+    throw std::invalid_argument("bump height must be finite and non-zero (a flat road excites nothing), got " +
+                                ToText(h) + " m");
   if (!(length > 0.0) || !std::isfinite(length))
     throw std::invalid_argument("bump length must be finite and > 0, got " + ToText(length) + " m");
   const double passage_s = length / s.speed_mps;
@@ -153,8 +157,12 @@ RoadSignal Bump(double h, double length, const SamplingOptions& s, double lead_i
 
 RoadSignal SineSweep(double a, double f0, double f1, const SamplingOptions& s) {
   s.Validate();
-  if (!std::isfinite(a) || !(f0 > 0.0) || !(f1 > 0.0))
-    throw std::invalid_argument("sweep: amplitude finite, frequencies > 0");
+  if (!std::isfinite(a) || a == 0.0)
+    throw std::invalid_argument("sweep: the amplitude must be finite and non-zero (a flat road excites nothing), got " +
+                                ToText(a) + " m");
+  if (!(f0 > 0.0) || !(f1 > 0.0) || !std::isfinite(f0) || !std::isfinite(f1))
+    throw std::invalid_argument("sweep: the frequencies must be finite and > 0 Hz, got " + ToText(f0) + " and " +
+                                ToText(f1) + " Hz");
   if (std::max(f0, f1) > 0.5 / s.time_step_s) {  // beyond it the samples alias to a lower frequency
     throw std::invalid_argument("sweep: " + ToText(std::max(f0, f1)) + " Hz is above the Nyquist frequency " +
                                 ToText(0.5 / s.time_step_s) + " Hz of the time step " + ToText(s.time_step_s) + " s");

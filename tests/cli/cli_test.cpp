@@ -110,6 +110,7 @@ TEST(Cli, EachBadInputGetsOneClearMessage) {
   ExpectUsageError({"design", "--suspension-stiffness-Npm", "-1"}, "suspension_stiffness_Npm must be > 0");
   ExpectUsageError({"simulate", "--tyre-stiffness-Npm", "nan"}, "'nan' is not a number");
   ExpectUsageError({"simulate", "--step", "inf"}, "'inf' is not a number");
+  ExpectUsageError({"simulate", "--step", "0"}, "step height must be finite and non-zero");  // its errors read 0 %
   ExpectUsageError({"simulate", "--dt", "0"}, "time step dt must be finite and > 0");
   ExpectUsageError({"simulate", "--dt", "-1e-3"}, "time step dt must be finite and > 0");
   ExpectUsageError({"simulate", "--duration", "0"}, "duration must be finite and > 0");

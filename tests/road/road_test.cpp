@@ -134,6 +134,15 @@ TEST(Road, ProfilesTheSamplesCannotCarryAreRefused) {
             "sweep: 1e+09 Hz is above the Nyquist frequency 500 Hz of the time step 0.001 s");
   EXPECT_EQ(message([&] { SineSweep(0.01, 600.0, 1.0, s); }).rfind("sweep: 600 Hz is above", 0), 0u);
   EXPECT_EQ(SineSweep(0.01, 1.0, 500.0, s).z_m.size(), 2001u);
+  // A flat road excites nothing: every error of an emulation on it read 0 %.
+  EXPECT_EQ(message([&] { Step(0.0, s); }),
+            "step height must be finite and non-zero (a flat road excites nothing), got 0 m");
+  EXPECT_EQ(message([&] { Bump(0.0, 1.0, s); }).rfind("bump height must be finite and non-zero", 0), 0u);
+  EXPECT_EQ(message([&] { SineSweep(0.0, 1.0, 5.0, s); }).rfind("sweep: the amplitude must be finite and non-zero", 0),
+            0u);
+  EXPECT_EQ(message([&] { SineSweep(0.01, 1.0, INFINITY, s); }),
+            "sweep: the frequencies must be finite and > 0 Hz, got 1 and inf Hz");
+  EXPECT_EQ(Step(-0.01, s).z_m.back(), -0.01);  // a step down is a road
 }
 
 TEST(Road, MeasuredProfileRules) {
