@@ -1,5 +1,6 @@
 #include "road/road.h"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <fstream>
@@ -229,6 +230,10 @@ RoadSignal MeasuredProfile(const std::string& path, const SamplingOptions& s) {
     z.push_back(zv);
   }
   if (x.size() < 2) throw std::invalid_argument(path + ": the profile needs at least two points");
+  if (std::all_of(z.begin(), z.end(), [&](double h) { return h == z.front(); })) {
+    throw std::invalid_argument(path + ": the profile is flat (every height is " + ToText(z.front()) +
+                                " m): it excites nothing");
+  }
   const double rate = by_distance ? s.speed_mps : 1.0;  // d(x)/dt
   const double needed = rate * s.duration_s + x.front();
   if (x.back() < needed - 1e-9) {

@@ -167,6 +167,15 @@ TEST(Road, MeasuredProfileRules) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find(":4: gap of 4.5 m"), std::string::npos) << e.what();
   }
+  std::ofstream(p) << "distance_m,height_m\n0,0.02\n1,0.02\n2,0.02\n";
+  try {
+    MeasuredProfile(p, s);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(": the profile is flat (every height is 0.02 m): it excites nothing"),
+              std::string::npos)
+        << e.what();
+  }
   std::filesystem::remove(p);
 }
 
