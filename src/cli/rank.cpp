@@ -10,8 +10,8 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
-#include <string>
 #include <stdexcept>
+#include <string>
 
 #include "catalogue/catalogue.h"
 #include "cli/catalogue_access.h"
