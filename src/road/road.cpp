@@ -113,11 +113,16 @@ RoadSignal SynthesizeIso8608(const Iso8608& road, const SamplingOptions& s, uint
   return r;
 }
 
+void RequireExcitingHeight(double height_m, const std::string& what) {
+  if (!std::isfinite(height_m) || height_m == 0.0) {
+    throw std::invalid_argument(what + " must be finite and non-zero (a flat road excites nothing), got " +
+                                ToText(height_m) + " m");
+  }
+}
+
 RoadSignal Step(double height_m, const SamplingOptions& s) {
   s.Validate();
-  if (!std::isfinite(height_m) || height_m == 0.0)
-    throw std::invalid_argument("step height must be finite and non-zero (a flat road excites nothing), got " +
-                                ToText(height_m) + " m");
+  RequireExcitingHeight(height_m, "step height");
   RoadSignal r;
   r.time_step_s = s.time_step_s;
   r.z_m.assign(Samples(s), height_m);
@@ -127,9 +132,7 @@ RoadSignal Step(double height_m, const SamplingOptions& s) {
 
 RoadSignal Bump(double h, double length, const SamplingOptions& s, double lead_in_s) {
   s.Validate();
-  if (!std::isfinite(h) || h == 0.0)
-    throw std::invalid_argument("bump height must be finite and non-zero (a flat road excites nothing), got " +
-                                ToText(h) + " m");
+  RequireExcitingHeight(h, "bump height");
   if (!(length > 0.0) || !std::isfinite(length))
     throw std::invalid_argument("bump length must be finite and > 0, got " + ToText(length) + " m");
   const double passage_s = length / s.speed_mps;
@@ -158,9 +161,7 @@ RoadSignal Bump(double h, double length, const SamplingOptions& s, double lead_i
 
 RoadSignal SineSweep(double a, double f0, double f1, const SamplingOptions& s) {
   s.Validate();
-  if (!std::isfinite(a) || a == 0.0)
-    throw std::invalid_argument("sweep: the amplitude must be finite and non-zero (a flat road excites nothing), got " +
-                                ToText(a) + " m");
+  RequireExcitingHeight(a, "sweep: the amplitude");
   if (!(f0 > 0.0) || !(f1 > 0.0) || !std::isfinite(f0) || !std::isfinite(f1))
     throw std::invalid_argument("sweep: the frequencies must be finite and > 0 Hz, got " + ToText(f0) + " and " +
                                 ToText(f1) + " Hz");

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/text.h"
+#include "road/road.h"
 #include "sim/discretize.h"
 
 namespace dampsel::sim {
@@ -246,10 +247,7 @@ lti::StateSpace EquivalentPassiveCar(const model::QuarterCar& car, const control
 }
 
 void StepOptions::Validate() const {
-  if (!std::isfinite(height_m) || height_m == 0.0) {
-    throw std::invalid_argument("step height must be finite and non-zero (a flat road excites nothing), got " +
-                                ToText(height_m) + " m");
-  }
+  road::RequireExcitingHeight(height_m, "step height");
   if (!std::isfinite(duration_s) || duration_s <= 0.0) {
     throw std::invalid_argument("duration must be finite and > 0, got " + ToText(duration_s) + " s");
   }
