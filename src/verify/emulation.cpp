@@ -91,11 +91,12 @@ struct Run {
 };
 
 // The loop's state in one vector, so that the integrator's combinations are
-// single vector expressions: plant ξ (4), reference x_ref, controller x_k
-// (NK states; Eigen::Dynamic for an unusual order), lead w, actuator force F_a.
+// single vector expressions: plant ξ (4), controller x_k (NK states;
+// Eigen::Dynamic for an unusual order), reference x_ref, lead w, actuator
+// force F_a.
 template <int NK>
 using LoopState = Eigen::Matrix<double, NK == Eigen::Dynamic ? Eigen::Dynamic : 7 + NK, 1>;
-constexpr int kStateRef = 4, kStateK = 5;  // then the lead at kStateK + NK, the actuator after it
+constexpr int kStateK = 4;  // then the reference at kStateK + NK, the lead and the actuator after it
 
 // One emulation with sensor noise of the given standard deviations.
 template <int NK>
@@ -104,8 +105,8 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
   using State = LoopState<NK>;
   const lti::StateSpace h = model::PlantModel(vehicle.car);  // ξ form, inputs [z_r, F_c]
   const int nk = controller.feedback.states();
-  // The lead's and the actuator's index (compile-time constants for a fixed order).
-  const int nx = 7 + nk, iw = kStateK + (NK == Eigen::Dynamic ? nk : NK), ia = iw + 1;
+  // The reference's, the lead's and the actuator's index (compile-time constants for a fixed order).
+  const int nx = 7 + nk, iref = kStateK + (NK == Eigen::Dynamic ? nk : NK), iw = iref + 1, ia = iw + 1;
   const Eigen::Matrix<double, NK, NK> ka = controller.feedback.a;
   const Eigen::Matrix<double, NK, 1> kb = controller.feedback.b.col(0);
   const Eigen::Matrix<double, 1, NK> kc = controller.feedback.c.row(0);
@@ -151,7 +152,7 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
     double value, feedforward;
   };
   auto command = [=, &candidate](const State& x, const Measured& m) {
-    const double e = m.rel - x[kStateRef];
+    const double e = m.rel - x[iref];
     Command c{kc.dot(x.template segment<NK>(kStateK, nk)) - kd * e, 0.0};
     if (two_dof) {
       const double v_hat = (m.fr - ks * m.rel) * inv_bs;  // the installed damper's law, inverted
@@ -163,12 +164,15 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
   auto deriv = [=, &inverse](const State& x, double zr) {
     const Measured m = measure(x, zr);
     const Command c = command(x, m);
-    const double e = m.rel - x[kStateRef];
+    const double e = m.rel - x[iref];
     State d(nx);
     d.template head<4>() = a * x.template head<4>() + b_road * zr + b_act * x[ia];
-    d[kStateRef] = inverse.Velocity(m.fr + x[ia] - kbar * x[kStateRef]);
     d.template segment<NK>(kStateK, nk) = ka * x.template segment<NK>(kStateK, nk) - kb * e;
-    d[iw] = lead ? c.feedforward - lead_pole * x[iw] : 0.0;
+    // x_ref and the lead written as one packet: the RK4 combinations read
+    // the vector in packets, which two separate scalar stores cannot forward
+    // (about 2 % of the loop's time, benchmarks/README.md).
+    d.template segment<2>(iref) = Eigen::Vector2d(inverse.Velocity(m.fr + x[ia] - kbar * x[iref]),
+                                                  lead ? c.feedforward - lead_pole * x[iw] : 0.0);
     d[ia] = (std::clamp(c.value, -flim, flim) - x[ia]) * inv_tau;
     return d;
   };
