@@ -583,6 +583,7 @@ double ForceUnitToN(const std::string& unit) {
 }
 
 ParsedCurveFile ParseCurveFile(const std::string& path, const std::string& text, const CurveFileOptions& options) {
+  RequireText(path, text);
   Context ctx(path, options);
   const auto lines = DataLines(text);
   const CurveFormat detected = Detect(lines, text);

@@ -94,6 +94,7 @@ DynoFile ParseDynoFile(const std::string& path, std::istream& in, const DynoFile
   int n = 0;
   while (std::getline(in, line)) {
     if (++n == 1) line = WithoutBom(line);
+    RequireTextLine(path, n, line);
     if (!line.empty() && line[0] != '#') break;
   }
   const std::vector<std::string> header = SplitCsv(line);
@@ -124,7 +125,7 @@ DynoFile ParseDynoFile(const std::string& path, std::istream& in, const DynoFile
                kf = ForceUnit(o.force_unit, f.force_column);
   double t0 = NAN;
   while (std::getline(in, line)) {
-    ++n;
+    RequireTextLine(path, ++n, line);
     if (line.empty() || line == "\r" || line[0] == '#') continue;
     std::vector<std::string> c = SplitCsv(line);
     while (c.size() > header.size() && c.back().empty()) c.pop_back();  // trailing commas

@@ -70,6 +70,7 @@ void CheckTableHeaders(const std::string& path, const std::string& what) {
   std::string line;
   int open_brackets = 0;  // of a multi-line array value
   for (int n = 1; std::getline(in, line); ++n) {
+    RequireTextLine(path, n, line);
     const std::string text = Trim(line.substr(0, line.find('#')));
     if (open_brackets == 0 && !text.empty() && text.front() == '[') {
       const auto close = text.find(']');

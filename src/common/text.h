@@ -1,6 +1,7 @@
 // Number formatting shared by error messages and reports.
 #pragma once
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -9,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace dampsel {
@@ -119,17 +122,100 @@ inline std::vector<std::string> SplitQuotedCsv(const std::string& line) {
 }
 
 /// A cell quoted for an error message: 'cell', or for a long one its first
-/// 60 and last 12 characters and its length, so that a 5 MB cell is not
-/// echoed whole.
+/// 60 and last 12 bytes (moved to whole UTF-8 characters) and its length in
+/// bytes, so that a 5 MB cell is not echoed whole.
 inline std::string QuoteCell(const std::string& cell) {
   constexpr std::size_t kMax = 80;
   if (cell.size() <= kMax) return "'" + cell + "'";
-  std::string q = "'";
-  q += cell.substr(0, 60);
+  const auto continuation = [&cell](std::size_t i) { return (static_cast<unsigned char>(cell[i]) & 0xC0) == 0x80; };
+  std::size_t head = 60, tail = cell.size() - 12;
+  while (head > 0 && continuation(head)) --head;
+  while (tail < cell.size() && continuation(tail)) ++tail;
+  std::string q = "'";  // appended, not a chain of +, which GCC 12 misreads as an overlapping copy (-Wrestrict)
+  q += cell.substr(0, head);
   q += "…";
-  q += cell.substr(cell.size() - 12);
-  q += "' (" + std::to_string(cell.size()) + " characters)";
+  q += cell.substr(tail);
+  q += "' (" + std::to_string(cell.size()) + " bytes)";
   return q;
+}
+
+/// The position (1-based) of the first byte of `line` that is not text: NUL
+/// or another control character (a tab and a CR are text), or a byte outside
+/// well-formed UTF-8 (RFC 3629, table 3-7 of Unicode); 0 when all is text.
+inline std::size_t FirstNonTextByte(std::string_view line) {
+  for (std::size_t i = 0; i < line.size();) {
+    const auto c = static_cast<unsigned char>(line[i]);
+    if (c < 0x80) {
+      if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7F) return i + 1;
+      ++i;
+      continue;
+    }
+    // A lead byte: the sequence's length, and the range of its second byte.
+    std::size_t length = 0;
+    unsigned char low = 0x80, high = 0xBF;
+    if (c >= 0xC2 && c <= 0xDF) {
+      length = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      length = 3;
+      if (c == 0xE0) low = 0xA0;   // no overlong form
+      if (c == 0xED) high = 0x9F;  // no surrogate
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      length = 4;
+      if (c == 0xF0) low = 0x90;   // no overlong form
+      if (c == 0xF4) high = 0x8F;  // not beyond U+10FFFF
+    } else {
+      return i + 1;
+    }
+    if (i + length > line.size()) return i + 1;
+    for (std::size_t k = 1; k < length; ++k) {
+      const auto b = static_cast<unsigned char>(line[i + k]);
+      if (b < (k == 1 ? low : 0x80) || b > (k == 1 ? high : 0xBF)) return i + 1;
+    }
+    i += length;
+  }
+  return 0;
+}
+
+/// Throws std::invalid_argument when line `line_number` of the file `path` is
+/// not text (FirstNonTextByte), naming the byte and where it is; on the first
+/// line, also the kind of file its opening bytes show (a workbook, a
+/// database, an archive), which is the usual reason.
+inline void RequireTextLine(const std::string& path, int line_number, std::string_view line) {
+  const std::size_t at = FirstNonTextByte(line);
+  if (at == 0) return;
+  const std::string where = path + ":" + std::to_string(line_number) + ": ";
+  if (line_number == 1) {
+    static const std::pair<std::string_view, const char*> kKinds[] = {
+        {"PK\x03\x04", "a ZIP archive, as an .xlsx or .ods workbook is; export the sheet as CSV"},
+        {"\xD0\xCF\x11\xE0\xA1\xB1\x1A\xE1", "an OLE2 compound file, as an .xls workbook is; export the sheet as CSV"},
+        {std::string_view("SQLite format 3\0", 16),
+         "an SQLite database, as a dampsel catalogue is (give those with --db)"},
+        {"\x1F\x8B", "a gzip archive; unpack it first"},
+    };
+    for (const auto& [magic, kind] : kKinds) {
+      if (line.substr(0, magic.size()) == magic) throw std::invalid_argument(where + "not a text file: it is " + kind);
+    }
+  }
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  const auto b = static_cast<unsigned char>(line[at - 1]);
+  std::string byte = "0x";
+  byte += kHex[b >> 4];
+  byte += kHex[b & 0xF];
+  throw std::invalid_argument(
+      where + "byte " + std::to_string(at) + " of the line (" + byte + ") is " +
+      (b >= 0x80 ? "not UTF-8: the file must be UTF-8 text (one saved as Latin-1 or Windows-1252 can be saved again as "
+                   "UTF-8)"
+                 : "a control character: the file must be text"));
+}
+
+/// RequireTextLine for every line of a whole file's text.
+inline void RequireText(const std::string& path, std::string_view text) {
+  int n = 1;
+  for (std::size_t start = 0; start <= text.size(); ++n) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    RequireTextLine(path, n, text.substr(start, end - start));
+    start = end + 1;
+  }
 }
 
 /// Why a header line that is not comma-separated may have failed: a file

@@ -89,6 +89,7 @@ AccelerationRecord ParseAccelerationFile(const std::string& path, std::istream& 
   int n = 0;
   while (std::getline(in, line)) {
     if (++n == 1) line = WithoutBom(line);
+    RequireTextLine(path, n, line);
     const std::string text = Trim(line);
     if (text.empty() || text[0] == '#') continue;
     const std::string where = path + ":" + std::to_string(n) + ": ";

@@ -140,6 +140,7 @@ RigRecord ParseRigRecord(const std::string& path, std::istream& in, const RigRea
   int n = 0;
   while (std::getline(in, line)) {
     if (++n == 1) line = WithoutBom(line);
+    RequireTextLine(path, n, line);
     const std::string t = Trim(line);
     if (t.empty()) continue;
     const std::string where = path + ":" + std::to_string(n) + ": ";

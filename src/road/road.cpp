@@ -188,7 +188,7 @@ RoadSignal MeasuredProfile(const std::string& path, const SamplingOptions& s) {
   std::string line;
   int n = 0;
   while (std::getline(in, line)) {
-    ++n;
+    RequireTextLine(path, ++n, line);
     if (!line.empty() && line[0] != '#') break;
   }
   std::vector<std::string> header;
@@ -205,7 +205,7 @@ RoadSignal MeasuredProfile(const std::string& path, const SamplingOptions& s) {
   const double max_gap = by_distance ? 1.0 : 0.1;
   std::vector<double> x, z;
   while (std::getline(in, line)) {
-    ++n;
+    RequireTextLine(path, ++n, line);
     if (line.empty() || line == "\r" || line[0] == '#') continue;
     const auto comma = line.find(',');
     if (comma == std::string::npos)

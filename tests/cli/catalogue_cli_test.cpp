@@ -295,6 +295,39 @@ TEST_F(CatalogueCli, WrongDatabaseFilesAreNamed) {
   EXPECT_NE(check_json.out.find("\"ok\":false"), std::string::npos) << check_json.out;
 }
 
+// A workbook, a database or a Latin-1 export given where a text file
+// belongs: each reader names the file, the line and what the bytes are, and
+// an import leaves the catalogue as it was (the messages echoed the raw bytes
+// and stopped at the first NUL).
+TEST_F(CatalogueCli, EveryFileReaderRefusesBinaryAndNonUtf8Files) {
+  ASSERT_EQ(Invoke({"db", "init", "--db", db_}).code, kExitOk);
+  const std::string before = ContentHash();
+  static constexpr char kZip[] = "PK\x03\x04\x14\x00\x06\x00\x08\x00[Content_Types].xml";
+  const std::string xlsx = Write("book.xlsx", std::string(kZip, sizeof kZip - 1));
+  const std::string latin1 = Write("latin1.csv", "t_s,acc_mps2\n0,0.1\n0.01,0.2 \xB5m\n");
+  const std::string zip_kind = "book.xlsx:1: not a text file: it is a ZIP archive, as an .xlsx or .ods workbook is";
+  const std::string latin1_byte = "latin1.csv:3: byte 10 of the line (0xB5) is not UTF-8";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"import", "curves", xlsx, "--make", "A", "--model", "B", "--db", db_}, zip_kind},
+      {{"import", "curves", latin1, "--make", "A", "--model", "B", "--db", db_}, latin1_byte},
+      {{"import", "dyno", xlsx, "--make", "A", "--model", "B", "--db", db_}, zip_kind},
+      {{"import", "rig", db_, "--db", db_}, "mine.sqlite:1: not a text file: it is an SQLite database"},
+      {{"comfort", latin1}, latin1_byte},
+      {{"comfort", xlsx}, zip_kind},
+      {{"ride", "--linear-damping", "1000", "--road", "file:" + xlsx}, zip_kind},
+      {{"ride", "--linear-damping", "1000", "--vehicle", xlsx}, zip_kind},
+      {{"rank", "--job", latin1}, latin1_byte},
+      {{"rank", "--scenarios", xlsx}, zip_kind},
+  };
+  for (const auto& [args, words] : cases) {
+    const Result r = Invoke(args);
+    EXPECT_EQ(r.code, kExitUsageError) << args[0] << " " << args[1] << ": " << r.err;
+    EXPECT_NE(r.err.find(words), std::string::npos) << args[0] << " " << args[1] << ": " << r.err;
+    EXPECT_EQ(FirstNonTextByte(r.err.substr(0, r.err.size() - 1)), 0u) << r.err;  // one line, and text
+  }
+  EXPECT_EQ(ContentHash(), before);
+}
+
 TEST_F(CatalogueCli, ImportThenReimportIsDetectedByHash) {
   const std::string f = Write("acme.json", kGoodJson);
   const Result first = Invoke({"import", "curves", f, "--db", db_});

@@ -1,0 +1,88 @@
+#include "common/text.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace dampsel {
+namespace {
+
+std::string MessageOf(const std::string& path, int line_number, const std::string& line) {
+  try {
+    RequireTextLine(path, line_number, line);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Text, FirstNonTextBytePassesUtf8TabsAndCarriageReturns) {
+  EXPECT_EQ(FirstNonTextByte(""), 0u);
+  EXPECT_EQ(FirstNonTextByte("velocity_mps,force_N\t# a note\r"), 0u);
+  EXPECT_EQ(FirstNonTextByte("\xEF\xBB\xBFÖhlins µ 0.5 m/s² → 1 kN 😀"), 0u);  // BOM, 2-, 3- and 4-byte forms
+}
+
+TEST(Text, FirstNonTextByteFindsControlBytesAndMalformedUtf8) {
+  EXPECT_EQ(FirstNonTextByte(std::string("ab\0c", 4)), 3u);
+  EXPECT_EQ(FirstNonTextByte("a\x7F"), 2u);
+  EXPECT_EQ(FirstNonTextByte("x\x1B[0m"), 2u);
+  EXPECT_EQ(FirstNonTextByte("0.2,\xB5m"), 5u);          // Latin-1 µ
+  EXPECT_EQ(FirstNonTextByte("ok \xC3"), 4u);            // a sequence cut short
+  EXPECT_EQ(FirstNonTextByte("\xC3\x28"), 1u);           // a lead byte without its continuation
+  EXPECT_EQ(FirstNonTextByte("\xC0\xAF"), 1u);           // overlong '/'
+  EXPECT_EQ(FirstNonTextByte("\xE0\x80\xAF"), 1u);       // overlong, three bytes
+  EXPECT_EQ(FirstNonTextByte("\xED\xA0\x80"), 1u);       // a UTF-16 surrogate
+  EXPECT_EQ(FirstNonTextByte("\xF4\x90\x80\x80"), 1u);   // beyond U+10FFFF
+  EXPECT_EQ(FirstNonTextByte("é\xF5\x80\x80\x80"), 3u);  // no such lead byte
+  EXPECT_EQ(FirstNonTextByte("\xE2\x82\xAC\x80"), 4u);   // € then a stray continuation byte
+}
+
+TEST(Text, RequireTextLineNamesTheFileLineAndByte) {
+  EXPECT_EQ(MessageOf("f.csv", 3, "ok, fine"), "");
+  EXPECT_EQ(MessageOf("f.csv", 3,
+                      "0.2,\xB5"
+                      "200"),
+            "f.csv:3: byte 5 of the line (0xB5) is not UTF-8: the file must be UTF-8 text (one saved as Latin-1 or "
+            "Windows-1252 can be saved again as UTF-8)");
+  EXPECT_EQ(MessageOf("f.csv", 7, std::string("1,2\0", 4)),
+            "f.csv:7: byte 4 of the line (0x00) is a control character: the file must be text");
+}
+
+TEST(Text, RequireTextLineNamesTheKindOfFileOnTheFirstLine) {
+  EXPECT_EQ(MessageOf("book.xlsx", 1, std::string("PK\x03\x04\x14\x00\x06", 7)),
+            "book.xlsx:1: not a text file: it is a ZIP archive, as an .xlsx or .ods workbook is; export the sheet as "
+            "CSV");
+  EXPECT_NE(MessageOf("old.xls", 1, "\xD0\xCF\x11\xE0\xA1\xB1\x1A\xE1").find("an .xls workbook"),
+            std::string::npos);
+  EXPECT_NE(MessageOf("c.sqlite", 1, std::string("SQLite format 3\0\x10\x00", 18)).find("an SQLite database"),
+            std::string::npos);
+  EXPECT_NE(MessageOf("d.csv.gz", 1, "\x1F\x8B\x08").find("a gzip archive; unpack it first"), std::string::npos);
+  // The same bytes further down are only a byte that is not text.
+  EXPECT_EQ(MessageOf("f.csv", 2, std::string("PK\x03\x04", 4)),
+            "f.csv:2: byte 3 of the line (0x03) is a control character: the file must be text");
+}
+
+TEST(Text, RequireTextCountsTheLines) {
+  EXPECT_NO_THROW(RequireText("f", ""));
+  EXPECT_NO_THROW(RequireText("f", "a\r\nb\n"));
+  try {
+    RequireText("f", "a\nb\n\nc\x01\n");
+    ADD_FAILURE() << "not refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("f:4: byte 2 of the line (0x01)", 0), 0u) << e.what();
+  }
+}
+
+TEST(Text, QuoteCellCutsALongCellBetweenCharacters) {
+  EXPECT_EQ(QuoteCell("short"), "'short'");
+  // 59 ASCII bytes, then two-byte characters, so that byte 60 falls inside
+  // one; the last 12 bytes start inside a three-byte one.
+  const std::string cell = std::string(59, 'a') + "µµµµµµµµµµ" + std::string(10, 'b') + "€€€€a";
+  const std::string q = QuoteCell(cell);
+  EXPECT_EQ(FirstNonTextByte(q), 0u) << q;
+  EXPECT_EQ(q, "'" + std::string(59, 'a') + "…€€€a' (102 bytes)");
+}
+
+}  // namespace
+}  // namespace dampsel
