@@ -171,6 +171,9 @@ ParsedBranch LoadBranch(Database& db, SettingId s, damper::BranchKind kind) {
 void DamperInfo::Validate() const {
   if (make.empty()) throw std::invalid_argument("damper make is required (--make)");
   if (model.empty()) throw std::invalid_argument("damper model is required (--model)");
+  RequireName("damper make", make);
+  RequireName("damper model", model);
+  RequireName("damper valving", valving);
   if (std::none_of(std::begin(kKinds), std::end(kKinds), [&](const char* k) { return kind == k; })) {
     throw std::invalid_argument("damper kind '" + kind +
                                 "' is not one of digitized_chart, dyno_measurement, "
@@ -244,10 +247,19 @@ CrossCheckRow Compare(const std::string& label, damper::BranchKind kind, const P
   return row;
 }
 
+// DamperInfo::Validate, its message prefixed with the file being imported.
+void ValidateDamperOf(const std::string& path, const DamperInfo& damper) {
+  try {
+    damper.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 ImportSummary ImportCurves(Database& db, const ImportRequest& r, bool dry_run) {
-  r.damper.Validate();
+  ValidateDamperOf(r.parsed->path, r.damper);
   ImportSummary sum;
   Transaction t(db);
   if (auto existing = ImportWithHash(db, r.sha256)) {
@@ -273,10 +285,13 @@ ImportSummary ImportCurves(Database& db, const ImportRequest& r, bool dry_run) {
     if (found) sid = find.ColumnInt(0);
     find.Reset();
     if (!found) {
+      RequireName(r.parsed->path + ": a setting label", s.label);
       add_setting.Bind(1, sum.damper.value).Bind(2, s.label).Bind(3, sum.import_id).Run();
       sid = db.LastInsertRowId();
-      for (const auto& [name, value] : AdjustersFromLabel(r.damper, s))
+      for (const auto& [name, value] : AdjustersFromLabel(r.damper, s)) {
+        RequireName(r.parsed->path + ": an adjuster name of setting '" + s.label + "'", name);
         add_adj.Bind(1, sid).Bind(2, name).Bind(3, value).Run();
+      }
       ++sum.settings_added;
     }
     for (const auto kind : {damper::BranchKind::kCompression, damper::BranchKind::kRebound}) {
@@ -319,8 +334,9 @@ ImportSummary ImportCurves(Database& db, const ImportRequest& r, bool dry_run) {
 }
 
 ImportSummary ImportDyno(Database& db, const DynoImportRequest& r, bool dry_run) {
-  r.damper.Validate();
+  ValidateDamperOf(r.path, r.damper);
   if (r.setting.empty()) throw std::invalid_argument(r.path + ": the run needs a setting label (--setting)");
+  RequireName(r.path + ": the setting label", r.setting);
   const damper::DynoResult& d = r.result;
   if (d.binned_compression.size() < 2 || d.binned_rebound.size() < 2) {
     throw std::invalid_argument(r.path + ": the run gives fewer than two speed bins in a branch");
@@ -350,7 +366,10 @@ ImportSummary ImportDyno(Database& db, const DynoImportRequest& r, bool dry_run)
       .Bind(2, sum.import_id)
       .Run();
   Statement add_adj = db.Prepare("INSERT INTO setting_adjuster(setting_id, name, value) VALUES (?, ?, ?)");
-  for (const auto& [name, value] : r.adjusters) add_adj.Bind(1, sid).Bind(2, name).Bind(3, value).Run();
+  for (const auto& [name, value] : r.adjusters) {
+    RequireName(r.path + ": an adjuster name", name);
+    add_adj.Bind(1, sid).Bind(2, name).Bind(3, value).Run();
+  }
   Statement add_point =
       db.Prepare("INSERT INTO curve_point(setting_id, branch, velocity_mps, force_N) VALUES (?, ?, ?, ?)");
   for (const auto kind : {damper::BranchKind::kCompression, damper::BranchKind::kRebound}) {

@@ -35,6 +35,23 @@ void SetSolverLogging(bool verbose) {
   FLAGS_minloglevel = verbose ? google::GLOG_INFO : google::GLOG_ERROR;
 }
 
+namespace {
+
+// Why argument i is not UTF-8 text without control characters (a tab or CR
+// included), with the argument before it; empty when it is text. A make or a
+// setting label that is not text would be stored in the catalogue and break
+// every later JSON output (which must be UTF-8), or garble a table.
+std::string NonTextArgument(const std::vector<std::string>& args, std::size_t i) {
+  const std::string& a = args[i];
+  const std::size_t at = FirstNonNameByte(a);
+  if (at == 0) return "";
+  std::string where = "argument " + std::to_string(i + 1);
+  if (i > 0 && FirstNonTextByte(args[i - 1]) == 0) where += " (after " + args[i - 1] + ")";
+  return where + ": " + DescribeNonTextByte(a, at);
+}
+
+}  // namespace
+
 int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   CLI::App app{"dampsel: passive damper selection by impedance-controlled emulation"};
   app.set_version_flag("--version", std::string("dampsel ") + DAMPSEL_VERSION);
@@ -76,6 +93,12 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   for (Command& c : SetupDb(app, &db_check, &db_build, &db_init, &db_delete)) commands.push_back(std::move(c));
   std::vector<std::string> top;
   for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) top.push_back(sub->get_name());
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (const std::string bad = NonTextArgument(args, i); !bad.empty()) {
+      err << "dampsel: error: " << bad << "; arguments must be UTF-8 text without control characters\n";
+      return kExitUsageError;
+    }
+  }
   if (!args.empty() && !args[0].empty() && args[0][0] != '-' &&
       std::find(top.begin(), top.end(), args[0]) == top.end()) {
     err << "dampsel: error: unknown command '" << args[0] << "' (expected one of:";

@@ -176,6 +176,36 @@ inline std::size_t FirstNonTextByte(std::string_view line) {
   return 0;
 }
 
+/// FirstNonTextByte for a name, a label or an argument, which a table
+/// prints on one line: a tab or a CR is not text there either.
+inline std::size_t FirstNonNameByte(std::string_view text) {
+  const std::size_t bad = FirstNonTextByte(text), tab = text.find_first_of("\t\r");
+  if (tab == std::string_view::npos) return bad;
+  return bad == 0 ? tab + 1 : std::min(bad, tab + 1);
+}
+
+/// "byte 5 (0xB5) is not UTF-8" or "byte 4 (0x00) is a control character":
+/// byte `at` (1-based, as FirstNonTextByte gives it) of `text`, for a message.
+inline std::string DescribeNonTextByte(std::string_view text, std::size_t at) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  const auto b = static_cast<unsigned char>(text[at - 1]);
+  std::string d = "byte " + std::to_string(at) + " (0x";
+  d += kHex[b >> 4];
+  d += kHex[b & 0xF];
+  d += b >= 0x80 ? ") is not UTF-8" : ") is a control character";
+  return d;
+}
+
+/// Throws std::invalid_argument "WHAT: byte 3 (0x07) is a control character;
+/// a name must be UTF-8 text without control characters" when `text`, a
+/// name or a label to be stored or printed, is not (FirstNonNameByte).
+inline void RequireName(const std::string& what, std::string_view text) {
+  if (const std::size_t at = FirstNonNameByte(text); at != 0) {
+    throw std::invalid_argument(what + ": " + DescribeNonTextByte(text, at) +
+                                "; a name must be UTF-8 text without control characters");
+  }
+}
+
 /// Throws std::invalid_argument when line `line_number` of the file `path` is
 /// not text (FirstNonTextByte), naming the byte and where it is; on the first
 /// line, also the kind of file its opening bytes show (a workbook, a
@@ -196,16 +226,11 @@ inline void RequireTextLine(const std::string& path, int line_number, std::strin
       if (line.substr(0, magic.size()) == magic) throw std::invalid_argument(where + "not a text file: it is " + kind);
     }
   }
-  static constexpr char kHex[] = "0123456789ABCDEF";
-  const auto b = static_cast<unsigned char>(line[at - 1]);
-  std::string byte = "0x";
-  byte += kHex[b >> 4];
-  byte += kHex[b & 0xF];
-  throw std::invalid_argument(
-      where + "byte " + std::to_string(at) + " of the line (" + byte + ") is " +
-      (b >= 0x80 ? "not UTF-8: the file must be UTF-8 text (one saved as Latin-1 or Windows-1252 can be saved again as "
-                   "UTF-8)"
-                 : "a control character: the file must be text"));
+  const bool utf8 = static_cast<unsigned char>(line[at - 1]) >= 0x80;
+  throw std::invalid_argument(where + DescribeNonTextByte(line, at) +
+                              (utf8 ? ": the file must be UTF-8 text (one saved as Latin-1 or Windows-1252 can be "
+                                      "saved again as UTF-8)"
+                                    : ": the file must be text"));
 }
 
 /// RequireTextLine for every line of a whole file's text.

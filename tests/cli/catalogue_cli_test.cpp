@@ -37,7 +37,7 @@ class CatalogueCli : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   std::string Write(const std::string& name, const std::string& text) {
-    const std::string p = (dir_ / name).string();
+    std::string p = (dir_ / name).string();
     std::ofstream(p) << text;
     return p;
   }
@@ -81,7 +81,7 @@ TEST_F(CatalogueCli, ListShowAndCheckTheShippedCatalogue) {
   const Result speeds = Invoke({"show", "3", "--setting", "hf", "--speeds", "0.13", "1.0"});
   ASSERT_EQ(speeds.code, kExitOk) << speeds.err;
   EXPECT_NE(speeds.out.find("-5789"), std::string::npos) << speeds.out;  // the FEDA hf table at −0.13 m/s
-  EXPECT_NE(speeds.out.find("*"), std::string::npos);                    // 1 m/s is past the table
+  EXPECT_NE(speeds.out.find('*'), std::string::npos);                    // 1 m/s is past the table
   EXPECT_EQ(Invoke({"show", "3", "--speeds", "0"}).code, kExitUsageError);
   EXPECT_EQ(Invoke({"db", "check"}).code, kExitOk);
   const Result missing = Invoke({"show", "999"});
@@ -306,7 +306,7 @@ TEST_F(CatalogueCli, EveryFileReaderRefusesBinaryAndNonUtf8Files) {
   const std::string xlsx = Write("book.xlsx", std::string(kZip, sizeof kZip - 1));
   const std::string latin1 = Write("latin1.csv", "t_s,acc_mps2\n0,0.1\n0.01,0.2 \xB5m\n");
   const std::string zip_kind = "book.xlsx:1: not a text file: it is a ZIP archive, as an .xlsx or .ods workbook is";
-  const std::string latin1_byte = "latin1.csv:3: byte 10 of the line (0xB5) is not UTF-8";
+  const std::string latin1_byte = "latin1.csv:3: byte 10 (0xB5) is not UTF-8";
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"import", "curves", xlsx, "--make", "A", "--model", "B", "--db", db_}, zip_kind},
       {{"import", "curves", latin1, "--make", "A", "--model", "B", "--db", db_}, latin1_byte},
@@ -326,6 +326,46 @@ TEST_F(CatalogueCli, EveryFileReaderRefusesBinaryAndNonUtf8Files) {
     EXPECT_EQ(FirstNonTextByte(r.err.substr(0, r.err.size() - 1)), 0u) << r.err;  // one line, and text
   }
   EXPECT_EQ(ContentHash(), before);
+}
+
+// Names and labels reach the catalogue from arguments and from JSON escapes
+// as well as from text lines: a control character or a byte outside UTF-8
+// in one was stored, garbled every table, and made every later JSON output
+// of the catalogue fail ("invalid UTF-8 byte").
+TEST_F(CatalogueCli, NamesThatAreNotTextAreRefusedBeforeTheyAreStored) {
+  ASSERT_EQ(Invoke({"db", "init", "--db", db_}).code, kExitOk);
+  const std::string before = ContentHash();
+  const std::string csv = Write("two.csv", "0.1,100\n0.2,200\n0.1,-80\n0.2,-150\n");
+  const Result arg = Invoke({"import", "curves", csv, "--make", "Ac\xFFme", "--model", "R", "--setting", "s",
+                             "--velocity-unit", "m/s", "--force-unit", "N", "--db", db_});
+  EXPECT_EQ(arg.code, kExitUsageError);
+  EXPECT_EQ(arg.err,
+            "dampsel: error: argument 5 (after --make): byte 3 (0xFF) is not UTF-8; arguments must be UTF-8 text "
+            "without control characters\n");
+  const Result tab = Invoke({"list", "--make", "Ac\tme", "--db", db_});
+  EXPECT_EQ(tab.code, kExitUsageError);
+  EXPECT_NE(tab.err.find("argument 3 (after --make): byte 3 (0x09) is a control character"), std::string::npos)
+      << tab.err;
+  auto json = [](const std::string& make, const std::string& label, const std::string& adjuster) {
+    return R"({"format": "dampsel-curves/1", "damper": {"make": ")" + make +
+           R"(", "model": "R1", "adjustable": true, "kind": "dyno_measurement"}, "settings": [{"label": ")" + label +
+           R"(", "adjusters": {")" + adjuster +
+           R"(": 3}, "compression": [[-0.1, -300], [-0.05, -200]], "rebound": [[0.05, 250], [0.1, 400]]}]})";
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {json("Ac\\u0000me", "3", "clicks"), "make.json: damper make: byte 3 (0x00) is a control character"},
+      {json("Acme", "3\\n4", "clicks"), "make.json: a setting label: byte 2 (0x0A) is a control character"},
+      {json("Acme", "3", "cl\\u001bicks"),
+       "make.json: an adjuster name of setting '3': byte 3 (0x1B) is a control character"},
+  };
+  for (const auto& [text, words] : cases) {
+    const Result r = Invoke({"import", "curves", Write("make.json", text), "--db", db_});
+    EXPECT_EQ(r.code, kExitUsageError) << text;
+    EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(ContentHash(), before);
+  const Result clean = Invoke({"import", "curves", Write("make.json", json("Acme", "3", "clicks")), "--db", db_});
+  EXPECT_EQ(clean.code, kExitOk) << clean.err;
 }
 
 TEST_F(CatalogueCli, ImportThenReimportIsDetectedByHash) {
@@ -519,12 +559,15 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
       {"time.csv", "time_s,displacement_mm,force_N\n0,1,2\n0,1,3\n"},
       {"extra.csv", "time_s,displacement_mm,force_N\n0,1,2\n0.1,1,2,7\n"},
   };
+  // The literals split across lines are one message each.
+  // NOLINTBEGIN(bugprone-suspicious-missing-comma)
   const std::vector<std::string> words = {
       "nocol.csv:1: no displacement column",
       "none.csv:1: no time column (Timestamp, time_s, t); give --time-column; no displacement column; give "
       "--displacement-column; no force column; give --force-column; the fields look separated by semicolons",
       "cell.csv:3:2: column 'displacement_mm': 'abc'", "time.csv:3:1: time does not increase",
       "extra.csv:3: 4 fields, the header has 3"};
+  // NOLINTEND(bugprone-suspicious-missing-comma)
   for (std::size_t i = 0; i < bad.size(); ++i) {
     const Result b =
         Invoke({"import", "dyno", Write(bad[i].first, bad[i].second), "--db", db_, "--make", "Acme", "--model", "D"});

@@ -43,24 +43,23 @@ TEST(Text, RequireTextLineNamesTheFileLineAndByte) {
   EXPECT_EQ(MessageOf("f.csv", 3,
                       "0.2,\xB5"
                       "200"),
-            "f.csv:3: byte 5 of the line (0xB5) is not UTF-8: the file must be UTF-8 text (one saved as Latin-1 or "
+            "f.csv:3: byte 5 (0xB5) is not UTF-8: the file must be UTF-8 text (one saved as Latin-1 or "
             "Windows-1252 can be saved again as UTF-8)");
   EXPECT_EQ(MessageOf("f.csv", 7, std::string("1,2\0", 4)),
-            "f.csv:7: byte 4 of the line (0x00) is a control character: the file must be text");
+            "f.csv:7: byte 4 (0x00) is a control character: the file must be text");
 }
 
 TEST(Text, RequireTextLineNamesTheKindOfFileOnTheFirstLine) {
   EXPECT_EQ(MessageOf("book.xlsx", 1, std::string("PK\x03\x04\x14\x00\x06", 7)),
             "book.xlsx:1: not a text file: it is a ZIP archive, as an .xlsx or .ods workbook is; export the sheet as "
             "CSV");
-  EXPECT_NE(MessageOf("old.xls", 1, "\xD0\xCF\x11\xE0\xA1\xB1\x1A\xE1").find("an .xls workbook"),
-            std::string::npos);
+  EXPECT_NE(MessageOf("old.xls", 1, "\xD0\xCF\x11\xE0\xA1\xB1\x1A\xE1").find("an .xls workbook"), std::string::npos);
   EXPECT_NE(MessageOf("c.sqlite", 1, std::string("SQLite format 3\0\x10\x00", 18)).find("an SQLite database"),
             std::string::npos);
   EXPECT_NE(MessageOf("d.csv.gz", 1, "\x1F\x8B\x08").find("a gzip archive; unpack it first"), std::string::npos);
   // The same bytes further down are only a byte that is not text.
   EXPECT_EQ(MessageOf("f.csv", 2, std::string("PK\x03\x04", 4)),
-            "f.csv:2: byte 3 of the line (0x03) is a control character: the file must be text");
+            "f.csv:2: byte 3 (0x03) is a control character: the file must be text");
 }
 
 TEST(Text, RequireTextCountsTheLines) {
@@ -70,7 +69,24 @@ TEST(Text, RequireTextCountsTheLines) {
     RequireText("f", "a\nb\n\nc\x01\n");
     ADD_FAILURE() << "not refused";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("f:4: byte 2 of the line (0x01)", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("f:4: byte 2 (0x01)", 0), 0u) << e.what();
+  }
+}
+
+TEST(Text, ANameHasNoTabOrCarriageReturnEither) {
+  EXPECT_EQ(FirstNonNameByte("Öhlins TTX25 c12/r12"), 0u);
+  EXPECT_EQ(FirstNonNameByte("LS\t12"), 3u);
+  EXPECT_EQ(FirstNonNameByte("12\r"), 3u);
+  EXPECT_EQ(FirstNonNameByte("a\x01\tb"), 2u);  // the first of either
+  EXPECT_EQ(FirstNonNameByte("\xFF\t"), 1u);
+  EXPECT_NO_THROW(RequireName("damper make", "Öhlins"));
+  try {
+    RequireName("damper make", "Ac\x1B[31m");
+    ADD_FAILURE() << "not refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "damper make: byte 3 (0x1B) is a control character; a name must be UTF-8 text without control "
+                 "characters");
   }
 }
 
