@@ -38,16 +38,15 @@ void SetSolverLogging(bool verbose) {
 namespace {
 
 // Why argument i is not UTF-8 text without control characters (a tab or CR
-// included), with the argument before it; empty when it is text. A make or a
-// setting label that is not text would be stored in the catalogue and break
-// every later JSON output (which must be UTF-8), or garble a table.
+// included), with the argument before it (text: Main checks them in order);
+// empty when it is text. A make or a setting label that is not text would be
+// stored in the catalogue and break every later JSON output (which must be
+// UTF-8), or garble a table.
 std::string NonTextArgument(const std::vector<std::string>& args, std::size_t i) {
-  const std::string& a = args[i];
-  const std::size_t at = FirstNonNameByte(a);
+  const std::size_t at = FirstNonNameByte(args[i]);
   if (at == 0) return "";
-  std::string where = "argument " + std::to_string(i + 1);
-  if (i > 0 && FirstNonTextByte(args[i - 1]) == 0) where += " (after " + args[i - 1] + ")";
-  return where + ": " + DescribeNonTextByte(a, at);
+  return "argument " + std::to_string(i + 1) + (i > 0 ? " (after " + args[i - 1] + ")" : "") + ": " +
+         DescribeNonTextByte(args[i], at);
 }
 
 }  // namespace
