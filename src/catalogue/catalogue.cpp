@@ -11,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -820,6 +821,54 @@ std::optional<StoredRankRun> LoadRankRun(Database& db, int64_t id) {
   return StoredRankRun{q.ColumnInt(0), q.ColumnText(1), q.ColumnText(2), q.ColumnText(3), q.ColumnText(4)};
 }
 
+namespace {
+
+// Every TEXT column of every table, each row named by its integer key
+// columns: a value that is not UTF-8 text (a line feed is text), and a name
+// or a label (RequireName at import) with any control character.
+std::vector<std::string> StoredTextViolations(Database& db) {
+  static const std::set<std::pair<std::string, std::string>> kNames = {
+      {"damper", "make"},   {"damper", "model"},  {"damper", "valving"},
+      {"setting", "label"}, {"adjuster", "name"}, {"setting_adjuster", "name"}};
+  std::vector<std::string> found;
+  Statement tables =
+      db.Prepare("SELECT name FROM sqlite_schema WHERE type = 'table' AND name NOT LIKE 'sqlite_%' ORDER BY name");
+  while (tables.Step()) {
+    const std::string table = tables.ColumnText(0);
+    std::vector<std::string> keys, texts;
+    Statement columns = db.Prepare("SELECT name, type, pk FROM pragma_table_info(?) ORDER BY cid");
+    columns.Bind(1, table);
+    while (columns.Step()) {
+      const std::string type = columns.ColumnText(1);
+      if (type == "TEXT") texts.push_back(columns.ColumnText(0));
+      if (type == "INTEGER" && columns.ColumnInt(2) > 0) keys.push_back(columns.ColumnText(0));
+    }
+    if (texts.empty()) continue;
+    std::string select;
+    for (const std::string& c : keys) select += "\"" + c + "\", ";
+    for (const std::string& c : texts) select += "\"" + c + "\", ";
+    select.resize(select.size() - 2);
+    Statement rows = db.Prepare("SELECT " + select + " FROM \"" + table + "\"");
+    while (rows.Step()) {
+      for (std::size_t t = 0; t < texts.size(); ++t) {
+        const int column = static_cast<int>(keys.size() + t);
+        if (rows.ColumnIsNull(column)) continue;
+        const std::string value = rows.ColumnText(column);
+        const bool name = kNames.count({table, texts[t]}) > 0;
+        const std::size_t at = name ? FirstNonNameByte(value) : FirstNonTextByteOfLines(value);
+        if (at == 0) continue;
+        std::string where = table;
+        for (std::size_t k = 0; k < keys.size(); ++k)
+          where += (k == 0 ? " " : ",") + keys[k] + "=" + std::to_string(rows.ColumnInt(static_cast<int>(k)));
+        found.push_back(where + ", " + texts[t] + ": " + DescribeNonTextByte(value, at));
+      }
+    }
+  }
+  return found;
+}
+
+}  // namespace
+
 CheckReport CheckDatabase(Database& db) {
   CheckReport r;
   Statement ic = db.Prepare("PRAGMA integrity_check");
@@ -828,6 +877,7 @@ CheckReport CheckDatabase(Database& db) {
   while (fk.Step())
     r.foreign_key_violations.push_back(fk.ColumnText(0) + " row " + std::to_string(fk.ColumnInt(1)) + " → " +
                                        fk.ColumnText(2));
+  r.text_violations = StoredTextViolations(db);
   r.schema_version = db.UserVersion();
   r.latest_schema_version = static_cast<int>(Migrations().size());
   return r;

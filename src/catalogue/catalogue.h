@@ -224,14 +224,22 @@ DeletePlan PlanDelete(Database& db, DeleteKind kind, int64_t id);
 /// Removes it and its dependants in one transaction (nothing on failure).
 DeletePlan Delete(Database& db, DeleteKind kind, int64_t id);
 
-/// PRAGMA integrity_check and foreign_key_check, and the schema version.
+/// PRAGMA integrity_check and foreign_key_check, the schema version, and
+/// every stored text value.
 struct CheckReport {
   std::string integrity;  // "ok" when sound
   std::vector<std::string> foreign_key_violations;
+  /// "damper id=3, make: byte 2 (0xFF) is not UTF-8": a TEXT value that is
+  /// not UTF-8 text (FirstNonTextByte; a name or label, which a table prints
+  /// on one line, also without a tab, CR or line feed). Imports refuse such
+  /// names since 2026-12-17; one stored before garbles the tables and stops
+  /// every JSON output that carries it.
+  std::vector<std::string> text_violations;
   int schema_version = 0;
   int latest_schema_version = 0;
   bool ok() const {
-    return integrity == "ok" && foreign_key_violations.empty() && schema_version == latest_schema_version;
+    return integrity == "ok" && foreign_key_violations.empty() && text_violations.empty() &&
+           schema_version == latest_schema_version;
   }
 };
 CheckReport CheckDatabase(Database& db);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "cli/catalogue_commands.h"
@@ -117,6 +118,16 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   } catch (const std::invalid_argument& e) {
     err << "dampsel: error: " << e.what() << '\n';
     return kExitUsageError;
+  } catch (const nlohmann::json::type_error& e) {
+    // 316: a string that is not UTF-8, which JSON cannot carry: a name that
+    // a dampsel before 2026-12-17 stored unchecked (every input is checked now).
+    if (e.id == 316) {
+      err << "dampsel: error: the JSON output would carry text that is not UTF-8 (" << e.what()
+          << "): a name stored by a dampsel before 2026-12-17; dampsel db check --db FILE finds it\n";
+    } else {
+      err << "dampsel: error: " << e.what() << '\n';
+    }
+    return kExitRuntimeError;
   } catch (const std::exception& e) {
     err << "dampsel: error: " << e.what() << '\n';
     return kExitRuntimeError;

@@ -184,6 +184,16 @@ inline std::size_t FirstNonNameByte(std::string_view text) {
   return bad == 0 ? tab + 1 : std::min(bad, tab + 1);
 }
 
+/// FirstNonTextByte for text of several lines: a line feed is text too.
+inline std::size_t FirstNonTextByteOfLines(std::string_view text) {
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    if (const std::size_t at = FirstNonTextByte(text.substr(start, end - start)); at != 0) return start + at;
+    start = end + 1;
+  }
+  return 0;
+}
+
 /// "byte 5 (0xB5) is not UTF-8" or "byte 4 (0x00) is a control character":
 /// byte `at` (1-based, as FirstNonTextByte gives it) of `text`, for a message.
 inline std::string DescribeNonTextByte(std::string_view text, std::size_t at) {

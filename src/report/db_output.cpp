@@ -11,6 +11,7 @@ void to_json(Json& j, const DbCheckOutput& c) {
   j = {{"db", c.db_path},
        {"integrity", c.check.integrity},
        {"foreign_key_violations", c.check.foreign_key_violations},
+       {"text_violations", c.check.text_violations},
        {"schema_version", c.check.schema_version},
        {"latest_schema_version", c.check.latest_schema_version},
        {"ok", c.check.ok()}};
@@ -20,6 +21,7 @@ void from_json(const Json& j, DbCheckOutput& c) {
   c.db_path = j.at("db").get<std::string>();
   c.check.integrity = j.at("integrity").get<std::string>();
   c.check.foreign_key_violations = j.at("foreign_key_violations").get<std::vector<std::string>>();
+  c.check.text_violations = j.at("text_violations").get<std::vector<std::string>>();
   c.check.schema_version = j.at("schema_version").get<int>();
   c.check.latest_schema_version = j.at("latest_schema_version").get<int>();
 }
@@ -30,6 +32,14 @@ void WriteText(const DbCheckOutput& c, const TextOptions&, std::ostream& out) {
       << (r.foreign_key_violations.empty() ? "ok" : std::to_string(r.foreign_key_violations.size()) + " violations")
       << '\n';
   for (const auto& v : r.foreign_key_violations) out << "  " << v << '\n';
+  out << "stored text: "
+      << (r.text_violations.empty() ? "ok" : std::to_string(r.text_violations.size()) + " values that are not text")
+      << '\n';
+  for (const auto& v : r.text_violations) out << "  " << v << '\n';
+  if (!r.text_violations.empty()) {
+    out << "  (stored by a dampsel before 2026-12-17, which did not check names: delete the row with\n"
+           "  dampsel db delete KIND ID --db FILE --yes, and import it again)\n";
+  }
   out << "schema version: " << r.schema_version << " (this dampsel: " << r.latest_schema_version << ")";
   if (r.schema_version > r.latest_schema_version)
     out << ": newer than this dampsel; use the dampsel that wrote it, or a newer one";

@@ -12,8 +12,8 @@
 
 namespace dampsel::report {
 
-/// {"db", "integrity", "foreign_key_violations": […], "schema_version",
-/// "latest_schema_version", "ok"}
+/// {"db", "integrity", "foreign_key_violations": […], "text_violations": […],
+/// "schema_version", "latest_schema_version", "ok"}
 struct DbCheckOutput {
   std::string db_path;
   catalogue::CheckReport check;

@@ -368,6 +368,45 @@ TEST_F(CatalogueCli, NamesThatAreNotTextAreRefusedBeforeTheyAreStored) {
   EXPECT_EQ(clean.code, kExitOk) << clean.err;
 }
 
+// A name that a dampsel before 2026-12-17 stored without checking it (the
+// imports refuse one now, above): db check names the row and the byte, and a
+// JSON output that would carry it says so and where to look, instead of
+// nlohmann's bare "invalid UTF-8 byte".
+TEST_F(CatalogueCli, DbCheckFindsTextStoredBeforeNamesWereChecked) {
+  ASSERT_EQ(Invoke({"db", "init", "--db", db_}).code, kExitOk);
+  ASSERT_EQ(Invoke({"import", "curves", Write("good.json", kGoodJson), "--db", db_}).code, kExitOk);
+  std::string damper, setting;
+  {
+    catalogue::Database db = catalogue::Database::Open(db_);
+    catalogue::Statement q = db.Prepare(
+        "SELECT d.id, s.id FROM damper d JOIN setting s ON s.damper_id = d.id "
+        "WHERE d.make = 'Acme'");
+    ASSERT_TRUE(q.Step());
+    damper = std::to_string(q.ColumnInt(0));
+    setting = std::to_string(q.ColumnInt(1));
+    db.Exec("UPDATE damper SET make = CAST(X'41FF6D65' AS TEXT), notes = 'two' || char(10) || 'lines' WHERE id = " +
+            damper);
+    db.Exec("UPDATE setting SET label = '3' || char(10) || '4' WHERE id = " + setting);
+  }
+  const Result check = Invoke({"db", "check", "--db", db_});
+  EXPECT_EQ(check.code, kExitRuntimeError);
+  EXPECT_NE(check.out.find("stored text: 2 values that are not text\n  damper id=" + damper +
+                           ", make: byte 2 (0xFF) is not UTF-8\n  setting id=" + setting +
+                           ", label: byte 2 (0x0A) is a control character\n"),
+            std::string::npos)
+      << check.out;  // the notes' line feed is text
+  const Result check_json = Invoke({"db", "check", "--db", db_, "--json"});
+  EXPECT_EQ(check_json.code, kExitRuntimeError);
+  EXPECT_EQ(nlohmann::json::parse(check_json.out).at("text_violations").size(), 2u) << check_json.out;
+  const Result list = Invoke({"list", "--db", db_, "--json"});
+  EXPECT_EQ(list.code, kExitRuntimeError);
+  EXPECT_EQ(list.out, "");
+  EXPECT_NE(list.err.find("invalid UTF-8 byte"), std::string::npos) << list.err;
+  EXPECT_NE(list.err.find("dampsel db check --db FILE finds it"), std::string::npos) << list.err;
+  EXPECT_EQ(Invoke({"db", "delete", "damper", damper, "--db", db_, "--yes"}).code, kExitOk);
+  EXPECT_EQ(Invoke({"db", "check", "--db", db_}).code, kExitOk);
+}
+
 TEST_F(CatalogueCli, ImportThenReimportIsDetectedByHash) {
   const std::string f = Write("acme.json", kGoodJson);
   const Result first = Invoke({"import", "curves", f, "--db", db_});

@@ -73,6 +73,18 @@ TEST(Text, RequireTextCountsTheLines) {
   }
 }
 
+// Stored notes and JSON have several lines: a line feed is text there, and
+// the byte is counted over the whole value.
+TEST(Text, TextOfSeveralLinesCountsItsBytesAcrossLines) {
+  EXPECT_EQ(FirstNonTextByteOfLines(""), 0u);
+  EXPECT_EQ(FirstNonTextByteOfLines("\n"), 0u);
+  EXPECT_EQ(FirstNonTextByteOfLines("two\r\nlines\n"), 0u);
+  EXPECT_EQ(FirstNonTextByteOfLines("ab\n\x01"), 4u);
+  EXPECT_EQ(FirstNonTextByteOfLines("ab\nc\xC3"), 5u);   // a sequence cut at the end
+  EXPECT_EQ(FirstNonTextByteOfLines("\xC3\n\xB6"), 1u);  // nor does one span a line feed
+  EXPECT_EQ(FirstNonTextByte("ab\n"), 3u);               // where a single line has none
+}
+
 TEST(Text, ANameHasNoTabOrCarriageReturnEither) {
   EXPECT_EQ(FirstNonNameByte("Öhlins TTX25 c12/r12"), 0u);
   EXPECT_EQ(FirstNonNameByte("LS\t12"), 3u);

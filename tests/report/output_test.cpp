@@ -398,12 +398,16 @@ TEST(Output, ShowRoundTrips) {
 TEST(Output, DbResultsRoundTrip) {
   DbCheckOutput check;
   check.db_path = "mine.sqlite";
-  check.check = {"ok", {"setting 3: damper 9 missing"}, 6, 7};
+  check.check = {"ok", {"setting 3: damper 9 missing"}, {"damper id=3, make: byte 2 (0xFF) is not UTF-8"}, 6, 7};
   ExpectRoundTrip(check);
   EXPECT_FALSE(Json(check).at("ok").get<bool>());  // a violation and an old schema
   std::ostringstream text;
   WriteText(check, {}, text);
   EXPECT_NE(text.str().find("foreign_key_check: 1 violations\n  setting 3: damper 9 missing\n"), std::string::npos);
+  EXPECT_NE(
+      text.str().find("stored text: 1 values that are not text\n  damper id=3, make: byte 2 (0xFF) is not UTF-8\n"),
+      std::string::npos)
+      << text.str();
   EXPECT_NE(text.str().find("schema version: 6 (this dampsel: 7): older"), std::string::npos) << text.str();
   EXPECT_EQ(text.str().substr(text.str().size() - 7), "not ok\n");
   catalogue::BuildReport built;
