@@ -1,7 +1,9 @@
 #include "verify/emulation.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -56,7 +58,10 @@ InverseDamper::InverseDamper(const sim::DamperForce& damper, double mr, double v
     v.push_back(vi);
     f.push_back(fi);
   }
-  for (int i = 0; i + 1 < n; ++i) segment_.push_back({f[i], v[i], (v[i + 1] - v[i]) / (f[i + 1] - f[i])});
+  for (int i = 0; i + 1 < n; ++i) {
+    segment_.push_back({f[i], v[i], (v[i + 1] - v[i]) / (f[i + 1] - f[i])});
+    max_velocity_per_force_ = std::max(max_velocity_per_force_, segment_.back().slope);
+  }
   // Beyond the last point the last segment goes on; Velocity() finds it
   // because no later segment starts below the force.
   // Buckets uniform in force (four per segment), each holding the index of
@@ -81,6 +86,35 @@ double RmsErrorPct(const std::vector<double>& a, const std::vector<double>& b) {
   double d = 0, s = 0;
   for (std::size_t i = 0; i < a.size(); ++i) d += (a[i] - b[i]) * (a[i] - b[i]), s += b[i] * b[i];
   return s > 0 ? 100.0 * std::sqrt(d / s) : 0.0;
+}
+
+// The largest |eigenvalue| of a [1/s]; 0 for no states.
+double SpectralRadius(const Eigen::MatrixXd& a) { return a.size() == 0 ? 0.0 : a.eigenvalues().cwiseAbs().maxCoeff(); }
+
+struct LoopMode {
+  double rate_per_s;
+  std::string block;
+};
+
+// RK4 substeps per road step: the step `substep_s`, or finer where the
+// fastest of the loop's blocks needs it. RK4 is stable on a real mode for
+// h·λ up to 2.78; like sim::RideSubsteps, h·λ ≤ 2. Beyond
+// kMaxEmulationSubsteps, an input error that names the block (a block
+// faster than the substep makes the loop diverge to NaN, which was reported
+// as a result).
+int Substeps(double time_step_s, double substep_s, std::initializer_list<LoopMode> modes) {
+  const LoopMode fastest = *std::max_element(
+      modes.begin(), modes.end(), [](const LoopMode& a, const LoopMode& b) { return a.rate_per_s < b.rate_per_s; });
+  const double needed = std::ceil(time_step_s * fastest.rate_per_s / 2.0);
+  if (!(needed <= kMaxEmulationSubsteps)) {  // also NaN; and before the cast, which could overflow
+    throw std::invalid_argument("emulation: too fast to simulate: " + fastest.block + ", at " +
+                                ToText(fastest.rate_per_s, 3) + " 1/s, needs " + ToText(needed) +
+                                " RK4 substeps per road step of " + ToText(time_step_s) + " s (at most " +
+                                ToText(kMaxEmulationSubsteps) +
+                                "); an actuator that fast is ideal for the emulation (bandwidth 0), and a lead "
+                                "ratio can be fixed lower");
+  }
+  return std::max({1, static_cast<int>(std::lround(time_step_s / substep_s)), static_cast<int>(needed)});
 }
 
 struct Run {
@@ -133,6 +167,13 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
   const bool lead = two_dof && tau_lead > 0.0 && big_n > 1.0;
   const double lead_pole = lead ? big_n / tau_lead : 0.0, lead_residue = lead ? big_n * (big_n - 1.0) / tau_lead : 0.0;
   const double inv_bs = two_dof ? 1.0 / bs : 0.0;
+  const int sub = Substeps(
+      road.time_step_s, o.substep_s,
+      {{inv_tau, "the actuator lag"},
+       {lead_pole, "the lead over the actuator lag (N = " + ToText(big_n) + ")"},
+       {SpectralRadius(controller.feedback.a), "the feedback F(s)"},
+       {SpectralRadius(h.a), "the test vehicle"},
+       {kbar * inverse.max_velocity_per_force(), "the reference K̄·x + D̄(ẋ) on the candidate's flattest segment"}});
 
   // The lambdas take the loop's constants by value, so that the hot path
   // reads each at an offset from its closure rather than through a pointer
@@ -184,7 +225,6 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
   for (auto* v : {&r.trace.rel_m, &r.trace.body_accel_mps2, &r.trace.actuator_force_N, &r.trace.actuator_power_W,
                   &r.passive_force_N})
     v->reserve(samples);
-  const int sub = std::max(1, static_cast<int>(std::lround(road.time_step_s / o.substep_s)));
   const double hs = road.time_step_s / sub;
   State x = State::Zero(nx);
   for (std::size_t s = 0; s < samples; ++s) {

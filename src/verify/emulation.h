@@ -53,8 +53,14 @@ struct EmulationController {
   static bool ClippingAllowed(double saturated_fraction) { return saturated_fraction <= kMaxClippedFraction; }
 };
 
+/// RK4 substeps per road step at most (EmulationOptions::substep_s gives
+/// 10 at 1 ms); a loop that needs more is refused, naming its fastest block.
+inline constexpr int kMaxEmulationSubsteps = 1000;
+
 struct EmulationOptions {
-  double substep_s = 1e-4;  // RK4 step inside each road sample
+  /// RK4 step inside each road sample, or finer where a block of the loop
+  /// is faster than it (h·λ ≤ 2 on the fastest, as sim::RideSubsteps).
+  double substep_s = 1e-4;
   ActuatorLimits actuator;
   /// White noise on the two measured signals, rel and f_r, each with a
   /// standard deviation of this fraction of the signal's r.m.s. (held over
@@ -82,6 +88,8 @@ class InverseDamper {
     while (s < last && s[1].f <= force_N) ++s;
     return s->At(force_N);
   }
+  /// The largest dẋ/dF [m/(N·s)] of the table: on its flattest segment.
+  double max_velocity_per_force() const { return max_velocity_per_force_; }
 
  private:
   struct Segment {
@@ -93,6 +101,7 @@ class InverseDamper {
   double f0_ = 0.0;                   // the table's first force
   double bucket_scale_ = 0.0;         // buckets per newton
   double last_bucket_ = 0.0;          // bucket_.size() − 1
+  double max_velocity_per_force_ = 0.0;
 };
 
 struct EmulationTrace {

@@ -241,6 +241,46 @@ TEST(Emulation, EmulationErrorsDoNotDependOnTheStep) {
   }
 }
 
+// A block of the loop faster than the 0.1 ms substep is integrated finer
+// (h·λ ≤ 2 on the fastest). At 0.1 ms a 2 kHz actuator's lead (N = 16,
+// 2·10⁵ 1/s) made RK4 diverge: the errors came out NaN and the candidate
+// "emulatable"; a 500 Hz one clipped its diverging command and so fell to
+// N = 8. Beyond 1000 substeps per road step the emulation is refused, and
+// the message names the block.
+TEST(Emulation, ABlockFasterThanTheSubstepIsIntegratedFinerOrRefused) {
+  const RideVehicle v;
+  const road::RoadSignal r = road::SynthesizeIso8608(road::Iso8608{}, {20.0, 10.0, 1e-3}, 1);
+  const DamperForce linear = DamperForce::Linear(1000.0);
+  const EmulationResult slow = Emulate(v, linear, Controller(ControllerKind::kTwoDof), r);
+  for (const double bandwidth_hz : {500.0, 2000.0}) {
+    EmulationOptions o;
+    o.actuator.bandwidth_hz = bandwidth_hz;
+    const EmulationResult e = Emulate(v, linear, Controller(ControllerKind::kTwoDof), r, o);
+    EXPECT_DOUBLE_EQ(e.lead_ratio, 16.0) << bandwidth_hz;
+    EXPECT_EQ(e.command_saturated_fraction, 0.0) << bandwidth_hz;
+    EXPECT_TRUE(std::isfinite(e.accel_error_pct) && std::isfinite(e.peak_command_N)) << bandwidth_hz;
+    EXPECT_LT(e.accel_error_pct, slow.accel_error_pct) << bandwidth_hz;  // a faster actuator follows closer
+    EXPECT_LT(e.peak_command_N, o.actuator.force_limit_N) << bandwidth_hz;
+    EXPECT_TRUE(e.emulatable) << bandwidth_hz;
+  }
+  EmulationOptions too_fast;
+  too_fast.actuator.bandwidth_hz = 2e4;  // the lead at 2·10⁶ 1/s needs 1006 substeps
+  try {
+    Emulate(v, linear, Controller(ControllerKind::kTwoDof), r, too_fast);
+    ADD_FAILURE() << "not refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("emulation: too fast to simulate: the lead over the actuator lag (N = 16), "
+                                          "at 2.01e+06 1/s, needs 1006 RK4 substeps",
+                                          0),
+              0u)
+        << e.what();
+  }
+  too_fast.actuator.bandwidth_hz = 1e9;  // ideal would be 0; the paper's loop has the actuator lag alone
+  EXPECT_THROW(Emulate(v, linear, Controller(), r, too_fast), std::invalid_argument);
+  too_fast.actuator.bandwidth_hz = 0.0;
+  EXPECT_TRUE(std::isfinite(Emulate(v, linear, Controller(ControllerKind::kTwoDof), r, too_fast).accel_error_pct));
+}
+
 // Sensor noise of 1 % of each signal's r.m.s. costs little once Wk-weighted
 // (the noise is white up to the road's 500 Hz Nyquist rate, where Wk has
 // fallen away), and the same seed gives the same answer.
