@@ -86,17 +86,24 @@ double Candidate::max_rel_rms_m() const {
 
 namespace {
 
-// The roads of the time-domain check: each random road for the check's
-// duration (seeded), each bump as screened. Made once, shared by every candidate.
-std::vector<road::RoadSignal> TimeDomainRoads(const std::vector<Scenario>& scenarios, const RankOptions& o) {
+// Each scenario's road for `duration_s` (a random road seeded, and at least
+// as long as its longest wavelength takes at the scenario's speed), each
+// bump as screened.
+std::vector<road::RoadSignal> Roads(const std::vector<Scenario>& scenarios, double duration_s, uint64_t seed) {
   std::vector<road::RoadSignal> roads;
   roads.reserve(scenarios.size());
   for (const Scenario& s : scenarios) {
+    const double record_s = std::max(duration_s, std::ceil(s.road.shortest_record_s(s.speed_mps)));
     roads.push_back(s.kind == Scenario::Kind::kBump
                         ? s.BumpSignal()
-                        : road::SynthesizeIso8608(s.road, {s.speed_mps, o.time_domain_duration_s, 1e-3}, o.seed));
+                        : road::SynthesizeIso8608(s.road, {s.speed_mps, record_s, 1e-3}, seed));
   }
   return roads;
+}
+
+// The roads of the time-domain check, made once and shared by every candidate.
+std::vector<road::RoadSignal> TimeDomainRoads(const std::vector<Scenario>& scenarios, const RankOptions& o) {
+  return Roads(scenarios, o.time_domain_duration_s, o.seed);
 }
 
 TimeDomainCheck CheckInTimeDomain(const sim::RideVehicle& v, const damper::Curve& curve,
@@ -121,21 +128,16 @@ TimeDomainCheck CheckInTimeDomain(const sim::RideVehicle& v, const damper::Curve
   return c;
 }
 
-// Emulation on the ranking's scenarios: each random road for 10 s (the
-// time-domain check's seed), each bump as screened.
+// Emulation on the ranking's scenarios: each random road for
+// Verification::kRoadSeconds (the time-domain check's seed), each bump as
+// screened.
 Verification Verify(const sim::RideVehicle& v, const damper::Curve& curve,
                     const verify::EmulationController& controller, const std::vector<Scenario>& scenarios,
                     const RankOptions& o) {
   const sim::DamperForce force = sim::DamperForce::FromCurve(curve);
   verify::EmulationOptions eo;
   eo.actuator = o.actuator;
-  std::vector<road::RoadSignal> roads;
-  roads.reserve(scenarios.size());
-  for (const Scenario& s : scenarios) {
-    roads.push_back(s.kind == Scenario::Kind::kBump
-                        ? s.BumpSignal()
-                        : road::SynthesizeIso8608(s.road, {s.speed_mps, 10.0, 1e-3}, o.seed));
-  }
+  const std::vector<road::RoadSignal> roads = Roads(scenarios, Verification::kRoadSeconds, o.seed);
   Verification out;
   out.controller = o.controller;
   double sum2 = 0.0, count = 0.0;

@@ -60,6 +60,9 @@ struct TimeDomainCheck {
 };
 
 struct Verification {
+  /// Each random road is emulated for this long, or longer where its longest
+  /// wavelength needs it at the scenario's speed (Iso8608::shortest_record_s).
+  static constexpr double kRoadSeconds = 10.0;
   VerificationController controller = VerificationController::kTwoDof;
   double emulation_error_pct = 0;  // worst of body acceleration and working space, r.m.s., over the roads
   // worst over the scenarios: body acceleration unweighted and Wk-weighted, working space

@@ -155,7 +155,10 @@ void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& 
               std::to_string(r.evaluations) + " screening evaluations on " + std::to_string(r.threads) +
               " threads. Screening: the exact stochastic path on each curve's statistical linearization (random "
               "roads), simulation (bumps); "
-              "then 60 s of each road in the time domain, down the list until " +
+              "then " +
+              ToText(rank::RankOptions{}.time_domain_duration_s) +
+              " s of each road in the time domain (longer at a speed where a random road's longest wavelength "
+              "needs it), down the list until " +
               std::to_string(in.top) + " candidates pass it.");
   out << Wrap("beyond [%]: share of the worst scenario with the damper beyond its curve's measured speeds (limit " +
               ToText(100.0 * in.max_extrapolation) +
@@ -337,14 +340,16 @@ void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& 
                             : "Not stored: " + output.not_stored_reason);
   if (in.verify) {
     out << '\n'
-        << Wrap("Verification: the test vehicle (installed " + ToText(in.vehicle.car.suspension_damping_Nspm) +
-                " N·s/m, " + ToText(in.vehicle.car.suspension_stiffness_Npm) + " N/m, " + in.controller +
-                " controller) emulates each candidate on the same scenarios (10 s of each random "
-                "road); error = worst r.m.s. "
-                "difference of body acceleration and working space against the passive car with the candidate "
-                "installed; actuator limits " +
-                ToText(in.force_limit_N) + " N, " + ToText(in.power_limit_W) + " W, " +
-                ToText(in.actuator_bandwidth_hz) + " Hz.");
+        << Wrap(
+               "Verification: the test vehicle (installed " + ToText(in.vehicle.car.suspension_damping_Nspm) +
+               " N·s/m, " + ToText(in.vehicle.car.suspension_stiffness_Npm) + " N/m, " + in.controller +
+               " controller) emulates each candidate on the same scenarios (" +
+               ToText(rank::Verification::kRoadSeconds) +
+               " s of each random road, longer at a speed where its longest wavelength needs it); error = worst r.m.s. "
+               "difference of body acceleration and working space against the passive car with the candidate "
+               "installed; actuator limits " +
+               ToText(in.force_limit_N) + " N, " + ToText(in.power_limit_W) + " W, " +
+               ToText(in.actuator_bandwidth_hz) + " Hz.");
   }
   if (!output.html_path.empty()) out << '\n' << Wrap("HTML report: " + output.html_path);
 }

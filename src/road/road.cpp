@@ -86,8 +86,11 @@ RoadSignal SynthesizeIso8608(const Iso8608& road, const SamplingOptions& s, uint
                                 " Hz; lower the time step");
   }
   if (road.band_low_cycpm * length_m < 1.0) {
-    throw std::invalid_argument("the record (" + ToText(length_m) +
-                                " m) is too short for the band's lowest wavelength; run longer");
+    throw std::invalid_argument("ISO 8608 at " + ToText(s.speed_mps) + " m/s: the record (" + ToText(length_m, 3) +
+                                " m) is shorter than the band's longest wavelength, " +
+                                ToText(1.0 / road.band_low_cycpm, 3) + " m (" + ToText(road.band_low_cycpm) +
+                                " cycle/m); at this speed the duration must be at least " +
+                                ToText(road.shortest_record_s(s.speed_mps), 3) + " s");
   }
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> phase(0.0, kTwoPi);

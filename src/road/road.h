@@ -24,6 +24,9 @@ struct Iso8608 {
   double Psd(double n_cycpm) const;
   /// Profile variance over the band [m²] (closed form).
   double Variance() const;
+  /// The shortest record [s] at this speed that holds the band's longest
+  /// wavelength, 1/band_low (SynthesizeIso8608 refuses a shorter one).
+  double shortest_record_s(double speed_mps) const { return 1.0 / (band_low_cycpm * speed_mps); }
 };
 
 struct RoadSignal {

@@ -113,6 +113,28 @@ TEST(Rank, AnErrorNamesTheDamper) {
   }
 }
 
+// At 5 m/s the band's longest wavelength (91 m) takes 18.2 s: the time-domain
+// check and the verification run each random road that long, instead of
+// failing on the fixed 10 s of the verification (which said "run longer" of
+// a duration the user cannot set, and blamed the first damper verified).
+TEST(Rank, ALowSpeedScenarioIsCheckedAndVerifiedOverItsLongestWavelength) {
+  std::vector<damper::CatalogueDamper> dampers(1);
+  dampers[0].id = DamperId{7};
+  dampers[0].name = "Test Knee";
+  const damper::Branch knee({0.05, 0.3}, {150, 400});
+  dampers[0].measured.push_back({"only", {}, {knee, knee}});
+  RankOptions o;
+  o.ideal = false;
+  o.verify = true;
+  const auto scenarios = ParseScenarios("iso8608:C@5");
+  EXPECT_DOUBLE_EQ(scenarios[0].road.shortest_record_s(5.0), 1.0 / (0.011 * 5.0));
+  const RankResult r = RankDampers(dampers, sim::RideVehicle{}, scenarios, o);
+  ASSERT_EQ(r.candidates.size(), 1u);
+  ASSERT_TRUE(r.candidates[0].verification.has_value());
+  EXPECT_TRUE(std::isfinite(r.candidates[0].verification->accel_error_pct));
+  EXPECT_GT(r.candidates[0].verification->accel_error_pct, 0.0);
+}
+
 // Parallel screening is a schedule, not a different answer.
 TEST(Rank, ThreadsDoNotChangeTheResult) {
   catalogue::Database db = catalogue::Database::Open(":memory:");

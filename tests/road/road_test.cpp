@@ -130,6 +130,13 @@ TEST(Road, ProfilesTheSamplesCannotCarryAreRefused) {
             "lower the speed");
   EXPECT_EQ(Bump(0.05, 0.1, s).z_m.size(), 2001u);  // 10 steps: the least accepted
   EXPECT_EQ(message([&] { Bump(0.05, 20.0, s); }), "bump: it ends at 2.5 s, after the record's 2 s; run longer");
+  // 2 s at 10 m/s hold 20.2 m (the FFT's period), not the band's 90.9 m.
+  EXPECT_EQ(message([&] { SynthesizeIso8608(Iso8608{}, s, 1); }),
+            "ISO 8608 at 10 m/s: the record (20.2 m) is shorter than the band's longest wavelength, 90.9 m (0.011 "
+            "cycle/m); at this speed the duration must be at least 9.09 s");
+  SamplingOptions shortest = s;
+  shortest.duration_s = Iso8608{}.shortest_record_s(s.speed_mps);
+  EXPECT_NO_THROW(SynthesizeIso8608(Iso8608{}, shortest, 1));
   EXPECT_EQ(message([&] { SineSweep(0.01, 0.1, 1e9, s); }),
             "sweep: 1e+09 Hz is above the Nyquist frequency 500 Hz of the time step 0.001 s");
   EXPECT_EQ(message([&] { SineSweep(0.01, 600.0, 1.0, s); }).rfind("sweep: 600 Hz is above", 0), 0u);
