@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "common/text.h"
 #include "control/rational.h"
 #include "sim/discretize.h"
 
@@ -113,6 +114,18 @@ std::vector<double> WeightingFilter::Apply(const std::vector<double>& a) const {
       return Recurse<6>(phi_, gamma0_, gamma1_, c_, d_(0, 0), u);
     default:
       return Recurse<Eigen::Dynamic>(phi_, gamma0_, gamma1_, c_, d_(0, 0), u);
+  }
+}
+
+void RequireComfortBand(double time_step_s) {
+  const double most_s = 0.5 / kComfortBandTopHz;
+  if (!(time_step_s <= most_s)) {
+    throw std::invalid_argument("time step " + ToText(time_step_s) + " s: sampled at " + ToText(1.0 / time_step_s, 4) +
+                                " Hz, a trace holds frequencies up to " + ToText(0.5 / time_step_s, 4) +
+                                " Hz, and the ISO 2631-1 band reaches " + ToText(kComfortBandTopHz) +
+                                " Hz: the Wk-weighted figures would omit what lies above; the time step must be at "
+                                "most " +
+                                ToText(most_s) + " s");
   }
 }
 

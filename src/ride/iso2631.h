@@ -39,6 +39,15 @@ class WeightingFilter {
   Eigen::MatrixXd phi_, gamma0_, gamma1_, c_, d_;
 };
 
+/// The top of the comfort band [Hz] (ISO 2631-1 §6.4.1): a record sampled
+/// below twice this cannot hold all of it.
+inline constexpr double kComfortBandTopHz = 80.0;
+
+/// Throws std::invalid_argument when a simulated trace sampled every
+/// `time_step_s` cannot hold the comfort band up to kComfortBandTopHz: its
+/// Wk-weighted figures would leave out what lies above, unsaid.
+void RequireComfortBand(double time_step_s);
+
 /// The worst |gain/|W| − 1| of WeightingFilter at `sample_rate_hz` over the
 /// octave frequencies 0.5 Hz … 63 Hz and 80 Hz, up to `up_to_hz`, measured with sines
 /// (0.07 % at 1 kHz and 1.0 % at 500 Hz up to 80 Hz).

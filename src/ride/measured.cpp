@@ -190,14 +190,13 @@ MeasuredComfort RateMeasured(const AccelerationRecord& record, const MeasuredCom
   if (m.duration_s < o.min_duration_s)
     throw std::invalid_argument("the record lasts " + ToText(m.duration_s, 3) + " s; MTVV's running r.m.s. needs " +
                                 ToText(o.min_duration_s) + " s at least");
-  constexpr double kTopHz = 80.0;  // the top of the comfort band (ISO 2631-1 §6.4.1)
-  m.band_complete = fs >= 2.0 * kTopHz;
+  m.band_complete = fs >= 2.0 * kComfortBandTopHz;
   if (!m.band_complete && !o.allow_partial_band)
     throw std::invalid_argument("sampled at " + ToText(fs, 4) + " Hz, the record holds frequencies up to " +
                                 ToText(fs / 2.0, 4) +
                                 " Hz, and the ISO 2631-1 band reaches 80 Hz: aw would omit what lies above. "
                                 "--allow-partial-band rates it anyway, marked as such");
-  m.weighting_deviation_pct = 100.0 * WeightingFilterDeviation(m.weighting, fs, std::min(kTopHz, 0.45 * fs));
+  m.weighting_deviation_pct = 100.0 * WeightingFilterDeviation(m.weighting, fs, std::min(kComfortBandTopHz, 0.45 * fs));
   double mean = 0.0;
   for (double a : record.acc_mps2) mean += a;
   mean /= static_cast<double>(m.samples);

@@ -12,6 +12,7 @@ double GaussianLiftoffProbability(double dlc) {
 }
 
 RideMetrics EvaluateRide(const sim::RideVehicle& v, const sim::RideTrace& t, double skip_s) {
+  RequireComfortBand(t.time_step_s);
   const double fs = 1.0 / t.time_step_s;
   const auto first = static_cast<std::size_t>(std::llround(skip_s * fs));
   if (t.rel_m.size() < first + 2) throw std::invalid_argument("ride metrics: the run is shorter than the lead-in");
@@ -30,7 +31,8 @@ RideMetrics EvaluateRide(const sim::RideVehicle& v, const sim::RideTrace& t, dou
   }
   fmean /= n;
   double fvar = 0.0;
-  for (std::size_t i = first; i < t.rel_m.size(); ++i) fvar += (t.tyre_force_dyn_N[i] - fmean) * (t.tyre_force_dyn_N[i] - fmean);
+  for (std::size_t i = first; i < t.rel_m.size(); ++i)
+    fvar += (t.tyre_force_dyn_N[i] - fmean) * (t.tyre_force_dyn_N[i] - fmean);
   m.dlc = std::sqrt(fvar / n) / v.static_tyre_load_N();
   m.liftoff_fraction = static_cast<double>(lost) / n;
   m.liftoff_probability = GaussianLiftoffProbability(m.dlc);

@@ -287,6 +287,7 @@ EmulationResult Emulate(const sim::RideVehicle& vehicle, const sim::DamperForce&
     throw std::invalid_argument("emulation: the feedback controller must be SISO");
   }
   if (road.size() < 2) throw std::invalid_argument("emulation: the road needs at least two samples");
+  ride::RequireComfortBand(road.time_step_s);  // the errors are also rated Wk-weighted
   // The lead needs an actuator lag to compensate; without one there is no N to choose.
   const double tau_lead = controller.feedforward.lead_time_constant_s(o.actuator.time_constant_s());
   const bool choose_lead = controller.kind == sim::ControllerKind::kTwoDof && tau_lead > 0.0;

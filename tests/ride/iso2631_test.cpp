@@ -62,6 +62,7 @@ TEST(Iso2631, DiscreteFilterMatchesTheAnalogWeightingWithinOnePercentTo80Hz) {
 TEST(Iso2631, SineOfUnitAmplitudeForTenSeconds) {
   const double fs = 1000.0, f = 5.0;  // 200 samples a period: the peaks are sampled
   std::vector<double> a;
+  a.reserve(10000);
   for (int i = 0; i < 10000; ++i) a.push_back(std::sin(2.0 * std::numbers::pi * f * i / fs));
   const WeightedMetrics m = EvaluateWeighted(a, fs);
   EXPECT_NEAR(m.aw_mps2, 0.70711, 1e-5);
@@ -69,6 +70,23 @@ TEST(Iso2631, SineOfUnitAmplitudeForTenSeconds) {
   EXPECT_NEAR(m.vdv_mps175, 1.39158, 1e-5);
   EXPECT_NEAR(m.mtvv_mps2, 0.70711, 1e-4);
   EXPECT_EQ(m.comfort_label, "fairly uncomfortable");
+}
+
+// A simulated trace must hold the band to 80 Hz: at 10 Hz a ride on a step
+// was rated by a Wk that saw 5 Hz of it, unsaid.
+TEST(Iso2631, ASimulatedTraceMustHoldTheComfortBand) {
+  EXPECT_NO_THROW(RequireComfortBand(1e-3));
+  EXPECT_NO_THROW(RequireComfortBand(0.5 / kComfortBandTopHz));  // 160 Hz: the least
+  try {
+    RequireComfortBand(0.1);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "time step 0.1 s: sampled at 10 Hz, a trace holds frequencies up to 5 Hz, and the ISO 2631-1 band "
+                 "reaches 80 Hz: the Wk-weighted figures would omit what lies above; the time step must be at most "
+                 "0.00625 s");
+  }
+  EXPECT_THROW(RequireComfortBand(NAN), std::invalid_argument);
 }
 
 TEST(Iso2631, ComfortBands) {

@@ -56,6 +56,16 @@ TEST(MeasuredComfort, SineIsWeightedByItsAxisAndTheMeanIsRemoved) {
   EXPECT_NEAR(h.metrics.aw_mps2 / (std::abs(WeightingResponse(Weighting::kWd, 4.0)) / std::sqrt(2.0)), 1.0, 2e-3);
 }
 
+// The ride's own evaluation rates only a trace that holds the comfort band.
+TEST(MeasuredComfort, TheRideEvaluationRefusesATraceBelowTheComfortBand) {
+  const sim::RideVehicle v;
+  const sim::DamperForce damper = sim::DamperForce::Linear(1000.0);
+  const road::RoadSignal coarse = road::Step(0.01, {20.0, 5.0, 0.01});
+  EXPECT_THROW(EvaluateRide(v, sim::SimulateRide(v, damper, coarse)), std::invalid_argument);
+  const road::RoadSignal fine = road::Step(0.01, {20.0, 5.0, 0.005});
+  EXPECT_GT(EvaluateRide(v, sim::SimulateRide(v, damper, fine)).comfort.aw_mps2, 0.0);
+}
+
 // The same acceleration rated as a record and by ride's own evaluation.
 TEST(MeasuredComfort, AgreesWithTheRideEvaluationOfTheSameTrace) {
   const sim::RideVehicle v;

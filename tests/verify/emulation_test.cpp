@@ -281,6 +281,15 @@ TEST(Emulation, ABlockFasterThanTheSubstepIsIntegratedFinerOrRefused) {
   EXPECT_TRUE(std::isfinite(Emulate(v, linear, Controller(ControllerKind::kTwoDof), r, too_fast).accel_error_pct));
 }
 
+// The errors are also rated Wk-weighted: a road sampled below 160 Hz, which
+// cannot hold the comfort band, is refused.
+TEST(Emulation, ARoadBelowTheComfortBandIsRefused) {
+  const RideVehicle v;
+  const DamperForce linear = DamperForce::Linear(1000.0);
+  EXPECT_THROW(Emulate(v, linear, Controller(), road::Step(0.01, {20.0, 2.0, 0.01})), std::invalid_argument);
+  EXPECT_GT(Emulate(v, linear, Controller(), road::Step(0.01, {20.0, 2.0, 0.005})).accel_error_wk_pct, 0.0);
+}
+
 // Sensor noise of 1 % of each signal's r.m.s. costs little once Wk-weighted
 // (the noise is white up to the road's 500 Hz Nyquist rate, where Wk has
 // fallen away), and the same seed gives the same answer.
