@@ -128,16 +128,15 @@ TimeDomainCheck CheckInTimeDomain(const sim::RideVehicle& v, const damper::Curve
   return c;
 }
 
-// Emulation on the ranking's scenarios: each random road for
+// Emulation on the ranking's scenarios, on `roads`: each random road for
 // Verification::kRoadSeconds (the time-domain check's seed), each bump as
-// screened.
+// screened, made once and shared by every candidate.
 Verification Verify(const sim::RideVehicle& v, const damper::Curve& curve,
                     const verify::EmulationController& controller, const std::vector<Scenario>& scenarios,
-                    const RankOptions& o) {
+                    const std::vector<road::RoadSignal>& roads, const RankOptions& o) {
   const sim::DamperForce force = sim::DamperForce::FromCurve(curve);
   verify::EmulationOptions eo;
   eo.actuator = o.actuator;
-  const std::vector<road::RoadSignal> roads = Roads(scenarios, Verification::kRoadSeconds, o.seed);
   Verification out;
   out.controller = o.controller;
   double sum2 = 0.0, count = 0.0;
@@ -402,6 +401,7 @@ RankResult RankDampers(const std::vector<damper::CatalogueDamper>& dampers, cons
         control::DesignImpedanceController(vehicle.car, control::ImpedanceReference::Scaled(vehicle.car, 1.0, 1.0));
     if (!nominal.synthesis.IsSolutionUsable())
       throw std::runtime_error("impedance controller design failed: " + nominal.synthesis.message);
+    const std::vector<road::RoadSignal> verification_roads = Roads(scenarios, Verification::kRoadSeconds, options.seed);
     ParallelFor(top, options.threads, [&](std::size_t i) {
       verify::EmulationController controller;
       controller.kind = options.controller == VerificationController::kTwoDof ? sim::ControllerKind::kTwoDof
@@ -419,8 +419,9 @@ RankResult RankDampers(const std::vector<damper::CatalogueDamper>& dampers, cons
         if (own.synthesis.IsSolutionUsable()) controller.feedback = own.synthesis.controller;
       }
       const Candidate& e = entries[i];
-      entries[i].verification = ForDamper(e.damper, e.damper_name, e.setting,
-                                          [&] { return Verify(vehicle, e.curve, controller, scenarios, options); });
+      entries[i].verification = ForDamper(e.damper, e.damper_name, e.setting, [&] {
+        return Verify(vehicle, e.curve, controller, scenarios, verification_roads, options);
+      });
     });
   }
   for (std::size_t i = 0; i < entries.size(); ++i) {

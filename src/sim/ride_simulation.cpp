@@ -76,7 +76,7 @@ int RideSubsteps(const RideVehicle& veh, const DamperForce& damper, double h) {
   const double lambda = veh.motion_ratio * veh.motion_ratio * damper.max_slope_Nspm() *
                             (1.0 / c.sprung_mass_kg + 1.0 / c.unsprung_mass_kg) +
                         c.tyre_damping_Nspm / c.unsprung_mass_kg + std::sqrt(stiffness / c.unsprung_mass_kg);
-  const double substeps = std::ceil(h * lambda / 2.0);
+  const double substeps = StableRk4Substeps(h, lambda);
   if (!(substeps <= kMaxRideSubsteps)) {  // also NaN; and before the cast, which could overflow
     throw std::invalid_argument("ride: too stiff to simulate: the damper's steepest rate, " +
                                 ToText(damper.max_slope_Nspm(), 3) + " N·s/m, and the wheel's springs, " +

@@ -8,6 +8,7 @@
 // with rel = z_s − z_us at the wheel and MR = damper travel per wheel travel.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -99,6 +100,11 @@ RideTrace SimulateRide(const RideVehicle& vehicle, const DamperForce& damper, co
 /// damper: a 6 s ride just below it took 5 s, so a 60 s one about a minute;
 /// a linear 1e12 N·s/m would have taken about 20 hours).
 inline constexpr int kMaxRideSubsteps = 10000;
+/// Equal RK4 substeps of a step h [s] that keep h/n·λ ≤ 2 on a mode of rate
+/// λ [1/s] (RK4 is stable on a real mode up to 2.78): ceil(h·λ/2), as a
+/// double so that the caller compares it with its limit before any cast
+/// (NaN for a NaN rate).
+inline double StableRk4Substeps(double h, double lambda) { return std::ceil(h * lambda / 2.0); }
 int RideSubsteps(const RideVehicle& vehicle, const DamperForce& damper, double time_step_s);
 
 }  // namespace dampsel::sim

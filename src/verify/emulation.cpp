@@ -1,6 +1,5 @@
 #include "verify/emulation.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
@@ -88,8 +87,11 @@ double RmsErrorPct(const std::vector<double>& a, const std::vector<double>& b) {
   return s > 0 ? 100.0 * std::sqrt(d / s) : 0.0;
 }
 
-// The largest |eigenvalue| of a [1/s]; 0 for no states.
-double SpectralRadius(const Eigen::MatrixXd& a) { return a.size() == 0 ? 0.0 : a.eigenvalues().cwiseAbs().maxCoeff(); }
+// The largest |pole| of g [1/s]; 0 for no states.
+double SpectralRadius(const lti::StateSpace& g) {
+  const Eigen::VectorXcd p = lti::Poles(g);
+  return p.size() == 0 ? 0.0 : p.cwiseAbs().maxCoeff();
+}
 
 struct LoopMode {
   double rate_per_s;
@@ -97,15 +99,14 @@ struct LoopMode {
 };
 
 // RK4 substeps per road step: the step `substep_s`, or finer where the
-// fastest of the loop's blocks needs it. RK4 is stable on a real mode for
-// h·λ up to 2.78; like sim::RideSubsteps, h·λ ≤ 2. Beyond
+// fastest of the loop's blocks needs it (sim::StableRk4Substeps). Beyond
 // kMaxEmulationSubsteps, an input error that names the block (a block
 // faster than the substep makes the loop diverge to NaN, which was reported
 // as a result).
 int Substeps(double time_step_s, double substep_s, std::initializer_list<LoopMode> modes) {
   const LoopMode fastest = *std::max_element(
       modes.begin(), modes.end(), [](const LoopMode& a, const LoopMode& b) { return a.rate_per_s < b.rate_per_s; });
-  const double needed = std::ceil(time_step_s * fastest.rate_per_s / 2.0);
+  const double needed = sim::StableRk4Substeps(time_step_s, fastest.rate_per_s);
   if (!(needed <= kMaxEmulationSubsteps)) {  // also NaN; and before the cast, which could overflow
     throw std::invalid_argument("emulation: too fast to simulate: " + fastest.block + ", at " +
                                 ToText(fastest.rate_per_s, 3) + " 1/s, needs " + ToText(needed) +
@@ -171,8 +172,8 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
       road.time_step_s, o.substep_s,
       {{inv_tau, "the actuator lag"},
        {lead_pole, "the lead over the actuator lag (N = " + ToText(big_n) + ")"},
-       {SpectralRadius(controller.feedback.a), "the feedback F(s)"},
-       {SpectralRadius(h.a), "the test vehicle"},
+       {SpectralRadius(controller.feedback), "the feedback F(s)"},
+       {SpectralRadius(h), "the test vehicle"},
        {kbar * inverse.max_velocity_per_force(), "the reference K̄·x + D̄(ẋ) on the candidate's flattest segment"}});
 
   // The lambdas take the loop's constants by value, so that the hot path
