@@ -193,8 +193,9 @@ MeasuredComfort RateMeasured(const AccelerationRecord& record, const MeasuredCom
   m.band_complete = fs >= 2.0 * kComfortBandTopHz;
   if (!m.band_complete && !o.allow_partial_band)
     throw std::invalid_argument("sampled at " + ToText(fs, 4) + " Hz, the record holds frequencies up to " +
-                                ToText(fs / 2.0, 4) +
-                                " Hz, and the ISO 2631-1 band reaches 80 Hz: aw would omit what lies above. "
+                                ToText(fs / 2.0, 4) + " Hz, and the ISO 2631-1 band reaches " +
+                                ToText(kComfortBandTopHz) +
+                                " Hz: aw would omit what lies above. "
                                 "--allow-partial-band rates it anyway, marked as such");
   m.weighting_deviation_pct = 100.0 * WeightingFilterDeviation(m.weighting, fs, std::min(kComfortBandTopHz, 0.45 * fs));
   double mean = 0.0;
