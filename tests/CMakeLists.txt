@@ -21,7 +21,8 @@ dampsel_add_test(report_test report/paper_test.cpp report/json_test.cpp report/s
                  LINK dampsel_report dampsel_cli)  # the HTML reports are checked as the commands write them
 add_dependencies(report_test catalogue)
 dampsel_add_test(damper_test damper/adjustable_test.cpp damper/curve_test.cpp damper/dyno_test.cpp damper/fit_test.cpp LINK dampsel_damper)
-dampsel_add_test(catalogue_test catalogue/catalogue_test.cpp catalogue/curve_file_test.cpp catalogue/exchange_test.cpp
+dampsel_add_test(catalogue_test catalogue/catalogue_test.cpp catalogue/curve_file_test.cpp catalogue/database_test.cpp
+                 catalogue/exchange_test.cpp
                  LINK dampsel_catalogue)
 target_link_libraries(catalogue_test PRIVATE SQLite::SQLite3)
 dampsel_add_test(cli_test cli/catalogue_cli_test.cpp cli/cli_test.cpp cli/ride_cli_test.cpp cli/rig_cli_test.cpp LINK dampsel_cli)

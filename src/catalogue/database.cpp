@@ -11,7 +11,29 @@
 namespace dampsel::catalogue {
 namespace {
 
+// How long a connection waits for another one's lock before it gives up.
+constexpr int kBusyTimeoutMs = 5000;
+
+bool IsLocked(int rc) {
+  const int primary = rc & 0xff;  // an extended code carries the primary one in its low byte
+  return primary == SQLITE_BUSY || primary == SQLITE_LOCKED;
+}
+
+// Another connection's lock outlasted the busy timeout. Not damage: the file
+// is as the other connection leaves it.
+[[noreturn]] void FailLocked(const std::string& path) {
+  throw std::runtime_error("'" + path + "' is locked: another connection held it for " +
+                           std::to_string(kBusyTimeoutMs / 1000) +
+                           " s (another dampsel writing to it, or an sqlite3 shell or a database browser with a "
+                           "transaction open), and nothing was changed; try again when it has finished");
+}
+
+std::invalid_argument NotACatalogue(const std::string& path) {
+  return std::invalid_argument("--db: '" + path + "' is not a dampsel catalogue (not an SQLite database)");
+}
+
 [[noreturn]] void Fail(sqlite3* db, const std::string& call, const std::string& detail) {
+  if (db != nullptr && IsLocked(sqlite3_errcode(db))) FailLocked(sqlite3_db_filename(db, "main"));
   throw std::runtime_error("SQLite " + call + " failed: " + (db ? sqlite3_errmsg(db) : "out of memory") +
                            (detail.empty() ? "" : " [" + detail + "]"));
 }
@@ -32,7 +54,7 @@ Database Database::OpenRaw(const std::string& path, bool create) {
     throw std::runtime_error("cannot open database '" + path + "': " + msg);
   }
   Database d(db, path);
-  Check(db, sqlite3_busy_timeout(db, 5000), "sqlite3_busy_timeout", path);
+  Check(db, sqlite3_busy_timeout(db, kBusyTimeoutMs), "sqlite3_busy_timeout", path);
   d.Exec("PRAGMA foreign_keys = ON");
   if (path != ":memory:") d.Exec("PRAGMA journal_mode = WAL");
   return d;
@@ -64,7 +86,7 @@ Database Database::OpenReadOnly(const std::string& path) {
     int rc = sqlite3_open_v2(FileUri(path, query).c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
     int version = -1;
     if (rc == SQLITE_OK) {
-      sqlite3_busy_timeout(db, 5000);
+      sqlite3_busy_timeout(db, kBusyTimeoutMs);
       sqlite3_stmt* stmt = nullptr;
       // The first read: a file that is not a database, or a WAL file whose
       // -shm cannot be made, fails here rather than at open.
@@ -77,7 +99,11 @@ Database Database::OpenReadOnly(const std::string& path) {
     }
     if (rc == SQLITE_NOTADB) {
       sqlite3_close(db);
-      throw std::invalid_argument("--db: '" + path + "' is not a dampsel catalogue (not an SQLite database)");
+      throw NotACatalogue(path);
+    }
+    if (IsLocked(rc)) {  // an immutable read could see another connection's write half done
+      sqlite3_close(db);
+      FailLocked(path);
     }
     if (rc != SQLITE_OK) {
       const std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
@@ -108,23 +134,24 @@ Database Database::OpenReadOnly(const std::string& path) {
 
 std::string Database::QuickCheck(const std::string& path) {
   sqlite3* db = nullptr;
+  sqlite3_stmt* stmt = nullptr;
   std::string verdict;
-  if (sqlite3_open_v2(FileUri(path, "mode=ro").c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr) ==
-      SQLITE_OK) {
-    sqlite3_stmt* stmt = nullptr;
-    if (sqlite3_prepare_v2(db, "PRAGMA quick_check", -1, &stmt, nullptr) == SQLITE_OK &&
-        sqlite3_step(stmt) == SQLITE_ROW) {
-      const unsigned char* text = sqlite3_column_text(stmt, 0);
-      verdict = text ? reinterpret_cast<const char*>(text) : "";
-    } else {
-      verdict = sqlite3_errmsg(db);
-    }
-    sqlite3_finalize(stmt);
-  } else {
-    verdict = db ? sqlite3_errmsg(db) : "out of memory";
+  int rc = sqlite3_open_v2(FileUri(path, "mode=ro").c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
+  if (rc == SQLITE_OK) rc = sqlite3_busy_timeout(db, kBusyTimeoutMs);
+  if (rc == SQLITE_OK) rc = sqlite3_prepare_v2(db, "PRAGMA quick_check", -1, &stmt, nullptr);
+  if (rc == SQLITE_OK && (rc = sqlite3_step(stmt)) == SQLITE_ROW) {
+    const unsigned char* text = sqlite3_column_text(stmt, 0);
+    verdict = text ? reinterpret_cast<const char*>(text) : "";
+    rc = SQLITE_OK;
   }
+  std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
+  sqlite3_finalize(stmt);
   sqlite3_close(db);
-  return verdict;
+  if (rc == SQLITE_OK) return verdict;
+  if ((rc & 0xff) == SQLITE_CORRUPT) return msg;  // "database disk image is malformed"
+  if ((rc & 0xff) == SQLITE_NOTADB) throw NotACatalogue(path);
+  if (IsLocked(rc)) FailLocked(path);
+  throw std::runtime_error("cannot read database '" + path + "': " + msg);
 }
 
 Database Database::Open(const std::string& path, bool create) {
@@ -159,9 +186,10 @@ Database::~Database() { sqlite3_close_v2(db_); }
 
 void Database::Exec(const std::string& sql) {
   char* err = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+  if (const int rc = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err); rc != SQLITE_OK) {
     const std::string msg = err ? err : "unknown error";
     sqlite3_free(err);
+    if (IsLocked(rc)) FailLocked(path_);
     throw std::runtime_error("SQLite exec failed: " + msg + " [" + sql.substr(0, 80) + "]");
   }
 }

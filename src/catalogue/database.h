@@ -29,10 +29,14 @@ class Database {
   /// media) can be queried. A WAL database whose directory cannot take its
   /// -shm file is opened as immutable. Throws std::invalid_argument naming
   /// the file when it is not an SQLite database or its schema is not this
-  /// dampsel's (older: say how to migrate; newer: say so).
+  /// dampsel's (older: say how to migrate; newer: say so), and
+  /// std::runtime_error when another connection keeps it locked.
   static Database OpenReadOnly(const std::string& path);
   /// SQLite's PRAGMA quick_check of an existing file, read without writing
-  /// anything: "ok", else its first finding (or why the file cannot be read).
+  /// anything: "ok", else its first finding (damage). Throws
+  /// std::invalid_argument for a file that is not an SQLite database, and
+  /// std::runtime_error for one that cannot be read, or that another
+  /// connection keeps locked beyond the busy timeout (as every call here).
   static std::string QuickCheck(const std::string& path);
 
   Database(Database&&) noexcept;
