@@ -79,7 +79,10 @@ AccelerationRecord ParseAccelerationFile(const std::string& path, std::istream& 
   RecordColumn acc{"acc", "acc_mps2", 0.0}, time{"t", "t_s", 0.0};
   bool time_given = false;
   for (const RecordColumn& c : o.columns) (c.role == "acc" ? acc : time) = c, time_given |= c.role == "t";
-  const bool timed = o.sample_rate_hz <= 0.0;
+  // With --sample-rate a file has no time column to read, unless it has the
+  // usual one all the same: then it is read, and the rate must agree with it.
+  const bool rate_given = o.sample_rate_hz > 0.0;
+  bool timed = !rate_given;
   AccelerationRecord r;
   std::vector<double> t;
   std::vector<int> line_of;
@@ -100,7 +103,8 @@ AccelerationRecord ParseAccelerationFile(const std::string& path, std::istream& 
         return it == header.end() ? -1 : static_cast<int>(it - header.begin());
       };
       iacc = find(acc.source);
-      if (timed && !time_given && find("t_s") < 0 && find("time_s") >= 0) time.source = "time_s";
+      if (!time_given && find("t_s") < 0 && find("time_s") >= 0) time.source = "time_s";
+      timed |= find(time.source) >= 0;
       itime = timed ? find(time.source) : -1;
       std::string missing;
       if (iacc < 0) missing = "'" + acc.source + "' (acceleration; --column acc=NAME:UNIT)";
@@ -165,6 +169,11 @@ AccelerationRecord ParseAccelerationFile(const std::string& path, std::istream& 
                                 " % (jitter tolerance " + ToText(100.0 * o.jitter_tolerance) + " %)");
   }
   r.sample_rate_hz = 1.0 / median;
+  if (rate_given && std::abs(r.sample_rate_hz - o.sample_rate_hz) > o.jitter_tolerance * o.sample_rate_hz) {
+    throw std::invalid_argument(path + ": --sample-rate " + ToText(o.sample_rate_hz) +
+                                " Hz contradicts the record's time column '" + time.source + "' (" +
+                                ToText(r.sample_rate_hz, 6) + " Hz): give neither, and the times are read");
+  }
   return r;
 }
 

@@ -25,21 +25,24 @@ struct RecordColumn {
 
 struct AccelerationFileOptions {
   std::vector<RecordColumn> columns;  // default: acc_mps2 and t_s
-  double sample_rate_hz = 0.0;        // > 0: no time column, samples at this rate
-  double jitter_tolerance = 0.01;     // of the median interval
+  /// > 0: samples at this rate, for a file without a t_s or time_s column
+  /// (a file with one is read by its times, which must agree with the rate).
+  double sample_rate_hz = 0.0;
+  double jitter_tolerance = 0.01;  // of the median interval
   void Validate() const;
 };
 
 struct AccelerationRecord {
   std::vector<double> acc_mps2;
   double sample_rate_hz = 0.0;
-  std::string acc_column, time_column;  // time_column empty for --sample-rate
+  std::string acc_column, time_column;  // time_column empty for a rate given without one
 };
 
 /// CSV with a header; `#` comments and empty lines skipped. Throws
 /// std::invalid_argument "FILE:LINE: …" for a missing column, an unknown
 /// unit, a cell that is not a finite number (an empty cell is a gap), time
-/// that does not increase, an interval off the median (a gap or jitter).
+/// that does not increase, an interval off the median (a gap or jitter), and
+/// a sample rate given that the file's own time column contradicts.
 AccelerationRecord ParseAccelerationFile(const std::string& path, std::istream& in,
                                          const AccelerationFileOptions& options);
 

@@ -109,6 +109,19 @@ TEST(MeasuredComfort, GapsJitterAndEmptyCellsAreNamedAtTheirLine) {
   rate.sample_rate_hz = 200.0;
   std::istringstream in("acc_mps2\n1\n2\n3\n");
   EXPECT_EQ(ParseAccelerationFile("r.csv", in, rate).sample_rate_hz, 200.0);
+  // A rate given for a file that has its time column all the same must agree
+  // with it: --sample-rate 500 on a 1000 Hz record rated it as 500 Hz, and aw
+  // came out 11 % low on a ride record.
+  const std::string timed = SineCsv("acc_mps2", 1000.0, 2.0, 4.0, 1.0, 0.0);
+  rate.sample_rate_hz = 500.0;
+  ExpectParseError(timed, rate,
+                   "r.csv: --sample-rate 500 Hz contradicts the record's time column 't_s' (1000 Hz): give neither, "
+                   "and the times are read");
+  rate.sample_rate_hz = 1000.0;
+  const AccelerationRecord agreed = Parse(timed, rate);
+  EXPECT_NEAR(agreed.sample_rate_hz, 1000.0, 1e-6);
+  EXPECT_EQ(agreed.time_column, "t_s");
+  ExpectParseError("t_s,acc_mps2\n0,1\n0.001,2\n0.002,3\n0.005,4\n0.006,5\n", rate, "r.csv:5: a gap of 0.003 s");
 }
 
 TEST(MeasuredComfort, ARecordThatCannotHoldTheBandIsRefusedUnlessAllowed) {
