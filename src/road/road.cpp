@@ -191,15 +191,12 @@ RoadSignal MeasuredProfile(const std::string& path, const SamplingOptions& s) {
   std::string line;
   int n = 0;
   while (std::getline(in, line)) {
-    RequireTextLine(path, ++n, line);
+    if (++n == 1) line = WithoutBom(line);
+    RequireTextLine(path, n, line);
+    line = Trim(line);
     if (!line.empty() && line[0] != '#') break;
   }
-  std::vector<std::string> header;
-  {
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) header.push_back(c.substr(0, c.find_last_not_of(" \r") + 1));
-  }
+  const std::vector<std::string> header = SplitCsv(line);
   if (header.size() != 2 || (header[0] != "distance_m" && header[0] != "time_s") || header[1] != "height_m") {
     throw std::invalid_argument(path + ":" + std::to_string(n) +
                                 ": header must be 'distance_m,height_m' or 'time_s,height_m'");
@@ -209,16 +206,16 @@ RoadSignal MeasuredProfile(const std::string& path, const SamplingOptions& s) {
   std::vector<double> x, z;
   while (std::getline(in, line)) {
     RequireTextLine(path, ++n, line);
-    if (line.empty() || line == "\r" || line[0] == '#') continue;
-    const auto comma = line.find(',');
-    if (comma == std::string::npos)
-      throw std::invalid_argument(path + ":" + std::to_string(n) + ": expected two columns");
-    std::string a = line.substr(0, comma), b = line.substr(comma + 1);
-    if (!b.empty() && b.back() == '\r') b.pop_back();
+    line = Trim(line);
+    if (line.empty() || line[0] == '#') continue;
+    const std::vector<std::string> cells = SplitCsv(line);
+    if (cells.size() != 2)
+      throw std::invalid_argument(path + ":" + std::to_string(n) + ": expected two columns, got " +
+                                  std::to_string(cells.size()));
     double xv = 0.0, zv = 0.0;
     try {
-      xv = ParseNumber(a, header[0]);
-      zv = ParseNumber(b, "height_m");
+      xv = ParseNumber(cells[0], header[0]);
+      zv = ParseNumber(cells[1], "height_m");
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(path + ":" + std::to_string(n) + ": " + e.what());
     }

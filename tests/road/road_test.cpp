@@ -183,6 +183,22 @@ TEST(Road, MeasuredProfileRules) {
               std::string::npos)
         << e.what();
   }
+  // A spreadsheet's byte-order mark and a space after the comma, which the
+  // other CSV readers take, were "header must be ..." here.
+  {
+    std::ofstream f(p);
+    f << "\xEF\xBB\xBF"
+      << "distance_m, height_m\r\n";
+    for (int i = 0; i <= 30; ++i) f << ' ' << i << " , " << 0.001 * i << "\r\n";
+  }
+  EXPECT_NEAR(MeasuredProfile(p, s).z_m[550], 0.0055, 1e-12);
+  std::ofstream(p) << "distance_m,height_m\n0,0\n1,0.01,3\n";
+  try {
+    MeasuredProfile(p, s);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(":3: expected two columns, got 3"), std::string::npos) << e.what();
+  }
   std::filesystem::remove(p);
 }
 
