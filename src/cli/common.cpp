@@ -45,8 +45,8 @@ CLI::Option* NotNegative(CLI::Option* opt) {
       "UINT"));
 }
 
-int ConfigLineOf(const std::string& path, const std::string& key) {
-  std::ifstream in(path);
+int ConfigLineOf(const std::string& text, const std::string& key) {
+  std::istringstream in(text);
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
     const auto first = line.find_first_not_of(" \t");
@@ -65,12 +65,11 @@ namespace {
 // thing at line 0. Table headers are checked here first, outside multi-line
 // arrays: "[name]" or "[a.b]" with letters, digits, '_' and '-', and an
 // optional trailing comment. Arrays of tables ([[name]]) are not job syntax.
-void CheckTableHeaders(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
+void CheckTableHeaders(const std::string& path, const std::string& file_text, const std::string& what) {
+  std::istringstream in(file_text);
   std::string line;
   int open_brackets = 0;  // of a multi-line array value
   for (int n = 1; std::getline(in, line); ++n) {
-    RequireTextLine(path, n, line);
     const std::string text = Trim(line.substr(0, line.find('#')));
     if (open_brackets == 0 && !text.empty() && text.front() == '[') {
       const auto close = text.find(']');
@@ -96,16 +95,27 @@ void CheckTableHeaders(const std::string& path, const std::string& what) {
 
 void ForEachConfigKey(const std::string& path, const std::string& what, const std::vector<std::string>& tables,
                       const std::function<void(const CLI::ConfigItem&, const std::string&)>& fn) {
-  CheckTableHeaders(path, what);
+  // The file once, checked as text and without a byte-order mark (which
+  // CLI11 would read as part of the first key).
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(what + " " + path + ": cannot open it");
+  std::string text, line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (n == 1) line = WithoutBom(line);
+    RequireTextLine(path, n, line);
+    text += line + '\n';
+  }
+  CheckTableHeaders(path, text, what);
   std::vector<CLI::ConfigItem> items;
   try {
-    items = CLI::ConfigTOML().from_file(path);
+    std::istringstream toml(text);
+    items = CLI::ConfigTOML().from_config(toml);
   } catch (const CLI::Error& e) {
     throw std::invalid_argument(what + " " + path + ": " + e.what());
   }
   for (const CLI::ConfigItem& item : items) {
     if (item.name == "++" || item.name == "--") continue;  // section markers
-    const std::string where = path + ":" + std::to_string(ConfigLineOf(path, item.name));
+    const std::string where = path + ":" + std::to_string(ConfigLineOf(text, item.name));
     const bool known = item.parents.empty() || (item.parents.size() == 1 && std::find(tables.begin(), tables.end(),
                                                                                       item.parents[0]) != tables.end());
     if (!known) {

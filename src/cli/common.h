@@ -40,8 +40,8 @@ CLI::Option* Finite(CLI::Option* opt);
 /// (CLI11 takes "-1" modulo 2^64).
 CLI::Option* NotNegative(CLI::Option* opt);
 
-/// Line number of the first line of a TOML file that assigns `key`, 0 if none (for messages).
-int ConfigLineOf(const std::string& path, const std::string& key);
+/// Line number of the first line of a TOML text that assigns `key`, 0 if none (for messages).
+int ConfigLineOf(const std::string& text, const std::string& key);
 
 /// Calls fn(item, "FILE:LINE") for each key of a TOML file, at the top level
 /// or in the table [`table`]. Throws std::invalid_argument naming `what`

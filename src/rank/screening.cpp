@@ -85,6 +85,7 @@ std::vector<Scenario> ParseScenarios(const std::string& text) {
     // A scenario file: one item per line.
     std::string line;
     for (int n = 1; std::getline(in, line); ++n) {
+      if (n == 1) line = WithoutBom(line);
       RequireTextLine(text, n, line);
       line = Trim(line.substr(0, line.find('#')));
       if (!line.empty()) out.push_back(ParseScenario(line, text + ":" + std::to_string(n) + ": "));

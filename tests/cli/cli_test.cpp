@@ -95,6 +95,14 @@ TEST(Cli, BadVehicleFileNamesFileAndLine) {
   ExpectUsageError({"simulate", "--vehicle", path}, path + ":3: unsprung_mass_kg must be > 0");
   std::ofstream(path) << "sprung_mass_kg = 243\nwheelbase_m = 2.7\n";
   ExpectUsageError({"simulate", "--vehicle", path}, path + ":2: unknown key 'wheelbase_m'");
+  // After a byte-order mark, which the file's first key took in ("FILE:0: unknown key '\xEF\xBB\xBF'").
+  std::ofstream(path) << "\xEF\xBB\xBF"
+                      << "sprung_mass_kg = 243\nwheelbase_m = 2.7\n";
+  ExpectUsageError({"simulate", "--vehicle", path}, path + ":2: unknown key 'wheelbase_m'");
+  std::ofstream(path) << "\xEF\xBB\xBF"
+                      << "sprung_mass_kg = 300\n";
+  const Result bom = Invoke({"design", "--json", "--vehicle", path});
+  EXPECT_EQ(bom.code, kExitOk) << bom.err;
   std::ofstream(path) << "sprung_mass_kg = heavy\n";
   ExpectUsageError({"simulate", "--vehicle", path}, path + ":1: sprung_mass_kg = 'heavy' is not a finite number");
   std::ofstream(path) << "sprung_mass_kg = 243\nsprung_mass_kg = 300\n";

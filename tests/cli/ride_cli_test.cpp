@@ -135,7 +135,9 @@ TEST(RankCli, JobFileSetsOptionsAndFlagsWin) {
   EXPECT_NE(r.out.find("\"ideal_front\":[{\"damper_id\":0,\"damper\":\"ideal parametric\""), std::string::npos);
   EXPECT_NE(r.out.find("\"rebound_damping_Nspm\":"), std::string::npos);
   EXPECT_EQ(r.out.find("\"time_domain\""), r.out.rfind("\"time_domain\""));  // --top 1 beat top = 3
-  std::ofstream(job) << "top = 2\nwieghts = \"comfort=1\"\n";
+  // After a byte-order mark too (it made the first key "\xEF\xBB\xBFtop", unknown).
+  std::ofstream(job) << "\xEF\xBB\xBF"
+                     << "top = 2\nwieghts = \"comfort=1\"\n";
   const Result bad = Invoke({"rank", "--job", job});
   EXPECT_EQ(bad.code, kExitUsageError);
   EXPECT_NE(bad.err.find(job + ":2: unknown key 'wieghts'"), std::string::npos) << bad.err;

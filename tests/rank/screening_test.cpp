@@ -113,6 +113,10 @@ TEST(Screening, ScenarioFileWithLineNumberedErrors) {
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s[0].weight, 2.0);
   EXPECT_EQ(s[1].kind, Scenario::Kind::kBump);
+  // A spreadsheet's byte-order mark: "unknown scenario '\xEF\xBB\xBFiso8608:C@20'" before.
+  std::ofstream(path) << "\xEF\xBB\xBF"
+                      << "iso8608:C@20\n";
+  EXPECT_EQ(ParseScenarios(path).at(0).speed_mps, 20.0);
   std::ofstream(path) << "iso8608:C@20\ncobbles@10\n";
   try {
     ParseScenarios(path);
