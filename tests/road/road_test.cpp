@@ -8,10 +8,23 @@
 #include <filesystem>
 #include <fstream>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 #include <unsupported/Eigen/FFT>
 
 namespace dampsel::road {
 namespace {
+
+// The message of the std::invalid_argument that make() throws, or "accepted".
+template <typename F>
+std::string ErrorOf(F make) {
+  try {
+    make();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "accepted";
+}
 
 TEST(Iso8608, ClassesAndBandVariance) {
   EXPECT_DOUBLE_EQ(Iso8608Gd0('A'), 16e-6);
@@ -117,37 +130,29 @@ TEST(Road, ProfilesTheSamplesCannotCarryAreRefused) {
   SamplingOptions s;
   s.speed_mps = 10.0;
   s.duration_s = 2.0;
-  auto message = [](auto make) {
-    try {
-      make();
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
-  EXPECT_EQ(message([&] { Bump(0.05, 1e-9, s); }),
+  EXPECT_EQ(ErrorOf([&] { Bump(0.05, 1e-9, s); }),
             "bump: at 10 m/s the 1e-09 m bump passes in 1e-10 s, fewer than 10 time steps of 0.001 s; lengthen it or "
             "lower the speed");
   EXPECT_EQ(Bump(0.05, 0.1, s).z_m.size(), 2001u);  // 10 steps: the least accepted
-  EXPECT_EQ(message([&] { Bump(0.05, 20.0, s); }), "bump: it ends at 2.5 s, after the record's 2 s; run longer");
+  EXPECT_EQ(ErrorOf([&] { Bump(0.05, 20.0, s); }), "bump: it ends at 2.5 s, after the record's 2 s; run longer");
   // 2 s at 10 m/s hold 20.2 m (the FFT's period), not the band's 90.9 m.
-  EXPECT_EQ(message([&] { SynthesizeIso8608(Iso8608{}, s, 1); }),
+  EXPECT_EQ(ErrorOf([&] { SynthesizeIso8608(Iso8608{}, s, 1); }),
             "ISO 8608 at 10 m/s: the record (20.2 m) is shorter than the band's longest wavelength, 90.9 m (0.011 "
             "cycle/m); at this speed the duration must be at least 9.09 s");
   SamplingOptions shortest = s;
   shortest.duration_s = Iso8608{}.shortest_record_s(s.speed_mps);
   EXPECT_NO_THROW(SynthesizeIso8608(Iso8608{}, shortest, 1));
-  EXPECT_EQ(message([&] { SineSweep(0.01, 0.1, 1e9, s); }),
+  EXPECT_EQ(ErrorOf([&] { SineSweep(0.01, 0.1, 1e9, s); }),
             "sweep: 1e+09 Hz is above the Nyquist frequency 500 Hz of the time step 0.001 s");
-  EXPECT_EQ(message([&] { SineSweep(0.01, 600.0, 1.0, s); }).rfind("sweep: 600 Hz is above", 0), 0u);
+  EXPECT_EQ(ErrorOf([&] { SineSweep(0.01, 600.0, 1.0, s); }).rfind("sweep: 600 Hz is above", 0), 0u);
   EXPECT_EQ(SineSweep(0.01, 1.0, 500.0, s).z_m.size(), 2001u);
   // A flat road excites nothing: every error of an emulation on it read 0 %.
-  EXPECT_EQ(message([&] { Step(0.0, s); }),
+  EXPECT_EQ(ErrorOf([&] { Step(0.0, s); }),
             "step height must be finite and non-zero (a flat road excites nothing), got 0 m");
-  EXPECT_EQ(message([&] { Bump(0.0, 1.0, s); }).rfind("bump height must be finite and non-zero", 0), 0u);
-  EXPECT_EQ(message([&] { SineSweep(0.0, 1.0, 5.0, s); }).rfind("sweep: the amplitude must be finite and non-zero", 0),
+  EXPECT_EQ(ErrorOf([&] { Bump(0.0, 1.0, s); }).rfind("bump height must be finite and non-zero", 0), 0u);
+  EXPECT_EQ(ErrorOf([&] { SineSweep(0.0, 1.0, 5.0, s); }).rfind("sweep: the amplitude must be finite and non-zero", 0),
             0u);
-  EXPECT_EQ(message([&] { SineSweep(0.01, 1.0, INFINITY, s); }),
+  EXPECT_EQ(ErrorOf([&] { SineSweep(0.01, 1.0, INFINITY, s); }),
             "sweep: the frequencies must be finite and > 0 Hz, got 1 and inf Hz");
   EXPECT_EQ(Step(-0.01, s).z_m.back(), -0.01);  // a step down is a road
 }
@@ -168,21 +173,10 @@ TEST(Road, MeasuredProfileRules) {
   std::ofstream(p) << "distance_m,height_m\n0,0\n1,0.01\n0.5,0\n";
   EXPECT_THROW(MeasuredProfile(p, s), std::invalid_argument);  // does not increase
   std::ofstream(p) << "distance_m,height_m\n0,0\n0.5,0\n5,0\n30,0\n";
-  try {
-    MeasuredProfile(p, s);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(":4: gap of 4.5 m"), std::string::npos) << e.what();
-  }
+  EXPECT_EQ(ErrorOf([&] { MeasuredProfile(p, s); }), p + ":4: gap of 4.5 m (more than 1)");
   std::ofstream(p) << "distance_m,height_m\n0,0.02\n1,0.02\n2,0.02\n";
-  try {
-    MeasuredProfile(p, s);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(": the profile is flat (every height is 0.02 m): it excites nothing"),
-              std::string::npos)
-        << e.what();
-  }
+  EXPECT_EQ(ErrorOf([&] { MeasuredProfile(p, s); }),
+            p + ": the profile is flat (every height is 0.02 m): it excites nothing");
   // A spreadsheet's byte-order mark and a space after the comma, which the
   // other CSV readers take, were "header must be ..." here.
   {
@@ -193,12 +187,7 @@ TEST(Road, MeasuredProfileRules) {
   }
   EXPECT_NEAR(MeasuredProfile(p, s).z_m[550], 0.0055, 1e-12);
   std::ofstream(p) << "distance_m,height_m\n0,0\n1,0.01,3\n";
-  try {
-    MeasuredProfile(p, s);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(":3: expected two columns, got 3"), std::string::npos) << e.what();
-  }
+  EXPECT_EQ(ErrorOf([&] { MeasuredProfile(p, s); }), p + ":3: expected two columns, got 3");
   std::filesystem::remove(p);
 }
 
