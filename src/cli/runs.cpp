@@ -40,7 +40,8 @@ int RunRuns(const RunsOptions& o, std::ostream& out) {
     return kExitOk;
   }
   report::RunsOutput result;
-  for (const auto& r : catalogue::ListRankRuns(db)) result.rank_runs.push_back({r.id, r.created_at, r.dampsel_version});
+  for (const auto& r : catalogue::ListRankRuns(db))
+    result.rank_runs.push_back(report::SummarizeRankRun(*catalogue::LoadRankRun(db, r.id)));
   for (const auto& r : rig::ListRigRuns(db))
     result.rig_runs.push_back({r, static_cast<int>(rig::CountRigFits(db, r.id))});
   report::Write(result, report::FormatOf(o.json), out, {o.wide});

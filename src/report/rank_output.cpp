@@ -90,6 +90,12 @@ RankOutput FromStoredRun(const catalogue::StoredRankRun& run) {
   return r;
 }
 
+const rank::Candidate* BestFeasible(const rank::RankResult& r) {
+  const auto it =
+      std::find_if(r.candidates.begin(), r.candidates.end(), [](const rank::Candidate& c) { return c.score.feasible; });
+  return it == r.candidates.end() ? nullptr : &*it;
+}
+
 void to_json(Json& j, const RankOutput& r) {
   j = Json(r.result);
   j["inputs"] = r.inputs;
@@ -173,8 +179,7 @@ void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& 
     out << Wrap("No feasible damper: every candidate breaks a constraint. The best infeasible one is " +
                 best.damper_name + " at " + best.setting + ": " + best.score.violated + ".");
   } else {
-    const rank::Candidate& best = *std::find_if(r.candidates.begin(), r.candidates.end(),
-                                                [](const rank::Candidate& c) { return c.score.feasible; });
+    const rank::Candidate& best = *BestFeasible(r);
     said = best.score.cost >= 1.0;
     if (said) {
       out << Wrap("No feasible candidate improves on the installed " + ToText(in.vehicle.car.suspension_damping_Nspm) +

@@ -1,8 +1,10 @@
 #include "report/rig_output.h"
 
 #include <cmath>
+#include <sstream>
 
 #include "common/text.h"
+#include "report/rank_output.h"
 #include "report/table.h"
 
 namespace dampsel {
@@ -233,10 +235,65 @@ void WriteCsv(const MatchOutput& o, std::ostream& out) {
   }
 }
 
+namespace {
+
+// A scenario as the user gives it to --scenarios (the weight only when not 1).
+std::string ScenarioItem(const rank::Scenario& s) {
+  std::ostringstream item;
+  if (s.kind == rank::Scenario::Kind::kBump) {
+    item << "bump:" << ToText(s.bump_height_m);
+  } else {
+    item << "iso8608:" << s.road.road_class;
+  }
+  item << '@' << ToText(s.speed_mps);
+  if (s.weight != 1.0) item << '*' << ToText(s.weight);
+  return item.str();
+}
+
+}  // namespace
+
+RunsOutput::RankRun SummarizeRankRun(const catalogue::StoredRankRun& run) {
+  RunsOutput::RankRun r;
+  r.id = run.id;
+  r.created_at = run.created_at;
+  r.dampsel_version = run.dampsel_version;
+  RankOutput stored;
+  try {
+    stored = FromStoredRun(run);
+  } catch (const std::runtime_error&) {
+    r.unreadable = "stored by dampsel " + run.dampsel_version + " without a summary";
+    return r;
+  }
+  for (const rank::Scenario& s : stored.inputs.scenarios) r.scenarios.push_back(ScenarioItem(s));
+  r.kinds = stored.inputs.kinds;
+  r.candidates = static_cast<int>(stored.result.candidates.size());
+  for (const rank::Candidate& c : stored.result.candidates) r.feasible_candidates += c.score.feasible ? 1 : 0;
+  if (const rank::Candidate* best = BestFeasible(stored.result))
+    r.best = RunsOutput::RankRun::Best{best->damper.value, best->damper_name, best->setting, best->score.cost};
+  return r;
+}
+
 void to_json(Json& j, const RunsOutput& r) {
   j = {{"rank_runs", Json::array()}, {"rig_runs", Json::array()}};
-  for (const auto& x : r.rank_runs)
-    j["rank_runs"].push_back({{"id", x.id}, {"created_at", x.created_at}, {"dampsel_version", x.dampsel_version}});
+  for (const auto& x : r.rank_runs) {
+    Json run = {{"id", x.id}, {"created_at", x.created_at}, {"dampsel_version", x.dampsel_version}};
+    if (!x.unreadable.empty()) {
+      run["unreadable"] = x.unreadable;
+    } else {
+      run["scenarios"] = x.scenarios;
+      run["kinds"] = x.kinds;
+      run["candidates"] = x.candidates;
+      run["feasible_candidates"] = x.feasible_candidates;
+      run["best"] = nullptr;
+      if (x.best) {
+        run["best"] = {{"damper_id", x.best->damper_id},
+                       {"damper", x.best->damper},
+                       {"setting", x.best->setting},
+                       {"cost", x.best->cost}};
+      }
+    }
+    j["rank_runs"].push_back(std::move(run));
+  }
   for (const auto& x : r.rig_runs) {
     j["rig_runs"].push_back({{"id", x.info.id},
                              {"name", x.info.name},
@@ -252,8 +309,22 @@ void from_json(const Json& j, RunsOutput& r) {
   r.rank_runs.clear();
   r.rig_runs.clear();
   for (const Json& x : j.at("rank_runs")) {
-    r.rank_runs.push_back(
-        {x.at("id").get<int64_t>(), x.at("created_at").get<std::string>(), x.at("dampsel_version").get<std::string>()});
+    RunsOutput::RankRun run;
+    run.id = x.at("id").get<int64_t>();
+    run.created_at = x.at("created_at").get<std::string>();
+    run.dampsel_version = x.at("dampsel_version").get<std::string>();
+    run.unreadable = Get<std::string>(x, "unreadable", "");
+    if (run.unreadable.empty()) {
+      run.scenarios = x.at("scenarios").get<std::vector<std::string>>();
+      run.kinds = x.at("kinds").get<std::string>();
+      run.candidates = x.at("candidates").get<int>();
+      run.feasible_candidates = x.at("feasible_candidates").get<int>();
+      if (const Json& b = x.at("best"); !b.is_null()) {
+        run.best = RunsOutput::RankRun::Best{b.at("damper_id").get<int64_t>(), b.at("damper").get<std::string>(),
+                                             b.at("setting").get<std::string>(), Num(b, "cost")};
+      }
+    }
+    r.rank_runs.push_back(std::move(run));
   }
   for (const Json& x : j.at("rig_runs")) {
     RunsOutput::RigRun run;
@@ -270,9 +341,27 @@ void from_json(const Json& j, RunsOutput& r) {
 
 void WriteText(const RunsOutput& r, const TextOptions& text, std::ostream& out) {
   std::vector<std::vector<std::string>> rows;
-  for (const auto& x : r.rank_runs) rows.push_back({std::to_string(x.id), x.created_at, x.dampsel_version});
-  out << "Rank runs\n";
-  PrintTable(out, {"run", "created (UTC)", "dampsel"}, rows);
+  for (const auto& x : r.rank_runs) {
+    std::string scenarios;  // "C@20" for "iso8608:C@20"
+    for (const std::string& s : x.scenarios)
+      scenarios += (scenarios.empty() ? "" : " ") + (s.rfind("iso8608:", 0) == 0 ? s.substr(8) : s);
+    if (!x.unreadable.empty()) {
+      rows.push_back({std::to_string(x.id), x.created_at, x.unreadable, "", "", "", ""});
+      continue;
+    }
+    rows.push_back(
+        {std::to_string(x.id), x.created_at, scenarios, x.kinds.empty() ? "all" : x.kinds,
+         std::to_string(x.feasible_candidates) + " of " + std::to_string(x.candidates),
+         x.best ? std::to_string(x.best->damper_id) + " " + x.best->damper + " at " + x.best->setting : "none",
+         x.best ? ToText(x.best->cost, 4) : ""});
+  }
+  const std::vector<std::string> rank_header{"run",      "created (UTC)", "scenarios", "kinds",
+                                             "feasible", "best feasible", "cost"};
+  if (!text.wide) FitColumn(rank_header, &rows, 5);  // the best candidate's name, in the middle
+  out << Wrap(
+      "Rank runs (scenarios: ISO 8608 class@m/s, bump:m@m/s, *weight; cost: 1 = as delivered; dampsel runs "
+      "--show ID prints one again, dampsel report ID draws it)");
+  PrintTable(out, rank_header, rows);
   std::vector<std::vector<std::string>> rigs;
   for (const auto& x : r.rig_runs) {
     rigs.push_back({std::to_string(x.info.id), x.info.name, x.info.imported_at, std::to_string(x.info.samples),

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "catalogue/catalogue.h"
 #include "report/json.h"
 #include "report/output.h"
 #include "rig/fit.h"
@@ -78,6 +79,17 @@ struct RunsOutput {
   struct RankRun {
     int64_t id = 0;
     std::string created_at, dampsel_version;
+    // What the run ranked and found, from what it stored (SummarizeRankRun).
+    std::vector<std::string> scenarios;  // as --scenarios items: "iso8608:C@20", "bump:0.05@10*2"
+    std::string kinds;                   // --kind; empty: every kind
+    int candidates = 0, feasible_candidates = 0;
+    struct Best {
+      int64_t damper_id = 0;
+      std::string damper, setting;
+      double cost = 0.0;
+    };
+    std::optional<Best> best;  // the best feasible candidate
+    std::string unreadable;    // why the stored run gives no summary (stored by an older dampsel)
   };
   struct RigRun {
     rig::RigRunInfo info;
@@ -86,6 +98,11 @@ struct RunsOutput {
   std::vector<RankRun> rank_runs;
   std::vector<RigRun> rig_runs;
 };
+
+/// A stored rank run's line of the list: its scenarios, kinds and best
+/// feasible candidate; `unreadable` says why not when the run was stored
+/// without what the report needs.
+RunsOutput::RankRun SummarizeRankRun(const catalogue::StoredRankRun& run);
 
 void to_json(Json& j, const RunsOutput& r);
 void from_json(const Json& j, RunsOutput& r);

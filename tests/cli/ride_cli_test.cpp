@@ -203,8 +203,35 @@ TEST(RankCli, RunsAreStoredInYourOwnCatalogueAndShownAgain) {
   EXPECT_NE(r.out.find("No feasible candidate improves on the installed 370 N·s/m damper: the best, "),
             std::string::npos)
       << r.out;
+  // The list says what each run ranked and found; a run stored without what
+  // the report needs says so (the list gave only ids and dates).
+  ASSERT_EQ(Invoke({"rank", "--db", db, "--top", "1", "--kind", "measured", "--scenarios", "iso8608:C@20*2"}).code,
+            kExitOk);
+  {
+    catalogue::Database d = catalogue::Database::Open(db, false);
+    d.Exec(
+        "INSERT INTO rank_run(created_at, dampsel_version, inputs, results) SELECT created_at, '0.0.9', '{}', "
+        "'{}' FROM rank_run WHERE id = 1");
+  }
   const Result list = Invoke({"runs", "--db", db});
-  EXPECT_NE(list.out.find("0.1.0"), std::string::npos) << list.out;
+  ASSERT_EQ(list.code, kExitOk) << list.err;
+  EXPECT_LE(testing::WidestLine(list.out), 120u) << list.out;
+  for (const std::string row : {"B@30 C@20 D@10 bump:0.05@10 ", "C@20*2 ", " all ", " measured ", "1 of 35",
+                                "0 of 6    none", "3    2026", "stored by dampsel 0.0.9 without a summary"}) {
+    EXPECT_NE(list.out.find(row), std::string::npos) << row << "\n" << list.out;
+  }
+  const Json runs = Json::parse(Invoke({"runs", "--db", db, "--json"}).out).at("rank_runs");
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(runs[0].at("scenarios"), Json({"iso8608:B@30", "iso8608:C@20", "iso8608:D@10", "bump:0.05@10"}));
+  EXPECT_EQ(runs[0].at("kinds"), "");
+  EXPECT_EQ(runs[0].at("dampsel_version"), "0.1.0");
+  ASSERT_TRUE(runs[0].at("best").is_object()) << runs[0];
+  EXPECT_EQ(runs[0].at("best").at("damper_id"), 27);  // the BMW E90 front law, which rank named above
+  EXPECT_EQ(runs[0].at("best").at("setting"), "modelled");
+  EXPECT_NE(r.out.find("costs " + ToText(runs[0].at("best").at("cost").get<double>(), 4)), std::string::npos);
+  EXPECT_TRUE(runs[1].at("best").is_null());
+  EXPECT_EQ(runs[1].at("kinds"), "measured");
+  EXPECT_EQ(runs[2].at("unreadable"), "stored by dampsel 0.0.9 without a summary");
   // Shown again, the run prints what rank printed, under a line naming it.
   const Result again = Invoke({"runs", "--db", db, "--show", "1"});
   ASSERT_EQ(again.code, kExitOk) << again.err;

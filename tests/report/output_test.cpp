@@ -269,7 +269,16 @@ TEST(Output, ListSimulateAndRunsRoundTrip) {
   ExpectRoundTrip(s);
 
   RunsOutput r;
-  r.rank_runs = {{1, "2026-12-16 10:00:00", "0.7.0"}};
+  r.rank_runs.resize(3);
+  r.rank_runs[0].id = 1;
+  r.rank_runs[0].scenarios = {"iso8608:C@20*2", "bump:0.05@10"};
+  r.rank_runs[0].kinds = "measured";
+  r.rank_runs[0].candidates = 8;
+  r.rank_runs[0].feasible_candidates = 3;
+  r.rank_runs[0].best = RunsOutput::RankRun::Best{2, "Öhlins TTX25 MkII", "LS 8 / HS 4.3", 0.93};
+  r.rank_runs[1].id = 2;  // no feasible candidate
+  r.rank_runs[2].id = 3;
+  r.rank_runs[2].unreadable = "stored by dampsel 0.0.9 without a summary";
   r.rig_runs.resize(1);
   r.rig_runs[0].info.name = "sweep";
   r.rig_runs[0].fits = 2;
