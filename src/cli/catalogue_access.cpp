@@ -17,11 +17,27 @@ std::string DefaultCatalogue() {
   return DAMPSEL_SHIPPED_CATALOGUE;
 }
 
-catalogue::Database OpenCatalogueForReading(const std::string& path) {
-  if (path != ":memory:" && !std::filesystem::exists(path)) {
+void RequireCataloguePath(const std::string& path, bool create) {
+  if (path == ":memory:") return;
+  namespace fs = std::filesystem;
+  if (fs::is_directory(path)) {
+    throw std::invalid_argument("--db: '" + path +
+                                "' is a directory; give the catalogue's file (for a new one, a "
+                                "file name in that directory)");
+  }
+  if (!create && !fs::exists(path)) {
     throw std::invalid_argument("--db: no catalogue at '" + path +
                                 "' (build the project for the shipped one, or give --db)");
   }
+  const fs::path parent = fs::path(path).parent_path();
+  if (create && !fs::exists(path) && !parent.empty() && !fs::is_directory(parent)) {
+    throw std::invalid_argument("--db: cannot create '" + path + "': its directory '" + parent.string() +
+                                "' does not exist");
+  }
+}
+
+catalogue::Database OpenCatalogueForReading(const std::string& path) {
+  RequireCataloguePath(path, /*create=*/false);
   if (path == ":memory:") return catalogue::Database::Open(path, /*create=*/false);
   // Queries open read-only, so that an installed read-only catalogue works;
   // an older schema is migrated first where the file can be written.
@@ -46,6 +62,7 @@ catalogue::Database OpenCatalogueForWriting(const std::string& path) {
                                 "' is rebuilt from db/ by the build; import into your own catalogue with --db PATH "
                                 "(`dampsel db init --db PATH` starts it as a copy of the shipped one)");
   }
+  RequireCataloguePath(path, /*create=*/true);
   // A damaged file takes no writes: they could bury the damage deeper.
   if (path != ":memory:" && std::filesystem::exists(path)) {
     const std::string verdict = catalogue::Database::QuickCheck(path);
@@ -61,6 +78,7 @@ catalogue::Database OpenCatalogueForWriting(const std::string& path) {
 catalogue::Database OpenCatalogueForImport(const std::string& path, bool dry_run) {
   // A dry run into a catalogue that does not exist checks against an empty
   // one in memory: it must not create the file.
+  RequireCataloguePath(path, /*create=*/true);
   if (dry_run && !std::filesystem::exists(path)) return catalogue::Database::Open(":memory:");
   return OpenCatalogueForWriting(path);
 }

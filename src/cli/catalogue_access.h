@@ -14,6 +14,10 @@
 
 namespace dampsel::cli {
 
+/// Throws std::invalid_argument naming --db when `path` is a directory, when
+/// it does not exist (without `create`), or when it is a new file whose
+/// directory does not exist (with `create`); ":memory:" passes.
+void RequireCataloguePath(const std::string& path, bool create);
 /// Opens an existing catalogue for queries. Throws std::invalid_argument
 /// naming --db when there is none.
 catalogue::Database OpenCatalogueForReading(const std::string& path);

@@ -42,6 +42,7 @@ std::vector<Command> SetupDb(CLI::App& parent, DbOptions* check, DbOptions* buil
 int RunDbCheck(const DbOptions& o, std::ostream& out) {
   report::DbCheckOutput result;
   result.db_path = o.db.empty() ? DefaultCatalogue() : o.db;
+  RequireCataloguePath(result.db_path, /*create=*/false);
   catalogue::Database db = catalogue::Database::OpenRaw(result.db_path, false);
   result.check = catalogue::CheckDatabase(db);
   report::Write(result, report::FormatOf(o.json), out);
@@ -57,6 +58,7 @@ int RunDbBuild(const DbOptions& o, std::ostream& out) {
 }
 
 int RunDbInit(const DbOptions& o, std::ostream& out) {
+  RequireCataloguePath(o.db, /*create=*/true);
   if (std::filesystem::exists(o.db)) throw std::invalid_argument("--db: '" + o.db + "' exists already");
   catalogue::Database shipped = OpenCatalogueForReading(DefaultCatalogue());
   shipped.Prepare("VACUUM INTO ?").Bind(1, o.db).Run();

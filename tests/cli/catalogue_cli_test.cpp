@@ -645,6 +645,33 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
   EXPECT_EQ(ContentHash(), before);
 }
 
+// --db naming a directory, or a new file in a directory that does not exist:
+// named as such, exit 2 (SQLite's "disk I/O error" or "unable to open
+// database file" with exit 1 before; a dry run into the missing directory
+// passed).
+TEST_F(CatalogueCli, ADbPathThatCannotBeACatalogueIsNamed) {
+  const std::string curves = Write("acme.json", kGoodJson), dir = dir_.string();
+  const std::string missing = (dir_ / "no" / "such.sqlite").string();
+  const std::string is_dir = "--db: '" + dir + "' is a directory; give the catalogue's file";
+  const std::string no_dir =
+      "--db: cannot create '" + missing + "': its directory '" + (dir_ / "no").string() + "' does not exist";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"import", "curves", curves, "--db", dir}, is_dir},
+      {{"list", "--db", dir}, is_dir},
+      {{"db", "check", "--db", dir}, is_dir},
+      {{"db", "init", "--db", dir}, is_dir},
+      {{"import", "curves", curves, "--db", missing}, no_dir},
+      {{"import", "curves", curves, "--db", missing, "--dry-run"}, no_dir},
+      {{"db", "init", "--db", missing}, no_dir},
+      {{"db", "check", "--db", missing}, "--db: no catalogue at '" + missing + "'"}};
+  for (const auto& [args, words] : cases) {
+    const Result r = Invoke(args);
+    EXPECT_EQ(r.code, kExitUsageError) << args[0] << " " << args[1];
+    EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "no"));
+}
+
 // A catalogue with damaged pages takes no writes (it did: exit 0).
 TEST_F(CatalogueCli, ADamagedCatalogueTakesNoWrites) {
   ASSERT_EQ(Invoke({"db", "init", "--db", db_}).code, kExitOk);
