@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -43,6 +44,19 @@ CLI::Option* NotNegative(CLI::Option* opt) {
         return Trim(in).rfind('-', 0) == 0 ? "'" + in + "' is negative; give a whole number >= 0" : std::string();
       },
       "UINT"));
+}
+
+CLI::Option* WritableFile(CLI::Option* opt) {
+  return opt->check(CLI::Validator(
+      [](std::string& in) -> std::string {
+        namespace fs = std::filesystem;
+        if (fs::is_directory(in)) return "'" + in + "' is a directory; give a file name";
+        const fs::path parent = fs::path(in).parent_path();
+        if (!parent.empty() && !fs::is_directory(parent))
+          return "cannot write '" + in + "': its directory '" + parent.string() + "' does not exist";
+        return {};
+      },
+      "FILE"));
 }
 
 int ConfigLineOf(const std::string& text, const std::string& key) {

@@ -39,6 +39,9 @@ CLI::Option* Finite(CLI::Option* opt);
 /// Adds the validator that rejects a negative value for an unsigned option
 /// (CLI11 takes "-1" modulo 2^64).
 CLI::Option* NotNegative(CLI::Option* opt);
+/// Adds the check, at parse time and so before any work, that an output file
+/// can be written: not a directory, and in a directory that exists.
+CLI::Option* WritableFile(CLI::Option* opt);
 
 /// Line number of the first line of a TOML text that assigns `key`, 0 if none (for messages).
 int ConfigLineOf(const std::string& text, const std::string& key);

@@ -20,7 +20,7 @@ std::vector<Command> SetupDb(CLI::App& parent, DbOptions* check, DbOptions* buil
   b->add_option("--manifest", build->manifest, "Manifest (JSON, see schemas/catalogue-manifest.md)")
       ->check(CLI::ExistingFile)
       ->capture_default_str();
-  b->add_option("--out", build->out, "Catalogue file to write (replaced)")->required();
+  WritableFile(b->add_option("--out", build->out, "Catalogue file to write (replaced)")->required());
   b->add_flag("--json", build->json, "JSON output (with the cross-checked branches)");
   CLI::App* i = db->add_subcommand("init", "Start your own catalogue as a copy of the shipped one");
   i->add_option("--db", init->db, "New catalogue file")->required();

@@ -42,9 +42,10 @@ Command SetupEmulate(CLI::App& parent, EmulateOptions* o) {
                          "White noise on the measured rel and f_r, as a fraction of each one's r.m.s."))
       ->capture_default_str();
   app->add_flag("--json", o->json, "JSON output");
-  app->add_option("--csv", o->csv_path, "Write the traces to FILE");
-  app->add_option("--html", o->html,
-                  "Also write the report (inputs, errors, demand, time traces) as one self-contained HTML file");
+  WritableFile(app->add_option("--csv", o->csv_path, "Write the traces to FILE"));
+  WritableFile(
+      app->add_option("--html", o->html,
+                      "Also write the report (inputs, errors, demand, time traces) as one self-contained HTML file"));
   return {app, [o](std::ostream& out) { return RunEmulate(*o, out); }};
 }
 

@@ -18,7 +18,7 @@ Command SetupExport(CLI::App& parent, ExportOptions* o) {
                   "(dampsel's long format)")
       ->required()
       ->check(CLI::IsMember({"chrono-json", "adams-dpr", "csv"}));
-  app->add_option("--output", o->output, "File to write (default: stdout)");
+  WritableFile(app->add_option("--output", o->output, "File to write (default: stdout)"));
   app->add_option("--db", o->damper.db, "Catalogue (default: the shipped one)");
   return {app, [o](std::ostream& out) { return RunExport(*o, out); }};
 }

@@ -69,7 +69,8 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
       ->capture_default_str();
   auto* json = app->add_flag("--json", o->json, "JSON output");
   app->add_flag("--csv", o->csv, "CSV output")->excludes(json);
-  app->add_option("--html", o->html, "Also write the report as one self-contained HTML file (plots in SVG)");
+  WritableFile(
+      app->add_option("--html", o->html, "Also write the report as one self-contained HTML file (plots in SVG)"));
   app->add_flag("--wide", o->wide, "Every column in full (the default fits 120 columns)");
   return {app, [o, app](std::ostream& out) {
             if (!o->job.empty()) ApplyJobFile(app, o->job, "rank");

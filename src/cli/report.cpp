@@ -16,7 +16,8 @@ Command SetupReport(CLI::App& parent, ReportOptions* o) {
   CLI::App* app = parent.add_subcommand("report", "The HTML report of a stored rank run (dampsel runs lists them)");
   app->add_option("RUN_ID", o->run, "Rank run id")->required();
   app->add_option("--db", o->db, "Catalogue the run was stored in");
-  app->add_option("--html", o->html, "Write the report to FILE (one self-contained HTML file)")->required();
+  WritableFile(
+      app->add_option("--html", o->html, "Write the report to FILE (one self-contained HTML file)")->required());
   return {app, [o](std::ostream& out) { return RunReport(*o, out); }};
 }
 

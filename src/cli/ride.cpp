@@ -40,10 +40,12 @@ Command SetupRide(CLI::App& parent, RideOptions* o) {
   app->add_option("--method", o->method, "time (simulate) | exact (ISO 8608 roads; nonlinear dampers linearized)")
       ->check(CLI::IsMember({"time", "exact"}))
       ->capture_default_str();
-  app->add_option("--csv", o->csv_path, "Write the time series (time method)");
-  app->add_option("--record", o->record_path, "Write a rig record of the ride (schemas/rig-records.md; time method)");
-  app->add_option("--html", o->html,
-                  "Also write the report (metrics and time traces; time method) as one self-contained HTML file");
+  WritableFile(app->add_option("--csv", o->csv_path, "Write the time series (time method)"));
+  WritableFile(app->add_option("--record", o->record_path,
+                               "Write a rig record of the ride (schemas/rig-records.md; time method)"));
+  WritableFile(
+      app->add_option("--html", o->html,
+                      "Also write the report (metrics and time traces; time method) as one self-contained HTML file"));
   Finite(app->add_option("--noise", o->noise,
                          "Sensor noise of the record, fraction of each channel's r.m.s. (seeded by --seed)"))
       ->capture_default_str();

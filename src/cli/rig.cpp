@@ -86,9 +86,10 @@ int RunImportRig(const ImportRigOptions& o, std::ostream& out) {
 Command SetupFit(CLI::App& parent, FitOptions* o) {
   CLI::App* app = parent.add_subcommand("fit", "Fit the impedance reference to a rig run with Ceres (output error)");
   AddRunOptions(app, &o->run, &o->db, &o->model, &o->json);
-  app->add_option("--html", o->html,
-                  "Also write the report (measured against fitted deflection and force) as one self-contained HTML "
-                  "file");
+  WritableFile(
+      app->add_option("--html", o->html,
+                      "Also write the report (measured against fitted deflection and force) as one self-contained HTML "
+                      "file"));
   return {app, [o](std::ostream& out) { return RunFit(*o, out); }};
 }
 
@@ -125,9 +126,10 @@ Command SetupMatch(CLI::App& parent, MatchOptions* o) {
   app->add_flag("--csv", o->csv, "CSV output: a row per candidate, nearest first")->excludes("--json");
   app->add_option("--top", o->top, "How many to list")->capture_default_str();
   Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
-  app->add_option("--html", o->html,
-                  "Also write the report (the nearest dampers' laws against the fitted one, the velocity weights) as "
-                  "one self-contained HTML file");
+  WritableFile(app->add_option(
+      "--html", o->html,
+      "Also write the report (the nearest dampers' laws against the fitted one, the velocity weights) as "
+      "one self-contained HTML file"));
   return {app, [o](std::ostream& out) { return RunMatch(*o, out); }};
 }
 

@@ -58,7 +58,8 @@ Command SetupShow(CLI::App& parent, ShowOptions* o) {
   auto* json = app->add_flag("--json", o->json, "JSON output (all points)");
   app->add_flag("--csv", o->csv, "CSV of the points: setting,branch,velocity_mps,force_N")->excludes(json);
   app->add_flag("--wide", o->wide, "Every column and line in full (the default fits 120 columns)");
-  app->add_option("--html", o->html, "Also write the damper's report as one self-contained HTML file (plots in SVG)");
+  WritableFile(app->add_option("--html", o->html,
+                               "Also write the damper's report as one self-contained HTML file (plots in SVG)"));
   return {app, [o](std::ostream& out) { return RunShow(*o, out); }};
 }
 

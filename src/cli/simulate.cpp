@@ -23,7 +23,7 @@ Command SetupSimulate(CLI::App& parent, SimulateOptions* o) {
                   "paper (the paper's H2 feedback) | two-dof (plus a feedforward of the reference's force)")
       ->check(CLI::IsMember({"paper", "two-dof"}))
       ->capture_default_str();
-  app->add_option("--csv", o->csv_path, "Write the time series to FILE");
+  WritableFile(app->add_option("--csv", o->csv_path, "Write the time series to FILE"));
   app->add_flag("--json", o->json, "Print the summary as JSON");
   return {app, [o](std::ostream& out) { return RunSimulate(*o, out); }};
 }

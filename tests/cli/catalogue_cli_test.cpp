@@ -742,7 +742,8 @@ TEST(ExportCli, RoundTripsThroughEveryFormat) {
   // A path that cannot be written is the user's to correct: exit 2, as for --html (it was 1).
   const Result nowhere = Invoke({"export", "3", "--setting", "hf", "--format", "csv", "--output", dir.string()});
   EXPECT_EQ(nowhere.code, kExitUsageError);
-  EXPECT_NE(nowhere.err.find("--output: cannot write '" + dir.string() + "'"), std::string::npos) << nowhere.err;
+  EXPECT_NE(nowhere.err.find("--output: '" + dir.string() + "' is a directory; give a file name"), std::string::npos)
+      << nowhere.err;
   const Result at = Invoke({"export", "1", "--at", "LS=3,HS=4.3", "--format", "adams-dpr"});
   ASSERT_EQ(at.code, kExitOk) << at.err;
   EXPECT_NE(at.out.find(" LENGTH  =  'mm'"), std::string::npos) << at.out;

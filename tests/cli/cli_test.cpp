@@ -89,6 +89,31 @@ TEST(Cli, VehicleFileAndFlagsOverrideInThatOrder) {
   std::remove(path.c_str());
 }
 
+// An output file that cannot be written is refused when the command line is
+// read, before any work: rank computed its ranking (and with --db stored
+// it) before --html failed, and ride --record failed with exit 1 and no
+// option named.
+TEST(Cli, AnOutputFileThatCannotBeWrittenIsRefusedBeforeAnyWork) {
+  const std::string dir = TempPath("outputs"), missing = TempPath("no_such_dir") + "/out.csv";
+  std::filesystem::create_directories(dir);
+  const std::string in_dir = "'" + dir + "' is a directory; give a file name";
+  const std::string no_dir =
+      "cannot write '" + missing + "': its directory '" + TempPath("no_such_dir") + "' does not exist";
+  ExpectUsageError({"ride", "--linear-damping", "1500", "--csv", dir}, "--csv: " + in_dir);
+  ExpectUsageError({"ride", "--linear-damping", "1500", "--record", missing}, "--record: " + no_dir);
+  ExpectUsageError({"emulate", "--linear-damping", "1500", "--html", missing}, "--html: " + no_dir);
+  ExpectUsageError({"simulate", "--csv", dir}, "--csv: " + in_dir);
+  ExpectUsageError({"export", "1", "--setting", "10-4.3", "--format", "csv", "--output", dir}, "--output: " + in_dir);
+  ExpectUsageError({"db", "build", "--out", missing}, "--out: " + no_dir);
+  const std::string db = TempPath("outputs.sqlite");
+  for (const char* s : {"", "-wal", "-shm"}) std::filesystem::remove(db + s);
+  ASSERT_EQ(Invoke({"db", "init", "--db", db}).code, kExitOk);
+  ExpectUsageError({"rank", "--db", db, "--top", "1", "--html", missing}, "--html: " + no_dir);
+  EXPECT_TRUE(nlohmann::json::parse(Invoke({"runs", "--db", db, "--json"}).out).at("rank_runs").empty());
+  for (const char* s : {"", "-wal", "-shm"}) std::filesystem::remove(db + s);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, BadVehicleFileNamesFileAndLine) {
   const std::string path = TempPath("bad.toml");
   std::ofstream(path) << "sprung_mass_kg = 243\n\nunsprung_mass_kg = -4\n";
@@ -133,7 +158,8 @@ TEST(Cli, EachBadInputGetsOneClearMessage) {
   ExpectUsageError({"design", "--w2", "0/1", "--w3", "none"}, "D12 must have full column rank");
   ExpectUsageError({"design", "--w1", "abc/1"}, "--w1 numerator: 'abc' is not a finite number");
   ExpectUsageError({"design", "--sensitivity-at", "-5"}, "--sensitivity-at");
-  ExpectUsageError({"simulate", "--csv", "/nonexistent-dir/x.csv"}, "--csv: cannot open");
+  ExpectUsageError({"simulate", "--csv", "/nonexistent-dir/x.csv"},
+                   "--csv: cannot write '/nonexistent-dir/x.csv': its directory '/nonexistent-dir' does not exist");
 }
 
 }  // namespace
