@@ -148,8 +148,9 @@ std::string Database::QuickCheck(const std::string& path) {
   sqlite3_finalize(stmt);
   sqlite3_close(db);
   if (rc == SQLITE_OK) return verdict;
-  if ((rc & 0xff) == SQLITE_CORRUPT) return msg;  // "database disk image is malformed"
-  if ((rc & 0xff) == SQLITE_NOTADB) throw NotACatalogue(path);
+  const int primary = rc & 0xff;
+  if (primary == SQLITE_CORRUPT) return msg;  // "database disk image is malformed"
+  if (primary == SQLITE_NOTADB) throw NotACatalogue(path);
   if (IsLocked(rc)) FailLocked(path);
   throw std::runtime_error("cannot read database '" + path + "': " + msg);
 }

@@ -70,6 +70,17 @@ double OverRandomRoads(const Score& score, Get get, Combine combine, bool mean) 
 
 }  // namespace
 
+int RankResult::feasible_candidates() const {
+  return static_cast<int>(
+      std::count_if(candidates.begin(), candidates.end(), [](const Candidate& c) { return c.score.feasible; }));
+}
+
+const Candidate* RankResult::best_feasible() const {
+  const auto it =
+      std::find_if(candidates.begin(), candidates.end(), [](const Candidate& c) { return c.score.feasible; });
+  return it == candidates.end() ? nullptr : &*it;
+}
+
 double Candidate::mean_aw_mps2() const {
   return OverRandomRoads(
       score, [](const ScenarioScore& x) { return x.aw_mps2; }, std::plus<>(), true);

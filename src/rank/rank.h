@@ -147,6 +147,10 @@ struct RankResult {
   /// candidate either, the limit may be out of reach on this vehicle. Empty
   /// in a run stored by an older dampsel.
   std::optional<Score> installed;
+  /// The candidates that meet every constraint, and the best of them (the
+  /// first feasible one of the list; null when there is none).
+  int feasible_candidates() const;
+  const Candidate* best_feasible() const;
 };
 
 /// Ranks the dampers (catalogue::LoadCandidates loads them). The list:

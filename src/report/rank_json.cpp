@@ -222,11 +222,9 @@ void from_json(const Json& j, IdealDamperResult& r) {
 }
 
 void to_json(Json& j, const RankResult& r) {
-  int feasible = 0;
-  for (const Candidate& c : r.candidates) feasible += c.score.feasible ? 1 : 0;
   j = {{"scenarios", r.scenario_names},
        {"evaluations", r.evaluations},
-       {"feasible_candidates", feasible},
+       {"feasible_candidates", r.feasible_candidates()},
        {"unchecked_candidates", r.unchecked_candidates},
        {"threads", r.threads},
        {"candidates", r.candidates}};

@@ -90,12 +90,6 @@ RankOutput FromStoredRun(const catalogue::StoredRankRun& run) {
   return r;
 }
 
-const rank::Candidate* BestFeasible(const rank::RankResult& r) {
-  const auto it =
-      std::find_if(r.candidates.begin(), r.candidates.end(), [](const rank::Candidate& c) { return c.score.feasible; });
-  return it == r.candidates.end() ? nullptr : &*it;
-}
-
 void to_json(Json& j, const RankOutput& r) {
   j = Json(r.result);
   j["inputs"] = r.inputs;
@@ -138,8 +132,7 @@ std::string InstalledVerdict(const rank::RankResult& r, const RankRunInputs& in)
         "; lift-off probability " + ToText(100.0 * liftoff, 3) + " %, limit " + ToText(100.0 * in.liftoff_max) + " %";
   if (rel > travel)
     figures += "; working space " + ToText(1e3 * rel, 3) + " mm, travel " + ToText(1e3 * travel, 3) + " mm";
-  const bool none =
-      std::none_of(r.candidates.begin(), r.candidates.end(), [](const rank::Candidate& c) { return c.score.feasible; });
+  const bool none = r.best_feasible() == nullptr;
   return "The vehicle as delivered breaks a constraint itself: the installed " +
          ToText(in.vehicle.car.suspension_damping_Nspm) + " N·s/m damper gives " + installed->violated + figures +
          (none ? ". No candidate meets the limits either: they may be out of reach on this vehicle. Check its "
@@ -150,8 +143,7 @@ std::string InstalledVerdict(const rank::RankResult& r, const RankRunInputs& in)
 void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& out) {
   const rank::RankResult& r = output.result;
   const RankRunInputs& in = output.inputs;
-  const int feasible = static_cast<int>(std::count_if(r.candidates.begin(), r.candidates.end(),
-                                                      [](const rank::Candidate& c) { return c.score.feasible; }));
+  const int feasible = r.feasible_candidates();
   // Every line within 120 columns; --wide prints the full table.
   std::string scen;
   for (const auto& x : r.scenario_names) scen += (scen.empty() ? "" : " | ") + x;
@@ -179,7 +171,7 @@ void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& 
     out << Wrap("No feasible damper: every candidate breaks a constraint. The best infeasible one is " +
                 best.damper_name + " at " + best.setting + ": " + best.score.violated + ".");
   } else {
-    const rank::Candidate& best = *BestFeasible(r);
+    const rank::Candidate& best = *r.best_feasible();
     said = best.score.cost >= 1.0;
     if (said) {
       out << Wrap("No feasible candidate improves on the installed " + ToText(in.vehicle.car.suspension_damping_Nspm) +

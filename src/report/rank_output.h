@@ -57,8 +57,6 @@ RankOutput FromStoredRun(const catalogue::StoredRankRun& run);
 /// The ranking's JSON (report/rank_json.h), with "inputs" and "run_id".
 void to_json(Json& j, const RankOutput& r);
 void from_json(const Json& j, RankOutput& r);
-/// The best feasible candidate (the first feasible one of the list), or null.
-const rank::Candidate* BestFeasible(const rank::RankResult& r);
 /// The line on a vehicle whose installed damper breaks a constraint itself
 /// (rank::RankResult::installed); empty when it meets them all, or when the
 /// run does not say. Text and HTML report give it.

@@ -72,8 +72,7 @@ void WriteRankHtml(const rank::RankResult& r, const RankRunInputs& in, std::ostr
     for (const auto& c : r.candidates)
       if (static_cast<int>(shown.size()) < kPlotted) shown.push_back(&c);
   }
-  const int feasible = static_cast<int>(
-      std::count_if(r.candidates.begin(), r.candidates.end(), [](const auto& c) { return c.score.feasible; }));
+  const int feasible = r.feasible_candidates();
 
   page.Heading("Inputs");
   std::vector<std::vector<std::string>> rows;

@@ -267,8 +267,8 @@ RunsOutput::RankRun SummarizeRankRun(const catalogue::StoredRankRun& run) {
   for (const rank::Scenario& s : stored.inputs.scenarios) r.scenarios.push_back(ScenarioItem(s));
   r.kinds = stored.inputs.kinds;
   r.candidates = static_cast<int>(stored.result.candidates.size());
-  for (const rank::Candidate& c : stored.result.candidates) r.feasible_candidates += c.score.feasible ? 1 : 0;
-  if (const rank::Candidate* best = BestFeasible(stored.result))
+  r.feasible_candidates = stored.result.feasible_candidates();
+  if (const rank::Candidate* best = stored.result.best_feasible())
     r.best = RunsOutput::RankRun::Best{best->damper.value, best->damper_name, best->setting, best->score.cost};
   return r;
 }
@@ -342,13 +342,13 @@ void from_json(const Json& j, RunsOutput& r) {
 void WriteText(const RunsOutput& r, const TextOptions& text, std::ostream& out) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& x : r.rank_runs) {
-    std::string scenarios;  // "C@20" for "iso8608:C@20"
-    for (const std::string& s : x.scenarios)
-      scenarios += (scenarios.empty() ? "" : " ") + (s.rfind("iso8608:", 0) == 0 ? s.substr(8) : s);
     if (!x.unreadable.empty()) {
       rows.push_back({std::to_string(x.id), x.created_at, x.unreadable, "", "", "", ""});
       continue;
     }
+    std::string scenarios;  // "C@20" for "iso8608:C@20"
+    for (const std::string& s : x.scenarios)
+      scenarios += (scenarios.empty() ? "" : " ") + (s.rfind("iso8608:", 0) == 0 ? s.substr(8) : s);
     rows.push_back(
         {std::to_string(x.id), x.created_at, scenarios, x.kinds.empty() ? "all" : x.kinds,
          std::to_string(x.feasible_candidates) + " of " + std::to_string(x.candidates),
