@@ -106,6 +106,17 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
     err << ")\n";
     return kExitUsageError;
   }
+  // CLI11's own refusals (a value that is not a number, a missing or unknown
+  // option, a file that cannot be written) in dampsel's form, naming the
+  // command whose help lists the options.
+  app.failure_message([&app](const CLI::App*, const CLI::Error& e) {
+    std::string command = "dampsel";
+    for (const CLI::App* at = &app; !at->get_subcommands().empty();) {
+      at = at->get_subcommands().front();
+      command += ' ' + at->get_name();
+    }
+    return "dampsel: error: " + std::string(e.what()) + "\nRun '" + command + " --help' for its options.\n";
+  });
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last-first
     app.parse(reversed);

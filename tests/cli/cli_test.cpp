@@ -162,6 +162,20 @@ TEST(Cli, EachBadInputGetsOneClearMessage) {
                    "--csv: cannot write '/nonexistent-dir/x.csv': its directory '/nonexistent-dir' does not exist");
 }
 
+// A refusal by CLI11's own checks reads like dampsel's others and names the
+// help of the command that was given, down to its subcommand.
+TEST(Cli, CommandLineRefusalsNameTheCommandsHelp) {
+  const Result r = Invoke({"show", "--speeds", "abc"});
+  EXPECT_EQ(r.code, kExitUsageError);
+  EXPECT_EQ(r.err, "dampsel: error: --speeds: 'abc' is not a number\nRun 'dampsel show --help' for its options.\n");
+  const Result sub = Invoke({"import", "curves"});
+  EXPECT_EQ(sub.code, kExitUsageError);
+  EXPECT_EQ(sub.err.rfind("dampsel: error: ", 0), 0u) << sub.err;
+  EXPECT_NE(sub.err.find("Run 'dampsel import curves --help' for its options."), std::string::npos) << sub.err;
+  const Result top = Invoke({});
+  EXPECT_EQ(top.err, "dampsel: error: A subcommand is required\nRun 'dampsel --help' for its options.\n");
+}
+
 }  // namespace
 // Issue 14: vehicle presets, listed with their modes and usable by name.
 TEST(VehiclesCli, PresetsAreListedAndUsableByName) {
