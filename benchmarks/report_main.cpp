@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "common/output_file.h"
 #include "common/text.h"
 #include "report/html.h"
 
@@ -265,7 +266,7 @@ int main(int argc, char** argv) try {
     }
     if (!md) throw std::runtime_error(md_path + ": write failed");
   }
-  dampsel::report::WriteHtmlFile(html_path, [&](std::ostream& out) {
+  dampsel::WriteOutputFile(html_path, html_path, [&](std::ostream& out) {
     dampsel::report::HtmlPage page("dampsel benchmark report");
     page.Paragraph(
         "Written by tools/bench.sh (bench_report). Medians over the repetitions; compare a figure with the baseline "

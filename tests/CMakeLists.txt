@@ -11,7 +11,7 @@ function(dampsel_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-dampsel_add_test(common_test common/text_test.cpp LINK dampsel_common)
+dampsel_add_test(common_test common/text_test.cpp common/output_file_test.cpp LINK dampsel_common)
 dampsel_add_test(model_test model/quarter_car_test.cpp LINK dampsel_model)
 dampsel_add_test(lti_test lti/state_space_test.cpp LINK dampsel_control)
 dampsel_add_test(control_test control/rational_test.cpp control/h2_synthesis_test.cpp control/impedance_test.cpp

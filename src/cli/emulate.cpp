@@ -1,8 +1,8 @@
 #include "cli/emulate.h"
 
-#include <fstream>
 #include <stdexcept>
 
+#include "common/output_file.h"
 #include "control/impedance.h"
 #include "report/emulate_output.h"
 #include "report/emulation_report.h"
@@ -89,10 +89,7 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
   output.emulation = verify::Emulate(v, chosen.force, controller, road, eo);
   const verify::EmulationResult& e = output.emulation;
   if (!o.csv_path.empty()) {
-    std::ofstream f(o.csv_path);
-    if (!f) throw std::invalid_argument("--csv: cannot open '" + o.csv_path + "' for writing");
-    report::WriteEmulationSeriesCsv(road, e, f);
-    if (!f.flush()) throw std::runtime_error("--csv: writing '" + o.csv_path + "' failed");
+    WriteOutputFile("--csv", o.csv_path, [&](std::ostream& f) { report::WriteEmulationSeriesCsv(road, e, f); });
   }
   const double kbar = eo.reference_stiffness(v.car);
   if (!o.html.empty()) {
@@ -112,7 +109,7 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
                {"sensor noise", ToText(o.sensor_noise)},
                {"dampsel version", DAMPSEL_VERSION}};
     in.force_limit_N = o.force_limit_N;
-    report::WriteHtmlFile(o.html, [&](std::ostream& f) { report::WriteEmulationHtml(e, in, f); });
+    WriteOutputFile("--html", o.html, [&](std::ostream& f) { report::WriteEmulationHtml(e, in, f); });
   }
 
   output.damper = chosen.description;

@@ -1,8 +1,8 @@
 #include "cli/export.h"
 
-#include <fstream>
 
 #include "catalogue/exchange.h"
+#include "common/output_file.h"
 
 namespace dampsel::cli {
 
@@ -40,9 +40,8 @@ int RunExport(const ExportOptions& o, std::ostream& out) {
     out << text;
     return kExitOk;
   }
-  std::ofstream f(o.output, std::ios::binary);
-  if (!f) throw std::invalid_argument("--output: cannot write '" + o.output + "'");  // as report::WriteHtmlFile
-  if (!(f << text) || !f.flush()) throw std::runtime_error("--output: writing '" + o.output + "' failed");
+  WriteOutputFile(
+      "--output", o.output, [&text](std::ostream& f) { f << text; }, std::ios::binary);
   out << "wrote " << chosen.description << " (" << c.velocity_mps.size() << " points) to " << o.output << " as "
       << o.format << '\n';
   return kExitOk;

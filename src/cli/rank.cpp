@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -16,6 +15,7 @@
 #include "catalogue/catalogue.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
+#include "common/output_file.h"
 #include "rank/rank.h"
 #include "report/html.h"
 #include "report/rank_output.h"
@@ -160,7 +160,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
                    {"dampsel version", DAMPSEL_VERSION}};
   }
   if (!o.html.empty()) {
-    report::WriteHtmlFile(o.html, [&](std::ostream& file) { report::WriteRankHtml(r, in, file); });
+    WriteOutputFile("--html", o.html, [&](std::ostream& file) { report::WriteRankHtml(r, in, file); });
     output.html_path = o.html;
   }
   if (writable) {

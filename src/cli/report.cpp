@@ -5,6 +5,7 @@
 #include "catalogue/catalogue.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
+#include "common/output_file.h"
 #include "report/html.h"
 #include "report/rank_json.h"
 #include "report/rank_output.h"
@@ -28,7 +29,8 @@ int RunReport(const ReportOptions& o, std::ostream& out) {
   if (!run)
     throw std::invalid_argument("RUN_ID: no rank run " + std::to_string(o.run) + " in " + path + " (see dampsel runs)");
   const report::RankOutput stored = report::FromStoredRun(*run);
-  report::WriteHtmlFile(o.html, [&](std::ostream& file) { report::WriteRankHtml(stored.result, stored.inputs, file); });
+  WriteOutputFile("--html", o.html,
+                  [&](std::ostream& file) { report::WriteRankHtml(stored.result, stored.inputs, file); });
   out << "HTML report of rank run " << run->id << " (" << run->created_at << ") written to " << o.html << '\n';
   return kExitOk;
 }

@@ -1,7 +1,6 @@
 #include "cli/ride.h"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -9,6 +8,7 @@
 #include "catalogue/catalogue.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
+#include "common/output_file.h"
 #include "report/html.h"
 #include "report/ride_output.h"
 #include "report/ride_report.h"
@@ -123,7 +123,7 @@ int RunRide(const RideOptions& o, std::ostream& out) {
       in.travel_m = o.travel_m;
       in.static_load_N = v.static_tyre_load_N();
       in.start_s = lead;
-      report::WriteHtmlFile(o.html, [&](std::ostream& f) { report::WriteRideHtml(t, in, f); });
+      WriteOutputFile("--html", o.html, [&](std::ostream& f) { report::WriteRideHtml(t, in, f); });
     }
     if (!o.record_path.empty()) {
       rig::RigRecord record = rig::RecordFromRide(v, r, t);
@@ -131,12 +131,10 @@ int RunRide(const RideOptions& o, std::ostream& out) {
       record.metadata["road"] = spec.ToString();
       record.metadata["speed_mps"] = ToText(o.speed_mps);
       rig::AddSensorNoise(&record, o.noise, o.seed + 1);
-      rig::WriteRigRecord(o.record_path, record);
+      WriteOutputFile("--record", o.record_path, [&record](std::ostream& f) { rig::WriteRigRecord(f, record); });
     }
     if (!o.csv_path.empty()) {
-      std::ofstream f(o.csv_path);
-      if (!f) throw std::invalid_argument("--csv: cannot open '" + o.csv_path + "' for writing");
-      report::WriteRideSeriesCsv(r, t, o.dt_s, f);
+      WriteOutputFile("--csv", o.csv_path, [&](std::ostream& f) { report::WriteRideSeriesCsv(r, t, o.dt_s, f); });
     }
   }
   report::Write(result, report::FormatOf(o.json), out);

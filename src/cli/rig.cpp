@@ -8,6 +8,7 @@
 #include "catalogue/catalogue.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
+#include "common/output_file.h"
 #include "report/fit_report.h"
 #include "report/html.h"
 #include "report/json.h"
@@ -111,7 +112,7 @@ int RunFit(const FitOptions& o, std::ostream& out) {
                {"samples", std::to_string(run.samples) + " at " + ToText(run.sample_rate_hz, 6) + " Hz"},
                {"reference model", o.model},
                {"dampsel version", DAMPSEL_VERSION}};
-    report::WriteHtmlFile(o.html, [&](std::ostream& file) { report::WriteFitHtml(record, f, in, file); });
+    WriteOutputFile("--html", o.html, [&](std::ostream& file) { report::WriteFitHtml(record, f, in, file); });
   }
   // Kept with its verdict, usable or not.
   result.fit_id = rig::StoreRigFit(db, run.id, o.model, Json(result).dump());
@@ -164,7 +165,7 @@ int RunMatch(const MatchOptions& o, std::ostream& out) {
                                      : "no catalogue damper matches (none within " +
                                            ToText(100.0 * m.max_relative_distance) + " %)"},
                {"dampsel version", DAMPSEL_VERSION}};
-    report::WriteHtmlFile(o.html, [&](std::ostream& file) { report::WriteMatchHtml(f, m, in, file); });
+    WriteOutputFile("--html", o.html, [&](std::ostream& file) { report::WriteMatchHtml(f, m, in, file); });
   }
   report::Write(result, report::FormatOf(o.json, o.csv), out);
   return kExitOk;

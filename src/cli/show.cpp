@@ -1,11 +1,11 @@
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "catalogue/catalogue.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
+#include "common/output_file.h"
 #include "damper/curve.h"
 #include "report/damper_report.h"
 #include "report/html.h"
@@ -102,7 +102,7 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
       in.dyno_runs.push_back(
           {r.setting, std::move(r.loop_displacement_m), std::move(r.loop_velocity_mps), std::move(r.loop_force_N)});
     }
-    report::WriteHtmlFile(o.html, [&in](std::ostream& file) { report::WriteDamperHtml(in, file); });
+    WriteOutputFile("--html", o.html, [&in](std::ostream& file) { report::WriteDamperHtml(in, file); });
   }
   if (!o.at.empty()) {  // every measured setting, also with --setting
     return PrintAt(

@@ -1,8 +1,8 @@
 #include "cli/simulate.h"
 
-#include <fstream>
 #include <stdexcept>
 
+#include "common/output_file.h"
 #include "control/impedance.h"
 #include "report/simulate_output.h"
 
@@ -42,10 +42,7 @@ int RunSimulate(const SimulateOptions& o, std::ostream& out) {
   loop.kind = sim::ParseControllerKind(o.controller);
   const sim::StepResponse r = sim::SimulateStep(car, ref, design.synthesis.controller, o.step, loop);
   if (!o.csv_path.empty()) {
-    std::ofstream f(o.csv_path);
-    if (!f) throw std::invalid_argument("--csv: cannot open '" + o.csv_path + "' for writing");
-    report::WriteStepResponseCsv(r, f);
-    if (!f.flush()) throw std::runtime_error("--csv: writing '" + o.csv_path + "' failed");
+    WriteOutputFile("--csv", o.csv_path, [&r](std::ostream& f) { report::WriteStepResponseCsv(r, f); });
   }
   report::SimulateOutput result;
   result.controller = o.controller;

@@ -1,7 +1,5 @@
 #include "report/html.h"
 
-#include <fstream>
-#include <stdexcept>
 
 namespace dampsel::report {
 
@@ -47,13 +45,6 @@ void HtmlPage::Write(std::ostream& out) const {
          "print{figure{break-inside:avoid}}</style>\n"
       << "</head><body>\n<h1>" << EscapeXml(title_) << "</h1>\n"
       << body_ << "</body></html>\n";
-}
-
-void WriteHtmlFile(const std::string& path, const std::function<void(std::ostream&)>& write) {
-  std::ofstream file(path);
-  if (!file) throw std::invalid_argument("--html: cannot write '" + path + "'");
-  write(file);
-  if (!file.flush()) throw std::runtime_error("--html: writing '" + path + "' failed");
 }
 
 }  // namespace dampsel::report

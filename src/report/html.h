@@ -2,7 +2,6 @@
 // no script and nothing fetched, so it opens offline, prints and zooms.
 #pragma once
 
-#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -24,10 +23,5 @@ class HtmlPage {
  private:
   std::string title_, body_;
 };
-
-/// Writes one HTML file with `write`; throws std::invalid_argument naming
-/// --html and the path when it cannot be opened, std::runtime_error when
-/// writing fails.
-void WriteHtmlFile(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 }  // namespace dampsel::report

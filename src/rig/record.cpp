@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/output_file.h"
 #include "common/text.h"
 
 namespace dampsel::rig {
@@ -243,8 +244,10 @@ RigRecord ParseRigRecord(const std::string& path, std::istream& in, const RigRea
 }
 
 void WriteRigRecord(const std::string& path, const RigRecord& r) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot open '" + path + "' for writing");
+  WriteOutputFile("rig record", path, [&r](std::ostream& f) { WriteRigRecord(f, r); });
+}
+
+void WriteRigRecord(std::ostream& f, const RigRecord& r) {
   f << "# dampsel rig record (schemas/rig-records.md)\n";
   for (const auto& [k, v] : r.metadata) f << "# " << k << "=" << v << '\n';
   f << "t_s,zr_m,rel_m,force_N,acc_mps2";
@@ -255,7 +258,6 @@ void WriteRigRecord(const std::string& path, const RigRecord& r) {
     for (const auto& [name, values] : r.extra) f << ',' << values.at(k);
     f << '\n';
   }
-  if (!f.flush()) throw std::runtime_error("writing '" + path + "' failed");
 }
 
 RigRecord RecordFromRide(const sim::RideVehicle& vehicle, const road::RoadSignal& road, const sim::RideTrace& trace) {

@@ -61,8 +61,10 @@ RigRecord ReadRigRecord(const std::string& path, const RigReadOptions& options =
 RigRecord ParseRigRecord(const std::string& path, std::istream& in, const RigReadOptions& options = {});
 
 /// Writes the documented format (metadata as comments, the five channels,
-/// then the extra ones), 17 significant digits. Throws std::runtime_error.
+/// then the extra ones), 17 significant digits; the file as WriteOutputFile
+/// writes it.
 void WriteRigRecord(const std::string& path, const RigRecord& record);
+void WriteRigRecord(std::ostream& out, const RigRecord& record);
 
 /// The record a rig would take of the passive car's ride: road, deflection,
 /// body acceleration and the suspension force −Ms·z̈s (exact for the

@@ -84,6 +84,18 @@ TEST(RideCli, EachBadInputGetsAClearError) {
   std::filesystem::remove(profile);
 }
 
+// A full disk (here /dev/full) under an output file is a failure, with the
+// system's reason; ride said "Time series written" with exit status 0.
+TEST(RideCli, AnOutputFileTheSystemRefusesIsAFailure) {
+  for (const char* option : {"--csv", "--record", "--html"}) {
+    const Result r = Invoke({"ride", "--linear-damping", "1000", "--duration", "5", option, "/dev/full"});
+    EXPECT_EQ(r.code, kExitRuntimeError) << option << ": " << r.out;
+    EXPECT_EQ(r.err,
+              "dampsel: error: " + std::string(option) + ": writing '/dev/full' failed (No space left on device)\n");
+    EXPECT_EQ(r.out.find("written"), std::string::npos) << r.out;
+  }
+}
+
 TEST(RankCli, RanksTheShippedCatalogue) {
   const Result r = Invoke({"rank", "--top", "2", "--max-extrapolation", "1", "--json"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
