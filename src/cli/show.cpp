@@ -91,7 +91,7 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     in.name = info.DisplayName();
     in.facts = {{"id", std::to_string(o.id)},
                 {"kind", info.kind},
-                {"source", info.source_repository + " @ " + info.source_commit},
+                {"source", report::SourceOf(info, settings)},
                 {"licence", info.licence},
                 {"notes", info.notes}};
     for (const auto& a : info.adjusters) in.facts.push_back({"adjuster " + a.name + " [" + a.unit + "]", a.meaning});

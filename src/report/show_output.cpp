@@ -188,6 +188,7 @@ void to_json(Json& j, const ShowOutput& s) {
   Json& list = j["settings"] = Json::array();
   for (const auto& x : s.settings) {
     Json e = {{"label", x.label},
+              {"source_file", x.source_file},
               {"adjusters", x.adjusters},
               {"compression", JsonBranch(x.compression, -1.0)},
               {"rebound", JsonBranch(x.rebound, 1.0)}};
@@ -281,6 +282,7 @@ void from_json(const Json& j, ShowOutput& s) {
   for (const Json& e : j.at("settings")) {
     catalogue::SettingRow x;
     x.label = e.at("label").get<std::string>();
+    x.source_file = e.at("source_file").get<std::string>();
     x.adjusters = e.at("adjusters").get<std::map<std::string, double>>();
     x.compression = BranchFrom(e.at("compression"), -1.0);
     x.rebound = BranchFrom(e.at("rebound"), 1.0);
@@ -334,6 +336,21 @@ void WriteCsv(const ShowOutput& s, std::ostream& out) {
   }
 }
 
+std::string SourceOf(const catalogue::DamperInfo& info, const std::vector<catalogue::SettingRow>& settings) {
+  if (!info.source_repository.empty()) {
+    return info.source_repository + (info.source_commit.empty() ? "" : " @ " + info.source_commit);
+  }
+  std::vector<std::string> files;
+  for (const catalogue::SettingRow& x : settings) {
+    if (!x.source_file.empty() && std::find(files.begin(), files.end(), x.source_file) == files.end())
+      files.push_back(x.source_file);
+  }
+  if (files.empty()) return "not recorded";
+  std::string text = "imported from " + files.front();
+  for (std::size_t i = 1; i < files.size(); ++i) text += ", " + files[i];
+  return text;
+}
+
 void WriteText(const ShowOutput& s, const TextOptions& text, std::ostream& out) {
   const catalogue::DamperInfo& info = s.info;
   // Prose lines wrap at 120 columns and long table cells are shortened,
@@ -346,7 +363,7 @@ void WriteText(const ShowOutput& s, const TextOptions& text, std::ostream& out) 
   };
   out << "Damper " << s.id << ": " << info.DisplayName() << (info.adjustable ? " (adjustable)" : "") << '\n';
   line("kind: " + info.kind);
-  line("source: " + info.source_repository + " @ " + info.source_commit);
+  line("source: " + SourceOf(info, s.settings));
   line("licence: " + info.licence);
   line("notes: " + info.notes);
   for (const auto& a : info.adjusters) {

@@ -43,6 +43,9 @@ struct ShowOutput {
 
 void to_json(Json& j, const ShowOutput& s);
 void from_json(const Json& j, ShowOutput& s);
+/// Where the damper's data came from: the repository and commit of a shipped
+/// one, or the files its settings were imported from (in their order).
+std::string SourceOf(const catalogue::DamperInfo& info, const std::vector<catalogue::SettingRow>& settings);
 /// 120 columns (long cells shortened, prose wrapped), or whole with text.wide.
 void WriteText(const ShowOutput& s, const TextOptions& text, std::ostream& out);
 /// setting,branch,velocity_mps,force_N (signed: compression negative).

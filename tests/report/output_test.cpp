@@ -390,6 +390,16 @@ TEST(Output, ShowRoundTrips) {
   EXPECT_NE(csv.str().find("\"0-4.3\",compression,-0.25,-480\n"), std::string::npos) << csv.str();
   Write(s, Format::kText, text);
   EXPECT_NE(text.str().find("LS/HS"), std::string::npos) << text.str();  // the names in the header, in order
+  // A damper of the user's own: the files its settings came from (it read "source:  @ ").
+  EXPECT_NE(text.str().find("  source: not recorded\n"), std::string::npos) << text.str();
+  s.settings[0].source_file = "dyno a.csv";
+  s.settings[1].source_file = "b.csv";
+  s.settings.push_back(s.settings[0]);
+  EXPECT_EQ(SourceOf(s.info, s.settings), "imported from dyno a.csv, b.csv");
+  EXPECT_EQ(Json(s).get<ShowOutput>().settings[1].source_file, "b.csv");
+  s.info.source_repository = "guelph/projects";
+  s.info.source_commit = "0d54a7c";
+  EXPECT_EQ(SourceOf(s.info, s.settings), "guelph/projects @ 0d54a7c");
 
   CurvePointsOutput c;
   c.id = 1;
