@@ -94,5 +94,10 @@ ParsedCurveFile ReadCurveFile(const std::string& path, const CurveFileOptions& o
 /// Largest plausible magnitudes for a damper: 20 m/s, 200 kN.
 inline constexpr double kMaxPlausibleSpeed_mps = 20.0;
 inline constexpr double kMaxPlausibleForce_N = 2e5;
+/// Smallest plausible reach of a branch: its fastest point at 1 mm/s, its
+/// largest force 1 N. Below, the unit is wrong (--velocity-unit mm/s on a
+/// file in m/s reads 0.1 m/s as 0.1 mm/s).
+inline constexpr double kMinPlausibleTopSpeed_mps = 1e-3;
+inline constexpr double kMinPlausibleTopForce_N = 1.0;
 
 }  // namespace dampsel::catalogue

@@ -91,7 +91,9 @@ TEST(CurveFile, UnitsInColumnNamesAreRecognizedOrRefused) {
   EXPECT_NEAR(first("velocity_in_per_s,force_lbf").first, 0.5 * 0.0254, 1e-12);
   EXPECT_NEAR(first("velocity_kmph,force_kgf").first, 0.5 / 3.6, 1e-12);
   EXPECT_NEAR(first("velocity_kmph,force_kgf").second, 120 * 9.80665, 1e-9);
-  EXPECT_NEAR(first("Velocity (mm/s),Force [kN]").second, 120e3, 1e-6);
+  const auto mm_kn = ParseCurveFile("u.csv", "Velocity (mm/s),Force [kN]\n-50,-0.1\n50,0.12\n", o);
+  EXPECT_NEAR(mm_kn.settings[0].rebound.speed_mps[0], 0.05, 1e-12);
+  EXPECT_NEAR(mm_kn.settings[0].rebound.force_N[0], 120.0, 1e-9);
   EXPECT_NEAR(first("velocity,force").first, 0.5, 1e-12);  // no unit in the name: the flags' (m/s, N)
   for (const std::string header : {"velocity_furlong_per_fortnight,force_N", "velocity_mps,force_tonnes"}) {
     try {
@@ -146,6 +148,18 @@ TEST(CurveFile, EachBadInputClassNamesFileLineAndColumn) {
   metres.velocity_to_mps = 1.0;
   ExpectError("254, 716\n", metres, "f.csv:1:1: setting 's' compression: speed 254 m/s is impossible for a damper");
   ExpectError("10, 5e6\n", Mm(), "force 5e+06 N is impossible");
+  // The speed's own column, where the long format puts it after the force (it named column 1, the force's).
+  CurveFileOptions long_format;
+  long_format.setting = "s";
+  ExpectError("force_N,velocity_mps\n-100,-0.5\n120,50\n", long_format,
+              "f.csv:3:2: setting 's' rebound: speed 50 m/s is impossible for a damper");
+  // And at the low end: a curve in m/s read with --velocity-unit mm/s, or one in kN read as N.
+  ExpectError("0.05, 50\n0.3, 140\n", Mm(),
+              "f.csv:2:1: setting 's' compression: its fastest point is at 0.0003 m/s, too slow for a damper's curve "
+              "(< 0.001 m/s); check --velocity-unit");
+  ExpectError("50, 0.05\n300, 0.14\n", Mm(),
+              "f.csv:2:2: setting 's' compression: its largest force is 0.14 N, too small for a damper (< 1 N); check "
+              "--force-unit");
   CurveFileOptions wide = Mm();
   wide.format = CurveFormat::kWide;
   ExpectError("10, 50\n", wide, "f.csv:1: the file is not in format wide (it looks like two-column)");
