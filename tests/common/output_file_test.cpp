@@ -69,5 +69,18 @@ TEST(OutputFile, APartialRegularFileIsRemoved) {
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 
+// The writer's own error passes through, and what it had written is removed.
+TEST(OutputFile, AWriterThatThrowsLeavesNoFile) {
+  const std::string path = TempFile("thrown.html");
+  EXPECT_EQ(MessageOf([&] {
+              WriteOutputFile("--html", path, [](std::ostream& f) {
+                f << "<html>";
+                throw std::invalid_argument("no such run");
+              });
+            }),
+            "no such run");
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
 }  // namespace
 }  // namespace dampsel
