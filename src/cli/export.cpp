@@ -1,6 +1,5 @@
 #include "cli/export.h"
 
-
 #include "catalogue/exchange.h"
 #include "common/output_file.h"
 

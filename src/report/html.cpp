@@ -1,6 +1,5 @@
 #include "report/html.h"
 
-
 namespace dampsel::report {
 
 HtmlPage::HtmlPage(std::string title) : title_(std::move(title)) {}
