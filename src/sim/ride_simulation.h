@@ -32,11 +32,16 @@ class DamperForce {
   [[gnu::always_inline]] double operator()(double v) const {
     if (table_.empty()) return linear_ * v;
     const double x = (v + vmax_) * inv_step_;
-    if (!(x >= 0.0 && x < last_index_)) return Extrapolate(v);  // beyond the table, or NaN
-    const auto i = static_cast<std::int64_t>(x);
-    const double t = x - static_cast<double>(i);
-    const double* f = table_.data() + i;
-    return f[0] + t * (f[1] - f[0]);
+    return InTable(x) ? Interpolate(x) : Extrapolate(v);
+  }
+  /// The table's coordinate of v is (v + offset)·scale (v itself for a
+  /// linear rate): a caller that computes v as a linear combination can fold
+  /// this map into it and call AtCoordinate, two operations sooner.
+  double coordinate_offset() const { return vmax_; }
+  double coordinate_scale() const { return table_.empty() ? 1.0 : inv_step_; }
+  [[gnu::always_inline]] double AtCoordinate(double x) const {
+    if (table_.empty()) return linear_ * x;
+    return InTable(x) ? Interpolate(x) : Extrapolate(x / inv_step_ - vmax_);
   }
   bool is_linear() const { return table_.empty(); }
   /// v beyond the curve's measured speeds (never for a linear rate).
@@ -54,6 +59,13 @@ class DamperForce {
 
  private:
   double Extrapolate(double v) const;
+  bool InTable(double x) const { return x >= 0.0 && x < last_index_; }  // false beyond the table, or NaN
+  double Interpolate(double x) const {
+    const auto i = static_cast<std::int64_t>(x);
+    const double t = x - static_cast<double>(i);
+    const double* f = table_.data() + i;
+    return f[0] + t * (f[1] - f[0]);
+  }
   double linear_ = 0.0;
   std::optional<damper::Curve> curve_;
   std::vector<double> table_;

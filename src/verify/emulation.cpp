@@ -58,7 +58,8 @@ InverseDamper::InverseDamper(const sim::DamperForce& damper, double mr, double v
     f.push_back(fi);
   }
   for (int i = 0; i + 1 < n; ++i) {
-    segment_.push_back({f[i], v[i], (v[i + 1] - v[i]) / (f[i + 1] - f[i])});
+    const double lo = i == 0 ? -INFINITY : f[i], hi = i + 2 == n ? INFINITY : f[i + 1];
+    segment_.push_back({f[i], v[i], (v[i + 1] - v[i]) / (f[i + 1] - f[i]), lo, hi});
     max_velocity_per_force_ = std::max(max_velocity_per_force_, segment_.back().slope);
   }
   // Beyond the last point the last segment goes on; Velocity() finds it
@@ -77,6 +78,15 @@ InverseDamper::InverseDamper(const sim::DamperForce& damper, double mr, double v
       ++i;
     bucket_.push_back(i);
   }
+}
+
+std::size_t InverseDamper::Find(double force_N) const {
+  const double b = (force_N - f0_) * bucket_scale_;
+  if (!(b > 0.0)) return 0;  // below the table, or NaN
+  std::size_t s =
+      static_cast<std::size_t>(bucket_[b < last_bucket_ ? static_cast<std::int64_t>(b) : bucket_.size() - 1]);
+  while (s + 1 < segment_.size() && segment_[s + 1].f <= force_N) ++s;
+  return s;
 }
 
 namespace {
@@ -167,7 +177,7 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
   const double big_n = ff.lead_ratio;
   const bool lead = two_dof && tau_lead > 0.0 && big_n > 1.0;
   const double lead_pole = lead ? big_n / tau_lead : 0.0, lead_residue = lead ? big_n * (big_n - 1.0) / tau_lead : 0.0;
-  const double inv_bs = two_dof ? 1.0 / bs : 0.0;
+  const double inv_bs = two_dof ? 1.0 / bs : 0.0, lead_gain = big_n * mr;
   const int sub = Substeps(
       road.time_step_s, o.substep_s,
       {{inv_tau, "the actuator lag"},
@@ -181,13 +191,23 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
   // to this frame (3 % fewer instructions under callgrind; no wall-time gain
   // resolved on the noisy benchmark machine); only the noise, which changes
   // per sample, and the two curves are references.
-  double n_rel = 0.0, n_fr = 0.0;  // the sensor noise of the current road sample
+  //
+  // The measured rel and f_r, and from them the feedforward's velocity: the
+  // installed damper's law inverted, v̂ = (f_r − Ks·rel)/Bs, taken to the
+  // damper (·MR) and to the candidate's table coordinate
+  // (DamperForce::AtCoordinate) in one dot product, since it heads the
+  // loop's critical path. n_vd carries its noise and the coordinate's offset.
   struct Measured {
-    double rel, fr;
+    double rel, fr, v_damper;
   };
-  auto measure = [=, &n_rel, &n_fr](const State& x, double zr) {
+  const double vd_scale = mr * inv_bs * candidate.coordinate_scale();
+  const double vd_offset = candidate.coordinate_offset() * candidate.coordinate_scale();
+  const Eigen::RowVector4d c_vd = (c_fr - ks * c_rel) * vd_scale;
+  const double d_vd = d_fr * vd_scale;
+  double n_rel = 0.0, n_fr = 0.0, n_vd = vd_offset;  // the sensor noise of the current road sample
+  auto measure = [=, &n_rel, &n_fr, &n_vd](const State& x, double zr) {
     const auto p = x.template head<4>();
-    return Measured{c_rel.dot(p) + n_rel, c_fr.dot(p) + d_fr * zr + n_fr};
+    return Measured{c_rel.dot(p) + n_rel, c_fr.dot(p) + d_fr * zr + n_fr, c_vd.dot(p) + d_vd * zr + n_vd};
   };
   // The command before the force limit, and the feedforward (the lead's input).
   struct Command {
@@ -197,13 +217,17 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
     const double e = m.rel - x[iref];
     Command c{kc.dot(x.template segment<NK>(kStateK, nk)) - kd * e, 0.0};
     if (two_dof) {
-      const double v_hat = (m.fr - ks * m.rel) * inv_bs;  // the installed damper's law, inverted
-      c.feedforward = kbar * m.rel + mr * candidate(mr * v_hat) - m.fr;
-      c.value += lead ? big_n * c.feedforward - lead_residue * x[iw] : c.feedforward;
+      // Summed so that the curve's force D̄(v̂), the last to arrive, is one
+      // multiply and one add from the command.
+      const double d_bar = candidate.AtCoordinate(m.v_damper), rest = kbar * m.rel - m.fr;
+      c.feedforward = mr * d_bar + rest;
+      c.value =
+          lead ? lead_gain * d_bar + (c.value + big_n * rest - lead_residue * x[iw]) : mr * d_bar + (rest + c.value);
     }
     return c;
   };
-  auto deriv = [=, &inverse](const State& x, double zr) {
+  std::size_t segment = 0;  // InverseDamper::Velocity's hint
+  auto deriv = [=, &inverse, &segment](const State& x, double zr) {
     const Measured m = measure(x, zr);
     const Command c = command(x, m);
     const double e = m.rel - x[iref];
@@ -213,7 +237,7 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
     // x_ref and the lead written as one packet: the RK4 combinations read
     // the vector in packets, which two separate scalar stores cannot forward
     // (about 2 % of the loop's time, benchmarks/README.md).
-    d.template segment<2>(iref) = Eigen::Vector2d(inverse.Velocity(m.fr + x[ia] - kbar * x[iref]),
+    d.template segment<2>(iref) = Eigen::Vector2d(inverse.Velocity(m.fr + x[ia] - kbar * x[iref], segment),
                                                   lead ? c.feedforward - lead_pole * x[iw] : 0.0);
     d[ia] = (std::clamp(c.value, -flim, flim) - x[ia]) * inv_tau;
     return d;
@@ -230,7 +254,9 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
   State x = State::Zero(nx);
   for (std::size_t s = 0; s < samples; ++s) {
     const double zr = road.z_m[s];
-    if (noisy) n_rel = noise_rel_m * gauss(rng), n_fr = noise_fr_N * gauss(rng);
+    if (noisy)
+      n_rel = noise_rel_m * gauss(rng), n_fr = noise_fr_N * gauss(rng),
+      n_vd = (n_fr - ks * n_rel) * vd_scale + vd_offset;
     const Command c0 = command(x, measure(x, zr));
     r.peak_command_N = std::max(r.peak_command_N, std::abs(c0.value));
     r.saturated_samples += std::abs(c0.value) > flim ? 1 : 0;

@@ -79,28 +79,36 @@ class InverseDamper {
  public:
   InverseDamper(const sim::DamperForce& damper, double motion_ratio, double speed_limit_mps = 3.0, int points = 6001);
   /// ẋ with D̄(ẋ) = force: exact on the table's segments, linear beyond
-  /// its ends. Always inlined: the emulation loop calls it four times a substep.
-  [[gnu::always_inline]] double Velocity(double force_N) const {
-    const double b = (force_N - f0_) * bucket_scale_;
-    if (!(b > 0.0)) return segment_.front().At(force_N);  // below the table, or NaN
-    const Segment* s = segment_.data() + bucket_[b < last_bucket_ ? static_cast<std::int64_t>(b) : bucket_.size() - 1];
-    const Segment* const last = segment_.data() + (segment_.size() - 1);
-    while (s < last && s[1].f <= force_N) ++s;
-    return s->At(force_N);
+  /// its ends. `hint` is the segment this table's previous call found (0 at
+  /// the start). Consecutive calls of a simulation land in it or next to it,
+  /// so it is stepped to without a branch and with loads that need not wait
+  /// for the force; only a farther jump takes the bucket lookup (Find). The
+  /// loop's critical path runs through this call (benchmarks/README.md).
+  /// Always inlined: the emulation loop calls it four times a substep.
+  [[gnu::always_inline]] double Velocity(double force_N, std::size_t& hint) const {
+    const Segment& h = segment_[hint];
+    hint += static_cast<std::size_t>(force_N > h.hi) - static_cast<std::size_t>(force_N < h.lo);
+    const Segment& s = segment_[hint];
+    if (s.lo <= force_N && force_N < s.hi) return s.At(force_N);
+    hint = Find(force_N);
+    return segment_[hint].At(force_N);
   }
+  double Velocity(double force_N) const { return segment_[Find(force_N)].At(force_N); }
   /// The largest dẋ/dF [m/(N·s)] of the table: on its flattest segment.
   double max_velocity_per_force() const { return max_velocity_per_force_; }
 
  private:
   struct Segment {
     double f, v, slope;  // from (f, v) on, dv/df
+    double lo, hi;       // the forces it is used for: [f, next f), the first from −∞, the last to +∞
     double At(double force_N) const { return v + (force_N - f) * slope; }
   };
-  std::vector<Segment> segment_;      // in increasing force
-  std::vector<std::int32_t> bucket_;  // segment index at each force bucket's lower edge
-  double f0_ = 0.0;                   // the table's first force
-  double bucket_scale_ = 0.0;         // buckets per newton
-  double last_bucket_ = 0.0;          // bucket_.size() − 1
+  std::size_t Find(double force_N) const;  // the segment of force_N (the first for NaN)
+  std::vector<Segment> segment_;           // in increasing force
+  std::vector<std::int32_t> bucket_;       // segment index at each force bucket's lower edge
+  double f0_ = 0.0;                        // the table's first force
+  double bucket_scale_ = 0.0;              // buckets per newton
+  double last_bucket_ = 0.0;               // bucket_.size() − 1
   double max_velocity_per_force_ = 0.0;
 };
 

@@ -153,5 +153,19 @@ TEST(RideSimulation, CurveTableFollowsTheCurve) {
   EXPECT_THROW(DamperForce::Linear(-1.0), std::invalid_argument);
 }
 
+// AtCoordinate at the coordinate of v is the force at v: in the table,
+// beyond it (the curve's own extrapolation), and for a linear rate.
+TEST(RideSimulation, ForceAtATableCoordinateIsTheForceAtItsVelocity) {
+  const damper::Curve c{damper::Branch({0.05, 0.1, 0.3}, {200, 300, 500}),
+                        damper::Branch({0.05, 0.1, 0.3}, {100, 200, 450})};
+  for (const DamperForce& d : {DamperForce::FromCurve(c), DamperForce::Linear(1500.0)}) {
+    for (double v : {-0.9, -0.3, -0.07, 0.0, 0.013, 0.2999, 0.31, 2.0}) {
+      const double x = (v + d.coordinate_offset()) * d.coordinate_scale();
+      EXPECT_NEAR(d.AtCoordinate(x), d(v), 1e-9 * (1.0 + std::abs(d(v)))) << v << (d.is_linear() ? " linear" : "");
+    }
+  }
+  EXPECT_TRUE(std::isnan(DamperForce::FromCurve(c).AtCoordinate(NAN)));
+}
+
 }  // namespace
 }  // namespace dampsel::sim

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <random>
 #include <string>
 
 #include "control/impedance.h"
@@ -107,6 +109,30 @@ TEST(Emulation, InverseOfAFlatCurveStillInverts) {
   const InverseDamper inv(d, 1.0);
   for (double f : {-80.0, -20.0, 5.0, 50.0, 99.0}) EXPECT_NEAR(d(inv.Velocity(f)), f, 0.5) << f;
   EXPECT_GT(inv.Velocity(101.0), inv.Velocity(100.5));  // the flat top still inverts, at the floor slope
+}
+
+// The hinted lookup the emulation loop uses finds the segment the plain one
+// does, bit for bit, along a seeded walk of small steps (the loop's case),
+// jumps, forces beyond both ends of the table, infinities and NaN.
+TEST(Emulation, InverseWithAHintAgreesWithTheFreshLookup) {
+  const damper::Curve c{damper::Branch({0.02, 0.1, 0.3}, {60, 150, 300}),
+                        damper::Branch({0.02, 0.1, 0.3}, {40, 110, 250})};
+  const InverseDamper inv(DamperForce::FromCurve(c), 1.3);
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> step(0.0, 2.0);
+  std::uniform_real_distribution<double> jump(-3000.0, 3000.0);
+  std::size_t hint = 0;
+  double f = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    f = i % 500 == 0 ? jump(rng) : f + step(rng);
+    ASSERT_EQ(inv.Velocity(f, hint), inv.Velocity(f)) << "force " << f << " at " << i;
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double g : {-1e9, 1e9, -inf, inf, 0.0, -inf, 1e-3}) {
+    ASSERT_EQ(inv.Velocity(g, hint), inv.Velocity(g)) << g;
+  }
+  EXPECT_TRUE(std::isnan(inv.Velocity(NAN, hint)));
+  EXPECT_EQ(inv.Velocity(12.5, hint), inv.Velocity(12.5));  // the hint still valid after NaN
 }
 
 }  // namespace
