@@ -37,12 +37,16 @@ constexpr RuleName kRules[] = {{RepairRule::kSort, "sort"},
                                {RepairRule::kDropOrigin, "drop-origin"}};
 
 // A point as read: speed magnitude (may be <= 0 before repairs), force
-// magnitude signed so that > 0 is the sign its branch expects.
+// magnitude signed so that > 0 is the sign its branch expects; and, for
+// messages, the velocity as the file writes it (in m/s) and where it is.
 struct RawPoint {
   double speed_mps;
   double force_N;
-  int line;
-  int speed_column, force_column;  // 0: the format has no columns
+  double file_velocity_mps;
+  int line;                        // text formats; 0 in JSON
+  int speed_column, force_column;  // text formats: 0 for none
+  int position;                    // its place in the file: the line, or the index in its JSON array
+  std::string pointer = {};        // JSON: the point's pointer, "/settings/0/compression/3"
 };
 
 struct RawSetting {
@@ -91,6 +95,12 @@ class Context {
   std::vector<RepairNote> notes_;
   bool assumed_velocity_unit_ = false, assumed_force_unit_ = false;
 };
+
+// Fails at a point's speed or force: its line and column, or its JSON pointer.
+[[noreturn]] void FailAt(const Context& ctx, const RawPoint& p, bool force, const std::string& what) {
+  if (!p.pointer.empty()) ctx.Fail(0, 0, p.pointer + (force ? "/1" : "/0") + ": " + what);
+  ctx.Fail(p.line, force ? p.force_column : p.speed_column, what);
+}
 
 double Number(const Context& ctx, const std::string& cell, int line, int column, const std::string& name) {
   const auto v = ParseNumber(cell);
@@ -158,7 +168,7 @@ void ParseTwoColumn(Context& ctx, const std::vector<std::pair<int, std::string>>
       ctx.Note(RepairRule::kDropZeroForce, "line " + std::to_string(n) + ": v = " + ToText(v) + " m/s");
       continue;
     }
-    (force > 0 ? s.compression : s.rebound).push_back({v, std::abs(force), n, 1, 2});
+    (force > 0 ? s.compression : s.rebound).push_back({v, std::abs(force), v, n, 1, 2, n});
   }
   out.push_back(std::move(s));
 }
@@ -217,7 +227,8 @@ void ParseWide(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
       RawSetting& s = out[pairs[p].setting];
       // Compression forces are positive, rebound forces negative in this layout.
       (pairs[p].compression ? s.compression : s.rebound)
-          .push_back({v, pairs[p].compression ? force : -force, n, static_cast<int>(j) + 1, static_cast<int>(j) + 2});
+          .push_back(
+              {v, pairs[p].compression ? force : -force, v, n, static_cast<int>(j) + 1, static_cast<int>(j) + 2, n});
     }
   }
 }
@@ -342,7 +353,8 @@ void ParseLong(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
     }
     // The force carries the sign of the velocity in the file's own convention.
     (rebound ? s.rebound : s.compression)
-        .push_back({std::abs(v), (force > 0) == (v > 0) ? std::abs(force) : -std::abs(force), n, iv + 1, iforce + 1});
+        .push_back(
+            {std::abs(v), (force > 0) == (v > 0) ? std::abs(force) : -std::abs(force), v, n, iv + 1, iforce + 1, n});
   }
   // Rows run in order of signed velocity, so the branch on the negative side
   // arrives with falling speeds: turn it round (an unordered file still fails).
@@ -418,7 +430,8 @@ void ParseJson(Context& ctx, const std::string& text, ParsedDamper& damper, std:
         // Signed by dampsel's convention: compression v < 0, F < 0.
         if (comp ? v >= 0 : v <= 0) fail(pat, std::string("a ") + b + " velocity must be " + (comp ? "< 0" : "> 0"));
         (comp ? raw.compression : raw.rebound)
-            .push_back({std::abs(v), (f < 0) == comp ? std::abs(f) : -std::abs(f), 0, 0, 0});
+            .push_back(
+                {std::abs(v), (f < 0) == comp ? std::abs(f) : -std::abs(f), v, 0, 0, 0, static_cast<int>(k), pat});
       }
     }
     // Points run in order of signed velocity, as in the long format.
@@ -450,8 +463,8 @@ ParsedBranch Finish(Context& ctx, const std::string& label, const char* branch, 
   if (std::any_of(pts.begin(), pts.end(), nonpositive)) {
     if (!ctx.Enabled(RepairRule::kDropNonpositiveSpeed)) {
       const RawPoint& p = *std::find_if(pts.begin(), pts.end(), nonpositive);
-      ctx.Fail(p.line, p.speed_column,
-               who + ": speed " + ToText(p.speed_mps) + " m/s must be > 0 (repair rule drop-nonpositive-speed)");
+      FailAt(ctx, p, false,
+             who + ": speed " + ToText(p.speed_mps) + " m/s must be > 0 (repair rule drop-nonpositive-speed)");
     }
     drop(RepairRule::kDropNonpositiveSpeed, nonpositive, "points at speed <= 0");
   }
@@ -466,22 +479,22 @@ ParsedBranch Finish(Context& ctx, const std::string& label, const char* branch, 
     }
     if (!ctx.Enabled(RepairRule::kDropWrongSign)) {
       const RawPoint& p = *std::find_if(pts.begin(), pts.end(), wrong);
-      ctx.Fail(p.line, p.force_column,
-               who + ": force has the wrong sign for this branch (" + std::to_string(nwrong) + " of " +
-                   std::to_string(pts.size()) + " points; repair rules drop-wrong-sign, exclude-wrong-sign-branch)");
+      FailAt(ctx, p, true,
+             who + ": force has the wrong sign for this branch (" + std::to_string(nwrong) + " of " +
+                 std::to_string(pts.size()) + " points; repair rules drop-wrong-sign, exclude-wrong-sign-branch)");
     }
     drop(RepairRule::kDropWrongSign, wrong, "points with the wrong sign");
   }
   // Plausibility for the unit given.
   for (const RawPoint& p : pts) {
     if (p.speed_mps > kMaxPlausibleSpeed_mps) {
-      ctx.Fail(
-          p.line, p.speed_column,
+      FailAt(
+          ctx, p, false,
           who + ": speed " + ToText(p.speed_mps) + " m/s is impossible for a damper (> 20 m/s); check --velocity-unit");
     }
     if (p.force_N > kMaxPlausibleForce_N) {
-      ctx.Fail(p.line, p.force_column,
-               who + ": force " + ToText(p.force_N) + " N is impossible for a damper (> 200 kN); check --force-unit");
+      FailAt(ctx, p, true,
+             who + ": force " + ToText(p.force_N) + " N is impossible for a damper (> 200 kN); check --force-unit");
     }
   }
   if (!pts.empty()) {
@@ -490,14 +503,14 @@ ParsedBranch Finish(Context& ctx, const std::string& label, const char* branch, 
     const RawPoint& strongest = *std::max_element(
         pts.begin(), pts.end(), [](const RawPoint& a, const RawPoint& b) { return a.force_N < b.force_N; });
     if (fastest.speed_mps < kMinPlausibleTopSpeed_mps) {
-      ctx.Fail(fastest.line, fastest.speed_column,
-               who + ": its fastest point is at " + ToText(fastest.speed_mps) +
-                   " m/s, too slow for a damper's curve (< 0.001 m/s); check --velocity-unit");
+      FailAt(ctx, fastest, false,
+             who + ": its fastest point is at " + ToText(fastest.speed_mps) +
+                 " m/s, too slow for a damper's curve (< 0.001 m/s); check --velocity-unit");
     }
     if (strongest.force_N < kMinPlausibleTopForce_N) {
-      ctx.Fail(strongest.line, strongest.force_column,
-               who + ": its largest force is " + ToText(strongest.force_N) +
-                   " N, too small for a damper (< 1 N); check --force-unit");
+      FailAt(ctx, strongest, true,
+             who + ": its largest force is " + ToText(strongest.force_N) +
+                 " N, too small for a damper (< 1 N); check --force-unit");
     }
   }
   // Order.
@@ -512,9 +525,13 @@ ParsedBranch Finish(Context& ctx, const std::string& label, const char* branch, 
     while (bad < pts.size() && !(pts[bad].speed_mps < pts[bad - 1].speed_mps)) ++bad;
     if (bad < pts.size()) {
       if (!ctx.Enabled(RepairRule::kSort)) {
-        ctx.Fail(pts[bad].line, pts[bad].speed_column,
-                 who + ": velocities are not increasing (" + ToText(pts[bad - 1].speed_mps) + " then " +
-                     ToText(pts[bad].speed_mps) + " m/s; repair rule sort)");
+        // As the file has them: a branch on the negative side was turned round.
+        const bool turned = pts[bad].position < pts[bad - 1].position;
+        const RawPoint& first = pts[turned ? bad : bad - 1];
+        const RawPoint& second = pts[turned ? bad - 1 : bad];
+        FailAt(ctx, second, false,
+               who + ": velocities are not increasing (" + ToText(first.file_velocity_mps) + " then " +
+                   ToText(second.file_velocity_mps) + " m/s; repair rule sort)");
       }
       std::stable_sort(pts.begin(), pts.end(),
                        [](const RawPoint& a, const RawPoint& b) { return a.speed_mps < b.speed_mps; });
@@ -522,8 +539,9 @@ ParsedBranch Finish(Context& ctx, const std::string& label, const char* branch, 
     }
     if (std::size_t dup = increasing(); dup != 0) {
       if (!ctx.Enabled(RepairRule::kMergeDuplicates)) {
-        ctx.Fail(pts[dup].line, pts[dup].speed_column,
-                 who + ": duplicate velocity " + ToText(pts[dup].speed_mps) + " m/s (repair rule merge-duplicates)");
+        FailAt(
+            ctx, pts[dup], false,
+            who + ": duplicate velocity " + ToText(pts[dup].file_velocity_mps) + " m/s (repair rule merge-duplicates)");
       }
       std::vector<RawPoint> merged;
       std::size_t merges = 0;
@@ -532,8 +550,9 @@ ParsedBranch Finish(Context& ctx, const std::string& label, const char* branch, 
         double sum = 0.0;
         while (k < pts.size() && pts[k].speed_mps == pts[i].speed_mps) sum += pts[k++].force_N;
         merges += k - i - 1;
-        merged.push_back({pts[i].speed_mps, sum / static_cast<double>(k - i), pts[i].line, pts[i].speed_column,
-                          pts[i].force_column});
+        RawPoint m = pts[i];
+        m.force_N = sum / static_cast<double>(k - i);
+        merged.push_back(std::move(m));
         i = k;
       }
       pts = std::move(merged);
@@ -630,7 +649,7 @@ ParsedCurveFile ParseCurveFile(const std::string& path, const std::string& text,
     r.label = options.setting;
     for (std::size_t i = 0; i < c.velocity_mps.size(); ++i) {  // magnitudes, > 0 in the branch's own sign
       const double v = c.velocity_mps[i], f = c.force_N[i];
-      (v < 0.0 ? r.compression : r.rebound).push_back({std::abs(v), v < 0.0 ? -f : f, 0, 0, 0});
+      (v < 0.0 ? r.compression : r.rebound).push_back({std::abs(v), v < 0.0 ? -f : f, v, 0, 0, 0, static_cast<int>(i)});
     }
     std::reverse(r.compression.begin(), r.compression.end());
     if (format != CurveFormat::kAdamsDpr) out.damper.kind = "vehicle_model_table";

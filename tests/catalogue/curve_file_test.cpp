@@ -129,6 +129,31 @@ TEST(CurveFile, JsonFormat) {
   EXPECT_EQ(f.settings[0].compression.speed_mps, (std::vector<double>{0.05, 0.1}));
 }
 
+// A JSON point's error names its pointer, down to the speed (/0) or the
+// force (/1); an order error on the negative side quotes the velocities as
+// the file writes them, in its order, and points at the second.
+TEST(CurveFile, PointErrorsNameTheJsonPointerAndTheFilesOwnVelocities) {
+  auto json = [](const std::string& compression, const std::string& rebound) {
+    return R"({"format": "dampsel-curves/1", "settings": [{"label": "a", "compression": )" + compression +
+           R"(, "rebound": )" + rebound + "}]}";
+  };
+  ExpectError(json("[[-0.1, -100], [-0.2, -150]]", "[[0.1, 80], [0.2, 120]]"), {},
+              "f.csv: /settings/0/compression/1/0: setting 'a' compression: velocities are not increasing "
+              "(-0.1 then -0.2 m/s; repair rule sort)");
+  ExpectError(json("[[-0.2, -150], [-0.1, -100]]", "[[0.1, 80], [0.2, 3e5]]"), {},
+              "f.csv: /settings/0/rebound/1/1: setting 'a' rebound: force 300000 N is impossible");
+  CurveFileOptions sort;
+  sort.repairs = {RepairRule::kSort};
+  ExpectError(json("[[-0.2, -150], [-0.1, -100]]", "[[0.1, 80], [0.1, 90]]"), sort,
+              "f.csv: /settings/0/rebound/1/0: setting 'a' rebound: duplicate velocity 0.1 m/s");
+  ExpectError(json("[[-0.2, -150], [-0.1, 100]]", "[[0.1, 80], [0.2, 120]]"), {},
+              "f.csv: /settings/0/compression/1/1: setting 'a' compression: force has the wrong sign");
+  CurveFileOptions si;
+  si.setting = std::string("s");
+  ExpectError("velocity_mps,force_N\n-0.1,-100\n-0.2,-150\n0.1,80\n0.2,120\n", si,
+              "f.csv:3:1: setting 's' compression: velocities are not increasing (-0.1 then -0.2 m/s");
+}
+
 TEST(CurveFile, EachBadInputClassNamesFileLineAndColumn) {
   ExpectError("10, 50\n20, abc\n", Mm(), "f.csv:2:2: column 'force': 'abc' is not a number");
   ExpectError("10, 50\n20, nan\n", Mm(), "f.csv:2:2: column 'force': 'nan' is not finite");
