@@ -25,17 +25,34 @@ std::map<std::string, double> ParseAssignments(const std::string& text, const st
   return out;
 }
 
-CLI::Option* Finite(CLI::Option* opt) {
+CLI::Option* Finite(CLI::Option* opt, Range range) {
   return opt->check(CLI::Validator(
-      [](std::string& in) -> std::string {
+      [range](std::string& in) -> std::string {
         std::istringstream is(in);
         double v = 0.0;
         is >> v;
         if (is.fail() || !is.eof()) return "'" + in + "' is not a number";
         if (!std::isfinite(v)) return "'" + in + "' is not finite";
+        switch (range) {
+          case Range::kAny:
+            return {};
+          case Range::kPositive:
+            return v > 0.0 ? std::string() : "'" + in + "' must be > 0";
+          case Range::kNonNegative:
+            return v >= 0.0 ? std::string() : "'" + in + "' must be >= 0";
+          case Range::kFraction:
+            return v >= 0.0 && v <= 1.0 ? std::string() : "'" + in + "' must be in [0, 1]";
+          case Range::kOpenFraction:
+            return v > 0.0 && v < 1.0 ? std::string() : "'" + in + "' must be in (0, 1)";
+        }
         return {};
       },
-      "FINITE"));
+      // What --help shows after the type (CLI::PositiveNumber says POSITIVE)
+      range == Range::kPositive       ? "POSITIVE"
+      : range == Range::kNonNegative  ? "NONNEGATIVE"
+      : range == Range::kFraction     ? "[0,1]"
+      : range == Range::kOpenFraction ? "(0,1)"
+                                      : "FINITE"));
 }
 
 CLI::Option* NotNegative(CLI::Option* opt) {

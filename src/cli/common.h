@@ -34,8 +34,19 @@ using report::Wrap;
 /// `option` for anything else.
 std::map<std::string, double> ParseAssignments(const std::string& text, const std::string& option);
 
-/// Adds the validator that rejects NaN and ±inf for a floating-point option.
-CLI::Option* Finite(CLI::Option* opt);
+/// The range a floating-point option's value must lie in.
+enum class Range {
+  kAny,
+  kPositive,     // > 0
+  kNonNegative,  // >= 0
+  kFraction,     // in [0, 1]
+  kOpenFraction  // in (0, 1)
+};
+/// Adds the validator that rejects NaN, ±inf and a value outside `range` for
+/// a floating-point option, at parse time and so before any work, naming the
+/// option and the rule ("--speed: '-5' must be > 0"); a job file's value is
+/// checked the same way.
+CLI::Option* Finite(CLI::Option* opt, Range range = Range::kAny);
 /// Adds the validator that rejects a negative value for an unsigned option
 /// (CLI11 takes "-1" modulo 2^64).
 CLI::Option* NotNegative(CLI::Option* opt);

@@ -42,13 +42,16 @@ std::optional<control::Rational> ParseWeight(const std::string& text, const std:
 Command SetupDesign(CLI::App& parent, DesignOptions* o) {
   CLI::App* app = parent.add_subcommand("design", "Design the H2 impedance controller F(s) and report it");
   AddVehicleOptions(app, &o->vehicle);
-  Finite(app->add_option("--damping-scale", o->damping_scale, "Reference damping B̄/Bs the design plant is built for"))
+  Finite(app->add_option("--damping-scale", o->damping_scale, "Reference damping B̄/Bs the design plant is built for"),
+         Range::kPositive)
       ->capture_default_str();
   Finite(app->add_option("--stiffness-scale", o->stiffness_scale,
-                         "Reference stiffness K̄/Ks the design plant is built for"))
+                         "Reference stiffness K̄/Ks the design plant is built for"),
+         Range::kPositive)
       ->capture_default_str();
   Finite(
-      app->add_option("--sensitivity-at", o->sensitivity_at_rad_s, "Frequencies ω [rad/s] at which to report |S(jω)|"));
+      app->add_option("--sensitivity-at", o->sensitivity_at_rad_s, "Frequencies ω [rad/s] at which to report |S(jω)|"),
+      Range::kPositive);
   app->add_option("--w1", o->w1, "Weight on S, NUM/DEN (strictly proper)")->capture_default_str();
   app->add_option("--w2", o->w2, "Weight on K·S, NUM/DEN or none")->capture_default_str();
   app->add_option("--w3", o->w3, "Weight on T, NUM/DEN or none (may be improper if W3·PP is proper)")
@@ -60,7 +63,8 @@ Command SetupDesign(CLI::App& parent, DesignOptions* o) {
       ->check(CLI::IsMember({"paper", "two-dof"}))
       ->capture_default_str();
   Finite(app->add_option("--actuator-bandwidth", o->actuator_bandwidth_hz,
-                         "Actuator first-order bandwidth [Hz] for the two-dof margins (0: ideal)"))
+                         "Actuator first-order bandwidth [Hz] for the two-dof margins (0: ideal)"),
+         Range::kNonNegative)
       ->capture_default_str();
   return {app, [o](std::ostream& out) { return RunDesign(*o, out); }};
 }

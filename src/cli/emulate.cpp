@@ -16,13 +16,15 @@ Command SetupEmulate(CLI::App& parent, EmulateOptions* o) {
   AddVehicleOptions(app, &o->vehicle);
   AddDamperChoiceOptions(app, &o->damper);
   Finite(app->add_option("--linear-stiffness", o->linear_stiffness_Npm,
-                         "Reference stiffness K̄ at the wheel [N/m] (default: the installed spring)"));
+                         "Reference stiffness K̄ at the wheel [N/m] (default: the installed spring)"),
+         Range::kPositive);
   AddMotionRatioOption(app, &o->vehicle, &o->motion_ratio);
   app->add_option("--road", o->road, "iso8608:A-H | step:H | bump:H,L | sweep:A,F0,F1 | file:PATH")
       ->capture_default_str();
-  Finite(app->add_option("--speed", o->speed_mps, "Vehicle speed [m/s]"))->capture_default_str();
-  Finite(app->add_option("--duration", o->duration_s, "Emulated time [s]"))->capture_default_str();
-  Finite(app->add_option("--dt", o->dt_s, "Sample time of the road and the traces [s]"))->capture_default_str();
+  Finite(app->add_option("--speed", o->speed_mps, "Vehicle speed [m/s]"), Range::kPositive)->capture_default_str();
+  Finite(app->add_option("--duration", o->duration_s, "Emulated time [s]"), Range::kPositive)->capture_default_str();
+  Finite(app->add_option("--dt", o->dt_s, "Sample time of the road and the traces [s]"), Range::kPositive)
+      ->capture_default_str();
   NotNegative(app->add_option("--seed", o->seed, "Seed of the random road and of the sensor noise"))
       ->capture_default_str();
   app->add_option("--controller", o->controller,
@@ -30,16 +32,14 @@ Command SetupEmulate(CLI::App& parent, EmulateOptions* o) {
                   "feedback alone)")
       ->check(CLI::IsMember({"two-dof", "paper"}))
       ->capture_default_str();
-  Finite(app->add_option("--force-limit", o->force_limit_N, "Actuator force limit [N]"))->capture_default_str();
-  Finite(app->add_option("--power-limit", o->power_limit_W, "Actuator power limit [W]"))->capture_default_str();
-  Finite(app->add_option("--actuator-bandwidth", o->bandwidth_hz, "Actuator first-order bandwidth [Hz] (0: ideal)"))
-      ->capture_default_str();
+  AddActuatorOptions(app, &o->actuator);
   Finite(app->add_option("--lead-ratio", o->lead_ratio,
                          "two-dof: the lead (τs + 1)/(τs/N + 1) over the actuator lag raises its bandwidth N-fold "
                          "(1: no lead; default: the largest of 16, 12, 8, 6, 4, 3, 2, 1 whose command the force limit "
                          "clips in at most 0.1 % of the samples)"));
   Finite(app->add_option("--sensor-noise", o->sensor_noise,
-                         "White noise on the measured rel and f_r, as a fraction of each one's r.m.s."))
+                         "White noise on the measured rel and f_r, as a fraction of each one's r.m.s."),
+         Range::kFraction)
       ->capture_default_str();
   app->add_flag("--json", o->json, "JSON output");
   WritableFile(app->add_option("--csv", o->csv_path, "Write the traces to FILE"));
@@ -57,15 +57,12 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
   if (!std::isnan(o.linear_stiffness_Npm) && std::isnan(o.damper.linear_damping_Nspm)) {
     throw std::invalid_argument("--linear-stiffness goes with --linear-damping (a catalogue damper has no spring)");
   }
-  if (!std::isnan(o.linear_stiffness_Npm) && !(o.linear_stiffness_Npm > 0.0)) {
-    throw std::invalid_argument("--linear-stiffness must be > 0 N/m, got " + ToText(o.linear_stiffness_Npm));
-  }
   const road::RoadSpec spec = road::RoadSpec::Parse(o.road);
   const road::SamplingOptions sampling{o.speed_mps, o.duration_s, o.dt_s};
   sampling.Validate();
   const ChosenDamper chosen = ChooseDamper(o.damper);
   verify::EmulationOptions eo;
-  eo.actuator = {o.force_limit_N, o.power_limit_W, o.bandwidth_hz};
+  eo.actuator = o.actuator;
   eo.sensor_noise_fraction = o.sensor_noise;
   eo.noise_seed = o.seed + 1;
   eo.reference_stiffness_Npm = o.linear_stiffness_Npm;
@@ -104,11 +101,11 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
                                     " kg, Bs " + ToText(v.car.suspension_damping_Nspm) + " N·s/m, Ks " +
                                     ToText(v.car.suspension_stiffness_Npm) + " N/m installed"},
                {"controller", o.controller},
-               {"actuator",
-                ToText(o.force_limit_N) + " N, " + ToText(o.power_limit_W) + " W, " + ToText(o.bandwidth_hz) + " Hz"},
+               {"actuator", ToText(o.actuator.force_limit_N) + " N, " + ToText(o.actuator.power_limit_W) + " W, " +
+                                ToText(o.actuator.bandwidth_hz) + " Hz"},
                {"sensor noise", ToText(o.sensor_noise)},
                {"dampsel version", DAMPSEL_VERSION}};
-    in.force_limit_N = o.force_limit_N;
+    in.force_limit_N = o.actuator.force_limit_N;
     WriteOutputFile("--html", o.html, [&](std::ostream& f) { report::WriteEmulationHtml(e, in, f); });
   }
 

@@ -24,7 +24,7 @@ struct EmulateOptions {
   double speed_mps = 20.0, duration_s = 60.0, dt_s = 1e-3;
   uint64_t seed = 1;
   std::string controller = "two-dof";
-  double force_limit_N = 2000.0, power_limit_W = 2000.0, bandwidth_hz = 50.0;
+  verify::ActuatorLimits actuator;  // --force-limit, --power-limit, --actuator-bandwidth
   double sensor_noise = 0.0;
   double lead_ratio = NAN;  // two-dof: N of the lead (τs + 1)/(τs/N + 1); NaN: chosen (EmulationController)
   bool json = false;

@@ -169,7 +169,8 @@ Command SetupImportDyno(CLI::App& import, ImportDynoOptions* o) {
             return v && *v > 0.0 ? std::string() : "must be a charge pressure > 0 psi, got " + text;
           },
           "> 0"));
-  Finite(app->add_option("--cutoff-hz", o->cutoff_hz, "Low-pass cutoff before differentiation"))->capture_default_str();
+  Finite(app->add_option("--cutoff-hz", o->cutoff_hz, "Low-pass cutoff before differentiation"), Range::kPositive)
+      ->capture_default_str();
   app->add_option("--bins", o->bins, "Speed bins per branch")->capture_default_str();
   app->add_flag("--keep-gas-force", o->keep_gas_force, "Do not remove the static (gas) force");
   app->add_option("--time-column", o->time_column, "Time column (default: detected)");

@@ -45,13 +45,15 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
   app->add_option("--kind", o->kinds,
                   "Rank only these kinds, comma-separated: measured, digitized, vehicle_model, manufacturer, user");
   AddMotionRatioOption(app, &o->vehicle, &o->motion_ratio);
-  Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"))
+  Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"), Range::kPositive)
       ->capture_default_str();
-  Finite(app->add_option("--liftoff-max", o->liftoff_max, "Largest Gaussian lift-off probability Φ(−1/DLC)"))
+  Finite(app->add_option("--liftoff-max", o->liftoff_max, "Largest Gaussian lift-off probability Φ(−1/DLC)"),
+         Range::kOpenFraction)
       ->capture_default_str();
   Finite(
       app->add_option("--max-extrapolation", o->max_extrapolation,
-                      "Largest share of the ride (worst scenario) with the damper beyond its curve's measured speeds"))
+                      "Largest share of the ride (worst scenario) with the damper beyond its curve's measured speeds"),
+      Range::kFraction)
       ->capture_default_str();
   app->add_flag(
       "--allow-adjuster-extrapolation", o->allow_adjuster_extrapolation,
@@ -63,10 +65,7 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
                   "per-candidate (the paper's, designed on each candidate's linearized reference)")
       ->check(CLI::IsMember({"two-dof", "paper", "per-candidate"}))
       ->capture_default_str();
-  Finite(app->add_option("--force-limit", o->force_limit_N, "Actuator force limit [N]"))->capture_default_str();
-  Finite(app->add_option("--power-limit", o->power_limit_W, "Actuator power limit [W]"))->capture_default_str();
-  Finite(app->add_option("--actuator-bandwidth", o->bandwidth_hz, "Actuator first-order bandwidth [Hz] (0: ideal)"))
-      ->capture_default_str();
+  AddActuatorOptions(app, &o->actuator);
   auto* json = app->add_flag("--json", o->json, "JSON output");
   app->add_flag("--csv", o->csv, "CSV output")->excludes(json);
   WritableFile(
@@ -100,7 +99,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   ro.threads = o.threads;
   ro.verify = o.verify;
   ro.controller = rank::VerificationControllerFromString(o.controller);
-  ro.actuator = {o.force_limit_N, o.power_limit_W, o.bandwidth_hz};
+  ro.actuator = o.actuator;
   const std::string path = o.db.empty() ? DefaultCatalogue() : o.db;
   const bool shipped = IsShippedCatalogue(path);
   catalogue::Database db = OpenCatalogueForReading(path);
@@ -139,9 +138,9 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   in.allow_adjuster_extrapolation = o.allow_adjuster_extrapolation;
   in.verify = o.verify;
   in.controller = o.controller;
-  in.force_limit_N = o.force_limit_N;
-  in.power_limit_W = o.power_limit_W;
-  in.actuator_bandwidth_hz = o.bandwidth_hz;
+  in.force_limit_N = o.actuator.force_limit_N;
+  in.power_limit_W = o.actuator.power_limit_W;
+  in.actuator_bandwidth_hz = o.actuator.bandwidth_hz;
   in.job = o.job;
   in.kinds = o.kinds;
   in.catalogue = path;
@@ -153,8 +152,8 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
                    {"allow_adjuster_extrapolation", o.allow_adjuster_extrapolation ? "yes" : "no"},
                    {"top", std::to_string(o.top)},
                    {"verification", o.verify ? o.controller + " controller" : std::string("off")},
-                   {"actuator", ToText(o.force_limit_N) + " N, " + ToText(o.power_limit_W) + " W, " +
-                                    ToText(o.bandwidth_hz) + " Hz"},
+                   {"actuator", ToText(o.actuator.force_limit_N) + " N, " + ToText(o.actuator.power_limit_W) + " W, " +
+                                    ToText(o.actuator.bandwidth_hz) + " Hz"},
                    {"catalogue", path},
                    {"catalogue SHA-256", catalogue::Sha256OfFile(path)},
                    {"dampsel version", DAMPSEL_VERSION}};

@@ -18,8 +18,8 @@ struct RankCliOptions {
   double motion_ratio = 1.0, travel_m = 0.08, liftoff_max = 1e-3, max_extrapolation = 0.05;
   bool verify = false, allow_adjuster_extrapolation = false;
   std::string controller = "two-dof";
-  double force_limit_N = 2000.0, power_limit_W = 2000.0, bandwidth_hz = 50.0;
-  std::string kinds;  // --kind measured,digitized; empty: every kind
+  verify::ActuatorLimits actuator;  // --force-limit, --power-limit, --actuator-bandwidth
+  std::string kinds;                // --kind measured,digitized; empty: every kind
   bool json = false, csv = false;
   std::string html;   // write the HTML report to this file
   bool wide = false;  // the full table instead of 120 columns

@@ -23,19 +23,21 @@ Command SetupRide(CLI::App& parent, RideOptions* o) {
   CLI::App* app = parent.add_subcommand("ride", "Comfort (ISO 2631-1) and road holding of one damper on one road");
   AddVehicleOptions(app, &o->vehicle);
   AddDamperChoiceOptions(app, &o->damper);
-  Finite(app->add_option("--stiffness", o->stiffness_Npm, "Spring rate at the wheel [N/m] (default: the vehicle's)"));
+  Finite(app->add_option("--stiffness", o->stiffness_Npm, "Spring rate at the wheel [N/m] (default: the vehicle's)"),
+         Range::kPositive);
   AddMotionRatioOption(app, &o->vehicle, &o->motion_ratio);
-  Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"))
+  Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"), Range::kPositive)
       ->capture_default_str();
   app->add_flag("--bump-stops", o->bump_stops, "Stiff bump stops beyond the travel limits");
   app->add_option("--road", o->road, "iso8608:A-H | step:H | bump:H,L | sweep:A,F0,F1 | file:PATH")
       ->capture_default_str();
   app->add_option("--band", o->band, "ISO 8608 band LOW,HIGH [cycle/m]")->capture_default_str();
-  Finite(app->add_option("--speed", o->speed_mps, "Vehicle speed [m/s]"))->capture_default_str();
-  Finite(app->add_option("--duration", o->duration_s, "Record length [s]"))->capture_default_str();
-  Finite(app->add_option("--dt", o->dt_s, "Time step [s]"))->capture_default_str();
+  Finite(app->add_option("--speed", o->speed_mps, "Vehicle speed [m/s]"), Range::kPositive)->capture_default_str();
+  Finite(app->add_option("--duration", o->duration_s, "Record length [s]"), Range::kPositive)->capture_default_str();
+  Finite(app->add_option("--dt", o->dt_s, "Time step [s]"), Range::kPositive)->capture_default_str();
   Finite(app->add_option("--lead-in", o->lead_in_s,
-                         "Seconds left out of the metrics (default: 10 % of a random road, else 0)"));
+                         "Seconds left out of the metrics (default: 10 % of a random road, else 0)"),
+         Range::kNonNegative);
   NotNegative(app->add_option("--seed", o->seed, "Seed of the random road"))->capture_default_str();
   app->add_option("--method", o->method, "time (simulate) | exact (ISO 8608 roads; nonlinear dampers linearized)")
       ->check(CLI::IsMember({"time", "exact"}))
@@ -47,7 +49,8 @@ Command SetupRide(CLI::App& parent, RideOptions* o) {
       app->add_option("--html", o->html,
                       "Also write the report (metrics and time traces; time method) as one self-contained HTML file"));
   Finite(app->add_option("--noise", o->noise,
-                         "Sensor noise of the record, fraction of each channel's r.m.s. (seeded by --seed)"))
+                         "Sensor noise of the record, fraction of each channel's r.m.s. (seeded by --seed)"),
+         Range::kNonNegative)
       ->capture_default_str();
   app->add_flag("--json", o->json, "JSON output");
   return {app, [o](std::ostream& out) { return RunRide(*o, out); }};
@@ -56,10 +59,7 @@ Command SetupRide(CLI::App& parent, RideOptions* o) {
 int RunRide(const RideOptions& o, std::ostream& out) {
   sim::RideVehicle v;
   v.car = ResolveVehicle(o.vehicle);
-  if (o.stiffness_Npm >= 0.0) {
-    if (!(o.stiffness_Npm > 0.0)) throw std::invalid_argument("--stiffness must be > 0");
-    v.car.suspension_stiffness_Npm = o.stiffness_Npm;
-  }
+  if (!std::isnan(o.stiffness_Npm)) v.car.suspension_stiffness_Npm = o.stiffness_Npm;
   v.motion_ratio = ResolveMotionRatio(o.vehicle, o.motion_ratio);
   v.travel_compression_m = v.travel_extension_m = o.travel_m;
   v.bump_stops = o.bump_stops;
@@ -105,7 +105,7 @@ int RunRide(const RideOptions& o, std::ostream& out) {
   } else {
     const road::RoadSignal r = spec.Generate(sampling, o.seed);
     const sim::RideTrace t = sim::SimulateRide(v, chosen.force, r);
-    const double lead = o.lead_in_s >= 0.0 ? o.lead_in_s : (random ? 0.1 * o.duration_s : 0.0);
+    const double lead = !std::isnan(o.lead_in_s) ? o.lead_in_s : (random ? 0.1 * o.duration_s : 0.0);
     m = ride::EvaluateRide(v, t, lead);
     if (!o.html.empty()) {
       report::RideReportInputs in;

@@ -15,13 +15,13 @@ namespace dampsel::cli {
 struct RideOptions {
   VehicleOptions vehicle;
   DamperChoice damper;
-  double stiffness_Npm = -1.0;  // < 0: the vehicle's
+  double stiffness_Npm = NAN;  // NaN: the vehicle's
   double motion_ratio = 1.0;
   double travel_m = 0.08;
   bool bump_stops = false;
   std::string road = "iso8608:C";
   std::string band = "0.011,2.83";
-  double speed_mps = 20.0, duration_s = 120.0, dt_s = 1e-3, lead_in_s = -1.0;
+  double speed_mps = 20.0, duration_s = 120.0, dt_s = 1e-3, lead_in_s = NAN;  // lead-in NaN: chosen
   uint64_t seed = 1;
   std::string method = "time";
   std::string csv_path;

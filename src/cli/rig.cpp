@@ -126,7 +126,8 @@ Command SetupMatch(CLI::App& parent, MatchOptions* o) {
   AddRunOptions(app, &o->run, &o->db, &o->model, &o->json);
   app->add_flag("--csv", o->csv, "CSV output: a row per candidate, nearest first")->excludes("--json");
   app->add_option("--top", o->top, "How many to list")->capture_default_str();
-  Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"))->capture_default_str();
+  Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"), Range::kPositive)
+      ->capture_default_str();
   WritableFile(app->add_option(
       "--html", o->html,
       "Also write the report (the nearest dampers' laws against the fitted one, the velocity weights) as "

@@ -11,13 +11,16 @@ Command SetupSimulate(CLI::App& parent, SimulateOptions* o) {
   CLI::App* app =
       parent.add_subcommand("simulate", "Road-step response of the emulation loop against the equivalent passive car");
   AddVehicleOptions(app, &o->vehicle);
-  Finite(app->add_option("--damping-scale", o->damping_scale, "Reference damping B̄/Bs to emulate"))
+  Finite(app->add_option("--damping-scale", o->damping_scale, "Reference damping B̄/Bs to emulate"), Range::kPositive)
       ->capture_default_str();
-  Finite(app->add_option("--stiffness-scale", o->stiffness_scale, "Reference stiffness K̄/Ks to emulate"))
+  Finite(app->add_option("--stiffness-scale", o->stiffness_scale, "Reference stiffness K̄/Ks to emulate"),
+         Range::kPositive)
       ->capture_default_str();
   Finite(app->add_option("--step", o->step.height_m, "Road step height [m] at t = 0"))->capture_default_str();
-  Finite(app->add_option("--duration", o->step.duration_s, "Simulated time [s]"))->capture_default_str();
-  Finite(app->add_option("--dt", o->step.time_step_s, "Sample time [s] (the discretization is exact)"))
+  Finite(app->add_option("--duration", o->step.duration_s, "Simulated time [s]"), Range::kPositive)
+      ->capture_default_str();
+  Finite(app->add_option("--dt", o->step.time_step_s, "Sample time [s] (the discretization is exact)"),
+         Range::kPositive)
       ->capture_default_str();
   app->add_option("--controller", o->controller,
                   "paper (the paper's H2 feedback) | two-dof (plus a feedforward of the reference's force)")

@@ -199,4 +199,15 @@ model::QuarterCar ResolveVehicle(const VehicleOptions& options) {
   return car;
 }
 
+void AddActuatorOptions(CLI::App* app, verify::ActuatorLimits* actuator) {
+  Finite(app->add_option("--force-limit", actuator->force_limit_N, "Actuator force limit [N]"), Range::kPositive)
+      ->capture_default_str();
+  Finite(app->add_option("--power-limit", actuator->power_limit_W, "Actuator power limit [W]"), Range::kPositive)
+      ->capture_default_str();
+  Finite(
+      app->add_option("--actuator-bandwidth", actuator->bandwidth_hz, "Actuator first-order bandwidth [Hz] (0: ideal)"),
+      Range::kNonNegative)
+      ->capture_default_str();
+}
+
 }  // namespace dampsel::cli

@@ -9,6 +9,7 @@
 
 #include "model/quarter_car.h"
 #include "model/vehicle_preset.h"
+#include "verify/emulation.h"
 
 namespace dampsel::cli {
 
@@ -34,6 +35,9 @@ void AddMotionRatioOption(CLI::App* app, VehicleOptions* vehicle, double* value)
 /// file's [preset] motion_ratio (a preset whose rates are along a strut),
 /// else 1 (rates at the wheel).
 double ResolveMotionRatio(const VehicleOptions& vehicle, double flag_value);
+
+/// --force-limit, --power-limit and --actuator-bandwidth: the test rig's actuator (emulate, rank --verify).
+void AddActuatorOptions(CLI::App* app, verify::ActuatorLimits* actuator);
 
 /// Reads a vehicle file on top of `base`. Keys are QuarterCar field names,
 /// at the top level or in a [vehicle] table; a [preset] table describes it.

@@ -144,10 +144,10 @@ TEST(Cli, EachBadInputGetsOneClearMessage) {
   ExpectUsageError({"simulate", "--tyre-stiffness-Npm", "nan"}, "'nan' is not a number");
   ExpectUsageError({"simulate", "--step", "inf"}, "'inf' is not a number");
   ExpectUsageError({"simulate", "--step", "0"}, "step height must be finite and non-zero");  // its errors read 0 %
-  ExpectUsageError({"simulate", "--dt", "0"}, "time step dt must be finite and > 0");
-  ExpectUsageError({"simulate", "--dt", "-1e-3"}, "time step dt must be finite and > 0");
-  ExpectUsageError({"simulate", "--duration", "0"}, "duration must be finite and > 0");
-  ExpectUsageError({"simulate", "--damping-scale", "0"}, "damping scale must be finite and > 0");
+  ExpectUsageError({"simulate", "--dt", "0"}, "--dt: '0' must be > 0");
+  ExpectUsageError({"simulate", "--dt", "-1e-3"}, "--dt: '-1e-3' must be > 0");
+  ExpectUsageError({"simulate", "--duration", "0"}, "--duration: '0' must be > 0");
+  ExpectUsageError({"simulate", "--damping-scale", "0"}, "--damping-scale: '0' must be > 0");
   ExpectUsageError({"simulate", "--bogus"}, "--bogus");
   ExpectUsageError({"frobnicate"}, "unknown command 'frobnicate'");
   ExpectUsageError({}, "A subcommand is required");

@@ -55,8 +55,15 @@ TEST(RideCli, EachBadInputGetsAClearError) {
   };
   const std::vector<Case> cases = {
       {{"ride", "--linear-damping", "1000", "--road", "iso8608:Q"}, "ISO 8608 class must be A to H, got 'Q'"},
-      {{"ride", "--linear-damping", "1000", "--speed", "0"}, "speed must be finite and > 0"},
-      {{"ride", "--linear-damping", "1000", "--speed", "-5"}, "speed must be finite and > 0"},
+      {{"ride", "--linear-damping", "1000", "--speed", "0"}, "--speed: '0' must be > 0"},
+      {{"ride", "--linear-damping", "1000", "--speed", "-5"}, "--speed: '-5' must be > 0"},
+      // Each was taken: a negative spring ran, -1 meant the default lead-in,
+      // and the noise of a ride without --record was ignored.
+      {{"ride", "--linear-damping", "1000", "--stiffness", "-1"}, "--stiffness: '-1' must be > 0"},
+      {{"ride", "--linear-damping", "1000", "--lead-in", "-1"}, "--lead-in: '-1' must be >= 0"},
+      {{"ride", "--linear-damping", "1000", "--noise", "-0.5"}, "--noise: '-0.5' must be >= 0"},
+      {{"rank", "--liftoff-max", "1"}, "--liftoff-max: '1' must be in (0, 1)"},
+      {{"emulate", "--linear-damping", "1000", "--dt", "0"}, "--dt: '0' must be > 0"},
       {{"ride", "--linear-damping", "1000", "--band", "2,1"}, "empty band"},
       {{"ride", "--damper", "999"}, "--damper: no damper with id 999"},
       {{"ride", "--damper", "1"}, "has several settings"},
@@ -116,7 +123,7 @@ TEST(RankCli, RanksTheShippedCatalogue) {
             std::string::npos);
   for (const auto& [args, words] : std::vector<std::pair<std::vector<std::string>, std::string>>{
            {{"rank", "--weights", "comfort=0,road=0"}, "weights are all zero"},
-           {{"rank", "--verify", "--force-limit", "0"}, "actuator: the force limit must be > 0 N, got 0"},
+           {{"rank", "--verify", "--force-limit", "0"}, "--force-limit: '0' must be > 0"},
            {{"rank", "--scenarios", "cobbles@10"}, "unknown scenario 'cobbles@10'"},
            {{"rank", "--scenarios", "iso8608:C@0"}, "the speed must be a number > 0"},
            {{"rank", "--scenarios", "iso8608:Z@20"}, "ISO 8608 class must be A to H"},
@@ -321,7 +328,7 @@ TEST(EmulateCli, ReportsBothErrorMeasuresAndTheActuatorDemand) {
            {{"emulate", "--damper", "2", "--setting", "0-4.3", "--linear-stiffness", "1e4"},
             "goes with --linear-damping"},
            {{"emulate", "--linear-damping", "1000", "--lead-ratio", "0.5"}, "--lead-ratio must be >= 1"},
-           {{"emulate", "--linear-damping", "1000", "--sensor-noise", "2"}, "sensor noise must be a fraction"},
+           {{"emulate", "--linear-damping", "1000", "--sensor-noise", "2"}, "--sensor-noise: '2' must be in [0, 1]"},
            {{"emulate", "--linear-damping", "1000", "--controller", "magic"}, "--controller"}}) {
     const Result r = Invoke(args);
     EXPECT_NE(r.code, kExitOk) << words;
@@ -341,19 +348,21 @@ TEST(EmulateCli, ADamperTooStiffToSimulateIsAnInputError) {
   }
 }
 
-// A negative bandwidth was taken as an ideal actuator by emulate and rank
-// (design refused it); each limit is now refused by its rule, with the value.
+// A negative bandwidth was taken as an ideal actuator by emulate and rank,
+// and by design with the paper's controller; each limit is now refused by
+// its rule, naming the option and the value, before any work.
 TEST(EmulateCli, ActuatorLimitsAreCheckedOneByOne) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
-      {{"emulate", "--linear-damping", "1000", "--force-limit", "-1"}, "the force limit must be > 0 N, got -1"},
-      {{"emulate", "--linear-damping", "1000", "--power-limit", "0"}, "the power limit must be > 0 W, got 0"},
+      {{"emulate", "--linear-damping", "1000", "--force-limit", "-1"}, "--force-limit: '-1' must be > 0"},
+      {{"emulate", "--linear-damping", "1000", "--power-limit", "0"}, "--power-limit: '0' must be > 0"},
       {{"emulate", "--linear-damping", "1000", "--actuator-bandwidth", "-5"},
-       "the bandwidth must be finite and >= 0 Hz (0: ideal), got -5"},
-      {{"design", "--controller", "two-dof", "--actuator-bandwidth", "-5"}, "got -5"}};
+       "--actuator-bandwidth: '-5' must be >= 0"},
+      {{"rank", "--verify", "--power-limit", "-2"}, "--power-limit: '-2' must be > 0"},
+      {{"design", "--controller", "two-dof", "--actuator-bandwidth", "-5"}, "--actuator-bandwidth: '-5' must be >= 0"},
+      {{"design", "--actuator-bandwidth", "-1"}, "--actuator-bandwidth: '-1' must be >= 0"}};
   for (const auto& [args, message] : cases) {
     const Result r = Invoke(args);
     EXPECT_EQ(r.code, kExitUsageError) << args.back();
-    EXPECT_NE(r.err.find("error: actuator: the "), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
   }
 }
