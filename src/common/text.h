@@ -208,11 +208,20 @@ inline std::string DescribeNonTextByte(std::string_view text, std::size_t at) {
 
 /// Throws std::invalid_argument "WHAT: byte 3 (0x07) is a control character;
 /// a name must be UTF-8 text without control characters" when `text`, a
-/// name or a label to be stored or printed, is not (FirstNonNameByte).
+/// name or a label to be stored or printed, is not (FirstNonNameByte), and
+/// "WHAT: ' Acme' begins or ends with a space; remove it …" (or "is blank")
+/// for one that would be told apart from its trimmed twin only by spaces.
 inline void RequireName(const std::string& what, std::string_view text) {
   if (const std::size_t at = FirstNonNameByte(text); at != 0) {
     throw std::invalid_argument(what + ": " + DescribeNonTextByte(text, at) +
                                 "; a name must be UTF-8 text without control characters");
+  }
+  if (!text.empty() && (text.front() == ' ' || text.back() == ' ')) {
+    const bool blank = text.find_first_not_of(' ') == std::string_view::npos;
+    throw std::invalid_argument(what + ": '" + std::string(text) + "' " +
+                                (blank ? "is blank; give a name"
+                                       : "begins or ends with a space; remove it (a name that differs only by its "
+                                         "spaces looks the same in every table)"));
   }
 }
 

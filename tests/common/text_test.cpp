@@ -102,6 +102,25 @@ TEST(Text, ANameHasNoTabOrCarriageReturnEither) {
   }
 }
 
+// "   " was imported as a make, and "Acme " would be a second damper beside
+// "Acme", told apart only by a space no table shows.
+TEST(Text, ANameNeitherBeginsNorEndsWithASpace) {
+  EXPECT_NO_THROW(RequireName("damper model", "TTX25 MkII"));
+  EXPECT_NO_THROW(RequireName("damper valving", ""));  // an optional name not given
+  for (const char* name : {" Acme", "Acme ", "   "}) {
+    try {
+      RequireName("damper make", name);
+      ADD_FAILURE() << "'" << name << "' not refused";
+    } catch (const std::invalid_argument& e) {
+      const std::string quoted = "damper make: '" + std::string(name) + "' ";
+      EXPECT_EQ(std::string(e.what()),
+                quoted + (std::string(name) == "   " ? "is blank; give a name"
+                                                     : "begins or ends with a space; remove it (a name that differs "
+                                                       "only by its spaces looks the same in every table)"));
+    }
+  }
+}
+
 TEST(Text, QuoteCellCutsALongCellBetweenCharacters) {
   EXPECT_EQ(QuoteCell("short"), "'short'");
   // 59 ASCII bytes, then two-byte characters, so that byte 60 falls inside
