@@ -17,10 +17,10 @@ Command SetupComfort(CLI::App& parent, ComfortOptions* o) {
                   "acc=NAME[:UNIT] (mps2, g, mg, ft/s2) or t=NAME[:UNIT] (s, ms, us); a unit in the name "
                   "(az_g, time_ms) is read, any other must be given")
       ->take_all();
-  Finite(
-      app->add_option("--sample-rate", o->sample_rate_hz,
-                      "Samples per second, for a file without a time column (a t_s or time_s column it has must agree)")
-          ->check(CLI::PositiveNumber));
+  Finite(app->add_option(
+             "--sample-rate", o->sample_rate_hz,
+             "Samples per second, for a file without a time column (a t_s or time_s column it has must agree)"),
+         Range::kPositive);
   app->add_option("--axis", o->axis, "z (vertical, Wk) or x, y (horizontal, Wd)")
       ->check(CLI::IsMember({"z", "x", "y"}));
   app->add_flag("--allow-partial-band", o->allow_partial_band,

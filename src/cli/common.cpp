@@ -47,7 +47,7 @@ CLI::Option* Finite(CLI::Option* opt, Range range) {
         }
         return {};
       },
-      // What --help shows after the type (CLI::PositiveNumber says POSITIVE)
+      // What --help shows after the type
       range == Range::kPositive       ? "POSITIVE"
       : range == Range::kNonNegative  ? "NONNEGATIVE"
       : range == Range::kFraction     ? "[0,1]"

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "catalogue/catalogue.h"
+#include "common/text.h"
 
 namespace dampsel::rig {
 
@@ -35,6 +36,7 @@ constexpr const char* kRunColumns =
 int64_t ImportRigRun(Database& db, const RigRecord& record, const std::string& name, const std::string& source_path,
                      const std::string& sha256) {
   if (name.empty()) throw std::invalid_argument("--name: a run needs a name");
+  RequireName("--name: the run name", name);
   Transaction t(db);
   for (const auto& [column, value] : {std::pair{"name", name}, {"sha256", sha256}}) {
     Statement q = db.Prepare(std::string("SELECT id, name FROM rig_run WHERE ") + column + " = ?");

@@ -414,6 +414,10 @@ TEST(ComfortCli, RatesARideRecordWithTheKeysRideUses) {
   EXPECT_EQ(missing.code, kExitUsageError);
   EXPECT_NE(missing.err.find(rec + ":"), std::string::npos) << missing.err;
   EXPECT_NE(missing.err.find("missing column 'az'"), std::string::npos) << missing.err;
+  // CLI11's own check printed the range up to 1.8e308 in full.
+  const Result rate = Invoke({"comfort", rec, "--sample-rate", "0"});
+  EXPECT_EQ(rate.code, kExitUsageError);
+  EXPECT_NE(rate.err.find("--sample-rate: '0' must be > 0"), std::string::npos) << rate.err;
   // A directory is not a record (it read as an empty file: "no header row").
   const Result dir = Invoke({"comfort", ::testing::TempDir()});
   EXPECT_EQ(dir.code, kExitUsageError);

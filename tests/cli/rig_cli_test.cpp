@@ -183,6 +183,9 @@ TEST_F(RigCli, EveryBadRecordIsRejectedWithItsLineAndTheCatalogueUnchanged) {
             "unit 'furlong' is not one for rel_m"},
            {{"import", "rig", Path("good.csv"), "--db", db_, "--column", "speed=x"}, "'speed' is not one of"},
            {{"fit", "nope", "--db", db_}, "no rig run 'nope'"},
+           // Stored as given before: a name 'good ' beside 'good'.
+           {{"import", "rig", Write("spaced.csv", Record(700)), "--db", db_, "--name", "good "},
+            "--name: the run name: 'good ' begins or ends with a space"},
            {{"match", "7", "--db", db_}, "no rig run '7'"}}) {
     const Result r = Invoke(args);
     EXPECT_EQ(r.code, kExitUsageError) << words;
