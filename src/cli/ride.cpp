@@ -43,14 +43,15 @@ Command SetupRide(CLI::App& parent, RideOptions* o) {
       ->check(CLI::IsMember({"time", "exact"}))
       ->capture_default_str();
   WritableFile(app->add_option("--csv", o->csv_path, "Write the time series (time method)"));
-  WritableFile(app->add_option("--record", o->record_path,
-                               "Write a rig record of the ride (schemas/rig-records.md; time method)"));
+  CLI::Option* record = WritableFile(app->add_option(
+      "--record", o->record_path, "Write a rig record of the ride (schemas/rig-records.md; time method)"));
   WritableFile(
       app->add_option("--html", o->html,
                       "Also write the report (metrics and time traces; time method) as one self-contained HTML file"));
   Finite(app->add_option("--noise", o->noise,
                          "Sensor noise of the record, fraction of each channel's r.m.s. (seeded by --seed)"),
          Range::kNonNegative)
+      ->needs(record)  // it was ignored without one
       ->capture_default_str();
   app->add_flag("--json", o->json, "JSON output");
   return {app, [o](std::ostream& out) { return RunRide(*o, out); }};

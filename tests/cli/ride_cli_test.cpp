@@ -58,10 +58,11 @@ TEST(RideCli, EachBadInputGetsAClearError) {
       {{"ride", "--linear-damping", "1000", "--speed", "0"}, "--speed: '0' must be > 0"},
       {{"ride", "--linear-damping", "1000", "--speed", "-5"}, "--speed: '-5' must be > 0"},
       // Each was taken: a negative spring ran, -1 meant the default lead-in,
-      // and the noise of a ride without --record was ignored.
+      // and a noise without a record to put it on was ignored.
       {{"ride", "--linear-damping", "1000", "--stiffness", "-1"}, "--stiffness: '-1' must be > 0"},
       {{"ride", "--linear-damping", "1000", "--lead-in", "-1"}, "--lead-in: '-1' must be >= 0"},
       {{"ride", "--linear-damping", "1000", "--noise", "-0.5"}, "--noise: '-0.5' must be >= 0"},
+      {{"ride", "--linear-damping", "1000", "--noise", "0.01"}, "--noise requires --record"},
       {{"rank", "--liftoff-max", "1"}, "--liftoff-max: '1' must be in (0, 1)"},
       {{"emulate", "--linear-damping", "1000", "--dt", "0"}, "--dt: '0' must be > 0"},
       {{"ride", "--linear-damping", "1000", "--band", "2,1"}, "empty band"},
