@@ -254,9 +254,11 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
   State x = State::Zero(nx);
   for (std::size_t s = 0; s < samples; ++s) {
     const double zr = road.z_m[s];
-    if (noisy)
-      n_rel = noise_rel_m * gauss(rng), n_fr = noise_fr_N * gauss(rng),
+    if (noisy) {
+      n_rel = noise_rel_m * gauss(rng);
+      n_fr = noise_fr_N * gauss(rng);
       n_vd = (n_fr - ks * n_rel) * vd_scale + vd_offset;
+    }
     const Command c0 = command(x, measure(x, zr));
     r.peak_command_N = std::max(r.peak_command_N, std::abs(c0.value));
     r.saturated_samples += std::abs(c0.value) > flim ? 1 : 0;

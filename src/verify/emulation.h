@@ -87,6 +87,8 @@ class InverseDamper {
   /// Always inlined: the emulation loop calls it four times a substep.
   [[gnu::always_inline]] double Velocity(double force_N, std::size_t& hint) const {
     const Segment& h = segment_[hint];
+    // Strict on both sides, so that ±inf never steps past the ends (whose
+    // bounds are ±inf); a force exactly at the upper bound takes Find.
     hint += static_cast<std::size_t>(force_N > h.hi) - static_cast<std::size_t>(force_N < h.lo);
     const Segment& s = segment_[hint];
     if (s.lo <= force_N && force_N < s.hi) return s.At(force_N);
