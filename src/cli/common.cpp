@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace dampsel::cli {
@@ -25,34 +26,38 @@ std::map<std::string, double> ParseAssignments(const std::string& text, const st
   return out;
 }
 
+namespace {
+
+// Each Range's bounds, its rule as a message says it, and what --help shows
+// after the type (FLOAT:POSITIVE); in the order of the enum.
+struct RangeRule {
+  double low, high;
+  bool low_open, high_open;
+  const char* rule;
+  const char* help;
+};
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr RangeRule kRangeRules[] = {{-kInf, kInf, false, false, "", "FINITE"},
+                                     {0.0, kInf, true, false, "> 0", "POSITIVE"},
+                                     {0.0, kInf, false, false, ">= 0", "NONNEGATIVE"},
+                                     {0.0, 1.0, false, false, "in [0, 1]", "[0,1]"},
+                                     {0.0, 1.0, true, true, "in (0, 1)", "(0,1)"}};
+
+}  // namespace
+
 CLI::Option* Finite(CLI::Option* opt, Range range) {
+  const RangeRule& r = kRangeRules[static_cast<int>(range)];
   return opt->check(CLI::Validator(
-      [range](std::string& in) -> std::string {
+      [r](std::string& in) -> std::string {
         std::istringstream is(in);
         double v = 0.0;
         is >> v;
         if (is.fail() || !is.eof()) return "'" + in + "' is not a number";
         if (!std::isfinite(v)) return "'" + in + "' is not finite";
-        switch (range) {
-          case Range::kAny:
-            return {};
-          case Range::kPositive:
-            return v > 0.0 ? std::string() : "'" + in + "' must be > 0";
-          case Range::kNonNegative:
-            return v >= 0.0 ? std::string() : "'" + in + "' must be >= 0";
-          case Range::kFraction:
-            return v >= 0.0 && v <= 1.0 ? std::string() : "'" + in + "' must be in [0, 1]";
-          case Range::kOpenFraction:
-            return v > 0.0 && v < 1.0 ? std::string() : "'" + in + "' must be in (0, 1)";
-        }
-        return {};
+        const bool inside = (r.low_open ? v > r.low : v >= r.low) && (r.high_open ? v < r.high : v <= r.high);
+        return inside ? std::string() : "'" + in + "' must be " + r.rule;
       },
-      // What --help shows after the type
-      range == Range::kPositive       ? "POSITIVE"
-      : range == Range::kNonNegative  ? "NONNEGATIVE"
-      : range == Range::kFraction     ? "[0,1]"
-      : range == Range::kOpenFraction ? "(0,1)"
-                                      : "FINITE"));
+      r.help));
 }
 
 CLI::Option* NotNegative(CLI::Option* opt) {

@@ -34,7 +34,7 @@ using report::Wrap;
 /// `option` for anything else.
 std::map<std::string, double> ParseAssignments(const std::string& text, const std::string& option);
 
-/// The range a floating-point option's value must lie in.
+/// The range a floating-point option's value must lie in (kRangeRules in common.cpp follows this order).
 enum class Range {
   kAny,
   kPositive,     // > 0

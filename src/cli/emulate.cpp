@@ -101,8 +101,7 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
                                     " kg, Bs " + ToText(v.car.suspension_damping_Nspm) + " N·s/m, Ks " +
                                     ToText(v.car.suspension_stiffness_Npm) + " N/m installed"},
                {"controller", o.controller},
-               {"actuator", ToText(o.actuator.force_limit_N) + " N, " + ToText(o.actuator.power_limit_W) + " W, " +
-                                ToText(o.actuator.bandwidth_hz) + " Hz"},
+               {"actuator", DescribeActuator(o.actuator)},
                {"sensor noise", ToText(o.sensor_noise)},
                {"dampsel version", DAMPSEL_VERSION}};
     in.force_limit_N = o.actuator.force_limit_N;

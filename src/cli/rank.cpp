@@ -152,8 +152,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
                    {"allow_adjuster_extrapolation", o.allow_adjuster_extrapolation ? "yes" : "no"},
                    {"top", std::to_string(o.top)},
                    {"verification", o.verify ? o.controller + " controller" : std::string("off")},
-                   {"actuator", ToText(o.actuator.force_limit_N) + " N, " + ToText(o.actuator.power_limit_W) + " W, " +
-                                    ToText(o.actuator.bandwidth_hz) + " Hz"},
+                   {"actuator", DescribeActuator(o.actuator)},
                    {"catalogue", path},
                    {"catalogue SHA-256", catalogue::Sha256OfFile(path)},
                    {"dampsel version", DAMPSEL_VERSION}};

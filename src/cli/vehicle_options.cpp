@@ -210,4 +210,8 @@ void AddActuatorOptions(CLI::App* app, verify::ActuatorLimits* actuator) {
       ->capture_default_str();
 }
 
+std::string DescribeActuator(const verify::ActuatorLimits& a) {
+  return ToText(a.force_limit_N) + " N, " + ToText(a.power_limit_W) + " W, " + ToText(a.bandwidth_hz) + " Hz";
+}
+
 }  // namespace dampsel::cli

@@ -38,6 +38,8 @@ double ResolveMotionRatio(const VehicleOptions& vehicle, double flag_value);
 
 /// --force-limit, --power-limit and --actuator-bandwidth: the test rig's actuator (emulate, rank --verify).
 void AddActuatorOptions(CLI::App* app, verify::ActuatorLimits* actuator);
+/// "2000 N, 2000 W, 50 Hz", for a report's settings.
+std::string DescribeActuator(const verify::ActuatorLimits& actuator);
 
 /// Reads a vehicle file on top of `base`. Keys are QuarterCar field names,
 /// at the top level or in a [vehicle] table; a [preset] table describes it.
