@@ -105,9 +105,10 @@ std::vector<road::RoadSignal> Roads(const std::vector<Scenario>& scenarios, doub
   roads.reserve(scenarios.size());
   for (const Scenario& s : scenarios) {
     const double record_s = std::max(duration_s, std::ceil(s.road.shortest_record_s(s.speed_mps)));
-    roads.push_back(s.kind == Scenario::Kind::kBump
-                        ? s.BumpSignal()
-                        : road::SynthesizeIso8608(s.road, {s.speed_mps, record_s, 1e-3}, seed));
+    roads.push_back(s.Named([&] {
+      return s.kind == Scenario::Kind::kBump ? s.BumpSignal()
+                                             : road::SynthesizeIso8608(s.road, {s.speed_mps, record_s, 1e-3}, seed);
+    }));
   }
   return roads;
 }

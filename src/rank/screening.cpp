@@ -79,8 +79,23 @@ std::vector<Scenario> DefaultScenarios() {
   return ParseScenarios("iso8608:B@30,iso8608:C@20,iso8608:D@10,bump:0.05@10");
 }
 
-std::vector<Scenario> ParseScenarios(const std::string& text) {
+std::vector<Scenario> ParseScenarios(const std::string& text, bool allow_repeats) {
   std::vector<Scenario> out;
+  std::vector<std::string> items;  // as given, for the message on a repeat
+  // `where` prefixes errors; `place` names the item for a later repeat of it.
+  auto add = [&](const std::string& item, const std::string& where, const std::string& place) {
+    Scenario s = ParseScenario(item, where);
+    for (std::size_t i = 0; i < (allow_repeats ? 0 : out.size()); ++i) {
+      const Scenario& e = out[i];
+      if (e.kind == s.kind && e.road.road_class == s.road.road_class && e.bump_height_m == s.bump_height_m &&
+          e.speed_mps == s.speed_mps) {
+        throw std::invalid_argument(where + "'" + item + "' repeats " + items[i] + ": give each scenario once, " +
+                                    "with a weight (*W) for how much it counts");
+      }
+    }
+    out.push_back(std::move(s));
+    items.push_back("'" + item + "' (" + place + ")");
+  };
   if (std::ifstream in(text); in && text.find(':') == std::string::npos) {
     // A scenario file: one item per line.
     std::string line;
@@ -88,14 +103,14 @@ std::vector<Scenario> ParseScenarios(const std::string& text) {
       if (n == 1) line = WithoutBom(line);
       RequireTextLine(text, n, line);
       line = Trim(line.substr(0, line.find('#')));
-      if (!line.empty()) out.push_back(ParseScenario(line, text + ":" + std::to_string(n) + ": "));
+      if (!line.empty()) add(line, text + ":" + std::to_string(n) + ": ", "line " + std::to_string(n));
     }
     if (out.empty()) throw std::invalid_argument(text + ": no scenario in the file");
     return out;
   }
   std::stringstream ss(text);
   std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(ParseScenario(Trim(item), "--scenarios: "));
+  for (int n = 1; std::getline(ss, item, ','); ++n) add(Trim(item), "--scenarios: ", "item " + std::to_string(n));
   if (out.empty()) throw std::invalid_argument("--scenarios: no scenario given");
   return out;
 }
@@ -132,16 +147,18 @@ ScreeningEvaluator::ScreeningEvaluator(const sim::RideVehicle& vehicle, std::vec
   for (const Scenario& s : scenarios_) {
     if (!(s.weight >= 0.0) || !std::isfinite(s.weight))
       throw std::invalid_argument("scenario '" + s.name + "': weight must be >= 0");
-    if (s.kind == Scenario::Kind::kBump) {
-      paths_.emplace_back();
-      bumps_.push_back(s.BumpSignal());
-      reference_.push_back(ride::EvaluateRide(
-          vehicle_, sim::SimulateRide(vehicle_, sim::DamperForce::Linear(installed), bumps_.back())));
-    } else {
-      paths_.emplace_back(std::in_place, vehicle_, s.road, s.speed_mps);
-      bumps_.emplace_back();
-      reference_.push_back(paths_.back()->Evaluate(installed));
-    }
+    s.Named([&] {
+      if (s.kind == Scenario::Kind::kBump) {
+        paths_.emplace_back();
+        bumps_.push_back(s.BumpSignal());
+        reference_.push_back(ride::EvaluateRide(
+            vehicle_, sim::SimulateRide(vehicle_, sim::DamperForce::Linear(installed), bumps_.back())));
+      } else {
+        paths_.emplace_back(std::in_place, vehicle_, s.road, s.speed_mps);
+        bumps_.emplace_back();
+        reference_.push_back(paths_.back()->Evaluate(installed));
+      }
+    });
   }
 }
 

@@ -25,6 +25,7 @@
 // of the final candidates must be checked in the time domain.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,16 @@ struct Scenario {
   road::RoadSignal BumpSignal() const;
   /// The item ParseScenarios reads back: "iso8608:C@20*1", "bump:0.05@10*1".
   std::string ToSpec() const;
+  /// f(), with an std::invalid_argument it throws (a road that cannot be
+  /// made at this speed, say) prefixed by the scenario's name.
+  template <class F>
+  auto Named(F&& f) const {
+    try {
+      return f();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("scenario " + name + ": " + e.what());
+    }
+  }
 };
 
 /// ISO 8608 B at 30 m/s, C at 20 m/s, D at 10 m/s and a 50 mm bump at
@@ -53,8 +64,10 @@ std::vector<Scenario> DefaultScenarios();
 /// "iso8608:B@30,iso8608:C@20*2,bump:0.05@10" (ISO class or bump height in
 /// m, @ speed in m/s, optional *weight), or the name of a file holding one
 /// such item per line (`#` comments). Throws std::invalid_argument naming
-/// the item (and file:line) that is not understood.
-std::vector<Scenario> ParseScenarios(const std::string& text);
+/// the item (and file:line) that is not understood, or that repeats an
+/// earlier one (a weight says how much a scenario counts) unless
+/// `allow_repeats` (a stored run's list, which an earlier dampsel let repeat).
+std::vector<Scenario> ParseScenarios(const std::string& text, bool allow_repeats = false);
 
 struct CostWeights {
   double comfort = 1.0, road_holding = 1.0;

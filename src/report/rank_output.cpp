@@ -54,7 +54,7 @@ void from_json(const Json& j, RankRunInputs& in) {
     if (!specs.empty()) specs += ',';
     specs += s.get<std::string>();
   }
-  in.scenarios = rank::ParseScenarios(specs);
+  in.scenarios = rank::ParseScenarios(specs, /*allow_repeats=*/true);
   in.weights = Get(j, "weights", std::string());
   in.top = Get(j, "top", 0);
   in.pareto = Get(j, "pareto", 0);

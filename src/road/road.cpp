@@ -72,7 +72,11 @@ void SamplingOptions::Validate() const {
     throw std::invalid_argument("duration must be finite and > 0, got " + ToText(duration_s) + " s");
   if (!(time_step_s > 0.0) || !std::isfinite(time_step_s))
     throw std::invalid_argument("time step must be finite and > 0, got " + ToText(time_step_s) + " s");
-  if (duration_s / time_step_s > 5e7) throw std::invalid_argument("duration/time step gives more than 5e7 samples");
+  if (duration_s / time_step_s > 5e7) {
+    throw std::invalid_argument("a duration of " + ToText(duration_s, 4) + " s at a time step of " +
+                                ToText(time_step_s) + " s gives " + ToText(duration_s / time_step_s, 3) +
+                                " samples, more than 5e7");
+  }
 }
 
 RoadSignal SynthesizeIso8608(const Iso8608& road, const SamplingOptions& s, uint64_t seed) {
@@ -83,7 +87,7 @@ RoadSignal SynthesizeIso8608(const Iso8608& road, const SamplingOptions& s, uint
   if (road.band_high_cycpm * s.speed_mps > 0.5 / s.time_step_s) {
     throw std::invalid_argument("ISO 8608 band reaches " + ToText(road.band_high_cycpm * s.speed_mps) +
                                 " Hz at this speed, above the Nyquist frequency " + ToText(0.5 / s.time_step_s) +
-                                " Hz; lower the time step");
+                                " Hz; lower the speed or the time step");
   }
   if (road.band_low_cycpm * length_m < 1.0) {
     throw std::invalid_argument("ISO 8608 at " + ToText(s.speed_mps) + " m/s: the record (" + ToText(length_m, 3) +
@@ -269,7 +273,11 @@ RoadSpec RoadSpec::Parse(const std::string& text) {
       throw std::invalid_argument("--road iso8608:CLASS needs one class letter A-H, got '" + arg + "'");
     r.kind = Kind::kIso8608;
     r.iso.road_class = arg[0];
-    r.iso.Validate();
+    try {
+      r.iso.Validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("--road " + text + ": " + e.what());
+    }
   } else if (kind == "step" && parts.size() == 1) {
     r.kind = Kind::kStep;
     r.height_m = ParseNumber(parts[0], "--road step:H");

@@ -54,7 +54,8 @@ TEST(RideCli, EachBadInputGetsAClearError) {
     std::string words;
   };
   const std::vector<Case> cases = {
-      {{"ride", "--linear-damping", "1000", "--road", "iso8608:Q"}, "ISO 8608 class must be A to H, got 'Q'"},
+      {{"ride", "--linear-damping", "1000", "--road", "iso8608:Q"},
+       "--road iso8608:Q: ISO 8608 class must be A to H, got 'Q'"},
       {{"ride", "--linear-damping", "1000", "--speed", "0"}, "--speed: '0' must be > 0"},
       {{"ride", "--linear-damping", "1000", "--speed", "-5"}, "--speed: '-5' must be > 0"},
       // Each was taken: a negative spring ran, -1 meant the default lead-in,
@@ -128,6 +129,10 @@ TEST(RankCli, RanksTheShippedCatalogue) {
            {{"rank", "--scenarios", "cobbles@10"}, "unknown scenario 'cobbles@10'"},
            {{"rank", "--scenarios", "iso8608:C@0"}, "the speed must be a number > 0"},
            {{"rank", "--scenarios", "iso8608:Z@20"}, "ISO 8608 class must be A to H"},
+           // A road that cannot be made at the scenario's speed: the scenario is named.
+           {{"rank", "--scenarios", "iso8608:C@20,iso8608:C@1e6"},
+            "scenario ISO 8608 C at 1e+06 m/s: ISO 8608 band reaches"},
+           {{"rank", "--scenarios", "iso8608:C@20,iso8608:C@20"}, "'iso8608:C@20' repeats 'iso8608:C@20' (item 1)"},
            {{"rank", "--weights", "comfort=-1,road=1"}, "weights must be finite and >= 0"},
            {{"rank", "--weights", "noise=1"}, "unknown weight 'noise'"},
            {{"rank", "--db", "/nonexistent/x.sqlite"}, "--db: no catalogue"},

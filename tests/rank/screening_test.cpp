@@ -106,6 +106,36 @@ TEST(Screening, ScenarioParsing) {
   EXPECT_EQ(DefaultScenarios().size(), 4u);
 }
 
+// A scenario given twice was ranked twice: it counted double, and the table
+// showed two equal columns. Its weight says how much it counts. A stored
+// run's list, which an earlier dampsel let repeat, still reads back.
+TEST(Screening, AScenarioGivenTwiceIsRefused) {
+  for (const auto& [text, words] : std::vector<std::pair<std::string, std::string>>{
+           {"iso8608:C@20,iso8608:C@20.0*2", "--scenarios: 'iso8608:C@20.0*2' repeats 'iso8608:C@20' (item 1)"},
+           {"bump:0.05@10,iso8608:C@10,bump:0.050@10", "'bump:0.050@10' repeats 'bump:0.05@10' (item 1)"}}) {
+    try {
+      ParseScenarios(text);
+      ADD_FAILURE() << text << ": no error";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(ParseScenarios("iso8608:C@20,iso8608:C@20*2", /*allow_repeats=*/true).size(), 2u);
+  // Not repeats: another class, speed or height.
+  EXPECT_EQ(ParseScenarios("iso8608:C@20,iso8608:D@20,iso8608:C@10,bump:0.05@10,bump:0.04@10").size(), 5u);
+  const std::string path = (std::filesystem::temp_directory_path() / "dampsel_repeated_scenarios.txt").string();
+  std::ofstream(path) << "iso8608:C@20\n# kerb\nbump:0.05@10\niso8608:C@20\n";
+  try {
+    ParseScenarios(path);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":4: 'iso8608:C@20' repeats 'iso8608:C@20' (line 1)"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
 TEST(Screening, ScenarioFileWithLineNumberedErrors) {
   const std::string path = (std::filesystem::temp_directory_path() / "dampsel_scenarios.txt").string();
   std::ofstream(path) << "# the test track\niso8608:C@20*2\n\nbump:0.05@10  # kerb\n";

@@ -194,12 +194,16 @@ TEST(Road, MeasuredProfileRules) {
 TEST(Road, SpecParsing) {
   EXPECT_EQ(RoadSpec::Parse("iso8608:C").iso.road_class, 'C');
   EXPECT_EQ(RoadSpec::Parse("bump:0.05,2").length_m, 2.0);
-  EXPECT_THROW(RoadSpec::Parse("iso8608:Z"), std::invalid_argument);
+  EXPECT_EQ(ErrorOf([] { RoadSpec::Parse("iso8608:Z"); }), "--road iso8608:Z: ISO 8608 class must be A to H, got 'Z'");
   EXPECT_THROW(RoadSpec::Parse("cobbles"), std::invalid_argument);
   EXPECT_THROW(RoadSpec::Parse("bump:0.05"), std::invalid_argument);
   SamplingOptions bad;
   bad.speed_mps = 0.0;
   EXPECT_THROW(bad.Validate(), std::invalid_argument);
+  // The figures that give too many samples, not only the rule.
+  SamplingOptions is_long{20.0, 1e6, 1e-3};
+  EXPECT_EQ(ErrorOf([&] { is_long.Validate(); }),
+            "a duration of 1e+06 s at a time step of 0.001 s gives 1e+09 samples, more than 5e7");
 }
 
 }  // namespace
