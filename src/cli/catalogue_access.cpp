@@ -88,7 +88,8 @@ void AddDamperChoiceOptions(CLI::App* app, DamperChoice* o) {
   app->add_option("--damper", o->damper_id, "Catalogue damper id");
   app->add_option("--setting", o->setting, "Setting label of the damper");
   app->add_option("--at", o->at, "Adjuster position of an adjustable damper, e.g. LS=3,HS=4.3");
-  Finite(app->add_option("--linear-damping", o->linear_damping_Nspm, "A linear damper instead [N·s/m at the damper]"));
+  Finite(app->add_option("--linear-damping", o->linear_damping_Nspm, "A linear damper instead [N·s/m at the damper]"),
+         Range::kPositive);
 }
 
 namespace {
@@ -103,9 +104,6 @@ std::string Labels(const std::vector<catalogue::SettingRow>& settings) {
 
 ChosenDamper ChooseDamper(const DamperChoice& o) {
   const bool linear = !std::isnan(o.linear_damping_Nspm);
-  if (linear && !(o.linear_damping_Nspm > 0.0)) {
-    throw std::invalid_argument("--linear-damping must be > 0 N·s/m, got " + ToText(o.linear_damping_Nspm));
-  }
   if ((o.damper_id > 0) == linear) {
     throw std::invalid_argument("give exactly one of --damper ID and --linear-damping C");
   }

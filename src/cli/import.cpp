@@ -162,13 +162,8 @@ Command SetupImportDyno(CLI::App& import, ImportDynoOptions* o) {
   app->add_option("--valving", o->valving, "Valving");
   app->add_option("--setting", o->setting, "Setting label (default: the file name without extension)");
   app->add_option("--adjuster", o->adjusters, "Adjuster value of the run, NAME=VALUE (repeatable)");
-  Finite(app->add_option("--gas-pressure-psi", o->gas_pressure_psi, "Reservoir gas charge of the run (> 0)"))
-      ->check(CLI::Validator(
-          [](const std::string& text) {
-            const auto v = ParseDouble(text);
-            return v && *v > 0.0 ? std::string() : "must be a charge pressure > 0 psi, got " + text;
-          },
-          "> 0"));
+  Finite(app->add_option("--gas-pressure-psi", o->gas_pressure_psi, "Reservoir gas charge of the run"),
+         Range::kPositive);
   Finite(app->add_option("--cutoff-hz", o->cutoff_hz, "Low-pass cutoff before differentiation"), Range::kPositive)
       ->capture_default_str();
   app->add_option("--bins", o->bins, "Speed bins per branch")->capture_default_str();

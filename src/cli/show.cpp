@@ -47,12 +47,15 @@ Command SetupShow(CLI::App& parent, ShowOptions* o) {
   app->add_option("id", o->id, "Damper id (see dampsel list)")->required();
   app->add_option("--db", o->db, "Catalogue (default: the shipped one)");
   app->add_option("--setting", o->setting, "Only this setting, with its points");
-  Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel, for ζ"))
+  Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel, for ζ"), Range::kPositive)
       ->capture_default_str();
-  Finite(app->add_option("--wheel-rate-Npm", o->wheel_rate_Npm, "Wheel rate, for ζ"))->capture_default_str();
-  Finite(app->add_option("--sprung-mass-kg", o->sprung_mass_kg, "Sprung (corner) mass, for ζ"))->capture_default_str();
+  Finite(app->add_option("--wheel-rate-Npm", o->wheel_rate_Npm, "Wheel rate, for ζ"), Range::kPositive)
+      ->capture_default_str();
+  Finite(app->add_option("--sprung-mass-kg", o->sprung_mass_kg, "Sprung (corner) mass, for ζ"), Range::kPositive)
+      ->capture_default_str();
   Finite(
-      app->add_option("--speeds", o->speeds_mps, "Force and equivalent damping at these speeds [m/s], both branches"));
+      app->add_option("--speeds", o->speeds_mps, "Force and equivalent damping at these speeds [m/s], both branches"),
+      Range::kPositive);
   app->add_flag("--validate", o->validate, "Leave-one-out check of the adjuster interpolation (adjustable dampers)");
   app->add_option("--at", o->at, "Interpolated curve at an adjuster position, e.g. LS=3,HS=4.3 (adjustable dampers)");
   auto* json = app->add_flag("--json", o->json, "JSON output (all points)");
@@ -72,15 +75,6 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     const std::vector<catalogue::SettingRow> all = settings;
     std::erase_if(settings, [&](const auto& s) { return s.label != o.setting; });
     if (settings.empty()) throw NoSuchSetting(o.id, o.setting, all);
-  }
-  for (double v : o.speeds_mps) {
-    if (!(v > 0.0)) throw std::invalid_argument("--speeds: speeds must be > 0, got " + ToText(v));
-  }
-  // Checked before anything is written: the ζ of the figures comes late.
-  for (const auto& [flag, value] :
-       {std::pair{"--motion-ratio", o.motion_ratio}, std::pair{"--wheel-rate-Npm", o.wheel_rate_Npm},
-        std::pair{"--sprung-mass-kg", o.sprung_mass_kg}}) {
-    if (!(value > 0.0)) throw std::invalid_argument(std::string(flag) + " must be > 0, got " + ToText(value));
   }
   const auto& info = damper->info;
   // One sweep model of every setting, for the report, --at and the output.

@@ -82,7 +82,9 @@ TEST_F(CatalogueCli, ListShowAndCheckTheShippedCatalogue) {
   ASSERT_EQ(speeds.code, kExitOk) << speeds.err;
   EXPECT_NE(speeds.out.find("-5789"), std::string::npos) << speeds.out;  // the FEDA hf table at −0.13 m/s
   EXPECT_NE(speeds.out.find('*'), std::string::npos);                    // 1 m/s is past the table
-  EXPECT_EQ(Invoke({"show", "3", "--speeds", "0"}).code, kExitUsageError);
+  const Result zero = Invoke({"show", "3", "--speeds", "0.1", "0"});
+  EXPECT_EQ(zero.code, kExitUsageError);
+  EXPECT_NE(zero.err.find("--speeds: '0' must be > 0"), std::string::npos) << zero.err;
   EXPECT_EQ(Invoke({"db", "check"}).code, kExitOk);
   const Result missing = Invoke({"show", "999"});
   EXPECT_EQ(missing.code, kExitUsageError);
@@ -99,7 +101,7 @@ TEST_F(CatalogueCli, ShowChecksTheCornerFirst) {
   for (const char* flag : {"--motion-ratio", "--wheel-rate-Npm", "--sprung-mass-kg"}) {
     const Result r = Invoke({"show", "1", flag, "0"});
     EXPECT_EQ(r.code, kExitUsageError) << flag;
-    EXPECT_NE(r.err.find(std::string(flag) + " must be > 0, got 0"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(std::string(flag) + ": '0' must be > 0"), std::string::npos) << r.err;
     EXPECT_TRUE(r.out.empty()) << r.out.substr(0, 200);
   }
 }
@@ -617,7 +619,7 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
   const Result psi =
       Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D", "--gas-pressure-psi", "-50"});
   EXPECT_EQ(psi.code, kExitUsageError);
-  EXPECT_NE(psi.err.find("must be a charge pressure > 0 psi, got -50"), std::string::npos) << psi.err;
+  EXPECT_NE(psi.err.find("--gas-pressure-psi: '-50' must be > 0"), std::string::npos) << psi.err;
   const Result furlong =
       Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D", "--displacement-unit", "furlong"});
   EXPECT_EQ(furlong.code, kExitUsageError);

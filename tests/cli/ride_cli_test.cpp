@@ -139,7 +139,7 @@ TEST(RankCli, RanksTheShippedCatalogue) {
            {{"rank", "--threads", "100000"}, "--threads must be in [0, 256]"},
            {{"rank", "--pareto", "1000000"},
             "--pareto: at most 101 weights (steps of 1 % in the comfort weight), got 1000000"},
-           {{"ride", "--linear-damping", "-100"}, "--linear-damping must be > 0 N·s/m, got -100"}}) {
+           {{"ride", "--linear-damping", "-100"}, "--linear-damping: '-100' must be > 0"}}) {
     const Result bad = Invoke(args);
     EXPECT_EQ(bad.code, kExitUsageError) << words;
     EXPECT_NE(bad.err.find(words), std::string::npos) << bad.err;
@@ -330,7 +330,7 @@ TEST(EmulateCli, ReportsBothErrorMeasuresAndTheActuatorDemand) {
   EXPECT_NE(weak.out.find("Not emulatable on this rig: the actuator force limit 50 N"), std::string::npos) << weak.out;
   for (const auto& [args, words] : std::vector<std::pair<std::vector<std::string>, std::string>>{
            {{"emulate"}, "give exactly one of --damper ID and --linear-damping C"},
-           {{"emulate", "--linear-damping", "-5"}, "--linear-damping must be > 0"},
+           {{"emulate", "--linear-damping", "-5"}, "--linear-damping: '-5' must be > 0"},
            {{"emulate", "--damper", "2", "--setting", "0-4.3", "--linear-stiffness", "1e4"},
             "goes with --linear-damping"},
            {{"emulate", "--linear-damping", "1000", "--lead-ratio", "0.5"}, "--lead-ratio must be >= 1"},
