@@ -91,6 +91,7 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   commands.push_back(SetupImportDyno(*import, &import_dyno));
   commands.push_back(SetupImportRig(*import, &import_rig));
   for (Command& c : SetupDb(app, &db_check, &db_build, &db_init, &db_delete)) commands.push_back(std::move(c));
+  DecimalIntegers(&app);
   std::vector<std::string> top;
   for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) top.push_back(sub->get_name());
   for (std::size_t i = 0; i < args.size(); ++i) {

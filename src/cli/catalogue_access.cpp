@@ -85,7 +85,7 @@ catalogue::Database OpenCatalogueForImport(const std::string& path, bool dry_run
 
 void AddDamperChoiceOptions(CLI::App* app, DamperChoice* o) {
   app->add_option("--db", o->db, "Catalogue (default: the shipped one)");
-  app->add_option("--damper", o->damper_id, "Catalogue damper id");
+  Id(app->add_option("--damper", o->damper_id, "Catalogue damper id"), "damper (dampsel list)");
   app->add_option("--setting", o->setting, "Setting label of the damper");
   app->add_option("--at", o->at, "Adjuster position of an adjustable damper, e.g. LS=3,HS=4.3");
   Finite(app->add_option("--linear-damping", o->linear_damping_Nspm, "A linear damper instead [N·s/m at the damper]"),

@@ -68,6 +68,40 @@ CLI::Option* NotNegative(CLI::Option* opt) {
       "UINT"));
 }
 
+CLI::Option* Id(CLI::Option* opt, const std::string& what) {
+  return opt->transform(CLI::Validator(  // a transform: it may rewrite the text
+      [what](std::string& in) -> std::string {
+        std::string t = Trim(in);
+        // Without its leading zeros, which CLI11 would read as octal ("010" as 8).
+        t.erase(0, std::min(t.find_first_not_of('0'), t.size()));
+        // 19 digits at most: 2^63 − 1 = 9223372036854775807.
+        const bool digits = !t.empty() && t.size() <= 19 && t.find_first_not_of("0123456789") == std::string::npos;
+        if (!digits || (t.size() == 19 && t > "9223372036854775807"))
+          return "'" + in + "' is not the id of a " + what + ": ids are whole numbers >= 1";
+        in = t;
+        return {};
+      },
+      "ID"));
+}
+
+void DecimalIntegers(CLI::App* app) {
+  for (CLI::Option* opt : app->get_options()) {
+    const std::string type = opt->get_type_name();
+    if (type.rfind("INT", 0) != 0 && type.rfind("UINT", 0) != 0) continue;
+    opt->transform(CLI::Validator(
+        [](std::string& in) -> std::string {
+          const std::size_t sign = in.rfind('-', 0) == 0 || in.rfind('+', 0) == 0 ? 1 : 0;
+          const std::size_t first = in.find_first_not_of('0', sign);
+          if (first > sign && first != std::string::npos &&
+              in.find_first_not_of("0123456789", first) == std::string::npos)
+            in.erase(sign, first - sign);
+          return {};
+        },
+        ""));
+  }
+  for (CLI::App* sub : app->get_subcommands([](const CLI::App*) { return true; })) DecimalIntegers(sub);
+}
+
 CLI::Option* WritableFile(CLI::Option* opt) {
   return opt->check(CLI::Validator(
       [](std::string& in) -> std::string {

@@ -50,6 +50,16 @@ CLI::Option* Finite(CLI::Option* opt, Range range = Range::kAny);
 /// Adds the validator that rejects a negative value for an unsigned option
 /// (CLI11 takes "-1" modulo 2^64).
 CLI::Option* NotNegative(CLI::Option* opt);
+/// Adds the validator that an option is a catalogue id: a whole number from 1
+/// up to 2^63 − 1, written in digits ("-3", "0" and "1e3" are refused, and
+/// so is a number CLI11 would clamp; leading zeros are dropped, not read as
+/// octal). `what` names the thing it identifies
+/// and where ids are listed: "damper (dampsel list)".
+CLI::Option* Id(CLI::Option* opt, const std::string& what);
+/// Makes every integer option of `app` and its subcommands read a leading
+/// zero as decimal: CLI11 reads "010" as octal 8 (and refuses "08"), so that
+/// `--seed 010` ran seed 8.
+void DecimalIntegers(CLI::App* app);
 /// Adds the check, at parse time and so before any work, that an output file
 /// can be written: not a directory, and in a directory that exists.
 CLI::Option* WritableFile(CLI::Option* opt);

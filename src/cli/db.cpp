@@ -29,7 +29,9 @@ std::vector<Command> SetupDb(CLI::App& parent, DbOptions* check, DbOptions* buil
   d->add_option("KIND", remove->kind, "damper | setting | rig-run | rank-run")
       ->required()
       ->check(CLI::IsMember({"damper", "setting", "rig-run", "rank-run"}));
-  d->add_option("ID", remove->id, "Its id (dampsel list, show, runs)")->required();
+  Id(d->add_option("ID", remove->id, "Its id (dampsel list, show, runs)"),
+     "damper, setting or run (dampsel list, show, runs)")
+      ->required();
   d->add_option("--db", remove->db, "Your catalogue (the shipped one is read-only)")->required();
   d->add_flag("--yes", remove->yes, "Delete: without it, dampsel only says what would be deleted");
   d->add_flag("--json", remove->json, "JSON output (\"deleted\": false for what would be deleted)");

@@ -8,7 +8,8 @@ namespace dampsel::cli {
 Command SetupExport(CLI::App& parent, ExportOptions* o) {
   CLI::App* app = parent.add_subcommand(
       "export", "Write a catalogue setting, or an adjustable damper at a position, as Chrono JSON, Adams .dpr or CSV");
-  app->add_option("ID", o->damper.damper_id, "Catalogue damper id (dampsel list)")->required();
+  Id(app->add_option("ID", o->damper.damper_id, "Catalogue damper id (dampsel list)"), "damper (dampsel list)")
+      ->required();
   app->add_option("--setting", o->damper.setting, "Setting label");
   app->add_option("--at", o->damper.at,
                   "Adjuster position of an adjustable damper, e.g. LS=3,HS=4.3 (as rank gives it)");

@@ -15,7 +15,7 @@ namespace dampsel::cli {
 
 Command SetupReport(CLI::App& parent, ReportOptions* o) {
   CLI::App* app = parent.add_subcommand("report", "The HTML report of a stored rank run (dampsel runs lists them)");
-  app->add_option("RUN_ID", o->run, "Rank run id")->required();
+  Id(app->add_option("RUN_ID", o->run, "Rank run id"), "rank run (dampsel runs)")->required();
   app->add_option("--db", o->db, "Catalogue the run was stored in");
   WritableFile(
       app->add_option("--html", o->html, "Write the report to FILE (one self-contained HTML file)")->required());

@@ -14,8 +14,9 @@ namespace dampsel::cli {
 Command SetupRuns(CLI::App& parent, RunsOptions* o) {
   CLI::App* app = parent.add_subcommand("runs", "Stored rank runs and rig runs: list them, or show a rank run again");
   app->add_option("--db", o->db, "Catalogue the runs were stored in");
-  app->add_option("--show", o->show,
-                  "Show rank run ID again: its ranking as rank printed it (--json: its stored inputs and results)");
+  Id(app->add_option("--show", o->show,
+                     "Show rank run ID again: its ranking as rank printed it (--json: its stored inputs and results)"),
+     "rank run (dampsel runs)");
   app->add_flag("--json", o->json, "JSON output of the list");
   app->add_flag("--wide", o->wide, "Every column in full (the default fits 120 columns)");
   return {app, [o](std::ostream& out) { return RunRuns(*o, out); }};

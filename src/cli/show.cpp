@@ -44,7 +44,7 @@ int PrintAt(const catalogue::DamperRow& d, const std::optional<damper::Adjustabl
 
 Command SetupShow(CLI::App& parent, ShowOptions* o) {
   CLI::App* app = parent.add_subcommand("show", "Show a damper: provenance, settings, derived figures, points");
-  app->add_option("id", o->id, "Damper id (see dampsel list)")->required();
+  Id(app->add_option("id", o->id, "Damper id (see dampsel list)"), "damper (dampsel list)")->required();
   app->add_option("--db", o->db, "Catalogue (default: the shipped one)");
   app->add_option("--setting", o->setting, "Only this setting, with its points");
   Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel, for ζ"), Range::kPositive)

@@ -176,6 +176,44 @@ TEST(Cli, CommandLineRefusalsNameTheCommandsHelp) {
   EXPECT_EQ(top.err, "dampsel: error: A subcommand is required\nRun 'dampsel --help' for its options.\n");
 }
 
+// An id that cannot be one is refused as such: `ride --damper -3` said "give
+// exactly one of --damper ID and --linear-damping C", `export 0` named
+// --damper, which export does not have, and a 20-digit id was clamped to
+// 2^63 − 1 and reported as that.
+TEST(Cli, AnIdIsAWholeNumberFromOne) {
+  for (const auto& [args, words] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"ride", "--damper", "-3"}, "--damper: '-3' is not the id of a damper (dampsel list)"},
+           {{"emulate", "--damper", "0"}, "--damper: '0' is not the id of a damper"},
+           {{"export", "0", "--format", "csv"}, "ID: '0' is not the id of a damper"},
+           {{"show", "1.5"}, "id: '1.5' is not the id of a damper"},
+           {{"show", "99999999999999999999"}, "id: '99999999999999999999' is not the id of a damper"},
+           {{"runs", "--show", "-2"}, "--show: '-2' is not the id of a rank run (dampsel runs)"},
+           {{"report", "0", "--html", TempPath("id.html")}, "RUN_ID: '0' is not the id of a rank run"},
+           {{"db", "delete", "damper", "000", "--db", TempPath("id.sqlite")}, "ID: '000' is not the id of a"}}) {
+    ExpectUsageError(args, words);
+  }
+  EXPECT_FALSE(std::filesystem::exists(TempPath("id.sqlite")));
+  const Result top = Invoke({"show", "9223372036854775807"});  // 2^63 − 1: an id, of no damper
+  EXPECT_NE(top.err.find("no damper with id 9223372036854775807"), std::string::npos) << top.err;
+}
+
+// CLI11 reads an integer with a leading zero as octal: `--seed 010` ran seed
+// 8, `show 010` showed damper 8, and "08" was "Could not convert".
+TEST(Cli, ALeadingZeroIsDecimal) {
+  for (const char* seed : {"010", "0010", "+010"}) {
+    const Result r = Invoke({"ride", "--linear-damping", "1000", "--duration", "5", "--seed", seed, "--json"});
+    ASSERT_EQ(r.code, kExitOk) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out).at("seed"), 10) << seed;
+  }
+  const Result eight = Invoke({"ride", "--linear-damping", "1000", "--duration", "5", "--seed", "08", "--json"});
+  ASSERT_EQ(eight.code, kExitOk) << eight.err;
+  EXPECT_EQ(nlohmann::json::parse(eight.out).at("seed"), 8);
+  const Result show = Invoke({"show", "010", "--json"});
+  ASSERT_EQ(show.code, kExitOk) << show.err;
+  EXPECT_EQ(nlohmann::json::parse(show.out).at("id"), 10);
+  ExpectUsageError({"ride", "--linear-damping", "1000", "--seed", "-010"}, "is negative");
+}
+
 }  // namespace
 // Issue 14: vehicle presets, listed with their modes and usable by name.
 TEST(VehiclesCli, PresetsAreListedAndUsableByName) {

@@ -275,7 +275,8 @@ TEST(RankCli, RunsAreStoredInYourOwnCatalogueAndShownAgain) {
   for (const char* id : {"0", "-1"}) {  // were taken for "not given": the list, exit 0
     const Result none = Invoke({"runs", "--db", db, "--show", id});
     EXPECT_EQ(none.code, kExitUsageError) << id;
-    EXPECT_NE(none.err.find(std::string("--show: no rank run ") + id), std::string::npos) << none.err;
+    EXPECT_NE(none.err.find(std::string("--show: '") + id + "' is not the id of a rank run"), std::string::npos)
+        << none.err;
   }
   const Result shipped = Invoke({"rank", "--top", "0"});
   EXPECT_NE(shipped.out.find("Not stored: the shipped catalogue is read-only"), std::string::npos);
