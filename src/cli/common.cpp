@@ -71,14 +71,9 @@ CLI::Option* NotNegative(CLI::Option* opt) {
 CLI::Option* Id(CLI::Option* opt, const std::string& what) {
   return opt->transform(CLI::Validator(  // a transform: it may rewrite the text
       [what](std::string& in) -> std::string {
-        std::string t = Trim(in);
-        // Without its leading zeros, which CLI11 would read as octal ("010" as 8).
-        t.erase(0, std::min(t.find_first_not_of('0'), t.size()));
-        // 19 digits at most: 2^63 − 1 = 9223372036854775807.
-        const bool digits = !t.empty() && t.size() <= 19 && t.find_first_not_of("0123456789") == std::string::npos;
-        if (!digits || (t.size() == 19 && t > "9223372036854775807"))
-          return "'" + in + "' is not the id of a " + what + ": ids are whole numbers >= 1";
-        in = t;
+        const std::optional<int64_t> id = ParseDigits(Trim(in));
+        if (!id || *id < 1) return "'" + in + "' is not the id of a " + what + ": ids are whole numbers >= 1";
+        in = std::to_string(*id);  // without leading zeros, which CLI11 would read as octal ("010" as 8)
         return {};
       },
       "ID"));

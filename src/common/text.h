@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <iomanip>
 #include <optional>
@@ -39,6 +40,16 @@ inline std::optional<double> ParseNumber(const std::string& text) {
   double v = 0.0;
   const auto res = std::from_chars(b, e, v);
   if (text.empty() || res.ec != std::errc() || res.ptr != e) return std::nullopt;
+  return v;
+}
+
+/// The whole of `text` as a decimal whole number >= 0 that fits an int64
+/// ("7", "010" as ten), else nullopt: no sign, space or exponent.
+inline std::optional<int64_t> ParseDigits(std::string_view text) {
+  int64_t v = 0;
+  const auto res = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || text[0] == '-' || res.ec != std::errc() || res.ptr != text.data() + text.size())
+    return std::nullopt;
   return v;
 }
 

@@ -28,6 +28,10 @@ RigRunInfo RunFrom(const Statement& q) {
           q.ColumnText(4), q.ColumnDouble(5), q.ColumnInt(6),  q.ColumnText(7)};
 }
 
+bool AllDigits(const std::string& text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
 constexpr const char* kRunColumns =
     "SELECT id, name, source_path, sha256, imported_at, sample_rate_hz, samples, metadata FROM rig_run";
 
@@ -37,6 +41,12 @@ int64_t ImportRigRun(Database& db, const RigRecord& record, const std::string& n
                      const std::string& sha256) {
   if (name.empty()) throw std::invalid_argument("--name: a run needs a name");
   RequireName("--name: the run name", name);
+  if (AllDigits(name)) {
+    throw std::invalid_argument("--name: the run name '" + name +
+                                "' is all digits, which fit and match would read as a run id; give it a letter "
+                                "(e.g. 'run" +
+                                name + "')");
+  }
   Transaction t(db);
   for (const auto& [column, value] : {std::pair{"name", name}, {"sha256", sha256}}) {
     Statement q = db.Prepare(std::string("SELECT id, name FROM rig_run WHERE ") + column + " = ?");
@@ -81,17 +91,25 @@ std::vector<RigRunInfo> ListRigRuns(Database& db) {
 }
 
 std::optional<RigRunInfo> FindRigRun(Database& db, const std::string& id_or_name) {
-  // All digits: an id; anything else: a name.
-  const bool id = !id_or_name.empty() &&
-                  std::all_of(id_or_name.begin(), id_or_name.end(), [](unsigned char c) { return std::isdigit(c); });
-  Statement q = db.Prepare(std::string(kRunColumns) + (id ? " WHERE id = ?" : " WHERE name = ?"));
-  if (id) {
-    q.Bind(1, static_cast<int64_t>(std::stoll(id_or_name)));
-  } else {
-    q.Bind(1, id_or_name);
+  auto find = [&db](const char* where, auto value) -> std::optional<RigRunInfo> {
+    Statement q = db.Prepare(std::string(kRunColumns) + where);
+    q.Bind(1, value);
+    if (!q.Step()) return std::nullopt;
+    return RunFrom(q);
+  };
+  if (!AllDigits(id_or_name)) return find(" WHERE name = ?", id_or_name);
+  // All digits: an id (one too large for any is no run's). An earlier dampsel
+  // let a name be all digits: such a name is found when no run has the id,
+  // and refused as ambiguous when another run has it.
+  const std::optional<RigRunInfo> by_name = find(" WHERE name = ?", id_or_name);
+  const std::optional<int64_t> id = ParseDigits(id_or_name);
+  const std::optional<RigRunInfo> by_id = id ? find(" WHERE id = ?", *id) : std::nullopt;
+  if (by_id && by_name && by_id->id != by_name->id) {
+    throw std::invalid_argument("RUN: '" + id_or_name + "' is the id of run " + std::to_string(by_id->id) + " ('" +
+                                by_id->name + "') and the name of run " + std::to_string(by_name->id) +
+                                "; give that one's id");
   }
-  if (!q.Step()) return std::nullopt;
-  return RunFrom(q);
+  return by_id ? by_id : by_name;
 }
 
 RigRecord LoadRigRecord(Database& db, const RigRunInfo& run) {

@@ -23,13 +23,16 @@ struct RigRunInfo {
 };
 
 /// Stores the run, its metadata and every channel in one transaction.
-/// Throws std::invalid_argument if the name or the file's SHA-256 is
+/// Throws std::invalid_argument for a name that is blank, padded or all
+/// digits (fit and match would read it as an id), or if the name or the file's SHA-256 is
 /// already in the catalogue (naming the run it is), leaving it unchanged.
 int64_t ImportRigRun(catalogue::Database& db, const RigRecord& record, const std::string& name,
                      const std::string& source_path, const std::string& sha256);
 
 std::vector<RigRunInfo> ListRigRuns(catalogue::Database& db);
-/// By id ("3") or by name.
+/// By id ("3": all digits) or by name. Throws std::invalid_argument when
+/// the digits are one run's id and another's name (a name that an earlier
+/// dampsel let be all digits; ImportRigRun now refuses one).
 std::optional<RigRunInfo> FindRigRun(catalogue::Database& db, const std::string& id_or_name);
 /// The record as imported (metadata, channels, extra columns).
 RigRecord LoadRigRecord(catalogue::Database& db, const RigRunInfo& run);

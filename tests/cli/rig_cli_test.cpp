@@ -186,7 +186,12 @@ TEST_F(RigCli, EveryBadRecordIsRejectedWithItsLineAndTheCatalogueUnchanged) {
            // Stored as given before: a name 'good ' beside 'good'.
            {{"import", "rig", Write("spaced.csv", Record(700)), "--db", db_, "--name", "good "},
             "--name: the run name: 'good ' begins or ends with a space"},
-           {{"match", "7", "--db", db_}, "no rig run '7'"}}) {
+           {{"match", "7", "--db", db_}, "no rig run '7'"},
+           // A name of digits could not be found by name: `fit 3` is run id 3.
+           {{"import", "rig", Write("3.csv", Record(800)), "--db", db_},
+            "--name: the run name '3' is all digits, which fit and match would read as a run id"},
+           // Beyond any id: "error: stoll", exit 1.
+           {{"fit", "99999999999999999999", "--db", db_}, "no rig run '99999999999999999999'"}}) {
     const Result r = Invoke(args);
     EXPECT_EQ(r.code, kExitUsageError) << words;
     EXPECT_NE(r.err.find(words), std::string::npos) << r.err;

@@ -121,6 +121,16 @@ TEST(Text, ANameNeitherBeginsNorEndsWithASpace) {
   }
 }
 
+// Decimal digits only, up to 2^63 − 1: a leading zero is not octal.
+TEST(Text, ParseDigitsTakesDecimalWholeNumbersThatFit) {
+  EXPECT_EQ(ParseDigits("7"), 7);
+  EXPECT_EQ(ParseDigits("010"), 10);
+  EXPECT_EQ(ParseDigits("0"), 0);
+  EXPECT_EQ(ParseDigits("9223372036854775807"), INT64_MAX);
+  for (const char* bad : {"", "-1", "+1", " 1", "1 ", "1.5", "1e3", "0x10", "9223372036854775808", "abc"})
+    EXPECT_FALSE(ParseDigits(bad)) << bad;
+}
+
 TEST(Text, QuoteCellCutsALongCellBetweenCharacters) {
   EXPECT_EQ(QuoteCell("short"), "'short'");
   // 59 ASCII bytes, then two-byte characters, so that byte 60 falls inside

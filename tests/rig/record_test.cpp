@@ -49,6 +49,34 @@ TEST(RigRecord, RoundTripThroughTheFileAndTheCatalogue) {
   std::filesystem::remove(path);
 }
 
+// A run is found by its id when the text is all digits, so a name of
+// digits would be unreachable (or would find another run): it is refused at
+// import. A catalogue from before keeps such names: one is found by name
+// when no run has the id, and refused as ambiguous when another one has it.
+TEST(RigStore, DigitsAreAnIdAndANameOfDigitsIsRefused) {
+  catalogue::Database db = catalogue::Database::Open(":memory:");
+  RigRecord r = Sample();
+  r.sample_rate_hz = 500.0;
+  EXPECT_THROW(ImportRigRun(db, r, "2", "a.csv", "sha-a"), std::invalid_argument);
+  const int64_t one = ImportRigRun(db, r, "first", "a.csv", "sha-a");
+  const int64_t two = ImportRigRun(db, r, "second", "b.csv", "sha-b");
+  EXPECT_EQ(FindRigRun(db, std::to_string(two))->name, "second");
+  EXPECT_EQ(FindRigRun(db, "0" + std::to_string(two))->id, two);
+  EXPECT_FALSE(FindRigRun(db, "99999999999999999999"));  // beyond any id: no run, not std::out_of_range
+  db.Exec("UPDATE rig_run SET name = '77' WHERE id = " + std::to_string(one));  // as an earlier dampsel stored it
+  EXPECT_EQ(FindRigRun(db, "77")->id, one);
+  db.Exec("UPDATE rig_run SET name = '" + std::to_string(two) + "' WHERE id = " + std::to_string(one));
+  try {
+    FindRigRun(db, std::to_string(two));
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("is the id of run " + std::to_string(two) +
+                                         " ('second') and the name of run " + std::to_string(one)),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(RigRecord, ColumnMappingParsesUnitsAndSign) {
   const ColumnMapping m = ColumnMapping::Parse("rel_m=-stroke:mm");
   EXPECT_EQ(m.canonical, "rel_m");
