@@ -118,6 +118,40 @@ std::optional<int64_t> ImportWithHash(Database& db, const std::string& sha) {
   return std::nullopt;
 }
 
+// The same bytes again (import `id`): nothing to do when this import asks
+// for what that one did, its options and its settings ("Acme X / s1"); when
+// it asks for something else (another damper or label, another unit), the
+// earlier one would silently stand, so it is refused, naming both.
+void RequireAsImportedBefore(Database& db, int64_t id, const std::string& path, const std::string& options,
+                             const std::set<std::string>& settings) {
+  Statement o = db.Prepare("SELECT options FROM import_record WHERE id = ?");
+  o.Bind(1, id);
+  const std::string before_options = o.Step() ? o.ColumnText(0) : std::string();
+  Statement q = db.Prepare(
+      "SELECT s.id, d.make, d.model, d.valving, s.label FROM setting_import i JOIN setting s ON s.id = i.setting_id "
+      "JOIN damper d ON d.id = s.damper_id WHERE i.import_id = ?");
+  q.Bind(1, id);
+  std::set<std::string> before;
+  std::string ids;  // of the settings it became
+  while (q.Step()) {
+    DamperInfo d;
+    d.make = q.ColumnText(1), d.model = q.ColumnText(2), d.valving = q.ColumnText(3);
+    before.insert(d.DisplayName() + " / " + q.ColumnText(4));
+    ids += (ids.empty() ? "" : ", ") + std::to_string(q.ColumnInt(0));
+  }
+  if (before_options == options && (before.empty() || before == settings)) return;
+  auto list = [](const std::set<std::string>& items) {
+    std::string text;
+    for (const std::string& i : items) text += (text.empty() ? "" : ", ") + i;
+    return text;
+  };
+  throw std::invalid_argument(path + ": these bytes were imported before (import #" + std::to_string(id) + ": " +
+                              list(before) + "; " + before_options + "), and this import asks for " + list(settings) +
+                              "; " + options + ". Nothing was written; to import them this way, first delete " +
+                              (ids.empty() ? "what the earlier import became" : "setting " + ids) +
+                              " (dampsel db delete setting ID)");
+}
+
 DamperId EnsureDamper(Database& db, const DamperInfo& d) {
   if (auto id = FindDamperByName(db, d.make, d.model, d.valving)) return *id;
   db.Prepare(
@@ -264,6 +298,9 @@ ImportSummary ImportCurves(Database& db, const ImportRequest& r, bool dry_run) {
   ImportSummary sum;
   Transaction t(db);
   if (auto existing = ImportWithHash(db, r.sha256)) {
+    std::set<std::string> settings;
+    for (const ParsedSetting& s : r.parsed->settings) settings.insert(r.damper.DisplayName() + " / " + s.label);
+    RequireAsImportedBefore(db, *existing, r.parsed->path, r.options_text, settings);
     sum.outcome = ImportOutcome::kAlreadyImported;
     sum.import_id = *existing;
     return sum;  // rolled back: nothing was written
@@ -345,6 +382,7 @@ ImportSummary ImportDyno(Database& db, const DynoImportRequest& r, bool dry_run)
   ImportSummary sum;
   Transaction t(db);
   if (auto existing = ImportWithHash(db, r.sha256)) {
+    RequireAsImportedBefore(db, *existing, r.path, r.options_text, {r.damper.DisplayName() + " / " + r.setting});
     sum.outcome = ImportOutcome::kAlreadyImported;
     sum.import_id = *existing;
     return sum;

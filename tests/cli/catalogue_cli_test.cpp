@@ -423,6 +423,36 @@ TEST_F(CatalogueCli, ImportThenReimportIsDetectedByHash) {
   EXPECT_NE(shown.out.find("\"make\":\"Acme\""), std::string::npos) << shown.out;
 }
 
+// The same bytes asked for differently (another damper or label, another
+// unit) said "already imported; nothing changed" with exit 0, and the
+// earlier import stood: a unit fixed on the second try was never applied.
+// They are refused, naming both and what to delete; asked the same way,
+// they are still "already imported".
+TEST_F(CatalogueCli, ReimportAskedDifferentlyIsRefused) {
+  const std::string f = Write("plain.csv", "velocity_mps,force_N\n-0.2,-190\n-0.1,-110\n0.1,180\n0.2,300\n");
+  const std::vector<std::string> base = {"import", "curves", f, "--db", db_, "--make", "Acme", "--model", "P"};
+  auto with = [&base](std::vector<std::string> more) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), more.begin(), more.end());
+    return args;
+  };
+  ASSERT_EQ(Invoke(with({"--setting", "s1"})).code, kExitOk);
+  const std::string before = ContentHash();
+  EXPECT_NE(Invoke(with({"--setting", "s1"})).out.find("already imported"), std::string::npos);
+  for (const auto& [more, words] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"--setting", "s2"}, "this import asks for Acme P / s2; format=auto positive_velocity=extension."},
+           {{"--setting", "s1", "--velocity-unit", "mm/s"}, "asks for Acme P / s1; format=auto velocity_unit=mm/s"},
+           {{"--setting", "s1", "--dry-run", "--positive-velocity", "compression"}, "positive_velocity=compression"}}) {
+    const Result r = Invoke(with(more));
+    EXPECT_EQ(r.code, kExitUsageError) << words;
+    EXPECT_NE(r.err.find("plain.csv: these bytes were imported before (import #"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(": Acme P / s1; format=auto positive_velocity=extension), and"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("first delete setting "), std::string::npos) << r.err;
+    EXPECT_EQ(ContentHash(), before);
+  }
+}
+
 // Issue 13: when file 2 of 3 fails, the message says exactly what was
 // committed (file 1, in its own transaction) and what was not (2 and 3).
 TEST_F(CatalogueCli, MultiFileImportSaysWhatWasCommittedAndWhatNot) {
@@ -644,6 +674,10 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
   EXPECT_EQ(names.code, kExitOk) << names.err;
   const Result again = Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D"});
   EXPECT_NE(again.out.find("already imported"), std::string::npos);
+  EXPECT_EQ(ContentHash(), before);
+  const Result other = Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D2"});
+  EXPECT_EQ(other.code, kExitUsageError);
+  EXPECT_NE(other.err.find("this import asks for Acme D2 / "), std::string::npos) << other.err;
   EXPECT_EQ(ContentHash(), before);
 }
 
