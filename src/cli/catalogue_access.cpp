@@ -108,8 +108,13 @@ ChosenDamper ChooseDamper(const DamperChoice& o) {
     throw std::invalid_argument("give exactly one of --damper ID and --linear-damping C");
   }
   if (linear) {
+    if (!o.setting.empty() || !o.at.empty())
+      throw std::invalid_argument(std::string(o.setting.empty() ? "--at" : "--setting") +
+                                  " goes with --damper ID: a linear damper has no settings");
     return {sim::DamperForce::Linear(o.linear_damping_Nspm), "linear " + ToText(o.linear_damping_Nspm) + " N·s/m"};
   }
+  if (!o.setting.empty() && !o.at.empty())
+    throw std::invalid_argument("--setting and --at: give one (a measured setting, or a position between them)");
   catalogue::Database db = OpenCatalogueForReading(o.db.empty() ? DefaultCatalogue() : o.db);
   const auto d = catalogue::FindDamper(db, catalogue::DamperId{o.damper_id});
   if (!d)

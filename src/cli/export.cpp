@@ -24,8 +24,6 @@ Command SetupExport(CLI::App& parent, ExportOptions* o) {
 }
 
 int RunExport(const ExportOptions& o, std::ostream& out) {
-  if (!o.damper.setting.empty() && !o.damper.at.empty())
-    throw std::invalid_argument("--setting and --at: give one (a measured setting, or a position between them)");
   const ChosenDamper chosen = ChooseDamper(o.damper);
   const std::optional<damper::Curve>& curve = chosen.force.curve();
   if (!curve) throw std::invalid_argument("damper " + std::to_string(o.damper.damper_id) + " has no curve to export");

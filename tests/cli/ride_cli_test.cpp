@@ -70,6 +70,12 @@ TEST(RideCli, EachBadInputGetsAClearError) {
       {{"ride", "--damper", "999"}, "--damper: no damper with id 999"},
       {{"ride", "--damper", "1"}, "has several settings"},
       {{"ride"}, "give exactly one of --damper ID and --linear-damping C"},
+      // Each was ignored: --at won over --setting, and a linear damper took neither.
+      {{"ride", "--damper", "1", "--setting", "0-4.3", "--at", "LS=1,HS=1"}, "--setting and --at: give one"},
+      {{"emulate", "--damper", "1", "--setting", "0-4.3", "--at", "LS=1,HS=1"}, "--setting and --at: give one"},
+      {{"ride", "--linear-damping", "1000", "--setting", "0-4.3"},
+       "--setting goes with --damper ID: a linear damper has no settings"},
+      {{"emulate", "--linear-damping", "1000", "--at", "LS=1"}, "--at goes with --damper ID"},
       {{"ride", "--linear-damping", "1000", "--road", "step:0.01", "--method", "exact"},
        "--method exact needs an ISO 8608 road"},
       {{"ride", "--linear-damping", "1000", "--road", "file:" + profile, "--speed", "10", "--duration", "1"},
