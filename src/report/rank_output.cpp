@@ -145,12 +145,19 @@ void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& 
   const RankRunInputs& in = output.inputs;
   const int feasible = r.feasible_candidates();
   // Every line within 120 columns; --wide prints the full table.
+  // Each scenario with its weight when it is not 1, and the cost's weights
+  // as given: a run with --weights comfort=1 or iso8608:C@20*3 said neither.
   std::string scen;
-  for (const auto& x : r.scenario_names) scen += (scen.empty() ? "" : " | ") + x;
+  for (std::size_t i = 0; i < r.scenario_names.size(); ++i) {
+    const double w = i < in.scenarios.size() ? in.scenarios[i].weight : 1.0;
+    scen += (scen.empty() ? "" : " | ") + r.scenario_names[i] + (w != 1.0 ? " (weight " + ToText(w) + ")" : "");
+  }
   out << Wrap("Dampers ranked on " + scen);
-  out << Wrap("cost: comfort (Wk aw) and road holding (DLC), each relative to the installed " +
-              ToText(in.vehicle.car.suspension_damping_Nspm) + " N·s/m damper (1 = as delivered); " +
-              std::to_string(r.evaluations) + " screening evaluations on " + std::to_string(r.threads) +
+  out << Wrap("cost: comfort (Wk aw) and road holding (DLC)" +
+              (in.weights.empty() ? std::string() : ", weighted " + in.weights + ",") +
+              " each relative to the installed " + ToText(in.vehicle.car.suspension_damping_Nspm) +
+              " N·s/m damper (1 = as delivered); " + std::to_string(r.evaluations) + " screening evaluations on " +
+              std::to_string(r.threads) +
               " threads. Screening: the exact stochastic path on each curve's statistical linearization (random "
               "roads), simulation (bumps); "
               "then " +

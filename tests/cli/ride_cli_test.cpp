@@ -111,6 +111,18 @@ TEST(RideCli, AnOutputFileTheSystemRefusesIsAFailure) {
   }
 }
 
+// The text names the weights it ranked by: "--weights comfort=1" (road 0)
+// and a scenario's "*2" were in the JSON only.
+TEST(RankCli, TheTextNamesTheWeights) {
+  const Result r = Invoke({"rank", "--scenarios", "bump:0.05@10*2,iso8608:C@20", "--weights", "comfort=1", "--top", "0",
+                           "--kind", "measured"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_EQ(r.out.rfind("Dampers ranked on 50 mm bump at 10 m/s (weight 2) | ISO 8608 C at 20 m/s\n", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("cost: comfort (Wk aw) and road holding (DLC), weighted comfort=1, each relative"),
+            std::string::npos)
+      << r.out;
+}
+
 TEST(RankCli, RanksTheShippedCatalogue) {
   const Result r = Invoke({"rank", "--top", "2", "--max-extrapolation", "1", "--json"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
