@@ -172,8 +172,10 @@ std::string VehicleCaveat(const VehicleOptions& o) {
 }
 
 void AddMotionRatioOption(CLI::App* app, VehicleOptions* vehicle, double* value) {
-  vehicle->motion_ratio_flag = Finite(app->add_option(
-      "--motion-ratio", *value, "Damper travel per wheel travel (default: the vehicle preset's, else 1)"));
+  vehicle->motion_ratio_flag =
+      Finite(app->add_option("--motion-ratio", *value,
+                             "Damper travel per wheel travel (default: the vehicle preset's, else 1)"),
+             Range::kPositive);
 }
 
 double ResolveMotionRatio(const VehicleOptions& o, double flag_value) {

@@ -155,6 +155,8 @@ TEST(RankCli, RanksTheShippedCatalogue) {
            {{"rank", "--weights", "noise=1"}, "unknown weight 'noise'"},
            {{"rank", "--db", "/nonexistent/x.sqlite"}, "--db: no catalogue"},
            {{"rank", "--threads", "100000"}, "--threads must be in [0, 256]"},
+           {{"rank", "--motion-ratio", "0"},
+            "--motion-ratio: '0' must be > 0"},  // named neither the option nor the value
            {{"rank", "--pareto", "1000000"},
             "--pareto: at most 101 weights (steps of 1 % in the comfort weight), got 1000000"},
            {{"ride", "--linear-damping", "-100"}, "--linear-damping: '-100' must be > 0"}}) {
