@@ -1,5 +1,6 @@
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "catalogue/build.h"
@@ -45,8 +46,19 @@ int RunDbCheck(const DbOptions& o, std::ostream& out) {
   report::DbCheckOutput result;
   result.db_path = o.db.empty() ? DefaultCatalogue() : o.db;
   RequireCataloguePath(result.db_path, /*create=*/false);
-  catalogue::Database db = catalogue::Database::OpenRaw(result.db_path, false);
-  result.check = catalogue::CheckDatabase(db);
+  // A file SQLite cannot open failed with its raw error ("SQLite exec failed:
+  // file is not a database [PRAGMA journal_mode = WAL]"): the check names
+  // what it is instead, and exits 1 as for any catalogue that is not ok.
+  std::optional<catalogue::Database> db;
+  try {
+    db.emplace(catalogue::Database::OpenRaw(result.db_path, false));
+  } catch (const std::runtime_error& e) {
+    const std::string verdict = catalogue::Database::QuickCheck(result.db_path);  // NotACatalogue: not SQLite
+    if (verdict == "ok") throw;
+    throw std::runtime_error("--db: '" + result.db_path + "' is damaged: SQLite cannot open it (" + verdict +
+                             "). Restore it from a copy (or try `sqlite3 FILE .recover`)");
+  }
+  result.check = catalogue::CheckDatabase(*db);
   report::Write(result, report::FormatOf(o.json), out);
   return result.check.ok() ? kExitOk : kExitRuntimeError;
 }

@@ -730,6 +730,25 @@ TEST_F(CatalogueCli, ADamagedCatalogueTakesNoWrites) {
   EXPECT_TRUE(before.str() == after.str()) << "the damaged file was written";
 }
 
+// db check on a file SQLite cannot open said "SQLite exec failed: file is
+// not a database [PRAGMA journal_mode = WAL]"; it names what the file is.
+TEST_F(CatalogueCli, DbCheckNamesAFileItCannotOpen) {
+  ASSERT_EQ(Invoke({"db", "init", "--db", db_}).code, kExitOk);
+  std::string head(1024, '\0');
+  std::ifstream(db_, std::ios::binary).read(head.data(), static_cast<std::streamsize>(head.size()));
+  const std::string cut = (dir_ / "cut.sqlite").string();
+  std::ofstream(cut, std::ios::binary) << head;  // its first page only
+  const Result damaged = Invoke({"db", "check", "--db", cut});
+  EXPECT_EQ(damaged.code, kExitRuntimeError);
+  EXPECT_NE(
+      damaged.err.find("--db: '" + cut + "' is damaged: SQLite cannot open it (database disk image is malformed)"),
+      std::string::npos)
+      << damaged.err;
+  const Result text = Invoke({"db", "check", "--db", Write("notes.sqlite", "not a database\n")});
+  EXPECT_EQ(text.code, kExitUsageError);
+  EXPECT_NE(text.err.find("is not a dampsel catalogue (not an SQLite database)"), std::string::npos) << text.err;
+}
+
 TEST_F(CatalogueCli, DryRunWritesNothingAndTheShippedCatalogueIsNotWritten) {
   const Result dry = Invoke({"import", "curves", Write("acme.json", kGoodJson), "--db", db_, "--dry-run"});
   ASSERT_EQ(dry.code, kExitOk) << dry.err;
