@@ -1,6 +1,10 @@
+#include <set>
+#include <string>
+
 #include "catalogue/catalogue.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
+#include "cli/common.h"
 #include "report/list_output.h"
 
 namespace dampsel::cli {
@@ -24,7 +28,19 @@ int RunList(const ListOptions& o, std::ostream& out) {
   if (!o.make.empty()) f.make = o.make;
   f.adjustable_only = o.adjustable;
   if (!o.kinds.empty()) f.kinds = catalogue::KindsFromText(o.kinds, "--kind");
-  report::Write(report::ListOutput{catalogue::ListDampers(db, f)}, report::FormatOf(o.json, o.csv), out, {o.wide});
+  const report::ListOutput list{catalogue::ListDampers(db, f)};
+  const report::Format format = report::FormatOf(o.json, o.csv);
+  report::Write(list, format, out, {o.wide});
+  // An empty table said nothing; the text names the filter and the makes there are.
+  if (list.dampers.empty() && format == report::Format::kText) {
+    std::set<std::string> makes;
+    for (const catalogue::DamperRow& d : catalogue::ListDampers(db)) makes.insert(d.info.make);
+    std::string names;
+    for (const std::string& m : makes) names += (names.empty() ? "" : ", ") + m;
+    out << Wrap(std::string("No") + (o.adjustable ? " adjustable" : "") + " damper" +
+                (o.make.empty() ? "" : " of make '" + o.make + "'") + (o.kinds.empty() ? "" : " of kind " + o.kinds) +
+                " in " + db.path() + "; its makes: " + (names.empty() ? "none (it is empty)" : names));
+  }
   return kExitOk;
 }
 

@@ -72,6 +72,13 @@ TEST_F(CatalogueCli, ListShowAndCheckTheShippedCatalogue) {
   }
   const Result none = Invoke({"list", "--make", "ohlin", "--csv"});
   EXPECT_EQ(std::count(none.out.begin(), none.out.end(), '\n'), 1);  // the whole name, not a prefix
+  // The text says so, with the makes there are (an empty table said nothing).
+  const Result no_text = Invoke({"list", "--make", "ohlin", "--adjustable"});
+  ASSERT_EQ(no_text.code, kExitOk);
+  EXPECT_NE(no_text.out.find("No adjustable damper of make 'ohlin' in "), std::string::npos) << no_text.out;
+  EXPECT_NE(no_text.out.find("Jeep Cherokee XJ"), std::string::npos) << no_text.out;
+  EXPECT_LE(testing::WidestLine(no_text.out), 120u) << no_text.out;
+  EXPECT_EQ(Invoke({"list"}).out.find("No damper"), std::string::npos);
   const Result show = Invoke({"show", "1", "--setting", "0-4.3", "--json"});
   ASSERT_EQ(show.code, kExitOk) << show.err;
   for (const char* key :
