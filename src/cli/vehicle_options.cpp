@@ -82,7 +82,12 @@ model::QuarterCar ReadVehicle(const std::string& path, model::QuarterCar car, Ve
           return;
         }
         const model::QuarterCarField* field = FieldNamed(item.name);
-        if (field == nullptr) throw std::invalid_argument(where + ": unknown key '" + item.name + "'");
+        if (field == nullptr) {
+          const bool preset_key = item.name == "title" || item.name == "source" || item.name == "licence" ||
+                                  item.name == "motion_ratio" || item.name == "placeholders";
+          throw std::invalid_argument(where + ": unknown key '" + item.name + "'" +
+                                      (preset_key ? " here: it goes in the [preset] table (schemas/vehicle.md)" : ""));
+        }
         if (item.inputs.size() != 1) {
           throw std::invalid_argument(where + ": " + item.name + " must be one number, given once; the file gives " +
                                       std::to_string(item.inputs.size()) + " values (a key repeated, or a list)");

@@ -120,6 +120,10 @@ TEST(Cli, BadVehicleFileNamesFileAndLine) {
   ExpectUsageError({"simulate", "--vehicle", path}, path + ":3: unsprung_mass_kg must be > 0");
   std::ofstream(path) << "sprung_mass_kg = 243\nwheelbase_m = 2.7\n";
   ExpectUsageError({"simulate", "--vehicle", path}, path + ":2: unknown key 'wheelbase_m'");
+  // A [preset] key outside its table: "unknown key" alone left the user to guess why.
+  std::ofstream(path) << "sprung_mass_kg = 243\nmotion_ratio = 0.7\n";
+  ExpectUsageError({"simulate", "--vehicle", path},
+                   path + ":2: unknown key 'motion_ratio' here: it goes in the [preset] table (schemas/vehicle.md)");
   // After a byte-order mark, which the file's first key took in ("FILE:0: unknown key '\xEF\xBB\xBF'").
   std::ofstream(path) << "\xEF\xBB\xBF"
                       << "sprung_mass_kg = 243\nwheelbase_m = 2.7\n";
