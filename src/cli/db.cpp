@@ -52,7 +52,7 @@ int RunDbCheck(const DbOptions& o, std::ostream& out) {
   std::optional<catalogue::Database> db;
   try {
     db.emplace(catalogue::Database::OpenRaw(result.db_path, false));
-  } catch (const std::runtime_error& e) {
+  } catch (const std::runtime_error&) {
     const std::string verdict = catalogue::Database::QuickCheck(result.db_path);  // NotACatalogue: not SQLite
     if (verdict == "ok") throw;
     throw std::runtime_error("--db: '" + result.db_path + "' is damaged: SQLite cannot open it (" + verdict +
