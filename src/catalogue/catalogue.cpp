@@ -123,7 +123,10 @@ std::optional<int64_t> ImportWithHash(Database& db, const std::string& sha) {
 // it asks for something else (another damper or label, another unit), the
 // earlier one would silently stand, so it is refused, naming both.
 void RequireAsImportedBefore(Database& db, int64_t id, const std::string& path, const std::string& options,
-                             const std::set<std::string>& settings) {
+                             const DamperInfo& damper, const std::vector<std::string>& labels) {
+  auto setting = [](const DamperInfo& d, const std::string& label) { return d.DisplayName() + " / " + label; };
+  std::set<std::string> settings;
+  for (const std::string& label : labels) settings.insert(setting(damper, label));
   Statement o = db.Prepare("SELECT options FROM import_record WHERE id = ?");
   o.Bind(1, id);
   const std::string before_options = o.Step() ? o.ColumnText(0) : std::string();
@@ -136,7 +139,7 @@ void RequireAsImportedBefore(Database& db, int64_t id, const std::string& path, 
   while (q.Step()) {
     DamperInfo d;
     d.make = q.ColumnText(1), d.model = q.ColumnText(2), d.valving = q.ColumnText(3);
-    before.insert(d.DisplayName() + " / " + q.ColumnText(4));
+    before.insert(setting(d, q.ColumnText(4)));
     ids += (ids.empty() ? "" : ", ") + std::to_string(q.ColumnInt(0));
   }
   if (before_options == options && (before.empty() || before == settings)) return;
@@ -298,9 +301,9 @@ ImportSummary ImportCurves(Database& db, const ImportRequest& r, bool dry_run) {
   ImportSummary sum;
   Transaction t(db);
   if (auto existing = ImportWithHash(db, r.sha256)) {
-    std::set<std::string> settings;
-    for (const ParsedSetting& s : r.parsed->settings) settings.insert(r.damper.DisplayName() + " / " + s.label);
-    RequireAsImportedBefore(db, *existing, r.parsed->path, r.options_text, settings);
+    std::vector<std::string> labels;
+    for (const ParsedSetting& s : r.parsed->settings) labels.push_back(s.label);
+    RequireAsImportedBefore(db, *existing, r.parsed->path, r.options_text, r.damper, labels);
     sum.outcome = ImportOutcome::kAlreadyImported;
     sum.import_id = *existing;
     return sum;  // rolled back: nothing was written
@@ -382,7 +385,7 @@ ImportSummary ImportDyno(Database& db, const DynoImportRequest& r, bool dry_run)
   ImportSummary sum;
   Transaction t(db);
   if (auto existing = ImportWithHash(db, r.sha256)) {
-    RequireAsImportedBefore(db, *existing, r.path, r.options_text, {r.damper.DisplayName() + " / " + r.setting});
+    RequireAsImportedBefore(db, *existing, r.path, r.options_text, r.damper, {r.setting});
     sum.outcome = ImportOutcome::kAlreadyImported;
     sum.import_id = *existing;
     return sum;

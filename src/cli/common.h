@@ -53,8 +53,8 @@ CLI::Option* NotNegative(CLI::Option* opt);
 /// Adds the validator that an option is a catalogue id: a whole number from 1
 /// up to 2^63 − 1, written in digits ("-3", "0" and "1e3" are refused, and
 /// so is a number CLI11 would clamp; leading zeros are dropped, not read as
-/// octal). `what` names the thing it identifies
-/// and where ids are listed: "damper (dampsel list)".
+/// octal). `what` names the thing it identifies and where ids are listed:
+/// "damper (dampsel list)".
 CLI::Option* Id(CLI::Option* opt, const std::string& what);
 /// Makes every integer option of `app` and its subcommands read a leading
 /// zero as decimal: CLI11 reads "010" as octal 8 (and refuses "08"), so that
