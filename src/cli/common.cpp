@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <map>
 #include <sstream>
 
 namespace dampsel::cli {
@@ -110,29 +111,29 @@ CLI::Option* WritableFile(CLI::Option* opt) {
       "FILE"));
 }
 
-int ConfigLineOf(const std::string& text, const std::string& key) {
-  std::istringstream in(text);
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    const auto first = line.find_first_not_of(" \t");
-    if (first != std::string::npos && line.compare(first, key.size(), key) == 0) {
-      const auto rest = line.find_first_not_of(" \t", first + key.size());
-      if (rest != std::string::npos && line[rest] == '=') return n;
-    }
-  }
-  return 0;
-}
-
 namespace {
 
-// CLI11's TOML reader takes a malformed table header such as "[rank" for a
-// key, or "[rank]]" for a table "rank]", so the message would name the wrong
-// thing at line 0. Table headers are checked here first, outside multi-line
-// arrays: "[name]" or "[a.b]" with letters, digits, '_' and '-', and an
-// optional trailing comment. Arrays of tables ([[name]]) are not job syntax.
-void CheckTableHeaders(const std::string& path, const std::string& file_text, const std::string& what) {
+// The line of each key a TOML text assigns, by its full name ("table.key",
+// or "key" at the top level), for messages: CLI11's items carry no line.
+// Checked on the way, with file:line, as CLI11 does not:
+// - a table header, outside multi-line arrays: "[name]" or "[a.b]" with
+//   letters, digits, '_' and '-', and an optional trailing comment. CLI11
+//   takes "[rank" for a key and "[rank]]" for a table "rank]", so its
+//   message would name the wrong thing at line 0. Arrays of tables
+//   ([[name]]) are not job syntax.
+// - a key given twice, which TOML forbids and CLI11 would merge into one key
+//   with two values (or, one at the top level and one in a table of
+//   `same_as_top`, take as two keys of which the first wins).
+std::map<std::string, int> KeyLines(const std::string& path, const std::string& file_text, const std::string& what,
+                                    const std::vector<std::string>& same_as_top) {
+  struct First {
+    int line;
+    std::string table;
+  };
+  std::map<std::string, int> lines;
+  std::map<std::string, First> first;  // by the key's meaning: a table of same_as_top is the top level
   std::istringstream in(file_text);
-  std::string line;
+  std::string line, table;
   int open_brackets = 0;  // of a multi-line array value
   for (int n = 1; std::getline(in, line); ++n) {
     const std::string text = Trim(line.substr(0, line.find('#')));
@@ -145,7 +146,22 @@ void CheckTableHeaders(const std::string& path, const std::string& file_text, co
       if (!valid_name || close + 1 != text.size())
         throw std::invalid_argument(path + ":" + std::to_string(n) + ": malformed table header " + QuoteCell(text) +
                                     " in the " + what + " (expected [name])");
+      table = name;
       continue;
+    }
+    const auto equals = text.find('=');
+    if (open_brackets == 0 && equals != std::string::npos && equals > 0) {
+      const std::string key = Trim(text.substr(0, equals));
+      lines.emplace(table.empty() ? key : table + "." + key, n);
+      const bool top = table.empty() || std::find(same_as_top.begin(), same_as_top.end(), table) != same_as_top.end();
+      const auto [it, inserted] = first.emplace(top ? key : table + "." + key, First{n, table});
+      if (!inserted) {
+        const std::string& t = it->second.table;
+        throw std::invalid_argument(path + ":" + std::to_string(n) + ": " + key + " is given again (first at line " +
+                                    std::to_string(it->second.line) +
+                                    (t.empty() ? (table.empty() ? "" : ", at the top level") : ", in [" + t + "]") +
+                                    "); give each key once");
+      }
     }
     bool quoted = false;
     for (char c : text) {  // bracket depth outside strings, for multi-line arrays
@@ -154,11 +170,13 @@ void CheckTableHeaders(const std::string& path, const std::string& file_text, co
       if (!quoted && c == ']') open_brackets = std::max(0, open_brackets - 1);
     }
   }
+  return lines;
 }
 
 }  // namespace
 
 void ForEachConfigKey(const std::string& path, const std::string& what, const std::vector<std::string>& tables,
+                      const std::vector<std::string>& same_as_top,
                       const std::function<void(const CLI::ConfigItem&, const std::string&)>& fn) {
   // The file once, checked as text and without a byte-order mark (which
   // CLI11 would read as part of the first key).
@@ -170,7 +188,7 @@ void ForEachConfigKey(const std::string& path, const std::string& what, const st
     RequireTextLine(path, n, line);
     text += line + '\n';
   }
-  CheckTableHeaders(path, text, what);
+  const std::map<std::string, int> key_lines = KeyLines(path, text, what, same_as_top);
   std::vector<CLI::ConfigItem> items;
   try {
     std::istringstream toml(text);
@@ -180,7 +198,8 @@ void ForEachConfigKey(const std::string& path, const std::string& what, const st
   }
   for (const CLI::ConfigItem& item : items) {
     if (item.name == "++" || item.name == "--") continue;  // section markers
-    const std::string where = path + ":" + std::to_string(ConfigLineOf(text, item.name));
+    const auto line_of = key_lines.find(item.fullname());
+    const std::string where = path + ":" + std::to_string(line_of == key_lines.end() ? 0 : line_of->second);
     const bool known = item.parents.empty() || (item.parents.size() == 1 && std::find(tables.begin(), tables.end(),
                                                                                       item.parents[0]) != tables.end());
     if (!known) {
@@ -194,7 +213,7 @@ void ForEachConfigKey(const std::string& path, const std::string& what, const st
 }
 
 void ApplyJobFile(CLI::App* app, const std::string& path, const std::string& table) {
-  ForEachConfigKey(path, "job file", {table}, [&](const CLI::ConfigItem& item, const std::string& where) {
+  ForEachConfigKey(path, "job file", {table}, {table}, [&](const CLI::ConfigItem& item, const std::string& where) {
     CLI::Option* opt = nullptr;
     try {
       opt = app->get_option("--" + item.name);
@@ -207,8 +226,8 @@ void ApplyJobFile(CLI::App* app, const std::string& path, const std::string& tab
                                                           [](const std::string& v) { return Trim(v).empty(); });
     if (empty) throw std::invalid_argument(where + ": " + item.name + " has no value");
     if (item.inputs.size() > 1 && opt->get_items_expected_max() <= 1) {
-      throw std::invalid_argument(where + ": " + item.name + " takes one value; the file gives " +
-                                  std::to_string(item.inputs.size()) + " (a key repeated, or a list)");
+      throw std::invalid_argument(where + ": " + item.name + " takes one value; the file gives a list of " +
+                                  std::to_string(item.inputs.size()));
     }
     try {
       for (const std::string& v : item.inputs) opt->add_result(v);

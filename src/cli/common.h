@@ -64,13 +64,12 @@ void DecimalIntegers(CLI::App* app);
 /// can be written: not a directory, and in a directory that exists.
 CLI::Option* WritableFile(CLI::Option* opt);
 
-/// Line number of the first line of a TOML text that assigns `key`, 0 if none (for messages).
-int ConfigLineOf(const std::string& text, const std::string& key);
-
 /// Calls fn(item, "FILE:LINE") for each key of a TOML file, at the top level
-/// or in the table [`table`]. Throws std::invalid_argument naming `what`
-/// and the file for a syntax error, and file:line for another table.
+/// or in one of `tables`; a key of a table in `same_as_top` means the same as
+/// at the top level. Throws std::invalid_argument naming `what` and the file
+/// for a syntax error, and file:line for another table or a key given twice.
 void ForEachConfigKey(const std::string& path, const std::string& what, const std::vector<std::string>& tables,
+                      const std::vector<std::string>& same_as_top,
                       const std::function<void(const CLI::ConfigItem&, const std::string&)>& fn);
 
 /// A job file (TOML): each key names one of the command's options (without

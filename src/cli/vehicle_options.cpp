@@ -51,7 +51,8 @@ namespace {
 // [preset] strings into `preset` when given.
 model::QuarterCar ReadVehicle(const std::string& path, model::QuarterCar car, VehiclePreset* preset) {
   ForEachConfigKey(
-      path, "vehicle file", {"vehicle", "preset"}, [&](const CLI::ConfigItem& item, const std::string& where) {
+      path, "vehicle file", {"vehicle", "preset"}, {"vehicle"},
+      [&](const CLI::ConfigItem& item, const std::string& where) {
         if (!item.parents.empty() && item.parents[0] == "preset") {
           if (preset == nullptr) return;
           auto unquote = [](std::string v) {
@@ -89,8 +90,8 @@ model::QuarterCar ReadVehicle(const std::string& path, model::QuarterCar car, Ve
                                       (preset_key ? " here: it goes in the [preset] table (schemas/vehicle.md)" : ""));
         }
         if (item.inputs.size() != 1) {
-          throw std::invalid_argument(where + ": " + item.name + " must be one number, given once; the file gives " +
-                                      std::to_string(item.inputs.size()) + " values (a key repeated, or a list)");
+          throw std::invalid_argument(where + ": " + item.name + " must be one number; the file gives a list of " +
+                                      std::to_string(item.inputs.size()));
         }
         const auto v = ParseDouble(item.inputs[0]);
         if (!v)

@@ -134,9 +134,23 @@ TEST(Cli, BadVehicleFileNamesFileAndLine) {
   EXPECT_EQ(bom.code, kExitOk) << bom.err;
   std::ofstream(path) << "sprung_mass_kg = heavy\n";
   ExpectUsageError({"simulate", "--vehicle", path}, path + ":1: sprung_mass_kg = 'heavy' is not a finite number");
+  // A key given twice is named at its second line (CLI11 merged the two into one key of the first line), and so is a
+  // key at the top level and again in [vehicle], of which the first won without a word.
   std::ofstream(path) << "sprung_mass_kg = 243\nsprung_mass_kg = 300\n";
   ExpectUsageError({"simulate", "--vehicle", path},
-                   path + ":1: sprung_mass_kg must be one number, given once; the file gives 2 values");
+                   path + ":2: sprung_mass_kg is given again (first at line 1); give each key once");
+  std::ofstream(path) << "sprung_mass_kg = 243\n[vehicle]\nsprung_mass_kg = 300\n";
+  ExpectUsageError({"simulate", "--vehicle", path},
+                   path + ":3: sprung_mass_kg is given again (first at line 1, at the top level); give each key once");
+  std::ofstream(path) << "[preset]\ntitle = \"a\"\n\n[preset]\ntitle = \"b\"\n";
+  ExpectUsageError({"simulate", "--vehicle", path},
+                   path + ":5: title is given again (first at line 2, in [preset]); give each key once");
+  std::ofstream(path) << "sprung_mass_kg = [243, 300]\n";
+  ExpectUsageError({"simulate", "--vehicle", path},
+                   path + ":1: sprung_mass_kg must be one number; the file gives a list of 2");
+  // The same name in [preset] and [vehicle] is two keys, each at its own line.
+  std::ofstream(path) << "[preset]\ntitle = \"a\"\n[vehicle]\nsprung_mass_kg = 300\ntitle = 1\n";
+  ExpectUsageError({"simulate", "--vehicle", path}, path + ":5: unknown key 'title' here");
   std::remove(path.c_str());
   ExpectUsageError({"simulate", "--vehicle", TempPath("does_not_exist.toml")}, "--vehicle");
 }

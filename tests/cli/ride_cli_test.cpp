@@ -189,9 +189,19 @@ TEST(RankCli, JobFileSetsOptionsAndFlagsWin) {
   std::ofstream(job) << "top = 3\ntop = 4\n";
   const Result twice = Invoke({"rank", "--job", job});
   EXPECT_EQ(twice.code, kExitUsageError);
-  EXPECT_NE(twice.err.find(job + ":1: top takes one value; the file gives 2 (a key repeated, or a list)"),
-            std::string::npos)
+  EXPECT_NE(twice.err.find(job + ":2: top is given again (first at line 1); give each key once"), std::string::npos)
       << twice.err;
+  // At the top level and again in [rank]: the first won without a word.
+  std::ofstream(job) << "top = 3\n[rank]\ntop = 4\n";
+  const Result top_and_table = Invoke({"rank", "--job", job});
+  EXPECT_EQ(top_and_table.code, kExitUsageError);
+  EXPECT_NE(top_and_table.err.find(job + ":3: top is given again (first at line 1, at the top level)"),
+            std::string::npos)
+      << top_and_table.err;
+  std::ofstream(job) << "top = [3, 4]\n";
+  const Result list = Invoke({"rank", "--job", job});
+  EXPECT_EQ(list.code, kExitUsageError);
+  EXPECT_NE(list.err.find(job + ":1: top takes one value; the file gives a list of 2"), std::string::npos) << list.err;
   std::ofstream(job) << "pareto = 3\ntop = \n";  // a key without a value is an error, not the default
   const Result empty = Invoke({"rank", "--job", job});
   EXPECT_EQ(empty.code, kExitUsageError);
