@@ -13,9 +13,10 @@ Command SetupComfort(CLI::App& parent, ComfortOptions* o) {
   app->add_option("FILE", o->file, "CSV with a header: a time column (t_s) and an acceleration column (acc_mps2)")
       ->required()
       ->check(CLI::ExistingFile);
-  app->add_option("--column", o->columns,
-                  "acc=NAME[:UNIT] (mps2, g, mg, ft/s2) or t=NAME[:UNIT] (s, ms, us); a unit in the name "
-                  "(az_g, time_ms) is read, any other must be given")
+  app->add_option(
+         "--column", o->columns,
+         "acc=NAME[:UNIT] (mps2, g, mg, ft/s2) or t=NAME[:UNIT] (s, ms, us); a unit in the name "
+         "(az_g, time_ms) is read, any other must be given; a unit given against the name's is taken, and noted")
       ->take_all();
   Finite(app->add_option(
              "--sample-rate", o->sample_rate_hz,
@@ -39,7 +40,11 @@ int RunComfort(const ComfortOptions& o, std::ostream& out) {
   ride::MeasuredComfortOptions mo;
   mo.axis = ride::AxisFromString(o.axis);
   mo.allow_partial_band = o.allow_partial_band;
-  const ride::MeasuredComfort m = ride::RateMeasured(record, mo);
+  ride::MeasuredComfort m = ride::RateMeasured(record, mo);
+  std::vector<std::string> column_notes;  // how the record was read, first
+  for (const ride::RecordColumn& c : fo.columns)
+    if (!c.note.empty()) column_notes.push_back(c.note);
+  m.notes.insert(m.notes.begin(), column_notes.begin(), column_notes.end());
   report::Write(report::ComfortOutput{o.file, record.acc_column, record.time_column, m}, report::FormatOf(o.json), out);
   return kExitOk;
 }

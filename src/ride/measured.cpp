@@ -55,6 +55,9 @@ RecordColumn RecordColumn::Parse(const std::string& text) {
                                   ")");
     c.scale = it->second;
     c.source = Trim(c.source.substr(0, colon));
+    if (const double named = SuffixScale(c.role, c.source); named != 0.0 && named != c.scale)
+      c.note = "column '" + c.source + "' is read in " + unit + " (--column " + Trim(text) + "), not in the " +
+               c.source.substr(c.source.rfind('_') + 1) + " its name ends in";
   }
   if (c.source.empty()) throw std::invalid_argument(what + ": no column name");
   return c;
@@ -76,7 +79,7 @@ void AccelerationFileOptions::Validate() const {
 
 AccelerationRecord ParseAccelerationFile(const std::string& path, std::istream& in, const AccelerationFileOptions& o) {
   o.Validate();
-  RecordColumn acc{"acc", "acc_mps2", 0.0}, time{"t", "t_s", 0.0};
+  RecordColumn acc{"acc", "acc_mps2", 0.0, ""}, time{"t", "t_s", 0.0, ""};
   bool time_given = false;
   for (const RecordColumn& c : o.columns) (c.role == "acc" ? acc : time) = c, time_given |= c.role == "t";
   // With --sample-rate a file has no time column to read, unless it has the

@@ -19,6 +19,7 @@ struct RecordColumn {
   std::string role;    // "acc" or "t"
   std::string source;  // the header name
   double scale = 0.0;  // to SI; 0 until a unit is known (from :UNIT or the name's suffix)
+  std::string note;    // when :UNIT is not the unit the name's suffix says: that it is read in :UNIT
   /// Throws std::invalid_argument naming the option, the rule and the units.
   static RecordColumn Parse(const std::string& text);
 };

@@ -447,6 +447,11 @@ TEST(ComfortCli, RatesARideRecordWithTheKeysRideUses) {
   const Result bad = Invoke({"comfort", rec, "--column", "acc=force_N:N"});
   EXPECT_EQ(bad.code, kExitUsageError);
   EXPECT_NE(bad.err.find("--column 'acc=force_N:N': unit 'N' is not one for acc"), std::string::npos) << bad.err;
+  // A unit against the name's is the user's word, and the result says it was taken.
+  const Json in_g = Json::parse(Invoke({"comfort", rec, "--json", "--column", "acc=acc_mps2:g"}).out);
+  EXPECT_NEAR(in_g["aw_mps2"].get<double>() / j["aw_mps2"].get<double>(), 9.80665, 1e-9);
+  EXPECT_EQ(in_g["notes"][0],
+            "column 'acc_mps2' is read in g (--column acc=acc_mps2:g), not in the mps2 its name ends in");
   const Result missing = Invoke({"comfort", rec, "--column", "acc=az"});
   EXPECT_EQ(missing.code, kExitUsageError);
   EXPECT_NE(missing.err.find(rec + ":"), std::string::npos) << missing.err;

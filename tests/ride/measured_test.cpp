@@ -95,6 +95,14 @@ TEST(MeasuredComfort, UnitsComeFromTheNameOrTheOptionAndAreNeverGuessed) {
                    "r.csv:2: the unit of column 'az' is not known: give it, as in --column acc=az:UNIT");
   az.columns = {RecordColumn::Parse("acc=az:mg")};
   EXPECT_NEAR(Parse(SineCsv("az", 500.0, 2.0, 5.0, 1000.0, 0.0), az).acc_mps2[25], 9.80665, 1e-6);  // 1000 mg
+  // A unit given against the name's is taken, and said: it was taken without a word.
+  EXPECT_EQ(RecordColumn::Parse("acc=az_g:mps2").note,
+            "column 'az_g' is read in mps2 (--column acc=az_g:mps2), not in the g its name ends in");
+  EXPECT_EQ(RecordColumn::Parse("acc=az_g:mps2").scale, 1.0);
+  EXPECT_EQ(RecordColumn::Parse("acc=az_g:g").note, "");
+  EXPECT_EQ(RecordColumn::Parse("acc=az_mps2:m/s2").note, "");  // the same unit, spelled otherwise
+  EXPECT_EQ(RecordColumn::Parse("t=time_ms:s").note,
+            "column 'time_ms' is read in s (--column t=time_ms:s), not in the ms its name ends in");
   EXPECT_THROW(RecordColumn::Parse("acc=az:furlong"), std::invalid_argument);
   EXPECT_THROW(RecordColumn::Parse("speed=v"), std::invalid_argument);
 }
