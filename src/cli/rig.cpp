@@ -55,7 +55,10 @@ Command SetupImportRig(CLI::App& import, ImportRigOptions* o) {
   app->add_option("file", o->file, "Rig record CSV")->required()->check(CLI::ExistingFile);
   app->add_option("--db", o->db, "Catalogue to import into (created if missing); not the shipped one");
   app->add_option("--name", o->name, "Run name (default: the file name without extension)");
-  app->add_option("--column", o->columns, "CANONICAL=[-]SOURCE[:UNIT], e.g. rel_m=-stroke:mm (repeatable)");
+  app->add_option(
+      "--column", o->columns,
+      "CANONICAL=[-]SOURCE[:UNIT], e.g. rel_m=-stroke:mm (repeatable); without :UNIT, a unit SOURCE's name ends in "
+      "(stroke_mm) is read");
   Finite(app->add_option("--jitter-tolerance", o->jitter_tolerance,
                          "Largest sample-interval deviation from the median, as a fraction"))
       ->capture_default_str();
@@ -78,6 +81,8 @@ int RunImportRig(const ImportRigOptions& o, std::ostream& out) {
   result.samples = static_cast<int64_t>(record.size());
   result.sample_rate_hz = record.sample_rate_hz;
   result.duration_s = record.duration_s();
+  for (const rig::ColumnMapping& c : ro.columns)
+    if (!c.note.empty()) result.notes.push_back(c.note);
   result.metadata_keys = static_cast<int>(record.metadata.size());
   for (const auto& [c, v] : record.extra) result.extra_channels.push_back(c);
   report::Write(result, report::FormatOf(o.json), out);

@@ -90,6 +90,7 @@ void to_json(Json& j, const ImportRigOutput& r) {
        {"duration_s", r.duration_s},
        {"metadata_keys", r.metadata_keys},
        {"extra_channels", r.extra_channels},
+       {"notes", r.notes},
        {"db", r.db_path}};
 }
 
@@ -101,14 +102,16 @@ void from_json(const Json& j, ImportRigOutput& r) {
   r.duration_s = Num(j, "duration_s");
   r.metadata_keys = j.at("metadata_keys").get<int>();
   r.extra_channels = j.at("extra_channels").get<std::vector<std::string>>();
+  r.notes = j.at("notes").get<std::vector<std::string>>();
   r.db_path = j.at("db").get<std::string>();
 }
 
 void WriteText(const ImportRigOutput& r, const TextOptions&, std::ostream& out) {
   out << "Imported rig run " << r.run_id << " '" << r.name << "': " << r.samples << " samples at "
       << ToText(r.sample_rate_hz, 6) << " Hz (" << ToText(r.duration_s, 6) << " s), " << r.metadata_keys
-      << " metadata keys, " << r.extra_channels.size() << " extra channels, into " << r.db_path
-      << "\nNext: dampsel fit " << r.run_id << " --db " << r.db_path << '\n';
+      << " metadata keys, " << r.extra_channels.size() << " extra channels, into " << r.db_path << '\n';
+  for (const std::string& note : r.notes) out << Wrap("note: " + note, 120, "  ");
+  out << "Next: dampsel fit " << r.run_id << " --db " << r.db_path << '\n';
 }
 
 void to_json(Json& j, const FitOutput& f) {

@@ -36,6 +36,7 @@ struct ImportRigOutput {
   double sample_rate_hz = 0.0, duration_s = 0.0;
   int metadata_keys = 0;
   std::vector<std::string> extra_channels;
+  std::vector<std::string> notes;  // how the record was read, where its names alone would say otherwise
 };
 
 void to_json(Json& j, const ImportRigOutput& r);

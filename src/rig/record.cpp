@@ -28,15 +28,29 @@ std::vector<double>& RigRecord::channel(const std::string& name) {
 
 namespace {
 
-// Scale to SI of a unit for a canonical channel.
-double UnitScale(const std::string& canonical, const std::string& unit, const std::string& what) {
+// The units of a canonical channel, with their scale to SI.
+const std::map<std::string, double>& UnitsOf(const std::string& canonical) {
   static const std::map<std::string, std::map<std::string, double>> units = {
       {"t_s", {{"s", 1.0}, {"ms", 1e-3}}},
       {"zr_m", {{"m", 1.0}, {"mm", 1e-3}, {"cm", 1e-2}, {"in", 0.0254}}},
       {"rel_m", {{"m", 1.0}, {"mm", 1e-3}, {"cm", 1e-2}, {"in", 0.0254}}},
       {"force_N", {{"N", 1.0}, {"kN", 1e3}, {"lbf", 4.4482216152605}}},
       {"acc_mps2", {{"mps2", 1.0}, {"g", 9.80665}}}};
-  const auto& allowed = units.at(canonical);
+  return units.at(canonical);
+}
+
+// The unit a source name ends in ("stroke_mm", "az_g") if it is one of the
+// canonical channel's, else empty.
+std::string SuffixUnit(const std::string& canonical, const std::string& source) {
+  const auto underscore = source.rfind('_');
+  if (underscore == std::string::npos) return {};
+  const std::string unit = source.substr(underscore + 1);
+  return UnitsOf(canonical).count(unit) > 0 ? unit : std::string();
+}
+
+// Scale to SI of a unit for a canonical channel.
+double UnitScale(const std::string& canonical, const std::string& unit, const std::string& what) {
+  const auto& allowed = UnitsOf(canonical);
   const auto it = allowed.find(unit);
   if (it == allowed.end()) {
     std::string list;
@@ -61,11 +75,16 @@ ColumnMapping ColumnMapping::Parse(const std::string& text) {
   std::string source = Trim(text.substr(eq + 1));
   if (!source.empty() && source[0] == '-') m.scale = -1.0, source = source.substr(1);
   const auto colon = source.rfind(':');
-  if (colon != std::string::npos) {
-    m.scale *= UnitScale(m.canonical, Trim(source.substr(colon + 1)), what);
-    source = Trim(source.substr(0, colon));
-  }
+  const std::string unit = colon == std::string::npos ? "" : Trim(source.substr(colon + 1));
+  source = Trim(source.substr(0, colon));
   if (source.empty()) throw std::invalid_argument(what + ": no source column");
+  // Without :UNIT, the unit the name ends in, else the canonical's own (SI).
+  const std::string named = SuffixUnit(m.canonical, source);
+  const bool given = colon != std::string::npos;
+  if (given || !named.empty()) m.scale *= UnitScale(m.canonical, given ? unit : named, what);
+  if (given && !named.empty() && UnitScale(m.canonical, named, what) != std::abs(m.scale))
+    m.note = "column '" + source + "' is read in " + unit + " (--column " + Trim(text) + "), not in the " + named +
+             " its name ends in";
   m.source = source;
   return m;
 }

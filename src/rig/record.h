@@ -40,6 +40,7 @@ struct RigRecord {
 struct ColumnMapping {
   std::string canonical, source;
   double scale = 1.0;  // to SI, negative when negated
+  std::string note;    // when :UNIT is not the unit the source's name ends in: that it is read in :UNIT
   /// Throws std::invalid_argument naming the mapping and the rule.
   static ColumnMapping Parse(const std::string& text);
 };

@@ -129,6 +129,18 @@ TEST_F(RigCli, ColumnMappingAndExtraChannels) {
                              "--column", "rel_m=-stroke:mm", "--column", "force_N=load:kN", "--json"});
   ASSERT_EQ(imp.code, kExitOk) << imp.err;
   EXPECT_NE(imp.out.find("\"extra_channels\":[\"temp_C\"]"), std::string::npos) << imp.out;
+  EXPECT_NE(imp.out.find("\"notes\":[]"), std::string::npos) << imp.out;
+  // The unit in a name is read; one given against it is said, in the text as in the JSON.
+  std::string named = s;
+  named.replace(named.find("time,road,stroke,load"), 21, "time_ms,road,stroke_mm,load_kN");
+  const Result by_name =
+      Invoke({"import", "rig", Write("named.csv", named), "--db", db_, "--column", "t_s=time_ms", "--column",
+              "zr_m=road:m", "--column", "rel_m=-stroke_mm", "--column", "force_N=load_kN:N", "--name", "named"});
+  ASSERT_EQ(by_name.code, kExitOk) << by_name.err;
+  EXPECT_NE(by_name.out.find("note: column 'load_kN' is read in N (--column force_N=load_kN:N), not in the kN its name "
+                             "ends in"),
+            std::string::npos)
+      << by_name.out;
   const Result fit = Invoke({"fit", "other", "--db", db_, "--model", "linear", "--json"});
   ASSERT_EQ(fit.code, kExitOk) << fit.err;
   const auto b = fit.out.find("\"damping_Nspm\":");

@@ -243,7 +243,7 @@ TEST(Output, RigResultsRoundTrip) {
   Write(m, Format::kCsv, csv);
   EXPECT_NE(csv.str().find("\n1,4,\"USC \"\"x\"\"\",\"t1\",0,"), std::string::npos) << csv.str();
 
-  ImportRigOutput i{5, "run", "cat.sqlite", 1000, 500.0, 2.0, 3, {"acc_mps2"}};
+  ImportRigOutput i{5, "run", "cat.sqlite", 1000, 500.0, 2.0, 3, {"acc_mps2"}, {"column 'a_g' is read in mps2"}};
   ExpectRoundTrip(i);
 }
 

@@ -84,6 +84,20 @@ TEST(RigRecord, ColumnMappingParsesUnitsAndSign) {
   EXPECT_DOUBLE_EQ(m.scale, -1e-3);
   EXPECT_DOUBLE_EQ(ColumnMapping::Parse("acc_mps2=a:g").scale, 9.80665);
   EXPECT_DOUBLE_EQ(ColumnMapping::Parse("force_N=load:lbf").scale, 4.4482216152605);
+  // Without :UNIT, a unit the name ends in is read: az_g was taken in m/s², 9.8 times too small, without a word.
+  EXPECT_DOUBLE_EQ(ColumnMapping::Parse("acc_mps2=az_g").scale, 9.80665);
+  EXPECT_DOUBLE_EQ(ColumnMapping::Parse("rel_m=-stroke_mm").scale, -1e-3);
+  EXPECT_DOUBLE_EQ(ColumnMapping::Parse("force_N=load_kN").scale, 1e3);
+  EXPECT_DOUBLE_EQ(ColumnMapping::Parse("t_s=time_ms").scale, 1e-3);
+  EXPECT_DOUBLE_EQ(ColumnMapping::Parse("rel_m=stroke_rear").scale, 1.0);  // not a unit: the canonical's own
+  EXPECT_EQ(ColumnMapping::Parse("acc_mps2=az_g").note, "");
+  // A unit given against the name's is the user's word, taken and said.
+  const ColumnMapping against = ColumnMapping::Parse("rel_m=-stroke_mm:in");
+  EXPECT_DOUBLE_EQ(against.scale, -0.0254);
+  EXPECT_EQ(against.note,
+            "column 'stroke_mm' is read in in (--column rel_m=-stroke_mm:in), not in the mm its name ends in");
+  EXPECT_EQ(ColumnMapping::Parse("rel_m=stroke_mm:mm").note, "");
+  EXPECT_THROW(ColumnMapping::Parse("rel_m=stroke:"), std::invalid_argument);  // an empty unit is not none
   EXPECT_THROW(ColumnMapping::Parse("rel_m"), std::invalid_argument);
   EXPECT_THROW(ColumnMapping::Parse("t_s=time:h"), std::invalid_argument);
   RigReadOptions twice;
