@@ -166,6 +166,8 @@ TEST_F(RigCli, EveryBadRecordIsRejectedWithItsLineAndTheCatalogueUnchanged) {
   replace_line(ragged, 50, "0.046,0,0,0");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {Write("nocol.csv", Record(500, "t_s,zr_m,rel_m,load,acc_mps2")), "nocol.csv:3: missing column 'force_N'"},
+      {Write("mm.csv", Record(500, "t_s,zr_m,rel_mm,force_N,acc_mps2")),
+       "mm.csv:3: missing column 'rel_m' ('rel_mm' is there: --column rel_m=rel_mm reads it)"},
       {Write("nocols.csv", Record(500, "t_s,zr_m,x,load,acc_mps2")),
        "nocols.csv:3: missing columns 'rel_m', 'force_N'; the header has: 't_s,zr_m,x,load,acc_mps2'"},
       {Write("dup.csv", dup),
