@@ -4,6 +4,7 @@
 #include <cmath>
 #include <complex>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -295,6 +296,15 @@ RoadSpec RoadSpec::Parse(const std::string& text) {
     r.kind = Kind::kFile;
     r.path = arg;
   } else {
+    // A known kind with the wrong number of values, or an unknown kind.
+    const std::map<std::string, std::pair<std::size_t, std::string>> forms = {
+        {"step", {1, "step:H takes 1 number (the height, m)"}},
+        {"bump", {2, "bump:H,L takes 2 numbers (the height and the length, m)"}},
+        {"sweep", {3, "sweep:A,F0,F1 takes 3 numbers (the amplitude, m, and the start and end frequencies, Hz)"}},
+        {"file", {1, "file:PATH takes the path of a profile (schemas/road-profiles.md)"}}};
+    if (const auto form = forms.find(kind); form != forms.end())
+      throw std::invalid_argument("--road " + text + ": " + form->second.second + ", got " +
+                                  (kind == "file" ? "none" : std::to_string(parts.size())));
     throw std::invalid_argument("--road: unknown road '" + text +
                                 "' (iso8608:A-H, step:H, bump:H,L, sweep:A,F0,F1, file:PATH)");
   }
@@ -302,17 +312,22 @@ RoadSpec RoadSpec::Parse(const std::string& text) {
 }
 
 RoadSignal RoadSpec::Generate(const SamplingOptions& s, uint64_t seed) const {
-  switch (kind) {
-    case Kind::kIso8608:
-      return SynthesizeIso8608(iso, s, seed);
-    case Kind::kStep:
-      return Step(height_m, s);
-    case Kind::kBump:
-      return Bump(height_m, length_m, s);
-    case Kind::kSweep:
-      return SineSweep(height_m, f0_hz, f1_hz, s);
-    case Kind::kFile:
-      return MeasuredProfile(path, s);
+  if (kind == Kind::kFile) return MeasuredProfile(path, s);  // its messages name the file, and the line
+  try {
+    switch (kind) {
+      case Kind::kIso8608:
+        return SynthesizeIso8608(iso, s, seed);
+      case Kind::kStep:
+        return Step(height_m, s);
+      case Kind::kBump:
+        return Bump(height_m, length_m, s);
+      case Kind::kSweep:
+        return SineSweep(height_m, f0_hz, f1_hz, s);
+      case Kind::kFile:
+        break;
+    }
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("--road " + ToString() + ": " + e.what());
   }
   throw std::logic_error("road kind");
 }

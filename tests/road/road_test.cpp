@@ -196,7 +196,20 @@ TEST(Road, SpecParsing) {
   EXPECT_EQ(RoadSpec::Parse("bump:0.05,2").length_m, 2.0);
   EXPECT_EQ(ErrorOf([] { RoadSpec::Parse("iso8608:Z"); }), "--road iso8608:Z: ISO 8608 class must be A to H, got 'Z'");
   EXPECT_THROW(RoadSpec::Parse("cobbles"), std::invalid_argument);
-  EXPECT_THROW(RoadSpec::Parse("bump:0.05"), std::invalid_argument);
+  // A known road with the wrong count says what it takes ("unknown road 'bump:0.05'" did not).
+  EXPECT_EQ(ErrorOf([] { RoadSpec::Parse("bump:0.05"); }),
+            "--road bump:0.05: bump:H,L takes 2 numbers (the height and the length, m), got 1");
+  EXPECT_EQ(ErrorOf([] { RoadSpec::Parse("step:0.1,2"); }),
+            "--road step:0.1,2: step:H takes 1 number (the height, m), got 2");
+  EXPECT_EQ(
+      ErrorOf([] { RoadSpec::Parse("sweep:0.01,1"); }).rfind("--road sweep:0.01,1: sweep:A,F0,F1 takes 3 numbers", 0),
+      0u);
+  EXPECT_EQ(ErrorOf([] { RoadSpec::Parse("file:"); }).rfind("--road file:: file:PATH takes the path of a profile", 0),
+            0u);
+  // What the road cannot be made from names the road, as its parse does ("bump: it ends at 2.5 s" did not).
+  const SamplingOptions two_seconds{10.0, 2.0, 1e-3};
+  EXPECT_EQ(ErrorOf([&] { RoadSpec::Parse("bump:0.05,20").Generate(two_seconds, 1); }),
+            "--road bump:0.05,20: bump: it ends at 2.5 s, after the record's 2 s; run longer");
   SamplingOptions bad;
   bad.speed_mps = 0.0;
   EXPECT_THROW(bad.Validate(), std::invalid_argument);
