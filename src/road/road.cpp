@@ -201,12 +201,22 @@ RoadSignal MeasuredProfile(const std::string& path, const SamplingOptions& s) {
     line = Trim(line);
     if (!line.empty() && line[0] != '#') break;
   }
+  // The header: distance or time, then height, each with its unit.
   const std::vector<std::string> header = SplitCsv(line);
-  if (header.size() != 2 || (header[0] != "distance_m" && header[0] != "time_s") || header[1] != "height_m") {
-    throw std::invalid_argument(path + ":" + std::to_string(n) +
-                                ": header must be 'distance_m,height_m' or 'time_s,height_m'");
+  const std::map<std::string, double> first_units = {{"distance_m", 1.0},
+                                                     {"distance_mm", 1e-3},
+                                                     {"distance_km", 1e3},
+                                                     {"time_s", 1.0},
+                                                     {"time_ms", 1e-3}},
+                                      height_units = {{"height_m", 1.0}, {"height_cm", 1e-2}, {"height_mm", 1e-3}};
+  if (header.size() != 2 || first_units.count(header[0]) == 0 || height_units.count(header[1]) == 0) {
+    throw std::invalid_argument(path + ":" + std::to_string(n) + ": the header " + QuoteCell(line) +
+                                " is not distance_m,height_m or time_s,height_m (other units: distance_mm, "
+                                "distance_km, time_ms, height_cm, height_mm)" +
+                                DelimiterHint(line));
   }
-  const bool by_distance = header[0] == "distance_m";
+  const bool by_distance = header[0].rfind("distance_", 0) == 0;
+  const double x_scale = first_units.at(header[0]), z_scale = height_units.at(header[1]);
   const double max_gap = by_distance ? 1.0 : 0.1;
   std::vector<double> x, z;
   while (std::getline(in, line)) {
@@ -219,13 +229,13 @@ RoadSignal MeasuredProfile(const std::string& path, const SamplingOptions& s) {
                                   std::to_string(cells.size()));
     double xv = 0.0, zv = 0.0;
     try {
-      xv = ParseNumber(cells[0], header[0]);
-      zv = ParseNumber(cells[1], "height_m");
+      xv = ParseNumber(cells[0], header[0]) * x_scale;
+      zv = ParseNumber(cells[1], header[1]) * z_scale;
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(path + ":" + std::to_string(n) + ": " + e.what());
     }
     if (!x.empty() && !(xv > x.back())) {
-      throw std::invalid_argument(path + ":" + std::to_string(n) + ": " + header[0] + " " + ToText(xv) +
+      throw std::invalid_argument(path + ":" + std::to_string(n) + ": " + header[0] + " " + Trim(cells[0]) +
                                   " does not increase");
     }
     if (!x.empty() && xv - x.back() > max_gap) {

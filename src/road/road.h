@@ -65,8 +65,9 @@ RoadSignal Bump(double height_m, double length_m, const SamplingOptions& samplin
 /// Sine of amplitude with frequency swept linearly f0 → f1 over the duration
 /// (both at most the Nyquist frequency of the time step).
 RoadSignal SineSweep(double amplitude_m, double f0_hz, double f1_hz, const SamplingOptions& sampling);
-/// A measured profile CSV with a header: distance_m (or time_s) and height_m
-/// columns; linear between points. Distance/time must increase strictly and
+/// A measured profile CSV (schemas/road-profiles.md) with a header: distance_m
+/// (or time_s) and height_m columns, or those quantities in another unit the
+/// header names (distance_mm, height_mm, …); linear between points. Distance/time must increase strictly and
 /// consecutive points may not be more than max_gap apart (distance: 1 m,
 /// time: 0.1 s). Throws std::invalid_argument with file:line.
 RoadSignal MeasuredProfile(const std::string& path, const SamplingOptions& sampling);

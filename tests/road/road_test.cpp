@@ -188,6 +188,20 @@ TEST(Road, MeasuredProfileRules) {
   EXPECT_NEAR(MeasuredProfile(p, s).z_m[550], 0.0055, 1e-12);
   std::ofstream(p) << "distance_m,height_m\n0,0\n1,0.01,3\n";
   EXPECT_EQ(ErrorOf([&] { MeasuredProfile(p, s); }), p + ":3: expected two columns, got 3");
+  // Other units, by the header: the same profile in mm along and in height.
+  {
+    std::ofstream f(p);
+    f << "distance_mm,height_mm\n";
+    for (int i = 0; i <= 30; ++i) f << 1000 * i << "," << (i <= 10 ? 1.0 * i : 0.0) << "\n";
+  }
+  EXPECT_NEAR(MeasuredProfile(p, s).z_m[550], 0.0055, 1e-12);
+  EXPECT_NEAR(MeasuredProfile(p, s).zdot_mps[550], 0.01, 1e-12);
+  std::ofstream(p) << "distance_m,height_in\n0,0\n1,1\n";
+  EXPECT_EQ(ErrorOf([&] { MeasuredProfile(p, s); }),
+            p + ":1: the header 'distance_m,height_in' is not distance_m,height_m or time_s,height_m (other units: "
+                "distance_mm, distance_km, time_ms, height_cm, height_mm)");
+  std::ofstream(p) << "distance_m;height_m\n0;0\n";
+  EXPECT_NE(ErrorOf([&] { MeasuredProfile(p, s); }).find("semicolons"), std::string::npos);
   std::filesystem::remove(p);
 }
 
