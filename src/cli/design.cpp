@@ -1,6 +1,9 @@
 #include "cli/design.h"
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <sstream>
 #include <stdexcept>
 
@@ -12,13 +15,15 @@
 namespace dampsel::cli {
 namespace {
 
+constexpr int kMaxWeightOrder = 20;  // of a weight's denominator
+
 std::vector<double> ParseCoefficients(const std::string& text, const std::string& what) {
   std::vector<double> c;
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
-    const auto v = ParseDouble(item);
-    if (!v) throw std::invalid_argument(what + ": '" + item + "' is not a finite number");
+    const auto v = ParseDouble(Trim(item));
+    if (!v) throw std::invalid_argument(what + ": '" + Trim(item) + "' is not a finite number");
     c.push_back(*v);
   }
   if (c.empty()) throw std::invalid_argument(what + ": no coefficients");
@@ -36,6 +41,35 @@ std::optional<control::Rational> ParseWeight(const std::string& text, const std:
   control::Rational r{ParseCoefficients(text.substr(0, slash), what + " numerator"),
                       ParseCoefficients(text.substr(slash + 1), what + " denominator")};
   r.Validate(what);
+  // Checked here, before the synthesis: it would name the failed assumption
+  // (D12 rank, detectability) rather than the weight.
+  if (std::all_of(r.num.begin(), r.num.end(), [](double c) { return c == 0.0; }))
+    throw std::invalid_argument(what + ": the numerator is zero, which weights nothing" +
+                                (what == "--w1" ? std::string() : " (to leave the term out, give none)"));
+  // The weight's poles, the roots of the denominator, from its companion matrix.
+  std::vector<double> den = r.den;
+  while (den.front() == 0.0) den.erase(den.begin());
+  const int order = static_cast<int>(den.size()) - 1;
+  if (order > kMaxWeightOrder)
+    throw std::invalid_argument(what + ": the denominator has degree " + std::to_string(order) + ", above " +
+                                std::to_string(kMaxWeightOrder) + " (a weight shapes a few corner frequencies)");
+  if (order > 0) {
+    Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(order, order);
+    for (int k = 0; k < order; ++k) companion(0, k) = -den[static_cast<std::size_t>(k) + 1] / den[0];
+    if (order > 1) companion.bottomLeftCorner(order - 1, order - 1).setIdentity();
+    if (!companion.allFinite())
+      throw std::invalid_argument(what + ": the denominator's coefficients are too far apart to find its poles");
+    for (const std::complex<double>& pole : companion.eigenvalues()) {
+      // On the imaginary axis to rounding (1/(s² + 1) gives a real part of ±1e-17) is not stable either.
+      const double tol = 1e-9 * std::max(1.0, std::abs(pole));
+      if (pole.real() < -tol) continue;
+      const double re = std::abs(pole.real()) < tol ? 0.0 : pole.real(), im = std::abs(pole.imag());
+      throw std::invalid_argument(what + ": " + text + " has a pole at s = " + ToText(re, 4) +
+                                  (im < tol ? "" : " ± " + ToText(im, 4) + "i") +
+                                  ", not in the open left half-plane: a weight must be stable (an integrator 1/s "
+                                  "cannot be weighted in H2)");
+    }
+  }
   return r;
 }
 

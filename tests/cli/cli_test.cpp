@@ -170,10 +170,23 @@ TEST(Cli, EachBadInputGetsOneClearMessage) {
   ExpectUsageError({"frobnicate"}, "unknown command 'frobnicate'");
   ExpectUsageError({}, "A subcommand is required");
   ExpectUsageError({"design", "--w1", "1/1"}, "W1 = (1)/(1) must be strictly proper");
-  ExpectUsageError({"design", "--w1", "1/1,0"}, "(C2, A) is not detectable");
+  // An unstable or zero weight is named as such, before the synthesis names the assumption it breaks
+  // ("(C2, A) is not detectable", "D12 must have full column rank", "W1 = (0)/(1) must be strictly proper").
+  ExpectUsageError({"design", "--w1", "1/1,0"},
+                   "--w1: 1/1,0 has a pole at s = 0, not in the open left half-plane: a weight must be stable");
+  ExpectUsageError({"design", "--w1", "1000/-0.01,1"}, "--w1: 1000/-0.01,1 has a pole at s = 100, not in the open");
+  ExpectUsageError({"design", "--w3", "0.01,1/1,0,4"}, "--w3: 0.01,1/1,0,4 has a pole at s = 0 ± 2i");
+  ExpectUsageError({"design", "--w1", "0/0.01,1"}, "--w1: the numerator is zero, which weights nothing");
+  ExpectUsageError({"design", "--w2", "0,0/1", "--w3", "none"},
+                   "--w2: the numerator is zero, which weights nothing (to leave the term out, give none)");
+  ExpectUsageError({"design", "--w1", "1/1e-300,1e300"}, "--w1: the denominator's coefficients are too far apart");
+  std::string high = "1/1";
+  for (int k = 0; k < 21; ++k) high += ",1";
+  ExpectUsageError({"design", "--w1", high}, "--w1: the denominator has degree 21, above 20");
+  // Spaces around the numbers, as a job or a shell script may give them.
+  EXPECT_EQ(Invoke({"design", "--w1", " 1000 / 0.01 , 1 "}).code, kExitOk);
   ExpectUsageError({"design", "--w3", "none"}, "give W2, W3 or both");
   ExpectUsageError({"design", "--w3", "1,0,0/1"}, "W3");
-  ExpectUsageError({"design", "--w2", "0/1", "--w3", "none"}, "D12 must have full column rank");
   ExpectUsageError({"design", "--w1", "abc/1"}, "--w1 numerator: 'abc' is not a finite number");
   ExpectUsageError({"design", "--sensitivity-at", "-5"}, "--sensitivity-at");
   ExpectUsageError({"simulate", "--csv", "/nonexistent-dir/x.csv"},
