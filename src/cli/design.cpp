@@ -83,9 +83,10 @@ Command SetupDesign(CLI::App& parent, DesignOptions* o) {
                          "Reference stiffness K̄/Ks the design plant is built for"),
          Range::kPositive)
       ->capture_default_str();
-  Finite(
-      app->add_option("--sensitivity-at", o->sensitivity_at_rad_s, "Frequencies ω [rad/s] at which to report |S(jω)|"),
-      Range::kPositive);
+  Finite(app->add_option("--sensitivity-at", o->sensitivity_at_rad_s,
+                         "Frequencies ω [rad/s] at which to report |S(jω)| (1 10, or 1,10)")
+             ->delimiter(','),
+         Range::kPositive);
   app->add_option("--w1", o->w1, "Weight on S, NUM/DEN (strictly proper)")->capture_default_str();
   app->add_option("--w2", o->w2, "Weight on K·S, NUM/DEN or none")->capture_default_str();
   app->add_option("--w3", o->w3, "Weight on T, NUM/DEN or none (may be improper if W3·PP is proper)")

@@ -53,9 +53,10 @@ Command SetupShow(CLI::App& parent, ShowOptions* o) {
       ->capture_default_str();
   Finite(app->add_option("--sprung-mass-kg", o->sprung_mass_kg, "Sprung (corner) mass, for ζ"), Range::kPositive)
       ->capture_default_str();
-  Finite(
-      app->add_option("--speeds", o->speeds_mps, "Force and equivalent damping at these speeds [m/s], both branches"),
-      Range::kPositive);
+  Finite(app->add_option("--speeds", o->speeds_mps,
+                         "Force and equivalent damping at these speeds [m/s], both branches (0.05 0.3, or 0.05,0.3)")
+             ->delimiter(','),
+         Range::kPositive);
   app->add_flag("--validate", o->validate, "Leave-one-out check of the adjuster interpolation (adjustable dampers)");
   app->add_option("--at", o->at, "Interpolated curve at an adjuster position, e.g. LS=3,HS=4.3 (adjustable dampers)");
   auto* json = app->add_flag("--json", o->json, "JSON output (all points)");

@@ -89,6 +89,8 @@ TEST_F(CatalogueCli, ListShowAndCheckTheShippedCatalogue) {
   ASSERT_EQ(speeds.code, kExitOk) << speeds.err;
   EXPECT_NE(speeds.out.find("-5789"), std::string::npos) << speeds.out;  // the FEDA hf table at −0.13 m/s
   EXPECT_NE(speeds.out.find('*'), std::string::npos);                    // 1 m/s is past the table
+  // A comma list, as --kind and --scenarios take ("'0.13,1.0' is not a number").
+  EXPECT_EQ(Invoke({"show", "3", "--setting", "hf", "--speeds", "0.13,1.0"}).out, speeds.out);
   const Result zero = Invoke({"show", "3", "--speeds", "0.1", "0"});
   EXPECT_EQ(zero.code, kExitUsageError);
   EXPECT_NE(zero.err.find("--speeds: '0' must be > 0"), std::string::npos) << zero.err;

@@ -35,6 +35,9 @@ TEST(Cli, DesignJsonHasTheDocumentedKeys) {
                           "\"closed_loop_h2_norm\":", "\"sensitivity_db\":[[200.0,"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
   }
+  const Result list = Invoke({"design", "--json", "--sensitivity-at", "200,10"});
+  EXPECT_NE(list.out.find("\"sensitivity_db\":[[200.0,"), std::string::npos) << list.out;
+  EXPECT_NE(list.out.find("[10.0,"), std::string::npos) << list.out;
 }
 
 TEST(Cli, SimulateWritesTheExactCsvHeaderAndSummary) {
