@@ -25,11 +25,22 @@ std::string Str(const json& j, const char* key, const std::string& where, bool r
   return j[key].get<std::string>();
 }
 
+// A JSON value of the wrong type at `where`, without the library's prefix
+// ("[json.exception.type_error.302] type must be string, but is number").
+std::invalid_argument TypeError(const std::string& where, const json::exception& e) {
+  std::string what = e.what();
+  if (const auto close = what.find("] "); what.rfind("[json.exception.", 0) == 0 && close != std::string::npos)
+    what = what.substr(close + 2);
+  return std::invalid_argument(where + ": " + what);
+}
+
 DamperInfo DamperFromManifest(const json& d, const std::string& where) {
   DamperInfo info;
   info.make = Str(d, "make", where);
   info.model = Str(d, "model", where);
   info.valving = Str(d, "valving", where, false);
+  if (d.contains("adjustable") && !d["adjustable"].is_boolean())
+    throw std::invalid_argument(where + ": 'adjustable' must be true or false");
   info.adjustable = d.value("adjustable", false);
   info.kind = Str(d, "kind", where);
   info.source_repository = Str(d, "source_repository", where, false);
@@ -46,7 +57,10 @@ DamperInfo DamperFromManifest(const json& d, const std::string& where) {
     if (a.contains("softer")) x.softer = damper::SofterFromString(Str(a, "softer", where));
     info.adjusters.push_back(std::move(x));
   }
-  for (const auto& n : d.value("label_adjusters", json::array())) info.label_adjusters.push_back(n.get<std::string>());
+  for (const auto& n : d.value("label_adjusters", json::array())) {
+    if (!n.is_string()) throw std::invalid_argument(where + ": 'label_adjusters' must be an array of names");
+    info.label_adjusters.push_back(n.get<std::string>());
+  }
   info.Validate();
   return info;
 }
@@ -58,9 +72,16 @@ void ImportDynoEntry(Database& db, const std::filesystem::path& base, const json
   std::map<std::string, double> adjusters;
   // Bind the objects first: items() of a temporary would dangle in the loop.
   const json adjusters_json = f.value("adjusters", json::object()), metadata_json = f.value("metadata", json::object());
-  for (const auto& [k, v] : adjusters_json.items()) adjusters[k] = v.get<double>();
+  for (const auto& [k, v] : adjusters_json.items()) {
+    if (!v.is_number()) throw std::invalid_argument(where + ": adjuster '" + k + "' must be a number");
+    adjusters[k] = v.get<double>();
+  }
   std::optional<double> psi;
-  if (f.contains("gas_pressure_psi")) psi = f["gas_pressure_psi"].get<double>();
+  if (f.contains("gas_pressure_psi")) {
+    if (!f["gas_pressure_psi"].is_number())
+      throw std::invalid_argument(where + ": 'gas_pressure_psi' must be a number");
+    psi = f["gas_pressure_psi"].get<double>();
+  }
   damper::DynoOptions po;
   po.cutoff_hz = f.value("cutoff_hz", po.cutoff_hz);
   DynoImportRequest r =
@@ -71,6 +92,48 @@ void ImportDynoEntry(Database& db, const std::filesystem::path& base, const json
   report.fits += s.fits_added;
   report.settings += s.settings_added;
   report.points += s.points_added;
+  ++report.files;
+}
+
+// One file of a damper's entry: a dyno run, or a curve file in its format.
+void ImportEntry(Database& db, const std::filesystem::path& base, const json& f, const std::string& where,
+                 const DamperInfo& info, BuildReport& report) {
+  if (Str(f, "format", where) == "dyno") {
+    ImportDynoEntry(db, base, f, where, info, report);
+    return;
+  }
+  CurveFileOptions o;
+  o.format = CurveFormatFromString(Str(f, "format", where));
+  o.velocity_to_mps = VelocityUnitToMps(Str(f, "velocity_unit", where));
+  o.force_to_N = ForceUnitToN(Str(f, "force_unit", where));
+  o.setting = Str(f, "setting", where, false);
+  o.row = Str(f, "row", where, false);
+  o.positive_velocity_is_extension = Str(f, "positive_velocity", where, false) != "compression";
+  std::string repairs;
+  for (const auto& r : f.value("repairs", json::array())) {
+    if (!r.is_string()) throw std::invalid_argument(where + ": 'repairs' must be an array of rule names");
+    o.repairs.insert(RepairRuleFromString(r.get<std::string>()));
+    if (!repairs.empty()) repairs += ',';
+    repairs += r.get<std::string>();
+  }
+  // Paths are stored relative to db/ so that the catalogue does not
+  // depend on where the repository was checked out.
+  const std::string rel = Str(f, "path", where);
+  ParsedCurveFile parsed = ReadCurveFile((base / rel).string(), o);
+  parsed.path = rel;
+  DamperInfo file_info = info;
+  file_info.source_path = Str(f, "source_path", where, false);
+  std::ostringstream options;
+  options << "format=" << Str(f, "format", where) << " velocity_unit=" << Str(f, "velocity_unit", where)
+          << " force_unit=" << Str(f, "force_unit", where) << " repairs=" << repairs;
+  if (!o.row.empty()) options << " row=" << o.row;
+  ImportRequest req{&parsed, ImportHash((base / rel).string(), o.row), options.str(), file_info, true};
+  const ImportSummary s = ImportCurves(db, req);  // fits each new branch
+  report.fits += s.fits_added;
+  report.settings += s.settings_added;
+  report.points += s.points_added;
+  report.repairs += static_cast<int>(parsed.repairs.size());
+  report.cross_checks.insert(report.cross_checks.end(), s.cross_checks.begin(), s.cross_checks.end());
   ++report.files;
 }
 
@@ -85,54 +148,37 @@ BuildReport BuildFromManifest(Database& db, const std::string& manifest_path) {
   } catch (const json::exception& e) {  // parse_error, or out_of_range for a number that overflows
     throw std::invalid_argument(manifest_path + ": not valid JSON: " + e.what());
   }
-  if (m.value("format", "") != "dampsel-catalogue-manifest/1") {
+  if (!m.is_object() || !m.contains("format") || m["format"] != "dampsel-catalogue-manifest/1") {
     throw std::invalid_argument(manifest_path + ": format must be \"dampsel-catalogue-manifest/1\"");
   }
+  // Each level's shape first, so that a wrong one is named at its JSON pointer.
+  const auto require_array = [](const json& parent, const char* key, const std::string& where) -> const json& {
+    if (!parent.is_object() || !parent.contains(key) || !parent[key].is_array() || parent[key].empty())
+      throw std::invalid_argument(where + ": '" + key + "' must be a non-empty array");
+    return parent[key];
+  };
+  const json& dampers = require_array(m, "dampers", manifest_path);
   const std::filesystem::path base = std::filesystem::path(manifest_path).parent_path();
   BuildReport report;
-  for (std::size_t i = 0; i < m["dampers"].size(); ++i) {
-    const json& d = m["dampers"][i];
+  for (std::size_t i = 0; i < dampers.size(); ++i) {
+    const json& d = dampers[i];
     const std::string where = manifest_path + ": /dampers/" + std::to_string(i);
-    const DamperInfo info = DamperFromManifest(d, where);
-    for (std::size_t k = 0; k < d["files"].size(); ++k) {
-      const json& f = d["files"][k];
+    const json& files = require_array(d, "files", where);
+    DamperInfo info;
+    try {
+      info = DamperFromManifest(d, where);
+    } catch (const json::exception& e) {
+      throw TypeError(where, e);
+    }
+    for (std::size_t k = 0; k < files.size(); ++k) {
+      const json& f = files[k];
       const std::string fwhere = where + "/files/" + std::to_string(k);
-      if (Str(f, "format", fwhere) == "dyno") {
-        ImportDynoEntry(db, base, f, fwhere, info, report);
-        continue;
+      if (!f.is_object()) throw std::invalid_argument(fwhere + ": a file entry must be an object");
+      try {
+        ImportEntry(db, base, f, fwhere, info, report);
+      } catch (const json::exception& e) {
+        throw TypeError(fwhere, e);
       }
-      CurveFileOptions o;
-      o.format = CurveFormatFromString(Str(f, "format", fwhere));
-      o.velocity_to_mps = VelocityUnitToMps(Str(f, "velocity_unit", fwhere));
-      o.force_to_N = ForceUnitToN(Str(f, "force_unit", fwhere));
-      o.setting = Str(f, "setting", fwhere, false);
-      o.row = Str(f, "row", fwhere, false);
-      o.positive_velocity_is_extension = Str(f, "positive_velocity", fwhere, false) != "compression";
-      std::string repairs;
-      for (const auto& r : f.value("repairs", json::array())) {
-        o.repairs.insert(RepairRuleFromString(r.get<std::string>()));
-        if (!repairs.empty()) repairs += ',';
-        repairs += r.get<std::string>();
-      }
-      // Paths are stored relative to db/ so that the catalogue does not
-      // depend on where the repository was checked out.
-      const std::string rel = Str(f, "path", fwhere);
-      ParsedCurveFile parsed = ReadCurveFile((base / rel).string(), o);
-      parsed.path = rel;
-      DamperInfo file_info = info;
-      file_info.source_path = Str(f, "source_path", fwhere, false);
-      std::ostringstream options;
-      options << "format=" << Str(f, "format", fwhere) << " velocity_unit=" << Str(f, "velocity_unit", fwhere)
-              << " force_unit=" << Str(f, "force_unit", fwhere) << " repairs=" << repairs;
-      if (!o.row.empty()) options << " row=" << o.row;
-      ImportRequest req{&parsed, ImportHash((base / rel).string(), o.row), options.str(), file_info, true};
-      const ImportSummary s = ImportCurves(db, req);  // fits each new branch
-      report.fits += s.fits_added;
-      report.settings += s.settings_added;
-      report.points += s.points_added;
-      report.repairs += static_cast<int>(parsed.repairs.size());
-      report.cross_checks.insert(report.cross_checks.end(), s.cross_checks.begin(), s.cross_checks.end());
-      ++report.files;
     }
     ++report.dampers;
   }
@@ -143,11 +189,14 @@ BuildReport BuildCatalogueFile(const std::string& manifest_path, const std::stri
   const std::string tmp = out_path + ".tmp";
   for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(tmp + suffix);
   BuildReport r;
-  {
+  try {
     Database db = Database::Open(tmp);
     r = BuildFromManifest(db, manifest_path);
     db.Exec("PRAGMA wal_checkpoint(TRUNCATE)");
     db.Exec("PRAGMA journal_mode = DELETE");
+  } catch (...) {  // the half-built file goes; the catalogue at out_path is untouched
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(tmp + suffix);
+    throw;
   }
   for (const char* suffix : {"-wal", "-shm"}) std::filesystem::remove(out_path + suffix);
   std::filesystem::rename(tmp, out_path);

@@ -371,5 +371,54 @@ TEST(Catalogue, RefusesADatabaseFromANewerDampsel) {
   EXPECT_THROW(db.Migrate(), std::runtime_error);
 }
 
+// A manifest of the wrong shape is named at its JSON pointer ("cannot use
+// value() with array" and "type must be string, but is number" were
+// nlohmann's own words; a manifest without dampers built an empty
+// catalogue), and a failed build leaves neither the catalogue nor a
+// half-built file.
+TEST(Catalogue, AManifestOfTheWrongShapeIsNamedAtItsPointer) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "dampsel_manifest_test";
+  std::filesystem::create_directories(dir);
+  const std::string manifest = (dir / "m.json").string(), out = (dir / "c.sqlite").string();
+  const std::string head = R"({"format": "dampsel-catalogue-manifest/1", )";
+  const std::string damper = R"("make": "A", "model": "B", "kind": "user", "licence": "x", )";
+  const std::string file =
+      R"({"format": "two-column", "velocity_unit": "m/s", "force_unit": "N", "path": "c.csv", "setting": "s")";
+  std::ofstream(dir / "c.csv") << "0.05,100\n0.1,200\n0.2,400\n0.3,600\n0.05,-80\n0.1,-150\n0.2,-300\n0.3,-450\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"[]", manifest + ": format must be"},
+      {head + "\"dampers\": {}}", manifest + ": 'dampers' must be a non-empty array"},
+      {head + "\"dampers\": []}", manifest + ": 'dampers' must be a non-empty array"},
+      {head + "\"dampers\": [3]}", manifest + ": /dampers/0: 'files' must be a non-empty array"},
+      {head + "\"dampers\": [{" + damper + "\"files\": [1]}]}",
+       manifest + ": /dampers/0/files/0: a file entry must be an object"},
+      {head + "\"dampers\": [{" + damper + "\"adjustable\": \"yes\", \"files\": [" + file + "}]}]}",
+       manifest + ": /dampers/0: 'adjustable' must be true or false"},
+      {head + "\"dampers\": [{" + damper + "\"files\": [" + file + ", \"repairs\": [1]}]}]}",
+       manifest + ": /dampers/0/files/0: 'repairs' must be an array of rule names"},
+      {head + "\"dampers\": [{" + damper + "\"files\": [" + file + ", \"row\": 7}]}]}",
+       manifest + ": /dampers/0/files/0: 'row' must be a string"},
+  };
+  for (const auto& [text, words] : cases) {
+    std::ofstream(manifest) << text;
+    try {
+      BuildCatalogueFile(manifest, out);
+      ADD_FAILURE() << "built from " << text;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(words, 0), 0u) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(out)) << text;
+    EXPECT_FALSE(std::filesystem::exists(out + ".tmp")) << text;
+  }
+  std::ofstream(manifest) << head + "\"dampers\": [{" + damper + "\"files\": [" + file + "}]}]}";
+  EXPECT_EQ(BuildCatalogueFile(manifest, out).dampers, 1);
+  const auto built = std::filesystem::file_size(out);
+  std::ofstream(manifest) << head + "\"dampers\": [3]}";  // a failed rebuild keeps the catalogue it would replace
+  EXPECT_THROW(BuildCatalogueFile(manifest, out), std::invalid_argument);
+  EXPECT_EQ(std::filesystem::file_size(out), built);
+  EXPECT_FALSE(std::filesystem::exists(out + ".tmp"));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace dampsel::catalogue
