@@ -64,6 +64,9 @@ int RunDbCheck(const DbOptions& o, std::ostream& out) {
 }
 
 int RunDbBuild(const DbOptions& o, std::ostream& out) {
+  if (!std::filesystem::exists(o.manifest))  // the default, db/catalogue.json, is relative to the working directory
+    throw std::invalid_argument("--manifest: " + o.manifest +
+                                " does not exist (run from the repository's top level, or give --manifest FILE)");
   const auto start = std::chrono::steady_clock::now();
   const catalogue::BuildReport r = catalogue::BuildCatalogueFile(o.manifest, o.out);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -108,6 +108,17 @@ TEST(Cli, AnOutputFileThatCannotBeWrittenIsRefusedBeforeAnyWork) {
   ExpectUsageError({"simulate", "--csv", dir}, "--csv: " + in_dir);
   ExpectUsageError({"export", "1", "--setting", "10-4.3", "--format", "csv", "--output", dir}, "--output: " + in_dir);
   ExpectUsageError({"db", "build", "--out", missing}, "--out: " + no_dir);
+  {  // The default manifest is relative to the working directory: outside the repository it is not there.
+    const std::filesystem::path here = std::filesystem::current_path();
+    std::filesystem::current_path(dir);
+    const Result r = Invoke({"db", "build", "--out", TempPath("built.sqlite")});
+    std::filesystem::current_path(here);
+    EXPECT_EQ(r.code, kExitUsageError);
+    EXPECT_NE(r.err.find("--manifest: db/catalogue.json does not exist (run from the repository's top level, or give "
+                         "--manifest FILE)"),
+              std::string::npos)
+        << r.err;
+  }
   const std::string db = TempPath("outputs.sqlite");
   for (const char* s : {"", "-wal", "-shm"}) std::filesystem::remove(db + s);
   ASSERT_EQ(Invoke({"db", "init", "--db", db}).code, kExitOk);
