@@ -567,6 +567,24 @@ ParsedBranch Finish(Context& ctx, const std::string& label, const char* branch, 
   return b;
 }
 
+// Where a branch's force falls as its speed rises (a digitizing slip, a typo,
+// or a valve that gives way): the curve damps negatively there. Imported as
+// given, and said; empty when the force never falls.
+std::string FallingForceNote(const std::string& label, const char* branch, const ParsedBranch& b) {
+  int falls = 0;
+  std::size_t worst = 0;
+  for (std::size_t i = 1; i < b.force_N.size(); ++i) {
+    if (b.force_N[i] >= b.force_N[i - 1]) continue;
+    ++falls;
+    if (worst == 0 || b.force_N[i - 1] - b.force_N[i] > b.force_N[worst - 1] - b.force_N[worst]) worst = i;
+  }
+  if (falls == 0) return {};
+  return "setting '" + label + "' " + branch + ": the force falls as the speed rises in " + std::to_string(falls) +
+         (falls == 1 ? " place" : " places") + ", most from " + ToText(b.force_N[worst - 1], 4) + " N at " +
+         ToText(b.speed_mps[worst - 1], 4) + " m/s to " + ToText(b.force_N[worst], 4) + " N at " +
+         ToText(b.speed_mps[worst], 4) + " m/s: imported as given, the curve damps negatively there";
+}
+
 }  // namespace
 
 const char* ToString(CurveFormat f) {
@@ -678,6 +696,9 @@ ParsedCurveFile ParseCurveFile(const std::string& path, const std::string& text,
         (had_r && s.rebound.empty() && !ctx.Enabled(RepairRule::kExcludeWrongSignBranch))) {
       ctx.Fail(0, 0, "setting '" + r.label + "': a branch lost every point to repairs");
     }
+    for (const auto& [branch, points] : {std::pair{"compression", &s.compression}, std::pair{"rebound", &s.rebound}})
+      if (std::string note = FallingForceNote(s.label, branch, *points); !note.empty())
+        out.findings.push_back(std::move(note));
     out.settings.push_back(std::move(s));
   }
   out.repairs = std::move(ctx.notes());

@@ -81,7 +81,10 @@ struct ParsedCurveFile {
   ParsedDamper damper;
   std::vector<ParsedSetting> settings;
   std::vector<RepairNote> repairs;
-  std::vector<std::string> notes;  // what reading an exchange format did (catalogue/exchange.h)
+  std::vector<std::string>
+      notes;  // what reading an exchange format did (catalogue/exchange.h); stored with the options
+  std::vector<std::string>
+      findings;  // what the points themselves show (a force that falls with speed); said, not stored
 };
 
 /// Parses `text` (the contents of `path`). Throws std::invalid_argument with

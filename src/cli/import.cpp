@@ -144,6 +144,7 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
       report::ImportedFile file = report::ImportedFileOf(path, s, info.make + " " + info.model);
       file.repairs = parsed.repairs;
       file.notes = parsed.notes;
+      file.notes.insert(file.notes.end(), parsed.findings.begin(), parsed.findings.end());
       WriteImported(std::move(file), o.json, &result, out);
     } catch (const std::exception& e) {
       RethrowWithImportState(e, o.files, path, committed, o.dry_run);

@@ -33,6 +33,21 @@ TEST(CurveFile, TwoColumnInterleavedBranchesBySign) {
   EXPECT_EQ(f.settings[0].rebound.force_N, (std::vector<double>{40.0, 70.0}));
 }
 
+// A force that falls as the speed rises (the Polaris RZR table's −262 N at
+// 0.33 m/s after −1625 N at 0.13 m/s) was imported without a word; it is
+// imported as given and said, the largest fall named, and not stored with
+// the options (which decide whether a re-import asks for the same thing).
+TEST(CurveFile, AForceThatFallsWithSpeedIsSaid) {
+  const auto f = ParseCurveFile("f.csv", "10, 50\n20, 45\n30, 80\n40, 60\n10, -40\n20, -70\n", Mm());
+  EXPECT_EQ(f.findings, (std::vector<std::string>{
+                            "setting 's' compression: the force falls as the speed rises in 2 places, most from 80 N "
+                            "at 0.03 m/s to 60 N at 0.04 m/s: imported as given, the curve damps negatively there"}));
+  EXPECT_EQ(
+      f.notes,
+      (std::vector<std::string>{"force read in N: the file names no unit for it and --force-unit was not given"}));
+  EXPECT_TRUE(ParseCurveFile("f.csv", "10, 50\n20, 50\n10, -40\n", Mm()).findings.empty());  // level is not falling
+}
+
 // A unit neither the file nor an option names is read as SI, and the notes
 // say so; a unit in the column name or an option given leaves no note.
 TEST(CurveFile, AUnitNobodyNamedIsSaid) {
