@@ -69,9 +69,9 @@ struct DbOptions {
   std::string db;
   std::string manifest = "db/catalogue.json";
   std::string out;
-  std::string kind;  // db delete: damper | setting | rig-run | rank-run
-  int64_t id = 0;
-  bool yes = false;  // db delete: confirmed
+  std::string kind;    // db delete: damper | setting | rig-run | rank-run
+  std::string target;  // db delete: its id (a rig run's also by name)
+  bool yes = false;    // db delete: confirmed
   bool json = false;
 };
 

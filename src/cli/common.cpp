@@ -69,11 +69,20 @@ CLI::Option* NotNegative(CLI::Option* opt) {
       "UINT"));
 }
 
+std::optional<int64_t> IdOf(const std::string& text) {
+  const std::optional<int64_t> id = ParseDigits(Trim(text));
+  return id && *id >= 1 ? id : std::nullopt;
+}
+
+std::string NotAnId(const std::string& text, const std::string& what) {
+  return "'" + text + "' is not the id of a " + what + ": ids are whole numbers >= 1";
+}
+
 CLI::Option* Id(CLI::Option* opt, const std::string& what) {
   return opt->transform(CLI::Validator(  // a transform: it may rewrite the text
       [what](std::string& in) -> std::string {
-        const std::optional<int64_t> id = ParseDigits(Trim(in));
-        if (!id || *id < 1) return "'" + in + "' is not the id of a " + what + ": ids are whole numbers >= 1";
+        const std::optional<int64_t> id = IdOf(in);
+        if (!id) return NotAnId(in, what);
         in = std::to_string(*id);  // without leading zeros, which CLI11 would read as octal ("010" as 8)
         return {};
       },

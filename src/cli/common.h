@@ -56,6 +56,10 @@ CLI::Option* NotNegative(CLI::Option* opt);
 /// octal). `what` names the thing it identifies and where ids are listed:
 /// "damper (dampsel list)".
 CLI::Option* Id(CLI::Option* opt, const std::string& what);
+/// The id `text` gives, as Id() reads it; nullopt when it is not one.
+std::optional<int64_t> IdOf(const std::string& text);
+/// Id()'s refusal of `text`: "'-3' is not the id of a `what`: ids are …".
+std::string NotAnId(const std::string& text, const std::string& what);
 /// Makes every integer option of `app` and its subcommands read a leading
 /// zero as decimal: CLI11 reads "010" as octal 8 (and refuses "08"), so that
 /// `--seed 010` ran seed 8.

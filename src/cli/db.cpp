@@ -8,6 +8,7 @@
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
 #include "report/db_output.h"
+#include "rig/store.h"
 
 namespace dampsel::cli {
 
@@ -30,9 +31,7 @@ std::vector<Command> SetupDb(CLI::App& parent, DbOptions* check, DbOptions* buil
   d->add_option("KIND", remove->kind, "damper | setting | rig-run | rank-run")
       ->required()
       ->check(CLI::IsMember({"damper", "setting", "rig-run", "rank-run"}));
-  Id(d->add_option("ID", remove->id, "Its id (dampsel list, show, runs)"),
-     "damper, setting or run (dampsel list, show, runs)")
-      ->required();
+  d->add_option("ID", remove->target, "Its id (dampsel list, show, runs); a rig run's also its name")->required();
   d->add_option("--db", remove->db, "Your catalogue (the shipped one is read-only)")->required();
   d->add_flag("--yes", remove->yes, "Delete: without it, dampsel only says what would be deleted");
   d->add_flag("--json", remove->json, "JSON output (\"deleted\": false for what would be deleted)");
@@ -85,16 +84,24 @@ int RunDbInit(const DbOptions& o, std::ostream& out) {
 
 int RunDbDelete(const DbOptions& o, std::ostream& out) {
   const catalogue::DeleteKind kind = catalogue::DeleteKindFromString(o.kind);
+  const bool rig_run = kind == catalogue::DeleteKind::kRigRun;
+  std::optional<int64_t> id = IdOf(o.target);
+  if (!id && !rig_run) {
+    const std::string what = kind == catalogue::DeleteKind::kDamper    ? "damper (dampsel list)"
+                             : kind == catalogue::DeleteKind::kSetting ? "setting (dampsel show)"
+                                                                       : "rank run (dampsel runs)";
+    throw std::invalid_argument("ID: " + NotAnId(o.target, what));
+  }
   report::DbDeleteOutput result;
   result.db_path = o.db;
   result.deleted = o.yes;
-  if (!o.yes) {
-    catalogue::Database db = OpenCatalogueForReading(o.db);
-    result.plan = catalogue::PlanDelete(db, kind, o.id);
-  } else {
-    catalogue::Database db = OpenCatalogueForWriting(o.db);
-    result.plan = catalogue::Delete(db, kind, o.id);
+  catalogue::Database db = o.yes ? OpenCatalogueForWriting(o.db) : OpenCatalogueForReading(o.db);
+  if (rig_run) {  // by id or by name, as fit and match take it
+    const auto run = rig::FindRigRun(db, o.target);
+    if (!run) throw std::invalid_argument("db delete: no rig run '" + o.target + "' (see dampsel runs)");
+    id = run->id;
   }
+  result.plan = o.yes ? catalogue::Delete(db, kind, *id) : catalogue::PlanDelete(db, kind, *id);
   report::Write(result, report::FormatOf(o.json), out);
   return o.yes ? kExitOk : kExitUsageError;
 }

@@ -234,7 +234,10 @@ TEST(Cli, AnIdIsAWholeNumberFromOne) {
            {{"show", "99999999999999999999"}, "id: '99999999999999999999' is not the id of a damper"},
            {{"runs", "--show", "-2"}, "--show: '-2' is not the id of a rank run (dampsel runs)"},
            {{"report", "0", "--html", TempPath("id.html")}, "RUN_ID: '0' is not the id of a rank run"},
-           {{"db", "delete", "damper", "000", "--db", TempPath("id.sqlite")}, "ID: '000' is not the id of a"}}) {
+           {{"db", "delete", "damper", "000", "--db", TempPath("id.sqlite")},
+            "ID: '000' is not the id of a damper (dampsel list)"},
+           {{"db", "delete", "setting", "soft", "--db", TempPath("id.sqlite")},
+            "ID: 'soft' is not the id of a setting (dampsel show)"}}) {
     ExpectUsageError(args, words);
   }
   EXPECT_FALSE(std::filesystem::exists(TempPath("id.sqlite")));

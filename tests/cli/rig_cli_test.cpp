@@ -82,7 +82,14 @@ TEST_F(RigCli, GeneratedRecordImportFitMatch) {
   EXPECT_NE(ask_json.out.find("\"deleted\":false,\"what\":\"rig run 1 ('test ride')\",\"dependants\":[\"5 channels\""),
             std::string::npos)
       << ask_json.out;
-  const Result deleted = Invoke({"db", "delete", "rig-run", "1", "--db", db_, "--yes", "--json"});
+  // By name too, as fit and match take a run ("'test ride' is not the id of a damper, setting or run").
+  const Result by_name = Invoke({"db", "delete", "rig-run", "test ride", "--db", db_});
+  EXPECT_NE(by_name.out.find("Would delete rig run 1 ('test ride')"), std::string::npos) << by_name.err;
+  const Result unknown = Invoke({"db", "delete", "rig-run", "no such ride", "--db", db_});
+  EXPECT_EQ(unknown.code, kExitUsageError);
+  EXPECT_NE(unknown.err.find("db delete: no rig run 'no such ride' (see dampsel runs)"), std::string::npos)
+      << unknown.err;
+  const Result deleted = Invoke({"db", "delete", "rig-run", "test ride", "--db", db_, "--yes", "--json"});
   ASSERT_EQ(deleted.code, kExitOk) << deleted.err;
   EXPECT_NE(deleted.out.find("\"deleted\":true"), std::string::npos) << deleted.out;
   EXPECT_EQ(Invoke({"runs", "--db", db_}).out.find("test ride"), std::string::npos);
