@@ -42,7 +42,11 @@ constexpr RangeRule kRangeRules[] = {{-kInf, kInf, false, false, "", "FINITE"},
                                      {0.0, kInf, true, false, "> 0", "POSITIVE"},
                                      {0.0, kInf, false, false, ">= 0", "NONNEGATIVE"},
                                      {0.0, 1.0, false, false, "in [0, 1]", "[0,1]"},
-                                     {0.0, 1.0, true, true, "in (0, 1)", "(0,1)"}};
+                                     {0.0, 1.0, true, true, "in (0, 1)", "(0,1)"},
+                                     {0.0, 1.0, true, false,
+                                      "in (0, 1] m: a suspension's travel from static to a limit, in metres (80 mm is "
+                                      "0.08)",
+                                      "(0,1]"}};
 
 }  // namespace
 

@@ -37,10 +37,11 @@ std::map<std::string, double> ParseAssignments(const std::string& text, const st
 /// The range a floating-point option's value must lie in (kRangeRules in common.cpp follows this order).
 enum class Range {
   kAny,
-  kPositive,     // > 0
-  kNonNegative,  // >= 0
-  kFraction,     // in [0, 1]
-  kOpenFraction  // in (0, 1)
+  kPositive,      // > 0
+  kNonNegative,   // >= 0
+  kFraction,      // in [0, 1]
+  kOpenFraction,  // in (0, 1)
+  kTravel         // in (0, 1] m: a travel in mm given as metres is refused
 };
 /// Adds the validator that rejects NaN, ±inf and a value outside `range` for
 /// a floating-point option, at parse time and so before any work, naming the

@@ -45,7 +45,7 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
   app->add_option("--kind", o->kinds,
                   "Rank only these kinds, comma-separated: measured, digitized, vehicle_model, manufacturer, user");
   AddMotionRatioOption(app, &o->vehicle, &o->motion_ratio);
-  Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"), Range::kPositive)
+  Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"), Range::kTravel)
       ->capture_default_str();
   Finite(app->add_option("--liftoff-max", o->liftoff_max, "Largest Gaussian lift-off probability Φ(−1/DLC)"),
          Range::kOpenFraction)

@@ -26,7 +26,7 @@ Command SetupRide(CLI::App& parent, RideOptions* o) {
   Finite(app->add_option("--stiffness", o->stiffness_Npm, "Spring rate at the wheel [N/m] (default: the vehicle's)"),
          Range::kPositive);
   AddMotionRatioOption(app, &o->vehicle, &o->motion_ratio);
-  Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"), Range::kPositive)
+  Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"), Range::kTravel)
       ->capture_default_str();
   app->add_flag("--bump-stops", o->bump_stops, "Stiff bump stops beyond the travel limits");
   app->add_option("--road", o->road, "iso8608:A-H | step:H | bump:H,L | sweep:A,F0,F1 | file:PATH")

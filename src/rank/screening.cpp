@@ -10,6 +10,7 @@
 
 #include "common/text.h"
 #include "ride/metrics.h"
+#include "road/road.h"
 
 namespace dampsel::rank {
 
@@ -40,8 +41,9 @@ Scenario ParseScenario(const std::string& item, const std::string& where) {
     }
   } else if (kind == "bump") {
     const auto h = ParseDouble(arg);
-    if (!h || !(*h > 0.0 && *h <= 0.5))
-      throw std::invalid_argument(where + "'" + item + "': the bump height must be in (0, 0.5] m");
+    if (!h || !(*h > 0.0 && *h <= road::kMaxRoadHeight_m))
+      throw std::invalid_argument(where + "'" + item + "': the bump height must be in (0, " +
+                                  ToText(road::kMaxRoadHeight_m) + "] m");
     s.kind = Scenario::Kind::kBump;
     s.bump_height_m = *h;
   } else {

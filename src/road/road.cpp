@@ -126,6 +126,10 @@ void RequireExcitingHeight(double height_m, const std::string& what) {
     throw std::invalid_argument(what + " must be finite and non-zero (a flat road excites nothing), got " +
                                 ToText(height_m) + " m");
   }
+  if (std::abs(height_m) > kMaxRoadHeight_m) {  // as rank's bumps: a height in mm given as metres
+    throw std::invalid_argument(what + " must be within ±" + ToText(kMaxRoadHeight_m) + " m, got " + ToText(height_m) +
+                                " m: heights are in metres (50 mm is 0.05)");
+  }
 }
 
 RoadSignal Step(double height_m, const SamplingOptions& s) {

@@ -52,9 +52,13 @@ struct SamplingOptions {
 /// Iso8608::Variance() up to the discretization of the band.
 RoadSignal SynthesizeIso8608(const Iso8608& road, const SamplingOptions& sampling, uint64_t seed);
 
-/// The rule of every deterministic road's height: finite and non-zero (a flat
-/// road excites nothing, and every emulation error on it reads 0 %). Throws
-/// std::invalid_argument naming `what` ("step height") and the value.
+/// The largest step, bump or sweep height: rank's bump scenarios' 0.5 m, and
+/// what a 50 mm bump given as "50" breaks.
+inline constexpr double kMaxRoadHeight_m = 0.5;
+/// The rule of every deterministic road's height: finite, non-zero (a flat
+/// road excites nothing, and every emulation error on it reads 0 %) and at
+/// most kMaxRoadHeight_m either way. Throws std::invalid_argument naming
+/// `what` ("step height") and the value.
 void RequireExcitingHeight(double height_m, const std::string& what);
 RoadSignal Step(double height_m, const SamplingOptions& sampling);
 /// Half-sine (1 − cos) bump of height and length, starting at t = lead_in_s.

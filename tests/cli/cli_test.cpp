@@ -176,6 +176,13 @@ TEST(Cli, EachBadInputGetsOneClearMessage) {
   ExpectUsageError({"simulate", "--tyre-stiffness-Npm", "nan"}, "'nan' is not a number");
   ExpectUsageError({"simulate", "--step", "inf"}, "'inf' is not a number");
   ExpectUsageError({"simulate", "--step", "0"}, "step height must be finite and non-zero");  // its errors read 0 %
+  // A travel or a height in mm given as metres: 80 m of travel never bound the working space.
+  ExpectUsageError({"ride", "--linear-damping", "1500", "--travel", "80"},
+                   "--travel: '80' must be in (0, 1] m: a suspension's travel from static to a limit, in metres (80 mm "
+                   "is 0.08)");
+  ExpectUsageError({"rank", "--travel", "1.5"}, "--travel: '1.5' must be in (0, 1] m");
+  ExpectUsageError({"ride", "--linear-damping", "1500", "--road", "step:50"},
+                   "--road step:50: step height must be within ±0.5 m, got 50 m");
   ExpectUsageError({"simulate", "--dt", "0"}, "--dt: '0' must be > 0");
   ExpectUsageError({"simulate", "--dt", "-1e-3"}, "--dt: '-1e-3' must be > 0");
   ExpectUsageError({"simulate", "--duration", "0"}, "--duration: '0' must be > 0");

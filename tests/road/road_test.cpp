@@ -155,6 +155,12 @@ TEST(Road, ProfilesTheSamplesCannotCarryAreRefused) {
   EXPECT_EQ(ErrorOf([&] { SineSweep(0.01, 1.0, INFINITY, s); }),
             "sweep: the frequencies must be finite and > 0 Hz, got 1 and inf Hz");
   EXPECT_EQ(Step(-0.01, s).z_m.back(), -0.01);  // a step down is a road
+  // A height in mm given as metres, which rank's bumps refused and ride ran ("bump:50,2" was a 50 m bump).
+  EXPECT_EQ(ErrorOf([&] { Bump(50.0, 2.0, s); }),
+            "bump height must be within ±0.5 m, got 50 m: heights are in metres (50 mm is 0.05)");
+  EXPECT_EQ(ErrorOf([&] { Step(-0.6, s); }).rfind("step height must be within ±0.5 m, got -0.6 m", 0), 0u);
+  EXPECT_EQ(ErrorOf([&] { SineSweep(10.0, 1.0, 5.0, s); }).rfind("sweep: the amplitude must be within ±0.5 m", 0), 0u);
+  EXPECT_EQ(Bump(-0.5, 2.0, s).z_m.size(), 2001u);  // a 0.5 m pothole is the largest accepted
 }
 
 TEST(Road, MeasuredProfileRules) {
