@@ -567,25 +567,23 @@ ParsedBranch Finish(Context& ctx, const std::string& label, const char* branch, 
   return b;
 }
 
-// Where a branch's force falls as its speed rises (a digitizing slip, a typo,
-// or a valve that gives way): the curve damps negatively there. Imported as
-// given, and said; empty when the force never falls.
-std::string FallingForceNote(const std::string& label, const char* branch, const ParsedBranch& b) {
+}  // namespace
+
+std::string FallingForceNote(const std::string& label, const char* branch, const std::vector<double>& speed_mps,
+                             const std::vector<double>& force_N) {
   int falls = 0;
   std::size_t worst = 0;
-  for (std::size_t i = 1; i < b.force_N.size(); ++i) {
-    if (b.force_N[i] >= b.force_N[i - 1]) continue;
+  for (std::size_t i = 1; i < force_N.size(); ++i) {
+    if (force_N[i] >= force_N[i - 1]) continue;
     ++falls;
-    if (worst == 0 || b.force_N[i - 1] - b.force_N[i] > b.force_N[worst - 1] - b.force_N[worst]) worst = i;
+    if (worst == 0 || force_N[i - 1] - force_N[i] > force_N[worst - 1] - force_N[worst]) worst = i;
   }
   if (falls == 0) return {};
   return "setting '" + label + "' " + branch + ": the force falls as the speed rises in " + std::to_string(falls) +
-         (falls == 1 ? " place" : " places") + ", most from " + ToText(b.force_N[worst - 1], 4) + " N at " +
-         ToText(b.speed_mps[worst - 1], 4) + " m/s to " + ToText(b.force_N[worst], 4) + " N at " +
-         ToText(b.speed_mps[worst], 4) + " m/s: imported as given, the curve damps negatively there";
+         (falls == 1 ? " place" : " places") + ", most from " + ToText(force_N[worst - 1], 4) + " N at " +
+         ToText(speed_mps[worst - 1], 4) + " m/s to " + ToText(force_N[worst], 4) + " N at " +
+         ToText(speed_mps[worst], 4) + " m/s: imported as given, the curve damps negatively there";
 }
-
-}  // namespace
 
 const char* ToString(CurveFormat f) {
   for (const auto& t : kFormats) {
@@ -697,7 +695,7 @@ ParsedCurveFile ParseCurveFile(const std::string& path, const std::string& text,
       ctx.Fail(0, 0, "setting '" + r.label + "': a branch lost every point to repairs");
     }
     for (const auto& [branch, points] : {std::pair{"compression", &s.compression}, std::pair{"rebound", &s.rebound}})
-      if (std::string note = FallingForceNote(s.label, branch, *points); !note.empty())
+      if (std::string note = FallingForceNote(s.label, branch, points->speed_mps, points->force_N); !note.empty())
         out.findings.push_back(std::move(note));
     out.settings.push_back(std::move(s));
   }

@@ -91,6 +91,13 @@ struct ParsedCurveFile {
 /// "path:line:column: ..." for every broken rule.
 ParsedCurveFile ParseCurveFile(const std::string& path, const std::string& text, const CurveFileOptions& options);
 
+/// Where a branch (magnitudes, in increasing speed) has its force fall as its
+/// speed rises (a digitizing slip, a typo, a valve that gives way, noise in a
+/// dyno's slowest bins): the curve damps negatively there. The note the
+/// import gives, naming the largest fall; empty when the force never falls.
+std::string FallingForceNote(const std::string& label, const char* branch, const std::vector<double>& speed_mps,
+                             const std::vector<double>& force_N);
+
 /// Reads and parses a file. Throws std::invalid_argument if unreadable.
 ParsedCurveFile ReadCurveFile(const std::string& path, const CurveFileOptions& options);
 

@@ -221,6 +221,13 @@ int RunImportDyno(const ImportDynoOptions& o, std::ostream& out) {
                                             d.force_reversed,
                                             po.remove_gas_force ? d.gas_force_N : NAN,
                                             d.gas_force_pulls};
+      for (const auto& [branch, points] :
+           {std::pair{"compression", &d.binned_compression}, std::pair{"rebound", &d.binned_rebound}}) {
+        std::vector<double> speed_mps, force_N;
+        for (const damper::DynoPoint& p : *points) speed_mps.push_back(p.speed_mps), force_N.push_back(p.force_N);
+        if (std::string note = catalogue::FallingForceNote(label, branch, speed_mps, force_N); !note.empty())
+          file.notes.push_back(std::move(note));
+      }
       WriteImported(std::move(file), o.json, &result, out);
       if (s.outcome == catalogue::ImportOutcome::kImported) committed.push_back(path);
     } catch (const std::exception& e) {

@@ -31,6 +31,7 @@ void WriteFile(const ImportedFile& f, std::ostream& out) {
         << (d.force_reversed ? "; load-cell sign reversed (dissipation)" : "")
         << (std::isnan(d.gas_force_removed_N) ? "" : "; gas force " + ToText(d.gas_force_removed_N, 3) + " N removed")
         << (d.gas_force_pulls ? " (it pulls: check the displacement axis)" : "") << '\n';
+    for (const std::string& n : f.notes) out << "  " << Wrap("note: " + n, 118, "    ");
     return;
   }
   out << f.file << ": " << (dry ? "dry run, would add " : "added ") << f.settings_added << " settings, "

@@ -627,6 +627,23 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
   EXPECT_GE(cycles, 8) << dry.out;
   EXPECT_LE(cycles, 10) << dry.out;
   EXPECT_NEAR(file.at("dyno").at("peak_speed_mps").get<double>(), 0.019 * 2.0 * 3.14159265358979, 0.01) << dry.out;
+  EXPECT_EQ(file.at("notes"), nlohmann::json::array()) << dry.out;  // its force rises with speed on both branches
+  // A valve that gives way: the force falls past 0.08 m/s, which the binned curve keeps and the import says.
+  std::string blow_off = "time_s,displacement_mm,force_N\n";
+  for (int i = 0; i < 3000; ++i) {
+    const double t = i / 300.0, w = 2.0 * 3.14159265358979 * 1.0;
+    const double x = 19.0 * std::sin(w * t), v = 0.019 * w * std::cos(w * t), s = std::abs(v);
+    const double f = (s < 0.08 ? 2000.0 * s : 160.0 - 3000.0 * (s - 0.08)) * (v < 0 ? -1 : 1);
+    blow_off += ToText(t, 10) + "," + ToText(x, 10) + "," + ToText(f, 10) + "\n";
+  }
+  const Result falls = Invoke(
+      {"import", "dyno", Write("falls.csv", blow_off), "--db", db_, "--make", "Acme", "--model", "D", "--dry-run"});
+  ASSERT_EQ(falls.code, kExitOk) << falls.err;
+  EXPECT_NE(falls.out.find("note: setting 'falls' compression: the force falls as the speed rises in"),
+            std::string::npos)
+      << falls.out;
+  EXPECT_NE(falls.out.find("note: setting 'falls' rebound: the force falls as the speed rises in"), std::string::npos)
+      << falls.out;
   const Result r =
       Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D", "--adjuster", "clicks=4"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
