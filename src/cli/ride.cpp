@@ -68,15 +68,16 @@ int RunRide(const RideOptions& o, std::ostream& out) {
   road::RoadSpec spec = road::RoadSpec::Parse(o.road);
   {
     const auto comma = o.band.find(',');
-    if (comma == std::string::npos)
-      throw std::invalid_argument("--band: expected LOW,HIGH in cycle/m, got '" + o.band + "'");
+    const auto low = ParseDouble(Trim(o.band.substr(0, comma)));
+    const auto high = comma == std::string::npos ? std::nullopt : ParseDouble(Trim(o.band.substr(comma + 1)));
+    if (!low || !high) throw std::invalid_argument("--band: expected LOW,HIGH in cycle/m, got '" + o.band + "'");
+    spec.iso.band_low_cycpm = *low;
+    spec.iso.band_high_cycpm = *high;
     try {
-      spec.iso.band_low_cycpm = std::stod(o.band.substr(0, comma));
-      spec.iso.band_high_cycpm = std::stod(o.band.substr(comma + 1));
-    } catch (const std::exception&) {
-      throw std::invalid_argument("--band: expected LOW,HIGH in cycle/m, got '" + o.band + "'");
+      spec.iso.Validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--band: ") + e.what());
     }
-    spec.iso.Validate();
   }
   road::SamplingOptions sampling{o.speed_mps, o.duration_s, o.dt_s};
   sampling.Validate();
@@ -104,9 +105,15 @@ int RunRide(const RideOptions& o, std::ostream& out) {
     result.linearization = ride::Linearize(path, chosen.force);
     m = path.EvaluateOver(result.linearization->damper_rate_Nspm, o.duration_s);
   } else {
+    const double lead = !std::isnan(o.lead_in_s) ? o.lead_in_s : (random ? 0.1 * o.duration_s : 0.0);
+    // ISO 2631-1 figures need a record to rate (MTVV's window, as comfort asks): the lead-in is left out of it.
+    if (!(o.duration_s - lead >= ride::kMtvvWindow_s))
+      throw std::invalid_argument(std::string(std::isnan(o.lead_in_s) ? "--duration: " : "--lead-in: ") + ToText(lead) +
+                                  " s of lead-in in the --duration " + ToText(o.duration_s) + " s leave " +
+                                  ToText(std::max(0.0, o.duration_s - lead)) +
+                                  " s to rate; the metrics need at least " + ToText(ride::kMtvvWindow_s) + " s");
     const road::RoadSignal r = spec.Generate(sampling, o.seed);
     const sim::RideTrace t = sim::SimulateRide(v, chosen.force, r);
-    const double lead = !std::isnan(o.lead_in_s) ? o.lead_in_s : (random ? 0.1 * o.duration_s : 0.0);
     m = ride::EvaluateRide(v, t, lead);
     if (!o.html.empty()) {
       report::RideReportInputs in;

@@ -57,6 +57,9 @@ double WeightingFilterDeviation(Weighting w, double sample_rate_hz, double up_to
 /// highest band whose lower limit aw reaches).
 std::string ComfortLabel(double aw_mps2);
 
+/// τ of MTVV's running r.m.s. (ISO 2631-1, 6.3.1), and so the shortest record rated.
+inline constexpr double kMtvvWindow_s = 1.0;
+
 struct WeightedMetrics {
   double aw_mps2 = 0;       // r.m.s. of the weighted acceleration
   double mtvv_mps2 = 0;     // maximum of the running r.m.s. (τ = 1 s, linear integration)
@@ -67,6 +70,7 @@ struct WeightedMetrics {
 
 /// Metrics of an already weighted signal. Throws std::invalid_argument for
 /// fewer than two samples or a non-positive rate.
-WeightedMetrics EvaluateWeighted(const std::vector<double>& weighted_mps2, double sample_rate_hz, double tau_s = 1.0);
+WeightedMetrics EvaluateWeighted(const std::vector<double>& weighted_mps2, double sample_rate_hz,
+                                 double tau_s = kMtvvWindow_s);
 
 }  // namespace dampsel::ride

@@ -57,8 +57,8 @@ struct MeasuredComfortOptions {
   /// Below 2·80 Hz the record cannot hold the top of the weighted band;
   /// rating it anyway needs this consent, and the result says so.
   bool allow_partial_band = false;
-  double min_duration_s = 1.0;    // the running r.m.s. of MTVV needs τ = 1 s
-  double note_duration_s = 60.0;  // shorter records get a note on statistical precision
+  double min_duration_s = kMtvvWindow_s;  // the running r.m.s. of MTVV needs τ = 1 s
+  double note_duration_s = 60.0;          // shorter records get a note on statistical precision
 };
 
 struct MeasuredComfort {

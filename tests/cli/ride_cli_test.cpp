@@ -81,6 +81,15 @@ TEST(RideCli, EachBadInputGetsAClearError) {
       {{"ride", "--linear-damping", "1000", "--road", "file:" + profile, "--speed", "10", "--duration", "1"},
        ":3: gap of 5 m"},
       {{"ride", "--linear-damping", "1000", "--road", "cobbles"}, "unknown road 'cobbles'"},
+      // The lead-in leaves too little to rate ("ride metrics: the run is shorter than the lead-in", or aw of 10 ms).
+      {{"ride", "--linear-damping", "1000", "--lead-in", "200"},
+       "--lead-in: 200 s of lead-in in the --duration 120 s leave 0 s to rate; the metrics need at least 1 s"},
+      {{"ride", "--linear-damping", "1000", "--lead-in", "119.99"}, "leave 0.01 s to rate"},
+      {{"ride", "--linear-damping", "1000", "--road", "step:0.05", "--duration", "0.5"},
+       "--duration: 0 s of lead-in in the --duration 0.5 s leave 0.5 s to rate; the metrics need at least 1 s"},
+      {{"ride", "--linear-damping", "1000", "--band", "2.83,0.011"}, "--band: ISO 8608 band: need 0 < low < high"},
+      {{"ride", "--linear-damping", "1000", "--band", "0.011x,2.83"},
+       "--band: expected LOW,HIGH in cycle/m, got '0.011x,2.83'"},  // std::stod read 0.011
       // A negative seed was taken modulo 2^64.
       {{"ride", "--linear-damping", "1000", "--seed", "-1"}, "--seed: '-1' is negative; give a whole number >= 0"},
       {{"emulate", "--linear-damping", "1000", "--seed", " -3"}, "--seed: ' -3' is negative"},
@@ -93,7 +102,7 @@ TEST(RideCli, EachBadInputGetsAClearError) {
   }
   std::ofstream(profile) << "distance_m,height_m\n0,0\n0.5,0.01\n0.4,0\n";
   const Result back =
-      Invoke({"ride", "--linear-damping", "1000", "--road", "file:" + profile, "--speed", "1", "--duration", "0.1"});
+      Invoke({"ride", "--linear-damping", "1000", "--road", "file:" + profile, "--speed", "0.1", "--duration", "2"});
   EXPECT_EQ(back.code, kExitUsageError);
   EXPECT_NE(back.err.find(":4: distance_m 0.4 does not increase"), std::string::npos) << back.err;
   std::filesystem::remove(profile);
