@@ -46,15 +46,11 @@ std::map<std::string, double> AdjustersFromLabel(const DamperInfo& d, const Pars
   std::size_t i = 0;
   while (std::getline(ss, part, '-')) {
     if (i >= d.label_adjusters.size()) break;
-    try {
-      std::size_t used = 0;
-      const double v = std::stod(part, &used);
-      if (used != part.size()) throw std::invalid_argument(part);
-      out[d.label_adjusters[i]] = v;
-    } catch (const std::exception&) {
+    const std::optional<double> v = ParseDouble(part);  // std::stod took " 3", "nan" and "inf"
+    if (!v)
       throw std::invalid_argument("setting label '" + s.label + "': '" + part + "' is not a value of adjuster " +
                                   d.label_adjusters[i]);
-    }
+    out[d.label_adjusters[i]] = *v;
     ++i;
   }
   if (i != d.label_adjusters.size()) {

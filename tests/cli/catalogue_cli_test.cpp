@@ -698,6 +698,12 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
                                Write("ab.csv", "velocity_mps,force_N\n-0.1,-100\n0.1,120\n"), "--db", db_, "--make",
                                "Acme", "--model", "E", "--setting", "1-2", "--dry-run"});
   EXPECT_EQ(names.code, kExitOk) << names.err;
+  // A label part that is not a finite number is no adjuster value (std::stod read "nan-2" as LS = NaN).
+  const Result nan_label = Invoke({"import", "curves", "--label-adjusters", "LS,HS", (dir_ / "ab.csv").string(), "--db",
+                                   db_, "--make", "Acme", "--model", "E", "--setting", "nan-2", "--dry-run"});
+  EXPECT_EQ(nan_label.code, kExitUsageError);
+  EXPECT_NE(nan_label.err.find("setting label 'nan-2': 'nan' is not a value of adjuster LS"), std::string::npos)
+      << nan_label.err;
   const Result again = Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D"});
   EXPECT_NE(again.out.find("already imported"), std::string::npos);
   EXPECT_EQ(ContentHash(), before);
