@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -43,10 +44,13 @@ constexpr RangeRule kRangeRules[] = {{-kInf, kInf, false, false, "", "FINITE"},
                                      {0.0, kInf, false, false, ">= 0", "NONNEGATIVE"},
                                      {0.0, 1.0, false, false, "in [0, 1]", "[0,1]"},
                                      {0.0, 1.0, true, true, "in (0, 1)", "(0,1)"},
+                                     {1.0, kInf, false, false, ">= 1", ">=1"},
+                                     {0.0, 0.5, true, true, "in (0, 0.5)", "(0,0.5)"},
                                      {0.0, 1.0, true, false,
                                       "in (0, 1] m: a suspension's travel from static to a limit, in metres (80 mm is "
                                       "0.08)",
                                       "(0,1]"}};
+static_assert(std::size(kRangeRules) == static_cast<std::size_t>(Range::kTravel) + 1, "a rule for each Range");
 
 }  // namespace
 

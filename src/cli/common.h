@@ -41,6 +41,8 @@ enum class Range {
   kNonNegative,   // >= 0
   kFraction,      // in [0, 1]
   kOpenFraction,  // in (0, 1)
+  kAtLeastOne,    // >= 1
+  kOpenHalf,      // in (0, 0.5)
   kTravel         // in (0, 1] m: a travel in mm given as metres is refused
 };
 /// Adds the validator that rejects NaN, ±inf and a value outside `range` for

@@ -36,7 +36,8 @@ Command SetupEmulate(CLI::App& parent, EmulateOptions* o) {
   Finite(app->add_option("--lead-ratio", o->lead_ratio,
                          "two-dof: the lead (τs + 1)/(τs/N + 1) over the actuator lag raises its bandwidth N-fold "
                          "(1: no lead; default: the largest of 16, 12, 8, 6, 4, 3, 2, 1 whose command the force limit "
-                         "clips in at most 0.1 % of the samples)"));
+                         "clips in at most 0.1 % of the samples)"),
+         Range::kAtLeastOne);
   Finite(app->add_option("--sensor-noise", o->sensor_noise,
                          "White noise on the measured rel and f_r, as a fraction of each one's r.m.s."),
          Range::kFraction)
@@ -77,7 +78,6 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
   controller.kind = sim::ParseControllerKind(o.controller);
   controller.feedback = design.synthesis.controller;
   if (!std::isnan(o.lead_ratio)) {
-    if (!(o.lead_ratio >= 1.0)) throw std::invalid_argument("--lead-ratio must be >= 1, got " + ToText(o.lead_ratio));
     controller.lead_ratios = {o.lead_ratio};
   }
   const road::RoadSignal road = spec.Generate(sampling, o.seed);

@@ -60,7 +60,8 @@ Command SetupImportRig(CLI::App& import, ImportRigOptions* o) {
       "CANONICAL=[-]SOURCE[:UNIT], e.g. rel_m=-stroke:mm (repeatable); without :UNIT, a unit SOURCE's name ends in "
       "(stroke_mm) is read");
   Finite(app->add_option("--jitter-tolerance", o->jitter_tolerance,
-                         "Largest sample-interval deviation from the median, as a fraction"))
+                         "Largest sample-interval deviation from the median, as a fraction"),
+         Range::kOpenHalf)
       ->capture_default_str();
   app->add_flag("--json", o->json, "JSON output");
   return {app, [o](std::ostream& out) { return RunImportRig(*o, out); }};

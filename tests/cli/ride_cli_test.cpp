@@ -373,7 +373,7 @@ TEST(EmulateCli, ReportsBothErrorMeasuresAndTheActuatorDemand) {
            {{"emulate", "--linear-damping", "-5"}, "--linear-damping: '-5' must be > 0"},
            {{"emulate", "--damper", "2", "--setting", "0-4.3", "--linear-stiffness", "1e4"},
             "goes with --linear-damping"},
-           {{"emulate", "--linear-damping", "1000", "--lead-ratio", "0.5"}, "--lead-ratio must be >= 1"},
+           {{"emulate", "--linear-damping", "1000", "--lead-ratio", "0.5"}, "--lead-ratio: '0.5' must be >= 1"},
            {{"emulate", "--linear-damping", "1000", "--sensor-noise", "2"}, "--sensor-noise: '2' must be in [0, 1]"},
            {{"emulate", "--linear-damping", "1000", "--controller", "magic"}, "--controller"}}) {
     const Result r = Invoke(args);

@@ -203,6 +203,8 @@ TEST_F(RigCli, EveryBadRecordIsRejectedWithItsLineAndTheCatalogueUnchanged) {
            {{"import", "rig", Path("good.csv"), "--db", db_, "--column", "rel_m=x:furlong"},
             "unit 'furlong' is not one for rel_m"},
            {{"import", "rig", Path("good.csv"), "--db", db_, "--column", "speed=x"}, "'speed' is not one of"},
+           {{"import", "rig", Path("good.csv"), "--db", db_, "--jitter-tolerance", "0.7"},
+            "--jitter-tolerance: '0.7' must be in (0, 0.5)"},
            {{"fit", "nope", "--db", db_}, "no rig run 'nope'"},
            // Stored as given before: a name 'good ' beside 'good'.
            {{"import", "rig", Write("spaced.csv", Record(700)), "--db", db_, "--name", "good "},
