@@ -73,7 +73,12 @@ void SamplingOptions::Validate() const {
     throw std::invalid_argument("duration must be finite and > 0, got " + ToText(duration_s) + " s");
   if (!(time_step_s > 0.0) || !std::isfinite(time_step_s))
     throw std::invalid_argument("time step must be finite and > 0, got " + ToText(time_step_s) + " s");
-  if (duration_s / time_step_s > 5e7) {
+  RequireSampleCount(duration_s, time_step_s);
+}
+
+void RequireSampleCount(double duration_s, double time_step_s) {
+  static_assert(kMaxSamples == 5e7, "the message below quotes it");
+  if (duration_s / time_step_s > kMaxSamples) {
     throw std::invalid_argument("a duration of " + ToText(duration_s, 4) + " s at a time step of " +
                                 ToText(time_step_s) + " s gives " + ToText(duration_s / time_step_s, 3) +
                                 " samples, more than 5e7");

@@ -38,6 +38,12 @@ struct RoadSignal {
   std::size_t size() const { return z_m.size(); }
 };
 
+/// The most samples a run may take (a record of 5e7 doubles is 400 MB).
+/// Throws std::invalid_argument quoting the duration, the time step and the
+/// count when `duration_s` / `time_step_s` exceeds it.
+inline constexpr double kMaxSamples = 5e7;
+void RequireSampleCount(double duration_s, double time_step_s);
+
 struct SamplingOptions {
   double speed_mps = 20.0;
   double duration_s = 120.0;

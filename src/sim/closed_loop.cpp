@@ -258,9 +258,7 @@ void StepOptions::Validate() const {
     throw std::invalid_argument("time step dt (" + ToText(time_step_s) + " s) must not exceed the duration (" +
                                 ToText(duration_s) + " s)");
   }
-  if (duration_s / time_step_s > 5e7) {
-    throw std::invalid_argument("duration/dt gives more than 5e7 samples; use a larger dt");
-  }
+  road::RequireSampleCount(duration_s, time_step_s);
 }
 
 StepResponse SimulateStep(const model::QuarterCar& car, const control::ImpedanceReference& reference,

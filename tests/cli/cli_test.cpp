@@ -186,6 +186,8 @@ TEST(Cli, EachBadInputGetsOneClearMessage) {
   ExpectUsageError({"simulate", "--dt", "0"}, "--dt: '0' must be > 0");
   ExpectUsageError({"simulate", "--dt", "-1e-3"}, "--dt: '-1e-3' must be > 0");
   ExpectUsageError({"simulate", "--duration", "0"}, "--duration: '0' must be > 0");
+  ExpectUsageError({"simulate", "--duration", "1e6"},  // "duration/dt gives more than 5e7 samples; use a larger dt"
+                   "a duration of 1e+06 s at a time step of 0.0001 s gives 1e+10 samples, more than 5e7");
   ExpectUsageError({"simulate", "--damping-scale", "0"}, "--damping-scale: '0' must be > 0");
   ExpectUsageError({"simulate", "--bogus"}, "--bogus");
   ExpectUsageError({"frobnicate"}, "unknown command 'frobnicate'");
