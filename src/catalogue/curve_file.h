@@ -81,10 +81,12 @@ struct ParsedCurveFile {
   ParsedDamper damper;
   std::vector<ParsedSetting> settings;
   std::vector<RepairNote> repairs;
-  std::vector<std::string>
-      notes;  // what reading an exchange format did (catalogue/exchange.h); stored with the options
-  std::vector<std::string>
-      findings;  // what the points themselves show (a force that falls with speed); said, not stored
+  /// What reading an exchange format did (catalogue/exchange.h), and the
+  /// units assumed; stored with the import's options.
+  std::vector<std::string> notes;
+  /// What the points themselves show (a force that falls with speed): said
+  /// with the import, not stored, so that a re-import compares as before.
+  std::vector<std::string> findings;
 };
 
 /// Parses `text` (the contents of `path`). Throws std::invalid_argument with

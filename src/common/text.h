@@ -53,6 +53,13 @@ inline std::optional<int64_t> ParseDigits(std::string_view text) {
   return v;
 }
 
+/// What a column name ends in after its last '_' ("az_g" → "g", "t" → ""),
+/// where a name carries its unit.
+inline std::string UnitSuffix(const std::string& name) {
+  const auto underscore = name.rfind('_');
+  return underscore == std::string::npos ? std::string() : name.substr(underscore + 1);
+}
+
 /// ParseNumber restricted to finite values.
 inline std::optional<double> ParseDouble(const std::string& text) {
   const auto v = ParseNumber(text);

@@ -29,10 +29,8 @@ std::string UnitList(const std::string& role) {
 
 // The unit a header name carries as a suffix ("acc_mps2", "az_g", "t_ms"), 0 if none.
 double SuffixScale(const std::string& role, const std::string& name) {
-  const auto underscore = name.rfind('_');
-  if (underscore == std::string::npos) return 0.0;
   const auto& units = UnitsOf(role);
-  const auto it = units.find(name.substr(underscore + 1));
+  const auto it = units.find(UnitSuffix(name));
   return it == units.end() ? 0.0 : it->second;
 }
 
@@ -57,7 +55,7 @@ RecordColumn RecordColumn::Parse(const std::string& text) {
     c.source = Trim(c.source.substr(0, colon));
     if (const double named = SuffixScale(c.role, c.source); named != 0.0 && named != c.scale)
       c.note = "column '" + c.source + "' is read in " + unit + " (--column " + Trim(text) + "), not in the " +
-               c.source.substr(c.source.rfind('_') + 1) + " its name ends in";
+               UnitSuffix(c.source) + " its name ends in";
   }
   if (c.source.empty()) throw std::invalid_argument(what + ": no column name");
   return c;

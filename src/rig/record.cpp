@@ -42,9 +42,7 @@ const std::map<std::string, double>& UnitsOf(const std::string& canonical) {
 // The unit a source name ends in ("stroke_mm", "az_g") if it is one of the
 // canonical channel's, else empty.
 std::string SuffixUnit(const std::string& canonical, const std::string& source) {
-  const auto underscore = source.rfind('_');
-  if (underscore == std::string::npos) return {};
-  const std::string unit = source.substr(underscore + 1);
+  const std::string unit = UnitSuffix(source);
   return UnitsOf(canonical).count(unit) > 0 ? unit : std::string();
 }
 
