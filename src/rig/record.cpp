@@ -189,11 +189,11 @@ RigRecord ParseRigRecord(const std::string& path, std::istream& in, const RigRea
         if (seen.count(source)) continue;
         missing += missing.empty() ? "'" : ", '";
         missing += source + "'" + (source == name ? "" : " (mapped to " + name + ")");
+        if (source != name) continue;
         // The quantity in another of its units ("rel_mm"), which a mapping reads by its name.
-        for (const auto& unit : UnitsOf(name)) {
-          const std::string other = name.substr(0, name.rfind('_') + 1) + unit.first;
-          if (source == name && seen.count(other))
-            missing += " ('" + other + "' is there: --column " + name + "=" + other + " reads it)";
+        for (const auto& [unit, scale_to_si] : UnitsOf(name)) {
+          const std::string other = name.substr(0, name.rfind('_') + 1) + unit;
+          if (seen.count(other)) missing += " ('" + other + "' is there: --column " + name + "=" + other + " reads it)";
         }
       }
       if (!missing.empty()) {
