@@ -176,7 +176,8 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
   const double tau_lead = ff.lead_time_constant_s(tau);
   const double big_n = ff.lead_ratio;
   const bool lead = two_dof && tau_lead > 0.0 && big_n > 1.0;
-  const double lead_pole = lead ? big_n / tau_lead : 0.0, lead_residue = lead ? big_n * (big_n - 1.0) / tau_lead : 0.0;
+  const double lead_pole = lead ? big_n / tau_lead : 0.0, inv_tau_lead = lead ? 1.0 / tau_lead : 0.0;
+  const double lead_memory = big_n - 1.0;  // the weight of F̂ in the command
   const double inv_bs = two_dof ? 1.0 / bs : 0.0, lead_gain = big_n * mr;
   const int sub = Substeps(
       road.time_step_s, o.substep_s,
@@ -209,20 +210,32 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
     const auto p = x.template head<4>();
     return Measured{c_rel.dot(p) + n_rel, c_fr.dot(p) + d_fr * zr + n_fr, c_vd.dot(p) + d_vd * zr + n_vd};
   };
-  // The command before the force limit, and the feedforward (the lead's input).
+  // The command before the force limit, and its feedback part.
+  //
+  // The lead L(s) = (τs + 1)/(τs/N + 1) runs in its tracking form: its state
+  // F̂ is the actuator's response to the feedforward as the controller models
+  // it, F̂' = (F_ff part of the delivered command − F̂)/τ, and the command is
+  // F̂ + N·(F_ff − F̂) + feedback. While the command is inside the force
+  // limit this is L(s) exactly (F̂' = N·(F_ff − F̂)/τ). When the limit clips
+  // it, F̂ follows what the actuator was given rather than what was asked
+  // for, so the lead keeps pushing until the actuator has caught up instead
+  // of unwinding as if it had (anti-windup by back-calculation). On the USC
+  // t1_2_2_24_24 run (ISO D, 10 m/s, 10 s) it takes the error at N = 16 from
+  // 2.44 to 2.18 %, and at N = 64 from 2.66 to 1.60 %: a larger N no longer
+  // follows worse (test AClippedLeadCatchesUpInsteadOfUnwinding).
   struct Command {
-    double value, feedforward;
+    double value, feedback;
   };
   auto command = [=, &candidate](const State& x, const Measured& m) {
     const double e = m.rel - x[iref];
-    Command c{kc.dot(x.template segment<NK>(kStateK, nk)) - kd * e, 0.0};
+    const double feedback = kc.dot(x.template segment<NK>(kStateK, nk)) - kd * e;
+    Command c{feedback, feedback};
     if (two_dof) {
       // Summed so that the curve's force D̄(v̂), the last to arrive, is one
       // multiply and one add from the command.
       const double d_bar = candidate.AtCoordinate(m.v_damper), rest = kbar * m.rel - m.fr;
-      c.feedforward = mr * d_bar + rest;
       c.value =
-          lead ? lead_gain * d_bar + (c.value + big_n * rest - lead_residue * x[iw]) : mr * d_bar + (rest + c.value);
+          lead ? lead_gain * d_bar + (c.value + big_n * rest - lead_memory * x[iw]) : mr * d_bar + (rest + c.value);
     }
     return c;
   };
@@ -237,9 +250,10 @@ Run Simulate(const sim::RideVehicle& vehicle, const sim::DamperForce& candidate,
     // x_ref and the lead written as one packet: the RK4 combinations read
     // the vector in packets, which two separate scalar stores cannot forward
     // (about 2 % of the loop's time, benchmarks/README.md).
+    const double delivered = std::clamp(c.value, -flim, flim);
     d.template segment<2>(iref) = Eigen::Vector2d(inverse.Velocity(m.fr + x[ia] - kbar * x[iref], segment),
-                                                  lead ? c.feedforward - lead_pole * x[iw] : 0.0);
-    d[ia] = (std::clamp(c.value, -flim, flim) - x[ia]) * inv_tau;
+                                                  lead ? (delivered - c.feedback - x[iw]) * inv_tau_lead : 0.0);
+    d[ia] = (delivered - x[ia]) * inv_tau;
     return d;
   };
   std::mt19937_64 rng(o.noise_seed);

@@ -9,10 +9,11 @@
 // this is I1 exactly) and e = rel − x_ref. The controller is the paper's,
 // F_cmd = −F(s)·e (designed once on the nominal plant, as in the paper), or
 // the two-degree-of-freedom one of sim/closed_loop.h, which adds
-// L(s)·[K̄·rel + D̄(v̂) − f_r] with v̂ from the installed damper's law. The
-// actuator follows F_cmd through a first-order lag and a force limit. Plant
-// eq. (3) in the ξ form (exact for a piecewise-linear road), RK4 at a fine
-// step.
+// L(s)·[K̄·rel + D̄(v̂) − f_r] with v̂ from the installed damper's law (the
+// lead L(s) in its tracking form, which a clipped command does not wind
+// up). The actuator follows F_cmd through a first-order lag and a force
+// limit. Plant eq. (3) in the ξ form (exact for a piecewise-linear road),
+// RK4 at a fine step.
 #pragma once
 
 #include <cmath>

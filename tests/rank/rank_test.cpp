@@ -261,7 +261,7 @@ namespace {
 // one must bring every emulatable candidate within 2 % Wk-weighted and
 // 1.5 % working space on every scenario. The 3 % unweighted target
 // is missed by one candidate: the USC t1_2_2_24_24 run, whose compression
-// force rises to 430 N within 0.02 m/s, reaches 3.16 % on ISO D at 10 m/s
+// force rises to 430 N within 0.02 m/s, reaches 3.13 % on ISO D at 10 m/s
 // (the lead ratio there is 8, the largest the 2 kN limit allows).
 TEST(Rank, TwoDofVerificationOfTheDefaultJob) {
   catalogue::Database db = catalogue::Database::Open(":memory:");

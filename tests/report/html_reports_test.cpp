@@ -135,7 +135,7 @@ TEST_F(HtmlReports, EmulationReportRendersItsTracesInChromium) {
   std::ifstream in(steep);
   const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(page.find("Lead ratios tried: 8 was kept"), std::string::npos);
-  EXPECT_NE(page.find("<td>16</td><td>0.16</td><td>2.44</td>"), std::string::npos);
+  EXPECT_NE(page.find("<td>16</td><td>0.21</td><td>2.18</td>"), std::string::npos);
 }
 
 TEST_F(HtmlReports, FitReportRendersDeflectionAndForceInChromium) {

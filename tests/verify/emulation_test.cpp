@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <string>
@@ -33,6 +34,20 @@ EmulationController Controller(ControllerKind kind = ControllerKind::kPaper) {
   c.kind = kind;
   c.feedback = Feedback();
   return c;
+}
+
+// The shape of the USC dyno's stiffest setting (t1_2_2_24_24: 430 N of
+// compression within 0.02 m/s), which the lead ratio's search is tested on.
+damper::Curve UscStiffestShape() {
+  return {damper::Branch({0.005, 0.01, 0.02, 0.05, 0.1}, {80, 263, 426, 460, 489}),
+          damper::Branch({0.005, 0.01, 0.02, 0.05, 0.1}, {53, 87, 118, 135, 156})};
+}
+
+// 10 s of ISO 8608 class D at 10 m/s, sampled at 1 kHz.
+road::RoadSignal IsoDAt10(uint64_t seed) {
+  road::Iso8608 d;
+  d.road_class = 'D';
+  return road::SynthesizeIso8608(d, {10.0, 10.0, 1e-3}, seed);
 }
 
 // A linear candidate (B̄ = 0.5·Bs, K̄ = Ks) on the 10 mm step: the nonlinear
@@ -198,11 +213,8 @@ TEST(Emulation, TwoDofWithAnIdealActuatorIsThePassiveCar) {
 // N = 1 and cannot emulate it at all.
 TEST(Emulation, LeadRatioFallsUntilTheCommandFitsTheForceLimit) {
   const RideVehicle v;
-  const damper::Curve steep{damper::Branch({0.005, 0.01, 0.02, 0.05, 0.1}, {80, 263, 426, 460, 489}),
-                            damper::Branch({0.005, 0.01, 0.02, 0.05, 0.1}, {53, 87, 118, 135, 156})};
-  road::Iso8608 d;
-  d.road_class = 'D';
-  const road::RoadSignal r = road::SynthesizeIso8608(d, {10.0, 10.0, 1e-3}, 1);
+  const damper::Curve steep = UscStiffestShape();
+  const road::RoadSignal r = IsoDAt10(1);
   const EmulationResult e = Emulate(v, DamperForce::FromCurve(steep), Controller(ControllerKind::kTwoDof), r);
   EXPECT_LT(e.lead_ratio, 16.0);
   EXPECT_GE(e.lead_ratio, 4.0);
@@ -237,6 +249,33 @@ TEST(Emulation, LeadRatioFallsUntilTheCommandFitsTheForceLimit) {
   RecordProperty("accel_error_pct", std::to_string(e.accel_error_pct));
 }
 
+// When the force limit clips the command, the lead's state follows what the
+// actuator was given (anti-windup), so a larger lead ratio never follows the
+// reference worse: it catches up at the actuator's full force. A lead that
+// unwound as if it had been obeyed gave 2.66 % at N = 64 against 2.44 % at
+// N = 16 on the USC run this curve is shaped after.
+TEST(Emulation, AClippedLeadCatchesUpInsteadOfUnwinding) {
+  const RideVehicle v;
+  const damper::Curve steep = UscStiffestShape();
+  const road::RoadSignal r = IsoDAt10(1);
+  std::vector<EmulationResult> runs;
+  for (double n : {8.0, 16.0, 64.0}) {
+    EmulationController c = Controller(ControllerKind::kTwoDof);
+    c.lead_ratios = {n};
+    runs.push_back(Emulate(v, DamperForce::FromCurve(steep), c, r));
+  }
+  EXPECT_GT(runs[2].command_saturated_fraction, EmulationController::kMaxClippedFraction);  // the limit binds
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    EXPECT_LT(runs[i].accel_error_pct, runs[i - 1].accel_error_pct) << runs[i].lead_ratio;
+    EXPECT_LT(runs[i].accel_error_wk_pct, runs[i - 1].accel_error_wk_pct) << runs[i].lead_ratio;
+    EXPECT_LT(runs[i].rel_error_pct, runs[i - 1].rel_error_pct) << runs[i].lead_ratio;
+  }
+  for (const EmulationResult& e : runs) {
+    RecordProperty("accel_error_pct_N" + std::to_string(static_cast<int>(e.lead_ratio)),
+                   std::to_string(e.accel_error_pct));
+  }
+}
+
 // The integration step is fine enough that the errors are the loop's, not
 // the integrator's: at the default 0.1 ms they stay within 0.0015
 // percentage points of a 25 µs run, on the stiffest USC setting (D at
@@ -244,11 +283,8 @@ TEST(Emulation, LeadRatioFallsUntilTheCommandFitsTheForceLimit) {
 // the reference's equation is stiffest (K̄ over the 1 N·s/m floor slope).
 TEST(Emulation, EmulationErrorsDoNotDependOnTheStep) {
   const RideVehicle v;
-  road::Iso8608 d;
-  d.road_class = 'D';
-  const road::RoadSignal r = road::SynthesizeIso8608(d, {10.0, 10.0, 1e-3}, 1);
-  const damper::Curve steep{damper::Branch({0.005, 0.01, 0.02, 0.05, 0.1}, {80, 263, 426, 460, 489}),
-                            damper::Branch({0.005, 0.01, 0.02, 0.05, 0.1}, {53, 87, 118, 135, 156})};
+  const road::RoadSignal r = IsoDAt10(1);
+  const damper::Curve steep = UscStiffestShape();
   const damper::Curve flat{damper::Branch({0.02, 0.05, 0.3}, {150, 150, 400}),
                            damper::Branch({0.02, 0.05, 0.3}, {100, 100, 300})};
   for (const damper::Curve& curve : {steep, flat}) {
