@@ -5,6 +5,7 @@
 #include <numbers>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 
 #include "common/text.h"
 
@@ -37,7 +38,7 @@ std::vector<double> Run(const Biquad& q, const std::vector<double>& x) {
 
 void DynoOptions::Validate() const {
   if (!(cutoff_hz > 0.0)) throw std::invalid_argument("dyno: cutoff frequency must be > 0 Hz");
-  if (bins < 2) throw std::invalid_argument("dyno: bins must be >= 2");
+  if (bins < 2) throw std::invalid_argument("dyno: bins must be >= 2, got " + std::to_string(bins));
   if (!(max_jitter > 0.0 && max_jitter < 1.0)) throw std::invalid_argument("dyno: max_jitter must be in (0, 1)");
 }
 

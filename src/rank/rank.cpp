@@ -39,16 +39,25 @@ void RankOptions::Validate() const {
   weights.Validate();
   constraints.Validate();
   optimizer.Validate();
-  if (top < 0) throw std::invalid_argument("--top must be >= 0");
+  // At least one: with none checked in the time domain, every candidate that
+  // passed the screening would be left out, and the list would hold only
+  // the ruled-out ones under "no feasible damper".
+  if (top < 1) {
+    throw std::invalid_argument("--top must be >= 1 (the candidates that must pass the time-domain check), got " +
+                                std::to_string(top));
+  }
   if (!(time_domain_duration_s >= 10.0)) throw std::invalid_argument("time-domain duration must be >= 10 s");
   actuator.Validate();
-  if (pareto_points == 1 || pareto_points < 0)
-    throw std::invalid_argument("--pareto: at least 2 weights (or 0 for none)");
+  if (pareto_points == 1 || pareto_points < 0) {
+    throw std::invalid_argument("--pareto: at least 2 weights (or 0 for none), got " + std::to_string(pareto_points));
+  }
   if (pareto_points > kMaxParetoPoints) {  // each weight costs a ranking of the adjustable dampers (0.64 s measured)
     throw std::invalid_argument("--pareto: at most " + std::to_string(kMaxParetoPoints) +
                                 " weights (steps of 1 % in the comfort weight), got " + std::to_string(pareto_points));
   }
-  if (threads < 0 || threads > 256) throw std::invalid_argument("--threads must be in [0, 256] (0: one per core)");
+  if (threads < 0 || threads > 256) {
+    throw std::invalid_argument("--threads must be in [0, 256] (0: one per core), got " + std::to_string(threads));
+  }
 }
 
 namespace {

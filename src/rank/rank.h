@@ -35,7 +35,7 @@ struct RankOptions {
   CostWeights weights;
   Constraints constraints;
   OptimizerOptions optimizer;
-  int top = 10;  // candidates that must pass the time-domain check (see RankDampers)
+  int top = 10;  // candidates that must pass the time-domain check, >= 1 (see RankDampers)
   double time_domain_duration_s = 60.0;
   uint64_t seed = 1;
   /// Emulate the top candidates on the test vehicle (the vehicle with its

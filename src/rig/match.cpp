@@ -15,7 +15,7 @@ void MatchOptions::Validate() const {
   if (!(motion_ratio > 0.0) || !std::isfinite(motion_ratio))
     throw std::invalid_argument("--motion-ratio must be finite and > 0");
   if (grid_points < 5) throw std::invalid_argument("match: at least 5 grid points");
-  if (top < 1) throw std::invalid_argument("--top must be >= 1");
+  if (top < 1) throw std::invalid_argument("--top must be >= 1, got " + std::to_string(top));
   if (!(max_relative_distance > 0.0)) throw std::invalid_argument("match: max_relative_distance must be > 0");
 }
 

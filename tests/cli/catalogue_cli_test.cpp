@@ -234,7 +234,7 @@ TEST_F(CatalogueCli, RankCandidatesCarryPositionExtrapolationAndReasons) {
   EXPECT_EQ(optimized, 2);
   // The default limit: the Öhlins charts end at 0.254 m/s, and ISO D at
   // 10 m/s drives even the stiffest setting past that 20 % of the time.
-  const auto d = nlohmann::json::parse(Invoke({"rank", "--json", "--top", "0"}).out);
+  const auto d = nlohmann::json::parse(Invoke({"rank", "--json", "--top", "1"}).out);
   for (const auto& c : d["candidates"]) {
     if (c["extrapolated_fraction"].get<double>() > 0.05) {
       EXPECT_FALSE(c["feasible"].get<bool>()) << c["setting"];

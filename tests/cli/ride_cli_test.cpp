@@ -123,7 +123,7 @@ TEST(RideCli, AnOutputFileTheSystemRefusesIsAFailure) {
 // The text names the weights it ranked by: "--weights comfort=1" (road 0)
 // and a scenario's "*2" were in the JSON only.
 TEST(RankCli, TheTextNamesTheWeights) {
-  const Result r = Invoke({"rank", "--scenarios", "bump:0.05@10*2,iso8608:C@20", "--weights", "comfort=1", "--top", "0",
+  const Result r = Invoke({"rank", "--scenarios", "bump:0.05@10*2,iso8608:C@20", "--weights", "comfort=1", "--top", "1",
                            "--kind", "measured"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
   EXPECT_EQ(r.out.rfind("Dampers ranked on 50 mm bump at 10 m/s (weight 2) | ISO 8608 C at 20 m/s\n", 0), 0u) << r.out;
@@ -163,7 +163,10 @@ TEST(RankCli, RanksTheShippedCatalogue) {
            {{"rank", "--weights", "comfort=-1,road=1"}, "weights must be finite and >= 0"},
            {{"rank", "--weights", "noise=1"}, "unknown weight 'noise'"},
            {{"rank", "--db", "/nonexistent/x.sqlite"}, "--db: no catalogue"},
-           {{"rank", "--threads", "100000"}, "--threads must be in [0, 256]"},
+           {{"rank", "--threads", "100000"}, "--threads must be in [0, 256] (0: one per core), got 100000"},
+           // --top 0 checked none in the time domain and said "no feasible damper".
+           {{"rank", "--top", "0"}, "--top must be >= 1 (the candidates that must pass the time-domain check), got 0"},
+           {{"rank", "--pareto", "1"}, "--pareto: at least 2 weights (or 0 for none), got 1"},
            {{"rank", "--motion-ratio", "0"},
             "--motion-ratio: '0' must be > 0"},  // named neither the option nor the value
            {{"rank", "--pareto", "1000000"},
@@ -235,7 +238,7 @@ TEST(RankCli, NoFeasibleDamperNamesTheBestAndItsConstraint) {
   const bool named = r.out.find("working space 3σ beyond the travel (ISO 8608 D at 10 m/s).") != std::string::npos ||
                      r.out.find("lift-off probability above its limit (ISO 8608 D at 10 m/s).") != std::string::npos;
   EXPECT_TRUE(named) << r.out;
-  const Result j = Invoke({"rank", "--travel", "0.005", "--top", "0", "--scenarios", "iso8608:D@10", "--json"});
+  const Result j = Invoke({"rank", "--travel", "0.005", "--top", "1", "--scenarios", "iso8608:D@10", "--json"});
   EXPECT_NE(j.out.find("\"feasible_candidates\":0"), std::string::npos);
 }
 
@@ -317,7 +320,7 @@ TEST(RankCli, RunsAreStoredInYourOwnCatalogueAndShownAgain) {
     EXPECT_NE(none.err.find(std::string("--show: '") + id + "' is not the id of a rank run"), std::string::npos)
         << none.err;
   }
-  const Result shipped = Invoke({"rank", "--top", "0"});
+  const Result shipped = Invoke({"rank", "--top", "1"});
   EXPECT_NE(shipped.out.find("Not stored: the shipped catalogue is read-only"), std::string::npos);
   for (const char* s : {"", "-wal", "-shm"}) std::filesystem::remove(db + s);
 }

@@ -210,6 +210,7 @@ TEST_F(RigCli, EveryBadRecordIsRejectedWithItsLineAndTheCatalogueUnchanged) {
            {{"import", "rig", Write("spaced.csv", Record(700)), "--db", db_, "--name", "good "},
             "--name: the run name: 'good ' begins or ends with a space"},
            {{"match", "7", "--db", db_}, "no rig run '7'"},
+           {{"match", "good", "--db", db_, "--top", "0"}, "--top must be >= 1, got 0"},
            // A name of digits could not be found by name: `fit 3` is run id 3.
            {{"import", "rig", Write("3.csv", Record(800)), "--db", db_},
             "--name: the run name '3' is all digits, which fit and match would read as a run id"},
