@@ -32,9 +32,9 @@ Scenario ParseScenario(const std::string& item, const std::string& where) {
   }
   const std::string kind = item.substr(0, colon), arg = item.substr(colon + 1, at - colon - 1);
   Scenario s;
-  if (kind == "iso8608" && arg.size() == 1) {
-    s.road.road_class = arg[0];
+  if (kind == "iso8608") {
     try {
+      s.road.road_class = road::ParseIso8608Class(arg);
       s.road.Validate();
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(where + "'" + item + "': " + e.what());

@@ -1,6 +1,7 @@
 #include "road/road.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <complex>
 #include <fstream>
@@ -44,6 +45,12 @@ std::size_t FftFriendly(std::size_t n) {
 double Iso8608Gd0(char c) {
   if (c < 'A' || c > 'H') throw std::invalid_argument(std::string("ISO 8608 class must be A to H, got '") + c + "'");
   return 16e-6 * std::pow(4.0, c - 'A');
+}
+
+char ParseIso8608Class(const std::string& letter) {
+  const char c = letter.size() == 1 ? static_cast<char>(std::toupper(static_cast<unsigned char>(letter[0]))) : '?';
+  if (c < 'A' || c > 'H') throw std::invalid_argument("ISO 8608 class must be A to H, got '" + letter + "'");
+  return c;
 }
 
 void Iso8608::Validate() const {
@@ -289,11 +296,9 @@ RoadSpec RoadSpec::Parse(const std::string& text) {
   }
   RoadSpec r;
   if (kind == "iso8608") {
-    if (arg.size() != 1)
-      throw std::invalid_argument("--road iso8608:CLASS needs one class letter A-H, got '" + arg + "'");
     r.kind = Kind::kIso8608;
-    r.iso.road_class = arg[0];
     try {
+      r.iso.road_class = ParseIso8608Class(arg);
       r.iso.Validate();
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("--road " + text + ": " + e.what());

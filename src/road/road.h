@@ -14,6 +14,10 @@ namespace dampsel::road {
 /// ISO 8608 classes A–H: Gd(n0) = 16·4^k ·10⁻⁶ m³, n0 = 0.1 cycle/m, w = 2.
 double Iso8608Gd0(char road_class);        // throws std::invalid_argument for another letter
 inline constexpr double kIso8608N0 = 0.1;  // cycle/m
+/// The class that `letter` names, as typed in a road or scenario: one letter
+/// A–H in either case ("c" is class C). Throws std::invalid_argument, quoting
+/// it, for anything else.
+char ParseIso8608Class(const std::string& letter);
 
 struct Iso8608 {
   char road_class = 'C';

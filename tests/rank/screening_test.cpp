@@ -104,6 +104,16 @@ TEST(Screening, ScenarioParsing) {
   EXPECT_EQ(b[0].name, "80 mm bump at 12 m/s");
   EXPECT_THROW(ParseScenarios("bump:-1@10"), std::invalid_argument);
   EXPECT_EQ(DefaultScenarios().size(), 4u);
+  // The class in either case; "iso8608:c@20" was refused.
+  EXPECT_EQ(ParseScenarios("iso8608:c@20")[0].road.road_class, 'C');
+  EXPECT_EQ(ParseScenarios("iso8608:c@20")[0].name, ParseScenarios("iso8608:C@20")[0].name);
+  try {
+    ParseScenarios("iso8608:CC@20");  // was "unknown scenario"
+    ADD_FAILURE() << "iso8608:CC@20: no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'iso8608:CC@20': ISO 8608 class must be A to H, got 'CC'"), std::string::npos)
+        << e.what();
+  }
 }
 
 // A scenario given twice was ranked twice: it counted double, and the table
@@ -112,7 +122,8 @@ TEST(Screening, ScenarioParsing) {
 TEST(Screening, AScenarioGivenTwiceIsRefused) {
   for (const auto& [text, words] : std::vector<std::pair<std::string, std::string>>{
            {"iso8608:C@20,iso8608:C@20.0*2", "--scenarios: 'iso8608:C@20.0*2' repeats 'iso8608:C@20' (item 1)"},
-           {"bump:0.05@10,iso8608:C@10,bump:0.050@10", "'bump:0.050@10' repeats 'bump:0.05@10' (item 1)"}}) {
+           {"bump:0.05@10,iso8608:C@10,bump:0.050@10", "'bump:0.050@10' repeats 'bump:0.05@10' (item 1)"},
+           {"iso8608:C@20,iso8608:c@20", "'iso8608:c@20' repeats 'iso8608:C@20' (item 1)"}}) {
     try {
       ParseScenarios(text);
       ADD_FAILURE() << text << ": no error";

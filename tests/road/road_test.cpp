@@ -213,6 +213,10 @@ TEST(Road, MeasuredProfileRules) {
 
 TEST(Road, SpecParsing) {
   EXPECT_EQ(RoadSpec::Parse("iso8608:C").iso.road_class, 'C');
+  EXPECT_EQ(RoadSpec::Parse("iso8608:d").iso.road_class, 'D');  // either case
+  EXPECT_EQ(ErrorOf([] { RoadSpec::Parse("iso8608:CD"); }),
+            "--road iso8608:CD: ISO 8608 class must be A to H, got 'CD'");
+  EXPECT_EQ(ErrorOf([] { RoadSpec::Parse("iso8608:"); }), "--road iso8608:: ISO 8608 class must be A to H, got ''");
   EXPECT_EQ(RoadSpec::Parse("bump:0.05,2").length_m, 2.0);
   EXPECT_EQ(ErrorOf([] { RoadSpec::Parse("iso8608:Z"); }), "--road iso8608:Z: ISO 8608 class must be A to H, got 'Z'");
   EXPECT_THROW(RoadSpec::Parse("cobbles"), std::invalid_argument);
