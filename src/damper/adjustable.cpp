@@ -254,8 +254,8 @@ void AdjustableDamper::RequireSettable(const AdjusterPosition& position) const {
     if (near.size() == 1) continue;
     const std::string unit = r.unit.empty() ? "" : " " + r.unit;
     throw std::invalid_argument(
-        "adjuster position: " + r.name + " = " + ToText(x) + " cannot be set: " + r.name + " moves in steps of " +
-        ToText(r.step) + unit + " from " + ToText(r.min) + " to " + ToText(r.max) +
+        "adjuster position: " + r.name + " = " + ToText(x) + " cannot be set: " + r.name + " moves from " +
+        ToText(r.min) + " to " + ToText(r.max) + unit + " in steps of " + ToText(r.step) +
         (r.step_from_measured ? " (the manufacturer's step is not known: the coarsest step that holds every measured "
                                 "value)"
                               : "") +

@@ -80,7 +80,8 @@ void WriteDamperHtml(const DamperReportInputs& in, std::ostream& out) {
       }
       page.Figure(map, "Solid: compression, dashed: rebound. " +
                            std::string(r.step_from_measured ? "The manufacturer's step is not known; " : "") +
-                           "realizable in steps of " + ToText(r.step) + " " + r.unit + ".");
+                           "realizable from " + ToText(r.min) + " to " + ToText(r.max) + " " + r.unit +
+                           " in steps of " + ToText(r.step) + ".");
     }
   }
   if (!in.dyno_runs.empty()) {

@@ -191,7 +191,7 @@ TEST_F(CatalogueCli, AtTakesOnlyPositionsThatCanBeSet) {
   };
   const std::vector<Case> cases = {
       {{"show", "1", "--at", "LS=3.5,HS=1"},
-       "--at: adjuster position: LS = 3.5 cannot be set: LS moves in steps of 1 clicks from 0 to 25; the nearest "
+       "--at: adjuster position: LS = 3.5 cannot be set: LS moves from 0 to 25 clicks in steps of 1; the nearest "
        "values are 3 and 4"},
       {{"export", "1", "--at", "LS=3,HS=1.05", "--format", "csv"}, "HS = 1.05 cannot be set"},
       {{"ride", "--damper", "1", "--at", "LS=3,HS=1,LS=4"}, "--at: LS is given twice"},

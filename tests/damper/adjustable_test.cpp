@@ -102,10 +102,10 @@ TEST(Adjustable, OnlyPositionsOnTheGridCanBeSet) {
     return std::string("accepted");
   };
   EXPECT_EQ(message({{"HS", 1}, {"LS", 3.5}}),
-            "adjuster position: LS = 3.5 cannot be set: LS moves in steps of 1 clicks from 0 to 10; the nearest "
+            "adjuster position: LS = 3.5 cannot be set: LS moves from 0 to 10 clicks in steps of 1; the nearest "
             "values are 3 and 4");
   EXPECT_NE(message({{"HS", 1.25}, {"LS", 3}})
-                .find("HS = 1.25 cannot be set: HS moves in steps of 1 turns from 0 to 2 "
+                .find("HS = 1.25 cannot be set: HS moves from 0 to 2 turns in steps of 1 "
                       "(the manufacturer's step is not known"),
             std::string::npos);
   EXPECT_EQ(message({{"HS", 1}, {"LS", 3}, {"XX", 4}}), "adjuster position: no adjuster 'XX' (the adjusters: LS, HS)");
