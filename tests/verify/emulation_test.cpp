@@ -276,6 +276,41 @@ TEST(Emulation, AClippedLeadCatchesUpInsteadOfUnwinding) {
   }
 }
 
+// The nonlinear loop's sensitivity to what the two-dof controller assumes
+// (issue 11): with the installed damping Bs or the actuator's τ 20 % off,
+// alone or together, on the USC shape at the N kept there (8), the
+// Wk-weighted error stays inside the issue's 2 % and the working space
+// inside 1 %; the unweighted error rises from 2.96 % to 4.51 % at most
+// (measured at a9a6494). The linear loop's margins under the same errors
+// are sim/closed_loop_test's.
+TEST(Emulation, TwoDofWithBsOrTauTwentyPercentOff) {
+  const RideVehicle v;
+  const DamperForce steep = DamperForce::FromCurve(UscStiffestShape());
+  const road::RoadSignal r = IsoDAt10(1);
+  const EmulationOptions o;
+  double worst = 0.0;
+  for (double tau_error : {-0.2, 0.0, 0.2}) {
+    for (double bs_error : {-0.2, 0.0, 0.2}) {
+      EmulationController c = Controller(ControllerKind::kTwoDof);
+      c.lead_ratios = {8.0};
+      c.feedforward.actuator_time_constant_s = o.actuator.time_constant_s() * (1.0 + tau_error);
+      c.feedforward.installed_damping_Nspm = v.car.suspension_damping_Nspm * (1.0 + bs_error);
+      const EmulationResult e = Emulate(v, steep, c, r, o);
+      const std::string what = "tau " + std::to_string(tau_error) + ", Bs " + std::to_string(bs_error);
+      EXPECT_LT(e.accel_error_wk_pct, 2.0) << what;
+      EXPECT_LT(e.rel_error_pct, 1.0) << what;
+      EXPECT_LT(e.accel_error_pct, 5.0) << what;
+      if (tau_error == 0.0 && bs_error == 0.0) {
+        EXPECT_LT(e.accel_error_pct, 3.0);
+      } else {
+        worst = std::max(worst, e.accel_error_pct);
+      }
+    }
+  }
+  EXPECT_GT(worst, 3.0);  // the assumptions matter: a 20 % error costs more than the nominal error
+  RecordProperty("worst_accel_error_pct", std::to_string(worst));
+}
+
 // The integration step is fine enough that the errors are the loop's, not
 // the integrator's: at the default 0.1 ms they stay within 0.0015
 // percentage points of a 25 µs run, on the stiffest USC setting (D at
