@@ -1,6 +1,7 @@
 #include "cli/comfort.h"
 
 #include <fstream>
+#include <stdexcept>
 
 #include "report/comfort_output.h"
 #include "ride/measured.h"
@@ -40,7 +41,12 @@ int RunComfort(const ComfortOptions& o, std::ostream& out) {
   ride::MeasuredComfortOptions mo;
   mo.axis = ride::AxisFromString(o.axis);
   mo.allow_partial_band = o.allow_partial_band;
-  ride::MeasuredComfort m = ride::RateMeasured(record, mo);
+  ride::MeasuredComfort m;
+  try {
+    m = ride::RateMeasured(record, mo);
+  } catch (const std::invalid_argument& e) {  // too short, or sampled too slowly: the file's, so named
+    throw std::invalid_argument(o.file + ": " + e.what());
+  }
   std::vector<std::string> column_notes;  // how the record was read, first
   for (const ride::RecordColumn& c : fo.columns)
     if (!c.note.empty()) column_notes.push_back(c.note);

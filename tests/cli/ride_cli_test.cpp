@@ -476,6 +476,13 @@ TEST(ComfortCli, RatesARideRecordWithTheKeysRideUses) {
   const Result dir = Invoke({"comfort", ::testing::TempDir()});
   EXPECT_EQ(dir.code, kExitUsageError);
   EXPECT_NE(dir.err.find("directory"), std::string::npos) << dir.err;
+  // A record it cannot rate names the file ("the record lasts 0.004 s" did not).
+  const std::string brief = (std::filesystem::temp_directory_path() / "dampsel_comfort_brief.csv").string();
+  std::ofstream(brief) << "t_s,acc_mps2\n0,1\n0.002,1\n0.004,1\n";
+  const Result shortest = Invoke({"comfort", brief});
+  EXPECT_EQ(shortest.code, kExitUsageError);
+  EXPECT_EQ(shortest.err.rfind("dampsel: error: " + brief + ": the record lasts 0.006 s", 0), 0u) << shortest.err;
+  std::filesystem::remove(brief);
   std::filesystem::remove(rec);
 }
 
