@@ -66,6 +66,11 @@ std::vector<double> FiltFiltButterworth2(const std::vector<double>& x, double fc
   return {y.begin() + static_cast<std::ptrdiff_t>(pad), y.begin() + static_cast<std::ptrdiff_t>(pad + n)};
 }
 
+double FiltFiltButterworth2Gain(double f, double fc, double fs) {
+  const double r = std::tan(std::numbers::pi * f / fs) / std::tan(std::numbers::pi * fc / fs);
+  return 1.0 / (1.0 + r * r * r * r);
+}
+
 DynoResult ProcessDynoRun(const DynoSamples& s, const DynoOptions& o) {
   o.Validate();
   const std::size_t n = s.time_s.size();
@@ -147,6 +152,23 @@ DynoResult ProcessDynoRun(const DynoSamples& s, const DynoOptions& o) {
   r.half_cycles_used = static_cast<int>(used.size());
   r.half_cycles_trimmed = static_cast<int>(halves.size() - used.size());
   r.peak_speed_mps = median_peak;
+  // The stroke: each used half-cycle is half a period. The low-pass must
+  // pass it (a cutoff of 1 Hz on a 1 Hz stroke halved every velocity).
+  double half_cycles_s = 0.0;
+  for (const Half& hc : used) half_cycles_s += s.time_s[hc.end] - s.time_s[hc.begin];
+  r.stroke_hz = static_cast<double>(used.size()) / (2.0 * half_cycles_s);
+  const double attenuation = 1.0 - FiltFiltButterworth2Gain(r.stroke_hz, o.cutoff_hz, r.sample_rate_hz);
+  if (attenuation > kMaxStrokeAttenuation) {
+    // The cutoff at which the gain is 1 − kMaxStrokeAttenuation: r⁴ = a/(1 − a).
+    const double r_max = std::pow(kMaxStrokeAttenuation / (1.0 - kMaxStrokeAttenuation), 0.25);
+    const double lowest_hz = r.sample_rate_hz / std::numbers::pi *
+                             std::atan(std::tan(std::numbers::pi * r.stroke_hz / r.sample_rate_hz) / r_max);
+    throw std::invalid_argument("dyno: the " + ToText(o.cutoff_hz) + " Hz low-pass attenuates the run's stroke (" +
+                                ToText(r.stroke_hz, 3) + " Hz) by " + ToText(100.0 * attenuation, 2) +
+                                " %, and its velocities and forces with it; the cutoff must be at least " +
+                                ToText(std::ceil(lowest_hz * 10.0) / 10.0) + " Hz (at most " +
+                                ToText(100.0 * kMaxStrokeAttenuation) + " % attenuation)");
+  }
   // Gas force: the median force near rest, inside the used half-cycles.
   if (o.remove_gas_force) {
     std::vector<double> rest;

@@ -15,6 +15,10 @@
 //     half-cycles (peak speed below 80 % of the median peak) are trimmed;
 //  5. per branch, the peak-velocity/peak-force points (one per half-cycle)
 //     and a binned continuous curve (median force per speed bin).
+// A cutoff so low that the low-pass attenuates the stroke itself (its
+// fundamental, from the used half-cycles) by more than
+// kMaxStrokeAttenuation is refused: the velocities and forces would come
+// out that much low.
 #pragma once
 
 #include <string>
@@ -25,6 +29,9 @@ namespace dampsel::damper {
 struct DynoSamples {
   std::vector<double> time_s, displacement_m, force_N, temperature_C;  // temperature optional (empty)
 };
+
+/// The most the low-pass may attenuate the stroke's fundamental (1 %).
+inline constexpr double kMaxStrokeAttenuation = 0.01;
 
 struct DynoOptions {
   double cutoff_hz = 15.0;  // the USC team's own filter
@@ -44,6 +51,7 @@ struct DynoResult {
   int half_cycles_used = 0;
   int half_cycles_trimmed = 0;
   double peak_speed_mps = 0.0;  // median over the half-cycles used
+  double stroke_hz = 0.0;       // the stroke's frequency, over the half-cycles used
   double gas_force_N = 0.0;     // removed from the force (0 if not removed)
   bool force_reversed = false;
   bool gas_force_pulls = false;  // inconsistent sign: check the displacement axis
@@ -64,5 +72,8 @@ DynoResult ProcessDynoRun(const DynoSamples& samples, const DynoOptions& options
 
 /// Zero-phase 2nd-order Butterworth low-pass (odd-reflection padding).
 std::vector<double> FiltFiltButterworth2(const std::vector<double>& x, double cutoff_hz, double sample_rate_hz);
+/// FiltFiltButterworth2's gain at `frequency_hz`: |H|² = 1/(1 + r⁴), with
+/// r = tan(π·f/fs)/tan(π·fc/fs) (the prewarped bilinear transform).
+double FiltFiltButterworth2Gain(double frequency_hz, double cutoff_hz, double sample_rate_hz);
 
 }  // namespace dampsel::damper

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <string>
 
 namespace dampsel::damper {
 namespace {
@@ -94,7 +95,40 @@ TEST(Dyno, FilterPassesTheStrokeAndStopsNoise) {
   for (int i = 300; i < 2700; ++i) es = std::max(es, std::abs(ys[i] - slow[i])), af = std::max(af, std::abs(yf[i]));
   EXPECT_LT(es, 2e-3);  // |H(1 Hz)|² ≈ 1, no phase lag
   EXPECT_LT(af, 0.01);  // |H(60 Hz)|² = 1/(1 + 4⁴) ≈ 0.0039
+  // The gain the cutoff check uses is the filter's own: at 25 Hz, sampled at
+  // its peaks (12 samples a period), 0.109 against 0.115 unwarped.
+  std::vector<double> mid;
+  mid.reserve(3000);
+  for (int i = 0; i < 3000; ++i) mid.push_back(std::sin(2.0 * std::numbers::pi * 25.0 * i / fs));
+  const auto ym = FiltFiltButterworth2(mid, 15.0, fs);
+  double am = 0;
+  for (int i = 300; i < 2700; ++i) am = std::max(am, std::abs(ym[i]));
+  EXPECT_NEAR(am, FiltFiltButterworth2Gain(25.0, 15.0, fs), 1e-4);
+  EXPECT_NEAR(FiltFiltButterworth2Gain(15.0, 15.0, fs), 0.5, 1e-12);
   EXPECT_THROW(FiltFiltButterworth2(slow, 200.0, fs), std::invalid_argument);
+}
+
+// A cutoff that attenuates the stroke itself is refused: at 2 Hz on this
+// 1.06 Hz stroke every velocity came out 7.5 % low, without a word.
+TEST(Dyno, ACutoffThatAttenuatesTheStrokeIsRefused) {
+  const double stroke_hz = 0.127 / 0.019 / (2.0 * std::numbers::pi);
+  EXPECT_NEAR(ProcessDynoRun(Synthetic(0.127)).stroke_hz, stroke_hz, 0.01 * stroke_hz);
+  DynoOptions o;
+  o.cutoff_hz = 2.0;
+  try {
+    ProcessDynoRun(Synthetic(0.127), o);
+    ADD_FAILURE() << "a 2 Hz cutoff on a 1.06 Hz stroke was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("dyno: the 2 Hz low-pass attenuates the run's stroke (1.0", 0), 0u)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find(" Hz) by 7."), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the cutoff must be at least 3.4 Hz (at most 1 % attenuation)"),
+              std::string::npos)
+        << e.what();
+  }
+  o.cutoff_hz = 3.4;  // just passes: 1 % at most
+  const DynoResult r = ProcessDynoRun(Synthetic(0.127), o);
+  EXPECT_NEAR(r.peak_speed_mps, 0.127, 0.015 * 0.127);
 }
 
 TEST(Dyno, RejectsBadTimeAndShortRuns) {
