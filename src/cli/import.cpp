@@ -227,6 +227,12 @@ int RunImportDyno(const ImportDynoOptions& o, std::ostream& out) {
         for (const damper::DynoPoint& p : *points) speed_mps.push_back(p.speed_mps), force_N.push_back(p.force_N);
         if (std::string note = catalogue::FallingForceNote(label, branch, speed_mps, force_N); !note.empty())
           file.notes.push_back(std::move(note));
+        if (points->size() < static_cast<std::size_t>(po.bins)) {  // too many bins for the run: said, not hidden
+          file.notes.push_back("setting '" + label + "' " + branch + ": " + std::to_string(points->size()) +
+                               " of the " + std::to_string(po.bins) +
+                               " speed bins give a point (a bin needs 3 samples, and a median speed above 0 and above "
+                               "the bin before's); fewer bins (--bins) give each more samples");
+        }
       }
       WriteImported(std::move(file), o.json, &result, out);
       if (s.outcome == catalogue::ImportOutcome::kImported) committed.push_back(path);

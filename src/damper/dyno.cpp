@@ -222,7 +222,9 @@ DynoResult ProcessDynoRun(const DynoSamples& s, const DynoOptions& o) {
     for (std::size_t b = 0; b < force.size(); ++b) {
       if (force[b].size() < 3) continue;
       const DynoPoint p{Median(speed[b]), std::max(0.0, Median(force[b]))};
-      if (out.empty() || p.speed_mps > out.back().speed_mps) out.push_back(p);
+      // Above the bin before, and above rest: a bin of the turning points
+      // can have a median speed of exactly 0, which is no point of a curve.
+      if (p.speed_mps > (out.empty() ? 0.0 : out.back().speed_mps)) out.push_back(p);
     }
     return out;
   };

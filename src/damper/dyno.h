@@ -58,7 +58,7 @@ struct DynoResult {
   double temperature_min_C = 0.0, temperature_max_C = 0.0;
   bool has_temperature = false;
   std::vector<DynoPoint> peak_compression, peak_rebound;      // one per half-cycle
-  std::vector<DynoPoint> binned_compression, binned_rebound;  // increasing speed
+  std::vector<DynoPoint> binned_compression, binned_rebound;  // increasing speed, above 0
   /// The used half-cycles as processed, for the F–x and F–v loops: the
   /// filtered displacement (from the mean of these samples), velocity and
   /// force (sign fixed, gas force removed), one entry per sample, with a NaN

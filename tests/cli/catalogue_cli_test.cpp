@@ -628,6 +628,15 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
   EXPECT_LE(cycles, 10) << dry.out;
   EXPECT_NEAR(file.at("dyno").at("peak_speed_mps").get<double>(), 0.019 * 2.0 * 3.14159265358979, 0.01) << dry.out;
   EXPECT_EQ(file.at("notes"), nlohmann::json::array()) << dry.out;  // its force rises with speed on both branches
+  // More bins than the run can fill: the points it gives are said ("251+251 binned points" for 100000 did not).
+  const Result fine = Invoke(
+      {"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D", "--bins", "5000", "--dry-run", "--json"});
+  ASSERT_EQ(fine.code, kExitOk) << fine.err;
+  const nlohmann::json fine_notes = nlohmann::json::parse(fine.out).at("files").at(0).at("notes");
+  ASSERT_EQ(fine_notes.size(), 2u) << fine.out;
+  EXPECT_EQ(fine_notes[0].get<std::string>().rfind("setting 'run' compression: ", 0), 0u) << fine_notes;
+  EXPECT_NE(fine_notes[0].get<std::string>().find(" of the 5000 speed bins give a point"), std::string::npos)
+      << fine_notes;
   // A valve that gives way: the force falls past 0.08 m/s, which the binned curve keeps and the import says.
   std::string blow_off = "time_s,displacement_mm,force_N\n";
   for (int i = 0; i < 3000; ++i) {
