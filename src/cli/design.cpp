@@ -106,6 +106,7 @@ Command SetupDesign(CLI::App& parent, DesignOptions* o) {
 
 int RunDesign(const DesignOptions& o, std::ostream& out) {
   const model::QuarterCar car = ResolveVehicle(o.vehicle);
+  RequireInstalledDamper(car, kDesignNeedsInstalledDamper);
   const control::ImpedanceReference ref = control::ImpedanceReference::Scaled(car, o.damping_scale, o.stiffness_scale);
   for (double w : o.sensitivity_at_rad_s) {
     if (!std::isfinite(w) || w < 0.0) {

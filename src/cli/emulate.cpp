@@ -53,6 +53,9 @@ Command SetupEmulate(CLI::App& parent, EmulateOptions* o) {
 int RunEmulate(const EmulateOptions& o, std::ostream& out) {
   sim::RideVehicle v;
   v.car = ResolveVehicle(o.vehicle);
+  RequireInstalledDamper(v.car,
+                         "the test vehicle's controller is designed on its installed damper (I1 = 1/(s·Bs + Ks), eq. "
+                         "23), and the two-dof one estimates the velocity through it");
   v.motion_ratio = ResolveMotionRatio(o.vehicle, o.motion_ratio);
   v.Validate();
   if (!std::isnan(o.linear_stiffness_Npm) && std::isnan(o.damper.linear_damping_Nspm)) {

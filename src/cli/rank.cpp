@@ -80,6 +80,9 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
 int RunRank(const RankCliOptions& o, std::ostream& out) {
   sim::RideVehicle v;
   v.car = ResolveVehicle(o.vehicle);
+  RequireInstalledDamper(v.car,
+                         "rank searches its ideal damper from the installed rate, and --verify designs the test "
+                         "vehicle's controller on it");
   v.motion_ratio = ResolveMotionRatio(o.vehicle, o.motion_ratio);
   v.travel_compression_m = v.travel_extension_m = o.travel_m;
   v.Validate();

@@ -33,6 +33,7 @@ Command SetupSimulate(CLI::App& parent, SimulateOptions* o) {
 
 int RunSimulate(const SimulateOptions& o, std::ostream& out) {
   const model::QuarterCar car = ResolveVehicle(o.vehicle);
+  RequireInstalledDamper(car, kDesignNeedsInstalledDamper);
   o.step.Validate();
   const control::ImpedanceReference ref = control::ImpedanceReference::Scaled(car, o.damping_scale, o.stiffness_scale);
   // As in the paper: the controller is designed once, on the nominal plant.

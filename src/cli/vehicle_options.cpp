@@ -155,6 +155,13 @@ std::string VehicleFileOf(const std::string& file_or_preset) {
                               "; dampsel vehicles describes them)");
 }
 
+void RequireInstalledDamper(const model::QuarterCar& car, const std::string& why) {
+  if (car.suspension_damping_Nspm > 0.0) return;
+  throw std::invalid_argument("suspension_damping_Nspm (Bs, --suspension-damping-Nspm) is " +
+                              ToText(car.suspension_damping_Nspm) + " N·s/m: " + why +
+                              "; give the damping the vehicle has installed");
+}
+
 std::string VehicleCaveat(const VehicleOptions& o) {
   if (o.file.empty()) return {};
   const std::string path = VehicleFileOf(o.file);

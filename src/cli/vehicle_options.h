@@ -27,6 +27,13 @@ void AddVehicleOptions(CLI::App* app, VehicleOptions* options);
 /// naming the file and line, or the flag, that broke a rule.
 model::QuarterCar ResolveVehicle(const VehicleOptions& options);
 
+/// Throws std::invalid_argument, naming the field and `why`, when the car has
+/// no installed damper (Bs = 0) and the command needs one.
+void RequireInstalledDamper(const model::QuarterCar& car, const std::string& why);
+/// design's and simulate's `why`.
+inline constexpr const char* kDesignNeedsInstalledDamper =
+    "the controller is designed on the reference I1 = 1/(s·B̄ + K̄) with B̄ a multiple of Bs (eq. 23), which needs Bs > 0";
+
 /// Adds --motion-ratio (damper travel per wheel travel) bound to `value`,
 /// for commands that put a catalogue damper on the car.
 void AddMotionRatioOption(CLI::App* app, VehicleOptions* vehicle, double* value);

@@ -416,6 +416,25 @@ TEST(EmulateCli, ActuatorLimitsAreCheckedOneByOne) {
   }
 }
 
+// A car without an installed damper (Bs = 0) cannot carry the paper's
+// controller, which is designed on I1 = 1/(s·Bs + Ks): emulate, design and
+// simulate said "reference damping B̄ must be finite and > 0", rank "ideal
+// damper: the installed rate must be > 0". ride needs no installed damper.
+TEST(EmulateCli, ACarWithoutAnInstalledDamperIsNamedWhereTheCommandNeedsOne) {
+  const std::string named = "suspension_damping_Nspm (Bs, --suspension-damping-Nspm) is 0 N·s/m: ";
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"emulate", "--linear-damping", "1000"}, std::vector<std::string>{"design"},
+        std::vector<std::string>{"simulate"}, std::vector<std::string>{"rank", "--kind", "measured"}}) {
+    std::vector<std::string> a = args;
+    a.insert(a.end(), {"--suspension-damping-Nspm", "0"});
+    const Result r = Invoke(a);
+    EXPECT_EQ(r.code, kExitUsageError) << args[0];
+    EXPECT_EQ(r.err.rfind("dampsel: error: " + named, 0), 0u) << r.err;
+  }
+  EXPECT_EQ(Invoke({"ride", "--linear-damping", "1000", "--duration", "10", "--suspension-damping-Nspm", "0"}).code,
+            kExitOk);
+}
+
 TEST(EmulateCli, SimulateAndPaperKeepThePaperLoopByDefault) {
   const Result p = Invoke({"simulate", "--damping-scale", "0.5", "--json"});
   const Result t = Invoke({"simulate", "--damping-scale", "0.5", "--controller", "two-dof", "--json"});
