@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "catalogue/exchange.h"
 #include "common/text.h"
@@ -139,6 +140,13 @@ CurveFormat Detect(const std::vector<std::pair<int, std::string>>& lines, const 
                                                                                           : CurveFormat::kJson;
   if (LooksLikeAdamsDpr(text)) return CurveFormat::kAdamsDpr;
   if (LooksLikeChronoModelTable(text)) return CurveFormat::kChronoModels;
+  // A JSON array, whose root must be an object: '[' and then a JSON value or
+  // ']' (a .dpr's "[MDI_HEADER]" or a header cell "[v]" is not one).
+  if (first != std::string::npos && text[first] == '[') {
+    const std::size_t next = text.find_first_not_of(" \t\r\n", first + 1);
+    if (next == std::string::npos || std::string_view("[]{\"-0123456789tfn").find(text[next]) != std::string_view::npos)
+      return CurveFormat::kJson;
+  }
   if (lines.empty()) return CurveFormat::kTwoColumn;
   const std::vector<std::string> f = SplitCsv(lines[0].second);
   bool numeric = !f.empty();
@@ -377,8 +385,8 @@ void ParseJson(Context& ctx, const std::string& text, ParsedDamper& damper, std:
   }
   auto fail = [&](const std::string& pointer, const std::string& what) { ctx.Fail(0, 0, pointer + ": " + what); };
   // (value("format", "") would throw a type error for a non-string format: found by tests/fuzz.)
-  if (!j.is_object() || !j.contains("format") || j["format"] != "dampsel-curves/1")
-    fail("/format", "must be \"dampsel-curves/1\"");
+  if (!j.is_object()) fail("/", std::string("must be an object (a dampsel-curves/1 file), not ") + j.type_name());
+  if (!j.contains("format") || j["format"] != "dampsel-curves/1") fail("/format", "must be \"dampsel-curves/1\"");
   if (j.contains("damper")) {
     const auto& d = j["damper"];
     if (!d.is_object()) fail("/damper", "must be an object");

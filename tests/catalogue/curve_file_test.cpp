@@ -210,6 +210,9 @@ TEST(CurveFile, EachBadInputClassNamesFileLineAndColumn) {
   // A format that is not a string is named, not a JSON library exception (found by tests/fuzz).
   ExpectError("{\"format\": {\"make\": \"Acme\"}, \"settings\": []}", CurveFileOptions{},
               "/format: must be \"dampsel-curves/1\"");
+  // A JSON array was read as a long CSV file: "the file holds no data".
+  ExpectError("[1, 2, 3]", CurveFileOptions{}, "f.csv: /: must be an object (a dampsel-curves/1 file), not array");
+  ExpectError("[v],[f]\n1,2\n", Mm(), "f.csv:1: long format needs a velocity column");  // a header, not JSON
   ExpectError(
       R"({"format": "dampsel-curves/1", "settings": [{"label": "x", "compression": [[0.1, 5]], "rebound": []}]})",
       CurveFileOptions{}, "/settings/0/compression/0: a compression velocity must be < 0");
