@@ -63,6 +63,7 @@ Command SetupImportRig(CLI::App& import, ImportRigOptions* o) {
                          "Largest sample-interval deviation from the median, as a fraction"),
          Range::kOpenHalf)
       ->capture_default_str();
+  app->add_flag("--dry-run", o->dry_run, "Check everything, write nothing");
   app->add_flag("--json", o->json, "JSON output");
   return {app, [o](std::ostream& out) { return RunImportRig(*o, out); }};
 }
@@ -73,12 +74,13 @@ int RunImportRig(const ImportRigOptions& o, std::ostream& out) {
   ro.jitter_tolerance = o.jitter_tolerance;
   const rig::RigRecord record = rig::ReadRigRecord(o.file, ro);  // every rule checked before the database is opened
   const std::string name = o.name.empty() ? std::filesystem::path(o.file).stem().string() : o.name;
-  catalogue::Database db = OpenCatalogueForWriting(CataloguePath(o.db));
-  const int64_t id = rig::ImportRigRun(db, record, name, o.file, catalogue::Sha256OfFile(o.file));
+  catalogue::Database db = OpenCatalogueForImport(CataloguePath(o.db), o.dry_run);
+  const int64_t id = rig::ImportRigRun(db, record, name, o.file, catalogue::Sha256OfFile(o.file), o.dry_run);
   report::ImportRigOutput result;
+  result.dry_run = o.dry_run;
   result.run_id = id;
   result.name = name;
-  result.db_path = db.path();
+  result.db_path = CataloguePath(o.db);  // a dry run into a catalogue not yet made checks against one in memory
   result.samples = static_cast<int64_t>(record.size());
   result.sample_rate_hz = record.sample_rate_hz;
   result.duration_s = record.duration_s();

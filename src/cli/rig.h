@@ -14,6 +14,7 @@ struct ImportRigOptions {
   std::string file, db, name;
   std::vector<std::string> columns;  // CANONICAL=[-]SOURCE[:UNIT]
   double jitter_tolerance = 0.01;
+  bool dry_run = false;
   bool json = false;
 };
 

@@ -83,7 +83,8 @@ const char* kFormulation =
 }  // namespace
 
 void to_json(Json& j, const ImportRigOutput& r) {
-  j = {{"run_id", r.run_id},
+  j = {{"outcome", r.dry_run ? "dry_run" : "imported"},
+       {"run_id", r.run_id},
        {"name", r.name},
        {"samples", r.samples},
        {"sample_rate_hz", r.sample_rate_hz},
@@ -95,6 +96,7 @@ void to_json(Json& j, const ImportRigOutput& r) {
 }
 
 void from_json(const Json& j, ImportRigOutput& r) {
+  r.dry_run = j.at("outcome").get<std::string>() == "dry_run";
   r.run_id = j.at("run_id").get<int64_t>();
   r.name = j.at("name").get<std::string>();
   r.samples = j.at("samples").get<int64_t>();
@@ -107,11 +109,12 @@ void from_json(const Json& j, ImportRigOutput& r) {
 }
 
 void WriteText(const ImportRigOutput& r, const TextOptions&, std::ostream& out) {
-  out << "Imported rig run " << r.run_id << " '" << r.name << "': " << r.samples << " samples at "
-      << ToText(r.sample_rate_hz, 6) << " Hz (" << ToText(r.duration_s, 6) << " s), " << r.metadata_keys
-      << " metadata keys, " << r.extra_channels.size() << " extra channels, into " << r.db_path << '\n';
+  out << (r.dry_run ? "Dry run, nothing written: would import rig run " : "Imported rig run ") << r.run_id << " '"
+      << r.name << "': " << r.samples << " samples at " << ToText(r.sample_rate_hz, 6) << " Hz ("
+      << ToText(r.duration_s, 6) << " s), " << r.metadata_keys << " metadata keys, " << r.extra_channels.size()
+      << " extra channels, into " << r.db_path << '\n';
   for (const std::string& note : r.notes) out << Wrap("note: " + note, 120, "  ");
-  out << "Next: dampsel fit " << r.run_id << " --db " << r.db_path << '\n';
+  if (!r.dry_run) out << "Next: dampsel fit " << r.run_id << " --db " << r.db_path << '\n';
 }
 
 void to_json(Json& j, const FitOutput& f) {

@@ -37,6 +37,7 @@ struct ImportRigOutput {
   int metadata_keys = 0;
   std::vector<std::string> extra_channels;
   std::vector<std::string> notes;  // how the record was read, where its names alone would say otherwise
+  bool dry_run = false;            // checked, nothing written: run_id is the id it would get
 };
 
 void to_json(Json& j, const ImportRigOutput& r);

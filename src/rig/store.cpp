@@ -38,7 +38,7 @@ constexpr const char* kRunColumns =
 }  // namespace
 
 int64_t ImportRigRun(Database& db, const RigRecord& record, const std::string& name, const std::string& source_path,
-                     const std::string& sha256) {
+                     const std::string& sha256, bool dry_run) {
   if (name.empty()) throw std::invalid_argument("--name: a run needs a name");
   RequireName("--name: the run name", name);
   if (AllDigits(name)) {
@@ -79,7 +79,7 @@ int64_t ImportRigRun(Database& db, const RigRecord& record, const std::string& n
     channel.Bind(1, id).Bind(2, c).Bind(3, "").BindDoubles(4, values).Run();
     channel.Reset();
   }
-  t.Commit();
+  if (!dry_run) t.Commit();  // else rolled back when t goes out of scope
   return id;
 }
 

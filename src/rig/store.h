@@ -26,8 +26,10 @@ struct RigRunInfo {
 /// Throws std::invalid_argument for a name that is blank, padded or all
 /// digits (fit and match would read it as an id), or if the name or the file's SHA-256 is
 /// already in the catalogue (naming the run it is), leaving it unchanged.
+/// With dry_run, every write is made and rolled back: the catalogue is left
+/// unchanged, and the id is the one the run would get.
 int64_t ImportRigRun(catalogue::Database& db, const RigRecord& record, const std::string& name,
-                     const std::string& source_path, const std::string& sha256);
+                     const std::string& source_path, const std::string& sha256, bool dry_run = false);
 
 std::vector<RigRunInfo> ListRigRuns(catalogue::Database& db);
 /// By id ("3": all digits) or by name. Throws std::invalid_argument when

@@ -222,5 +222,31 @@ TEST_F(RigCli, EveryBadRecordIsRejectedWithItsLineAndTheCatalogueUnchanged) {
   }
 }
 
+// import rig --dry-run, as import curves and import dyno have it: every rule
+// checked, the run's id said, nothing written; a catalogue not yet made is
+// not created.
+TEST_F(RigCli, ADryRunChecksEverythingAndWritesNothing) {
+  const std::string rec = Write("good.csv", Record(700));
+  const std::string before = ContentHash();
+  const Result dry = Invoke({"import", "rig", rec, "--db", db_, "--dry-run"});
+  ASSERT_EQ(dry.code, kExitOk) << dry.err;
+  EXPECT_EQ(dry.out.rfind("Dry run, nothing written: would import rig run 1 'good': 700 samples", 0), 0u) << dry.out;
+  EXPECT_EQ(dry.out.find("Next:"), std::string::npos) << dry.out;
+  EXPECT_EQ(ContentHash(), before);
+  const Result json = Invoke({"import", "rig", rec, "--db", db_, "--dry-run", "--json"});
+  EXPECT_NE(json.out.find("\"outcome\":\"dry_run\""), std::string::npos) << json.out;
+  const std::string fresh = Path("fresh.sqlite");
+  EXPECT_EQ(Invoke({"import", "rig", rec, "--db", fresh, "--dry-run"}).code, kExitOk);
+  EXPECT_FALSE(fs::exists(fresh));
+  // The catalogue's own rules are checked too: a name already taken.
+  ASSERT_EQ(Invoke({"import", "rig", rec, "--db", db_}).code, kExitOk);
+  const std::string imported = ContentHash();
+  const Result taken =
+      Invoke({"import", "rig", Write("other.csv", Record(800)), "--db", db_, "--name", "good", "--dry-run"});
+  EXPECT_EQ(taken.code, kExitUsageError);
+  EXPECT_NE(taken.err.find("a run named 'good' is already in the catalogue as run 1"), std::string::npos) << taken.err;
+  EXPECT_EQ(ContentHash(), imported);
+}
+
 }  // namespace
 }  // namespace dampsel::cli

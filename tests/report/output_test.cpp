@@ -245,6 +245,8 @@ TEST(Output, RigResultsRoundTrip) {
 
   ImportRigOutput i{5, "run", "cat.sqlite", 1000, 500.0, 2.0, 3, {"acc_mps2"}, {"column 'a_g' is read in mps2"}};
   ExpectRoundTrip(i);
+  i.dry_run = true;
+  ExpectRoundTrip(i);
 }
 
 TEST(Output, ListSimulateAndRunsRoundTrip) {
