@@ -769,9 +769,10 @@ std::string FreedImports(DeleteKind kind) {
 
 DeletePlan PlanDelete(Database& db, DeleteKind kind, int64_t id) {
   DeletePlan p;
+  // "1 curve point", "562 curve points": the noun is given in the singular.
   auto counted = [&](const std::string& sql, const std::string& noun) {
     const int64_t n = Count(db, sql, id);
-    if (n > 0) p.dependants.push_back(std::to_string(n) + " " + noun);
+    if (n > 0) p.dependants.push_back(Counted(n, noun));
   };
   switch (kind) {
     case DeleteKind::kDamper:
@@ -790,17 +791,17 @@ DeletePlan PlanDelete(Database& db, DeleteKind kind, int64_t id) {
       p.what = std::string(kind == DeleteKind::kDamper ? "damper " : "setting ") + std::to_string(id) + " (" +
                st.ColumnText(0) + ")";
       const std::string in = "(SELECT id FROM setting WHERE " + SettingsOf(kind) + ")";
-      counted("SELECT COUNT(*) FROM setting WHERE " + SettingsOf(kind), "settings");
-      counted("SELECT COUNT(*) FROM curve_point WHERE setting_id IN " + in, "curve points");
-      counted("SELECT COUNT(*) FROM curve_fit WHERE setting_id IN " + in, "parametric fits");
-      counted("SELECT COUNT(*) FROM dyno_run WHERE setting_id IN " + in, "dyno runs");
-      counted("SELECT COUNT(*) FROM cross_check WHERE setting_id IN " + in, "cross-checks");
+      if (kind == DeleteKind::kDamper) counted("SELECT COUNT(*) FROM setting WHERE " + SettingsOf(kind), "setting");
+      counted("SELECT COUNT(*) FROM curve_point WHERE setting_id IN " + in, "curve point");
+      counted("SELECT COUNT(*) FROM curve_fit WHERE setting_id IN " + in, "parametric fit");
+      counted("SELECT COUNT(*) FROM dyno_run WHERE setting_id IN " + in, "dyno run");
+      counted("SELECT COUNT(*) FROM cross_check WHERE setting_id IN " + in, "cross-check");
       Statement imports = db.Prepare(FreedImports(kind));
       imports.Bind(1, id);
       std::string files;
       int n = 0;
       for (; imports.Step(); ++n) files += (files.empty() ? "" : ", ") + imports.ColumnText(1);
-      if (n > 0) p.dependants.push_back(std::to_string(n) + " import records (" + files + "; importable again)");
+      if (n > 0) p.dependants.push_back(Counted(n, "import record") + " (" + files + "; importable again)");
       break;
     }
     case DeleteKind::kRigRun:
@@ -815,8 +816,8 @@ DeletePlan PlanDelete(Database& db, DeleteKind kind, int64_t id) {
       p.what =
           noun + " " + std::to_string(id) + (rig ? " ('" + st.ColumnText(0) + "')" : " (" + st.ColumnText(0) + ")");
       if (rig) {
-        counted("SELECT COUNT(*) FROM rig_channel WHERE run_id = ?", "channels");
-        counted("SELECT COUNT(*) FROM rig_fit WHERE run_id = ?", "fits");
+        counted("SELECT COUNT(*) FROM rig_channel WHERE run_id = ?", "channel");
+        counted("SELECT COUNT(*) FROM rig_fit WHERE run_id = ?", "fit");
       }
       break;
     }

@@ -17,6 +17,12 @@
 
 namespace dampsel {
 
+/// n and a noun in the number n takes: "1 setting", "3 settings", "2
+/// branches" (Counted(2, "branch", "branches")); `many` defaults to one + "s".
+inline std::string Counted(long long n, const std::string& one, const std::string& many = "") {
+  return std::to_string(n) + " " + (n == 1 ? one : many.empty() ? one + "s" : many);
+}
+
 /// v with `precision` significant digits as %g writes them ("-3", "0.0001",
 /// "1.5e+09"), except that a number from 1 to 10⁶ is written out ("10000"
 /// where %g would write "1e+04").

@@ -81,9 +81,11 @@ void from_json(const Json& j, DbBuildOutput& b) {
 }
 
 void WriteText(const DbBuildOutput& b, const TextOptions&, std::ostream& out) {
-  out << b.out_path << ": " << b.dampers << " dampers, " << b.settings << " settings, " << b.points << " points from "
-      << b.files << " files; " << b.repairs << " repairs logged; " << b.fits << " parametric fits; "
-      << b.cross_checked_branches << " cross-checked branches (" << ToText(b.elapsed_ms, 3) << " ms)\n";
+  out << b.out_path << ": " << Counted(b.dampers, "damper") << ", " << Counted(b.settings, "setting") << ", "
+      << Counted(b.points, "point") << " from " << Counted(b.files, "file") << "; " << Counted(b.repairs, "repair")
+      << " logged; " << Counted(b.fits, "parametric fit") << "; "
+      << Counted(b.cross_checked_branches, "cross-checked branch", "cross-checked branches") << " ("
+      << ToText(b.elapsed_ms, 3) << " ms)\n";
 }
 
 void to_json(Json& j, const DbInitOutput& i) { j = {{"db", i.db_path}, {"from", i.from_path}}; }

@@ -25,21 +25,21 @@ void WriteFile(const ImportedFile& f, std::ostream& out) {
   if (f.dyno) {
     const DynoImportFigures& d = *f.dyno;
     out << f.file << ": " << (dry ? "dry run, would add" : "added") << " setting '" << d.setting << "' to damper "
-        << f.damper_id << ": " << d.cycles << " cycles at " << ToText(d.sample_rate_hz, 4) << " Hz, peak "
+        << f.damper_id << ": " << Counted(d.cycles, "cycle") << " at " << ToText(d.sample_rate_hz, 4) << " Hz, peak "
         << ToText(d.peak_speed_mps, 3) << " m/s, " << d.compression_points << "+" << d.rebound_points
-        << " binned points, " << f.fits_added << " parametric fits"
+        << " binned points, " << Counted(f.fits_added, "parametric fit")
         << (d.force_reversed ? "; load-cell sign reversed (dissipation)" : "")
         << (std::isnan(d.gas_force_removed_N) ? "" : "; gas force " + ToText(d.gas_force_removed_N, 3) + " N removed")
         << (d.gas_force_pulls ? " (it pulls: check the displacement axis)" : "") << '\n';
     for (const std::string& n : f.notes) out << "  " << Wrap("note: " + n, 118, "    ");
     return;
   }
-  out << f.file << ": " << (dry ? "dry run, would add " : "added ") << f.settings_added << " settings, "
-      << f.branches_added << " branches, " << f.points_added << " points to damper " << f.damper_id << " (" << f.damper
-      << ")";
-  if (f.fits_added > 0) out << "; " << f.fits_added << " parametric fits (Ceres)";
-  if (!f.repairs.empty()) out << "; " << f.repairs.size() << " repairs applied";
-  if (f.cross_checks > 0) out << "; " << f.cross_checks << " branches cross-checked";
+  out << f.file << ": " << (dry ? "dry run, would add " : "added ") << Counted(f.settings_added, "setting") << ", "
+      << Counted(f.branches_added, "branch", "branches") << ", " << Counted(f.points_added, "point") << " to damper "
+      << f.damper_id << " (" << f.damper << ")";
+  if (f.fits_added > 0) out << "; " << Counted(f.fits_added, "parametric fit") << " (Ceres)";
+  if (!f.repairs.empty()) out << "; " << Counted(static_cast<long long>(f.repairs.size()), "repair") << " applied";
+  if (f.cross_checks > 0) out << "; " << Counted(f.cross_checks, "branch", "branches") << " cross-checked";
   out << '\n';
   for (const auto& r : f.repairs) out << "  repair " << catalogue::ToString(r.rule) << ": " << r.detail << '\n';
   for (const std::string& n : f.notes) out << "  " << Wrap("note: " + n, 118, "    ");

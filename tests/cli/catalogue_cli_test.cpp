@@ -422,7 +422,7 @@ TEST_F(CatalogueCli, ImportThenReimportIsDetectedByHash) {
   const std::string f = Write("acme.json", kGoodJson);
   const Result first = Invoke({"import", "curves", f, "--db", db_});
   ASSERT_EQ(first.code, kExitOk) << first.err;
-  EXPECT_NE(first.out.find("added 1 settings, 2 branches, 4 points"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("added 1 setting, 2 branches, 4 points"), std::string::npos) << first.out;
   const std::string before = ContentHash();
   const Result again = Invoke({"import", "curves", f, "--db", db_});
   EXPECT_EQ(again.code, kExitOk);
@@ -496,7 +496,7 @@ TEST_F(CatalogueCli, DeleteUndoesAnImportAfterConfirmation) {
   EXPECT_EQ(ContentHash(), before);
   const Result done = Invoke({"db", "delete", "damper", "1", "--db", db_, "--yes"});
   ASSERT_EQ(done.code, kExitOk) << done.err;
-  EXPECT_NE(done.out.find("1 import records (" + f + "; importable again)"), std::string::npos) << done.out;
+  EXPECT_NE(done.out.find("1 import record (" + f + "; importable again)"), std::string::npos) << done.out;
   {
     catalogue::Database db = catalogue::Database::Open(db_);
     EXPECT_TRUE(catalogue::ListDampers(db).empty());
@@ -504,7 +504,7 @@ TEST_F(CatalogueCli, DeleteUndoesAnImportAfterConfirmation) {
   }
   const Result again = Invoke({"import", "curves", f, "--db", db_});
   ASSERT_EQ(again.code, kExitOk) << again.err;
-  EXPECT_NE(again.out.find("added 1 settings"), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("added 1 setting,"), std::string::npos) << again.out;
   EXPECT_NE(Invoke({"db", "delete", "rank-run", "1", "--db", db_, "--yes"}).err.find("no rank run with id 1"),
             std::string::npos);
 }
@@ -793,7 +793,7 @@ TEST_F(CatalogueCli, DbCheckNamesAFileItCannotOpen) {
 TEST_F(CatalogueCli, DryRunWritesNothingAndTheShippedCatalogueIsNotWritten) {
   const Result dry = Invoke({"import", "curves", Write("acme.json", kGoodJson), "--db", db_, "--dry-run"});
   ASSERT_EQ(dry.code, kExitOk) << dry.err;
-  EXPECT_NE(dry.out.find("dry run, would add 1 settings"), std::string::npos) << dry.out;
+  EXPECT_NE(dry.out.find("dry run, would add 1 setting, "), std::string::npos) << dry.out;
   EXPECT_FALSE(fs::exists(db_)) << "a dry run created the catalogue";
   ASSERT_EQ(Invoke({"db", "init", "--db", db_}).code, kExitOk);
   ASSERT_EQ(Invoke({"import", "curves", Write("acme2.json", kGoodJson), "--db", db_, "--dry-run"}).code, kExitOk);

@@ -17,6 +17,15 @@ std::string MessageOf(const std::string& path, int line_number, const std::strin
   return "";
 }
 
+// "1 settings", "1 import records" and "1 cross-checks" were printed.
+TEST(Text, CountedTakesTheNumberOfItsCount) {
+  EXPECT_EQ(Counted(1, "setting"), "1 setting");
+  EXPECT_EQ(Counted(0, "setting"), "0 settings");
+  EXPECT_EQ(Counted(562, "curve point"), "562 curve points");
+  EXPECT_EQ(Counted(2, "branch", "branches"), "2 branches");
+  EXPECT_EQ(Counted(1, "branch", "branches"), "1 branch");
+}
+
 TEST(Text, FirstNonTextBytePassesUtf8TabsAndCarriageReturns) {
   EXPECT_EQ(FirstNonTextByte(""), 0u);
   EXPECT_EQ(FirstNonTextByte("velocity_mps,force_N\t# a note\r"), 0u);
