@@ -130,7 +130,9 @@ DynoFile ParseDynoFile(const std::string& path, std::istream& in, const DynoFile
     std::vector<std::string> c = SplitCsv(line);
     while (c.size() > header.size() && c.back().empty()) c.pop_back();  // trailing commas
     if (c.size() != header.size()) {
-      throw fail(n, 0, std::to_string(c.size()) + " fields, the header has " + std::to_string(header.size()));
+      throw fail(
+          n, 0,
+          Counted(static_cast<long long>(c.size()), "field") + ", the header has " + std::to_string(header.size()));
     }
     auto number = [&](int j, const char* what) {
       if (j >= static_cast<int>(c.size())) throw fail(n, j + 1, std::string("missing ") + what);

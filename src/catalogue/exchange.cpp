@@ -229,7 +229,8 @@ ExchangeCurve ParseChronoModelRow(const std::string& path, const std::string& te
       continue;
     }
     if (f.size() != header.size())
-      Fail(where, std::to_string(f.size()) + " fields where the header has " + std::to_string(header.size()));
+      Fail(where, Counted(static_cast<long long>(f.size()), "field") + " where the header has " +
+                      std::to_string(header.size()));
     ids.push_back(f[column["id"]]);
     if (f[column["id"]] != id) continue;
     const auto number = [&](const std::string& name) {

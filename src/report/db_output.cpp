@@ -29,11 +29,15 @@ void from_json(const Json& j, DbCheckOutput& c) {
 void WriteText(const DbCheckOutput& c, const TextOptions&, std::ostream& out) {
   const catalogue::CheckReport& r = c.check;
   out << "integrity_check: " << r.integrity << "\nforeign_key_check: "
-      << (r.foreign_key_violations.empty() ? "ok" : std::to_string(r.foreign_key_violations.size()) + " violations")
+      << (r.foreign_key_violations.empty()
+              ? "ok"
+              : Counted(static_cast<long long>(r.foreign_key_violations.size()), "violation"))
       << '\n';
   for (const auto& v : r.foreign_key_violations) out << "  " << v << '\n';
   out << "stored text: "
-      << (r.text_violations.empty() ? "ok" : std::to_string(r.text_violations.size()) + " values that are not text")
+      << (r.text_violations.empty() ? "ok"
+                                    : Counted(static_cast<long long>(r.text_violations.size()), "value") +
+                                          (r.text_violations.size() == 1 ? " that is not text" : " that are not text"))
       << '\n';
   for (const auto& v : r.text_violations) out << "  " << v << '\n';
   if (!r.text_violations.empty()) {

@@ -164,7 +164,7 @@ void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& 
               ToText(rank::RankOptions{}.time_domain_duration_s) +
               " s of each road in the time domain (longer at a speed where a random road's longest wavelength "
               "needs it), down the list until " +
-              std::to_string(in.top) + " candidates pass it.");
+              Counted(in.top, "candidate") + (in.top == 1 ? " passes it." : " pass it."));
   out << Wrap("beyond [%]: share of the worst scenario with the damper beyond its curve's measured speeds (limit " +
               ToText(100.0 * in.max_extrapolation) +
               " %, --max-extrapolation); interp. [%]: leave-one-out estimate of the adjuster model at that position (0 "
@@ -306,9 +306,9 @@ void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& 
   }
   if (r.unchecked_candidates > 0) {
     out << '\n'
-        << Wrap(std::to_string(r.unchecked_candidates) +
-                " more candidates passed the screening below these and were not checked in the time domain "
-                "(raise --top to list them).");
+        << Wrap(Counted(r.unchecked_candidates, "more candidate", "more candidates") +
+                " passed the screening below these and were not checked in the time domain (raise --top to list "
+                "them).");
   }
   if (r.ideal) {
     const auto& i = *r.ideal;

@@ -89,7 +89,7 @@ void WriteRankHtml(const rank::RankResult& r, const RankRunInputs& in, std::ostr
   if (feasible == 0) {
     page.Paragraph(
         "No feasible damper: every candidate breaks a constraint (column 'verdict'). The plots show the first " +
-        std::to_string(shown.size()) + " candidates anyway.");
+        Counted(static_cast<long long>(shown.size()), "candidate") + " anyway.");
   } else {
     page.Paragraph(std::to_string(feasible) + " feasible candidates.");
   }

@@ -127,8 +127,8 @@ AccelerationRecord ParseAccelerationFile(const std::string& path, std::istream& 
     }
     const std::vector<std::string> fields = SplitCsv(text);
     if (fields.size() != header.size())
-      throw std::invalid_argument(where + std::to_string(fields.size()) + " fields, the header has " +
-                                  std::to_string(header.size()));
+      throw std::invalid_argument(where + Counted(static_cast<long long>(fields.size()), "field") +
+                                  ", the header has " + std::to_string(header.size()));
     for (const int c : {iacc, itime}) {
       if (c < 0) continue;
       const std::string& cell = fields[static_cast<std::size_t>(c)];

@@ -218,8 +218,8 @@ RigRecord ParseRigRecord(const std::string& path, std::istream& in, const RigRea
     }
     const std::vector<std::string> fields = SplitCsv(t);
     if (fields.size() != header.size()) {
-      throw std::invalid_argument(where + std::to_string(fields.size()) + " fields, the header has " +
-                                  std::to_string(header.size()));
+      throw std::invalid_argument(where + Counted(static_cast<long long>(fields.size()), "field") +
+                                  ", the header has " + std::to_string(header.size()));
     }
     for (std::size_t c = 0; c < fields.size(); ++c) {
       const auto v = ParseDouble(fields[c]);

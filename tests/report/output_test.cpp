@@ -424,9 +424,9 @@ TEST(Output, DbResultsRoundTrip) {
   EXPECT_FALSE(Json(check).at("ok").get<bool>());  // a violation and an old schema
   std::ostringstream text;
   WriteText(check, {}, text);
-  EXPECT_NE(text.str().find("foreign_key_check: 1 violations\n  setting 3: damper 9 missing\n"), std::string::npos);
+  EXPECT_NE(text.str().find("foreign_key_check: 1 violation\n  setting 3: damper 9 missing\n"), std::string::npos);
   EXPECT_NE(
-      text.str().find("stored text: 1 values that are not text\n  damper id=3, make: byte 2 (0xFF) is not UTF-8\n"),
+      text.str().find("stored text: 1 value that is not text\n  damper id=3, make: byte 2 (0xFF) is not UTF-8\n"),
       std::string::npos)
       << text.str();
   EXPECT_NE(text.str().find("schema version: 6 (this dampsel: 7): older"), std::string::npos) << text.str();
