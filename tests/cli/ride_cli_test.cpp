@@ -130,6 +130,7 @@ TEST(RankCli, TheTextNamesTheWeights) {
   EXPECT_NE(r.out.find("cost: comfort (Wk aw) and road holding (DLC), weighted comfort=1, each relative"),
             std::string::npos)
       << r.out;
+  EXPECT_NE(r.out.find("until 1 candidate passes it."), std::string::npos) << r.out;  // "1 candidates pass it"
 }
 
 TEST(RankCli, RanksTheShippedCatalogue) {
