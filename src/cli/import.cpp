@@ -229,8 +229,9 @@ int RunImportDyno(const ImportDynoOptions& o, std::ostream& out) {
           file.notes.push_back(std::move(note));
         if (points->size() < static_cast<std::size_t>(po.bins)) {  // too many bins for the run: said, not hidden
           file.notes.push_back("setting '" + label + "' " + branch + ": " + std::to_string(points->size()) +
-                               " of the " + std::to_string(po.bins) +
-                               " speed bins give a point (a bin needs 3 samples, and a median speed above 0 and above "
+                               " of the " + std::to_string(po.bins) + " speed bins " +
+                               (points->size() == 1 ? "gives" : "give") +
+                               " a point (a bin needs 3 samples, and a median speed above 0 and above "
                                "the bin before's); fewer bins (--bins) give each more samples");
         }
       }
