@@ -135,7 +135,8 @@ ChosenDamper ChooseDamper(const DamperChoice& o) {
   }
   if (o.setting.empty() && settings.size() != 1) {
     throw std::invalid_argument("--setting: damper " + std::to_string(o.damper_id) + " has several settings (" +
-                                Labels(settings) + "); choose one, or --at for an adjuster position");
+                                Labels(settings) + "); choose one" +
+                                (d->info.adjustable ? ", or --at for an adjuster position" : ""));
   }
   for (const auto& s : settings) {
     if (o.setting.empty() || s.label == o.setting)

@@ -68,7 +68,11 @@ TEST(RideCli, EachBadInputGetsAClearError) {
       {{"emulate", "--linear-damping", "1000", "--dt", "0"}, "--dt: '0' must be > 0"},
       {{"ride", "--linear-damping", "1000", "--band", "2,1"}, "empty band"},
       {{"ride", "--damper", "999"}, "--damper: no damper with id 999"},
-      {{"ride", "--damper", "1"}, "has several settings"},
+      {{"ride", "--damper", "1"},
+       "has several settings (0-0, 0-1, 0-2, 0-3, 0-4.3, 2-4.3, 4-4.3, 6-4.3, 10-4.3, 15-4.3, 25-4.3); choose one, or "
+       "--at for an adjuster position"},
+      // --at only for an adjustable damper (FED-Alpha's two are laws, not positions).
+      {{"ride", "--damper", "3"}, "damper 3 has several settings (hf, lf); choose one\n"},
       {{"ride"}, "give exactly one of --damper ID and --linear-damping C"},
       // Each was ignored: --at won over --setting, and a linear damper took neither.
       {{"ride", "--damper", "1", "--setting", "0-4.3", "--at", "LS=1,HS=1"}, "--setting and --at: give one"},
