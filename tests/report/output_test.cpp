@@ -425,9 +425,8 @@ TEST(Output, DbResultsRoundTrip) {
   std::ostringstream text;
   WriteText(check, {}, text);
   EXPECT_NE(text.str().find("foreign_key_check: 1 violation\n  setting 3: damper 9 missing\n"), std::string::npos);
-  EXPECT_NE(
-      text.str().find("stored text: 1 value that is not text\n  damper id=3, make: byte 2 (0xFF) is not UTF-8\n"),
-      std::string::npos)
+  EXPECT_NE(text.str().find("stored text: 1 value that is not text\n  damper id=3, make: byte 2 (0xFF) is not UTF-8\n"),
+            std::string::npos)
       << text.str();
   EXPECT_NE(text.str().find("schema version: 6 (this dampsel: 7): older"), std::string::npos) << text.str();
   EXPECT_EQ(text.str().substr(text.str().size() - 7), "not ok\n");
