@@ -587,10 +587,10 @@ std::string FallingForceNote(const std::string& label, const char* branch, const
     if (worst == 0 || force_N[i - 1] - force_N[i] > force_N[worst - 1] - force_N[worst]) worst = i;
   }
   if (falls == 0) return {};
-  return "setting '" + label + "' " + branch + ": the force falls as the speed rises in " + std::to_string(falls) +
-         (falls == 1 ? " place" : " places") + ", most from " + ToText(force_N[worst - 1], 4) + " N at " +
-         ToText(speed_mps[worst - 1], 4) + " m/s to " + ToText(force_N[worst], 4) + " N at " +
-         ToText(speed_mps[worst], 4) + " m/s: imported as given, the curve damps negatively there";
+  return "setting '" + label + "' " + branch + ": the force falls as the speed rises in " + Counted(falls, "place") +
+         ", most from " + ToText(force_N[worst - 1], 4) + " N at " + ToText(speed_mps[worst - 1], 4) + " m/s to " +
+         ToText(force_N[worst], 4) + " N at " + ToText(speed_mps[worst], 4) +
+         " m/s: imported as given, the curve damps negatively there";
 }
 
 const char* ToString(CurveFormat f) {
