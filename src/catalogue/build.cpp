@@ -47,15 +47,12 @@ DamperInfo DamperFromManifest(const json& d, const std::string& where) {
   info.source_commit = Str(d, "source_commit", where, false);
   info.licence = Str(d, "licence", where);
   info.notes = Str(d, "notes", where, false);
-  for (const auto& a : d.value("adjusters", json::array())) {
-    AdjusterInfo x{Str(a, "name", where), Str(a, "unit", where), Str(a, "meaning", where), std::nullopt, std::nullopt};
-    if (a.contains("step")) {
-      if (!a["step"].is_number() || !(a["step"].get<double>() > 0.0))
-        throw std::invalid_argument(where + ": adjuster 'step' must be a number > 0");
-      x.step = a["step"].get<double>();
+  if (d.contains("adjusters")) {
+    try {
+      info.adjusters = ParseAdjusterArray(d["adjusters"], "adjusters");
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(where + ": " + e.what());
     }
-    if (a.contains("softer")) x.softer = damper::SofterFromString(Str(a, "softer", where));
-    info.adjusters.push_back(std::move(x));
   }
   for (const auto& n : d.value("label_adjusters", json::array())) {
     if (!n.is_string()) throw std::invalid_argument(where + ": 'label_adjusters' must be an array of names");

@@ -202,6 +202,16 @@ ParsedBranch LoadBranch(Database& db, SettingId s, damper::BranchKind kind) {
 
 }  // namespace
 
+namespace {
+
+std::string AdjusterNames(const DamperInfo& d) {
+  std::string names;
+  for (const AdjusterInfo& a : d.adjusters) names += (names.empty() ? "" : ", ") + a.name;
+  return names.empty() ? "none" : names;
+}
+
+}  // namespace
+
 void DamperInfo::Validate() const {
   if (make.empty()) throw std::invalid_argument("damper make is required (--make)");
   if (model.empty()) throw std::invalid_argument("damper model is required (--model)");
@@ -214,6 +224,14 @@ void DamperInfo::Validate() const {
                                 "vehicle_model_table, manufacturer_qc, user");
   }
   if (stroke_m && !(*stroke_m > 0 && std::isfinite(*stroke_m))) throw std::invalid_argument("stroke_m must be > 0");
+  for (const AdjusterInfo& a : adjusters) {
+    RequireName("adjuster name", a.name);
+    RequireName("the unit of adjuster " + a.name, a.unit);
+    RequireName("the meaning of adjuster " + a.name, a.meaning);
+  }
+  if (!adjustable && !adjusters.empty())
+    throw std::invalid_argument("damper " + DisplayName() + " declares adjusters (" + AdjusterNames(*this) +
+                                ") but is not adjustable");
 }
 
 std::string Sha256OfFile(const std::string& path, const std::string& suffix) {
@@ -290,6 +308,33 @@ void ValidateDamperOf(const std::string& path, const DamperInfo& damper) {
   }
 }
 
+// A file that declares its damper's adjusters (dampsel-curves/1) must agree
+// with the damper it lands in, and name only those in its settings: the
+// declaration would otherwise be dropped without a word.
+void RequireDeclaredAdjusters(Database& db, DamperId damper, const ImportRequest& r) {
+  if (r.damper.adjusters.empty()) return;
+  const DamperInfo stored = FindDamper(db, damper)->info;
+  if (stored.adjusters != r.damper.adjusters) {
+    throw std::invalid_argument(r.parsed->path + ": damper " + stored.DisplayName() +
+                                " is already in the catalogue with other adjusters (" + AdjusterNames(stored) +
+                                ") than the file declares (" + AdjusterNames(r.damper) +
+                                "); import it under another model, or delete the stored one first (dampsel db "
+                                "delete damper " +
+                                std::to_string(damper.value) + ")");
+  }
+  for (const ParsedSetting& s : r.parsed->settings) {
+    for (const auto& set : AdjustersFromLabel(r.damper, s)) {
+      const std::string& name = set.first;  // (a structured binding cannot be captured before clang 16)
+      if (std::none_of(r.damper.adjusters.begin(), r.damper.adjusters.end(),
+                       [&](const AdjusterInfo& a) { return a.name == name; })) {
+        throw std::invalid_argument(r.parsed->path + ": setting '" + s.label + "' sets adjuster '" + name +
+                                    "', which the file's damper does not declare (it declares " +
+                                    AdjusterNames(r.damper) + ")");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 ImportSummary ImportCurves(Database& db, const ImportRequest& r, bool dry_run) {
@@ -306,6 +351,7 @@ ImportSummary ImportCurves(Database& db, const ImportRequest& r, bool dry_run) {
   }
   sum.import_id = InsertImportRecord(db, r);
   sum.damper = EnsureDamper(db, r.damper);
+  RequireDeclaredAdjusters(db, sum.damper, r);
   Statement find = db.Prepare("SELECT id FROM setting WHERE damper_id = ? AND label = ?");
   Statement add_setting = db.Prepare("INSERT INTO setting(damper_id, label, import_id) VALUES (?, ?, ?)");
   Statement add_adj = db.Prepare("INSERT INTO setting_adjuster(setting_id, name, value) VALUES (?, ?, ?)");

@@ -27,12 +27,6 @@ inline constexpr const char* kImporterVersion = "dampsel-import/1";
 using dampsel::DamperId;
 using dampsel::SettingId;
 
-struct AdjusterInfo {
-  std::string name, unit, meaning;
-  std::optional<double> step;            // the manufacturer's smallest marked step; unset: unknown
-  std::optional<damper::Softer> softer;  // the direction of the value that gives less force; unset: from the data
-};
-
 struct DamperInfo {
   std::string make, model, valving;
   bool adjustable = false;

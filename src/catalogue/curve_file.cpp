@@ -370,7 +370,46 @@ void ParseLong(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
     std::reverse(pos_ext ? s.compression.begin() : s.rebound.begin(), pos_ext ? s.compression.end() : s.rebound.end());
 }
 
-// ---- json: schemas/curves-json.md ------------------------------------------
+}  // namespace
+
+std::vector<AdjusterInfo> ParseAdjusterArray(const nlohmann::json& array, const std::string& pointer) {
+  auto fail = [](const std::string& at, const std::string& what) { throw std::invalid_argument(at + ": " + what); };
+  if (!array.is_array()) fail(pointer, "must be an array of adjusters ({\"name\", \"unit\", \"meaning\", …})");
+  std::vector<AdjusterInfo> out;
+  for (std::size_t i = 0; i < array.size(); ++i) {
+    const nlohmann::json& a = array[i];
+    const std::string at = pointer + "/" + std::to_string(i);
+    if (!a.is_object()) fail(at, "must be an object");
+    auto str = [&](const char* key) {
+      if (!a.contains(key) || !a[key].is_string()) fail(at + "/" + key, "must be a string");
+      return a[key].get<std::string>();
+    };
+    AdjusterInfo x{str("name"), str("unit"), str("meaning"), std::nullopt, std::nullopt};
+    if (x.name.empty()) fail(at + "/name", "must not be empty");
+    for (const AdjusterInfo& before : out) {
+      if (before.name == x.name) fail(at + "/name", "'" + x.name + "' is named twice");
+    }
+    if (a.contains("step")) {
+      if (!a["step"].is_number() || !(a["step"].get<double>() > 0.0) || !std::isfinite(a["step"].get<double>()))
+        fail(at + "/step", "must be a number > 0 (the manufacturer's smallest marked step)");
+      x.step = a["step"].get<double>();
+    }
+    if (a.contains("softer")) {
+      if (!a["softer"].is_string()) fail(at + "/softer", "must be \"increasing\" or \"decreasing\"");
+      try {
+        x.softer = damper::SofterFromString(a["softer"].get<std::string>());
+      } catch (const std::invalid_argument& e) {
+        fail(at + "/softer", e.what());
+      }
+    }
+    out.push_back(std::move(x));
+  }
+  return out;
+}
+
+namespace {
+
+// ---- json: schemas/curve-files.md -------------------------------------------
 void ParseJson(Context& ctx, const std::string& text, ParsedDamper& damper, std::vector<RawSetting>& out) {
   nlohmann::json j;
   try {
@@ -399,6 +438,15 @@ void ParseJson(Context& ctx, const std::string& text, ParsedDamper& damper, std:
     str("model", damper.model);
     str("valving", damper.valving);
     str("kind", damper.kind);
+    str("licence", damper.licence);
+    str("notes", damper.notes);
+    if (d.contains("adjusters")) {
+      try {
+        damper.adjusters = ParseAdjusterArray(d["adjusters"], "/damper/adjusters");
+      } catch (const std::invalid_argument& e) {
+        ctx.Fail(0, 0, e.what());
+      }
+    }
     if (d.contains("adjustable")) {
       if (!d["adjustable"].is_boolean()) fail("/damper/adjustable", "must be true or false");
       damper.adjustable = d["adjustable"].get<bool>();
@@ -424,9 +472,14 @@ void ParseJson(Context& ctx, const std::string& text, ParsedDamper& damper, std:
         raw.adjusters[k] = v.get<double>();
       }
     }
+    // A setting may give one branch; importing the other's file completes it.
+    raw.compression_declared = s.contains("compression");
+    raw.rebound_declared = s.contains("rebound");
+    if (!raw.compression_declared && !raw.rebound_declared) fail(at, "gives neither \"compression\" nor \"rebound\"");
     for (const char* b : {"compression", "rebound"}) {
       const bool comp = std::string(b) == "compression";
-      if (!s.contains(b) || !s[b].is_array()) fail(at + "/" + b, "must be an array of [velocity_mps, force_N]");
+      if (!s.contains(b)) continue;
+      if (!s[b].is_array()) fail(at + "/" + b, "must be an array of [velocity_mps, force_N]");
       for (std::size_t k = 0; k < s[b].size(); ++k) {
         const auto& p = s[b][k];
         const std::string pat = at + "/" + b + "/" + std::to_string(k);

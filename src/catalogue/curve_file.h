@@ -6,10 +6,13 @@
 #pragma once
 
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
+
+#include "damper/adjustable.h"
 
 namespace dampsel::catalogue {
 
@@ -67,12 +70,26 @@ struct ParsedSetting {
   ParsedBranch compression, rebound;
 };
 
+/// An adjuster as the catalogue knows it besides its measured values.
+struct AdjusterInfo {
+  std::string name, unit, meaning;
+  std::optional<double> step;            // the manufacturer's smallest marked step; unset: unknown
+  std::optional<damper::Softer> softer;  // the direction of the value that gives less force; unset: from the data
+  bool operator==(const AdjusterInfo&) const = default;
+};
+/// An "adjusters" array of the catalogue manifest or of a dampsel-curves/1
+/// file: [{"name", "unit", "meaning", "step" (> 0, optional), "softer"
+/// ("increasing" | "decreasing", optional)}], names unique. Throws
+/// std::invalid_argument "POINTER/i/key: rule", `pointer` being the array's.
+std::vector<AdjusterInfo> ParseAdjusterArray(const nlohmann::json& array, const std::string& pointer);
+
 /// Damper metadata, from the JSON format only (other formats take it from
 /// the command line or the catalogue manifest).
 struct ParsedDamper {
-  std::optional<std::string> make, model, valving, kind;
+  std::optional<std::string> make, model, valving, kind, licence, notes;
   std::optional<bool> adjustable;
   std::optional<double> stroke_m;
+  std::vector<AdjusterInfo> adjusters;  // empty: none declared
 };
 
 struct ParsedCurveFile {

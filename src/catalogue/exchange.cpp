@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "common/text.h"
 
@@ -409,6 +410,53 @@ std::string WriteSignedCsv(const ExchangeCurve& c, const std::string& comment) {
     << "\n# velocity > 0 is extension (rebound); the force has the sign of the velocity\nvelocity_mps,force_N\n";
   for (std::size_t i = 0; i < c.velocity_mps.size(); ++i) s << c.velocity_mps[i] << ',' << c.force_N[i] << '\n';
   return s.str();
+}
+
+std::string WriteCurvesJson(const DamperInfo& d, const std::vector<SettingRow>& settings, const std::string& comment) {
+  // In the order schemas/curve-files.md gives them.
+  nlohmann::ordered_json damper = {{"make", d.make}, {"model", d.model}};
+  if (!d.valving.empty()) damper["valving"] = d.valving;
+  damper["adjustable"] = d.adjustable;
+  if (d.stroke_m) damper["stroke_m"] = *d.stroke_m;
+  damper["kind"] = d.kind;
+  damper["licence"] = d.licence;
+  if (!d.notes.empty()) damper["notes"] = d.notes;
+  if (!d.adjusters.empty()) {
+    nlohmann::ordered_json adjusters = nlohmann::ordered_json::array();
+    for (const AdjusterInfo& a : d.adjusters) {
+      nlohmann::ordered_json x = {{"name", a.name}, {"unit", a.unit}, {"meaning", a.meaning}};
+      if (a.step) x["step"] = *a.step;
+      if (a.softer) x["softer"] = damper::ToString(*a.softer);
+      adjusters.push_back(std::move(x));
+    }
+    damper["adjusters"] = std::move(adjusters);
+  }
+  // The record indented, the points one pair per line.
+  std::string record = damper.dump(2);
+  for (std::size_t at = record.find('\n'); at != std::string::npos; at = record.find('\n', at + 1))
+    record.insert(at + 1, "  ");
+  std::string s = "{\n  \"format\": \"dampsel-curves/1\",\n  \"comment\": " + json(comment).dump() +
+                  ",\n  \"damper\": " + record + ",\n  \"settings\": [";
+  for (std::size_t i = 0; i < settings.size(); ++i) {
+    const SettingRow& row = settings[i];
+    s += std::string(i == 0 ? "" : ",") + "\n    {\"label\": " + json(row.label).dump() +
+         ", \"adjusters\": " + json(row.adjusters).dump();
+    for (const auto& [name, branch, sign] :
+         {std::tuple{"compression", &row.compression, -1.0}, std::tuple{"rebound", &row.rebound, 1.0}}) {
+      if (branch->empty()) continue;
+      s += std::string(",\n     \"") + name + "\": [";
+      // Points in order of signed velocity: compression from its fastest.
+      const std::size_t n = branch->speed_mps.size();
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t j = sign < 0 ? n - 1 - k : k;
+        s += std::string(k == 0 ? "\n       " : ",\n       ") + "[" + json(sign * branch->speed_mps[j]).dump() + ", " +
+             json(sign * branch->force_N[j]).dump() + "]";
+      }
+      s += "\n     ]";
+    }
+    s += "}";
+  }
+  return s + "\n  ]\n}\n";
 }
 
 }  // namespace dampsel::catalogue

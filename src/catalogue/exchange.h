@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "catalogue/catalogue.h"
 #include "damper/curve.h"
 
 namespace dampsel::catalogue {
@@ -60,5 +61,12 @@ std::string WriteAdamsDpr(const ExchangeCurve& curve, const std::string& comment
 /// The long format (schemas/curve-files.md): velocity_mps,force_N rows in
 /// dampsel's signed convention; the name in a comment (import with --setting).
 std::string WriteSignedCsv(const ExchangeCurve& curve, const std::string& comment);
+/// dampsel's own format (dampsel-curves/1, schemas/curve-files.md): the
+/// damper's record (make, model, valving, adjustable, stroke, kind, licence,
+/// notes, adjusters) and the settings with their labels, adjuster values and
+/// points, so that `import curves` needs no flag to take it back. A branch a
+/// setting lacks is left out. Numbers are written to round-trip exactly.
+std::string WriteCurvesJson(const DamperInfo& damper, const std::vector<SettingRow>& settings,
+                            const std::string& comment);
 
 }  // namespace dampsel::catalogue

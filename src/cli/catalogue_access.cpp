@@ -111,7 +111,12 @@ ChosenDamper ChooseDamper(const DamperChoice& o) {
     if (!o.setting.empty() || !o.at.empty())
       throw std::invalid_argument(std::string(o.setting.empty() ? "--at" : "--setting") +
                                   " goes with --damper ID: a linear damper has no settings");
-    return {sim::DamperForce::Linear(o.linear_damping_Nspm), "linear " + ToText(o.linear_damping_Nspm) + " N·s/m"};
+    return {sim::DamperForce::Linear(o.linear_damping_Nspm),
+            "linear " + ToText(o.linear_damping_Nspm) + " N·s/m",
+            {},
+            "",
+            {},
+            false};
   }
   if (!o.setting.empty() && !o.at.empty())
     throw std::invalid_argument("--setting and --at: give one (a measured setting, or a position between them)");
@@ -127,11 +132,16 @@ ChosenDamper ChooseDamper(const DamperChoice& o) {
       throw std::invalid_argument("--at: damper " + std::to_string(o.damper_id) +
                                   " has no adjuster model (not adjustable, or its settings form no sweeps)");
     const damper::AdjusterPosition p = ParseSettablePosition(o.at, *adj);
+    const std::string position = damper::FormatPosition(p, adj->ranges());
     return {sim::DamperForce::FromCurve(adj->At(p)),
-            name + " at " + damper::FormatPosition(p, adj->ranges()) +
+            name + " at " + position +
                 (adj->IsAdjusterExtrapolation(p)
                      ? " (adjuster extrapolation: outside the envelope of the measured settings)"
-                     : "")};
+                     : ""),
+            d->info,
+            position,
+            p,
+            true};
   }
   if (o.setting.empty() && settings.size() != 1) {
     throw std::invalid_argument("--setting: damper " + std::to_string(o.damper_id) + " has several settings (" +
@@ -140,7 +150,7 @@ ChosenDamper ChooseDamper(const DamperChoice& o) {
   }
   for (const auto& s : settings) {
     if (o.setting.empty() || s.label == o.setting)
-      return {sim::DamperForce::FromCurve(s.ToCurve()), name + " " + s.label};
+      return {sim::DamperForce::FromCurve(s.ToCurve()), name + " " + s.label, d->info, s.label, s.adjusters, false};
   }
   throw NoSuchSetting(o.damper_id, o.setting, settings);
 }

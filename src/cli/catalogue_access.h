@@ -44,6 +44,12 @@ void AddDamperChoiceOptions(CLI::App* app, DamperChoice* choice);
 struct ChosenDamper {
   sim::DamperForce force;
   std::string description;  // "Öhlins TTX25 c12/r12 at LS 3 / HS 4.3", flags included
+  // A catalogue damper's: its record, and the setting's label and adjuster
+  // values (at --at: the position, "LS 3 / HS 4.3", and its values).
+  catalogue::DamperInfo info;
+  std::string label;
+  std::map<std::string, double> adjusters;
+  bool interpolated = false;  // --at: the adjuster model's curve, not a measured setting
 };
 /// Throws std::invalid_argument naming the option that is wrong or missing.
 ChosenDamper ChooseDamper(const DamperChoice& choice);

@@ -129,10 +129,13 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
       info.make = parsed.damper.make.value_or(o.make);
       info.model = parsed.damper.model.value_or(o.model);
       info.valving = parsed.damper.valving.value_or(o.valving);
-      info.adjustable = parsed.damper.adjustable.value_or(o.adjustable);
+      // Declared adjusters make a damper adjustable unless the file says otherwise (then refused).
+      info.adjustable = parsed.damper.adjustable.value_or(o.adjustable || !parsed.damper.adjusters.empty());
       info.stroke_m = parsed.damper.stroke_m;
       info.kind = parsed.damper.kind.value_or(o.kind);
-      info.licence = o.licence;
+      info.licence = parsed.damper.licence.value_or(o.licence);
+      info.notes = parsed.damper.notes.value_or("");
+      info.adjusters = parsed.damper.adjusters;
       info.source_path = path;
       info.label_adjusters = SplitNames(o.label_adjusters_text);
       std::string told = options;  // and, stored with it, what reading an exchange format did

@@ -144,6 +144,38 @@ TEST(CurveFile, JsonFormat) {
   EXPECT_EQ(f.settings[0].compression.speed_mps, (std::vector<double>{0.05, 0.1}));
 }
 
+// A damper's adjusters as the manifest declares them: name, unit, meaning,
+// and a step and softer direction when known; each bad field by its pointer.
+TEST(CurveFile, JsonDeclaresTheDampersAdjusters) {
+  auto with = [](const std::string& adjusters) {
+    return R"({"format": "dampsel-curves/1", "damper": {"make": "Acme", "model": "R1", "licence": "CC-BY-4.0",
+      "adjusters": )" +
+           adjusters + R"(}, "settings": [{"label": "3", "adjusters": {"LS": 3}, "rebound": [[0.05, 250]]}]})";
+  };
+  const auto f = ParseCurveFile(
+      "c.json", with(R"([{"name": "LS", "unit": "clicks", "meaning": "from closed", "step": 1, "softer": "increasing"},
+               {"name": "HS", "unit": "turns", "meaning": "from open"}])"),
+      CurveFileOptions{});
+  ASSERT_EQ(f.damper.adjusters.size(), 2u);
+  EXPECT_EQ(f.damper.adjusters[0], (AdjusterInfo{"LS", "clicks", "from closed", 1.0, damper::Softer::kIncreasing}));
+  EXPECT_EQ(f.damper.adjusters[1], (AdjusterInfo{"HS", "turns", "from open", std::nullopt, std::nullopt}));
+  EXPECT_EQ(*f.damper.licence, "CC-BY-4.0");
+  // A setting may give one branch (another file completes it), not none.
+  EXPECT_TRUE(f.settings[0].compression.empty());
+  EXPECT_EQ(f.settings[0].rebound.speed_mps, (std::vector<double>{0.05}));
+  ExpectError(R"({"format": "dampsel-curves/1", "settings": [{"label": "x"}]})", CurveFileOptions{},
+              "f.csv: /settings/0: gives neither \"compression\" nor \"rebound\"");
+  ExpectError(with(R"({"name": "LS"})"), CurveFileOptions{}, "f.csv: /damper/adjusters: must be an array");
+  ExpectError(with(R"([{"name": "LS", "meaning": "m"}])"), CurveFileOptions{},
+              "f.csv: /damper/adjusters/0/unit: must be a string");
+  ExpectError(with(R"([{"name": "LS", "unit": "clicks", "meaning": "m", "step": 0}])"), CurveFileOptions{},
+              "f.csv: /damper/adjusters/0/step: must be a number > 0");
+  ExpectError(with(R"([{"name": "LS", "unit": "clicks", "meaning": "m", "softer": "up"}])"), CurveFileOptions{},
+              "f.csv: /damper/adjusters/0/softer: softer must be 'increasing' or 'decreasing'");
+  ExpectError(with(R"([{"name": "LS", "unit": "u", "meaning": "m"}, {"name": "LS", "unit": "u", "meaning": "m"}])"),
+              CurveFileOptions{}, "f.csv: /damper/adjusters/1/name: 'LS' is named twice");
+}
+
 // A JSON point's error names its pointer, down to the speed (/0) or the
 // force (/1); an order error on the negative side quotes the velocities as
 // the file writes them, in its order, and points at the second.

@@ -847,6 +847,87 @@ TEST(ExportCli, RoundTripsThroughEveryFormat) {
   fs::remove_all(dir);
 }
 
+// --format json (dampsel-curves/1) carries the damper's record, so that
+// import curves takes it back with no flag: the same settings, points and
+// adjusters (units, steps, softer directions), so the same curve at a
+// position. A position is exported as what it is: not a measurement.
+TEST(ExportCli, JsonCarriesTheWholeDamperAndImportsWithoutFlags) {
+  const fs::path dir = fs::temp_directory_path() / "dampsel_export_json_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string file = (dir / "d1.json").string(), db = (dir / "copy.sqlite").string();
+  const Result e = Invoke({"export", "1", "--format", "json", "--output", file});
+  ASSERT_EQ(e.code, kExitOk) << e.err;
+  EXPECT_NE(e.out.find("(11 settings, 6105 points)"), std::string::npos) << e.out;
+  const Result i = Invoke({"import", "curves", file, "--db", db});
+  ASSERT_EQ(i.code, kExitOk) << i.err;
+  const auto shown = [](const std::vector<std::string>& args) {
+    const Result r = Invoke(args);
+    EXPECT_EQ(r.code, kExitOk) << r.err;
+    return nlohmann::json::parse(r.out);
+  };
+  const nlohmann::json original = shown({"show", "1", "--json"}), copy = shown({"show", "1", "--json", "--db", db});
+  EXPECT_EQ(copy["make"], original["make"]);
+  EXPECT_EQ(copy["valving"], original["valving"]);
+  EXPECT_EQ(copy["kind"], original["kind"]);
+  EXPECT_EQ(copy["licence"], original["licence"]);
+  EXPECT_EQ(copy["adjusters"], original["adjusters"]);  // units, steps, softer, measured values
+  ASSERT_EQ(copy["settings"].size(), original["settings"].size());
+  for (std::size_t k = 0; k < copy["settings"].size(); ++k) {
+    for (const char* key : {"label", "adjusters", "compression", "rebound"})
+      EXPECT_EQ(copy["settings"][k][key], original["settings"][k][key]) << k << " " << key;
+  }
+  // The provenance of the original goes along in the notes.
+  EXPECT_NE(copy["notes"].get<std::string>().find("orion-miller/University-of-Guelph-Projects @ "), std::string::npos);
+  const std::vector<std::string> at = {"show", "1", "--at", "LS=3,HS=2", "--json"};
+  std::vector<std::string> at_copy = at;
+  at_copy.insert(at_copy.end(), {"--db", db});
+  EXPECT_EQ(shown(at_copy)["points"], shown(at)["points"]);
+
+  // One position: kind user, and the notes say it is the adjuster model's.
+  const Result position = Invoke({"export", "1", "--at", "LS=3,HS=2", "--format", "json"});
+  ASSERT_EQ(position.code, kExitOk) << position.err;
+  const nlohmann::json p = nlohmann::json::parse(position.out);
+  EXPECT_EQ(p["damper"]["kind"], "user");
+  EXPECT_EQ(p["damper"]["notes"].get<std::string>().rfind("dampsel's adjuster model at LS 3 / HS 2.0", 0), 0u);
+  ASSERT_EQ(p["settings"].size(), 1u);
+  EXPECT_EQ(p["settings"][0]["label"], "LS 3 / HS 2.0");
+  EXPECT_EQ(p["settings"][0]["adjusters"], (nlohmann::json{{"HS", 2.0}, {"LS", 3.0}}));
+  // A file whose declared adjusters differ from the damper it lands in is refused, naming both.
+  std::string other = position.out;
+  other.replace(other.find("\"clicks\""), 8, "\"turns\"");
+  const std::string other_file = (dir / "other.json").string();
+  std::ofstream(other_file) << other;
+  const Result clash = Invoke({"import", "curves", other_file, "--db", db});
+  EXPECT_EQ(clash.code, kExitUsageError);
+  EXPECT_NE(clash.err.find("is already in the catalogue with other adjusters (LS, HS) than the file declares (LS, "
+                           "HS); import it under another model, or delete the stored one first"),
+            std::string::npos)
+      << clash.err;
+  EXPECT_EQ(shown({"show", "1", "--json", "--db", db})["settings"].size(), 11u);  // nothing written
+  // A setting may set only the adjusters its damper declares, and declared adjusters make it adjustable.
+  auto acme = [&](const std::string& damper, const std::string& setting_adjusters) {
+    const std::string path = (dir / "acme.json").string();
+    std::ofstream(path) << R"({"format": "dampsel-curves/1", "damper": {"make": "Acme", "model": "R1", )" << damper
+                        << R"(, "adjusters": [{"name": "LS", "unit": "clicks", "meaning": "from closed"}]},
+      "settings": [{"label": "3", "adjusters": )"
+                        << setting_adjusters << R"(, "rebound": [[0.05, 250], [0.1, 400]]}]})";
+    return Invoke({"import", "curves", path, "--db", db, "--dry-run"});
+  };
+  const Result undeclared = acme(R"("kind": "user")", R"({"LS": 3, "HS": 1})");
+  EXPECT_EQ(undeclared.code, kExitUsageError);
+  EXPECT_NE(undeclared.err.find("setting '3' sets adjuster 'HS', which the file's damper does not declare (it "
+                                "declares LS)"),
+            std::string::npos)
+      << undeclared.err;
+  const Result fixed = acme(R"("adjustable": false)", R"({"LS": 3})");
+  EXPECT_EQ(fixed.code, kExitUsageError);
+  EXPECT_NE(fixed.err.find("damper Acme R1 declares adjusters (LS) but is not adjustable"), std::string::npos)
+      << fixed.err;
+  EXPECT_EQ(acme(R"("kind": "user")", R"({"LS": 3})").code, kExitOk);
+  fs::remove_all(dir);
+}
+
 TEST(ListCli, FiltersByKindAndShowsTheLicence) {
   const Result r = Invoke({"list", "--kind", "vehicle_model", "--json"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
