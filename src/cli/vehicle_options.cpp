@@ -106,11 +106,25 @@ model::QuarterCar ReadVehicle(const std::string& path, model::QuarterCar car, Ve
   return car;
 }
 
+// The comment lines a file opens with, each without its "#" and one space.
+std::string LeadingComment(const std::string& path) {
+  std::ifstream in(path);
+  std::string notes, line;
+  for (bool first = true; std::getline(in, line); first = false) {
+    if (first && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a byte-order mark
+    if (line.rfind('#', 0) != 0) break;
+    const std::size_t from = line.rfind("# ", 0) == 0 ? 2 : 1;
+    notes += line.substr(from) + '\n';
+  }
+  return notes;
+}
+
 // A vehicle file with its [preset] table (the car on the defaults).
 VehiclePreset ReadPreset(const std::string& path) {
   VehiclePreset p;
   p.path = path;
-  p.car = ReadVehicle(path, model::QuarterCar{}, &p);
+  p.car = ReadVehicle(path, model::QuarterCar{}, &p);  // checks the file first (UTF-8 text, TOML)
+  p.notes = LeadingComment(path);
   return p;
 }
 

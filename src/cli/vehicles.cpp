@@ -1,6 +1,9 @@
 #include "cli/vehicles.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <utility>
 
 #include "cli/vehicle_options.h"
 #include "report/comfort_output.h"
@@ -10,12 +13,26 @@ namespace dampsel::cli {
 Command SetupVehicles(CLI::App& parent, VehiclesOptions* o) {
   CLI::App* app =
       parent.add_subcommand("vehicles", "The vehicle presets for --vehicle NAME, with their body and wheel-hop modes");
-  app->add_flag("--json", o->json, "JSON output: a list of objects with name");
+  app->add_option("NAME", o->name,
+                  "One preset, in full: its parameters, modes and what its file says of its sources, reduction and "
+                  "caveats");
+  app->add_flag("--json", o->json, "JSON output: a list of objects with name (of one, with NAME)");
   return {app, [o](std::ostream& out) { return RunVehicles(*o, out); }};
 }
 
 int RunVehicles(const VehiclesOptions& o, std::ostream& out) {
-  report::Write(report::VehiclesOutput{ListVehiclePresets()}, report::FormatOf(o.json), out);
+  std::vector<model::VehiclePreset> presets = ListVehiclePresets();
+  if (!o.name.empty()) {
+    const auto it =
+        std::find_if(presets.begin(), presets.end(), [&](const model::VehiclePreset& p) { return p.name == o.name; });
+    if (it == presets.end()) {
+      std::string names;
+      for (const model::VehiclePreset& p : presets) names += (names.empty() ? "" : ", ") + p.name;
+      throw std::invalid_argument("NAME: no vehicle preset '" + o.name + "' (presets: " + names + ")");
+    }
+    presets = {*it};
+  }
+  report::Write(report::VehiclesOutput{std::move(presets), !o.name.empty()}, report::FormatOf(o.json), out);
   return kExitOk;
 }
 

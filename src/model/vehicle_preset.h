@@ -16,6 +16,9 @@ struct VehiclePreset {
   /// QuarterCar field names whose values are placeholders in the source,
   /// not vehicle data ([preset] placeholders); the file says why.
   std::vector<std::string> placeholders;
+  /// The file's leading comment, "# " taken off each line: where the values
+  /// come from, how they were reduced to a corner, and their caveats.
+  std::string notes;
 };
 
 }  // namespace dampsel::model

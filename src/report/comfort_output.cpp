@@ -78,6 +78,7 @@ void to_json(Json& j, const VehiclesOutput& v) {
     e["wheel_hop_damping_ratio"] = m.wheel_hop.damping_ratio;
     e["motion_ratio"] = p.motion_ratio;
     e["placeholders"] = p.placeholders;
+    e["notes"] = p.notes;
     j.push_back(std::move(e));
   }
 }
@@ -96,18 +97,53 @@ void from_json(const Json& j, VehiclesOutput& v) {
       p.car.*(f->member) = e.at(f->name).get<double>();
     p.motion_ratio = e.at("motion_ratio").get<double>();
     p.placeholders = Get(e, "placeholders", std::vector<std::string>{});
+    p.notes = Get(e, "notes", std::string());
     v.presets.push_back(std::move(p));
   }
 }
 
+namespace {
+
+bool IsPlaceholder(const model::VehiclePreset& p, const std::string& field) {
+  return std::find(p.placeholders.begin(), p.placeholders.end(), field) != p.placeholders.end();
+}
+
+// One preset in full: its record, every parameter, the modes, and its file's own words.
+void WritePresetInFull(const model::VehiclePreset& p, std::ostream& out) {
+  out << p.name << ": " << p.title << "\n  source: " << p.source << "\n  licence: " << p.licence
+      << "\n  file: " << p.path << "\n\n";
+  std::vector<std::vector<std::string>> rows;
+  for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f) {
+    rows.push_back({f->name, ToText(p.car.*(f->member)), f->description,
+                    IsPlaceholder(p, f->name) ? "placeholder in the source, not vehicle data" : ""});
+  }
+  rows.push_back({"motion_ratio", ToText(p.motion_ratio), "damper travel per wheel travel (MR)", ""});
+  const model::Modes m = model::NaturalModes(p.car);
+  rows.push_back(
+      {"body mode", ToText(m.body.frequency_hz, 3) + " Hz", "damping ratio " + ToText(m.body.damping_ratio, 2), ""});
+  rows.push_back({"wheel-hop mode", ToText(m.wheel_hop.frequency_hz, 3) + " Hz",
+                  "damping ratio " + ToText(m.wheel_hop.damping_ratio, 2), ""});
+  PrintTable(out, {"parameter", "value", "what it is", "caveat"}, rows);
+  if (!p.notes.empty()) out << "\nFrom " << p.path << ":\n" << p.notes;
+}
+
+}  // namespace
+
 void WriteText(const VehiclesOutput& v, const TextOptions&, std::ostream& out) {
+  if (v.in_full) {
+    for (std::size_t i = 0; i < v.presets.size(); ++i) {
+      if (i > 0) out << '\n';
+      WritePresetInFull(v.presets[i], out);
+    }
+    return;
+  }
   std::vector<std::vector<std::string>> rows;
   bool any_placeholder = false;
   for (const model::VehiclePreset& p : v.presets) {
     const model::Modes m = model::NaturalModes(p.car);
     // A value the source gives as a placeholder is marked; the footnote says the modes inherit it.
     auto cell = [&](const char* field, const std::string& text) {
-      const bool flagged = std::find(p.placeholders.begin(), p.placeholders.end(), field) != p.placeholders.end();
+      const bool flagged = IsPlaceholder(p, field);
       any_placeholder = any_placeholder || flagged;
       return flagged ? text + "*" : text;
     };
@@ -126,8 +162,9 @@ void WriteText(const VehiclesOutput& v, const TextOptions&, std::ostream& out) {
               "hop\n[Hz]", "ζ\nhop", "MR", "licence"},
              rows);
   out << Wrap(
-      "Sources and the reduction to a corner are written in each file (db/vehicles/NAME.toml); --json gives "
-      "them in full. Rates are at the wheel; MR is the damper's motion ratio, which a catalogue damper acts "
+      "Sources and the reduction to a corner are written in each file (db/vehicles/NAME.toml): dampsel "
+      "vehicles NAME gives them with every parameter, and --json as notes. Rates are at the wheel; MR is the damper's "
+      "motion ratio, which a catalogue damper acts "
       "through: rank, ride and emulate take it from the preset unless --motion-ratio is given.");
   if (any_placeholder) {
     out << Wrap(

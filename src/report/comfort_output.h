@@ -26,6 +26,7 @@ void WriteText(const ComfortOutput& c, const TextOptions& text, std::ostream& ou
 /// Each preset with its natural modes (model::NaturalModes).
 struct VehiclesOutput {
   std::vector<model::VehiclePreset> presets;
+  bool in_full = false;  // text: each preset described in full (dampsel vehicles NAME), not a table row
 };
 
 void to_json(Json& j, const VehiclesOutput& v);  // a list of objects with name

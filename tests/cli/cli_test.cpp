@@ -339,6 +339,31 @@ TEST(VehiclesCli, PresetsAreListedAndUsableByName) {
       << bad.err;
 }
 
+// `vehicles NAME` describes one preset in full: every parameter with its
+// caveat, the modes, and what its file says of its sources and reduction
+// (JSON notes, which the table's footnote points to).
+TEST(VehiclesCli, OnePresetIsDescribedInFull) {
+  const Result text = Invoke({"vehicles", "chrono-bmw-e90-rear"});
+  ASSERT_EQ(text.code, kExitOk) << text.err;
+  EXPECT_EQ(text.out.rfind("chrono-bmw-e90-rear: BMW E90 330i rear corner (Chrono, SAE 2007-01-0818)\n", 0), 0u)
+      << text.out;
+  EXPECT_NE(text.out.find("unsprung_mass_kg          105.04"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("placeholder in the source, not vehicle data"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("motion_ratio              0.842"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("\nReduction (dampsel):\n  sprung mass = 1442.1 kg"), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("# "), std::string::npos) << text.out;  // the comment marks are taken off
+  const Result json = Invoke({"vehicles", "paper", "--json"});
+  ASSERT_EQ(json.code, kExitOk) << json.err;
+  const auto one = nlohmann::json::parse(json.out);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].at("name"), "paper");
+  EXPECT_NE(one[0].at("notes").get<std::string>().find("da Silva"), std::string::npos) << one[0];
+  const Result none = Invoke({"vehicles", "trabant"});
+  EXPECT_EQ(none.code, kExitUsageError);
+  EXPECT_NE(none.err.find("NAME: no vehicle preset 'trabant' (presets: chrono-bmw-e90-front, "), std::string::npos)
+      << none.err;
+}
+
 // Values a source gives as placeholders are flagged in the preset ([preset]
 // placeholders), marked in `vehicles`, and named by every ride, emulation
 // and ranking on the preset, unless a flag replaces them.
