@@ -89,10 +89,25 @@ std::string FormatPosition(const AdjusterPosition& position, const std::vector<A
     const auto it = position.find(r.name);
     if (it == position.end()) continue;
     if (!s.empty()) s += " / ";
+    const double x = it->second;
+    auto on_grid = [&](double value) {
+      return std::any_of(r.grid.begin(), r.grid.end(),
+                         [&](double g) { return std::abs(g - value) <= kSameValue * r.step; });
+    };
+    auto rounds_onto_grid = [&](int decimals) {
+      const double scale = std::pow(10.0, decimals);
+      return on_grid(std::round(x * scale) / scale);
+    };
+    // On the grid: the step's decimals. Off it: two more, and more still
+    // while the text would read as a grid value ("HS 4.300" for 4.3004,
+    // which is not a position one can set).
+    int decimals = StepDecimals(r.step);
+    if (!on_grid(x)) {
+      decimals += 2;
+      while (decimals < StepDecimals(r.step) + 6 && rounds_onto_grid(decimals)) ++decimals;
+    }
     std::ostringstream v;
-    const bool on_grid = std::any_of(r.grid.begin(), r.grid.end(),
-                                     [&](double g) { return std::abs(g - it->second) <= kSameValue * r.step; });
-    v << std::fixed << std::setprecision(on_grid ? StepDecimals(r.step) : StepDecimals(r.step) + 2) << it->second;
+    v << std::fixed << std::setprecision(decimals) << x;
     s += r.name + " " + v.str();
   }
   return s;

@@ -76,6 +76,9 @@ TEST(Adjustable, RangesStepsAndTheManufacturersOrder) {
   EXPECT_EQ(FormatPosition({{"HS", 1}, {"LS", 3}}, d.ranges()), "LS 3 / HS 1");
   EXPECT_EQ(FormatPosition({{"HS", 1.25}, {"LS", 3}}, d.ranges()),
             "LS 3 / HS 1.25");  // off the grid: two more decimals
+  // and more while the text would read as a click (HS 1.00 is HS 1)
+  EXPECT_EQ(FormatPosition({{"HS", 1.0004}, {"LS", 3}}, d.ranges()), "LS 3 / HS 1.0004");
+  EXPECT_EQ(FormatPosition({{"HS", 1.0 + 1e-9}, {"LS", 3}}, d.ranges()), "LS 3 / HS 1");  // on it, to rounding
   EXPECT_EQ(d.RealizablePositions().size(), 11u * 3u);
   EXPECT_EQ(ls.Neighbours(3.4), (std::vector<double>{3, 4}));
   EXPECT_EQ(ls.Neighbours(3.0), (std::vector<double>{3}));
