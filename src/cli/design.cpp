@@ -125,14 +125,8 @@ int RunDesign(const DesignOptions& o, std::ostream& out) {
   if (!s.IsSolutionUsable()) {
     // The reference and weights the design was asked for, in physical units:
     // a scale far from 1 is the usual cause, and the message is all the user has.
-    throw std::invalid_argument("H2 design failed for the reference B̄ = " + ToText(ref.damping_Nspm) +
-                                " N·s/m, K̄ = " + ToText(ref.stiffness_Npm) + " N/m (--damping-scale " +
-                                ToText(o.damping_scale) + " × Bs " + ToText(car.suspension_damping_Nspm) +
-                                ", --stiffness-scale " + ToText(o.stiffness_scale) + " × Ks " +
-                                ToText(car.suspension_stiffness_Npm) + ") with W1 = " + weights.w1.ToString() +
-                                ", W2 = " + (weights.w2 ? weights.w2->ToString() : "none") +
-                                ", W3 = " + (weights.w3 ? weights.w3->ToString() : "none") + " (" +
-                                control::ToString(s.termination) + "): " + s.message);
+    throw std::invalid_argument("--damping-scale " + ToText(o.damping_scale) + ", --stiffness-scale " +
+                                ToText(o.stiffness_scale) + ": " + control::DesignFailure(car, d, weights));
   }
   report::DesignOutput result;
   result.controller = o.controller;

@@ -40,7 +40,9 @@ int RunSimulate(const SimulateOptions& o, std::ostream& out) {
   const control::ImpedanceDesign design =
       control::DesignImpedanceController(car, control::ImpedanceReference::Scaled(car, 1.0, 1.0));
   if (!design.synthesis.IsSolutionUsable()) {
-    throw std::runtime_error("H2 design on the nominal plant failed: " + design.synthesis.message);
+    // The car's values are what failed it: an input error (exit 2), as in design.
+    throw std::invalid_argument("the paper's feedback, designed once on the nominal plant: " +
+                                control::DesignFailure(car, design));
   }
   sim::LoopOptions loop;
   loop.kind = sim::ParseControllerKind(o.controller);

@@ -51,6 +51,13 @@ ImpedanceDesign DesignImpedanceController(const model::QuarterCar& car, const Im
                                           const MixedSensitivityWeights& weights = PaperWeights(),
                                           const H2Options& options = {});
 
+/// Why `design` gave no usable F(s), in the terms of what it was given: "H2
+/// design failed for the reference B̄ = … N·s/m, K̄ = … N/m on the car with
+/// Bs = …, Ks = …, with W1 = …, W2 = …, W3 = … (termination): the synthesis'
+/// message". A reference or car far from the usual is the common cause.
+std::string DesignFailure(const model::QuarterCar& car, const ImpedanceDesign& design,
+                          const MixedSensitivityWeights& weights = PaperWeights());
+
 /// S(jω) = 1/(1 + PP(jω)·F(jω)).
 std::complex<double> Sensitivity(const ImpedanceDesign& design, double omega_rad_s);
 

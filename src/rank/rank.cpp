@@ -421,10 +421,12 @@ RankResult RankDampers(const std::vector<damper::CatalogueDamper>& dampers, cons
     const auto nominal =
         control::DesignImpedanceController(vehicle.car, control::ImpedanceReference::Scaled(vehicle.car, 1.0, 1.0));
     if (!nominal.synthesis.IsSolutionUsable())
-      throw std::runtime_error("impedance controller design failed: " + nominal.synthesis.message);
+      throw std::invalid_argument("--verify: the paper's feedback, designed once on the nominal plant: " +
+                                  control::DesignFailure(vehicle.car, nominal));
     const std::vector<road::RoadSignal> verification_roads = Roads(scenarios, Verification::kRoadSeconds, options.seed);
     ParallelFor(top, options.threads, [&](std::size_t i) {
       verify::EmulationController controller;
+      std::string fallback;  // per-candidate: why the nominal feedback is used
       controller.kind = options.controller == VerificationController::kTwoDof ? sim::ControllerKind::kTwoDof
                                                                               : sim::ControllerKind::kPaper;
       controller.feedback = nominal.synthesis.controller;
@@ -437,12 +439,18 @@ RankResult RankDampers(const std::vector<damper::CatalogueDamper>& dampers, cons
         ref.damping_Nspm =
             n > 0.0 ? rate / n * vehicle.motion_ratio * vehicle.motion_ratio : vehicle.car.suspension_damping_Nspm;
         const auto own = control::DesignImpedanceController(vehicle.car, ref);
-        if (own.synthesis.IsSolutionUsable()) controller.feedback = own.synthesis.controller;
+        if (own.synthesis.IsSolutionUsable()) {
+          controller.feedback = own.synthesis.controller;
+        } else {
+          fallback =
+              "its own " + control::DesignFailure(vehicle.car, own) + "; emulated with the nominal plant's feedback";
+        }
       }
       const Candidate& e = entries[i];
       entries[i].verification = ForDamper(e.damper, e.damper_name, e.setting, [&] {
         return Verify(vehicle, e.curve, controller, scenarios, verification_roads, options);
       });
+      entries[i].verification->controller_note = fallback;
     });
   }
   for (std::size_t i = 0; i < entries.size(); ++i) {

@@ -73,6 +73,9 @@ struct Verification {
   double lead_ratio = 0;
   bool emulatable = true;
   std::string limit_broken;
+  /// per-candidate: why the candidate was emulated with the nominal plant's
+  /// feedback instead of its own (its design failed); empty otherwise.
+  std::string controller_note;
   /// The scenario with the largest body-acceleration error, its first
   /// kTraceSeconds, for the report: reference against emulated body
   /// acceleration and the actuator's force. Not stored with a rank run.

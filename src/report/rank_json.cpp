@@ -109,6 +109,7 @@ void to_json(Json& j, const Verification& v) {
        {"emulatable", v.emulatable}};
   if (!v.emulatable) j["limit_broken"] = v.limit_broken;
   if (v.lead_ratio > 0.0) j["lead_ratio"] = v.lead_ratio;
+  if (!v.controller_note.empty()) j["controller_note"] = v.controller_note;
 }
 
 void from_json(const Json& j, Verification& v) {
@@ -123,6 +124,7 @@ void from_json(const Json& j, Verification& v) {
   v.emulatable = Get(j, "emulatable", false);
   v.limit_broken = Get<std::string>(j, "limit_broken", "");
   v.lead_ratio = Get(j, "lead_ratio", 0.0);
+  v.controller_note = Get<std::string>(j, "controller_note", "");
 }
 
 void to_json(Json& j, const Candidate& c) {

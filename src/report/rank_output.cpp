@@ -354,6 +354,10 @@ void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& 
                "installed; actuator limits " +
                ToText(in.force_limit_N) + " N, " + ToText(in.power_limit_W) + " W, " +
                ToText(in.actuator_bandwidth_hz) + " Hz.");
+    for (const rank::Candidate& c : r.candidates) {
+      if (c.verification && !c.verification->controller_note.empty())
+        out << Wrap("#" + std::to_string(c.rank) + ": " + c.verification->controller_note + ".");
+    }
   }
   if (!output.html_path.empty()) out << '\n' << Wrap("HTML report: " + output.html_path);
 }

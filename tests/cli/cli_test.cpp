@@ -203,12 +203,21 @@ TEST(Cli, EachBadInputGetsOneClearMessage) {
   ExpectUsageError({"design", "--w2", "0,0/1", "--w3", "none"},
                    "--w2: the numerator is zero, which weights nothing (to leave the term out, give none)");
   ExpectUsageError({"design", "--w1", "1/1e-300,1e300"}, "--w1: the denominator's coefficients are too far apart");
-  // A synthesis that fails names the reference and weights it was given, in physical units (it said only
+  // A synthesis that fails names the reference, car and weights it was given, in physical units (it said only
   // "H2 design failed (riccati_failed): SB10HD: the X-Riccati equation was not solved successfully").
   ExpectUsageError({"design", "--damping-scale", "1000"},
-                   "H2 design failed for the reference B̄ = 370000 N·s/m, K̄ = 14671 N/m (--damping-scale 1000 × Bs "
-                   "370, --stiffness-scale 1 × Ks 14671) with W1 = (1000)/(0.01s + 1), W2 = none, W3 = (0.01s + "
-                   "1)/(1) (riccati_failed): SB10HD:");
+                   "--damping-scale 1000, --stiffness-scale 1: H2 design failed for the reference B̄ = 370000 N·s/m, "
+                   "K̄ = 14671 N/m on the car with Bs = 370 N·s/m, Ks = 14671 N/m, with W1 = (1000)/(0.01s + 1), W2 = "
+                   "none, W3 = (0.01s + 1)/(1) (riccati_failed): SB10HD:");
+  // The commands that design the paper's feedback once, on the car, say so, and exit 2 as design does (it was 1,
+  // with only the synthesis' words, which speak of weights the user never gave).
+  for (const std::string command : {"simulate", "emulate"}) {
+    std::vector<std::string> args = {command, "--suspension-damping-Nspm", "1e8"};
+    if (command == "emulate") args.insert(args.end(), {"--linear-damping", "1500", "--duration", "5"});
+    ExpectUsageError(args,
+                     "the paper's feedback, designed once on the nominal plant: H2 design failed for the reference B̄ "
+                     "= 1e+08 N·s/m, K̄ = 14671 N/m on the car with Bs = 1e+08 N·s/m");
+  }
   std::string high = "1/1";
   for (int k = 0; k < 21; ++k) high += ",1";
   ExpectUsageError({"design", "--w1", high}, "--w1: the denominator has degree 21, above 20");

@@ -249,6 +249,27 @@ TEST(RankCli, NoFeasibleDamperNamesTheBestAndItsConstraint) {
 
 // Every line of the README's main job fits a 120-column terminal (UTF-8
 // display columns); --wide prints the full table.
+// per-candidate designs the feedback on each candidate's reference; when that
+// design fails, the candidate is emulated with the nominal plant's feedback,
+// and the ranking says so (it used it without a word). B̄ here is the strut's
+// linearized rate through a motion ratio of 30: 3.8 MN·s/m.
+TEST(RankCli, APerCandidateDesignThatFailsIsNamed) {
+  const std::vector<std::string> args = {"rank",          "--verify",       "--controller", "per-candidate", "--kind",
+                                         "vehicle_model", "--motion-ratio", "30",           "--top",         "1",
+                                         "--scenarios",   "iso8608:C@20"};
+  std::vector<std::string> json = args;
+  json.push_back("--json");
+  const Result r = Invoke(json);
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  const auto first = nlohmann::json::parse(r.out).at("candidates").at(0);
+  const std::string note = first.at("verification").at("controller_note");
+  EXPECT_EQ(note.rfind("its own H2 design failed for the reference B̄ = 3.79156e+06 N·s/m", 0), 0u) << note;
+  EXPECT_NE(note.find("; emulated with the nominal plant's feedback"), std::string::npos) << note;
+  const Result text = Invoke(args);
+  ASSERT_EQ(text.code, kExitOk) << text.err;
+  EXPECT_NE(text.out.find("#1: its own H2 design failed"), std::string::npos) << text.out;
+}
+
 TEST(RankCli, DefaultJobFitsOneHundredTwentyColumns) {
   const auto widest = testing::WidestLine;
   for (const std::vector<std::string>& args :
