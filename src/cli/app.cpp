@@ -27,13 +27,16 @@ namespace dampsel::cli {
 void SetSolverLogging(bool verbose) {
   // glog, which Ceres logs through, is initialized once per process; before
   // that it prints "Logging before InitGoogleLogging" to stderr. Quiet means
-  // errors only.
+  // nothing below FATAL: Ceres logs a failed solve as an ERROR ("Terminating:
+  // Number of consecutive invalid steps ...") although it is a result that
+  // dampsel reports itself (its termination and message), so the line only
+  // repeated it, raw, on stderr.
   static std::once_flag once;
   std::call_once(once, [] {
     if (!google::IsGoogleLoggingInitialized()) google::InitGoogleLogging("dampsel");
   });
   FLAGS_logtostderr = true;
-  FLAGS_minloglevel = verbose ? google::GLOG_INFO : google::GLOG_ERROR;
+  FLAGS_minloglevel = verbose ? google::GLOG_INFO : google::GLOG_FATAL;
 }
 
 namespace {

@@ -336,11 +336,9 @@ double ReferenceFit::DamperForce(double velocity_mps) const {
   return DamperForceOf(model, p.data(), velocity_mps);
 }
 
-ReferenceFit FitReference(const RigRecord& record, const ReferenceFitOptions& options) {
-  options.Validate();
-  if (record.size() < 100)
-    throw std::invalid_argument("fit: the record has " + std::to_string(record.size()) +
-                                " samples, at least 100 needed");
+namespace {
+
+ReferenceFit SolveModel(const RigRecord& record, const ReferenceFitOptions& options) {
   switch (options.model) {
     case ReferenceModel::kLinear:
       return Solve<3>(options.model, record, options);
@@ -350,6 +348,32 @@ ReferenceFit FitReference(const RigRecord& record, const ReferenceFitOptions& op
       return Solve<8>(options.model, record, options);
   }
   throw std::invalid_argument("fit: unknown model");
+}
+
+}  // namespace
+
+ReferenceFit FitReference(const RigRecord& record, const ReferenceFitOptions& options) {
+  options.Validate();
+  if (record.size() < 100)
+    throw std::invalid_argument("fit: the record has " + std::to_string(record.size()) +
+                                " samples, at least 100 needed");
+  ReferenceFit fit = SolveModel(record, options);
+  if (fit.usable) return fit;
+  // A load cell or deflection sensor wired the other way round is the
+  // commonest reason a record does not fit: if the force negated fits, say
+  // so and how to import it (negating rel instead is the same model up to
+  // the branches' names).
+  RigRecord negated = record;
+  for (double& f : negated.force_N) f = -f;
+  const ReferenceFit flipped = SolveModel(negated, options);
+  if (flipped.usable) {
+    fit.unusable_reason += "; with its force negated the record fits (deflection error " +
+                           ToText(100.0 * flipped.relative_rms_error, 3) +
+                           " %): the force's sign, or the deflection's, is the opposite of schemas/rig-records.md's "
+                           "(force_N positive in tension, rel_m = z_s − z_us); import it again with --column "
+                           "force_N=-SOURCE (or rel_m=-SOURCE), after dampsel db delete rig-run of this one";
+  }
+  return fit;
 }
 
 }  // namespace dampsel::rig

@@ -55,7 +55,9 @@ int64_t ImportRigRun(Database& db, const RigRecord& record, const std::string& n
       throw std::invalid_argument(
           source_path + ": " +
           (std::string(column) == "name" ? "a run named '" + name + "'" : std::string("this file")) +
-          " is already in the catalogue as run " + std::to_string(q.ColumnInt(0)) + " ('" + q.ColumnText(1) + "')");
+          " is already in the catalogue as run " + std::to_string(q.ColumnInt(0)) + " ('" + q.ColumnText(1) +
+          "'); to import it again (another --column mapping, say), delete that run first: dampsel db delete rig-run " +
+          std::to_string(q.ColumnInt(0)) + " --yes");
     }
   }
   db.Prepare(

@@ -122,6 +122,44 @@ TEST_F(RigCli, AFitThatDoesNotFitIsReportedUnusable) {
   EXPECT_NE(m.out.find("\"matched\":"), std::string::npos) << m.out;
 }
 
+// A load cell wired the other way round: the fit says that the negated force
+// fits and how to import it; and a solve that fails is reported, not also
+// logged raw by Ceres on stderr (unless -v).
+TEST_F(RigCli, AForceOfTheOppositeSignIsNamedAsSuch) {
+  std::string flipped = "# sample_rate_hz=1000\nt_s,zr_m,rel_m,force_N,acc_mps2\n";
+  for (int k = 0; k < 2000; ++k) {  // Record(2000) with the force negated
+    const double t = 0.001 * k, w = 2.0 * M_PI * 2.0, x = 0.01 * std::sin(w * t), v = 0.01 * w * std::cos(w * t);
+    flipped += ToText(t, 10) + ",0," + ToText(x, 12) + "," + ToText(-(15000.0 * x + 1000.0 * v), 12) + ",0\n";
+  }
+  ASSERT_EQ(Invoke({"import", "rig", Write("flipped.csv", flipped), "--db", db_}).code, kExitOk);
+  for (const char* model : {"linear", "asymmetric", "bilinear"}) {
+    ::testing::internal::CaptureStderr();
+    const Result fit = Invoke({"fit", "flipped", "--model", model, "--db", db_, "--json"});
+    const std::string logged = ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(fit.code, kExitRuntimeError) << model << fit.out;
+    EXPECT_NE(fit.out.find("with its force negated the record fits (deflection error "), std::string::npos)
+        << model << fit.out;
+    EXPECT_NE(fit.out.find("import it again with --column force_N=-SOURCE"), std::string::npos) << fit.out;
+    EXPECT_EQ(logged.find("Terminating"), std::string::npos) << model << logged;
+  }
+  // -v lets it through: the bilinear solve above is one that Ceres logs as an error.
+  ::testing::internal::CaptureStderr();
+  Invoke({"-v", "fit", "flipped", "--model", "bilinear", "--db", db_});
+  EXPECT_NE(::testing::internal::GetCapturedStderr().find("Terminating: "), std::string::npos);
+  // The same bytes are imported once; the refusal says how to import them another way.
+  const std::vector<std::string> again = {
+      "import", "rig", Path("flipped.csv"), "--name", "fixed", "--column", "force_N=-force_N", "--db", db_};
+  const Result refused = Invoke(again);
+  EXPECT_EQ(refused.code, kExitUsageError);
+  EXPECT_NE(refused.err.find("is already in the catalogue as run 1 ('flipped'); to import it again (another "
+                             "--column mapping, say), delete that run first: dampsel db delete rig-run 1 --yes"),
+            std::string::npos)
+      << refused.err;
+  ASSERT_EQ(Invoke({"db", "delete", "rig-run", "1", "--yes", "--db", db_}).code, kExitOk);
+  ASSERT_EQ(Invoke(again).code, kExitOk);
+  EXPECT_EQ(Invoke({"fit", "fixed", "--db", db_}).code, kExitOk);
+}
+
 // Another layout: deflection in mm positive in compression, force in kN,
 // time in ms, an extra channel, through --column.
 TEST_F(RigCli, ColumnMappingAndExtraChannels) {
