@@ -153,6 +153,7 @@ DynoFile ParseDynoFile(const std::string& path, std::istream& in, const DynoFile
       throw fail(n, it + 1, "time does not increase ('" + tc + "')");
     }
     f.samples.time_s.push_back(t - t0);
+    f.sample_lines.push_back(n);
     f.samples.displacement_m.push_back(kx * number(ix, "displacement"));
     f.samples.force_N.push_back(kf * number(iforce, "force"));
     if (itemp >= 0) f.samples.temperature_C.push_back(number(itemp, "temperature"));
@@ -170,6 +171,8 @@ DynoImportRequest PrepareDynoImport(const std::string& path, const DynoFileOptio
   r.sha256 = Sha256OfFile(path);
   try {
     r.result = damper::ProcessDynoRun(f.samples, po);
+  } catch (const damper::DynoSampleError& e) {
+    throw std::invalid_argument(path + ":" + std::to_string(f.sample_lines.at(e.sample())) + ": " + e.what());
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(path + ": " + e.what());
   }

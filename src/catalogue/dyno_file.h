@@ -23,6 +23,7 @@ struct DynoFileOptions {
 struct DynoFile {
   std::string path;
   damper::DynoSamples samples;
+  std::vector<int> sample_lines;  // the file's line of each sample
   std::string time_column, displacement_column, force_column, temperature_column;
 };
 

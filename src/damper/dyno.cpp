@@ -80,14 +80,15 @@ DynoResult ProcessDynoRun(const DynoSamples& s, const DynoOptions& o) {
   std::vector<double> dt(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i) {
     dt[i] = s.time_s[i + 1] - s.time_s[i];
-    if (!(dt[i] > 0.0)) throw std::invalid_argument("dyno: time is not increasing at sample " + std::to_string(i + 2));
+    if (!(dt[i] > 0.0)) throw DynoSampleError("dyno: time is not increasing at sample " + std::to_string(i + 2), i + 1);
   }
   const double h = Median(dt);
   for (std::size_t i = 0; i < dt.size(); ++i) {
     if (std::abs(dt[i] - h) > o.max_jitter * h) {
-      throw std::invalid_argument("dyno: sample interval " + ToText(dt[i]) + " s at sample " + std::to_string(i + 2) +
-                                  " deviates from the median " + ToText(h) + " s by more than " +
-                                  ToText(100 * o.max_jitter) + " %");
+      throw DynoSampleError("dyno: sample interval " + ToText(dt[i]) + " s at sample " + std::to_string(i + 2) +
+                                " deviates from the median " + ToText(h) + " s by more than " +
+                                ToText(100 * o.max_jitter) + " %",
+                            i + 1);
     }
   }
   DynoResult r;

@@ -21,6 +21,7 @@
 // out that much low.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,17 @@ struct DynoResult {
   /// force (sign fixed, gas force removed), one entry per sample, with a NaN
   /// in all three between half-cycles that are not contiguous.
   std::vector<double> loop_displacement_m, loop_velocity_mps, loop_force_N;
+};
+
+/// ProcessDynoRun's error for a rule that one sample breaks: `sample` is its
+/// index in DynoSamples (0-based), so that a file reader can name its line.
+class DynoSampleError : public std::invalid_argument {
+ public:
+  DynoSampleError(const std::string& what, std::size_t sample) : std::invalid_argument(what), sample_(sample) {}
+  std::size_t sample() const { return sample_; }
+
+ private:
+  std::size_t sample_;
 };
 
 /// Throws std::invalid_argument for too short, non-monotone or jittery time,

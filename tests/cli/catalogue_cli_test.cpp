@@ -658,12 +658,18 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
   ASSERT_EQ(r.code, kExitOk) << r.err;
   EXPECT_NE(r.out.find("added setting 'run'"), std::string::npos) << r.out;
   const std::string before = ContentHash();
+  // The good run with a comment line and its 11th sample a third of an interval late.
+  std::string jitter = "# rig 2\n" + run;
+  std::size_t at = jitter.find('\n', jitter.find('\n') + 1);
+  for (int k = 0; k < 10; ++k) at = jitter.find('\n', at + 1);
+  jitter.replace(at + 1, jitter.find(',', at) - at - 1, ToText(10.0 / 300.0 + 1.0 / 900.0, 10));
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"nocol.csv", "time_s,position,force_N\n0,1,2\n"},
       {"none.csv", "a;b;c\n0;1;2\n"},
       {"cell.csv", "time_s,displacement_mm,force_N\n0,1,2\n0.1,abc,3\n"},
       {"time.csv", "time_s,displacement_mm,force_N\n0,1,2\n0,1,3\n"},
       {"extra.csv", "time_s,displacement_mm,force_N\n0,1,2\n0.1,1,2,7\n"},
+      {"jitter.csv", jitter},
   };
   // The literals split across lines are one message each.
   // NOLINTBEGIN(bugprone-suspicious-missing-comma)
@@ -672,7 +678,9 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
       "none.csv:1: no time column (Timestamp, time_s, t); give --time-column; no displacement column; give "
       "--displacement-column; no force column; give --force-column; the fields look separated by semicolons",
       "cell.csv:3:2: column 'displacement_mm': 'abc'", "time.csv:3:1: time does not increase",
-      "extra.csv:3: 4 fields, the header has 3"};
+      "extra.csv:3: 4 fields, the header has 3",
+      // A rule the processing checks is named at the file's line (it said "at sample 11", no line).
+      "jitter.csv:13: dyno: sample interval 0.00444444 s at sample 11 deviates from the median 0.00333333 s"};
   // NOLINTEND(bugprone-suspicious-missing-comma)
   for (std::size_t i = 0; i < bad.size(); ++i) {
     const Result b =
