@@ -68,6 +68,11 @@ Command SetupShow(CLI::App& parent, ShowOptions* o) {
 }
 
 int RunShow(const ShowOptions& o, std::ostream& out) {
+  // The check predicts each setting from the others: one setting has none (it printed nothing).
+  if (o.validate && !o.setting.empty())
+    throw std::invalid_argument(
+        "--validate: the leave-one-out check predicts each setting from the others; leave out "
+        "--setting");
   catalogue::Database db = OpenCatalogueForReading(o.db.empty() ? DefaultCatalogue() : o.db);
   const auto damper = catalogue::FindDamper(db, catalogue::DamperId{o.id});
   if (!damper) throw std::invalid_argument("show: no damper with id " + std::to_string(o.id) + " (see dampsel list)");

@@ -469,7 +469,12 @@ void WriteText(const ShowOutput& s, const TextOptions& text, std::ostream& out) 
     if (terminations) header.emplace_back("termination");
     table(header, t, 3);
   }
-  if (s.validate && info.adjustable && s.setting_filter.empty() && s.ranges.empty()) {
+  if (s.validate && !info.adjustable) {
+    out << '\n'
+        << Wrap(
+               "No leave-one-out check: the damper is not adjustable, so its settings are used one by one and none "
+               "is interpolated.");
+  } else if (s.validate && s.ranges.empty()) {
     out << '\n'
         << Wrap(
                "No leave-one-out check: the settings do not form one sweep per adjuster (for example two runs at "

@@ -137,6 +137,15 @@ TEST_F(CatalogueCli, ShowFitsA120ColumnTerminal) {
   const Result usc = Invoke({"show", "4", "--validate"});
   EXPECT_NE(usc.out.find("No leave-one-out check"), std::string::npos) << usc.out;
   EXPECT_NE(usc.out.find("t1_2_2_24_24_s5_n10_100psi"), std::string::npos);
+  // A damper that is not adjustable, or one setting, has nothing to check: said, where it printed nothing.
+  EXPECT_NE(Invoke({"show", "3", "--validate"}).out.find("No leave-one-out check: the damper is not adjustable"),
+            std::string::npos);
+  const Result one = Invoke({"show", "1", "--validate", "--setting", "0-0"});
+  EXPECT_EQ(one.code, kExitUsageError);
+  EXPECT_NE(one.err.find("--validate: the leave-one-out check predicts each setting from the others; leave out "
+                         "--setting"),
+            std::string::npos)
+      << one.err;
 }
 
 // show --at prints exactly the speeds asked, as JSON too, and says whether the
