@@ -115,8 +115,7 @@ ChosenDamper ChooseDamper(const DamperChoice& o) {
             "linear " + ToText(o.linear_damping_Nspm) + " N·s/m",
             {},
             "",
-            {},
-            false};
+            {}};
   }
   if (!o.setting.empty() && !o.at.empty())
     throw std::invalid_argument("--setting and --at: give one (a measured setting, or a position between them)");
@@ -138,10 +137,7 @@ ChosenDamper ChooseDamper(const DamperChoice& o) {
                 (adj->IsAdjusterExtrapolation(p)
                      ? " (adjuster extrapolation: outside the envelope of the measured settings)"
                      : ""),
-            d->info,
-            position,
-            p,
-            true};
+            d->info, position, p};
   }
   if (o.setting.empty() && settings.size() != 1) {
     throw std::invalid_argument("--setting: damper " + std::to_string(o.damper_id) + " has several settings (" +
@@ -150,7 +146,7 @@ ChosenDamper ChooseDamper(const DamperChoice& o) {
   }
   for (const auto& s : settings) {
     if (o.setting.empty() || s.label == o.setting)
-      return {sim::DamperForce::FromCurve(s.ToCurve()), name + " " + s.label, d->info, s.label, s.adjusters, false};
+      return {sim::DamperForce::FromCurve(s.ToCurve()), name + " " + s.label, d->info, s.label, s.adjusters};
   }
   throw NoSuchSetting(o.damper_id, o.setting, settings);
 }

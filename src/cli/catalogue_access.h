@@ -49,7 +49,6 @@ struct ChosenDamper {
   catalogue::DamperInfo info;
   std::string label;
   std::map<std::string, double> adjusters;
-  bool interpolated = false;  // --at: the adjuster model's curve, not a measured setting
 };
 /// Throws std::invalid_argument naming the option that is wrong or missing.
 ChosenDamper ChooseDamper(const DamperChoice& choice);

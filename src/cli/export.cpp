@@ -58,17 +58,28 @@ const damper::Curve& CurveOf(const ChosenDamper& chosen) {
 // The whole damper, or the setting or position chosen, as dampsel-curves/1.
 std::pair<std::string, std::string> CurvesJson(const ExportOptions& o) {
   const int64_t id = o.damper.damper_id;
-  if (o.damper.setting.empty() && o.damper.at.empty()) {
+  if (o.damper.at.empty()) {
+    // Stored settings as they are: every one, or the one asked for (which may lack a branch).
     catalogue::Database db = OpenCatalogueForReading(o.damper.db.empty() ? DefaultCatalogue() : o.damper.db);
     const auto d = catalogue::FindDamper(db, catalogue::DamperId{id});
     if (!d) throw std::invalid_argument("ID: no damper with id " + std::to_string(id) + " (see dampsel list)");
-    const std::vector<catalogue::SettingRow> settings = catalogue::LoadSettings(db, d->id);
+    std::vector<catalogue::SettingRow> settings = catalogue::LoadSettings(db, d->id);
+    if (!o.damper.setting.empty()) {
+      const std::vector<catalogue::SettingRow> all = settings;
+      std::erase_if(settings, [&](const catalogue::SettingRow& s) { return s.label != o.damper.setting; });
+      if (settings.empty()) throw NoSuchSetting(id, o.damper.setting, all);
+    }
     std::size_t points = 0;
     for (const auto& s : settings) points += s.compression.speed_mps.size() + s.rebound.speed_mps.size();
-    return {catalogue::WriteCurvesJson(ExportedRecord(d->info, id), settings, ExportedBy(id)),
-            d->info.DisplayName() + " (" + Counted(settings.size(), "setting", "settings") + ", " +
+    const std::string name =
+        d->info.DisplayName() + (o.damper.setting.empty() ? std::string() : " " + o.damper.setting);
+    return {catalogue::WriteCurvesJson(ExportedRecord(d->info, id), settings,
+                                       ExportedBy(id) + (o.damper.setting.empty() ? "" : ": " + name)),
+            name + " (" +
+                (o.damper.setting.empty() ? Counted(settings.size(), "setting", "settings") + ", " : std::string()) +
                 Counted(points, "point", "points") + ")"};
   }
+  // A position: the adjuster model's curve, which is not a measurement.
   const ChosenDamper chosen = ChooseDamper(o.damper);
   const damper::Curve& curve = CurveOf(chosen);
   catalogue::SettingRow row;
@@ -77,12 +88,9 @@ std::pair<std::string, std::string> CurvesJson(const ExportOptions& o) {
   row.compression = {curve.compression.speed_mps(), curve.compression.force_N()};
   row.rebound = {curve.rebound.speed_mps(), curve.rebound.force_N()};
   catalogue::DamperInfo info = ExportedRecord(chosen.info, id);
-  if (chosen.interpolated) {
-    // Not a measurement: what the adjuster model gives between the measured settings.
-    info.notes = "dampsel's adjuster model at " + chosen.label + ", between the measured settings of " +
-                 chosen.info.DisplayName() + "; not a measurement. " + info.notes;
-    info.kind = "user";
-  }
+  info.notes = "dampsel's adjuster model at " + chosen.label + ", between the measured settings of " +
+               chosen.info.DisplayName() + "; not a measurement. " + info.notes;
+  info.kind = "user";
   const std::size_t points = row.compression.speed_mps.size() + row.rebound.speed_mps.size();
   return {catalogue::WriteCurvesJson(info, {row}, ExportedBy(id) + ": " + chosen.description),
           chosen.description + " (" + Counted(points, "point", "points") + ")"};

@@ -942,6 +942,16 @@ TEST(ExportCli, JsonCarriesTheWholeDamperAndImportsWithoutFlags) {
   EXPECT_NE(fixed.err.find("damper Acme R1 declares adjusters (LS) but is not adjustable"), std::string::npos)
       << fixed.err;
   EXPECT_EQ(acme(R"("kind": "user")", R"({"LS": 3})").code, kExitOk);
+  // A setting of one branch is exported as it is stored (the other formats need both).
+  const std::string half = (dir / "half.json").string();
+  std::ofstream(half) << R"({"format": "dampsel-curves/1", "damper": {"make": "Acme", "model": "Half"},
+    "settings": [{"label": "a", "rebound": [[0.05, 250], [0.1, 400]]}]})";
+  ASSERT_EQ(Invoke({"import", "curves", half, "--db", db}).code, kExitOk);
+  const Result half_out = Invoke({"export", "2", "--setting", "a", "--format", "json", "--db", db});
+  ASSERT_EQ(half_out.code, kExitOk) << half_out.err;
+  const nlohmann::json h = nlohmann::json::parse(half_out.out);
+  EXPECT_EQ(h["settings"][0]["rebound"], (nlohmann::json{{0.05, 250.0}, {0.1, 400.0}}));
+  EXPECT_FALSE(h["settings"][0].contains("compression"));
   fs::remove_all(dir);
 }
 
