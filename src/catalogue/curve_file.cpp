@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -87,14 +88,18 @@ class Context {
       out.push_back("velocity read in m/s: the file names no unit for it and --velocity-unit was not given");
     if (assumed_force_unit_)
       out.push_back("force read in N: the file names no unit for it and --force-unit was not given");
+    if (magnitudes_)
+      out.push_back(
+          "velocities and forces read as magnitudes signed by the branch column: none in the file is below 0");
     return out;
   }
+  void ReadMagnitudes() { magnitudes_ = true; }
 
  private:
   std::string path_;
   const CurveFileOptions& options_;
   std::vector<RepairNote> notes_;
-  bool assumed_velocity_unit_ = false, assumed_force_unit_ = false;
+  bool assumed_velocity_unit_ = false, assumed_force_unit_ = false, magnitudes_ = false;
 };
 
 // Fails at a point's speed or force: its line and column, or its JSON pointer.
@@ -316,6 +321,19 @@ void ParseLong(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
   const double kv = UnitFromName(ctx, hline, iv + 1, header[static_cast<std::size_t>(iv)], true);
   const double kf = UnitFromName(ctx, hline, iforce + 1, header[static_cast<std::size_t>(iforce)], false);
   const bool pos_ext = ctx.options().positive_velocity_is_extension;
+  // A file with a branch column and not one negative velocity or force
+  // gives magnitudes, as dyno sheets do, and its branch column the sign
+  // (read as signed, each compression row would contradict its sign).
+  bool magnitudes = ibranch >= 0;
+  for (std::size_t i = 1; i < lines.size() && magnitudes; ++i) {
+    const auto f = SplitCsv(lines[i].second);
+    for (const int j : {iv, iforce}) {
+      // A cell that is not a number fails in the loop below, at its place.
+      if (static_cast<std::size_t>(j) < f.size() && std::strtod(f[static_cast<std::size_t>(j)].c_str(), nullptr) < 0.0)
+        magnitudes = false;
+    }
+  }
+  if (magnitudes) ctx.ReadMagnitudes();
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const auto& [n, line] = lines[i];
@@ -353,6 +371,16 @@ void ParseLong(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
       ctx.Note(RepairRule::kDropOrigin, label + ": line " + std::to_string(n));
       continue;
     }
+    if (magnitudes) {
+      if (declared != "compression" && declared != "rebound") {
+        ctx.Fail(
+            n, ibranch + 1,
+            "branch '" + declared + "': a file of speed magnitudes needs each row's branch, compression or rebound");
+      }
+      // Magnitudes run in rising speed in each branch; stored as they are.
+      (declared == "rebound" ? s.rebound : s.compression).push_back({v, force, v, n, iv + 1, iforce + 1, n});
+      continue;
+    }
     const bool rebound = (v > 0) == pos_ext;
     if (!declared.empty() && declared != (rebound ? "rebound" : "compression")) {
       ctx.Fail(
@@ -366,6 +394,7 @@ void ParseLong(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
   }
   // Rows run in order of signed velocity, so the branch on the negative side
   // arrives with falling speeds: turn it round (an unordered file still fails).
+  if (magnitudes) return;
   for (RawSetting& s : out)
     std::reverse(pos_ext ? s.compression.begin() : s.rebound.begin(), pos_ext ? s.compression.end() : s.rebound.end());
 }

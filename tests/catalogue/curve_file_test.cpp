@@ -93,6 +93,34 @@ TEST(CurveFile, LongTableInOtherUnitsOneBranch) {
   EXPECT_TRUE(f.settings[0].rebound.empty());
 }
 
+// A dyno sheet of speed and force magnitudes with a branch column: the
+// branch gives the sign, and the import says it read magnitudes. One
+// negative value makes the file signed again, where a branch contradicting
+// its sign is refused as before.
+TEST(CurveFile, MagnitudesWithABranchColumnAreSignedByIt) {
+  CurveFileOptions o;
+  o.setting = "s";
+  const auto f = ParseCurveFile(
+      "m.csv", "speed_ips,force_lbf,direction\n5,50,compression\n10,80,compression\n5,40,rebound\n10,70,Rebound\n", o);
+  ASSERT_EQ(f.settings[0].compression.speed_mps.size(), 2u);
+  EXPECT_NEAR(f.settings[0].compression.speed_mps[1], 0.254, 1e-12);
+  EXPECT_NEAR(f.settings[0].compression.force_N[1], 80 * 4.4482216152605, 1e-9);
+  EXPECT_NEAR(f.settings[0].rebound.force_N[0], 40 * 4.4482216152605, 1e-9);
+  EXPECT_NE(std::find(f.notes.begin(), f.notes.end(),
+                      "velocities and forces read as magnitudes signed by the branch column: none in the file is "
+                      "below 0"),
+            f.notes.end());
+  ExpectError("speed_mps,force_N,branch\n0.1,50,compression\n0.2,80,bump\n", o,
+              "f.csv:3:3: branch 'bump': a file of speed magnitudes needs each row's branch, compression or rebound");
+  ExpectError("velocity_mps,force_N,branch\n-0.1,-50,compression\n0.1,40,compression\n", o,
+              "f.csv:3:3: branch 'compression' contradicts the velocity sign (rebound)");
+  // A signed file with its branch column is read as before, and says nothing of magnitudes.
+  const auto signed_file = ParseCurveFile(
+      "s.csv", "velocity_mps,force_N,branch\n-0.2,-150,compression\n-0.1,-100,compression\n0.1,80,rebound\n", o);
+  EXPECT_EQ(signed_file.settings[0].compression.speed_mps, (std::vector<double>{0.1, 0.2}));
+  EXPECT_TRUE(signed_file.notes.empty());
+}
+
 // A unit in a column name is recognized or the file is refused with the column
 // named (issue: velocity_in_per_s and velocity_kmph imported as m/s, force_kgf
 // as N).
