@@ -208,6 +208,12 @@ MeasuredComfort RateMeasured(const AccelerationRecord& record, const MeasuredCom
                                 " Hz: aw would omit what lies above. "
                                 "--allow-partial-band rates it anyway, marked as such");
   m.weighting_deviation_pct = 100.0 * WeightingFilterDeviation(m.weighting, fs, std::min(kComfortBandTopHz, 0.45 * fs));
+  // A dead or disconnected accelerometer reads a constant: rated, it would
+  // pass as a perfectly smooth ride ("not uncomfortable", aw 0).
+  const auto [lo, hi] = std::minmax_element(record.acc_mps2.begin(), record.acc_mps2.end());
+  if (*lo == *hi)
+    throw std::invalid_argument("the acceleration is constant (" + ToText(*lo) + " m/s² in all " +
+                                std::to_string(m.samples) + " samples): no accelerometer signal to rate");
   double mean = 0.0;
   for (double a : record.acc_mps2) mean += a;
   mean /= static_cast<double>(m.samples);

@@ -148,5 +148,18 @@ TEST(MeasuredComfort, ARecordThatCannotHoldTheBandIsRefusedUnlessAllowed) {
   EXPECT_THROW(RateMeasured(Parse(SineCsv("acc_mps2", 1000.0, 0.5, 4.0, 1.0, 0.0))), std::invalid_argument);
 }
 
+// A constant record (a dead accelerometer) is refused: rated, it read "not
+// uncomfortable" with aw 0. A constant offset on a signal is not constant.
+TEST(MeasuredComfort, AConstantRecordIsNoSignal) {
+  try {
+    RateMeasured(Parse(SineCsv("acc_mps2", 500.0, 4.0, 4.0, 0.0, 9.81)));
+    FAIL() << "a constant record was rated";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "the acceleration is constant (9.81 m/s² in all 2000 samples): no accelerometer signal to rate");
+  }
+  EXPECT_GT(RateMeasured(Parse(SineCsv("acc_mps2", 500.0, 4.0, 4.0, 1e-3, 9.81))).metrics.aw_mps2, 0.0);
+}
+
 }  // namespace
 }  // namespace dampsel::ride
