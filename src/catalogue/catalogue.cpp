@@ -200,10 +200,6 @@ ParsedBranch LoadBranch(Database& db, SettingId s, damper::BranchKind kind) {
   return b;
 }
 
-}  // namespace
-
-namespace {
-
 std::string AdjusterNames(const DamperInfo& d) {
   std::string names;
   for (const AdjusterInfo& a : d.adjusters) names += (names.empty() ? "" : ", ") + a.name;
