@@ -75,9 +75,8 @@ std::pair<std::string, std::string> CurvesJson(const ExportOptions& o) {
         d->info.DisplayName() + (o.damper.setting.empty() ? std::string() : " " + o.damper.setting);
     return {catalogue::WriteCurvesJson(ExportedRecord(d->info, id), settings,
                                        ExportedBy(id) + (o.damper.setting.empty() ? "" : ": " + name)),
-            name + " (" +
-                (o.damper.setting.empty() ? Counted(settings.size(), "setting", "settings") + ", " : std::string()) +
-                Counted(points, "point", "points") + ")"};
+            name + " (" + (o.damper.setting.empty() ? Counted(settings.size(), "setting") + ", " : std::string()) +
+                Counted(points, "point") + ")"};
   }
   // A position: the adjuster model's curve, which is not a measurement.
   const ChosenDamper chosen = ChooseDamper(o.damper);
@@ -93,7 +92,7 @@ std::pair<std::string, std::string> CurvesJson(const ExportOptions& o) {
   info.kind = "user";
   const std::size_t points = row.compression.speed_mps.size() + row.rebound.speed_mps.size();
   return {catalogue::WriteCurvesJson(info, {row}, ExportedBy(id) + ": " + chosen.description),
-          chosen.description + " (" + Counted(points, "point", "points") + ")"};
+          chosen.description + " (" + Counted(points, "point") + ")"};
 }
 
 // One curve in a format of other tools, or dampsel's long CSV.
@@ -104,7 +103,7 @@ std::pair<std::string, std::string> OneCurve(const ExportOptions& o) {
   const std::string text = o.format == "chrono-json" ? catalogue::WriteChronoJson(c, comment)
                            : o.format == "adams-dpr" ? catalogue::WriteAdamsDpr(c, comment)
                                                      : catalogue::WriteSignedCsv(c, comment);
-  return {text, chosen.description + " (" + Counted(c.velocity_mps.size(), "point", "points") + ")"};
+  return {text, chosen.description + " (" + Counted(c.velocity_mps.size(), "point") + ")"};
 }
 
 }  // namespace
