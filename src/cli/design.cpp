@@ -133,8 +133,8 @@ int RunDesign(const DesignOptions& o, std::ostream& out) {
   result.reference_damping_Nspm = ref.damping_Nspm;
   result.reference_stiffness_Npm = ref.stiffness_Npm;
   result.w1 = weights.w1.ToString();
-  result.w2 = weights.w2 ? weights.w2->ToString() : "none";
-  result.w3 = weights.w3 ? weights.w3->ToString() : "none";
+  result.w2 = control::WeightText(weights.w2);
+  result.w3 = control::WeightText(weights.w3);
   result.design_plant_order = d.design_plant.states();
   result.termination = control::ToString(s.termination);
   result.sb10hd_order = s.full_order;

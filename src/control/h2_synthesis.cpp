@@ -187,4 +187,8 @@ H2Summary MixedSensitivityH2(const lti::StateSpace& g, const MixedSensitivityWei
   return SynthesizeH2(AugmentMixedSensitivity(g, weights), options);
 }
 
+std::string WeightText(const std::optional<Rational>& weight) {
+  return weight ? weight->ToString() : std::string("none");
+}
+
 }  // namespace dampsel::control

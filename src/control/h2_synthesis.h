@@ -61,6 +61,8 @@ struct MixedSensitivityWeights {
   std::optional<Rational> w2;
   std::optional<Rational> w3;
 };
+/// A weight as `design` takes it and reports it: its ToString(), or "none".
+std::string WeightText(const std::optional<Rational>& weight);
 
 /// The augmented plant: z1 = W1·(w − G·u), z2 = W2·u, z3 = W3·G·u,
 /// y = w − G·u, so that with u = K·y the closed loop w → z is

@@ -81,13 +81,12 @@ std::complex<double> Sensitivity(const ImpedanceDesign& design, double omega_rad
 
 std::string DesignFailure(const model::QuarterCar& car, const ImpedanceDesign& design,
                           const MixedSensitivityWeights& weights) {
-  auto text = [](const std::optional<Rational>& w) { return w ? w->ToString() : std::string("none"); };
   return "H2 design failed for the reference B̄ = " + ToText(design.reference.damping_Nspm) +
          " N·s/m, K̄ = " + ToText(design.reference.stiffness_Npm) +
          " N/m on the car with Bs = " + ToText(car.suspension_damping_Nspm) +
          " N·s/m, Ks = " + ToText(car.suspension_stiffness_Npm) + " N/m, with W1 = " + weights.w1.ToString() +
-         ", W2 = " + text(weights.w2) + ", W3 = " + text(weights.w3) + " (" + ToString(design.synthesis.termination) +
-         "): " + design.synthesis.message;
+         ", W2 = " + WeightText(weights.w2) + ", W3 = " + WeightText(weights.w3) + " (" +
+         ToString(design.synthesis.termination) + "): " + design.synthesis.message;
 }
 
 }  // namespace dampsel::control
