@@ -158,15 +158,18 @@ std::vector<VehiclePreset> ListVehiclePresets() {
   return out;
 }
 
+std::string PresetNames() {
+  std::string names;
+  for (const std::filesystem::path& file : PresetFiles()) names += (names.empty() ? "" : ", ") + file.stem().string();
+  return names;
+}
+
 std::string VehicleFileOf(const std::string& file_or_preset) {
   if (std::filesystem::is_regular_file(file_or_preset)) return file_or_preset;
-  std::string names;
-  for (const std::filesystem::path& file : PresetFiles()) {
+  for (const std::filesystem::path& file : PresetFiles())
     if (file.stem() == file_or_preset) return file.string();
-    names += (names.empty() ? "" : ", ") + file.stem().string();
-  }
-  throw std::invalid_argument("--vehicle: '" + file_or_preset + "' is neither a file nor a preset (presets: " + names +
-                              "; dampsel vehicles describes them)");
+  throw std::invalid_argument("--vehicle: '" + file_or_preset + "' is neither a file nor a preset (presets: " +
+                              PresetNames() + "; dampsel vehicles describes them)");
 }
 
 void RequireInstalledDamper(const model::QuarterCar& car, const std::string& why) {

@@ -64,5 +64,7 @@ std::string VehicleCaveat(const VehicleOptions& options);
 /// The file --vehicle names: an existing file, else the preset of that
 /// name; throws std::invalid_argument listing the presets otherwise.
 std::string VehicleFileOf(const std::string& file_or_preset);
+/// The presets' names, comma-separated, for messages.
+std::string PresetNames();
 
 }  // namespace dampsel::cli

@@ -25,11 +25,8 @@ int RunVehicles(const VehiclesOptions& o, std::ostream& out) {
   if (!o.name.empty()) {
     const auto it =
         std::find_if(presets.begin(), presets.end(), [&](const model::VehiclePreset& p) { return p.name == o.name; });
-    if (it == presets.end()) {
-      std::string names;
-      for (const model::VehiclePreset& p : presets) names += (names.empty() ? "" : ", ") + p.name;
-      throw std::invalid_argument("NAME: no vehicle preset '" + o.name + "' (presets: " + names + ")");
-    }
+    if (it == presets.end())
+      throw std::invalid_argument("NAME: no vehicle preset '" + o.name + "' (presets: " + PresetNames() + ")");
     presets = {*it};
   }
   report::Write(report::VehiclesOutput{std::move(presets), !o.name.empty()}, report::FormatOf(o.json), out);
