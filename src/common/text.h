@@ -286,20 +286,24 @@ inline void RequireText(const std::string& path, std::string_view text) {
   }
 }
 
-/// Why a header line that is not comma-separated may have failed: a file
-/// delimited by semicolons (a spreadsheet in a locale with decimal commas)
-/// or tabs. Empty when the line splits on commas into two or more fields.
+/// Why a line that should have been a comma-separated header may have
+/// failed: a file delimited by semicolons (a spreadsheet in a locale with
+/// decimal commas, whose numbers then split at the comma: "0,05;200"), tabs
+/// or spaces. Empty when no comma-separated field holds a semicolon or a
+/// tab, and the line has a comma or no space between two fields.
 inline std::string DelimiterHint(const std::string& header_line) {
-  if (SplitCsv(header_line).size() >= 2) return "";
-  for (const auto& [c, name] : {std::pair{';', "semicolons"}, std::pair{'\t', "tabs"}}) {
-    if (header_line.find(c) != std::string::npos) {
-      std::string h = "; the fields look separated by ";
-      h += name;
-      h += c == ';' ? " (a spreadsheet export with decimal commas?)" : "";
-      h += ": save the file as comma-separated values with '.' as the decimal point";
-      return h;
+  const std::vector<std::string> fields = SplitCsv(header_line);
+  auto hint = [](const std::string& name) {
+    return "; the fields look separated by " + name + ": save the file as comma-separated values with '.' as the " +
+           "decimal point";
+  };
+  for (const auto& [c, name] :
+       {std::pair{';', "semicolons (a spreadsheet export with decimal commas?)"}, std::pair{'\t', "tabs"}}) {
+    for (const std::string& field : fields) {
+      if (field.find(c) != std::string::npos) return hint(name);
     }
   }
+  if (fields.size() == 1 && fields[0].find(' ') != std::string::npos) return hint("spaces");
   return "";
 }
 

@@ -150,5 +150,22 @@ TEST(Text, QuoteCellCutsALongCellBetweenCharacters) {
   EXPECT_EQ(q, "'" + std::string(59, 'a') + "…€€€a' (102 bytes)");
 }
 
+TEST(Text, DelimiterHintNamesTheSeparatorOfALineThatIsNotCommaSeparated) {
+  EXPECT_EQ(DelimiterHint("velocity_mps,force_N"), "");
+  EXPECT_EQ(DelimiterHint("velocity (m/s), force (N)"), "");
+  EXPECT_EQ(DelimiterHint("velocity"), "");
+  EXPECT_NE(DelimiterHint("velocity_mps;force_N").find("semicolons"), std::string::npos);
+  // Decimal commas split each number at its comma, so the line has two
+  // comma-separated fields; the semicolon inside one still gives it away.
+  EXPECT_NE(DelimiterHint("0,05;200").find("semicolons (a spreadsheet export with decimal commas?)"),
+            std::string::npos);
+  EXPECT_NE(DelimiterHint("0.05\t200").find("tabs"), std::string::npos);
+  EXPECT_NE(DelimiterHint("0.05 200").find("spaces"), std::string::npos);
+  EXPECT_NE(DelimiterHint("velocity force")
+                .find("; the fields look separated by spaces: save the file as "
+                      "comma-separated values with '.' as the decimal point"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace dampsel
