@@ -11,7 +11,7 @@ function(dampsel_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-dampsel_add_test(common_test common/text_test.cpp common/output_file_test.cpp LINK dampsel_common)
+dampsel_add_test(common_test common/text_test.cpp common/output_file_test.cpp common/units_test.cpp LINK dampsel_common)
 dampsel_add_test(model_test model/quarter_car_test.cpp LINK dampsel_model)
 dampsel_add_test(lti_test lti/state_space_test.cpp LINK dampsel_control)
 dampsel_add_test(control_test control/rational_test.cpp control/h2_synthesis_test.cpp control/impedance_test.cpp
@@ -22,7 +22,7 @@ dampsel_add_test(report_test report/paper_test.cpp report/json_test.cpp report/s
 add_dependencies(report_test catalogue)
 dampsel_add_test(damper_test damper/adjustable_test.cpp damper/curve_test.cpp damper/dyno_test.cpp damper/fit_test.cpp LINK dampsel_damper)
 dampsel_add_test(catalogue_test catalogue/catalogue_test.cpp catalogue/curve_file_test.cpp catalogue/database_test.cpp
-                 catalogue/exchange_test.cpp
+                 catalogue/dyno_file_test.cpp catalogue/exchange_test.cpp
                  LINK dampsel_catalogue)
 target_link_libraries(catalogue_test PRIVATE SQLite::SQLite3)
 dampsel_add_test(cli_test cli/catalogue_cli_test.cpp cli/cli_test.cpp cli/ride_cli_test.cpp cli/rig_cli_test.cpp LINK dampsel_cli)

@@ -12,6 +12,7 @@
 
 #include "catalogue/exchange.h"
 #include "common/text.h"
+#include "common/units.h"
 
 namespace dampsel::catalogue {
 namespace {
@@ -252,47 +253,24 @@ void ParseWide(Context& ctx, const std::vector<std::pair<int, std::string>>& lin
 // none. A unit that is not recognized is an error naming the column: read as
 // SI it would be silently wrong.
 double UnitFromName(Context& ctx, int line, int column, const std::string& name, bool velocity) {
-  std::string l = Lower(name);
-  for (const char* word :
-       velocity ? std::vector<const char*>{"velocity", "speed", "v"} : std::vector<const char*>{"force", "f"}) {
-    if (l.rfind(word, 0) == 0) {
-      l = l.substr(std::string(word).size());
-      break;
-    }
-  }
-  std::string unit;
-  for (char c : l)
-    if (c != '_' && c != ' ' && c != '(' && c != ')' && c != '[' && c != ']' && c != '-') unit += c;
-  if (const auto per = unit.find("per"); per != std::string::npos) {
-    const std::string denominator = unit.substr(per + 3);
-    unit.resize(per);
-    unit += '/';
-    unit += denominator;
-  }
+  const Quantity quantity = velocity ? Quantity::kVelocity : Quantity::kForce;
+  const std::string unit = UnitAfterWord(name, velocity ? std::vector<std::string_view>{"velocity", "speed", "v"}
+                                                        : std::vector<std::string_view>{"force", "f"})
+                               .value_or("");
   if (unit.empty()) return velocity ? ctx.VelocityFactor() : ctx.ForceFactor();
-  static const std::vector<std::pair<std::string, double>> kVelocity = {
-      {"m/s", 1.0},        {"mps", 1.0},       {"ms1", 1.0},        {"mm/s", 1e-3},  {"mmps", 1e-3},   {"cm/s", 1e-2},
-      {"cmps", 1e-2},      {"in/s", 0.0254},   {"inps", 0.0254},    {"ips", 0.0254}, {"ft/s", 0.3048}, {"ftps", 0.3048},
-      {"km/h", 1.0 / 3.6}, {"kmh", 1.0 / 3.6}, {"kmph", 1.0 / 3.6}, {"mph", 0.44704}};
-  static const std::vector<std::pair<std::string, double>> kForce = {
-      {"n", 1.0},       {"kn", 1e3},    {"dan", 10.0}, {"lbf", 4.4482216152605}, {"lb", 4.4482216152605},
-      {"kgf", 9.80665}, {"kp", 9.80665}};
-  const auto& table = velocity ? kVelocity : kForce;
-  for (const auto& [u, k] : table)
-    if (unit == u) return k;
-  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on chains of "literal" + std::string.
-  const std::string quantity = velocity ? "velocity" : "force";
-  std::string what = "column '";
-  what += name;
-  what += "': unit '";
-  what += unit;
-  what += "' is not one dampsel knows for " + quantity + " (";
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    if (i) what += ", ";
-    what += table[i].first;
+  const auto k = UnitToSi(quantity, unit);
+  if (!k) {
+    // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on chains of "literal" + std::string.
+    const std::string what_quantity = velocity ? "velocity" : "force";
+    std::string what = "column '";
+    what += name;
+    what += "': unit '";
+    what += unit;
+    what += "' is not one dampsel knows for " + what_quantity + " (" + UnitNames(quantity) +
+            "); rename the column or give the unit with --" + what_quantity + "-unit";
+    ctx.Fail(line, column, what);
   }
-  what += "); rename the column or give the unit with --" + quantity + "-unit";
-  ctx.Fail(line, column, what);
+  return *k;
 }
 
 void ParseLong(Context& ctx, const std::vector<std::pair<int, std::string>>& lines, std::vector<RawSetting>& out) {
@@ -712,16 +690,14 @@ std::vector<std::string> AllRepairRuleNames() {
 }
 
 double VelocityUnitToMps(const std::string& unit) {
-  if (unit == "m/s") return 1.0;
-  if (unit == "mm/s") return 1e-3;
-  if (unit == "in/s") return 0.0254;
-  throw std::invalid_argument("--velocity-unit must be m/s, mm/s or in/s, got '" + unit + "'");
+  if (const auto k = UnitToSi(Quantity::kVelocity, unit)) return *k;
+  throw std::invalid_argument("--velocity-unit must be one of " + UnitNames(Quantity::kVelocity) + ", got '" + unit +
+                              "'");
 }
 
 double ForceUnitToN(const std::string& unit) {
-  if (unit == "N") return 1.0;
-  if (unit == "lbf") return 4.4482216152605;
-  throw std::invalid_argument("--force-unit must be N or lbf, got '" + unit + "'");
+  if (const auto k = UnitToSi(Quantity::kForce, unit)) return *k;
+  throw std::invalid_argument("--force-unit must be one of " + UnitNames(Quantity::kForce) + ", got '" + unit + "'");
 }
 
 ParsedCurveFile ParseCurveFile(const std::string& path, const std::string& text, const CurveFileOptions& options) {

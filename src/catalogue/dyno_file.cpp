@@ -5,13 +5,17 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <vector>
 
 #include "common/text.h"
+#include "common/units.h"
 
 namespace dampsel::catalogue {
 namespace {
 
+// The column `wanted` names (-2: named but absent), else the first of
+// `guesses` in the header; -1 for none.
 int Find(const std::vector<std::string>& header, const std::string& wanted, const std::vector<std::string>& guesses) {
   for (std::size_t j = 0; j < header.size(); ++j) {
     if (!wanted.empty() ? header[j] == wanted : false) return static_cast<int>(j);
@@ -25,34 +29,46 @@ int Find(const std::vector<std::string>& header, const std::string& wanted, cons
   return -1;
 }
 
-double LengthUnit(const std::string& unit, const std::string& column) {
-  const std::string u = !unit.empty()                                                                         ? unit
-                        : column.find("(mm)") != std::string::npos || column.find("_mm") != std::string::npos ? "mm"
-                        : column.find("(cm)") != std::string::npos || column.find("_cm") != std::string::npos ? "cm"
-                        : column.find("(in)") != std::string::npos || column.find("_in") != std::string::npos ? "in"
-                        : column.find("_m") != std::string::npos || column.find("(m)") != std::string::npos   ? "m"
-                                                                                                              : "";
-  if (u == "m") return 1.0;
-  if (u == "mm") return 1e-3;
-  if (u == "cm") return 1e-2;
-  if (u == "in") return 0.0254;
-  if (!unit.empty())
-    throw std::invalid_argument("--displacement-unit: '" + unit +
-                                "' is not a length unit dampsel knows; give m, mm, cm or in");
-  throw std::invalid_argument("--displacement-unit: column '" + column + "' names no unit; give m, mm, cm or in");
+// A column that starts with one of `words` ("Force (lbf)",
+// "displacement_in"): the first whose name gives a unit of `quantity` (so
+// that a raw "Force (V)" beside "Force (N)" is passed over), else the first
+// that gives none, else the first (whose unit ChannelUnit then refuses,
+// named); -1 for none.
+int FindByWord(const std::vector<std::string>& header, const std::vector<std::string_view>& words, Quantity quantity) {
+  int unitless = -1, other = -1;
+  for (std::size_t j = 0; j < header.size(); ++j) {
+    const auto unit = UnitAfterWord(header[j], words);
+    if (!unit) continue;
+    if (UnitToSi(quantity, *unit)) return static_cast<int>(j);
+    if (unit->empty() && unitless < 0) unitless = static_cast<int>(j);
+    if (other < 0) other = static_cast<int>(j);
+  }
+  return unitless >= 0 ? unitless : other;
 }
 
-double ForceUnit(const std::string& unit, const std::string& column) {
-  const std::string u = !unit.empty()                                                                       ? unit
-                        : column.find("(N)") != std::string::npos || column.find("_N") != std::string::npos ? "N"
-                        : column.find("lbf") != std::string::npos                                           ? "lbf"
-                                                                                                            : "";
-  if (u == "N") return 1.0;
-  if (u == "lbf") return 4.4482216152605;
-  if (!unit.empty())
-    throw std::invalid_argument("--force-unit: '" + unit + "' is not a force unit dampsel knows; give N or lbf");
-  throw std::invalid_argument("--force-unit: column '" + column + "' names no unit; give N or lbf");
+// The factor to SI of a channel: the flag's unit when given, else the unit
+// the column's name gives after its word ("Displacement (mm)", "force_kN";
+// "D", "x" and "F" name none). `what` is "length" or "force".
+double ChannelUnit(Quantity quantity, const char* what, const std::string& flag_unit, const std::string& column,
+                   const std::vector<std::string_view>& words, const std::string& flag,
+                   const std::string& column_flag) {
+  const std::string unit = !flag_unit.empty() ? flag_unit : UnitAfterWord(column, words).value_or("");
+  if (const auto k = UnitToSi(quantity, unit)) return *k;
+  const std::string units = UnitNames(quantity);
+  if (!flag_unit.empty()) {
+    throw std::invalid_argument(flag + ": '" + flag_unit + "' is not a " + what + " unit dampsel knows; give one of " +
+                                units);
+  }
+  if (!unit.empty()) {
+    throw std::invalid_argument("column '" + column + "': its unit '" + unit + "' is not a " + what +
+                                " unit dampsel knows (" + units + "); name the channel in one of them (" + column_flag +
+                                ") or give " + flag);
+  }
+  throw std::invalid_argument("column '" + column + "' names no unit; give " + flag + " (" + units + ")");
 }
+
+const std::vector<std::string_view> kDisplacementWords = {"displacement", "position"};
+const std::vector<std::string_view> kForceWords = {"force", "load"};
 
 // Days from 1970-01-01 of a proleptic Gregorian date (H. Hinnant's algorithm).
 long long DaysFromCivil(int y, int m, int d) {
@@ -99,9 +115,14 @@ DynoFile ParseDynoFile(const std::string& path, std::istream& in, const DynoFile
   }
   const std::vector<std::string> header = SplitCsv(line);
   const int it = Find(header, o.time_column, {"Timestamp", "time_s", "t_s", "t", "time"});
-  const int ix =
-      Find(header, o.displacement_column, {"Displacement (mm)", "displacement_m", "displacement_mm", "D", "x"});
-  const int iforce = Find(header, o.force_column, {"Force (N)", "force_N", "F"});
+  // A channel the options do not name: by its word, else by the short names.
+  auto channel = [&header](const std::string& wanted, const std::vector<std::string_view>& words, Quantity quantity,
+                           const std::vector<std::string>& guesses) {
+    const int by_word = wanted.empty() ? FindByWord(header, words, quantity) : -1;
+    return by_word >= 0 ? by_word : Find(header, wanted, guesses);
+  };
+  const int ix = channel(o.displacement_column, kDisplacementWords, Quantity::kLength, {"D", "x"});
+  const int iforce = channel(o.force_column, kForceWords, Quantity::kForce, {"F"});
   const int itemp = Find(header, o.temperature_column, {"Temperature (C)", "temperature_C"});
   // Every missing column named at once.
   std::string missing;
@@ -121,8 +142,15 @@ DynoFile ParseDynoFile(const std::string& path, std::istream& in, const DynoFile
   f.displacement_column = header[static_cast<std::size_t>(ix)];
   f.force_column = header[static_cast<std::size_t>(iforce)];
   if (itemp >= 0) f.temperature_column = header[static_cast<std::size_t>(itemp)];
-  const double kx = LengthUnit(o.displacement_unit, f.displacement_column),
-               kf = ForceUnit(o.force_unit, f.force_column);
+  double kx = 1.0, kf = 1.0;
+  try {
+    kx = ChannelUnit(Quantity::kLength, "length", o.displacement_unit, f.displacement_column, kDisplacementWords,
+                     "--displacement-unit", "--displacement-column");
+    kf = ChannelUnit(Quantity::kForce, "force", o.force_unit, f.force_column, kForceWords, "--force-unit",
+                     "--force-column");
+  } catch (const std::invalid_argument& e) {
+    throw fail(n, 0, e.what());
+  }
   double t0 = NAN;
   while (std::getline(in, line)) {
     RequireTextLine(path, ++n, line);

@@ -1,7 +1,8 @@
 // Reader for damper dyno time series (CSV with a header): a time column
 // (seconds, or wall-clock "YYYY-MM-DD HH:MM:SS.ffffff"), displacement, force
 // and optionally temperature. Columns are found by name unless named on the
-// command line; units come from the name ("(mm)", "_m", "(N)") or options.
+// command line; units come from the name ("Displacement (mm)", "force_kN",
+// common/units.h) or options.
 #pragma once
 
 #include <istream>
@@ -16,8 +17,8 @@ namespace dampsel::catalogue {
 
 struct DynoFileOptions {
   std::string time_column, displacement_column, force_column, temperature_column;  // empty: detect
-  std::string displacement_unit;  // m | mm | cm | in; empty: from the column name
-  std::string force_unit;         // N | lbf; empty: from the column name
+  std::string displacement_unit;  // a length unit (common/units.h); empty: from the column name
+  std::string force_unit;         // a force unit likewise
 };
 
 struct DynoFile {

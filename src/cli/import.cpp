@@ -8,6 +8,7 @@
 #include "catalogue/dyno_file.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
+#include "common/units.h"
 #include "report/import_output.h"
 
 namespace dampsel::cli {
@@ -72,9 +73,11 @@ Command SetupImportCurves(CLI::App& import, ImportCurvesOptions* o) {
                   "auto | two-column | wide | long | json | chrono-json | adams-dpr | chrono-models-csv")
       ->capture_default_str();
   app->add_option("--velocity-unit", o->velocity_unit,
-                  "m/s | mm/s | in/s, for columns that name no unit (long files may name it in the header); not "
-                  "given: m/s, and the import says so");
-  app->add_option("--force-unit", o->force_unit, "N | lbf, likewise; not given: N, and the import says so");
+                  "One of " + UnitNames(Quantity::kVelocity) +
+                      ", for columns that name no unit (long files may name it in the header); not given: m/s, and "
+                      "the import says so");
+  app->add_option("--force-unit", o->force_unit,
+                  "One of " + UnitNames(Quantity::kForce) + ", likewise; not given: N, and the import says so");
   app->add_option("--positive-velocity", o->positive_velocity, "long files: the sign that is extension or compression")
       ->check(CLI::IsMember({"extension", "compression"}))
       ->capture_default_str();
@@ -176,8 +179,10 @@ Command SetupImportDyno(CLI::App& import, ImportDynoOptions* o) {
   app->add_option("--displacement-column", o->displacement_column, "Displacement column (default: detected)");
   app->add_option("--force-column", o->force_column, "Force column (default: detected)");
   app->add_option("--temperature-column", o->temperature_column, "Temperature column (default: detected if present)");
-  app->add_option("--displacement-unit", o->displacement_unit, "m | mm | cm | in (default: from the column name)");
-  app->add_option("--force-unit", o->force_unit, "N | lbf (default: from the column name)");
+  app->add_option("--displacement-unit", o->displacement_unit,
+                  "One of " + UnitNames(Quantity::kLength) + " (default: from the column name)");
+  app->add_option("--force-unit", o->force_unit,
+                  "One of " + UnitNames(Quantity::kForce) + " (default: from the column name)");
   app->add_option("--licence", o->licence, "Licence of the data")->capture_default_str();
   app->add_flag("--dry-run", o->dry_run, "Check everything, write nothing");
   app->add_flag("--json", o->json, "Print the result as JSON");

@@ -2,36 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <numbers>
 #include <stdexcept>
 
 #include "common/text.h"
+#include "common/units.h"
 
 namespace dampsel::ride {
 
 namespace {
 
-// Units by role, to SI.
-const std::map<std::string, double>& UnitsOf(const std::string& role) {
-  static const std::map<std::string, double> acc = {{"mps2", 1.0},    {"m/s2", 1.0},      {"m/s^2", 1.0},
-                                                    {"g", 9.80665},   {"mg", 9.80665e-3}, {"ftps2", 0.3048},
-                                                    {"ft/s2", 0.3048}};
-  static const std::map<std::string, double> time = {{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}};
-  return role == "acc" ? acc : time;
-}
-
-std::string UnitList(const std::string& role) {
-  std::string list;
-  for (const auto& [u, s] : UnitsOf(role)) list += (list.empty() ? "" : ", ") + u;
-  return list;
-}
+// The quantity of a role's column (its units: common/units.h).
+Quantity QuantityOf(const std::string& role) { return role == "acc" ? Quantity::kAcceleration : Quantity::kTime; }
 
 // The unit a header name carries as a suffix ("acc_mps2", "az_g", "t_ms"), 0 if none.
 double SuffixScale(const std::string& role, const std::string& name) {
-  const auto& units = UnitsOf(role);
-  const auto it = units.find(UnitSuffix(name));
-  return it == units.end() ? 0.0 : it->second;
+  return UnitToSi(QuantityOf(role), UnitSuffix(name)).value_or(0.0);
 }
 
 }  // namespace
@@ -46,12 +32,12 @@ RecordColumn RecordColumn::Parse(const std::string& text) {
   c.source = Trim(text.substr(eq + 1));
   if (const auto colon = c.source.rfind(':'); colon != std::string::npos) {
     const std::string unit = Trim(c.source.substr(colon + 1));
-    const auto& units = UnitsOf(c.role);
-    const auto it = units.find(unit);
-    if (it == units.end())
-      throw std::invalid_argument(what + ": unit '" + unit + "' is not one for " + c.role + " (" + UnitList(c.role) +
-                                  ")");
-    c.scale = it->second;
+    const auto scale = UnitToSi(QuantityOf(c.role), unit);
+    if (!scale) {
+      throw std::invalid_argument(what + ": unit '" + unit + "' is not one for " + c.role + " (" +
+                                  UnitNames(QuantityOf(c.role)) + ")");
+    }
+    c.scale = *scale;
     c.source = Trim(c.source.substr(0, colon));
     if (const double named = SuffixScale(c.role, c.source); named != 0.0 && named != c.scale)
       c.note = "column '" + c.source + "' is read in " + unit + " (--column " + Trim(text) + "), not in the " +
@@ -119,7 +105,7 @@ AccelerationRecord ParseAccelerationFile(const std::string& path, std::istream& 
         if (c->scale == 0.0 && (c == &acc || timed))
           throw std::invalid_argument(where + "the unit of column '" + c->source +
                                       "' is not known: give it, as in --column " + c->role + "=" + c->source +
-                                      ":UNIT (" + UnitList(c->role) + ")");
+                                      ":UNIT (" + UnitNames(QuantityOf(c->role)) + ")");
       }
       r.acc_column = acc.source;
       r.time_column = timed ? time.source : "";

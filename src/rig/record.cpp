@@ -10,6 +10,7 @@
 
 #include "common/output_file.h"
 #include "common/text.h"
+#include "common/units.h"
 
 namespace dampsel::rig {
 
@@ -28,34 +29,27 @@ std::vector<double>& RigRecord::channel(const std::string& name) {
 
 namespace {
 
-// The units of a canonical channel, with their scale to SI.
-const std::map<std::string, double>& UnitsOf(const std::string& canonical) {
-  static const std::map<std::string, std::map<std::string, double>> units = {
-      {"t_s", {{"s", 1.0}, {"ms", 1e-3}}},
-      {"zr_m", {{"m", 1.0}, {"mm", 1e-3}, {"cm", 1e-2}, {"in", 0.0254}}},
-      {"rel_m", {{"m", 1.0}, {"mm", 1e-3}, {"cm", 1e-2}, {"in", 0.0254}}},
-      {"force_N", {{"N", 1.0}, {"kN", 1e3}, {"lbf", 4.4482216152605}}},
-      {"acc_mps2", {{"mps2", 1.0}, {"g", 9.80665}}}};
-  return units.at(canonical);
+// The quantity of a canonical channel (its units: common/units.h).
+Quantity QuantityOf(const std::string& canonical) {
+  if (canonical == "t_s") return Quantity::kTime;
+  if (canonical == "zr_m" || canonical == "rel_m") return Quantity::kLength;
+  if (canonical == "force_N") return Quantity::kForce;
+  if (canonical == "acc_mps2") return Quantity::kAcceleration;
+  throw std::out_of_range("no channel '" + canonical + "'");
 }
 
 // The unit a source name ends in ("stroke_mm", "az_g") if it is one of the
 // canonical channel's, else empty.
 std::string SuffixUnit(const std::string& canonical, const std::string& source) {
   const std::string unit = UnitSuffix(source);
-  return UnitsOf(canonical).count(unit) > 0 ? unit : std::string();
+  return UnitToSi(QuantityOf(canonical), unit) ? unit : std::string();
 }
 
 // Scale to SI of a unit for a canonical channel.
 double UnitScale(const std::string& canonical, const std::string& unit, const std::string& what) {
-  const auto& allowed = UnitsOf(canonical);
-  const auto it = allowed.find(unit);
-  if (it == allowed.end()) {
-    std::string list;
-    for (const auto& [u, s] : allowed) list += (list.empty() ? "" : ", ") + u;
-    throw std::invalid_argument(what + ": unit '" + unit + "' is not one for " + canonical + " (" + list + ")");
-  }
-  return it->second;
+  if (const auto k = UnitToSi(QuantityOf(canonical), unit)) return *k;
+  throw std::invalid_argument(what + ": unit '" + unit + "' is not one for " + canonical + " (" +
+                              UnitNames(QuantityOf(canonical)) + ")");
 }
 
 }  // namespace
@@ -191,8 +185,8 @@ RigRecord ParseRigRecord(const std::string& path, std::istream& in, const RigRea
         missing += source + "'" + (source == name ? "" : " (mapped to " + name + ")");
         if (source != name) continue;
         // The quantity in another of its units ("rel_mm"), which a mapping reads by its name.
-        for (const auto& [unit, scale_to_si] : UnitsOf(name)) {
-          const std::string other = name.substr(0, name.rfind('_') + 1) + unit;
+        for (const Unit& unit : UnitsOf(QuantityOf(name))) {
+          const std::string other = name.substr(0, name.rfind('_') + 1) + unit.name;
           if (seen.count(other)) missing += " ('" + other + "' is there: --column " + name + "=" + other + " reads it)";
         }
       }

@@ -293,8 +293,11 @@ TEST(CurveFile, RepairsAreExplicitAndRecorded) {
 TEST(CurveFile, UnitAndRuleNamesRoundTrip) {
   for (const std::string& name : AllRepairRuleNames()) EXPECT_EQ(ToString(RepairRuleFromString(name)), name);
   EXPECT_THROW(RepairRuleFromString("fix-everything"), std::invalid_argument);
-  EXPECT_THROW(VelocityUnitToMps("km/h"), std::invalid_argument);
-  EXPECT_THROW(ForceUnitToN("kgf"), std::invalid_argument);
+  // The flags take every unit a column name may give (common/units.h).
+  EXPECT_DOUBLE_EQ(VelocityUnitToMps("km/h"), 1.0 / 3.6);
+  EXPECT_DOUBLE_EQ(ForceUnitToN("kgf"), 9.80665);
+  EXPECT_THROW(VelocityUnitToMps("furlong/s"), std::invalid_argument);
+  EXPECT_THROW(ForceUnitToN("stone"), std::invalid_argument);
   EXPECT_THROW(CurveFormatFromString("xlsx"), std::invalid_argument);
 }
 

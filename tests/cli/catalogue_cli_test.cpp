@@ -673,7 +673,9 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
   for (int k = 0; k < 10; ++k) at = jitter.find('\n', at + 1);
   jitter.replace(at + 1, jitter.find(',', at) - at - 1, ToText(10.0 / 300.0 + 1.0 / 900.0, 10));
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {"nocol.csv", "time_s,position,force_N\n0,1,2\n"},
+      {"nocol.csv", "time_s,stroke,force_N\n0,1,2\n"},
+      {"nounit.csv", "time_s,position,force_N\n0,1,2\n"},
+      {"volts.csv", "time_s,Displacement (V),force_N\n0,1,2\n"},
       {"none.csv", "a;b;c\n0;1;2\n"},
       {"cell.csv", "time_s,displacement_mm,force_N\n0,1,2\n0.1,abc,3\n"},
       {"time.csv", "time_s,displacement_mm,force_N\n0,1,2\n0,1,3\n"},
@@ -684,6 +686,10 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
   // NOLINTBEGIN(bugprone-suspicious-missing-comma)
   const std::vector<std::string> words = {
       "nocol.csv:1: no displacement column",
+      "nounit.csv:1: column 'position' names no unit; give --displacement-unit (m, mm, cm, in)",
+      // A raw channel beside the measured one is passed over; alone, its unit is refused.
+      "volts.csv:1: column 'Displacement (V)': its unit 'V' is not a length unit dampsel knows (m, mm, cm, in); name "
+      "the channel in one of them (--displacement-column) or give --displacement-unit",
       "none.csv:1: no time column (Timestamp, time_s, t); give --time-column; no displacement column; give "
       "--displacement-column; no force column; give --force-column; the fields look separated by semicolons",
       "cell.csv:3:2: column 'displacement_mm': 'abc'", "time.csv:3:1: time does not increase",
@@ -705,8 +711,9 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
   const Result furlong =
       Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D", "--displacement-unit", "furlong"});
   EXPECT_EQ(furlong.code, kExitUsageError);
-  EXPECT_NE(furlong.err.find("--displacement-unit: 'furlong' is not a length unit dampsel knows; give m, mm, cm or in"),
-            std::string::npos)
+  EXPECT_NE(
+      furlong.err.find("--displacement-unit: 'furlong' is not a length unit dampsel knows; give one of m, mm, cm, in"),
+      std::string::npos)
       << furlong.err;
   // An adjuster given twice, in one --adjuster or in two, is refused (the second was dropped).
   for (const std::vector<std::string>& twice :

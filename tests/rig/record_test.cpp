@@ -89,6 +89,9 @@ TEST(RigRecord, ColumnMappingParsesUnitsAndSign) {
   EXPECT_DOUBLE_EQ(ColumnMapping::Parse("rel_m=-stroke_mm").scale, -1e-3);
   EXPECT_DOUBLE_EQ(ColumnMapping::Parse("force_N=load_kN").scale, 1e3);
   EXPECT_DOUBLE_EQ(ColumnMapping::Parse("t_s=time_ms").scale, 1e-3);
+  // Every unit of its quantity (common/units.h): load_daN and az_mg were read in N and m/s², unknown to this reader.
+  EXPECT_DOUBLE_EQ(ColumnMapping::Parse("force_N=load_daN").scale, 10.0);
+  EXPECT_DOUBLE_EQ(ColumnMapping::Parse("acc_mps2=az_mg").scale, 9.80665e-3);
   EXPECT_DOUBLE_EQ(ColumnMapping::Parse("rel_m=stroke_rear").scale, 1.0);  // not a unit: the canonical's own
   EXPECT_EQ(ColumnMapping::Parse("acc_mps2=az_g").note, "");
   // A unit given against the name's is the user's word, taken and said.

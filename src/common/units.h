@@ -1,0 +1,98 @@
+// The units dampsel reads in file headers and unit flags, each with its
+// factor to SI: one table per quantity, so that a unit one reader knows
+// every reader knows (curve, dyno, rig and acceleration files alike).
+#pragma once
+
+#include <cctype>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dampsel {
+
+enum class Quantity { kTime, kLength, kVelocity, kForce, kAcceleration };
+
+struct Unit {
+  const char* name;  // as messages and help texts write it
+  double to_si;
+};
+
+/// The units of a quantity, in the order messages list them.
+inline const std::vector<Unit>& UnitsOf(Quantity q) {
+  constexpr double kInch = 0.0254, kFoot = 0.3048, kPoundForce = 4.4482216152605, kG = 9.80665;
+  static const std::vector<Unit> time = {{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}};
+  static const std::vector<Unit> length = {{"m", 1.0}, {"mm", 1e-3}, {"cm", 1e-2}, {"in", kInch}};
+  static const std::vector<Unit> velocity = {
+      {"m/s", 1.0},        {"mps", 1.0},       {"ms1", 1.0},        {"mm/s", 1e-3},  {"mmps", 1e-3},  {"cm/s", 1e-2},
+      {"cmps", 1e-2},      {"in/s", kInch},    {"inps", kInch},     {"ips", kInch},  {"ft/s", kFoot}, {"ftps", kFoot},
+      {"km/h", 1.0 / 3.6}, {"kmh", 1.0 / 3.6}, {"kmph", 1.0 / 3.6}, {"mph", 0.44704}};
+  static const std::vector<Unit> force = {{"N", 1.0},          {"kN", 1e3}, {"daN", 10.0}, {"lbf", kPoundForce},
+                                          {"lb", kPoundForce}, {"kgf", kG}, {"kp", kG}};
+  static const std::vector<Unit> acceleration = {{"mps2", 1.0},     {"m/s2", 1.0},    {"m/s^2", 1.0},  {"g", kG},
+                                                 {"mg", kG * 1e-3}, {"ftps2", kFoot}, {"ft/s2", kFoot}};
+  switch (q) {
+    case Quantity::kTime:
+      return time;
+    case Quantity::kLength:
+      return length;
+    case Quantity::kVelocity:
+      return velocity;
+    case Quantity::kForce:
+      return force;
+    case Quantity::kAcceleration:
+      break;
+  }
+  return acceleration;
+}
+
+/// The factor to SI of `unit`, in any case ("kN", "kn"); nullopt for a unit
+/// dampsel does not know (read as SI, it would be silently wrong).
+inline std::optional<double> UnitToSi(Quantity q, std::string_view unit) {
+  auto same = [unit](std::string_view name) {
+    if (name.size() != unit.size()) return false;
+    for (std::size_t i = 0; i < name.size(); ++i) {
+      if (std::tolower(static_cast<unsigned char>(name[i])) != std::tolower(static_cast<unsigned char>(unit[i])))
+        return false;
+    }
+    return true;
+  };
+  for (const Unit& u : UnitsOf(q))
+    if (same(u.name)) return u.to_si;
+  return std::nullopt;
+}
+
+/// "m, mm, cm, in": the units of q, for a message.
+inline std::string UnitNames(Quantity q) {
+  std::string list;
+  for (const Unit& u : UnitsOf(q)) list += (list.empty() ? "" : ", ") + std::string(u.name);
+  return list;
+}
+
+/// The unit a column name writes after its leading word: "Velocity (mm/s)",
+/// "speed_in_per_s", "force [kN]", "Displacement (mm)" give "mm/s", "in/s",
+/// "kN", "mm" (the separators _ ( ) [ ] - and spaces dropped, "per" read as
+/// '/'), and the word alone "". nullopt when the name starts with none of
+/// the words (case-insensitive; the first word that matches is taken).
+inline std::optional<std::string> UnitAfterWord(const std::string& name, const std::vector<std::string_view>& words) {
+  for (std::string_view word : words) {
+    if (name.size() < word.size()) continue;
+    bool match = true;
+    for (std::size_t i = 0; i < word.size() && match; ++i)
+      match = std::tolower(static_cast<unsigned char>(name[i])) == std::tolower(static_cast<unsigned char>(word[i]));
+    if (!match) continue;
+    std::string unit;
+    for (char c : name.substr(word.size()))
+      if (c != '_' && c != ' ' && c != '(' && c != ')' && c != '[' && c != ']' && c != '-') unit += c;
+    if (const auto per = unit.find("per"); per != std::string::npos) {
+      const std::string denominator = unit.substr(per + 3);
+      unit.resize(per);
+      unit += '/';
+      unit += denominator;
+    }
+    return unit;
+  }
+  return std::nullopt;
+}
+
+}  // namespace dampsel
