@@ -95,4 +95,19 @@ inline std::optional<std::string> UnitAfterWord(const std::string& name, const s
   return std::nullopt;
 }
 
+/// The columns of `header` that hold `name`'s channel in another unit of q:
+/// for "acc_mps2", "acc_g" or "acc_MG" (the part up to the last '_' the
+/// same, and after it a unit of q), for a message that names them.
+inline std::vector<std::string> InOtherUnits(const std::vector<std::string>& header, const std::string& name,
+                                             Quantity q) {
+  const std::string stem = name.substr(0, name.rfind('_') + 1);
+  std::vector<std::string> found;
+  for (const std::string& column : header) {
+    if (column != name && !stem.empty() && column.size() > stem.size() && column.rfind(stem, 0) == 0 &&
+        column.find('_', stem.size()) == std::string::npos && UnitToSi(q, column.substr(stem.size())))
+      found.push_back(column);
+  }
+  return found;
+}
+
 }  // namespace dampsel

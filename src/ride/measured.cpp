@@ -93,10 +93,27 @@ AccelerationRecord ParseAccelerationFile(const std::string& path, std::istream& 
       if (!time_given && find("t_s") < 0 && find("time_s") >= 0) time.source = "time_s";
       timed |= find(time.source) >= 0;
       itime = timed ? find(time.source) : -1;
+      // A default column missing in its unit and there in another ("acc_g"): the mapping that reads it.
+      auto elsewhere = [&header](const std::string& role, std::initializer_list<const char*> defaults) {
+        std::string hint;
+        for (const char* name : defaults) {
+          for (const std::string& other : InOtherUnits(header, name, QuantityOf(role)))
+            hint += " ('" + other + "' is there: --column " + role + "=" + other + " reads it)";
+        }
+        return hint;
+      };
+      const bool acc_given =
+          std::any_of(o.columns.begin(), o.columns.end(), [](const RecordColumn& c) { return c.role == "acc"; });
       std::string missing;
-      if (iacc < 0) missing = "'" + acc.source + "' (acceleration; --column acc=NAME:UNIT)";
-      if (timed && itime < 0)
-        missing += (missing.empty() ? "'" : ", '") + time.source + "' (time; --column t=NAME:UNIT or --sample-rate HZ)";
+      if (iacc < 0) {
+        missing = "'" + acc.source + "' (acceleration; --column acc=NAME:UNIT)" +
+                  (acc_given ? "" : elsewhere("acc", {"acc_mps2"}));
+      }
+      if (timed && itime < 0) {
+        missing += (missing.empty() ? "'" : ", '") + time.source +
+                   "' (time; --column t=NAME:UNIT or --sample-rate HZ)" +
+                   (time_given ? "" : elsewhere("t", {"t_s", "time_s"}));
+      }
       if (!missing.empty())
         throw std::invalid_argument(where + "missing column" + (missing.find(", '") == std::string::npos ? " " : "s ") +
                                     missing + "; the header has: " + QuoteCell(text) + DelimiterHint(text));

@@ -185,10 +185,8 @@ RigRecord ParseRigRecord(const std::string& path, std::istream& in, const RigRea
         missing += source + "'" + (source == name ? "" : " (mapped to " + name + ")");
         if (source != name) continue;
         // The quantity in another of its units ("rel_mm"), which a mapping reads by its name.
-        for (const Unit& unit : UnitsOf(QuantityOf(name))) {
-          const std::string other = name.substr(0, name.rfind('_') + 1) + unit.name;
-          if (seen.count(other)) missing += " ('" + other + "' is there: --column " + name + "=" + other + " reads it)";
-        }
+        for (const std::string& other : InOtherUnits(header, name, QuantityOf(name)))
+          missing += " ('" + other + "' is there: --column " + name + "=" + other + " reads it)";
       }
       if (!missing.empty()) {
         throw std::invalid_argument(where + "missing column" + (missing.find(", '") == std::string::npos ? " " : "s ") +

@@ -34,5 +34,13 @@ TEST(Units, TheUnitAColumnNameWritesAfterItsWord) {
   EXPECT_FALSE(UnitAfterWord("", {"force"}));
 }
 
+TEST(Units, InOtherUnitsFindsTheSameChannelInAnotherUnit) {
+  const std::vector<std::string> header = {"t_ms", "acc_g", "acc_MG", "acc_raw", "acc_g_left", "acc_mps2", "xacc_g"};
+  EXPECT_EQ(InOtherUnits(header, "acc_mps2", Quantity::kAcceleration), (std::vector<std::string>{"acc_g", "acc_MG"}));
+  EXPECT_EQ(InOtherUnits(header, "t_s", Quantity::kTime), std::vector<std::string>{"t_ms"});
+  EXPECT_TRUE(InOtherUnits(header, "force_N", Quantity::kForce).empty());
+  EXPECT_TRUE(InOtherUnits(header, "acc", Quantity::kAcceleration).empty());  // no unit to stand for
+}
+
 }  // namespace
 }  // namespace dampsel

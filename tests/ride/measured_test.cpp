@@ -89,6 +89,10 @@ TEST(MeasuredComfort, UnitsComeFromTheNameOrTheOptionAndAreNeverGuessed) {
   EXPECT_NEAR(*std::max_element(g.acc_mps2.begin(), g.acc_mps2.end()), 0.980665, 1e-3);
   ExpectParseError(SineCsv("az", 500.0, 2.0, 4.0, 1.0, 0.0), {},
                    "r.csv:2: missing column 'acc_mps2' (acceleration; --column acc=NAME:UNIT)");
+  // The default channel in another unit is named with the mapping that reads it (it said only "missing").
+  ExpectParseError(SineCsv("acc_g", 500.0, 2.0, 4.0, 1.0, 0.0), {},
+                   "r.csv:2: missing column 'acc_mps2' (acceleration; --column acc=NAME:UNIT) ('acc_g' is there: "
+                   "--column acc=acc_g reads it); the header has: 't_s,acc_g'");
   AccelerationFileOptions az;
   az.columns = {RecordColumn::Parse("acc=az")};
   ExpectParseError(SineCsv("az", 500.0, 2.0, 4.0, 1.0, 0.0), az,
