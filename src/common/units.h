@@ -22,7 +22,7 @@ struct Unit {
 inline const std::vector<Unit>& UnitsOf(Quantity q) {
   constexpr double kInch = 0.0254, kFoot = 0.3048, kPoundForce = 4.4482216152605, kG = 9.80665;
   static const std::vector<Unit> time = {{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}};
-  static const std::vector<Unit> length = {{"m", 1.0}, {"mm", 1e-3}, {"cm", 1e-2}, {"in", kInch}};
+  static const std::vector<Unit> length = {{"m", 1.0}, {"mm", 1e-3}, {"cm", 1e-2}, {"in", kInch}, {"km", 1e3}};
   static const std::vector<Unit> velocity = {
       {"m/s", 1.0},        {"mps", 1.0},       {"ms1", 1.0},        {"mm/s", 1e-3},  {"mmps", 1e-3},  {"cm/s", 1e-2},
       {"cmps", 1e-2},      {"in/s", kInch},    {"inps", kInch},     {"ips", kInch},  {"ft/s", kFoot}, {"ftps", kFoot},

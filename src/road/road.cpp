@@ -7,12 +7,14 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 #include <unsupported/Eigen/FFT>
 
 #include "common/text.h"
+#include "common/units.h"
 
 namespace dampsel::road {
 namespace {
@@ -219,20 +221,21 @@ RoadSignal MeasuredProfile(const std::string& path, const SamplingOptions& s) {
   }
   // The header: distance or time, then height, each with its unit.
   const std::vector<std::string> header = SplitCsv(line);
-  const std::map<std::string, double> first_units = {{"distance_m", 1.0},
-                                                     {"distance_mm", 1e-3},
-                                                     {"distance_km", 1e3},
-                                                     {"time_s", 1.0},
-                                                     {"time_ms", 1e-3}},
-                                      height_units = {{"height_m", 1.0}, {"height_cm", 1e-2}, {"height_mm", 1e-3}};
-  if (header.size() != 2 || first_units.count(header[0]) == 0 || height_units.count(header[1]) == 0) {
+  const std::optional<std::string> distance = UnitAfterWord(header.empty() ? "" : header[0], {"distance"}),
+                                   time = UnitAfterWord(header.empty() ? "" : header[0], {"time"}),
+                                   height = UnitAfterWord(header.size() < 2 ? "" : header[1], {"height"});
+  const std::optional<double> x_unit = distance ? UnitToSi(Quantity::kLength, *distance)
+                                       : time   ? UnitToSi(Quantity::kTime, *time)
+                                                : std::nullopt,
+                              z_unit = height ? UnitToSi(Quantity::kLength, *height) : std::nullopt;
+  if (header.size() != 2 || !x_unit || !z_unit) {
     throw std::invalid_argument(path + ":" + std::to_string(n) + ": the header " + QuoteCell(line) +
-                                " is not distance_m,height_m or time_s,height_m (other units: distance_mm, "
-                                "distance_km, time_ms, height_cm, height_mm)" +
+                                " is not distance_m,height_m or time_s,height_m (distance and height in any of " +
+                                UnitNames(Quantity::kLength) + ", time in " + UnitNames(Quantity::kTime) + ")" +
                                 DelimiterHint(line));
   }
-  const bool by_distance = header[0].rfind("distance_", 0) == 0;
-  const double x_scale = first_units.at(header[0]), z_scale = height_units.at(header[1]);
+  const bool by_distance = distance.has_value();
+  const double x_scale = *x_unit, z_scale = *z_unit;
   const double max_gap = by_distance ? 1.0 : 0.1;
   std::vector<double> x, z;
   while (std::getline(in, line)) {
@@ -254,7 +257,8 @@ RoadSignal MeasuredProfile(const std::string& path, const SamplingOptions& s) {
       throw std::invalid_argument(path + ":" + std::to_string(n) + ": " + header[0] + " " + Trim(cells[0]) +
                                   " does not increase");
     }
-    if (!x.empty() && xv - x.back() > max_gap) {
+    // With a relative slack for the unit's rounding: a 1 m gap written in km (0.008 to 0.009) is 1.0000000000000018 m.
+    if (!x.empty() && xv - x.back() > max_gap * (1.0 + 1e-9)) {
       throw std::invalid_argument(path + ":" + std::to_string(n) + ": gap of " + ToText(xv - x.back()) +
                                   (by_distance ? " m" : " s") + " (more than " + ToText(max_gap) + ")");
     }

@@ -41,7 +41,8 @@ TEST(DynoFile, TakesTheUnitEachColumnNamesAndPassesOverRawChannels) {
     Parse(Samples("t,a,x,b,Force (V)"));
     FAIL() << "a force in volts was read";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "run.csv:1: column 'x' names no unit; give --displacement-unit (m, mm, cm, in)");
+    EXPECT_EQ(std::string(e.what()),
+              "run.csv:1: column 'x' names no unit; give --displacement-unit (m, mm, cm, in, km)");
   }
   try {
     Parse(Samples("t,a,x,b,Force (V)"), mm);

@@ -686,9 +686,10 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
   // NOLINTBEGIN(bugprone-suspicious-missing-comma)
   const std::vector<std::string> words = {
       "nocol.csv:1: no displacement column",
-      "nounit.csv:1: column 'position' names no unit; give --displacement-unit (m, mm, cm, in)",
+      "nounit.csv:1: column 'position' names no unit; give --displacement-unit (m, mm, cm, in, km)",
       // A raw channel beside the measured one is passed over; alone, its unit is refused.
-      "volts.csv:1: column 'Displacement (V)': its unit 'V' is not a length unit dampsel knows (m, mm, cm, in); name "
+      "volts.csv:1: column 'Displacement (V)': its unit 'V' is not a length unit dampsel knows (m, mm, cm, in, km); "
+      "name "
       "the channel in one of them (--displacement-column) or give --displacement-unit",
       "none.csv:1: no time column (Timestamp, time_s, t); give --time-column; no displacement column; give "
       "--displacement-column; no force column; give --force-column; the fields look separated by semicolons",
@@ -711,9 +712,9 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
   const Result furlong =
       Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D", "--displacement-unit", "furlong"});
   EXPECT_EQ(furlong.code, kExitUsageError);
-  EXPECT_NE(
-      furlong.err.find("--displacement-unit: 'furlong' is not a length unit dampsel knows; give one of m, mm, cm, in"),
-      std::string::npos)
+  EXPECT_NE(furlong.err.find(
+                "--displacement-unit: 'furlong' is not a length unit dampsel knows; give one of m, mm, cm, in, km"),
+            std::string::npos)
       << furlong.err;
   // An adjuster given twice, in one --adjuster or in two, is refused (the second was dropped).
   for (const std::vector<std::string>& twice :

@@ -19,7 +19,7 @@ TEST(Units, EveryUnitOfAQuantityConvertsInAnyCase) {
   EXPECT_DOUBLE_EQ(*UnitToSi(Quantity::kVelocity, "mph"), 0.44704);
   EXPECT_FALSE(UnitToSi(Quantity::kLength, "mm/s"));  // a unit of another quantity
   EXPECT_FALSE(UnitToSi(Quantity::kForce, ""));
-  EXPECT_EQ(UnitNames(Quantity::kLength), "m, mm, cm, in");
+  EXPECT_EQ(UnitNames(Quantity::kLength), "m, mm, cm, in, km");
 }
 
 TEST(Units, TheUnitAColumnNameWritesAfterItsWord) {

@@ -202,10 +202,20 @@ TEST(Road, MeasuredProfileRules) {
   }
   EXPECT_NEAR(MeasuredProfile(p, s).z_m[550], 0.0055, 1e-12);
   EXPECT_NEAR(MeasuredProfile(p, s).zdot_mps[550], 0.01, 1e-12);
-  std::ofstream(p) << "distance_m,height_in\n0,0\n1,1\n";
+  // Every length and time unit (common/units.h), also as "height (in)": inches were refused.
+  {
+    std::ofstream f(p);
+    f.precision(17);
+    f << "distance (km),height_in\n";
+    for (int i = 0; i <= 30; ++i) f << 1e-3 * i << "," << (i <= 10 ? i / 25.4 : 0.0) << "\n";
+  }
+  EXPECT_NEAR(MeasuredProfile(p, s).z_m[550], 0.0055, 1e-12);
+  std::ofstream(p) << "distance_m,height_ft\n0,0\n1,1\n";
   EXPECT_EQ(ErrorOf([&] { MeasuredProfile(p, s); }),
-            p + ":1: the header 'distance_m,height_in' is not distance_m,height_m or time_s,height_m (other units: "
-                "distance_mm, distance_km, time_ms, height_cm, height_mm)");
+            p + ":1: the header 'distance_m,height_ft' is not distance_m,height_m or time_s,height_m (distance and "
+                "height in any of m, mm, cm, in, km, time in s, ms, us)");
+  std::ofstream(p) << "distance,height_m\n0,0\n1,1\n";  // a unit is never assumed
+  EXPECT_NE(ErrorOf([&] { MeasuredProfile(p, s); }).find("is not distance_m,height_m"), std::string::npos);
   std::ofstream(p) << "distance_m;height_m\n0;0\n";
   EXPECT_NE(ErrorOf([&] { MeasuredProfile(p, s); }).find("semicolons"), std::string::npos);
   std::filesystem::remove(p);
