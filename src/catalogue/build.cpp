@@ -99,17 +99,25 @@ void ImportEntry(Database& db, const std::filesystem::path& base, const json& f,
     ImportDynoEntry(db, base, f, where, info, report);
     return;
   }
+  // A value read by the command line's own parser, its error located at the key.
+  auto value_of = [&where](const std::string& key, const std::string& value, auto parse) {
+    try {
+      return parse(value);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(where + "/" + key + ": " + e.what());
+    }
+  };
   CurveFileOptions o;
-  o.format = CurveFormatFromString(Str(f, "format", where));
-  o.velocity_to_mps = VelocityUnitToMps(Str(f, "velocity_unit", where));
-  o.force_to_N = ForceUnitToN(Str(f, "force_unit", where));
+  o.format = value_of("format", Str(f, "format", where), CurveFormatFromString);
+  o.velocity_to_mps = value_of("velocity_unit", Str(f, "velocity_unit", where), VelocityUnitToMps);
+  o.force_to_N = value_of("force_unit", Str(f, "force_unit", where), ForceUnitToN);
   o.setting = Str(f, "setting", where, false);
   o.row = Str(f, "row", where, false);
   o.positive_velocity_is_extension = Str(f, "positive_velocity", where, false) != "compression";
   std::string repairs;
   for (const auto& r : f.value("repairs", json::array())) {
     if (!r.is_string()) throw std::invalid_argument(where + ": 'repairs' must be an array of rule names");
-    o.repairs.insert(RepairRuleFromString(r.get<std::string>()));
+    o.repairs.insert(value_of("repairs", r.get<std::string>(), RepairRuleFromString));
     if (!repairs.empty()) repairs += ',';
     repairs += r.get<std::string>();
   }

@@ -664,7 +664,9 @@ CurveFormat CurveFormatFromString(const std::string& s) {
   for (const auto& t : kFormats) {
     if (s == t.name) return t.format;
   }
-  throw std::invalid_argument("--format must be auto, two-column, wide, long or json, got '" + s + "'");
+  std::string all;
+  for (const auto& t : kFormats) all += std::string(all.empty() ? "" : ", ") + t.name;
+  throw std::invalid_argument("'" + s + "' is not a curve format (" + all + ")");
 }
 
 const char* ToString(RepairRule r) {
@@ -691,13 +693,13 @@ std::vector<std::string> AllRepairRuleNames() {
 
 double VelocityUnitToMps(const std::string& unit) {
   if (const auto k = UnitToSi(Quantity::kVelocity, unit)) return *k;
-  throw std::invalid_argument("--velocity-unit must be one of " + UnitNames(Quantity::kVelocity) + ", got '" + unit +
-                              "'");
+  throw std::invalid_argument("'" + unit + "' is not a velocity unit dampsel knows (" + UnitNames(Quantity::kVelocity) +
+                              ")");
 }
 
 double ForceUnitToN(const std::string& unit) {
   if (const auto k = UnitToSi(Quantity::kForce, unit)) return *k;
-  throw std::invalid_argument("--force-unit must be one of " + UnitNames(Quantity::kForce) + ", got '" + unit + "'");
+  throw std::invalid_argument("'" + unit + "' is not a force unit dampsel knows (" + UnitNames(Quantity::kForce) + ")");
 }
 
 ParsedCurveFile ParseCurveFile(const std::string& path, const std::string& text, const CurveFileOptions& options) {

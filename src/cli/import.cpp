@@ -104,14 +104,23 @@ Command SetupImportCurves(CLI::App& import, ImportCurvesOptions* o) {
 }
 
 int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
+  // A flag's value, its error named by the flag.
+  auto parsed = [](const char* flag, const std::string& value, auto parse) {
+    try {
+      return parse(value);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string(flag) + ": " + e.what());
+    }
+  };
   catalogue::CurveFileOptions fo;
-  fo.format = catalogue::CurveFormatFromString(o.format);
-  if (!o.velocity_unit.empty()) fo.velocity_to_mps = catalogue::VelocityUnitToMps(o.velocity_unit);
-  if (!o.force_unit.empty()) fo.force_to_N = catalogue::ForceUnitToN(o.force_unit);
+  fo.format = parsed("--format", o.format, catalogue::CurveFormatFromString);
+  if (!o.velocity_unit.empty())
+    fo.velocity_to_mps = parsed("--velocity-unit", o.velocity_unit, catalogue::VelocityUnitToMps);
+  if (!o.force_unit.empty()) fo.force_to_N = parsed("--force-unit", o.force_unit, catalogue::ForceUnitToN);
   fo.positive_velocity_is_extension = o.positive_velocity == "extension";
   fo.setting = o.setting;
   fo.row = o.row;
-  for (const std::string& r : o.repairs) fo.repairs.insert(catalogue::RepairRuleFromString(r));
+  for (const std::string& r : o.repairs) fo.repairs.insert(parsed("--repair", r, catalogue::RepairRuleFromString));
   std::string options = "format=" + o.format;
   if (!o.velocity_unit.empty()) options += " velocity_unit=" + o.velocity_unit;
   if (!o.force_unit.empty()) options += " force_unit=" + o.force_unit;

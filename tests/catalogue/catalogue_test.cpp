@@ -398,6 +398,12 @@ TEST(Catalogue, AManifestOfTheWrongShapeIsNamedAtItsPointer) {
        manifest + ": /dampers/0/files/0: 'repairs' must be an array of rule names"},
       {head + "\"dampers\": [{" + damper + "\"files\": [" + file + ", \"row\": 7}]}]}",
        manifest + ": /dampers/0/files/0: 'row' must be a string"},
+      // A value the command line's parser refuses is named at its key (it was "--velocity-unit must be ...").
+      {head + "\"dampers\": [{" + damper + "\"files\": [" +
+           R"({"format": "two-column", "velocity_unit": "furlong/s", "force_unit": "N", "path": "c.csv"}]}]})",
+       manifest + ": /dampers/0/files/0/velocity_unit: 'furlong/s' is not a velocity unit dampsel knows (m/s, "},
+      {head + "\"dampers\": [{" + damper + "\"files\": [" + file + ", \"repairs\": [\"tidy\"]}]}]}",
+       manifest + ": /dampers/0/files/0/repairs: unknown repair rule 'tidy'"},
   };
   for (const auto& [text, words] : cases) {
     std::ofstream(manifest) << text;

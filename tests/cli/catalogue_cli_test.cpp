@@ -588,6 +588,11 @@ TEST_F(CatalogueCli, EveryBadInputLeavesTheDatabaseUnchanged) {
        "the rebound branch is empty"},
       {"units.csv", "254, 716\n", {}, "units.csv:1:1: setting 's' compression: speed 254 m/s is impossible"},
       {"format.csv", "10, 50\n", {"--format", "wide"}, "is not in format wide"},
+      {"format.csv",
+       "10, 50\n",
+       {"--format", "xlsx"},
+       "--format: 'xlsx' is not a curve format (auto, two-column, wide, long, json, chrono-json, adams-dpr, "
+       "chrono-models-csv)"},
       // Issue 13: files from other tools get a hint, and a huge cell is not echoed whole.
       {"semicolon.csv",
        "velocity_mps;force_N\n-0,1;-100\n",
