@@ -67,6 +67,14 @@ double ChannelUnit(Quantity quantity, const char* what, const std::string& flag_
   throw std::invalid_argument("column '" + column + "' names no unit; give " + flag + " (" + units + ")");
 }
 
+const std::vector<std::string_view> kTimeWords = {"time", "t_"};
+
+// The time column's unit: the one its name gives after its word ("time_ms",
+// "Time (ms)", "t_us"), else seconds (a wall-clock "Timestamp" is read as one).
+double TimeUnit(const std::string& column) {
+  return UnitToSi(Quantity::kTime, UnitAfterWord(column, kTimeWords).value_or("")).value_or(1.0);
+}
+
 const std::vector<std::string_view> kDisplacementWords = {"displacement", "position"};
 const std::vector<std::string_view> kForceWords = {"force", "load"};
 
@@ -114,7 +122,13 @@ DynoFile ParseDynoFile(const std::string& path, std::istream& in, const DynoFile
     if (!line.empty() && line[0] != '#') break;
   }
   const std::vector<std::string> header = SplitCsv(line);
-  const int it = Find(header, o.time_column, {"Timestamp", "time_s", "t_s", "t", "time"});
+  int it = Find(header, o.time_column, {"Timestamp", "time_s", "t_s", "t", "time"});
+  if (it == -1) {  // "time_ms", "Time (ms)": by its word, in a unit it names
+    const int by_word = FindByWord(header, kTimeWords, Quantity::kTime);
+    const auto unit =
+        by_word >= 0 ? UnitAfterWord(header[static_cast<std::size_t>(by_word)], kTimeWords) : std::nullopt;
+    if (unit && UnitToSi(Quantity::kTime, *unit)) it = by_word;
+  }
   // A channel the options do not name: by its word, else by the short names.
   auto channel = [&header](const std::string& wanted, const std::vector<std::string_view>& words, Quantity quantity,
                            const std::vector<std::string>& guesses) {
@@ -142,6 +156,7 @@ DynoFile ParseDynoFile(const std::string& path, std::istream& in, const DynoFile
   f.displacement_column = header[static_cast<std::size_t>(ix)];
   f.force_column = header[static_cast<std::size_t>(iforce)];
   if (itemp >= 0) f.temperature_column = header[static_cast<std::size_t>(itemp)];
+  const double kt = TimeUnit(f.time_column);
   double kx = 1.0, kf = 1.0;
   try {
     kx = ChannelUnit(Quantity::kLength, "length", o.displacement_unit, f.displacement_column, kDisplacementWords,
@@ -175,7 +190,7 @@ DynoFile ParseDynoFile(const std::string& path, std::istream& in, const DynoFile
     double t = 0.0;
     if (it >= static_cast<int>(c.size())) throw fail(n, it + 1, "missing time");
     const std::string& tc = c[static_cast<std::size_t>(it)];
-    if (!ParseTimestamp(tc, &t)) t = number(it, "time");
+    if (!ParseTimestamp(tc, &t)) t = kt * number(it, "time");
     if (std::isnan(t0)) t0 = t;
     if (!f.samples.time_s.empty() && !(t - t0 > f.samples.time_s.back())) {
       throw fail(n, it + 1, "time does not increase ('" + tc + "')");

@@ -94,6 +94,13 @@ DynoResult ProcessDynoRun(const DynoSamples& s, const DynoOptions& o) {
   DynoResult r;
   r.sample_rate_hz = 1.0 / h;
   r.duration_s = s.time_s.back() - s.time_s.front();
+  if (!(o.cutoff_hz < 0.5 * r.sample_rate_hz)) {  // the filter's own rule, with the likely cause
+    throw std::invalid_argument("dyno: sampled at " + ToText(r.sample_rate_hz, 4) + " Hz, too slowly for the " +
+                                ToText(o.cutoff_hz) + " Hz low-pass cutoff (it must be below the Nyquist frequency " +
+                                ToText(0.5 * r.sample_rate_hz, 4) +
+                                " Hz): is the time column in seconds? A name such as time_ms gives its unit; "
+                                "--cutoff-hz sets the cutoff");
+  }
   const std::vector<double> x = FiltFiltButterworth2(s.displacement_m, o.cutoff_hz, r.sample_rate_hz);
   std::vector<double> f = FiltFiltButterworth2(s.force_N, o.cutoff_hz, r.sample_rate_hz);
   std::vector<double> v(n);

@@ -52,6 +52,16 @@ TEST(DynoFile, TakesTheUnitEachColumnNamesAndPassesOverRawChannels) {
               "run.csv:1: column 'Force (V)': its unit 'V' is not a force unit dampsel knows (N, kN, daN, lbf, lb, "
               "kgf, kp); name the channel in one of them (--force-column) or give --force-unit");
   }
+  // The time in the unit its name gives ("time_ms" was no time column; "t_us" named was read in seconds).
+  DynoFileOptions units;
+  units.displacement_unit = "mm";
+  units.force_unit = "N";
+  const DynoFile ms = Parse(Samples("time_ms,a,x,b,F"), units);
+  EXPECT_EQ(ms.time_column, "time_ms");
+  EXPECT_DOUBLE_EQ(ms.samples.time_s[1], 1e-5);
+  EXPECT_EQ(Parse(Samples("Time (s),a,x,b,F"), units).time_column, "Time (s)");
+  units.time_column = "t_us";
+  EXPECT_DOUBLE_EQ(Parse(Samples("t_us,a,x,b,F"), units).samples.time_s[1], 1e-8);
 }
 
 }  // namespace

@@ -141,6 +141,18 @@ TEST(Dyno, RejectsBadTimeAndShortRuns) {
   s = Synthetic(0.127);
   s.time_s.resize(400), s.displacement_m.resize(400), s.force_N.resize(400);
   EXPECT_THROW(ProcessDynoRun(s), std::invalid_argument);  // under two cycles
+  // Milliseconds read as seconds: the refusal names the likely cause (it gave only the filter's Nyquist rule).
+  s = Synthetic(0.127);
+  for (double& t : s.time_s) t *= 1000.0;
+  try {
+    ProcessDynoRun(s);
+    ADD_FAILURE() << "a run sampled at 0.3 Hz was processed";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "dyno: sampled at 0.3 Hz, too slowly for the 15 Hz low-pass cutoff (it must be below the Nyquist "
+              "frequency 0.15 Hz): is the time column in seconds? A name such as time_ms gives its unit; --cutoff-hz "
+              "sets the cutoff");
+  }
 }
 
 }  // namespace
