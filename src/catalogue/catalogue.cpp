@@ -723,7 +723,13 @@ std::optional<damper::AdjustableDamper> LoadAdjustable(const DamperInfo& info,
 std::vector<damper::CatalogueDamper> LoadCandidates(Database& db, const ListFilter& filter) {
   std::vector<damper::CatalogueDamper> out;
   for (const DamperRow& d : ListDampers(db, filter)) {
-    damper::CatalogueDamper c{d.id, d.info.DisplayName(), MeasuredSettings(db, d.id), std::nullopt, {}};
+    const std::vector<SettingRow> settings = LoadSettings(db, d.id);
+    damper::CatalogueDamper c{d.id, d.info.DisplayName(), MeasuredSettings(settings), std::nullopt, {}, {}};
+    for (const SettingRow& s : settings) {
+      if (!s.complete())
+        c.incomplete.emplace_back(
+            s.label, s.compression.empty() ? damper::BranchKind::kCompression : damper::BranchKind::kRebound);
+    }
     if (d.info.adjustable) {
       const DamperInfo info = FindDamper(db, d.id)->info;  // the list leaves the adjusters out
       c.adjusters = info.AdjusterSpecs();

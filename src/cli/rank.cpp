@@ -113,6 +113,22 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   if (dampers.empty())
     throw std::invalid_argument(filter.kinds.empty() ? "the catalogue is empty: nothing to rank (import curves first)"
                                                      : "no damper of the kinds asked for (--kind): nothing to rank");
+  // A setting with one branch is not ranked, and the run says so: a damper left out without a word looks ranked.
+  std::vector<std::string> left_out;
+  bool complete = false;
+  for (const damper::CatalogueDamper& d : dampers) {
+    complete = complete || !d.measured.empty();
+    for (const auto& [label, missing] : d.incomplete) {
+      left_out.push_back(d.name + " (" + std::to_string(d.id.value) + ") setting '" + label + "': no " +
+                         damper::ToString(missing) + " branch");
+    }
+  }
+  if (!complete) {
+    std::string which;
+    for (const std::string& l : left_out) which += (which.empty() ? "" : "; ") + l;
+    throw std::invalid_argument("the catalogue has no complete curve to rank" +
+                                (which.empty() ? std::string() : ": " + which + report::kCompleteTheSetting));
+  }
   // A progress line on stderr, only for a terminal and only after a second.
   const bool tty = isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();
@@ -148,6 +164,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   in.kinds = o.kinds;
   in.catalogue = path;
   in.vehicle_caveat = VehicleCaveat(o.vehicle);
+  in.left_out = left_out;
   if (!o.html.empty() || writable) {  // the report's rows (hashes the catalogue file)
     in.settings = {{"weights", o.weights},
                    {"liftoff_max", ToText(o.liftoff_max)},

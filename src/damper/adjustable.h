@@ -34,6 +34,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/ids.h"
@@ -170,6 +171,10 @@ struct CatalogueDamper {
   /// scattered adjuster values) each measured setting stands alone.
   std::optional<AdjustableDamper> adjustable;
   std::vector<AdjusterSpec> adjusters;  // the manufacturer's order, steps and directions
+  /// Settings held with one branch only (another file completes them):
+  /// not in `measured`, so a ranking says it left them out. The label and
+  /// the branch that is missing.
+  std::vector<std::pair<std::string, BranchKind>> incomplete;
 };
 
 }  // namespace dampsel::damper

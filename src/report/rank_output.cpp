@@ -38,6 +38,7 @@ void to_json(Json& j, const RankRunInputs& in) {
   j["actuator_bandwidth_hz"] = in.actuator_bandwidth_hz;
   j["catalogue"] = in.catalogue;
   if (!in.vehicle_caveat.empty()) j["vehicle_caveat"] = in.vehicle_caveat;
+  if (!in.left_out.empty()) j["left_out"] = in.left_out;
   Json rows = Json::array();
   for (const auto& [name, value] : in.settings) rows.push_back({name, value});
   j["settings"] = rows;
@@ -60,6 +61,7 @@ void from_json(const Json& j, RankRunInputs& in) {
   in.pareto = Get(j, "pareto", 0);
   in.liftoff_max = Num(j, "liftoff_max");
   in.vehicle_caveat = Get(j, "vehicle_caveat", std::string());
+  in.left_out = Get(j, "left_out", std::vector<std::string>());
   in.max_extrapolation = Num(j, "max_extrapolation");
   in.allow_adjuster_extrapolation = Get(j, "allow_adjuster_extrapolation", false);
   in.verify = Get(j, "verify", false);
@@ -114,6 +116,12 @@ void WriteCsv(const RankOutput& output, std::ostream& out) {
         << FormatNumber(c.mean_aw_mps2()) << ',' << FormatNumber(c.mean_dlc()) << ',' << FormatNumber(c.max_rel_rms_m())
         << ',' << (c.score.feasible ? 1 : 0) << '\n';
   }
+}
+
+std::string LeftOutLine(const RankRunInputs& in) {
+  std::string which;
+  for (const std::string& l : in.left_out) which += (which.empty() ? "" : "; ") + l;
+  return "Not ranked, one branch only: " + which + kCompleteTheSetting + ".";
 }
 
 std::string InstalledVerdict(const rank::RankResult& r, const RankRunInputs& in) {
@@ -172,6 +180,7 @@ void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& 
               "'off': off the measured cross). --wide prints every column in full.")
       << '\n';
   if (!in.vehicle_caveat.empty()) out << Wrap("caveat: " + in.vehicle_caveat) << '\n';
+  if (!in.left_out.empty()) out << Wrap(LeftOutLine(in)) << '\n';
   bool said = feasible == 0;  // a line on the verdict before the table
   if (feasible == 0) {
     const rank::Candidate& best = r.candidates.front();

@@ -32,10 +32,17 @@ struct RankRunInputs {
   double force_limit_N = 0.0, power_limit_W = 0.0, actuator_bandwidth_hz = 0.0;
   std::string job, kinds, catalogue;
   std::string vehicle_caveat;  // cli::VehicleCaveat: the vehicle's placeholder values, if any
+  /// The catalogue's settings with one branch only, not ranked: "NAME (ID)
+  /// setting 'S': no rebound branch".
+  std::vector<std::string> left_out;
   /// name → value rows for the report: weights, limits, the catalogue's
   /// SHA-256, the dampsel version.
   std::vector<std::pair<std::string, std::string>> settings;
 };
+
+/// How a setting with one branch is completed, after the list of them.
+inline constexpr const char* kCompleteTheSetting =
+    " (import the other branch's file with the same --setting to complete it)";
 
 void to_json(Json& j, const RankRunInputs& in);
 /// Throws Json::exception when a key the report needs is missing.
@@ -61,6 +68,9 @@ void from_json(const Json& j, RankOutput& r);
 /// (rank::RankResult::installed); empty when it meets them all, or when the
 /// run does not say. Text and HTML report give it.
 std::string InstalledVerdict(const rank::RankResult& r, const RankRunInputs& in);
+/// The line on the settings a run left out (RankRunInputs::left_out); text
+/// and HTML report give it when there are any.
+std::string LeftOutLine(const RankRunInputs& in);
 /// 120 columns, or every column whole with text.wide.
 void WriteText(const RankOutput& r, const TextOptions& text, std::ostream& out);
 /// A row per candidate: rank, damper id, setting, cost, aw, DLC, r.m.s. working space, feasible.

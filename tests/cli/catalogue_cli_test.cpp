@@ -294,6 +294,37 @@ TEST_F(CatalogueCli, AReadOnlyCatalogueCanBeQueried) {
   fs::permissions(ro, fs::perms::owner_all, fs::perm_options::add);
 }
 
+// A setting with one branch is not ranked; the run names it (the damper was left out without a word), and a
+// catalogue of such settings alone says which they are.
+TEST_F(CatalogueCli, RankSaysWhichSettingsItLeftOutForAMissingBranch) {
+  const std::string half = Write("half.csv", "velocity_mps,force_N\n-0.3,-600\n-0.1,-250\n-0.05,-150\n");
+  ASSERT_EQ(Invoke({"import", "curves", half, "--db", db_, "--make", "Half", "--model", "One", "--setting", "s"}).code,
+            kExitOk);
+  const Result none = Invoke({"rank", "--db", db_, "--kind", "user"});
+  EXPECT_EQ(none.code, kExitUsageError);
+  EXPECT_NE(none.err.find("the catalogue has no complete curve to rank: Half One (1) setting 's': no rebound branch "
+                          "(import the other branch's file with the same --setting to complete it)"),
+            std::string::npos)
+      << none.err;
+  const std::string whole = Write("whole.csv", "velocity_mps,force_N\n-0.3,-600\n-0.1,-250\n0.1,300\n0.3,700\n");
+  ASSERT_EQ(
+      Invoke({"import", "curves", whole, "--db", db_, "--make", "Whole", "--model", "Two", "--setting", "s"}).code,
+      kExitOk);
+  const Result text = Invoke({"rank", "--db", db_, "--kind", "user", "--top", "1"});
+  ASSERT_EQ(text.code, kExitOk) << text.err;
+  EXPECT_NE(text.out.find("Not ranked, one branch only: Half One (1) setting 's': no rebound branch"),
+            std::string::npos)
+      << text.out;
+  const Result json = Invoke({"rank", "--db", db_, "--kind", "user", "--top", "1", "--json"});
+  ASSERT_EQ(json.code, kExitOk) << json.err;
+  EXPECT_EQ(nlohmann::json::parse(json.out).at("inputs").at("left_out"),
+            nlohmann::json::array({"Half One (1) setting 's': no rebound branch"}));
+  // The stored run keeps it.
+  const Result again = Invoke({"runs", "--db", db_, "--show", "2"});
+  ASSERT_EQ(again.code, kExitOk) << again.err;
+  EXPECT_NE(again.out.find("Not ranked, one branch only: Half One (1)"), std::string::npos) << again.out;
+}
+
 TEST_F(CatalogueCli, WrongDatabaseFilesAreNamed) {
   const std::string text = Write("notes.txt", "this is not a database, it is a text file of more than a few bytes\n");
   const Result r = Invoke({"list", "--db", text});
