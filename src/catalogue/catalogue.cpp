@@ -740,6 +740,17 @@ std::vector<damper::CatalogueDamper> LoadCandidates(Database& db, const ListFilt
   return out;
 }
 
+std::vector<std::string> OneBranchSettings(const std::vector<damper::CatalogueDamper>& dampers) {
+  std::vector<std::string> out;
+  for (const damper::CatalogueDamper& d : dampers) {
+    for (const auto& [label, missing] : d.incomplete) {
+      out.push_back(d.name + " (" + std::to_string(d.id.value) + ") setting '" + label + "': no " +
+                    damper::ToString(missing) + " branch");
+    }
+  }
+  return out;
+}
+
 std::vector<StoredCrossCheck> LoadCrossChecks(Database& db, DamperId damper) {
   Statement q = db.Prepare(
       "SELECT s.label, c.source, c.branch, c.points, c.max_diff_N, c.max_diff_pct, c.rms_diff_N "

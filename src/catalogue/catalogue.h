@@ -178,6 +178,9 @@ std::optional<damper::AdjustableDamper> LoadAdjustable(const DamperInfo& info,
 /// (damper::CatalogueDamper): its complete settings and, when they form
 /// sweeps, the adjustable model. Empty when nothing passes.
 std::vector<damper::CatalogueDamper> LoadCandidates(Database& db, const ListFilter& filter = {});
+/// The dampers' settings with one branch only (CatalogueDamper::incomplete),
+/// which rank and match leave out: "NAME (ID) setting 'S': no rebound branch".
+std::vector<std::string> OneBranchSettings(const std::vector<damper::CatalogueDamper>& dampers);
 
 struct StoredCrossCheck {
   std::string setting, source, branch;

@@ -114,16 +114,9 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
     throw std::invalid_argument(filter.kinds.empty() ? "the catalogue is empty: nothing to rank (import curves first)"
                                                      : "no damper of the kinds asked for (--kind): nothing to rank");
   // A setting with one branch is not ranked, and the run says so: a damper left out without a word looks ranked.
-  std::vector<std::string> left_out;
-  bool complete = false;
-  for (const damper::CatalogueDamper& d : dampers) {
-    complete = complete || !d.measured.empty();
-    for (const auto& [label, missing] : d.incomplete) {
-      left_out.push_back(d.name + " (" + std::to_string(d.id.value) + ") setting '" + label + "': no " +
-                         damper::ToString(missing) + " branch");
-    }
-  }
-  if (!complete) {
+  const std::vector<std::string> left_out = catalogue::OneBranchSettings(dampers);
+  if (std::all_of(dampers.begin(), dampers.end(),
+                  [](const damper::CatalogueDamper& d) { return d.measured.empty(); })) {
     std::string which;
     for (const std::string& l : left_out) which += (which.empty() ? "" : "; ") + l;
     throw std::invalid_argument("the catalogue has no complete curve to rank" +

@@ -158,7 +158,9 @@ int RunMatch(const MatchOptions& o, std::ostream& out) {
   rig::MatchOptions mo;
   mo.top = o.top;
   mo.motion_ratio = o.motion_ratio;
-  result.match = rig::MatchDampers(catalogue::LoadCandidates(db), f, mo);
+  const std::vector<damper::CatalogueDamper> dampers = catalogue::LoadCandidates(db);
+  result.match = rig::MatchDampers(dampers, f, mo);
+  result.left_out = catalogue::OneBranchSettings(dampers);
   const rig::MatchResult& m = result.match;
   if (!o.html.empty()) {
     report::MatchReportInputs in;
@@ -174,6 +176,8 @@ int RunMatch(const MatchOptions& o, std::ostream& out) {
                                      : "no catalogue damper matches (none within " +
                                            ToText(100.0 * m.max_relative_distance) + " %)"},
                {"dampsel version", DAMPSEL_VERSION}};
+    if (!result.left_out.empty())
+      in.rows.insert(in.rows.end() - 1, {"left out", report::OneBranchLine("matched", result.left_out)});
     WriteOutputFile("--html", o.html, [&](std::ostream& file) { report::WriteMatchHtml(f, m, in, file); });
   }
   report::Write(result, report::FormatOf(o.json, o.csv), out);

@@ -10,6 +10,8 @@
 
 #include <ostream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "report/json.h"
 
@@ -20,6 +22,18 @@ enum class Format { kText, kCsv, kJson };
 /// Format from a command's --json and --csv flags (text when neither).
 inline Format FormatOf(bool json, bool csv = false) {
   return json ? Format::kJson : csv ? Format::kCsv : Format::kText;
+}
+
+/// How a setting with one branch is completed, after a list of them.
+inline constexpr const char* kCompleteTheSetting =
+    " (import the other branch's file with the same --setting to complete it)";
+
+/// "Not ranked, one branch only: A; B (import …)." for the settings a
+/// command left out (catalogue::OneBranchSettings); `verb` is "ranked" or "matched".
+inline std::string OneBranchLine(const std::string& verb, const std::vector<std::string>& settings) {
+  std::string which;
+  for (const std::string& s : settings) which += (which.empty() ? "" : "; ") + s;
+  return "Not " + verb + ", one branch only: " + which + kCompleteTheSetting + ".";
 }
 
 struct TextOptions {

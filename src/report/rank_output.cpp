@@ -118,12 +118,6 @@ void WriteCsv(const RankOutput& output, std::ostream& out) {
   }
 }
 
-std::string LeftOutLine(const RankRunInputs& in) {
-  std::string which;
-  for (const std::string& l : in.left_out) which += (which.empty() ? "" : "; ") + l;
-  return "Not ranked, one branch only: " + which + kCompleteTheSetting + ".";
-}
-
 std::string InstalledVerdict(const rank::RankResult& r, const RankRunInputs& in) {
   const std::optional<rank::Score>& installed = r.installed;
   if (!installed || installed->feasible) return {};
@@ -180,7 +174,7 @@ void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& 
               "'off': off the measured cross). --wide prints every column in full.")
       << '\n';
   if (!in.vehicle_caveat.empty()) out << Wrap("caveat: " + in.vehicle_caveat) << '\n';
-  if (!in.left_out.empty()) out << Wrap(LeftOutLine(in)) << '\n';
+  if (!in.left_out.empty()) out << Wrap(OneBranchLine("ranked", in.left_out)) << '\n';
   bool said = feasible == 0;  // a line on the verdict before the table
   if (feasible == 0) {
     const rank::Candidate& best = r.candidates.front();

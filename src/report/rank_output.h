@@ -40,10 +40,6 @@ struct RankRunInputs {
   std::vector<std::pair<std::string, std::string>> settings;
 };
 
-/// How a setting with one branch is completed, after the list of them.
-inline constexpr const char* kCompleteTheSetting =
-    " (import the other branch's file with the same --setting to complete it)";
-
 void to_json(Json& j, const RankRunInputs& in);
 /// Throws Json::exception when a key the report needs is missing.
 void from_json(const Json& j, RankRunInputs& in);
@@ -68,9 +64,6 @@ void from_json(const Json& j, RankOutput& r);
 /// (rank::RankResult::installed); empty when it meets them all, or when the
 /// run does not say. Text and HTML report give it.
 std::string InstalledVerdict(const rank::RankResult& r, const RankRunInputs& in);
-/// The line on the settings a run left out (RankRunInputs::left_out); text
-/// and HTML report give it when there are any.
-std::string LeftOutLine(const RankRunInputs& in);
 /// 120 columns, or every column whole with text.wide.
 void WriteText(const RankOutput& r, const TextOptions& text, std::ostream& out);
 /// A row per candidate: rank, damper id, setting, cost, aw, DLC, r.m.s. working space, feasible.

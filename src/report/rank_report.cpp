@@ -85,7 +85,7 @@ void WriteRankHtml(const rank::RankResult& r, const RankRunInputs& in, std::ostr
   page.Table({"input", "value"}, rows);
 
   if (!in.vehicle_caveat.empty()) page.Paragraph("Caveat: " + in.vehicle_caveat);
-  if (!in.left_out.empty()) page.Paragraph(LeftOutLine(in));
+  if (!in.left_out.empty()) page.Paragraph(OneBranchLine("ranked", in.left_out));
   page.Heading("Ranking");
   if (feasible == 0) {
     page.Paragraph(

@@ -180,6 +180,7 @@ void to_json(Json& j, const MatchOutput& o) {
        {"velocity_grid_mps", m.grid.velocity_mps},
        {"velocity_weights", m.grid.weight},
        {"candidates", Json::array()}};
+  if (!o.left_out.empty()) j["left_out"] = o.left_out;
   int rank = 0;
   for (const auto& c : m.candidates) {
     Json x = {{"rank", ++rank}};
@@ -200,6 +201,7 @@ void from_json(const Json& j, MatchOutput& o) {
   m.grid.velocity_mps = j.at("velocity_grid_mps").get<std::vector<double>>();
   m.grid.weight = j.at("velocity_weights").get<std::vector<double>>();
   m.candidates = j.at("candidates").get<std::vector<rig::MatchCandidate>>();
+  o.left_out = Get(j, "left_out", std::vector<std::string>());
 }
 
 void WriteText(const MatchOutput& o, const TextOptions&, std::ostream& out) {
@@ -211,7 +213,9 @@ void WriteText(const MatchOutput& o, const TextOptions&, std::ostream& out) {
   out << ")\ndistance: " << MatchDistanceMeasure(m) << "; the reference's r.m.s. force there is "
       << Number(m.reference_rms_force_N, 4) << " N\n"
       << m.dampers << " dampers, " << m.settings
-      << " measured settings, adjustable ones also at their nearest position (NLopt BOBYQA)\n\n";
+      << " measured settings, adjustable ones also at their nearest position (NLopt BOBYQA)\n";
+  if (!o.left_out.empty()) out << Wrap(OneBranchLine("matched", o.left_out));
+  out << '\n';
   std::vector<std::vector<std::string>> rows;
   int rank = 0;
   for (const auto& c : m.candidates) {

@@ -61,6 +61,7 @@ struct MatchOutput {
   FitOutput fit;  // not stored by match
   rig::MatchResult match;
   double motion_ratio = 1.0;
+  std::vector<std::string> left_out;  // catalogue::OneBranchSettings: not matched
 };
 
 void to_json(Json& j, const MatchOutput& m);

@@ -113,6 +113,7 @@ TEST(Output, RankInputsRoundTrip) {
   r.inputs.kinds = "measured";
   r.inputs.settings = {{"catalogue SHA-256", "ab12"}};
   r.inputs.vehicle_caveat = "vehicle x: unsprung_mass_kg is a placeholder in its source";
+  r.inputs.left_out = {"Half One (31) setting 's': no rebound branch"};
   r.run_id = int64_t{1} << 40;
   ExpectRoundTrip(r);
   r.run_id.reset();
@@ -122,6 +123,7 @@ TEST(Output, RankInputsRoundTrip) {
   ASSERT_EQ(back.inputs.scenarios.size(), 2u);
   EXPECT_EQ(back.inputs.scenarios[0].weight, 2.0);
   EXPECT_EQ(back.inputs.vehicle.travel_extension_m, 0.07);
+  EXPECT_EQ(back.inputs.left_out, r.inputs.left_out);
 }
 
 // The line on a vehicle that breaks a constraint as delivered: absent when
@@ -238,7 +240,14 @@ TEST(Output, RigResultsRoundTrip) {
   m.match.candidates[0].damper_name = "USC \"x\"";
   m.match.candidates[0].setting = "t1";
   m.match.candidates[1].optimized = true;
+  m.left_out = {"Half One (31) setting 's': no rebound branch"};
   ExpectRoundTrip(m);
+  EXPECT_EQ(Json(m).get<MatchOutput>().left_out, m.left_out);
+  std::ostringstream text;
+  Write(m, Format::kText, text);
+  EXPECT_NE(text.str().find("\nNot matched, one branch only: Half One (31) setting 's': no rebound branch (import"),
+            std::string::npos)
+      << text.str();
   std::ostringstream csv;
   Write(m, Format::kCsv, csv);
   EXPECT_NE(csv.str().find("\n1,4,\"USC \"\"x\"\"\",\"t1\",0,"), std::string::npos) << csv.str();
