@@ -711,12 +711,20 @@ std::vector<damper::AdjusterSpec> DamperInfo::AdjusterSpecs() const {
 }
 
 std::optional<damper::AdjustableDamper> LoadAdjustable(const DamperInfo& info,
-                                                       const std::vector<damper::MeasuredSetting>& settings) {
-  if (!info.adjustable || settings.size() < 2) return std::nullopt;
+                                                       const std::vector<damper::MeasuredSetting>& settings,
+                                                       std::string* why_not) {
+  auto no = [why_not](const std::string& why) {
+    if (why_not) *why_not = why;
+    return std::nullopt;
+  };
+  if (!info.adjustable) return no("it is not adjustable");
+  if (settings.size() < 2)
+    return no(Counted(static_cast<long long>(settings.size()), "complete setting") + ", no sweep");
   try {
     return damper::AdjustableDamper(settings, info.AdjusterSpecs());
-  } catch (const std::invalid_argument&) {
-    return std::nullopt;  // the settings do not form sweeps: they are used one by one
+  } catch (const std::invalid_argument& e) {  // the settings do not form sweeps: they are used one by one
+    const std::string what = e.what(), prefix = "adjustable damper: ";
+    return no(what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
   }
 }
 
@@ -724,7 +732,7 @@ std::vector<damper::CatalogueDamper> LoadCandidates(Database& db, const ListFilt
   std::vector<damper::CatalogueDamper> out;
   for (const DamperRow& d : ListDampers(db, filter)) {
     const std::vector<SettingRow> settings = LoadSettings(db, d.id);
-    damper::CatalogueDamper c{d.id, d.info.DisplayName(), MeasuredSettings(settings), std::nullopt, {}, {}};
+    damper::CatalogueDamper c{d.id, d.info.DisplayName(), MeasuredSettings(settings), std::nullopt, {}, {}, {}};
     for (const SettingRow& s : settings) {
       if (!s.complete())
         c.incomplete.emplace_back(
@@ -733,7 +741,7 @@ std::vector<damper::CatalogueDamper> LoadCandidates(Database& db, const ListFilt
     if (d.info.adjustable) {
       const DamperInfo info = FindDamper(db, d.id)->info;  // the list leaves the adjusters out
       c.adjusters = info.AdjusterSpecs();
-      c.adjustable = LoadAdjustable(info, c.measured);
+      c.adjustable = LoadAdjustable(info, c.measured, &c.no_adjuster_model);
     }
     out.push_back(std::move(c));
   }
@@ -747,6 +755,15 @@ std::vector<std::string> OneBranchSettings(const std::vector<damper::CatalogueDa
       out.push_back(d.name + " (" + std::to_string(d.id.value) + ") setting '" + label + "': no " +
                     damper::ToString(missing) + " branch");
     }
+  }
+  return out;
+}
+
+std::vector<std::string> WithoutAdjusterModel(const std::vector<damper::CatalogueDamper>& dampers) {
+  std::vector<std::string> out;
+  for (const damper::CatalogueDamper& d : dampers) {
+    if (!d.no_adjuster_model.empty() && !d.measured.empty())
+      out.push_back(d.name + " (" + std::to_string(d.id.value) + "): " + d.no_adjuster_model);
   }
   return out;
 }

@@ -170,9 +170,11 @@ std::vector<damper::MeasuredSetting> MeasuredSettings(const std::vector<SettingR
 /// The continuous adjuster model of an adjustable damper whose settings form
 /// one sweep per adjuster (damper/adjustable.h), with the catalogue's steps
 /// and softer directions; nullopt when the damper is not adjustable or its
-/// settings do not form sweeps (dyno runs at scattered adjuster values).
+/// settings do not form sweeps (dyno runs at scattered adjuster values),
+/// and then `why_not`, if given, says why.
 std::optional<damper::AdjustableDamper> LoadAdjustable(const DamperInfo& info,
-                                                       const std::vector<damper::MeasuredSetting>& settings);
+                                                       const std::vector<damper::MeasuredSetting>& settings,
+                                                       std::string* why_not = nullptr);
 
 /// Every damper the filter passes, loaded for the ranking and the rig match
 /// (damper::CatalogueDamper): its complete settings and, when they form
@@ -181,6 +183,9 @@ std::vector<damper::CatalogueDamper> LoadCandidates(Database& db, const ListFilt
 /// The dampers' settings with one branch only (CatalogueDamper::incomplete),
 /// which rank and match leave out: "NAME (ID) setting 'S': no rebound branch".
 std::vector<std::string> OneBranchSettings(const std::vector<damper::CatalogueDamper>& dampers);
+/// The adjustable dampers whose settings form no adjuster model
+/// (CatalogueDamper::no_adjuster_model), used one by one: "NAME (ID): why".
+std::vector<std::string> WithoutAdjusterModel(const std::vector<damper::CatalogueDamper>& dampers);
 
 struct StoredCrossCheck {
   std::string setting, source, branch;

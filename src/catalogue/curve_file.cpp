@@ -388,7 +388,9 @@ std::vector<AdjusterInfo> ParseAdjusterArray(const nlohmann::json& array, const 
     const std::string at = pointer + "/" + std::to_string(i);
     if (!a.is_object()) fail(at, "must be an object");
     auto str = [&](const char* key) {
-      if (!a.contains(key) || !a[key].is_string()) fail(at + "/" + key, "must be a string");
+      if (!a.contains(key))
+        fail(at, std::string("'") + key + "' is required (each adjuster gives name, unit and meaning)");
+      if (!a[key].is_string()) fail(at + "/" + key, "must be a string");
       return a[key].get<std::string>();
     };
     AdjusterInfo x{str("name"), str("unit"), str("meaning"), std::nullopt, std::nullopt};

@@ -158,6 +158,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   in.catalogue = path;
   in.vehicle_caveat = VehicleCaveat(o.vehicle);
   in.left_out = left_out;
+  in.settings_only = catalogue::WithoutAdjusterModel(dampers);
   if (!o.html.empty() || writable) {  // the report's rows (hashes the catalogue file)
     in.settings = {{"weights", o.weights},
                    {"liftoff_max", ToText(o.liftoff_max)},

@@ -85,7 +85,8 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
   const auto& info = damper->info;
   // One sweep model of every setting, for the report, --at and the output.
   const auto measured = catalogue::MeasuredSettings(settings);
-  const auto adj = o.setting.empty() ? catalogue::LoadAdjustable(info, measured) : std::nullopt;
+  std::string no_model;  // why the settings form no adjuster model, when they do not
+  const auto adj = o.setting.empty() ? catalogue::LoadAdjustable(info, measured, &no_model) : std::nullopt;
   if (!o.html.empty()) {
     report::DamperReportInputs in;
     in.name = info.DisplayName();
@@ -129,6 +130,7 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
   result.speeds_mps = o.speeds_mps;
   result.corner = {o.motion_ratio, o.wheel_rate_Npm, o.sprung_mass_kg};
   if (adj) result.ranges = adj->ranges();
+  if (!adj && info.adjustable) result.no_adjuster_model = no_model;
   result.validate = o.validate;
   if (o.validate && adj) result.leave_one_out = damper::LeaveOneOut(measured, info.AdjusterSpecs());
   result.settings = std::move(settings);

@@ -127,6 +127,18 @@ AdjustableDamper::AdjustableDamper(std::vector<MeasuredSetting> settings, const 
                                   settings_[0].label + "'");
     }
   }
+  // Two runs at one position (a dyno's runs at other gas pressures or
+  // speeds) are two curves where the model has room for one.
+  for (std::size_t i = 0; i < settings_.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (settings_[i].position != settings_[j].position) continue;
+      std::string at;
+      for (const auto& [name, v] : settings_[i].position) at += (at.empty() ? "" : ", ") + name + " " + ToText(v);
+      throw std::invalid_argument("adjustable damper: settings '" + settings_[j].label + "' and '" +
+                                  settings_[i].label + "' are at the same position (" + at +
+                                  "): two curves where the model has room for one");
+    }
+  }
   // The base: the setting every sweep passes through (most sweep members).
   std::size_t best_count = 0;
   for (std::size_t b = 0; b < settings_.size(); ++b) {

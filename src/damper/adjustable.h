@@ -175,6 +175,9 @@ struct CatalogueDamper {
   /// not in `measured`, so a ranking says it left them out. The label and
   /// the branch that is missing.
   std::vector<std::pair<std::string, BranchKind>> incomplete;
+  /// An adjustable damper without `adjustable`: why its settings form no
+  /// model (they are used one by one, with no position between them).
+  std::string no_adjuster_model;
 };
 
 }  // namespace dampsel::damper

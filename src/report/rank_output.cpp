@@ -39,6 +39,7 @@ void to_json(Json& j, const RankRunInputs& in) {
   j["catalogue"] = in.catalogue;
   if (!in.vehicle_caveat.empty()) j["vehicle_caveat"] = in.vehicle_caveat;
   if (!in.left_out.empty()) j["left_out"] = in.left_out;
+  if (!in.settings_only.empty()) j["settings_only"] = in.settings_only;
   Json rows = Json::array();
   for (const auto& [name, value] : in.settings) rows.push_back({name, value});
   j["settings"] = rows;
@@ -62,6 +63,7 @@ void from_json(const Json& j, RankRunInputs& in) {
   in.liftoff_max = Num(j, "liftoff_max");
   in.vehicle_caveat = Get(j, "vehicle_caveat", std::string());
   in.left_out = Get(j, "left_out", std::vector<std::string>());
+  in.settings_only = Get(j, "settings_only", std::vector<std::string>());
   in.max_extrapolation = Num(j, "max_extrapolation");
   in.allow_adjuster_extrapolation = Get(j, "allow_adjuster_extrapolation", false);
   in.verify = Get(j, "verify", false);
@@ -116,6 +118,12 @@ void WriteCsv(const RankOutput& output, std::ostream& out) {
         << FormatNumber(c.mean_aw_mps2()) << ',' << FormatNumber(c.mean_dlc()) << ',' << FormatNumber(c.max_rel_rms_m())
         << ',' << (c.score.feasible ? 1 : 0) << '\n';
   }
+}
+
+std::string SettingsOnlyLine(const RankRunInputs& in) {
+  std::string which;
+  for (const std::string& s : in.settings_only) which += (which.empty() ? "" : "; ") + s;
+  return "Adjustable, but ranked at the measured settings only, with no position between them: " + which + ".";
 }
 
 std::string InstalledVerdict(const rank::RankResult& r, const RankRunInputs& in) {
@@ -175,6 +183,7 @@ void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& 
       << '\n';
   if (!in.vehicle_caveat.empty()) out << Wrap("caveat: " + in.vehicle_caveat) << '\n';
   if (!in.left_out.empty()) out << Wrap(OneBranchLine("ranked", in.left_out)) << '\n';
+  if (!in.settings_only.empty()) out << Wrap(SettingsOnlyLine(in)) << '\n';
   bool said = feasible == 0;  // a line on the verdict before the table
   if (feasible == 0) {
     const rank::Candidate& best = r.candidates.front();

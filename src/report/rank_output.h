@@ -35,6 +35,9 @@ struct RankRunInputs {
   /// The catalogue's settings with one branch only, not ranked: "NAME (ID)
   /// setting 'S': no rebound branch".
   std::vector<std::string> left_out;
+  /// The adjustable dampers ranked at their measured settings only, with no
+  /// position between them (catalogue::WithoutAdjusterModel): "NAME (ID): why".
+  std::vector<std::string> settings_only;
   /// name → value rows for the report: weights, limits, the catalogue's
   /// SHA-256, the dampsel version.
   std::vector<std::pair<std::string, std::string>> settings;
@@ -64,6 +67,8 @@ void from_json(const Json& j, RankOutput& r);
 /// (rank::RankResult::installed); empty when it meets them all, or when the
 /// run does not say. Text and HTML report give it.
 std::string InstalledVerdict(const rank::RankResult& r, const RankRunInputs& in);
+/// The line on RankRunInputs::settings_only; text and HTML report give it when there are any.
+std::string SettingsOnlyLine(const RankRunInputs& in);
 /// 120 columns, or every column whole with text.wide.
 void WriteText(const RankOutput& r, const TextOptions& text, std::ostream& out);
 /// A row per candidate: rank, damper id, setting, cost, aw, DLC, r.m.s. working space, feasible.

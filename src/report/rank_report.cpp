@@ -86,6 +86,7 @@ void WriteRankHtml(const rank::RankResult& r, const RankRunInputs& in, std::ostr
 
   if (!in.vehicle_caveat.empty()) page.Paragraph("Caveat: " + in.vehicle_caveat);
   if (!in.left_out.empty()) page.Paragraph(OneBranchLine("ranked", in.left_out));
+  if (!in.settings_only.empty()) page.Paragraph(SettingsOnlyLine(in));
   page.Heading("Ranking");
   if (feasible == 0) {
     page.Paragraph(

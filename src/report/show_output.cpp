@@ -248,6 +248,7 @@ void to_json(Json& j, const ShowOutput& s) {
   Json& rep = j["repairs"] = Json::array();
   for (const auto& r : s.repairs) rep.push_back({{"file", r.file_name}, {"rule", r.rule}, {"detail", r.detail}});
   j["validate"] = s.validate;
+  if (!s.no_adjuster_model.empty()) j["no_adjuster_model"] = s.no_adjuster_model;
   if (s.validate) {
     Json& loo = j["leave_one_out"] = Json::array();
     for (const auto& r : s.leave_one_out) {
@@ -315,6 +316,7 @@ void from_json(const Json& j, ShowOutput& s) {
     s.repairs.push_back(
         {r.at("file").get<std::string>(), r.at("rule").get<std::string>(), r.at("detail").get<std::string>()});
   s.validate = j.at("validate").get<bool>();
+  s.no_adjuster_model = Get(j, "no_adjuster_model", std::string());
   if (j.contains("leave_one_out")) {
     for (const Json& r : j.at("leave_one_out")) {
       s.leave_one_out.push_back({r.at("setting").get<std::string>(), r.at("adjuster").get<std::string>(),
@@ -476,9 +478,10 @@ void WriteText(const ShowOutput& s, const TextOptions& text, std::ostream& out) 
                "is interpolated.");
   } else if (s.validate && s.ranges.empty()) {
     out << '\n'
-        << Wrap(
-               "No leave-one-out check: the settings do not form one sweep per adjuster (for example two runs at "
-               "the same adjusters), so each is used on its own and none is interpolated.");
+        << Wrap("No leave-one-out check: the settings form no model of the adjusters (" +
+                (s.no_adjuster_model.empty() ? std::string("they do not form one sweep per adjuster")
+                                             : s.no_adjuster_model) +
+                "), so each is used on its own and none is interpolated.");
   } else if (s.validate && !s.ranges.empty()) {
     out << "\nAdjuster interpolation, leave-one-out (each inner sweep setting predicted from the others):\n";
     std::vector<std::vector<std::string>> t;

@@ -39,6 +39,7 @@ struct ShowOutput {
   std::vector<catalogue::RepairLogRow> repairs;
   bool validate = false;                              // --validate
   std::vector<damper::LeaveOneOutRow> leave_one_out;  // with a sweep model
+  std::string no_adjuster_model;                      // adjustable without one: why (catalogue::LoadAdjustable)
 };
 
 void to_json(Json& j, const ShowOutput& s);

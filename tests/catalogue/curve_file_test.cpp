@@ -195,7 +195,7 @@ TEST(CurveFile, JsonDeclaresTheDampersAdjusters) {
               "f.csv: /settings/0: gives neither \"compression\" nor \"rebound\"");
   ExpectError(with(R"({"name": "LS"})"), CurveFileOptions{}, "f.csv: /damper/adjusters: must be an array");
   ExpectError(with(R"([{"name": "LS", "meaning": "m"}])"), CurveFileOptions{},
-              "f.csv: /damper/adjusters/0/unit: must be a string");
+              "f.csv: /damper/adjusters/0: 'unit' is required (each adjuster gives name, unit and meaning)");
   ExpectError(with(R"([{"name": "LS", "unit": "clicks", "meaning": "m", "step": 0}])"), CurveFileOptions{},
               "f.csv: /damper/adjusters/0/step: must be a number > 0");
   ExpectError(with(R"([{"name": "LS", "unit": "clicks", "meaning": "m", "softer": "up"}])"), CurveFileOptions{},

@@ -135,7 +135,12 @@ TEST_F(CatalogueCli, ShowFitsA120ColumnTerminal) {
   EXPECT_NE(wide.out.find("4006.563111358073"), std::string::npos);  // the stored parameters whole
   // The USC dyno runs include two at the same adjusters: no sweep model, said.
   const Result usc = Invoke({"show", "4", "--validate"});
-  EXPECT_NE(usc.out.find("No leave-one-out check"), std::string::npos) << usc.out;
+  EXPECT_NE(usc.out.find("No leave-one-out check: the settings form no model of the adjusters (settings"),
+            std::string::npos)
+      << usc.out;
+  EXPECT_NE(usc.out.find("'t1_1_1_18_18_s5_n10_150psi' are at the same position (HSC 1, HSR 1, LSC 18, LSR 18)"),
+            std::string::npos)
+      << usc.out;
   EXPECT_NE(usc.out.find("t1_2_2_24_24_s5_n10_100psi"), std::string::npos);
   // A damper that is not adjustable, or one setting, has nothing to check: said, where it printed nothing.
   EXPECT_NE(Invoke({"show", "3", "--validate"}).out.find("No leave-one-out check: the damper is not adjustable"),
@@ -323,6 +328,21 @@ TEST_F(CatalogueCli, RankSaysWhichSettingsItLeftOutForAMissingBranch) {
   const Result again = Invoke({"runs", "--db", db_, "--show", "2"});
   ASSERT_EQ(again.code, kExitOk) << again.err;
   EXPECT_NE(again.out.find("Not ranked, one branch only: Half One (1)"), std::string::npos) << again.out;
+  // An adjustable damper whose settings form no model is ranked at them alone, and the run says why.
+  const std::string twin = Write("twin.json", R"({"format": "dampsel-curves/1",
+    "damper": {"make": "Acme", "model": "Twin", "kind": "user",
+               "adjusters": [{"name": "LS", "unit": "clicks", "meaning": "bleed"}]},
+    "settings": [
+      {"label": "a", "adjusters": {"LS": 1},
+       "compression": [[-0.3, -600], [-0.1, -250]], "rebound": [[0.1, 300], [0.3, 700]]},
+      {"label": "b", "adjusters": {"LS": 1},
+       "compression": [[-0.3, -500], [-0.1, -200]], "rebound": [[0.1, 250], [0.3, 600]]}]})");
+  ASSERT_EQ(Invoke({"import", "curves", twin, "--db", db_}).code, kExitOk);
+  const Result twins = Invoke({"rank", "--db", db_, "--kind", "user", "--top", "1", "--json"});
+  ASSERT_EQ(twins.code, kExitOk) << twins.err;
+  EXPECT_EQ(nlohmann::json::parse(twins.out).at("inputs").at("settings_only"),
+            nlohmann::json::array({"Acme Twin (3): settings 'a' and 'b' are at the same position (LS 1): two curves "
+                                   "where the model has room for one"}));
 }
 
 TEST_F(CatalogueCli, WrongDatabaseFilesAreNamed) {

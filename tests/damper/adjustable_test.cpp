@@ -44,6 +44,22 @@ TEST(Adjustable, ExactAtMeasuredSettingsAndMultiplicativeOffTheSweeps) {
   EXPECT_EQ(d.MeasuredAt({{"HS", 0.5}, {"LS", 7.5}}), nullptr);
 }
 
+// Two runs at one position (a dyno's runs at two gas pressures) are named; the
+// model failed deep in its interpolation with "Pchip: x must be strictly increasing".
+TEST(Adjustable, TwoSettingsAtOnePositionAreNamed) {
+  std::vector<MeasuredSetting> settings = Cross();
+  settings.push_back(Make(5, 2));
+  settings.back().label = "5-2 again";
+  try {
+    const AdjustableDamper d(settings, kSpecs);
+    FAIL() << "a model was built with two curves at LS 5 / HS 2";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "adjustable damper: settings '5-2' and '5-2 again' are at the same position (HS 2, LS 5): two curves "
+              "where the model has room for one");
+  }
+}
+
 TEST(Adjustable, LeaveOneOutIsExactForDataTheModelHolds) {
   // ln F is linear in LS here, and PCHIP reproduces a linear function.
   const auto rows = LeaveOneOut(Cross(), kSpecs);

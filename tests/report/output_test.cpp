@@ -114,6 +114,7 @@ TEST(Output, RankInputsRoundTrip) {
   r.inputs.settings = {{"catalogue SHA-256", "ab12"}};
   r.inputs.vehicle_caveat = "vehicle x: unsprung_mass_kg is a placeholder in its source";
   r.inputs.left_out = {"Half One (31) setting 's': no rebound branch"};
+  r.inputs.settings_only = {"Acme Twin (3): settings 'a' and 'b' are at the same position (LS 1)"};
   r.run_id = int64_t{1} << 40;
   ExpectRoundTrip(r);
   r.run_id.reset();
@@ -124,6 +125,7 @@ TEST(Output, RankInputsRoundTrip) {
   EXPECT_EQ(back.inputs.scenarios[0].weight, 2.0);
   EXPECT_EQ(back.inputs.vehicle.travel_extension_m, 0.07);
   EXPECT_EQ(back.inputs.left_out, r.inputs.left_out);
+  EXPECT_EQ(back.inputs.settings_only, r.inputs.settings_only);
 }
 
 // The line on a vehicle that breaks a constraint as delivered: absent when
