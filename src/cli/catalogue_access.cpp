@@ -126,10 +126,10 @@ ChosenDamper ChooseDamper(const DamperChoice& o) {
   const std::string name = d->info.DisplayName();
   const auto settings = catalogue::LoadSettings(db, d->id);
   if (!o.at.empty()) {
-    const auto adj = catalogue::LoadAdjustable(d->info, catalogue::MeasuredSettings(settings));
+    std::string why_not;
+    const auto adj = catalogue::LoadAdjustable(d->info, catalogue::MeasuredSettings(settings), &why_not);
     if (!adj)
-      throw std::invalid_argument("--at: damper " + std::to_string(o.damper_id) +
-                                  " has no adjuster model (not adjustable, or its settings form no sweeps)");
+      throw std::invalid_argument("--at: damper " + std::to_string(o.damper_id) + " has no adjuster model: " + why_not);
     const damper::AdjusterPosition p = ParseSettablePosition(o.at, *adj);
     const std::string position = damper::FormatPosition(p, adj->ranges());
     return {sim::DamperForce::FromCurve(adj->At(p)),

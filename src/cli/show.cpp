@@ -20,13 +20,12 @@ std::vector<double> SpeedsOrDefault(const ShowOptions& o) {
   return o.speeds_mps.empty() ? std::vector<double>{0.01, 0.025, 0.05, 0.1, 0.15, 0.2, 0.25} : o.speeds_mps;
 }
 
-// `adj`: the sweep model of every measured setting of `d`, if they form one.
-int PrintAt(const catalogue::DamperRow& d, const std::optional<damper::AdjustableDamper>& adj, const ShowOptions& o,
-            std::ostream& out) {
+// `adj`: the sweep model of every measured setting of `d`, if they form one,
+// else `why_not` says why.
+int PrintAt(const catalogue::DamperRow& d, const std::optional<damper::AdjustableDamper>& adj,
+            const std::string& why_not, const ShowOptions& o, std::ostream& out) {
   if (!d.info.adjustable) throw std::invalid_argument("--at: damper " + std::to_string(o.id) + " is not adjustable");
-  if (!adj)
-    throw std::invalid_argument("--at: the settings of damper " + std::to_string(o.id) +
-                                " do not form one sweep per adjuster");
+  if (!adj) throw std::invalid_argument("--at: damper " + std::to_string(o.id) + " has no adjuster model: " + why_not);
   report::CurvePointsOutput result;
   result.id = o.id;
   result.damper = d.info.DisplayName();
@@ -105,10 +104,12 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
     }
     WriteOutputFile("--html", o.html, [&in](std::ostream& file) { report::WriteDamperHtml(in, file); });
   }
-  if (!o.at.empty()) {  // every measured setting, also with --setting
-    return PrintAt(
-        *damper, o.setting.empty() ? adj : catalogue::LoadAdjustable(info, catalogue::MeasuredSettings(db, damper->id)),
-        o, out);
+  if (!o.at.empty()) {         // every measured setting, also with --setting
+    if (!o.setting.empty()) {  // the model of every setting, not only the one listed
+      const auto all = catalogue::LoadAdjustable(info, catalogue::MeasuredSettings(db, damper->id), &no_model);
+      return PrintAt(*damper, all, no_model, o, out);
+    }
+    return PrintAt(*damper, adj, no_model, o, out);
   }
   if (o.json && !o.setting.empty() && !o.speeds_mps.empty()) {
     // One measured setting at exactly the speeds asked.

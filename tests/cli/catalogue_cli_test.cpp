@@ -141,6 +141,17 @@ TEST_F(CatalogueCli, ShowFitsA120ColumnTerminal) {
   EXPECT_NE(usc.out.find("'t1_1_1_18_18_s5_n10_150psi' are at the same position (HSC 1, HSR 1, LSC 18, LSR 18)"),
             std::string::npos)
       << usc.out;
+  // A position asked of it gets the same reason ("its settings form no sweeps", or "do not form one sweep").
+  for (const std::vector<std::string>& command : {std::vector<std::string>{"show"}, {"export", "--format", "csv"}}) {
+    std::vector<std::string> args = command;
+    args.insert(args.begin() + 1, {"4", "--at", "HSC=1,HSR=1,LSC=18,LSR=18"});
+    const Result at = Invoke(args);
+    EXPECT_EQ(at.code, kExitUsageError) << command[0];
+    EXPECT_NE(at.err.find("--at: damper 4 has no adjuster model: settings 't1_1_1_18_18_s5_n10_50psi' and "
+                          "'t1_1_1_18_18_s5_n10_150psi' are at the same position"),
+              std::string::npos)
+        << at.err;
+  }
   EXPECT_NE(usc.out.find("t1_2_2_24_24_s5_n10_100psi"), std::string::npos);
   // A damper that is not adjustable, or one setting, has nothing to check: said, where it printed nothing.
   EXPECT_NE(Invoke({"show", "3", "--validate"}).out.find("No leave-one-out check: the damper is not adjustable"),
