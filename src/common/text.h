@@ -59,13 +59,6 @@ inline std::optional<int64_t> ParseDigits(std::string_view text) {
   return v;
 }
 
-/// What a column name ends in after its last '_' ("az_g" → "g", "t" → ""),
-/// where a name carries its unit.
-inline std::string UnitSuffix(const std::string& name) {
-  const auto underscore = name.rfind('_');
-  return underscore == std::string::npos ? std::string() : name.substr(underscore + 1);
-}
-
 /// ParseNumber restricted to finite values.
 inline std::optional<double> ParseDouble(const std::string& text) {
   const auto v = ParseNumber(text);
@@ -77,6 +70,18 @@ inline std::string Trim(const std::string& text) {
   constexpr const char* kStrip = " \t\r\n\v\f\"";
   const auto b = text.find_first_not_of(kStrip), e = text.find_last_not_of(kStrip);
   return b == std::string::npos ? std::string() : text.substr(b, e - b + 1);
+}
+
+/// The unit a column name ends in: in brackets ("Force (kN)" → "kN",
+/// "az [g]" → "g"), else after its last '_' ("az_g" → "g"); "" for none
+/// ("t").
+inline std::string UnitSuffix(const std::string& name) {
+  if (!name.empty() && (name.back() == ')' || name.back() == ']')) {
+    const auto open = name.rfind(name.back() == ')' ? '(' : '[');
+    if (open != std::string::npos) return Trim(name.substr(open + 1, name.size() - open - 2));
+  }
+  const auto underscore = name.rfind('_');
+  return underscore == std::string::npos ? std::string() : name.substr(underscore + 1);
 }
 
 /// `text` without a leading UTF-8 byte-order mark (spreadsheets write one;

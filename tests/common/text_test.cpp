@@ -150,6 +150,15 @@ TEST(Text, QuoteCellCutsALongCellBetweenCharacters) {
   EXPECT_EQ(q, "'" + std::string(59, 'a') + "…€€€a' (102 bytes)");
 }
 
+TEST(Text, UnitSuffixReadsTheUnitInBracketsOrAfterTheLastUnderscore) {
+  EXPECT_EQ(UnitSuffix("az_g"), "g");
+  EXPECT_EQ(UnitSuffix("Force (kN)"), "kN");
+  EXPECT_EQ(UnitSuffix("az [ g ]"), "g");
+  EXPECT_EQ(UnitSuffix("load_cell (N)"), "N");
+  EXPECT_EQ(UnitSuffix("t"), "");
+  EXPECT_EQ(UnitSuffix("odd)"), "");  // no opening bracket: no unit, and no '_'
+}
+
 TEST(Text, DelimiterHintNamesTheSeparatorOfALineThatIsNotCommaSeparated) {
   EXPECT_EQ(DelimiterHint("velocity_mps,force_N"), "");
   EXPECT_EQ(DelimiterHint("velocity (m/s), force (N)"), "");

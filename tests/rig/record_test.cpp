@@ -92,7 +92,11 @@ TEST(RigRecord, ColumnMappingParsesUnitsAndSign) {
   // Every unit of its quantity (common/units.h): load_daN and az_mg were read in N and m/s², unknown to this reader.
   EXPECT_DOUBLE_EQ(ColumnMapping::Parse("force_N=load_daN").scale, 10.0);
   EXPECT_DOUBLE_EQ(ColumnMapping::Parse("acc_mps2=az_mg").scale, 9.80665e-3);
-  EXPECT_DOUBLE_EQ(ColumnMapping::Parse("rel_m=stroke_rear").scale, 1.0);  // not a unit: the canonical's own
+  // A unit in brackets, as spreadsheets write it: "Force (kN)" was read in newtons, 1000 times too small.
+  EXPECT_DOUBLE_EQ(ColumnMapping::Parse("force_N=Force (kN)").scale, 1e3);
+  EXPECT_DOUBLE_EQ(ColumnMapping::Parse("acc_mps2=az [g]").scale, 9.80665);
+  EXPECT_DOUBLE_EQ(ColumnMapping::Parse("rel_m=stroke (rear)").scale, 1.0);  // not a unit: the canonical's own
+  EXPECT_DOUBLE_EQ(ColumnMapping::Parse("rel_m=stroke_rear").scale, 1.0);    // not a unit: the canonical's own
   EXPECT_EQ(ColumnMapping::Parse("acc_mps2=az_g").note, "");
   // A unit given against the name's is the user's word, taken and said.
   const ColumnMapping against = ColumnMapping::Parse("rel_m=-stroke_mm:in");
