@@ -46,19 +46,20 @@ inline const std::vector<Unit>& UnitsOf(Quantity q) {
   return acceleration;
 }
 
+/// a == b in ASCII, ignoring case.
+inline bool SameIgnoringCase(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i]))) return false;
+  }
+  return true;
+}
+
 /// The factor to SI of `unit`, in any case ("kN", "kn"); nullopt for a unit
 /// dampsel does not know (read as SI, it would be silently wrong).
 inline std::optional<double> UnitToSi(Quantity q, std::string_view unit) {
-  auto same = [unit](std::string_view name) {
-    if (name.size() != unit.size()) return false;
-    for (std::size_t i = 0; i < name.size(); ++i) {
-      if (std::tolower(static_cast<unsigned char>(name[i])) != std::tolower(static_cast<unsigned char>(unit[i])))
-        return false;
-    }
-    return true;
-  };
   for (const Unit& u : UnitsOf(q))
-    if (same(u.name)) return u.to_si;
+    if (SameIgnoringCase(u.name, unit)) return u.to_si;
   return std::nullopt;
 }
 
@@ -76,11 +77,7 @@ inline std::string UnitNames(Quantity q) {
 /// the words (case-insensitive; the first word that matches is taken).
 inline std::optional<std::string> UnitAfterWord(const std::string& name, const std::vector<std::string_view>& words) {
   for (std::string_view word : words) {
-    if (name.size() < word.size()) continue;
-    bool match = true;
-    for (std::size_t i = 0; i < word.size() && match; ++i)
-      match = std::tolower(static_cast<unsigned char>(name[i])) == std::tolower(static_cast<unsigned char>(word[i]));
-    if (!match) continue;
+    if (name.size() < word.size() || !SameIgnoringCase(std::string_view(name).substr(0, word.size()), word)) continue;
     std::string unit;
     for (char c : name.substr(word.size()))
       if (c != '_' && c != ' ' && c != '(' && c != ')' && c != '[' && c != ']' && c != '-') unit += c;
