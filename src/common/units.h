@@ -107,4 +107,14 @@ inline std::vector<std::string> InOtherUnits(const std::vector<std::string>& hea
   return found;
 }
 
+/// " ('acc_g' is there: --column KEY=acc_g reads it)" for each column
+/// InOtherUnits finds, for the message on a missing `name`.
+inline std::string InOtherUnitsHint(const std::vector<std::string>& header, const std::string& name, Quantity q,
+                                    const std::string& key) {
+  std::string hint;
+  for (const std::string& other : InOtherUnits(header, name, q))
+    hint += " ('" + other + "' is there: --column " + key + "=" + other + " reads it)";
+  return hint;
+}
+
 }  // namespace dampsel

@@ -64,8 +64,11 @@ void AccelerationFileOptions::Validate() const {
 AccelerationRecord ParseAccelerationFile(const std::string& path, std::istream& in, const AccelerationFileOptions& o) {
   o.Validate();
   RecordColumn acc{"acc", "acc_mps2", 0.0, ""}, time{"t", "t_s", 0.0, ""};
-  bool time_given = false;
-  for (const RecordColumn& c : o.columns) (c.role == "acc" ? acc : time) = c, time_given |= c.role == "t";
+  bool acc_given = false, time_given = false;
+  for (const RecordColumn& c : o.columns) {
+    (c.role == "acc" ? acc : time) = c;
+    (c.role == "acc" ? acc_given : time_given) = true;
+  }
   // With --sample-rate a file has no time column to read, unless it has the
   // usual one all the same: then it is read, and the rate must agree with it.
   const bool rate_given = o.sample_rate_hz > 0.0;
@@ -96,14 +99,9 @@ AccelerationRecord ParseAccelerationFile(const std::string& path, std::istream& 
       // A default column missing in its unit and there in another ("acc_g"): the mapping that reads it.
       auto elsewhere = [&header](const std::string& role, std::initializer_list<const char*> defaults) {
         std::string hint;
-        for (const char* name : defaults) {
-          for (const std::string& other : InOtherUnits(header, name, QuantityOf(role)))
-            hint += " ('" + other + "' is there: --column " + role + "=" + other + " reads it)";
-        }
+        for (const char* name : defaults) hint += InOtherUnitsHint(header, name, QuantityOf(role), role);
         return hint;
       };
-      const bool acc_given =
-          std::any_of(o.columns.begin(), o.columns.end(), [](const RecordColumn& c) { return c.role == "acc"; });
       std::string missing;
       if (iacc < 0) {
         missing = "'" + acc.source + "' (acceleration; --column acc=NAME:UNIT)" +

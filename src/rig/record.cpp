@@ -185,8 +185,7 @@ RigRecord ParseRigRecord(const std::string& path, std::istream& in, const RigRea
         missing += source + "'" + (source == name ? "" : " (mapped to " + name + ")");
         if (source != name) continue;
         // The quantity in another of its units ("rel_mm"), which a mapping reads by its name.
-        for (const std::string& other : InOtherUnits(header, name, QuantityOf(name)))
-          missing += " ('" + other + "' is there: --column " + name + "=" + other + " reads it)";
+        missing += InOtherUnitsHint(header, name, QuantityOf(name), name);
       }
       if (!missing.empty()) {
         throw std::invalid_argument(where + "missing column" + (missing.find(", '") == std::string::npos ? " " : "s ") +
