@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "catalogue/dyno_file.h"
+#include "common/text.h"
 #include "damper/fit.h"
 
 namespace dampsel::catalogue {
@@ -101,11 +102,7 @@ void ImportEntry(Database& db, const std::filesystem::path& base, const json& f,
   }
   // A value read by the command line's own parser, its error located at the key.
   auto value_of = [&where](const std::string& key, const std::string& value, auto parse) {
-    try {
-      return parse(value);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(where + "/" + key + ": " + e.what());
-    }
+    return ParsedAt(where + "/" + key, value, parse);
   };
   CurveFileOptions o;
   o.format = value_of("format", Str(f, "format", where), CurveFormatFromString);

@@ -8,6 +8,7 @@
 #include "catalogue/dyno_file.h"
 #include "cli/catalogue_access.h"
 #include "cli/catalogue_commands.h"
+#include "common/text.h"
 #include "common/units.h"
 #include "report/import_output.h"
 
@@ -104,23 +105,15 @@ Command SetupImportCurves(CLI::App& import, ImportCurvesOptions* o) {
 }
 
 int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
-  // A flag's value, its error named by the flag.
-  auto parsed = [](const char* flag, const std::string& value, auto parse) {
-    try {
-      return parse(value);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(std::string(flag) + ": " + e.what());
-    }
-  };
   catalogue::CurveFileOptions fo;
-  fo.format = parsed("--format", o.format, catalogue::CurveFormatFromString);
+  fo.format = ParsedAt("--format", o.format, catalogue::CurveFormatFromString);
   if (!o.velocity_unit.empty())
-    fo.velocity_to_mps = parsed("--velocity-unit", o.velocity_unit, catalogue::VelocityUnitToMps);
-  if (!o.force_unit.empty()) fo.force_to_N = parsed("--force-unit", o.force_unit, catalogue::ForceUnitToN);
+    fo.velocity_to_mps = ParsedAt("--velocity-unit", o.velocity_unit, catalogue::VelocityUnitToMps);
+  if (!o.force_unit.empty()) fo.force_to_N = ParsedAt("--force-unit", o.force_unit, catalogue::ForceUnitToN);
   fo.positive_velocity_is_extension = o.positive_velocity == "extension";
   fo.setting = o.setting;
   fo.row = o.row;
-  for (const std::string& r : o.repairs) fo.repairs.insert(parsed("--repair", r, catalogue::RepairRuleFromString));
+  for (const std::string& r : o.repairs) fo.repairs.insert(ParsedAt("--repair", r, catalogue::RepairRuleFromString));
   std::string options = "format=" + o.format;
   if (!o.velocity_unit.empty()) options += " velocity_unit=" + o.velocity_unit;
   if (!o.force_unit.empty()) options += " force_unit=" + o.force_unit;

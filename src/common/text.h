@@ -84,6 +84,17 @@ inline std::string UnitSuffix(const std::string& name) {
   return underscore == std::string::npos ? std::string() : name.substr(underscore + 1);
 }
 
+/// parse(value), a refusal (std::invalid_argument) prefixed with where the
+/// value was given: a flag ("--velocity-unit: …") or a file's key.
+template <class Parse>
+auto ParsedAt(const std::string& where, const std::string& value, Parse parse) {
+  try {
+    return parse(value);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(where + ": " + e.what());
+  }
+}
+
 /// `text` without a leading UTF-8 byte-order mark (spreadsheets write one;
 /// left in, it would make the first header name differ invisibly).
 inline std::string WithoutBom(const std::string& text) {
