@@ -10,6 +10,7 @@
 
 #include "catalogue/dyno_file.h"
 #include "common/text.h"
+#include "common/units.h"
 #include "damper/fit.h"
 
 namespace dampsel::catalogue {
@@ -126,8 +127,10 @@ void ImportEntry(Database& db, const std::filesystem::path& base, const json& f,
   DamperInfo file_info = info;
   file_info.source_path = Str(f, "source_path", where, false);
   std::ostringstream options;
-  options << "format=" << Str(f, "format", where) << " velocity_unit=" << Str(f, "velocity_unit", where)
-          << " force_unit=" << Str(f, "force_unit", where) << " repairs=" << repairs;
+  options << "format=" << Str(f, "format", where)
+          << " velocity_unit=" << CanonicalUnit(Quantity::kVelocity, Str(f, "velocity_unit", where)).value_or("")
+          << " force_unit=" << CanonicalUnit(Quantity::kForce, Str(f, "force_unit", where)).value_or("")
+          << " repairs=" << repairs;
   if (!o.row.empty()) options << " row=" << o.row;
   ImportRequest req{&parsed, ImportHash((base / rel).string(), o.row), options.str(), file_info, true};
   const ImportSummary s = ImportCurves(db, req);  // fits each new branch

@@ -102,7 +102,8 @@ struct DynoImportRequest {
   std::string setting;
   std::map<std::string, double> adjusters;
   std::optional<double> gas_pressure_psi;
-  nlohmann::json metadata;  // file-name fields, filter, columns
+  nlohmann::json metadata;         // file-name fields, filter, columns
+  std::vector<std::string> notes;  // the file's, for the user (DynoFile::notes)
 };
 ImportSummary ImportDyno(Database& db, const DynoImportRequest& request, bool dry_run = false);
 

@@ -30,31 +30,37 @@ int Find(const std::vector<std::string>& header, const std::string& wanted, cons
 }
 
 // A column that starts with one of `words` ("Force (lbf)",
-// "displacement_in"): the first whose name gives a unit of `quantity` (so
+// "displacement_in"): the first whose name gives a unit `known` takes (so
 // that a raw "Force (V)" beside "Force (N)" is passed over), else the first
 // that gives none, else the first (whose unit ChannelUnit then refuses,
 // named); -1 for none.
-int FindByWord(const std::vector<std::string>& header, const std::vector<std::string_view>& words, Quantity quantity) {
+template <class Known>
+int FindByWord(const std::vector<std::string>& header, const std::vector<std::string_view>& words, Known known) {
   int unitless = -1, other = -1;
   for (std::size_t j = 0; j < header.size(); ++j) {
     const auto unit = UnitAfterWord(header[j], words);
     if (!unit) continue;
-    if (UnitToSi(quantity, *unit)) return static_cast<int>(j);
+    if (known(*unit)) return static_cast<int>(j);
     if (unit->empty() && unitless < 0) unitless = static_cast<int>(j);
     if (other < 0) other = static_cast<int>(j);
   }
   return unitless >= 0 ? unitless : other;
 }
 
-// The factor to SI of a channel: the flag's unit when given, else the unit
-// the column's name gives after its word ("Displacement (mm)", "force_kN";
-// "D", "x" and "F" name none). `what` is "length" or "force".
-double ChannelUnit(Quantity quantity, const char* what, const std::string& flag_unit, const std::string& column,
-                   const std::vector<std::string_view>& words, const std::string& flag,
-                   const std::string& column_flag) {
+int FindByWord(const std::vector<std::string>& header, const std::vector<std::string_view>& words, Quantity quantity) {
+  return FindByWord(header, words, [quantity](std::string_view u) { return UnitToSi(quantity, u).has_value(); });
+}
+
+// A channel's unit: the flag's when given, else the one the column's name
+// gives after its word ("Displacement (mm)", "force_kN"; "D", "x" and "F"
+// name none), looked up by `find` (a factor to SI, or a temperature unit);
+// `units` lists them and `what` is "length", "force" or "temperature".
+template <class Find>
+auto ChannelUnit(Find find, const std::string& units, const char* what, const std::string& flag_unit,
+                 const std::string& column, const std::vector<std::string_view>& words, const std::string& flag,
+                 const std::string& column_flag) {
   const std::string unit = !flag_unit.empty() ? flag_unit : UnitAfterWord(column, words).value_or("");
-  if (const auto k = UnitToSi(quantity, unit)) return *k;
-  const std::string units = UnitNames(quantity);
+  if (const auto k = find(unit)) return *k;
   if (!flag_unit.empty()) {
     throw std::invalid_argument(flag + ": '" + flag_unit + "' is not a " + what + " unit dampsel knows; give one of " +
                                 units);
@@ -67,6 +73,14 @@ double ChannelUnit(Quantity quantity, const char* what, const std::string& flag_
   throw std::invalid_argument("column '" + column + "' names no unit; give " + flag + " (" + units + ")");
 }
 
+// The factor to SI of a length or force channel.
+double ChannelUnit(Quantity quantity, const char* what, const std::string& flag_unit, const std::string& column,
+                   const std::vector<std::string_view>& words, const std::string& flag,
+                   const std::string& column_flag) {
+  return ChannelUnit([quantity](std::string_view u) { return UnitToSi(quantity, u); }, UnitNames(quantity), what,
+                     flag_unit, column, words, flag, column_flag);
+}
+
 const std::vector<std::string_view> kTimeWords = {"time", "t_"};
 
 // The time column's unit: the one its name gives after its word ("time_ms",
@@ -77,6 +91,7 @@ double TimeUnit(const std::string& column) {
 
 const std::vector<std::string_view> kDisplacementWords = {"displacement", "position"};
 const std::vector<std::string_view> kForceWords = {"force", "load"};
+const std::vector<std::string_view> kTemperatureWords = {"temperature", "temp"};
 
 // Days from 1970-01-01 of a proleptic Gregorian date (H. Hinnant's algorithm).
 long long DaysFromCivil(int y, int m, int d) {
@@ -137,7 +152,9 @@ DynoFile ParseDynoFile(const std::string& path, std::istream& in, const DynoFile
   };
   const int ix = channel(o.displacement_column, kDisplacementWords, Quantity::kLength, {"D", "x"});
   const int iforce = channel(o.force_column, kForceWords, Quantity::kForce, {"F"});
-  const int itemp = Find(header, o.temperature_column, {"Temperature (C)", "temperature_C"});
+  const auto known_temperature = [](std::string_view u) { return FindTemperatureUnit(u) != nullptr; };
+  int itemp = o.temperature_column.empty() ? FindByWord(header, kTemperatureWords, known_temperature)
+                                           : Find(header, o.temperature_column, {});
   // Every missing column named at once.
   std::string missing;
   auto need = [&missing](int index, const std::string& given, const std::string& what) {
@@ -155,14 +172,29 @@ DynoFile ParseDynoFile(const std::string& path, std::istream& in, const DynoFile
   f.time_column = header[static_cast<std::size_t>(it)];
   f.displacement_column = header[static_cast<std::size_t>(ix)];
   f.force_column = header[static_cast<std::size_t>(iforce)];
+  if (itemp >= 0 && o.temperature_column.empty() && o.temperature_unit.empty() &&
+      !known_temperature(UnitAfterWord(header[static_cast<std::size_t>(itemp)], kTemperatureWords).value_or(""))) {
+    // Optional, so not an error; but said, not dropped in silence (nor read as °C).
+    const std::string& column = header[static_cast<std::size_t>(itemp)];
+    const std::string unit = UnitAfterWord(column, kTemperatureWords).value_or("");
+    f.notes.push_back(
+        "column '" + column + "' is not read as the run's temperature: " +
+        (unit.empty() ? std::string("it names no unit") : "its unit '" + unit + "' is not one dampsel knows") +
+        " (--temperature-unit " + TemperatureUnitNames() + " reads it)");
+    itemp = -1;
+  }
   if (itemp >= 0) f.temperature_column = header[static_cast<std::size_t>(itemp)];
   const double kt = TimeUnit(f.time_column);
   double kx = 1.0, kf = 1.0;
+  TemperatureUnit kc{"C", 1.0, 0.0};
   try {
     kx = ChannelUnit(Quantity::kLength, "length", o.displacement_unit, f.displacement_column, kDisplacementWords,
                      "--displacement-unit", "--displacement-column");
     kf = ChannelUnit(Quantity::kForce, "force", o.force_unit, f.force_column, kForceWords, "--force-unit",
                      "--force-column");
+    if (itemp >= 0)
+      kc = ChannelUnit(FindTemperatureUnit, TemperatureUnitNames(), "temperature", o.temperature_unit,
+                       f.temperature_column, kTemperatureWords, "--temperature-unit", "--temperature-column");
   } catch (const std::invalid_argument& e) {
     throw fail(n, 0, e.what());
   }
@@ -199,7 +231,7 @@ DynoFile ParseDynoFile(const std::string& path, std::istream& in, const DynoFile
     f.sample_lines.push_back(n);
     f.samples.displacement_m.push_back(kx * number(ix, "displacement"));
     f.samples.force_N.push_back(kf * number(iforce, "force"));
-    if (itemp >= 0) f.samples.temperature_C.push_back(number(itemp, "temperature"));
+    if (itemp >= 0) f.samples.temperature_C.push_back(kc.scale * number(itemp, "temperature") + kc.offset_C);
   }
   if (f.samples.time_s.size() < 16) throw fail(n, 0, "fewer than 16 samples");
   return f;
@@ -222,11 +254,18 @@ DynoImportRequest PrepareDynoImport(const std::string& path, const DynoFileOptio
   std::ostringstream options;
   options << "cutoff_hz=" << po.cutoff_hz << " bins=" << po.bins << " remove_gas_force=" << po.remove_gas_force
           << " time=" << f.time_column << " displacement=" << f.displacement_column << " force=" << f.force_column;
+  // A unit flag changes the reading of the same bytes, so it is part of what was asked (in one spelling).
+  if (!fo.displacement_unit.empty())
+    options << " displacement_unit=" << CanonicalUnit(Quantity::kLength, fo.displacement_unit).value_or("");
+  if (!fo.force_unit.empty()) options << " force_unit=" << CanonicalUnit(Quantity::kForce, fo.force_unit).value_or("");
+  if (!fo.temperature_column.empty()) options << " temperature=" << f.temperature_column;
+  if (!fo.temperature_unit.empty()) options << " temperature_unit=" << FindTemperatureUnit(fo.temperature_unit)->name;
   r.options_text = options.str();
   r.damper = std::move(damper);
   r.setting = std::move(setting);
   r.adjusters = std::move(adjusters);
   r.gas_pressure_psi = gas_pressure_psi;
+  r.notes = f.notes;
   r.metadata = {{"cutoff_hz", po.cutoff_hz},
                 {"filter", "2nd-order Butterworth, forward-backward"},
                 {"bins", po.bins},

@@ -19,6 +19,7 @@ struct DynoFileOptions {
   std::string time_column, displacement_column, force_column, temperature_column;  // empty: detect
   std::string displacement_unit;  // a length unit (common/units.h); empty: from the column name
   std::string force_unit;         // a force unit likewise
+  std::string temperature_unit;   // C, F or K (common/units.h); empty: from the column name
 };
 
 struct DynoFile {
@@ -26,6 +27,7 @@ struct DynoFile {
   damper::DynoSamples samples;
   std::vector<int> sample_lines;  // the file's line of each sample
   std::string time_column, displacement_column, force_column, temperature_column;
+  std::vector<std::string> notes;  // what was found and not read (a temperature in no unit dampsel knows)
 };
 
 /// Throws std::invalid_argument with "path:line:column: ..." on bad input.

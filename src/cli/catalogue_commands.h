@@ -39,7 +39,7 @@ struct ImportDynoOptions {
   int bins = 12;
   bool keep_gas_force = false;
   std::string time_column, displacement_column, force_column, temperature_column;
-  std::string displacement_unit, force_unit;
+  std::string displacement_unit, force_unit, temperature_unit;
   bool dry_run = false, json = false;
 };
 Command SetupImportDyno(CLI::App& import, ImportDynoOptions* options);

@@ -115,8 +115,11 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
   fo.row = o.row;
   for (const std::string& r : o.repairs) fo.repairs.insert(ParsedAt("--repair", r, catalogue::RepairRuleFromString));
   std::string options = "format=" + o.format;
-  if (!o.velocity_unit.empty()) options += " velocity_unit=" + o.velocity_unit;
-  if (!o.force_unit.empty()) options += " force_unit=" + o.force_unit;
+  // Recorded in one spelling per reading, so that "mm/s" and "MM/S" are the same import.
+  if (!o.velocity_unit.empty())
+    options += " velocity_unit=" + CanonicalUnit(Quantity::kVelocity, o.velocity_unit).value_or(o.velocity_unit);
+  if (!o.force_unit.empty())
+    options += " force_unit=" + CanonicalUnit(Quantity::kForce, o.force_unit).value_or(o.force_unit);
   options += " positive_velocity=" + o.positive_velocity;
   for (const std::string& r : o.repairs) options += " repair=" + r;
   if (!o.row.empty()) options += " row=" + o.row;
@@ -185,6 +188,8 @@ Command SetupImportDyno(CLI::App& import, ImportDynoOptions* o) {
                   "One of " + UnitNames(Quantity::kLength) + " (default: from the column name)");
   app->add_option("--force-unit", o->force_unit,
                   "One of " + UnitNames(Quantity::kForce) + " (default: from the column name)");
+  app->add_option("--temperature-unit", o->temperature_unit,
+                  "One of " + TemperatureUnitNames() + " (default: from the column name)");
   app->add_option("--licence", o->licence, "Licence of the data")->capture_default_str();
   app->add_flag("--dry-run", o->dry_run, "Check everything, write nothing");
   app->add_flag("--json", o->json, "Print the result as JSON");
@@ -196,8 +201,8 @@ int RunImportDyno(const ImportDynoOptions& o, std::ostream& out) {
   for (const std::string& a : o.adjusters) all += (all.empty() ? "" : ",") + a;
   const std::map<std::string, double> adjusters =
       all.empty() ? std::map<std::string, double>{} : ParseAssignments(all, "--adjuster");
-  catalogue::DynoFileOptions fo{o.time_column,        o.displacement_column, o.force_column,
-                                o.temperature_column, o.displacement_unit,   o.force_unit};
+  catalogue::DynoFileOptions fo{o.time_column,       o.displacement_column, o.force_column,    o.temperature_column,
+                                o.displacement_unit, o.force_unit,          o.temperature_unit};
   damper::DynoOptions po;
   po.cutoff_hz = o.cutoff_hz;
   po.bins = o.bins;
@@ -222,6 +227,7 @@ int RunImportDyno(const ImportDynoOptions& o, std::ostream& out) {
       const catalogue::ImportSummary s = catalogue::ImportDyno(db, req, o.dry_run);
       const damper::DynoResult& d = req.result;
       report::ImportedFile file = report::ImportedFileOf(path, s, info.make + " " + info.model);
+      file.notes = req.notes;
       file.dyno = report::DynoImportFigures{label,
                                             d.half_cycles_used / 2,
                                             d.sample_rate_hz,

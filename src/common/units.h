@@ -46,6 +46,24 @@ inline const std::vector<Unit>& UnitsOf(Quantity q) {
   return acceleration;
 }
 
+/// A temperature unit. Its reading is affine (°C = scale·x + offset_C), so it
+/// has a table of its own; dampsel stores temperatures in °C.
+struct TemperatureUnit {
+  const char* name;
+  double scale, offset_C;
+};
+
+inline const std::vector<TemperatureUnit>& TemperatureUnits() {
+  static const std::vector<TemperatureUnit> units = {{"C", 1.0, 0.0},
+                                                     {"degC", 1.0, 0.0},
+                                                     {"°C", 1.0, 0.0},
+                                                     {"F", 5.0 / 9.0, -32.0 * 5.0 / 9.0},
+                                                     {"degF", 5.0 / 9.0, -32.0 * 5.0 / 9.0},
+                                                     {"°F", 5.0 / 9.0, -32.0 * 5.0 / 9.0},
+                                                     {"K", 1.0, -273.15}};
+  return units;
+}
+
 /// a == b in ASCII, ignoring case.
 inline bool SameIgnoringCase(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
@@ -60,6 +78,32 @@ inline bool SameIgnoringCase(std::string_view a, std::string_view b) {
 inline std::optional<double> UnitToSi(Quantity q, std::string_view unit) {
   for (const Unit& u : UnitsOf(q))
     if (SameIgnoringCase(u.name, unit)) return u.to_si;
+  return std::nullopt;
+}
+
+/// The temperature unit spelled `unit` ("C", "degf", "°C", "K"), in any
+/// case; nullptr for one dampsel does not know.
+inline const TemperatureUnit* FindTemperatureUnit(std::string_view unit) {
+  for (const TemperatureUnit& u : TemperatureUnits())
+    if (SameIgnoringCase(u.name, unit)) return &u;
+  return nullptr;
+}
+
+/// "C, degC, °C, F, degF, °F, K", for a message.
+inline std::string TemperatureUnitNames() {
+  std::string list;
+  for (const TemperatureUnit& u : TemperatureUnits()) list += (list.empty() ? "" : ", ") + std::string(u.name);
+  return list;
+}
+
+/// The first name the table gives `unit`'s factor ("MM/S" and "mmps" give
+/// "mm/s", "lb" gives "lbf"): one spelling per reading, for what an import
+/// records; nullopt for a unit dampsel does not know.
+inline std::optional<std::string> CanonicalUnit(Quantity q, std::string_view unit) {
+  const std::optional<double> k = UnitToSi(q, unit);
+  if (!k) return std::nullopt;
+  for (const Unit& u : UnitsOf(q))
+    if (u.to_si == *k) return std::string(u.name);
   return std::nullopt;
 }
 

@@ -447,7 +447,7 @@ void WriteText(const ShowOutput& s, const TextOptions& text, std::ostream& out) 
       auto opt = [](const std::optional<double>& x) { return x ? ToText(*x, 4) : std::string("-"); };
       t.push_back({r.setting, ToText(r.sample_rate_hz, 4), ToText(r.duration_s, 4), std::to_string(r.cycles),
                    ToText(r.peak_speed_mps, 3), opt(r.gas_pressure_psi),
-                   opt(r.temperature_min_C) + "–" + opt(r.temperature_max_C)});
+                   r.temperature_min_C ? opt(r.temperature_min_C) + "–" + opt(r.temperature_max_C) : "-"});
     }
     PrintTable(out,
                {"setting", "rate [Hz]", "duration [s]", "cycles", "peak speed [m/s]", "gas [psi]", "temperature [°C]"},

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <initializer_list>
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace dampsel::catalogue {
 namespace {
@@ -11,6 +13,25 @@ namespace {
 DynoFile Parse(const std::string& text, const DynoFileOptions& options = {}) {
   std::istringstream in(text);
   return ParseDynoFile("run.csv", in, options);
+}
+
+// `o` with each field set. Assigned from std::string: g++ 12 warns falsely
+// (-Wrestrict) on assigning a one-letter literal, and -Wextra on designated
+// initializers that leave fields out.
+DynoFileOptions With(std::initializer_list<std::pair<std::string DynoFileOptions::*, std::string>> fields) {
+  DynoFileOptions o;
+  for (const auto& [field, value] : fields) o.*field = value;
+  return o;
+}
+
+// The refusal of `text`, or "" when it parses.
+std::string Refusal(const std::string& text, const DynoFileOptions& options = {}) {
+  try {
+    Parse(text, options);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
 }
 
 // 16 samples of x = 1, 2, … and F = 10, 20, … in the header's units.
@@ -34,34 +55,56 @@ TEST(DynoFile, TakesTheUnitEachColumnNamesAndPassesOverRawChannels) {
   EXPECT_DOUBLE_EQ(si.samples.displacement_m[1], 0.02);
   EXPECT_DOUBLE_EQ(si.samples.force_N[1], 20e3);
   // A flag's unit is the user's word over the name's.
-  DynoFileOptions mm;
-  mm.displacement_unit = "mm";
+  const DynoFileOptions mm = With({{&DynoFileOptions::displacement_unit, "mm"}});
   EXPECT_DOUBLE_EQ(Parse(Samples("t,a,position_cm,b,force_kN"), mm).samples.displacement_m[1], 2e-3);
-  try {
-    Parse(Samples("t,a,x,b,Force (V)"));
-    FAIL() << "a force in volts was read";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "run.csv:1: column 'x' names no unit; give --displacement-unit (m, mm, cm, in, km)");
-  }
-  try {
-    Parse(Samples("t,a,x,b,Force (V)"), mm);
-    FAIL() << "a force in volts was read";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "run.csv:1: column 'Force (V)': its unit 'V' is not a force unit dampsel knows (N, kN, daN, lbf, lb, "
-              "kgf, kp); name the channel in one of them (--force-column) or give --force-unit");
-  }
+  EXPECT_EQ(Refusal(Samples("t,a,x,b,Force (V)")),
+            "run.csv:1: column 'x' names no unit; give --displacement-unit (m, mm, cm, in, km)");
+  EXPECT_EQ(Refusal(Samples("t,a,x,b,Force (V)"), mm),
+            "run.csv:1: column 'Force (V)': its unit 'V' is not a force unit dampsel knows (N, kN, daN, lbf, lb, "
+            "kgf, kp); name the channel in one of them (--force-column) or give --force-unit");
   // The time in the unit its name gives ("time_ms" was no time column; "t_us" named was read in seconds).
-  DynoFileOptions units;
-  units.displacement_unit = "mm";
-  units.force_unit = "N";
+  const DynoFileOptions units =
+      With({{&DynoFileOptions::displacement_unit, "mm"}, {&DynoFileOptions::force_unit, "N"}});
   const DynoFile ms = Parse(Samples("time_ms,a,x,b,F"), units);
   EXPECT_EQ(ms.time_column, "time_ms");
   EXPECT_DOUBLE_EQ(ms.samples.time_s[1], 1e-5);
   EXPECT_EQ(Parse(Samples("Time (s),a,x,b,F"), units).time_column, "Time (s)");
-  units.time_column = "t_us";
-  EXPECT_DOUBLE_EQ(Parse(Samples("t_us,a,x,b,F"), units).samples.time_s[1], 1e-8);
+  const DynoFileOptions us = With({{&DynoFileOptions::time_column, "t_us"},
+                                   {&DynoFileOptions::displacement_unit, "mm"},
+                                   {&DynoFileOptions::force_unit, "N"}});
+  EXPECT_DOUBLE_EQ(Parse(Samples("t_us,a,x,b,F"), us).samples.time_s[1], 1e-8);
+}
+
+// The temperature was found only as "Temperature (C)" or "temperature_C", and a
+// column named with --temperature-column was read in °C whatever its unit.
+TEST(DynoFile, ReadsTheTemperatureInTheUnitItsNameGives) {
+  const auto celsius = [](const DynoFile& f) { return f.samples.temperature_C.at(0); };
+  // By its word, passing over a raw channel: 9 °F.
+  const DynoFile f = Parse(Samples("t,Temperature (V),position_mm,Temp (F),force_N"));
+  EXPECT_EQ(f.temperature_column, "Temp (F)");
+  EXPECT_DOUBLE_EQ(celsius(f), (9.0 - 32.0) * 5.0 / 9.0);
+  EXPECT_DOUBLE_EQ(celsius(Parse(Samples("t,temperature_K,position_mm,b,force_N"))), 7.0 - 273.15);
+  EXPECT_DOUBLE_EQ(celsius(Parse(Samples("t,Temperature (°C),position_mm,b,force_N"))), 7.0);
+  // Named, in its name's unit.
+  const DynoFileOptions named = With({{&DynoFileOptions::temperature_column, "Temp (F)"}});
+  EXPECT_DOUBLE_EQ(celsius(Parse(Samples("t,a,position_mm,Temp (F),force_N"), named)), (9.0 - 32.0) * 5.0 / 9.0);
+  // Found but in no unit: optional, so not read, and said.
+  const DynoFile unitless = Parse(Samples("t,temperature,position_mm,b,force_N"));
+  EXPECT_TRUE(unitless.samples.temperature_C.empty());
+  ASSERT_EQ(unitless.notes.size(), 1u);
+  EXPECT_EQ(unitless.notes[0],
+            "column 'temperature' is not read as the run's temperature: it names no unit (--temperature-unit C, "
+            "degC, °C, F, degF, °F, K reads it)");
+  const DynoFileOptions kelvin = With({{&DynoFileOptions::temperature_unit, "k"}});
+  EXPECT_DOUBLE_EQ(celsius(Parse(Samples("t,temperature,position_mm,b,force_N"), kelvin)), 7.0 - 273.15);
+  // Named in no unit, or a flag with no unit dampsel knows: refused at the header.
+  EXPECT_EQ(
+      Refusal(Samples("t,a,position_mm,probe_3,force_N"), With({{&DynoFileOptions::temperature_column, "probe_3"}})),
+      "run.csv:1: column 'probe_3' names no unit; give --temperature-unit (C, degC, °C, F, degF, °F, K)");
+  EXPECT_EQ(Refusal(Samples("t,a,position_mm,probe_3,force_N"), With({{&DynoFileOptions::temperature_column, "probe_3"},
+                                                                      {&DynoFileOptions::temperature_unit, "R"}})),
+            "run.csv:1: --temperature-unit: 'R' is not a temperature unit dampsel knows; give one of C, degC, °C, "
+            "F, degF, °F, K");
 }
 
 }  // namespace

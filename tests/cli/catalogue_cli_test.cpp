@@ -516,9 +516,15 @@ TEST_F(CatalogueCli, ReimportAskedDifferentlyIsRefused) {
     args.insert(args.end(), more.begin(), more.end());
     return args;
   };
-  ASSERT_EQ(Invoke(with({"--setting", "s1"})).code, kExitOk);
+  ASSERT_EQ(Invoke(with({"--setting", "s1", "--velocity-unit", "m/s"})).code, kExitOk);
   const std::string before = ContentHash();
-  EXPECT_NE(Invoke(with({"--setting", "s1"})).out.find("already imported"), std::string::npos);
+  // The same unit in another spelling is the same import (stored as typed, "mps" and "m/s" differed).
+  for (const char* same : {"m/s", "M/S", "mps"}) {
+    EXPECT_NE(Invoke(with({"--setting", "s1", "--velocity-unit", same})).out.find("already imported"),
+              std::string::npos)
+        << same;
+  }
+  EXPECT_EQ(ContentHash(), before);
   for (const auto& [more, words] : std::vector<std::pair<std::vector<std::string>, std::string>>{
            {{"--setting", "s2"}, "this import asks for Acme P / s2; format=auto positive_velocity=extension."},
            {{"--setting", "s1", "--velocity-unit", "mm/s"}, "asks for Acme P / s1; format=auto velocity_unit=mm/s"},
@@ -526,7 +532,9 @@ TEST_F(CatalogueCli, ReimportAskedDifferentlyIsRefused) {
     const Result r = Invoke(with(more));
     EXPECT_EQ(r.code, kExitUsageError) << words;
     EXPECT_NE(r.err.find("plain.csv: these bytes were imported before (import #"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find(": Acme P / s1; format=auto positive_velocity=extension), and"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(": Acme P / s1; format=auto velocity_unit=m/s positive_velocity=extension), and"),
+              std::string::npos)
+        << r.err;
     EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("first delete setting "), std::string::npos) << r.err;
     EXPECT_EQ(ContentHash(), before);
@@ -807,6 +815,13 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
       << nan_label.err;
   const Result again = Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D"});
   EXPECT_NE(again.out.find("already imported"), std::string::npos);
+  EXPECT_EQ(ContentHash(), before);
+  // A unit flag reads the same bytes differently: it said "already imported" and kept the forces in newtons.
+  const Result lbf =
+      Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D", "--force-unit", "LB"});
+  EXPECT_EQ(lbf.code, kExitUsageError);
+  EXPECT_NE(lbf.err.find("force=force_N), and this import asks for Acme D / run; "), std::string::npos) << lbf.err;
+  EXPECT_NE(lbf.err.find("force=force_N force_unit=lbf. Nothing was written"), std::string::npos) << lbf.err;
   EXPECT_EQ(ContentHash(), before);
   const Result other = Invoke({"import", "dyno", good, "--db", db_, "--make", "Acme", "--model", "D2"});
   EXPECT_EQ(other.code, kExitUsageError);

@@ -22,6 +22,21 @@ TEST(Units, EveryUnitOfAQuantityConvertsInAnyCase) {
   EXPECT_EQ(UnitNames(Quantity::kLength), "m, mm, cm, in, km");
 }
 
+// What an import records: one spelling per reading, the table's first of its factor.
+TEST(Units, OneCanonicalSpellingPerReading) {
+  EXPECT_EQ(CanonicalUnit(Quantity::kVelocity, "MM/S"), "mm/s");
+  EXPECT_EQ(CanonicalUnit(Quantity::kVelocity, "mmps"), "mm/s");
+  EXPECT_EQ(CanonicalUnit(Quantity::kVelocity, "ips"), "in/s");
+  EXPECT_EQ(CanonicalUnit(Quantity::kForce, "lb"), "lbf");
+  EXPECT_EQ(CanonicalUnit(Quantity::kForce, "KP"), "kgf");
+  EXPECT_EQ(CanonicalUnit(Quantity::kLength, "IN"), "in");
+  EXPECT_FALSE(CanonicalUnit(Quantity::kLength, "furlong"));
+  for (const Quantity q :
+       {Quantity::kTime, Quantity::kLength, Quantity::kVelocity, Quantity::kForce, Quantity::kAcceleration}) {
+    for (const Unit& u : UnitsOf(q)) EXPECT_EQ(UnitToSi(q, *CanonicalUnit(q, u.name)), u.to_si) << u.name;
+  }
+}
+
 TEST(Units, TheUnitAColumnNameWritesAfterItsWord) {
   const std::vector<std::string_view> velocity = {"velocity", "speed", "v"};
   EXPECT_EQ(UnitAfterWord("Velocity (mm/s)", velocity), "mm/s");
