@@ -18,6 +18,7 @@ void to_json(Json& j, const ListOutput& l) {
                     {"points", r.points},
                     {"source_repository", r.info.source_repository},
                     {"source_commit", r.info.source_commit},
+                    {"source_path", r.info.source_path},
                     {"licence", r.info.licence}});
   }
   j = {{"dampers", list}};
@@ -37,23 +38,25 @@ void from_json(const Json& j, ListOutput& l) {
     r.points = x.at("points").get<int>();
     r.info.source_repository = x.at("source_repository").get<std::string>();
     r.info.source_commit = x.at("source_commit").get<std::string>();
+    r.info.source_path = x.at("source_path").get<std::string>();
     r.info.licence = x.at("licence").get<std::string>();
     l.dampers.push_back(std::move(r));
   }
 }
 
 void WriteCsv(const ListOutput& l, std::ostream& out) {
-  out << "id,make,model,valving,adjustable,kind,settings,points,source_repository,source_commit,licence\n";
+  out << "id,make,model,valving,adjustable,kind,settings,points,source_repository,source_commit,source_path,licence\n";
   for (const auto& r : l.dampers) {
     out << r.id.value << ',' << CsvField(r.info.make) << ',' << CsvField(r.info.model) << ','
         << CsvField(r.info.valving) << ',' << (r.info.adjustable ? 1 : 0) << ',' << r.info.kind << ',' << r.settings
         << ',' << r.points << ',' << CsvField(r.info.source_repository) << ',' << r.info.source_commit << ','
-        << CsvField(r.info.licence) << '\n';
+        << CsvField(r.info.source_path) << ',' << CsvField(r.info.licence) << '\n';
   }
 }
 
 void WriteText(const ListOutput& l, const TextOptions& text, std::ostream& out) {
-  // 120 columns: the damper's names in one column, the source repository
+  // 120 columns: the damper's names in one column, the source (the
+  // repository of a shipped damper, the file a user's import read first)
   // and the licence's first clause ("BSD-3-Clause", "none stated")
   // shortened; --wide and --json give them whole.
   std::vector<std::vector<std::string>> table;
@@ -65,7 +68,7 @@ void WriteText(const ListOutput& l, const TextOptions& text, std::ostream& out) 
     const std::string licence = r.info.licence.empty() ? "not recorded" : r.info.licence;
     table.push_back({std::to_string(r.id.value), cut(r.info.DisplayName(), 36), r.info.adjustable ? "yes" : "no",
                      catalogue::ShortKind(r.info.kind), std::to_string(r.settings), std::to_string(r.points),
-                     cut(r.info.source_repository, 24, true),
+                     cut(r.info.source_repository.empty() ? r.info.source_path : r.info.source_repository, 24, true),
                      text.wide ? licence : Truncate(Trim(licence.substr(0, licence.find_first_of(";("))), 12)});
   }
   PrintTable(out, {"id", "damper", "adj.", "kind", "settings", "points", "source", "licence"}, table);

@@ -17,7 +17,9 @@ struct ListOutput {
 };
 
 /// {"dampers": [{id, make, model, valving, adjustable, kind, settings,
-/// points, source_repository, source_commit, licence}, …]}
+/// points, source_repository, source_commit, source_path, licence}, …]}
+/// (source_path: the path in the source repository, or the file a user's
+/// import read first)
 void to_json(Json& j, const ListOutput& l);
 void from_json(const Json& j, ListOutput& l);
 void WriteText(const ListOutput& l, const TextOptions& text, std::ostream& out);

@@ -269,7 +269,12 @@ TEST(Output, ListSimulateAndRunsRoundTrip) {
   l.dampers[0].info.adjustable = true;
   l.dampers[0].settings = 7;
   l.dampers[1].info.licence = "BSD-3-Clause; see LICENSE";
+  l.dampers[1].info.source_path = "rig/run 3.csv";
   ExpectRoundTrip(l);
+  // A user's import has no repository: the source is the file it read (the column was empty).
+  std::ostringstream text;
+  Write(l, Format::kText, text);
+  EXPECT_NE(text.str().find(" rig/run 3.csv "), std::string::npos) << text.str();
   std::ostringstream csv;
   Write(l, Format::kCsv, csv);
   EXPECT_NE(csv.str().find(",\"Öhlins\",\"TTX25 \"\"MkII\"\"\","), std::string::npos) << csv.str();
