@@ -87,7 +87,7 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
   }
   const road::RoadSignal road = spec.Generate(sampling, o.seed);
   report::EmulateOutput output;
-  output.vehicle_caveat = VehicleCaveat(o.vehicle);
+  output.vehicle_caveat = VehicleCaveat(o.vehicle, v.car);
   output.emulation = verify::Emulate(v, chosen.force, controller, road, eo);
   const verify::EmulationResult& e = output.emulation;
   if (!o.csv_path.empty()) {

@@ -156,7 +156,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   in.job = o.job;
   in.kinds = o.kinds;
   in.catalogue = path;
-  in.vehicle_caveat = VehicleCaveat(o.vehicle);
+  in.vehicle_caveat = VehicleCaveat(o.vehicle, v.car);
   in.left_out = left_out;
   in.settings_only = catalogue::WithoutAdjusterModel(dampers);
   if (!o.html.empty() || writable) {  // the report's rows (hashes the catalogue file)

@@ -84,7 +84,7 @@ int RunRide(const RideOptions& o, std::ostream& out) {
   const ChosenDamper chosen = ChooseDamper(o.damper);
   const bool random = spec.kind == road::RoadSpec::Kind::kIso8608;
   report::RideOutput result;
-  result.vehicle_caveat = VehicleCaveat(o.vehicle);
+  result.vehicle_caveat = VehicleCaveat(o.vehicle, v.car);
   result.damper = chosen.description;
   result.road = spec.ToString();
   result.speed_mps = o.speed_mps;

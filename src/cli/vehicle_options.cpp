@@ -179,15 +179,19 @@ void RequireInstalledDamper(const model::QuarterCar& car, const std::string& why
                               "; give the damping the vehicle has installed");
 }
 
-std::string VehicleCaveat(const VehicleOptions& o) {
-  if (o.file.empty()) return {};
+std::string VehicleCaveat(const VehicleOptions& o, const model::QuarterCar& car) {
+  std::string caveat;
+  for (const std::string& range : model::OutsideVehicleRanges(car))
+    caveat += (caveat.empty() ? "vehicle: " : "; ") + range;
+  if (!caveat.empty()) caveat += ".";
+  if (o.file.empty()) return caveat;
   const std::string path = VehicleFileOf(o.file);
   std::vector<std::string> left;  // the placeholders no flag replaced
   for (const std::string& name : ReadPreset(path).placeholders) {
     const auto i = static_cast<std::size_t>(FieldNamed(name) - model::QuarterCarFieldsBegin());
     if (!FlagGiven(o, i)) left.push_back(name);
   }
-  if (left.empty()) return {};
+  if (left.empty()) return caveat;
   std::string list, flags;
   for (std::size_t i = 0; i < left.size(); ++i) {
     const char* sep = i == 0 ? "" : i + 1 == left.size() ? " and " : ", ";
@@ -198,7 +202,7 @@ std::string VehicleCaveat(const VehicleOptions& o) {
   return "vehicle " + o.file + ": " + list + (one ? " is a placeholder" : " are placeholders") +
          " in its source, not vehicle data (" + path + " says why), so the figures that depend on " +
          (one ? "it" : "them") + " are indicative only; give " + (one ? "a measured value" : "measured values") +
-         " with " + flags + ".";
+         " with " + flags + "." + (caveat.empty() ? "" : " " + caveat);
 }
 
 void AddMotionRatioOption(CLI::App* app, VehicleOptions* vehicle, double* value) {

@@ -59,8 +59,9 @@ using model::VehiclePreset;
 std::vector<VehiclePreset> ListVehiclePresets();
 /// The line every output on this vehicle carries when its preset (or file)
 /// flags values as placeholders ([preset] placeholders) that no flag
-/// overrides; empty otherwise.
-std::string VehicleCaveat(const VehicleOptions& options);
+/// overrides, or `car` (the resolved vehicle) is outside the ranges of road
+/// and race vehicles (model::OutsideVehicleRanges); empty otherwise.
+std::string VehicleCaveat(const VehicleOptions& options, const model::QuarterCar& car);
 /// The file --vehicle names: an existing file, else the preset of that
 /// name; throws std::invalid_argument listing the presets otherwise.
 std::string VehicleFileOf(const std::string& file_or_preset);

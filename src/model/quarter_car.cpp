@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iterator>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "common/text.h"
@@ -102,6 +103,41 @@ Eigen::Vector2d UndampedNaturalFrequencies(const QuarterCar& car) {
   const SecondOrderForm f = MatricesOf(car);
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> es(f.k, f.m);
   return es.eigenvalues().cwiseSqrt();
+}
+
+std::vector<std::string> OutsideVehicleRanges(const QuarterCar& car) {
+  car.Validate();
+  constexpr double kBodyHz[] = {0.3, 8.0}, kHopHz[] = {3.0, 50.0}, kMaxDampingRatio = 3.0;
+  const auto value = [](const char* name, double v, const char* unit) {
+    return std::string(name) + " " + ToText(v) + " " + unit;
+  };
+  const std::string ms = value("sprung_mass_kg", car.sprung_mass_kg, "kg"),
+                    mus = value("unsprung_mass_kg", car.unsprung_mass_kg, "kg"),
+                    ks = value("suspension_stiffness_Npm", car.suspension_stiffness_Npm, "N/m"),
+                    kus = value("tyre_stiffness_Npm", car.tyre_stiffness_Npm, "N/m");
+  std::vector<std::string> found;
+  const auto range = [&found](const char* mode, double hz, const double(&limits)[2], const std::string& rests_on) {
+    if (hz >= limits[0] && hz <= limits[1]) return;
+    const std::string where = !std::isfinite(hz) ? "is not a finite frequency, outside"
+                              : hz < limits[0]   ? "is at " + ToText(hz, 3) + " Hz, below"
+                                                 : "is at " + ToText(hz, 3) + " Hz, above";
+    found.push_back("the " + std::string(mode) + " mode (undamped) " + where + " the " + ToText(limits[0]) + "–" +
+                    ToText(limits[1]) + " Hz of road and race vehicles: check " + rests_on + ", and their units");
+  };
+  const Eigen::Vector2d hz = UndampedNaturalFrequencies(car) / (2.0 * M_PI);
+  range("body", hz(0), kBodyHz, ms + ", " + ks + " and " + kus);
+  range("wheel-hop", hz(1), kHopHz, mus + ", " + ks + " and " + kus);
+  const auto ratio = [&found](const char* what, double ratio, const std::string& damping) {
+    if (ratio <= kMaxDampingRatio) return;
+    found.push_back(std::string(what) + " damping ratio is " + ToText(ratio, 3) + ", above the " +
+                    ToText(kMaxDampingRatio) + " of road and race vehicles: check " + damping + ", and its unit");
+  };
+  ratio("the body's",
+        car.suspension_damping_Nspm / (2.0 * std::sqrt(car.suspension_stiffness_Npm * car.sprung_mass_kg)),
+        value("suspension_damping_Nspm", car.suspension_damping_Nspm, "N·s/m"));
+  ratio("the tyre's", car.tyre_damping_Nspm / (2.0 * std::sqrt(car.tyre_stiffness_Npm * car.unsprung_mass_kg)),
+        value("tyre_damping_Nspm", car.tyre_damping_Nspm, "N·s/m"));
+  return found;
 }
 
 StaticDeflection StaticDeflectionUnderGravity(const QuarterCar& car, double gravity_mps2) {

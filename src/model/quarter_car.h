@@ -13,6 +13,7 @@
 #include <Eigen/Dense>
 #include <complex>
 #include <string>
+#include <vector>
 
 #include "lti/state_space.h"
 
@@ -88,6 +89,16 @@ struct Modes {
   Mode body, wheel_hop;  // the slower and the faster mode
 };
 Modes NaturalModes(const QuarterCar& car);
+
+/// What puts a car outside the corners of road and race vehicles, one
+/// sentence each naming the figure, the range and the parameters it rests
+/// on (empty when none does). The ranges are wide of passenger cars (body
+/// about 1–2 Hz, wheel hop about 10–15 Hz) and race cars (body up to about
+/// 5 Hz): undamped body mode 0.3–8 Hz, wheel hop 3–50 Hz, and the damping
+/// ratios Bs/(2√(Ks·Ms)) and Bus/(2√(Kus·Mus)) at most 3. Outside them a
+/// value is most likely in another unit (grams, N/mm, kN·s/m); the figures
+/// computed on it are still the model's, so this is a caveat, not a refusal.
+std::vector<std::string> OutsideVehicleRanges(const QuarterCar& car);
 
 /// Static deflections under gravity (m): spring and tyre compressions.
 struct StaticDeflection {

@@ -392,6 +392,22 @@ TEST(VehiclesCli, PlaceholderValuesAreFlaggedWhereverThePresetIsUsed) {
             (std::vector<std::string>{"suspension_stiffness_Npm", "suspension_damping_Nspm", "tyre_stiffness_Npm"}));
   EXPECT_EQ(flagged.at("chrono-bmw-e90-rear"), std::vector<std::string>{"unsprung_mass_kg"});
   EXPECT_TRUE(flagged.at("commonroad-bmw-320i-front").empty());
+  // Every shipped preset is inside the ranges of road and race vehicles.
+  for (const auto& [name, placeholders] : flagged) {
+    const Result r = Invoke({"ride", "--vehicle", name, "--linear-damping", "1500", "--duration", "5", "--json"});
+    ASSERT_EQ(r.code, kExitOk) << r.err;
+    EXPECT_EQ(r.out.find(" of road and race vehicles"), std::string::npos) << name << ": " << r.out;
+  }
+  // A mass in grams: said beside the figures, which are still computed.
+  const Result grams =
+      Invoke({"ride", "--sprung-mass-kg", "243000", "--linear-damping", "1500", "--duration", "5", "--json"});
+  ASSERT_EQ(grams.code, kExitOk) << grams.err;
+  EXPECT_EQ(nlohmann::json::parse(grams.out)
+                .at("vehicle_caveat")
+                .get<std::string>()
+                .rfind("vehicle: the body mode (undamped) is at 0.037 Hz, below the 0.3–8 Hz", 0),
+            0u)
+      << grams.out;
   const Result text = Invoke({"vehicles"});
   EXPECT_NE(text.out.find("24708*"), std::string::npos) << text.out;  // the Cherokee front's spring
   EXPECT_LE(testing::WidestLine(text.out), 120u) << text.out;         // units under the names

@@ -25,8 +25,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     cli::VehicleOptions options;
     options.file = path;
     fuzz::Require(cli::ResolveMotionRatio(options, 1.0) > 0.0, "an accepted motion ratio is > 0");
-    const std::string caveat = cli::VehicleCaveat(options);
-    fuzz::Require(caveat.empty() || caveat.find("placeholder") != std::string::npos, "a caveat names placeholders");
+    const std::string caveat = cli::VehicleCaveat(options, car);
+    fuzz::Require(caveat.empty() || caveat.find("placeholder") != std::string::npos ||
+                      caveat.find(" of road and race vehicles: check ") != std::string::npos,
+                  "a caveat names placeholders or the range a value is outside");
   } catch (const std::invalid_argument& e) {
     fuzz::RequireMessage(e.what(), path);
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace dampsel::model {
@@ -139,6 +140,38 @@ namespace {
 
 // Without damping the modes are the undamped natural frequencies with ζ = 0;
 // a single mass-spring-damper limit (stiff tyre) gives the textbook ζ.
+// A value in another unit (grams, N/mm, kN·s/m) gave figures that looked
+// like any other car's, without a word.
+TEST(QuarterCar, OutsideVehicleRangesNamesTheModeAndTheValuesItRestsOn) {
+  EXPECT_TRUE(OutsideVehicleRanges(QuarterCar{}).empty());  // the paper's car: 1.17 Hz body, 9.4 Hz hop
+  QuarterCar grams;
+  grams.sprung_mass_kg = 243000.0;
+  const std::vector<std::string> heavy = OutsideVehicleRanges(grams);
+  ASSERT_EQ(heavy.size(), 1u);
+  EXPECT_EQ(heavy[0],
+            "the body mode (undamped) is at 0.037 Hz, below the 0.3–8 Hz of road and race vehicles: check "
+            "sprung_mass_kg 243000 kg, suspension_stiffness_Npm 14671 N/m and tyre_stiffness_Npm 124660 N/m, and "
+            "their units");
+  QuarterCar stiff;
+  stiff.suspension_stiffness_Npm = 14671e3;  // N/mm typed as N/m the other way round
+  const std::vector<std::string> hop = OutsideVehicleRanges(stiff);
+  ASSERT_EQ(hop.size(), 1u);
+  EXPECT_EQ(hop[0].rfind("the wheel-hop mode (undamped) is at 104 Hz, above the 3–50 Hz", 0), 0u) << hop[0];
+  QuarterCar damped;
+  damped.suspension_damping_Nspm = 370e3;
+  damped.tyre_damping_Nspm = 414e3;
+  const std::vector<std::string> ratios = OutsideVehicleRanges(damped);
+  ASSERT_EQ(ratios.size(), 2u);
+  EXPECT_EQ(ratios[0],
+            "the body's damping ratio is 98, above the 3 of road and race vehicles: check suspension_damping_Nspm "
+            "370000 N·s/m, and its unit");
+  EXPECT_EQ(ratios[1].rfind("the tyre's damping ratio is 92.7, above the 3", 0), 0u) << ratios[1];
+  // At the ranges' edges: inside.
+  QuarterCar race;
+  race.suspension_stiffness_Npm = 243.0 * std::pow(2.0 * M_PI * 4.0, 2);  // a 4 Hz body on its spring
+  EXPECT_TRUE(OutsideVehicleRanges(race).empty());
+}
+
 TEST(NaturalModes, UndampedLimitAndTheTextbookRatio) {
   QuarterCar car;
   car.suspension_damping_Nspm = car.tyre_damping_Nspm = 0.0;
