@@ -270,6 +270,11 @@ RoadSignal MeasuredProfile(const std::string& path, const SamplingOptions& s) {
     throw std::invalid_argument(path + ": the profile is flat (every height is " + ToText(z.front()) +
                                 " m): it excites nothing");
   }
+  // The car starts at rest on the profile's first point: a survey's elevation
+  // (312.4 m above its datum) was a 312 m step at t = 0, and an offset is no
+  // excitation (the flat-profile rule above says so too).
+  const double z0 = z.front();
+  for (double& h : z) h -= z0;
   const double rate = by_distance ? s.speed_mps : 1.0;  // d(x)/dt
   const double needed = rate * s.duration_s + x.front();
   if (x.back() < needed - 1e-9) {

@@ -83,7 +83,9 @@ RoadSignal SineSweep(double amplitude_m, double f0_hz, double f1_hz, const Sampl
 /// (or time_s) and height_m columns, or those quantities in another unit the
 /// header names (distance_mm, height_mm, …); linear between points. Distance/time must increase strictly and
 /// consecutive points may not be more than max_gap apart (distance: 1 m,
-/// time: 0.1 s). Throws std::invalid_argument with file:line.
+/// time: 0.1 s). Heights are taken from the first point's (the car starts at
+/// rest on the profile, whatever its datum). Throws std::invalid_argument
+/// with file:line.
 RoadSignal MeasuredProfile(const std::string& path, const SamplingOptions& sampling);
 
 /// Parses "iso8608:C", "step:H", "bump:H,L", "sweep:A,F0,F1", "file:PATH".

@@ -176,6 +176,16 @@ TEST(Road, MeasuredProfileRules) {
   const RoadSignal r = MeasuredProfile(p, s);
   EXPECT_NEAR(r.z_m[550], 0.0055, 1e-12);     // 5.5 m
   EXPECT_NEAR(r.zdot_mps[550], 0.01, 1e-12);  // 1 mm/m at 10 m/s
+  // A survey's elevation above its datum: the car starts at rest on the first point (it was a 312 m step at t = 0).
+  {
+    std::ofstream f(p);
+    f << "distance_m,height_m\n";
+    for (int i = 0; i <= 30; ++i) f << i << "," << 312.4 + (i <= 10 ? 0.001 * i : 0.0) << "\n";
+  }
+  const RoadSignal surveyed = MeasuredProfile(p, s);
+  EXPECT_EQ(surveyed.z_m[0], 0.0);
+  EXPECT_NEAR(surveyed.z_m[550], 0.0055, 1e-12);
+  EXPECT_NEAR(surveyed.zdot_mps[550], 0.01, 1e-9);
   std::ofstream(p) << "distance_m,height_m\n0,0\n1,0.01\n0.5,0\n";
   EXPECT_THROW(MeasuredProfile(p, s), std::invalid_argument);  // does not increase
   std::ofstream(p) << "distance_m,height_m\n0,0\n0.5,0\n5,0\n30,0\n";
