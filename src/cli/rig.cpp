@@ -159,6 +159,12 @@ int RunMatch(const MatchOptions& o, std::ostream& out) {
   mo.top = o.top;
   mo.motion_ratio = o.motion_ratio;
   const std::vector<damper::CatalogueDamper> dampers = catalogue::LoadCandidates(db);
+  if (dampers.empty()) {  // a catalogue started empty by import rig (it said only "import curves first")
+    throw std::invalid_argument(db.path() +
+                                " holds no damper to match the fit against: import curves or dyno runs into it, or "
+                                "import the rig run into your own copy of the shipped catalogue (dampsel db init "
+                                "--db FILE)");
+  }
   result.match = rig::MatchDampers(dampers, f, mo);
   result.left_out = catalogue::OneBranchSettings(dampers);
   const rig::MatchResult& m = result.match;

@@ -94,7 +94,6 @@ MatchResult MatchDampers(const std::vector<damper::CatalogueDamper>& dampers, co
                      std::move(d.extrapolated_at)};
     out.candidates.push_back(std::move(m));
   };
-  if (dampers.empty()) throw std::invalid_argument("the catalogue is empty: nothing to match (import curves first)");
   for (const damper::CatalogueDamper& d : dampers) {
     ++out.dampers;
     for (const auto& m : d.measured) {

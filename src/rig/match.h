@@ -58,7 +58,8 @@ struct MatchResult {
 };
 
 /// Matches the fitted reference to the dampers (catalogue::LoadCandidates
-/// loads them). Throws std::invalid_argument for no dampers or bad options.
+/// loads them); none gives no candidate. Throws std::invalid_argument for
+/// bad options.
 MatchResult MatchDampers(const std::vector<damper::CatalogueDamper>& dampers, const ReferenceFit& fit,
                          const MatchOptions& options = {});
 

@@ -73,6 +73,16 @@ TEST_F(RigCli, GeneratedRecordImportFitMatch) {
   EXPECT_NE(match.out.find("\n1 "), std::string::npos) << match.out;
   const Result mj = Invoke({"match", "1", "--db", db_, "--top", "3", "--json"});
   EXPECT_NE(mj.out.find("\"candidates\":[{\"rank\":1,\"damper_id\":"), std::string::npos) << mj.out;
+  // The run in a catalogue that import rig started empty: what to do, and where (it said "import curves first").
+  const std::string bare = Path("bare.sqlite");
+  ASSERT_EQ(Invoke({"import", "rig", rec, "--db", bare}).code, kExitOk);
+  ASSERT_EQ(Invoke({"fit", "1", "--db", bare}).code, kExitOk);
+  const Result none = Invoke({"match", "1", "--db", bare});
+  EXPECT_EQ(none.code, kExitUsageError);
+  EXPECT_NE(none.err.find(bare + " holds no damper to match the fit against: import curves or dyno runs into it, or "
+                                 "import the rig run into your own copy of the shipped catalogue (dampsel db init"),
+            std::string::npos)
+      << none.err;
   // db delete takes the run with its channels and its two stored fits.
   const Result ask = Invoke({"db", "delete", "rig-run", "1", "--db", db_});
   EXPECT_NE(ask.out.find("Would delete rig run 1 ('test ride')\n  with 5 channels\n  with 2 fits\n"), std::string::npos)
