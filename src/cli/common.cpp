@@ -1,6 +1,7 @@
 #include "cli/common.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 namespace dampsel::cli {
 
@@ -97,18 +99,43 @@ CLI::Option* Id(CLI::Option* opt, const std::string& what) {
       "ID"));
 }
 
+namespace {
+
+// "" when `digits` ([+-]digits) fits T, else what it is beyond.
+template <class T>
+std::string FitsOrBeyond(const std::string& in, std::string_view digits) {
+  if (!digits.empty() && digits[0] == '+') digits.remove_prefix(1);
+  T v{};
+  const auto res = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  if (res.ec != std::errc::result_out_of_range) return {};
+  const bool low = !digits.empty() && digits[0] == '-';
+  return "'" + in + "' is beyond the whole numbers it takes (at " + (low ? "least " : "most ") +
+         std::to_string(low ? std::numeric_limits<T>::min() : std::numeric_limits<T>::max()) + ")";
+}
+
+}  // namespace
+
 void DecimalIntegers(CLI::App* app) {
   for (CLI::Option* opt : app->get_options()) {
     const std::string type = opt->get_type_name();
-    if (type.rfind("INT", 0) != 0 && type.rfind("UINT", 0) != 0) continue;
+    const bool is_unsigned = type.rfind("UINT", 0) == 0;
+    // An id is read and checked by Id(); every other signed one is an int.
+    if ((!is_unsigned && type.rfind("INT", 0) != 0) || type.find(":ID") != std::string::npos) continue;
     opt->transform(CLI::Validator(
-        [](std::string& in) -> std::string {
+        [is_unsigned](std::string& in) -> std::string {
           const std::size_t sign = in.rfind('-', 0) == 0 || in.rfind('+', 0) == 0 ? 1 : 0;
           const std::size_t first = in.find_first_not_of('0', sign);
           if (first > sign && first != std::string::npos &&
               in.find_first_not_of("0123456789", first) == std::string::npos)
             in.erase(sign, first - sign);
-          return {};
+          // CLI11 said "Could not convert: --top = 3.5", and took a seed past 2^64 − 1 as 2^64 − 1.
+          // (A hexadecimal 0x… it reads is left to it.)
+          const std::string t = Trim(in);
+          if (t.rfind("0x", 0) == 0 || t.rfind("0X", 0) == 0) return {};
+          const std::size_t digits = t.rfind('-', 0) == 0 || t.rfind('+', 0) == 0 ? 1 : 0;
+          if (t.size() == digits || t.find_first_not_of("0123456789", digits) != std::string::npos)
+            return "'" + in + "' is not a whole number";
+          return is_unsigned ? FitsOrBeyond<uint64_t>(in, t) : FitsOrBeyond<int>(in, t);
         },
         ""));
   }

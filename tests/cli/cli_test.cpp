@@ -286,6 +286,23 @@ TEST(Cli, ALeadingZeroIsDecimal) {
   ExpectUsageError({"ride", "--linear-damping", "1000", "--seed", "-010"}, "is negative");
 }
 
+// An integer option said "Could not convert: --top = 3.5", and a seed past
+// 2^64 − 1 ran as 2^64 − 1: the value, the option and the rule, before any work.
+TEST(Cli, AnIntegerOptionNamesWhatItTakes) {
+  ExpectUsageError({"rank", "--top", "3.5"}, "--top: '3.5' is not a whole number");
+  ExpectUsageError({"rank", "--pareto", "1e1"}, "--pareto: '1e1' is not a whole number");
+  ExpectUsageError({"rank", "--threads", "two"}, "--threads: 'two' is not a whole number");
+  ExpectUsageError({"rank", "--top", "99999999999"},
+                   "--top: '99999999999' is beyond the whole numbers it takes (at most 2147483647)");
+  ExpectUsageError({"ride", "--linear-damping", "1000", "--seed", "18446744073709551616"},
+                   "--seed: '18446744073709551616' is beyond the whole numbers it takes (at most "
+                   "18446744073709551615)");
+  const Result largest =
+      Invoke({"ride", "--linear-damping", "1000", "--duration", "5", "--seed", "18446744073709551615", "--json"});
+  ASSERT_EQ(largest.code, kExitOk) << largest.err;
+  EXPECT_EQ(nlohmann::json::parse(largest.out).at("seed").get<uint64_t>(), 18446744073709551615u);
+}
+
 }  // namespace
 // Issue 14: vehicle presets, listed with their modes and usable by name.
 TEST(VehiclesCli, PresetsAreListedAndUsableByName) {
