@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/text.h"
+#include "common/units.h"
 
 namespace dampsel::damper {
 namespace {
@@ -258,8 +259,11 @@ void AdjustableDamper::CheckPosition(const AdjusterPosition& position) const {
   };
   for (const auto& given : position) {
     if (std::none_of(ranges_.begin(), ranges_.end(), [&](const AdjusterRange& r) { return r.name == given.first; })) {
+      // Names are the manufacturer's notation, so not matched in any case; but "ls" for "LS" is said.
+      const auto cased = std::find_if(ranges_.begin(), ranges_.end(),
+                                      [&](const AdjusterRange& r) { return SameIgnoringCase(r.name, given.first); });
       throw std::invalid_argument("adjuster position: no adjuster '" + given.first + "' (the adjusters: " + names() +
-                                  ")");
+                                  (cased == ranges_.end() ? "" : "; '" + cased->name + "' differs in case only") + ")");
     }
   }
   for (const AdjusterRange& r : ranges_) {

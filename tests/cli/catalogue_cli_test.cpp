@@ -222,7 +222,7 @@ TEST_F(CatalogueCli, AtTakesOnlyPositionsThatCanBeSet) {
       {{"ride", "--damper", "1", "--at", "LS=3,HS=1,LS=4"}, "--at: LS is given twice"},
       {{"emulate", "--damper", "1", "--at", "LS=3,HS=1,XX=4"},
        "--at: adjuster position: no adjuster 'XX' (the adjusters: LS, HS)"},
-      {{"show", "1", "--at", "ls=3,hs=1"}, "no adjuster 'hs' (the adjusters: LS, HS)"},
+      {{"show", "1", "--at", "ls=3,hs=1"}, "no adjuster 'hs' (the adjusters: LS, HS; 'HS' differs in case only)"},
   };
   for (const Case& c : cases) {
     const Result r = Invoke(c.args);

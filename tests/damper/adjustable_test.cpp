@@ -128,7 +128,8 @@ TEST(Adjustable, OnlyPositionsOnTheGridCanBeSet) {
                       "(the manufacturer's step is not known"),
             std::string::npos);
   EXPECT_EQ(message({{"HS", 1}, {"LS", 3}, {"XX", 4}}), "adjuster position: no adjuster 'XX' (the adjusters: LS, HS)");
-  EXPECT_EQ(message({{"hs", 1}, {"LS", 3}}), "adjuster position: no adjuster 'hs' (the adjusters: LS, HS)");
+  EXPECT_EQ(message({{"hs", 1}, {"LS", 3}}),
+            "adjuster position: no adjuster 'hs' (the adjusters: LS, HS; 'HS' differs in case only)");
   EXPECT_EQ(message({{"LS", 3}}), "adjuster position: HS is not given (the adjusters: LS, HS)");
   EXPECT_EQ(message({{"HS", 1}, {"LS", 11}}), "adjuster position: LS = 11 is outside the measured range [0, 10]");
 }
