@@ -79,8 +79,9 @@ int RideSubsteps(const RideVehicle& veh, const DamperForce& damper, double h) {
   const double substeps = StableRk4Substeps(h, lambda);
   if (!(substeps <= kMaxRideSubsteps)) {  // also NaN; and before the cast, which could overflow
     throw std::invalid_argument("ride: too stiff to simulate: the damper's steepest rate, " +
-                                ToText(damper.max_slope_Nspm(), 3) + " N·s/m, and the wheel's springs, " +
-                                ToText(stiffness, 3) +
+                                ToText(damper.max_slope_Nspm(), 3) + " N·s/m, between the " +
+                                ToText(c.sprung_mass_kg, 3) + " kg body and the " + ToText(c.unsprung_mass_kg, 3) +
+                                " kg wheel, and the wheel's springs, " + ToText(stiffness, 3) +
                                 " N/m (tyre, suspension and bump stops), make the fastest mode " + ToText(lambda, 3) +
                                 " 1/s, which needs " + ToText(substeps, 3) + " RK4 substeps per road step of " +
                                 ToText(h) + " s (at most " + ToText(kMaxRideSubsteps) + ")");

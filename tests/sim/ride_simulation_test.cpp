@@ -72,6 +72,17 @@ TEST(RideSimulation, ADamperTooStiffToSimulateIsRefusedWithItsRate) {
       EXPECT_NE(std::string(e.what()).find("(at most 10000)"), std::string::npos) << e.what();
     }
   }
+  // A body of a microgram: the masses are named (the message gave only rates, as if the springs were to blame).
+  RideVehicle light = v;
+  light.car.sprung_mass_kg = 1e-9;
+  try {
+    RideSubsteps(light, DamperForce::Linear(1000.0), 1e-3);
+    FAIL() << "a 1e-9 kg body was simulated";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("1000 N·s/m, between the 1e-09 kg body and the 40 kg wheel, and the wheel's"),
+              std::string::npos)
+        << e.what();
+  }
   road::SamplingOptions s;
   s.duration_s = 1.0;
   EXPECT_THROW(SimulateRide(v, DamperForce::Linear(1e12), road::SynthesizeIso8608(road::Iso8608{}, s, 1)),
