@@ -277,7 +277,10 @@ void ApplyJobFile(CLI::App* app, const std::string& path, const std::string& tab
       for (const std::string& v : item.inputs) opt->add_result(v);
       opt->run_callback();
     } catch (const CLI::Error& e) {
-      throw std::invalid_argument(where + ": " + item.name + ": " + e.what());
+      // A validator names its flag ("--travel: '-1' must be …"); here the key is named already.
+      std::string what = e.what();
+      if (const std::string flag = "--" + item.name + ": "; what.rfind(flag, 0) == 0) what.erase(0, flag.size());
+      throw std::invalid_argument(where + ": " + item.name + ": " + what);
     }
   });
 }

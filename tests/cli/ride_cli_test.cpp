@@ -219,6 +219,13 @@ TEST(RankCli, JobFileSetsOptionsAndFlagsWin) {
   const Result list = Invoke({"rank", "--job", job});
   EXPECT_EQ(list.code, kExitUsageError);
   EXPECT_NE(list.err.find(job + ":1: top takes one value; the file gives a list of 2"), std::string::npos) << list.err;
+  // A value a validator refuses is named once, by its key ("top: --top: '3.5' …" named it twice).
+  std::ofstream(job) << "top = 3.5\ntravel = 0.1\n";
+  const Result fraction = Invoke({"rank", "--job", job});
+  EXPECT_EQ(fraction.code, kExitUsageError);
+  EXPECT_NE(fraction.err.find(job + ":1: top: '3.5' is not a whole number"), std::string::npos) << fraction.err;
+  std::ofstream(job) << "travel = -1\n";
+  EXPECT_NE(Invoke({"rank", "--job", job}).err.find(job + ":1: travel: '-1' must be in (0, 1] m"), std::string::npos);
   std::ofstream(job) << "pareto = 3\ntop = \n";  // a key without a value is an error, not the default
   const Result empty = Invoke({"rank", "--job", job});
   EXPECT_EQ(empty.code, kExitUsageError);
