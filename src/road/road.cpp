@@ -58,8 +58,13 @@ char ParseIso8608Class(const std::string& letter) {
 void Iso8608::Validate() const {
   Iso8608Gd0(road_class);
   if (!(band_low_cycpm > 0.0) || !std::isfinite(band_high_cycpm) || !(band_high_cycpm > band_low_cycpm)) {
+    // "(empty band)" only when it is: a low end of 0 is a wavelength without end.
+    const char* why = !(band_low_cycpm > 0.0)
+                          ? " (the low end sets the longest wavelength, 1/low, so it must be above 0)"
+                      : !(band_high_cycpm > band_low_cycpm) ? " (empty band)"
+                                                            : "";
     throw std::invalid_argument("ISO 8608 band: need 0 < low < high, got " + ToText(band_low_cycpm) + " to " +
-                                ToText(band_high_cycpm) + " cycle/m (empty band)");
+                                ToText(band_high_cycpm) + " cycle/m" + why);
   }
   if (!(waviness > 0.0 && waviness < 5.0)) throw std::invalid_argument("ISO 8608 waviness must be in (0, 5)");
 }

@@ -67,6 +67,10 @@ TEST(RideCli, EachBadInputGetsAClearError) {
       {{"rank", "--liftoff-max", "1"}, "--liftoff-max: '1' must be in (0, 1)"},
       {{"emulate", "--linear-damping", "1000", "--dt", "0"}, "--dt: '0' must be > 0"},
       {{"ride", "--linear-damping", "1000", "--band", "2,1"}, "empty band"},
+      // A low end of 0 was called an empty band.
+      {{"ride", "--linear-damping", "1000", "--band", "0,1"},
+       "need 0 < low < high, got 0 to 1 cycle/m (the low end sets the longest wavelength, 1/low, so it must be above "
+       "0)"},
       {{"ride", "--damper", "999"}, "--damper: no damper with id 999"},
       {{"ride", "--damper", "1"},
        "has several settings (0-0, 0-1, 0-2, 0-3, 0-4.3, 2-4.3, 4-4.3, 6-4.3, 10-4.3, 15-4.3, 25-4.3); choose one, or "
