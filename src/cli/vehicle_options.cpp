@@ -158,6 +158,12 @@ std::vector<VehiclePreset> ListVehiclePresets() {
   return out;
 }
 
+VehiclePreset DescribeVehicleFile(const std::string& path) {
+  VehiclePreset p = ReadPreset(path);
+  p.name = path;
+  return p;
+}
+
 std::string PresetNames() {
   std::string names;
   for (const std::filesystem::path& file : PresetFiles()) names += (names.empty() ? "" : ", ") + file.stem().string();

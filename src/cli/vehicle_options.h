@@ -57,6 +57,9 @@ model::QuarterCar ReadVehicleFile(const std::string& path, const model::QuarterC
 using model::VehiclePreset;
 /// Every preset, by name.
 std::vector<VehiclePreset> ListVehiclePresets();
+/// A vehicle file read as a preset is (its [preset] table, its leading
+/// comment), named by its path, for `dampsel vehicles FILE`.
+VehiclePreset DescribeVehicleFile(const std::string& path);
 /// The line every output on this vehicle carries when its preset (or file)
 /// flags values as placeholders ([preset] placeholders) that no flag
 /// overrides, or `car` (the resolved vehicle) is outside the ranges of road

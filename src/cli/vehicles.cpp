@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 #include <utility>
 
@@ -14,19 +15,22 @@ Command SetupVehicles(CLI::App& parent, VehiclesOptions* o) {
   CLI::App* app =
       parent.add_subcommand("vehicles", "The vehicle presets for --vehicle NAME, with their body and wheel-hop modes");
   app->add_option("NAME", o->name,
-                  "One preset, in full: its parameters, modes and what its file says of its sources, reduction and "
-                  "caveats");
+                  "One preset, or a vehicle file (as --vehicle takes it), in full: its parameters, modes, whether it "
+                  "is inside the ranges of road and race vehicles, and what its file says of its sources, reduction "
+                  "and caveats");
   app->add_flag("--json", o->json, "JSON output: a list of objects with name (of one, with NAME)");
   return {app, [o](std::ostream& out) { return RunVehicles(*o, out); }};
 }
 
 int RunVehicles(const VehiclesOptions& o, std::ostream& out) {
   std::vector<model::VehiclePreset> presets = ListVehiclePresets();
-  if (!o.name.empty()) {
+  if (!o.name.empty() && std::filesystem::is_regular_file(o.name)) {
+    presets = {DescribeVehicleFile(o.name)};  // a file first, as --vehicle takes it
+  } else if (!o.name.empty()) {
     const auto it =
         std::find_if(presets.begin(), presets.end(), [&](const model::VehiclePreset& p) { return p.name == o.name; });
     if (it == presets.end())
-      throw std::invalid_argument("NAME: no vehicle preset '" + o.name + "' (presets: " + PresetNames() + ")");
+      throw std::invalid_argument("NAME: no vehicle preset or file '" + o.name + "' (presets: " + PresetNames() + ")");
     presets = {*it};
   }
   report::Write(report::VehiclesOutput{std::move(presets), !o.name.empty()}, report::FormatOf(o.json), out);

@@ -78,12 +78,13 @@ void to_json(Json& j, const VehiclesOutput& v) {
     e["wheel_hop_damping_ratio"] = m.wheel_hop.damping_ratio;
     e["motion_ratio"] = p.motion_ratio;
     e["placeholders"] = p.placeholders;
+    e["outside_ranges"] = model::OutsideVehicleRanges(p.car);
     e["notes"] = p.notes;
     j.push_back(std::move(e));
   }
 }
 
-// The modes are derived from the car, so they are not read back.
+// The modes and outside_ranges are derived from the car, so they are not read back.
 void from_json(const Json& j, VehiclesOutput& v) {
   v.presets.clear();
   for (const Json& e : j) {
@@ -110,8 +111,12 @@ bool IsPlaceholder(const model::VehiclePreset& p, const std::string& field) {
 
 // One preset in full: its record, every parameter, the modes, and its file's own words.
 void WritePresetInFull(const model::VehiclePreset& p, std::ostream& out) {
-  out << p.name << ": " << p.title << "\n  source: " << p.source << "\n  licence: " << p.licence
-      << "\n  file: " << p.path << "\n\n";
+  // A user's file may have no [preset] table: its fields are said to be missing, not left blank.
+  const auto given = [](const std::string& v, const char* key) {
+    return v.empty() ? "not given ([preset] " + std::string(key) + ")" : v;
+  };
+  out << p.name << (p.title.empty() ? "" : ": " + p.title) << "\n  source: " << given(p.source, "source")
+      << "\n  licence: " << given(p.licence, "licence") << "\n  file: " << p.path << "\n\n";
   std::vector<std::vector<std::string>> rows;
   for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f) {
     rows.push_back({f->name, ToText(p.car.*(f->member)), f->description,
@@ -124,6 +129,7 @@ void WritePresetInFull(const model::VehiclePreset& p, std::ostream& out) {
   rows.push_back({"wheel-hop mode", ToText(m.wheel_hop.frequency_hz, 3) + " Hz",
                   "damping ratio " + ToText(m.wheel_hop.damping_ratio, 2), ""});
   PrintTable(out, {"parameter", "value", "what it is", "caveat"}, rows);
+  for (const std::string& range : model::OutsideVehicleRanges(p.car)) out << Wrap("caveat: " + range + ".", 120, "  ");
   if (!p.notes.empty()) out << "\nFrom " << p.path << ":\n" << p.notes;
 }
 

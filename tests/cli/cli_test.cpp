@@ -392,7 +392,8 @@ TEST(VehiclesCli, OnePresetIsDescribedInFull) {
   EXPECT_NE(one[0].at("notes").get<std::string>().find("da Silva"), std::string::npos) << one[0];
   const Result none = Invoke({"vehicles", "trabant"});
   EXPECT_EQ(none.code, kExitUsageError);
-  EXPECT_NE(none.err.find("NAME: no vehicle preset 'trabant' (presets: chrono-bmw-e90-front, "), std::string::npos)
+  EXPECT_NE(none.err.find("NAME: no vehicle preset or file 'trabant' (presets: chrono-bmw-e90-front, "),
+            std::string::npos)
       << none.err;
 }
 
@@ -415,6 +416,19 @@ TEST(VehiclesCli, PlaceholderValuesAreFlaggedWhereverThePresetIsUsed) {
     ASSERT_EQ(r.code, kExitOk) << r.err;
     EXPECT_EQ(r.out.find(" of road and race vehicles"), std::string::npos) << name << ": " << r.out;
   }
+  for (const auto& v : nlohmann::json::parse(list.out)) EXPECT_TRUE(v.at("outside_ranges").empty()) << v.at("name");
+  // A user's file, described as a preset is ('vehicles FILE' was "no vehicle preset"), with what is outside the ranges.
+  const std::string heavy = TempPath("heavy.toml");
+  std::ofstream(heavy) << "sprung_mass_kg = 243000\n";
+  const Result described = Invoke({"vehicles", heavy});
+  ASSERT_EQ(described.code, kExitOk) << described.err;
+  EXPECT_EQ(described.out.rfind(heavy + "\n  source: not given ([preset] source)\n", 0), 0u) << described.out;
+  EXPECT_NE(described.out.find("sprung_mass_kg            243000"), std::string::npos) << described.out;
+  EXPECT_NE(described.out.find("caveat: the body mode (undamped) is at 0.037 Hz, below the 0.3–8 Hz"),
+            std::string::npos)
+      << described.out;
+  const auto described_json = nlohmann::json::parse(Invoke({"vehicles", heavy, "--json"}).out);
+  EXPECT_EQ(described_json.at(0).at("outside_ranges").size(), 1u) << described_json;
   // A mass in grams: said beside the figures, which are still computed.
   const Result grams =
       Invoke({"ride", "--sprung-mass-kg", "243000", "--linear-damping", "1500", "--duration", "5", "--json"});
