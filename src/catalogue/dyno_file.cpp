@@ -192,7 +192,8 @@ DynoFile ParseDynoFile(const std::string& path, std::istream& in, const DynoFile
                      "--displacement-unit", "--displacement-column");
     kf = ChannelUnit(Quantity::kForce, "force", o.force_unit, f.force_column, kForceWords, "--force-unit",
                      "--force-column");
-    if (itemp >= 0)
+    // A flag is checked even with no temperature column (an unknown one was kept, and later dereferenced).
+    if (itemp >= 0 || !o.temperature_unit.empty())
       kc = ChannelUnit(FindTemperatureUnit, TemperatureUnitNames(), "temperature", o.temperature_unit,
                        f.temperature_column, kTemperatureWords, "--temperature-unit", "--temperature-column");
   } catch (const std::invalid_argument& e) {

@@ -105,6 +105,10 @@ TEST(DynoFile, ReadsTheTemperatureInTheUnitItsNameGives) {
                                                                       {&DynoFileOptions::temperature_unit, "R"}})),
             "run.csv:1: --temperature-unit: 'R' is not a temperature unit dampsel knows; give one of C, degC, °C, "
             "F, degF, °F, K");
+  // Also on a file without a temperature column (import dyno then crashed recording the unit).
+  EXPECT_EQ(Refusal(Samples("t,a,position_mm,b,force_N"), With({{&DynoFileOptions::temperature_unit, "R"}})),
+            "run.csv:1: --temperature-unit: 'R' is not a temperature unit dampsel knows; give one of C, degC, °C, "
+            "F, degF, °F, K");
 }
 
 }  // namespace
