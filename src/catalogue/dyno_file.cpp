@@ -172,16 +172,18 @@ DynoFile ParseDynoFile(const std::string& path, std::istream& in, const DynoFile
   f.time_column = header[static_cast<std::size_t>(it)];
   f.displacement_column = header[static_cast<std::size_t>(ix)];
   f.force_column = header[static_cast<std::size_t>(iforce)];
-  if (itemp >= 0 && o.temperature_column.empty() && o.temperature_unit.empty() &&
-      !known_temperature(UnitAfterWord(header[static_cast<std::size_t>(itemp)], kTemperatureWords).value_or(""))) {
-    // Optional, so not an error; but said, not dropped in silence (nor read as °C).
+  if (itemp >= 0 && o.temperature_column.empty() && o.temperature_unit.empty()) {
+    // Found by its word in no unit dampsel knows: optional, so not an error; but said, not dropped in silence (nor
+    // read as °C).
     const std::string& column = header[static_cast<std::size_t>(itemp)];
     const std::string unit = UnitAfterWord(column, kTemperatureWords).value_or("");
-    f.notes.push_back(
-        "column '" + column + "' is not read as the run's temperature: " +
-        (unit.empty() ? std::string("it names no unit") : "its unit '" + unit + "' is not one dampsel knows") +
-        " (--temperature-unit " + TemperatureUnitNames() + " reads it)");
-    itemp = -1;
+    if (!known_temperature(unit)) {
+      f.notes.push_back(
+          "column '" + column + "' is not read as the run's temperature: " +
+          (unit.empty() ? std::string("it names no unit") : "its unit '" + unit + "' is not one dampsel knows") +
+          " (--temperature-unit " + TemperatureUnitNames() + " reads it)");
+      itemp = -1;
+    }
   }
   if (itemp >= 0) f.temperature_column = header[static_cast<std::size_t>(itemp)];
   const double kt = TimeUnit(f.time_column);

@@ -23,10 +23,10 @@ Command SetupVehicles(CLI::App& parent, VehiclesOptions* o) {
 }
 
 int RunVehicles(const VehiclesOptions& o, std::ostream& out) {
-  std::vector<model::VehiclePreset> presets = ListVehiclePresets();
-  if (!o.name.empty() && std::filesystem::is_regular_file(o.name)) {
-    presets = {DescribeVehicleFile(o.name)};  // a file first, as --vehicle takes it
-  } else if (!o.name.empty()) {
+  // A file first, as --vehicle takes it (and then no preset file is read).
+  const bool file = !o.name.empty() && std::filesystem::is_regular_file(o.name);
+  std::vector<model::VehiclePreset> presets = file ? std::vector{DescribeVehicleFile(o.name)} : ListVehiclePresets();
+  if (!o.name.empty() && !file) {
     const auto it =
         std::find_if(presets.begin(), presets.end(), [&](const model::VehiclePreset& p) { return p.name == o.name; });
     if (it == presets.end())
