@@ -107,7 +107,8 @@ RoadSignal SynthesizeIso8608(const Iso8608& road, const SamplingOptions& s, uint
   if (road.band_high_cycpm * s.speed_mps > 0.5 / s.time_step_s) {
     throw std::invalid_argument("ISO 8608 band reaches " + ToText(road.band_high_cycpm * s.speed_mps) +
                                 " Hz at this speed, above the Nyquist frequency " + ToText(0.5 / s.time_step_s) +
-                                " Hz; lower the speed or the time step");
+                                " Hz of the time step " + ToText(s.time_step_s) + " s: the speed must be at most " +
+                                ToText(0.5 / (s.time_step_s * road.band_high_cycpm)) + " m/s");
   }
   if (road.band_low_cycpm * length_m < 1.0) {
     throw std::invalid_argument("ISO 8608 at " + ToText(s.speed_mps) + " m/s: the record (" + ToText(length_m, 3) +

@@ -142,6 +142,12 @@ TEST(Road, ProfilesTheSamplesCannotCarryAreRefused) {
   SamplingOptions shortest = s;
   shortest.duration_s = Iso8608{}.shortest_record_s(s.speed_mps);
   EXPECT_NO_THROW(SynthesizeIso8608(Iso8608{}, shortest, 1));
+  // rank has no time step to lower: the message gives the speed the step allows.
+  SamplingOptions fast = shortest;
+  fast.speed_mps = 200.0;
+  EXPECT_EQ(ErrorOf([&] { SynthesizeIso8608(Iso8608{}, fast, 1); }),
+            "ISO 8608 band reaches 566 Hz at this speed, above the Nyquist frequency 500 Hz of the time step 0.001 s: "
+            "the speed must be at most 176.678 m/s");
   EXPECT_EQ(ErrorOf([&] { SineSweep(0.01, 0.1, 1e9, s); }),
             "sweep: 1e+09 Hz is above the Nyquist frequency 500 Hz of the time step 0.001 s");
   EXPECT_EQ(ErrorOf([&] { SineSweep(0.01, 600.0, 1.0, s); }).rfind("sweep: 600 Hz is above", 0), 0u);
