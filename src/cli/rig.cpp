@@ -38,13 +38,14 @@ rig::ReferenceFit FitRun(const rig::RigRecord& record, const std::string& model)
   return rig::FitReference(record, fo);
 }
 
-// RUN, --db, --model and --json, shared by fit and match.
-void AddRunOptions(CLI::App* app, std::string* run, std::string* db, std::string* model, bool* json) {
+// RUN, --db, --model and --json, shared by fit and match; `model_help`
+// describes --model's default.
+void AddRunOptions(CLI::App* app, std::string* run, std::string* db, std::string* model, bool* json,
+                   const std::string& model_help) {
   app->add_option("run", *run, "Rig run id or name")->required();
   app->add_option("--db", *db, "Catalogue holding the run (and, for match, the dampers)");
-  app->add_option("--model", *model, "Reference model: linear | asymmetric | bilinear")
-      ->check(CLI::IsMember({"linear", "asymmetric", "bilinear"}))
-      ->capture_default_str();
+  app->add_option("--model", *model, "Reference model: linear | asymmetric | bilinear" + model_help)
+      ->check(CLI::IsMember({"linear", "asymmetric", "bilinear"}));
   app->add_flag("--json", *json, "JSON output");
 }
 
@@ -94,7 +95,7 @@ int RunImportRig(const ImportRigOptions& o, std::ostream& out) {
 
 Command SetupFit(CLI::App& parent, FitOptions* o) {
   CLI::App* app = parent.add_subcommand("fit", "Fit the impedance reference to a rig run with Ceres (output error)");
-  AddRunOptions(app, &o->run, &o->db, &o->model, &o->json);
+  AddRunOptions(app, &o->run, &o->db, &o->model, &o->json, " (default: asymmetric)");
   WritableFile(
       app->add_option("--html", o->html,
                       "Also write the report (measured against fitted deflection and force) as one self-contained HTML "
@@ -131,7 +132,8 @@ int RunFit(const FitOptions& o, std::ostream& out) {
 
 Command SetupMatch(CLI::App& parent, MatchOptions* o) {
   CLI::App* app = parent.add_subcommand("match", "Catalogue dampers nearest to the reference fitted to a rig run");
-  AddRunOptions(app, &o->run, &o->db, &o->model, &o->json);
+  AddRunOptions(app, &o->run, &o->db, &o->model, &o->json,
+                " (default: that of the run's latest usable fit, else asymmetric)");
   app->add_flag("--csv", o->csv, "CSV output: a row per candidate, nearest first")->excludes("--json");
   app->add_option("--top", o->top, "How many to list")->capture_default_str();
   Finite(app->add_option("--motion-ratio", o->motion_ratio, "Damper travel per wheel travel"), Range::kPositive)
@@ -147,8 +149,16 @@ int RunMatch(const MatchOptions& o, std::ostream& out) {
   catalogue::Database db = OpenCatalogueForReading(CataloguePath(o.db));
   const rig::RigRunInfo run = FindRun(db, o.run);
   report::MatchOutput result;
+  // The model a user fitted last (`fit --model bilinear`, then `match`), not silently another.
+  std::string model = o.model;
+  if (model.empty()) {
+    const std::optional<rig::StoredFit> stored = rig::LatestUsableFit(db, run.id);
+    model = stored ? stored->model : "asymmetric";
+    result.model_source = stored ? report::MatchModelSource::kStoredFit : report::MatchModelSource::kDefault;
+    if (stored) result.model_fit_id = stored->id;
+  }
   result.fit.run = run;
-  result.fit.fit = FitRun(rig::LoadRigRecord(db, run), o.model);
+  result.fit.fit = FitRun(rig::LoadRigRecord(db, run), model);
   result.fit.db_path = db.path();
   result.motion_ratio = o.motion_ratio;
   const rig::ReferenceFit& f = result.fit.fit;
@@ -170,9 +180,11 @@ int RunMatch(const MatchOptions& o, std::ostream& out) {
   const rig::MatchResult& m = result.match;
   if (!o.html.empty()) {
     report::MatchReportInputs in;
-    in.title = "rig run " + std::to_string(run.id) + " '" + run.name + "', " + o.model + " reference";
+    in.title = "rig run " + std::to_string(run.id) + " '" + run.name + "', " + model + " reference";
     in.rows = {{"run", std::to_string(run.id) + " '" + run.name + "'"},
-               {"reference model", o.model},
+               {"reference model", model + (result.model_source == report::MatchModelSource::kOption
+                                                ? ""
+                                                : " (" + report::MatchModelBasis(result) + ")")},
                {"distance", report::MatchDistanceMeasure(m)},
                {"motion ratio", ToText(o.motion_ratio)},
                {"catalogue", std::to_string(m.dampers) + " dampers, " + std::to_string(m.settings) +

@@ -27,7 +27,7 @@ struct FitOptions {
 
 struct MatchOptions {
   std::string run, db;
-  std::string model = "asymmetric";
+  std::string model;  // empty: the model of the run's latest usable stored fit, else asymmetric
   int top = 10;
   double motion_ratio = 1.0;
   bool json = false, csv = false;

@@ -165,9 +165,36 @@ std::string MatchDistanceMeasure(const rig::MatchResult& m) {
          " m/s at the wheel, 0.5–99.5 %) of MR·F_d(MR·v) − D̄(v), in N";
 }
 
+const char* ToString(MatchModelSource source) {
+  switch (source) {
+    case MatchModelSource::kOption:
+      return "option";
+    case MatchModelSource::kStoredFit:
+      return "stored_fit";
+    case MatchModelSource::kDefault:
+      return "default";
+  }
+  return "?";
+}
+
+std::string MatchModelBasis(const MatchOutput& o) {
+  switch (o.model_source) {
+    case MatchModelSource::kOption:
+      return "";
+    case MatchModelSource::kStoredFit:
+      return "that of fit " + std::to_string(o.model_fit_id.value_or(0)) +
+             ", the run's latest usable fit (--model takes another)";
+    case MatchModelSource::kDefault:
+      return "asymmetric, the default: the run has no usable fit (dampsel fit stores one; --model takes another)";
+  }
+  return "";
+}
+
 void to_json(Json& j, const MatchOutput& o) {
   const rig::MatchResult& m = o.match;
-  j = {{"fit", o.fit},
+  j = {{"model_source", ToString(o.model_source)},
+       {"model_fit_id", o.model_fit_id ? Json(*o.model_fit_id) : Json(nullptr)},
+       {"fit", o.fit},
        {"distance_measure", MatchDistanceMeasure(m)},
        {"velocity_min_mps", m.grid.velocity_mps.empty() ? NAN : m.grid.velocity_mps.front()},
        {"velocity_max_mps", m.grid.velocity_mps.empty() ? NAN : m.grid.velocity_mps.back()},
@@ -191,6 +218,12 @@ void to_json(Json& j, const MatchOutput& o) {
 
 void from_json(const Json& j, MatchOutput& o) {
   rig::MatchResult& m = o.match;
+  const std::string source = Get(j, "model_source", std::string("option"));
+  for (MatchModelSource s : {MatchModelSource::kOption, MatchModelSource::kStoredFit, MatchModelSource::kDefault}) {
+    if (source == ToString(s)) o.model_source = s;
+  }
+  if (j.contains("model_fit_id") && !j.at("model_fit_id").is_null())
+    o.model_fit_id = j.at("model_fit_id").get<int64_t>();
   o.fit = j.at("fit").get<FitOutput>();
   m.reference_rms_force_N = Num(j, "reference_rms_force_N");
   o.motion_ratio = Num(j, "motion_ratio");
@@ -210,7 +243,9 @@ void WriteText(const MatchOutput& o, const TextOptions&, std::ostream& out) {
   out << "Rig run " << o.fit.run.id << " '" << o.fit.run.name << "': " << rig::ToString(f.model) << " reference (";
   for (std::size_t i = 0; i < f.parameters.size(); ++i)
     out << (i ? ", " : "") << f.parameters[i].name << " " << Number(f.parameters[i].value, 5);
-  out << ")\ndistance: " << MatchDistanceMeasure(m) << "; the reference's r.m.s. force there is "
+  out << ")\n";
+  if (const std::string basis = MatchModelBasis(o); !basis.empty()) out << "model: " << basis << '\n';
+  out << "distance: " << MatchDistanceMeasure(m) << "; the reference's r.m.s. force there is "
       << Number(m.reference_rms_force_N, 4) << " N\n"
       << m.dampers << " dampers, " << m.settings
       << " measured settings, adjustable ones also at their nearest position (NLopt BOBYQA)\n";

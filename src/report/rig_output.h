@@ -57,8 +57,18 @@ void to_json(Json& j, const FitOutput& f);
 void from_json(const Json& j, FitOutput& f);
 void WriteText(const FitOutput& f, const TextOptions& text, std::ostream& out);
 
+/// Where match took its reference model from.
+enum class MatchModelSource {
+  kOption,     // --model
+  kStoredFit,  // the run's latest usable fit (model_fit_id)
+  kDefault,    // asymmetric: the run has no usable fit
+};
+const char* ToString(MatchModelSource source);  // "option" | "stored_fit" | "default"
+
 struct MatchOutput {
-  FitOutput fit;  // not stored by match
+  MatchModelSource model_source = MatchModelSource::kOption;
+  std::optional<int64_t> model_fit_id;  // kStoredFit
+  FitOutput fit;                        // not stored by match
   rig::MatchResult match;
   double motion_ratio = 1.0;
   std::vector<std::string> left_out;  // catalogue::OneBranchSettings: not matched
@@ -69,6 +79,10 @@ void from_json(const Json& j, MatchOutput& m);
 void WriteText(const MatchOutput& m, const TextOptions& text, std::ostream& out);
 /// A row per candidate, nearest first.
 void WriteCsv(const MatchOutput& m, std::ostream& out);
+
+/// Where the reference model came from, when --model did not give it
+/// ("that of fit 3, the run's latest usable fit …"); empty for --model.
+std::string MatchModelBasis(const MatchOutput& m);
 
 /// "r.m.s. over the record's velocity distribution (…) of MR·F_d(MR·v) − D̄(v), in N".
 std::string MatchDistanceMeasure(const rig::MatchResult& m);

@@ -53,6 +53,9 @@ TEST_F(RigCli, GeneratedRecordImportFitMatch) {
   const Result imp = Invoke({"import", "rig", rec, "--db", db_, "--name", "test ride"});
   ASSERT_EQ(imp.code, kExitOk) << imp.err;
   EXPECT_NE(imp.out.find("Imported rig run 1 'test ride': 30001 samples at 1000 Hz"), std::string::npos) << imp.out;
+  const Result asym = Invoke({"fit", "1", "--db", db_, "--json"});
+  EXPECT_NE(asym.out.find("\"compression_damping_Nspm_stderr\":"), std::string::npos) << asym.out;
+  EXPECT_NE(asym.out.find("\"rebound_damping_Nspm\":"), std::string::npos);
   const Result fit = Invoke({"fit", "test ride", "--db", db_, "--model", "linear", "--json"});
   ASSERT_EQ(fit.code, kExitOk) << fit.err;
   for (const char* key : {"\"stiffness_Npm\":", "\"stiffness_Npm_stderr\":", "\"damping_Nspm\":",
@@ -61,18 +64,24 @@ TEST_F(RigCli, GeneratedRecordImportFitMatch) {
   }
   const auto b = fit.out.find("\"damping_Nspm\":");
   EXPECT_NEAR(std::stod(fit.out.substr(b + 15)), 1500.0, 30.0);
-  const Result asym = Invoke({"fit", "1", "--db", db_, "--json"});
-  EXPECT_NE(asym.out.find("\"compression_damping_Nspm_stderr\":"), std::string::npos) << asym.out;
-  EXPECT_NE(asym.out.find("\"rebound_damping_Nspm\":"), std::string::npos);
   const Result runs = Invoke({"runs", "--db", db_});
   EXPECT_NE(runs.out.find("test ride"), std::string::npos) << runs.out;
   EXPECT_NE(runs.out.find("30001"), std::string::npos) << runs.out;
   const Result match = Invoke({"match", "1", "--db", db_, "--top", "3"});
   ASSERT_EQ(match.code, kExitOk) << match.err;
+  // Without --model, the model of the latest usable fit (it matched on asymmetric after `fit --model linear`).
+  EXPECT_EQ(match.out.rfind("Rig run 1 'test ride': linear reference (", 0), 0u) << match.out;
+  EXPECT_NE(match.out.find("\nmodel: that of fit 2, the run's latest usable fit (--model takes another)\n"),
+            std::string::npos)
+      << match.out;
   EXPECT_NE(match.out.find("distance: r.m.s. over the record's velocity distribution"), std::string::npos) << match.out;
   EXPECT_NE(match.out.find("\n1 "), std::string::npos) << match.out;
   const Result mj = Invoke({"match", "1", "--db", db_, "--top", "3", "--json"});
   EXPECT_NE(mj.out.find("\"candidates\":[{\"rank\":1,\"damper_id\":"), std::string::npos) << mj.out;
+  EXPECT_EQ(mj.out.rfind("{\"model_source\":\"stored_fit\",\"model_fit_id\":2,", 0), 0u) << mj.out;
+  const Result given = Invoke({"match", "1", "--db", db_, "--top", "1", "--model", "asymmetric", "--json"});
+  EXPECT_EQ(given.out.rfind("{\"model_source\":\"option\",\"model_fit_id\":null,", 0), 0u) << given.out;
+  EXPECT_NE(given.out.find("\"model\":\"asymmetric\""), std::string::npos) << given.out;
   // The run in a catalogue that import rig started empty: what to do, and where (it said "import curves first").
   const std::string bare = Path("bare.sqlite");
   ASSERT_EQ(Invoke({"import", "rig", rec, "--db", bare}).code, kExitOk);
@@ -126,6 +135,10 @@ TEST_F(RigCli, AFitThatDoesNotFitIsReportedUnusable) {
   EXPECT_NE(match.err.find("nothing to match"), std::string::npos) << match.err;
   // A record that fits: match states its verdict either way.
   ASSERT_EQ(Invoke({"import", "rig", Write("good.csv", Record(2000)), "--db", db_}).code, kExitOk);
+  const Result unfitted = Invoke({"match", "good", "--db", db_, "--top", "1"});
+  EXPECT_NE(unfitted.out.find("\nmodel: asymmetric, the default: the run has no usable fit (dampsel fit stores one"),
+            std::string::npos)
+      << unfitted.out;
   EXPECT_EQ(Invoke({"fit", "good", "--db", db_}).code, kExitOk);
   const Result m = Invoke({"match", "good", "--db", db_, "--json"});
   ASSERT_EQ(m.code, kExitOk) << m.err;

@@ -243,8 +243,12 @@ TEST(Output, RigResultsRoundTrip) {
   m.match.candidates[0].setting = "t1";
   m.match.candidates[1].optimized = true;
   m.left_out = {"Half One (31) setting 's': no rebound branch"};
+  m.model_source = MatchModelSource::kStoredFit;
+  m.model_fit_id = 3;
   ExpectRoundTrip(m);
   EXPECT_EQ(Json(m).get<MatchOutput>().left_out, m.left_out);
+  EXPECT_EQ(Json(m).get<MatchOutput>().model_source, MatchModelSource::kStoredFit);
+  EXPECT_EQ(Json(m).get<MatchOutput>().model_fit_id, std::optional<int64_t>(3));
   std::ostringstream text;
   Write(m, Format::kText, text);
   EXPECT_NE(text.str().find("\nNot matched, one branch only: Half One (31) setting 's': no rebound branch (import"),
