@@ -17,6 +17,41 @@ void MinimizeOptions::Validate() const {
   if (!(relative_tolerance > 0.0)) throw std::invalid_argument("optimizer: tolerance must be > 0");
 }
 
+const char* ToString(MinimizeTermination t) {
+  switch (t) {
+    case MinimizeTermination::kSuccess:
+      return "success";
+    case MinimizeTermination::kXTolerance:
+      return "x_tolerance";
+    case MinimizeTermination::kFTolerance:
+      return "f_tolerance";
+    case MinimizeTermination::kMaxEvaluations:
+      return "max_evaluations";
+    case MinimizeTermination::kRoundoffLimited:
+      return "roundoff_limited";
+    case MinimizeTermination::kNoStart:
+      return "no start";
+    case MinimizeTermination::kFailure:
+      return "failure";
+  }
+  return "?";
+}
+
+MinimizeTermination MinimizeTerminationFromString(const std::string& text) {
+  for (MinimizeTermination t :
+       {MinimizeTermination::kSuccess, MinimizeTermination::kXTolerance, MinimizeTermination::kFTolerance,
+        MinimizeTermination::kMaxEvaluations, MinimizeTermination::kRoundoffLimited, MinimizeTermination::kNoStart,
+        MinimizeTermination::kFailure}) {
+    if (text == ToString(t)) return t;
+  }
+  throw std::invalid_argument("optimizer termination: '" + text + "' is none of NLopt's results dampsel names");
+}
+
+std::string MinimizeSummary::Describe() const {
+  return termination == MinimizeTermination::kFailure ? std::string(ToString(termination)) + ": " + failure
+                                                      : ToString(termination);
+}
+
 MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<double>&)>& f,
                                    const std::vector<double>& lower, const std::vector<double>& upper,
                                    const std::vector<std::vector<double>>& starts, const MinimizeOptions& options) {
@@ -66,7 +101,7 @@ MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<
   for (std::size_t i = 0; i < n; ++i) step[i] = 0.1 * (upper[i] - lower[i]);
   MinimizeSummary best;
   best.value = INFINITY;
-  best.termination = "no start";
+  best.termination = MinimizeTermination::kNoStart;
   for (const auto& start : starts) {
     std::vector<double> x(n);
     for (std::size_t i = 0; i < n; ++i) x[i] = std::clamp(start.at(i), lower[i], upper[i]);
@@ -78,30 +113,35 @@ MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<
     opt.set_maxeval(options.max_evaluations_per_start);
     opt.set_initial_step(step);
     ctx.best_value = INFINITY;
-    std::string termination;
+    MinimizeTermination termination = MinimizeTermination::kSuccess;
+    // A failed start: the summary's failure unless a start has finished.
+    auto failed = [&best](std::string why) {
+      if (best.starts > 0) return;
+      best.termination = MinimizeTermination::kFailure;
+      best.failure = std::move(why);
+    };
     try {
       double value = INFINITY;
       const nlopt::result r = opt.optimize(x, value);
-      termination = r == nlopt::MAXEVAL_REACHED ? "max_evaluations"
-                    : r == nlopt::XTOL_REACHED  ? "x_tolerance"
-                    : r == nlopt::FTOL_REACHED  ? "f_tolerance"
-                                                : "success";
+      termination = r == nlopt::MAXEVAL_REACHED ? MinimizeTermination::kMaxEvaluations
+                    : r == nlopt::XTOL_REACHED  ? MinimizeTermination::kXTolerance
+                    : r == nlopt::FTOL_REACHED  ? MinimizeTermination::kFTolerance
+                                                : MinimizeTermination::kSuccess;
     } catch (const nlopt::roundoff_limited&) {
-      termination = "roundoff_limited";  // the best point evaluated stands
+      termination = MinimizeTermination::kRoundoffLimited;  // the best point evaluated stands
     } catch (const nlopt::forced_stop&) {
       if (ctx.error) std::rethrow_exception(ctx.error);
-      if (best.starts == 0) {
-        std::ostringstream at;
-        for (std::size_t i = 0; i < n; ++i) at << (i ? ", " : "") << ToText(ctx.clamped[i]);
-        best.termination = "failure: the objective is " + ToText(ctx.non_finite) + " at [" + at.str() + "]";
-      }
+      std::ostringstream at;
+      for (std::size_t i = 0; i < n; ++i) at << (i ? ", " : "") << ToText(ctx.clamped[i]);
+      failed("the objective is " + ToText(ctx.non_finite) + " at [" + at.str() + "]");
       continue;
     } catch (const std::runtime_error& e) {
-      if (best.starts == 0) best.termination = std::string("failure: ") + e.what();
+      failed(e.what());
       continue;
     }
     if (!std::isfinite(ctx.best_value)) continue;  // nothing evaluated: a finished start always has its point
     ++best.starts;
+    best.failure.clear();
     if (ctx.best_value < best.value) {
       best.x = ctx.best_x;
       best.value = ctx.best_value;

@@ -21,13 +21,34 @@ struct MinimizeOptions {
   void Validate() const;
 };
 
+/// How the search ended: NLopt's result of the best start, or why no start
+/// finished.
+enum class MinimizeTermination {
+  kSuccess,
+  kXTolerance,       // the relative step in x fell below MinimizeOptions::relative_tolerance
+  kFTolerance,       // the relative change in f fell below NLopt's tolerance
+  kMaxEvaluations,   // MinimizeOptions::max_evaluations_per_start was reached
+  kRoundoffLimited,  // NLopt stopped on roundoff; the best point evaluated stands
+  kNoStart,          // no start was given (or none was run)
+  kFailure,          // every start failed: MinimizeSummary::failure says why
+};
+/// "success", "x_tolerance", "f_tolerance", "max_evaluations",
+/// "roundoff_limited", "no start", "failure" (the names stored runs carry).
+const char* ToString(MinimizeTermination t);
+/// The inverse of ToString; throws std::invalid_argument naming the text.
+MinimizeTermination MinimizeTerminationFromString(const std::string& text);
+
 struct MinimizeSummary {
   std::vector<double> x;  // the best point over the starts
   double value = 0.0;
-  int evaluations = 0;      // over all starts
-  int starts = 0;           // that finished
-  std::string termination;  // of the best start: x_tolerance, f_tolerance, max_evaluations, roundoff_limited, success;
-                            // with no start finished: "no start" or "failure: ..."
+  int evaluations = 0;  // over all starts
+  int starts = 0;       // that finished
+  MinimizeTermination termination = MinimizeTermination::kNoStart;
+  std::string failure;  // kFailure: why the first start failed (a non-finite value and its point, NLopt's message)
+  /// A start finished, so x and value hold its best point.
+  bool IsSolutionUsable() const { return starts > 0; }
+  /// ToString(termination), with the failure for kFailure ("failure: the objective is nan at [0.6]").
+  std::string Describe() const;
 };
 
 /// Minimizes f over [lower, upper] (finite, lower < upper) from each start

@@ -59,7 +59,7 @@ IdealDamperResult OptimizeIdealDamper(const ScreeningEvaluator& evaluator, doubl
   const optimize::MinimizeSummary m = optimize::MinimizeMultistart(
       [&](const std::vector<double>& x) { return evaluator.Evaluate(parameters(x).ToCurve()).penalized; }, lower, upper,
       starts, options.minimizer);
-  if (m.starts == 0) throw std::runtime_error("ideal damper: every NLopt start failed (" + m.termination + ")");
+  if (!m.IsSolutionUsable()) throw std::runtime_error("ideal damper: every NLopt start failed (" + m.Describe() + ")");
   IdealDamperResult r;
   r.parameters = parameters(m.x);
   r.score = evaluator.Evaluate(r.parameters.ToCurve());

@@ -36,7 +36,7 @@ struct IdealDamperResult {
   IdealDamperParameters parameters;
   Score score;
   int evaluations = 0;
-  std::string termination;
+  optimize::MinimizeTermination termination = optimize::MinimizeTermination::kNoStart;  // of the best start
   std::string Describe() const;  // "C 1200 / R 2500 N·s/m, knee 0.10 m/s, HS ratio 0.40"
 };
 

@@ -110,9 +110,10 @@ struct Candidate {
   double best_measured_cost = NAN;
   bool best_measured_feasible = false;
   Score score;
-  int evaluations = 0;      // screening evaluations spent on it (the optimizer's, for an optimized position)
-  int starts = 0;           // NLopt starts (optimized positions)
-  std::string termination;  // NLopt's result of the best start (optimized positions)
+  int evaluations = 0;  // screening evaluations spent on it (the optimizer's, for an optimized position)
+  int starts = 0;       // NLopt starts (optimized positions)
+  // NLopt's result of the best start (optimized positions; kNoStart at a measured setting)
+  optimize::MinimizeTermination termination = optimize::MinimizeTermination::kNoStart;
   std::optional<TimeDomainCheck> time_domain;
   std::optional<Verification> verification;
   damper::Curve curve;  // the curve ranked (at the damper)

@@ -247,8 +247,8 @@ PositionResult OptimizeAdjusters(const damper::AdjustableDamper& damper, const S
            (allow_adjuster_extrapolation ? 0.0 : EnvelopePenalty(damper.EnvelopeExcursion(c)));
   };
   const optimize::PositionSearch m = optimize::MinimizeOverPositions(damper, objective, options);
-  if (m.summary.starts == 0)
-    throw std::runtime_error("adjuster optimization: every NLopt start failed (" + m.summary.termination + ")");
+  if (!m.summary.IsSolutionUsable())
+    throw std::runtime_error("adjuster optimization: every NLopt start failed (" + m.summary.Describe() + ")");
   PositionResult best;
   best.continuous = m.position;
   best.evaluations = m.summary.evaluations;

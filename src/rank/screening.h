@@ -134,7 +134,7 @@ struct PositionResult {
   Score best_measured_score;
   int evaluations = 0;
   int starts = 0;
-  std::string termination;  // NLopt's result of the best start
+  optimize::MinimizeTermination termination = optimize::MinimizeTermination::kNoStart;  // of the best start
 };
 
 /// Minimizes the penalized cost over the adjusters' continuous ranges

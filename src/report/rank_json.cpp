@@ -133,7 +133,7 @@ void to_json(Json& j, const Candidate& c) {
   if (c.optimized) {
     j["evaluations"] = c.evaluations;
     j["starts"] = c.starts;
-    j["termination"] = c.termination;
+    j["termination"] = optimize::ToString(c.termination);
     j["continuous_position"] = c.continuous_position;
     j["continuous_text"] = c.continuous_text;
     j["adjuster_extrapolation"] = c.adjuster_extrapolation;
@@ -166,7 +166,7 @@ void from_json(const Json& j, Candidate& c) {
   c.optimized = Get(j, "optimized", false);
   c.evaluations = Get(j, "evaluations", 0);
   c.starts = Get(j, "starts", 0);
-  c.termination = Get<std::string>(j, "termination", "");
+  c.termination = optimize::MinimizeTerminationFromString(Get<std::string>(j, "termination", "no start"));
   c.continuous_position = Get(j, "continuous_position", damper::AdjusterPosition{});
   c.continuous_text = Get<std::string>(j, "continuous_text", "");
   c.adjuster_extrapolation = Get(j, "adjuster_extrapolation", false);
@@ -209,7 +209,7 @@ void to_json(Json& j, const IdealDamperResult& r) {
        {"road_index", r.score.road_index},
        {"feasible", r.score.feasible},
        {"evaluations", r.evaluations},
-       {"termination", r.termination},
+       {"termination", optimize::ToString(r.termination)},
        {"score", r.score}};
 }
 
@@ -219,7 +219,7 @@ void from_json(const Json& j, IdealDamperResult& r) {
   r.parameters.knee_speed_mps = Num(j, "knee_speed_mps");
   r.parameters.high_speed_ratio = Num(j, "high_speed_ratio");
   r.evaluations = Get(j, "evaluations", 0);
-  r.termination = Get<std::string>(j, "termination", "");
+  r.termination = optimize::MinimizeTerminationFromString(Get<std::string>(j, "termination", "no start"));
   r.score = j.at("score").get<Score>();
 }
 

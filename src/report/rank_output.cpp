@@ -308,7 +308,7 @@ void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& 
     if (c.optimized) {
       out << '\n'
           << Wrap(c.damper_name + ": NLopt BOBYQA, " + std::to_string(c.evaluations) + " evaluations from " +
-                  std::to_string(c.starts) + " starts, best start ended with " + c.termination +
+                  std::to_string(c.starts) + " starts, best start ended with " + optimize::ToString(c.termination) +
                   ". Continuous optimum " + c.continuous_text +
                   " (for information); recommended the best realizable position around it: " + c.setting +
                   (c.measured_label.empty() ? "" : " (the measured setting " + c.measured_label + ")") +
@@ -326,8 +326,8 @@ void WriteText(const RankOutput& output, const TextOptions& text, std::ostream& 
     const auto& i = *r.ideal;
     out << '\n'
         << Wrap("Ideal parametric damper (NLopt BOBYQA, " + std::to_string(i.evaluations) + " evaluations, " +
-                i.termination + "): " + i.Describe() + " — cost " + ToText(i.score.cost, 4) + " (comfort " +
-                ToText(i.score.comfort_index, 4) + ", road " + ToText(i.score.road_index, 4) + ")" +
+                optimize::ToString(i.termination) + "): " + i.Describe() + " — cost " + ToText(i.score.cost, 4) +
+                " (comfort " + ToText(i.score.comfort_index, 4) + ", road " + ToText(i.score.road_index, 4) + ")" +
                 (i.score.feasible ? "" : ", infeasible: " + i.score.violated));
   }
   if (!r.pareto.empty()) {

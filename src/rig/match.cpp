@@ -105,9 +105,9 @@ MatchResult MatchDampers(const std::vector<damper::CatalogueDamper>& dampers, co
     if (!adj) continue;
     const optimize::PositionSearch s = optimize::MinimizeOverPositions(
         *adj, [&](const damper::Curve& c) { return DistanceOf(c, fit, out.grid, mr).rms_N; }, {});
-    if (s.summary.starts == 0) {  // as rank's adjuster optimization: not a silent gap in the list
+    if (!s.summary.IsSolutionUsable()) {  // as rank's adjuster optimization: not a silent gap in the list
       throw std::runtime_error("match: the position search of damper " + std::to_string(d.id.value) + " (" + d.name +
-                               ") failed in every NLopt start (" + s.summary.termination + ")");
+                               ") failed in every NLopt start (" + s.summary.Describe() + ")");
     }
     // The nearest realizable position around the optimum that stays inside
     // the measured envelope (a measured setting is always a candidate above).

@@ -19,7 +19,9 @@ TEST(Minimize, FindsAnInteriorMinimumWithinItsTolerance) {
   EXPECT_NEAR(s.x[0], 0.3, 1e-3);
   EXPECT_NEAR(s.x[1], -0.2, 1e-3);
   EXPECT_NEAR(s.value, Bowl(s.x), 1e-15);  // the value is the point's
-  EXPECT_EQ(s.termination, "x_tolerance");
+  EXPECT_EQ(s.termination, MinimizeTermination::kXTolerance);
+  EXPECT_TRUE(s.IsSolutionUsable());
+  EXPECT_EQ(s.Describe(), "x_tolerance");
   EXPECT_GT(s.evaluations, 5);  // BOBYQA's 2n + 1 starting points, then its steps
   EXPECT_LE(s.evaluations, MinimizeOptions{}.max_evaluations_per_start);
 }
@@ -54,7 +56,7 @@ TEST(Minimize, ReportsTheEvaluationLimit) {
   const MinimizeSummary s = MinimizeMultistart(Bowl, {-1, -1}, {1, 1}, {{0.9, 0.9}, {-0.9, 0.9}}, o);
   EXPECT_EQ(s.starts, 2);
   EXPECT_EQ(s.evaluations, 12);
-  EXPECT_EQ(s.termination, "max_evaluations");
+  EXPECT_EQ(s.termination, MinimizeTermination::kMaxEvaluations);
   EXPECT_NEAR(s.value, Bowl(s.x), 1e-15);
 }
 
@@ -77,10 +79,30 @@ TEST(Minimize, RejectsBadOptionsAndBoundsNamingTheRule) {
   EXPECT_THROW(MinimizeMultistart(Bowl, {-1, -INFINITY}, {1, 1}, {{0, 0}}, {}), std::invalid_argument);
 }
 
+// The names are what stored rank runs carry: each reads back as itself, and
+// an unknown one is refused by name.
+TEST(Minimize, TerminationNamesReadBack) {
+  for (MinimizeTermination t :
+       {MinimizeTermination::kSuccess, MinimizeTermination::kXTolerance, MinimizeTermination::kFTolerance,
+        MinimizeTermination::kMaxEvaluations, MinimizeTermination::kRoundoffLimited, MinimizeTermination::kNoStart,
+        MinimizeTermination::kFailure}) {
+    EXPECT_EQ(MinimizeTerminationFromString(ToString(t)), t) << ToString(t);
+  }
+  EXPECT_STREQ(ToString(MinimizeTermination::kMaxEvaluations), "max_evaluations");
+  try {
+    MinimizeTerminationFromString("xtol");
+    FAIL() << "an unknown name was read";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'xtol'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Minimize, NoStartIsAReportedOutcome) {
   const MinimizeSummary s = MinimizeMultistart(Bowl, {-1, -1}, {1, 1}, {}, {});
   EXPECT_EQ(s.starts, 0);
-  EXPECT_EQ(s.termination, "no start");
+  EXPECT_EQ(s.termination, MinimizeTermination::kNoStart);
+  EXPECT_FALSE(s.IsSolutionUsable());
+  EXPECT_EQ(s.Describe(), "no start");
   EXPECT_TRUE(s.x.empty());
 }
 
@@ -112,12 +134,15 @@ TEST(Minimize, ANonFiniteValueFailsTheStartAndSaysWhere) {
     const MinimizeSummary alone = MinimizeMultistart(f, {-1}, {1}, {{0.6}}, {});
     EXPECT_EQ(alone.starts, 0);
     EXPECT_TRUE(alone.x.empty());
-    EXPECT_EQ(alone.termination, "failure: the objective is " + ToText(bad) + " at [0.6]");
+    EXPECT_EQ(alone.termination, MinimizeTermination::kFailure);
+    EXPECT_FALSE(alone.IsSolutionUsable());
+    EXPECT_EQ(alone.Describe(), "failure: the objective is " + ToText(bad) + " at [0.6]");
     // With a start that stays where f is finite, that start's minimum stands.
     const MinimizeSummary both = MinimizeMultistart(f, {-1}, {1}, {{0.6}, {-0.5}}, {});
     ASSERT_EQ(both.starts, 1);
     EXPECT_NEAR(both.x[0], 0.3, 1e-3);
-    EXPECT_NE(both.termination.rfind("failure", 0), 0u);
+    EXPECT_NE(both.termination, MinimizeTermination::kFailure);
+    EXPECT_TRUE(both.failure.empty()) << both.failure;  // the failed start is not the summary's outcome
   }
 }
 

@@ -21,13 +21,15 @@ TEST(IdealDamper, CurveIsTheBilinearShape) {
 TEST(IdealDamper, NoWorseThanTheBestLinearDamper) {
   const ScreeningEvaluator e(sim::RideVehicle{}, DefaultScenarios(), CostWeights{});
   double best_linear = INFINITY;
-  for (double c = 200.0; c <= 3000.0; c *= 1.02) best_linear = std::min(best_linear, e.Evaluate(sim::DamperForce::Linear(c)).penalized);
+  for (double c = 200.0; c <= 3000.0; c *= 1.02)
+    best_linear = std::min(best_linear, e.Evaluate(sim::DamperForce::Linear(c)).penalized);
   const IdealDamperResult r = OptimizeIdealDamper(e, 370.0);
   RecordProperty("ideal_cost", std::to_string(r.score.penalized));
   RecordProperty("best_linear_cost", std::to_string(best_linear));
   EXPECT_LE(r.score.penalized, best_linear * (1.0 + 1e-3));
   EXPECT_GT(r.evaluations, 10);
-  EXPECT_FALSE(r.termination.empty());
+  EXPECT_NE(r.termination, optimize::MinimizeTermination::kNoStart);  // a start finished, with NLopt's result
+  EXPECT_NE(r.termination, optimize::MinimizeTermination::kFailure);
   const auto& p = r.parameters;
   EXPECT_GE(p.knee_speed_mps, IdealDamperOptions{}.min_knee_mps);
   EXPECT_LE(p.high_speed_ratio, 1.0);
