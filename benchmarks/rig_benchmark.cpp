@@ -32,7 +32,7 @@ void BM_FitThirtySecondsAt1kHz(benchmark::State& state) {
   for (auto _ : state) {
     const rig::ReferenceFit f = rig::FitReference(Record(), {model});
     iterations = f.iterations;
-    if (!f.converged) state.SkipWithError(f.termination.c_str());
+    if (!f.Converged()) state.SkipWithError(damper::ToString(f.termination));
   }
   state.SetLabel(rig::ToString(model));
   state.counters["ceres_iterations"] = iterations;

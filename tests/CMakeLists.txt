@@ -20,7 +20,8 @@ dampsel_add_test(sim_test sim/closed_loop_test.cpp sim/discretize_test.cpp sim/r
 dampsel_add_test(report_test report/paper_test.cpp report/json_test.cpp report/svg_test.cpp report/html_reports_test.cpp report/rank_json_test.cpp report/output_test.cpp
                  LINK dampsel_report dampsel_cli)  # the HTML reports are checked as the commands write them
 add_dependencies(report_test catalogue)
-dampsel_add_test(damper_test damper/adjustable_test.cpp damper/curve_test.cpp damper/dyno_test.cpp damper/fit_test.cpp LINK dampsel_damper)
+dampsel_add_test(damper_test damper/adjustable_test.cpp damper/curve_test.cpp damper/dyno_test.cpp damper/fit_test.cpp LINK dampsel_damper
+                 Ceres::ceres)
 dampsel_add_test(catalogue_test catalogue/catalogue_test.cpp catalogue/curve_file_test.cpp catalogue/database_test.cpp
                  catalogue/dyno_file_test.cpp catalogue/exchange_test.cpp
                  LINK dampsel_catalogue)

@@ -674,7 +674,7 @@ void StoreFit(Database& db, SettingId setting, damper::BranchKind branch, const 
       .Bind(3, damper::ToString(fit.model))
       .Bind(4, params.dump())
       .Bind(5, fit.rms_residual_N)
-      .Bind(6, fit.termination)
+      .Bind(6, damper::ToString(fit.termination))
       .Run();
 }
 

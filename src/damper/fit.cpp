@@ -1,12 +1,12 @@
 #include "damper/fit.h"
 
-#include "damper/curve.h"
-
 #include <ceres/ceres.h>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "damper/curve.h"
 
 namespace dampsel::damper {
 namespace {
@@ -35,6 +35,52 @@ struct DigressiveResidual {
 };
 
 }  // namespace
+
+const char* ToString(CeresTermination t) {
+  switch (t) {
+    case CeresTermination::kConvergence:
+      return "CONVERGENCE";
+    case CeresTermination::kNoConvergence:
+      return "NO_CONVERGENCE";
+    case CeresTermination::kFailure:
+      return "FAILURE";
+    case CeresTermination::kUserSuccess:
+      return "USER_SUCCESS";
+    case CeresTermination::kUserFailure:
+      return "USER_FAILURE";
+  }
+  return "?";
+}
+
+CeresTermination CeresTerminationFromString(const std::string& text) {
+  for (CeresTermination t :
+       {CeresTermination::kConvergence, CeresTermination::kNoConvergence, CeresTermination::kFailure,
+        CeresTermination::kUserSuccess, CeresTermination::kUserFailure}) {
+    if (text == ToString(t)) return t;
+  }
+  throw std::invalid_argument("Ceres termination: '" + text + "' is none of Ceres' termination types");
+}
+
+CeresTermination CeresTerminationFromCeres(int ceres_termination_type) {
+  switch (static_cast<ceres::TerminationType>(ceres_termination_type)) {
+    case ceres::CONVERGENCE:
+      return CeresTermination::kConvergence;
+    case ceres::NO_CONVERGENCE:
+      return CeresTermination::kNoConvergence;
+    case ceres::USER_SUCCESS:
+      return CeresTermination::kUserSuccess;
+    case ceres::USER_FAILURE:
+      return CeresTermination::kUserFailure;
+    case ceres::FAILURE:
+      break;
+  }
+  return CeresTermination::kFailure;
+}
+
+bool IsSolutionUsable(CeresTermination t) {
+  return t == CeresTermination::kConvergence || t == CeresTermination::kNoConvergence ||
+         t == CeresTermination::kUserSuccess;
+}
 
 const char* ToString(FitModel m) { return m == FitModel::kBilinear ? "bilinear" : "digressive"; }
 
@@ -70,8 +116,8 @@ FitSummary FitBranch(const std::vector<double>& v, const std::vector<double>& f,
     p[1] = split.c_high_Nspm;
     p[2] = v[split.knee_index];
     for (std::size_t i = 0; i < n; ++i) {
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BilinearResidual, 1, 3>(new BilinearResidual{v[i], f[i]}),
-                               nullptr, p);
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<BilinearResidual, 1, 3>(new BilinearResidual{v[i], f[i]}), nullptr, p);
     }
     problem.SetParameterLowerBound(p, 0, 0.0);
     problem.SetParameterLowerBound(p, 1, 0.0);
@@ -103,8 +149,7 @@ FitSummary FitBranch(const std::vector<double>& v, const std::vector<double>& f,
     s.parameters = {{"c_Nspm", p[0]}, {"d_spm", p[1]}};
   }
   s.iterations = static_cast<int>(cs.iterations.size());
-  s.termination = ceres::TerminationTypeToString(cs.termination_type);
-  s.usable = cs.IsSolutionUsable();
+  s.termination = CeresTerminationFromCeres(cs.termination_type);
   double sse = 0.0;
   for (std::size_t i = 0; i < n; ++i) sse += std::pow(s.Evaluate(v[i]) - f[i], 2);
   s.rms_residual_N = std::sqrt(sse / static_cast<double>(n));

@@ -15,6 +15,18 @@ namespace dampsel::damper {
 enum class FitModel { kBilinear, kDigressive };
 const char* ToString(FitModel m);
 
+/// How a Ceres solve ended (ceres::TerminationType), for the curve fits here
+/// and the rig's reference fit (rig/fit.h), the two users of Ceres.
+enum class CeresTermination { kConvergence, kNoConvergence, kFailure, kUserSuccess, kUserFailure };
+/// Ceres' own names: "CONVERGENCE", "NO_CONVERGENCE", "FAILURE", "USER_SUCCESS", "USER_FAILURE".
+const char* ToString(CeresTermination t);
+/// The inverse of ToString; throws std::invalid_argument naming the text.
+CeresTermination CeresTerminationFromString(const std::string& text);
+/// From ceres::TerminationType (passed as its value, so that this header needs no Ceres).
+CeresTermination CeresTerminationFromCeres(int ceres_termination_type);
+/// As ceres::Solver::Summary::IsSolutionUsable(): the parameters are the solver's last, valid iterate.
+bool IsSolutionUsable(CeresTermination t);
+
 struct FitOptions {
   int max_iterations = 200;
   double function_tolerance = 1e-12;
@@ -28,8 +40,8 @@ struct FitSummary {
   std::vector<std::pair<std::string, double>> parameters;
   double rms_residual_N = 0.0;
   int iterations = 0;
-  std::string termination;  // Ceres' termination type
-  bool usable = false;      // Ceres' IsSolutionUsable()
+  CeresTermination termination = CeresTermination::kFailure;
+  bool IsSolutionUsable() const { return damper::IsSolutionUsable(termination); }
   /// Force of the fitted model at speed v >= 0.
   double Evaluate(double speed_mps) const;
 };

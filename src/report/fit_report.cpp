@@ -21,7 +21,8 @@ void WriteFitHtml(const rig::RigRecord& record, const rig::ReferenceFit& f, cons
   page.Heading("Fit");
   std::vector<std::vector<std::string>> rows = {
       {"verdict", f.usable ? "usable" : "NOT USABLE: " + f.unusable_reason},
-      {"Ceres termination", f.termination + (f.converged ? "" : " (did not converge)")},
+      {"Ceres termination",
+       std::string(damper::ToString(f.termination)) + (f.Converged() ? "" : " (did not converge)")},
       {"deflection error r.m.s.", ToText(1e3 * f.rms_error_m, 4) + " mm (" + ToText(100.0 * f.relative_rms_error, 3) +
                                       " % of the measured r.m.s.)"}};
   for (const auto& p : f.parameters)

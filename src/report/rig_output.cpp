@@ -17,8 +17,8 @@ void to_json(Json& j, const ReferenceFit& f) {
     j[p.name + "_stderr"] = p.stderr_value;
   }
   j["cost"] = f.cost;
-  j["termination"] = f.termination;
-  j["converged"] = f.converged;
+  j["termination"] = damper::ToString(f.termination);
+  j["converged"] = f.Converged();
   j["usable"] = f.usable;
   if (!f.usable) j["unusable_reason"] = f.unusable_reason;
   j["iterations"] = f.iterations;
@@ -36,8 +36,7 @@ void from_json(const Json& j, ReferenceFit& f) {
       f.parameters.push_back({key, report::Num(j, key.c_str()), report::Num(j, (key + "_stderr").c_str())});
   }
   f.cost = report::Num(j, "cost");
-  f.termination = j.at("termination").get<std::string>();
-  f.converged = j.at("converged").get<bool>();
+  f.termination = damper::CeresTerminationFromString(j.at("termination").get<std::string>());
   f.usable = j.at("usable").get<bool>();
   f.unusable_reason = report::Get(j, "unusable_reason", std::string());
   f.iterations = j.at("iterations").get<int>();
@@ -147,7 +146,8 @@ void WriteText(const FitOutput& o, const TextOptions&, std::ostream& out) {
   PrintTable(out, {"parameter", "value", "stderr"}, rows);
   out << "\ndeflection error r.m.s. " << Number(1e3 * f.rms_error_m, 4) << " mm ("
       << Number(100.0 * f.relative_rms_error, 3) << " % of the deflection r.m.s.); cost " << Number(f.cost, 6) << "; "
-      << f.iterations << " iterations; Ceres: " << f.termination << (f.converged ? "" : " (did not converge)") << '\n';
+      << f.iterations << " iterations; Ceres: " << damper::ToString(f.termination)
+      << (f.Converged() ? "" : " (did not converge)") << '\n';
   if (!f.covariance_note.empty()) out << "note: " << f.covariance_note << '\n';
   const std::string stored = o.fit_id ? "Stored as fit " + std::to_string(*o.fit_id) : std::string("Not stored");
   if (!f.usable) {

@@ -455,8 +455,9 @@ void WriteText(const ShowOutput& s, const TextOptions& text, std::ostream& out) 
   }
   if (!s.fits.empty()) {
     // Narrow, a termination column that only says CONVERGENCE goes into the title.
-    const bool all_converged =
-        std::all_of(s.fits.begin(), s.fits.end(), [](const auto& f) { return f.termination == "CONVERGENCE"; });
+    const bool all_converged = std::all_of(s.fits.begin(), s.fits.end(), [](const auto& f) {
+      return f.termination == damper::ToString(damper::CeresTermination::kConvergence);
+    });
     const bool terminations = text.wide || !all_converged;
     out << "\nParametric fits (Ceres; SI units in the names; rms residual in N; --json has every digit"
         << (terminations ? "" : "; every fit converged") << "):\n";

@@ -39,6 +39,10 @@ void ReferenceFitOptions::Validate() const {
   if (!(max_relative_rms_error > 0.0)) throw std::invalid_argument("fit: max_relative_rms_error must be > 0");
 }
 
+bool ReferenceFit::Converged() const {
+  return termination == damper::CeresTermination::kConvergence || termination == damper::CeresTermination::kUserSuccess;
+}
+
 const FittedParameter& ReferenceFit::parameter(const std::string& name) const {
   for (const auto& p : parameters)
     if (p.name == name) return p;
@@ -277,8 +281,7 @@ ReferenceFit Solve(ReferenceModel model, const RigRecord& r, const ReferenceFitO
   solve([](double a) -> ceres::LossFunction* { return new ceres::HuberLoss(a); }, options.huber_scale* sigma, &robust);
 
   fit.cost = summary.final_cost;
-  fit.termination = ceres::TerminationTypeToString(summary.termination_type);
-  fit.converged = summary.termination_type == ceres::CONVERGENCE || summary.termination_type == ceres::USER_SUCCESS;
+  fit.termination = damper::CeresTerminationFromCeres(summary.termination_type);
   double sum2 = 0.0;
   for (std::size_t k = 0; k < r.size(); ++k) {
     double e = 0.0;

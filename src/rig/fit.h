@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "damper/fit.h"
 #include "rig/record.h"
 
 namespace dampsel::rig {
@@ -59,8 +60,9 @@ struct ReferenceFit {
   double cost = 0.0;                // Ceres' final cost (½ Σ ρ(r²)), robust stage
   double rms_error_m = 0.0;         // r.m.s. of x − rel
   double relative_rms_error = 0.0;  // the above / r.m.s. of rel
-  std::string termination;          // Ceres' termination type of the robust stage ("CONVERGENCE", …)
-  bool converged = false;
+  damper::CeresTermination termination = damper::CeresTermination::kFailure;  // of the robust stage
+  /// Ceres converged (CONVERGENCE or USER_SUCCESS).
+  bool Converged() const;
   /// The verdict: usable unless Ceres failed or the error is above
   /// options.max_relative_rms_error; unusable_reason says which.
   bool usable = true;
@@ -79,7 +81,7 @@ struct ReferenceFit {
 
 /// Throws std::invalid_argument for a record that cannot be fitted (fewer
 /// than 100 samples, no deflection). "Did not converge" is a result:
-/// converged = false with Ceres' termination type.
+/// Converged() false, with Ceres' termination type.
 ReferenceFit FitReference(const RigRecord& record, const ReferenceFitOptions& options = {});
 
 }  // namespace dampsel::rig

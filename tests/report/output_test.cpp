@@ -208,8 +208,7 @@ FitOutput SampleFit() {
   f.fit.model = rig::ReferenceModel::kBilinear;
   f.fit.parameters = {{"stiffness_Npm", 20100.0, 12.0}, {"damping_Nspm", 1490.0, NAN}};
   f.fit.cost = 0.5;
-  f.fit.termination = "CONVERGENCE";
-  f.fit.converged = true;
+  f.fit.termination = damper::CeresTermination::kConvergence;
   f.fit.iterations = 12;
   f.fit.rms_error_m = 1e-4;
   f.fit.relative_rms_error = 0.01;
@@ -227,6 +226,13 @@ TEST(Output, RigResultsRoundTrip) {
   ASSERT_EQ(back.fit.parameters.size(), 2u);
   EXPECT_EQ(back.fit.parameters[1].name, "damping_Nspm");
   EXPECT_TRUE(std::isnan(back.fit.parameters[1].stderr_value));
+  EXPECT_TRUE(back.fit.Converged());
+  // Ceres' own name, read back as itself; "converged" follows from it.
+  f.fit.termination = damper::CeresTermination::kNoConvergence;
+  ExpectRoundTrip(f);
+  EXPECT_EQ(Json(f).at("termination"), "NO_CONVERGENCE");
+  EXPECT_EQ(Json(f).at("converged"), false);
+  EXPECT_EQ(Json(f).get<FitOutput>().fit.termination, damper::CeresTermination::kNoConvergence);
 
   MatchOutput m;
   m.fit = SampleFit();

@@ -31,7 +31,7 @@ TEST(ReferenceFit, LinearParametersRecoveredWithinTwoPercentFromNoisyRecord) {
   const ReferenceFit f = FitReference(PassiveRecord(sim::DamperForce::Linear(b)), {ReferenceModel::kLinear});
   RecordProperty("stiffness_Npm", std::to_string(f.parameter("stiffness_Npm").value));
   RecordProperty("damping_Nspm", std::to_string(f.parameter("damping_Nspm").value));
-  EXPECT_TRUE(f.converged) << f.termination;
+  EXPECT_TRUE(f.Converged()) << damper::ToString(f.termination);
   EXPECT_NEAR(f.parameter("stiffness_Npm").value, k, 0.02 * k);
   EXPECT_NEAR(f.parameter("damping_Nspm").value, b, 0.02 * b);
   EXPECT_TRUE(f.covariance_available) << f.covariance_note;
@@ -71,7 +71,7 @@ TEST(ReferenceFit, AsymmetricParametersRecoveredWithinTwoPercent) {
   const ReferenceFit f = FitReference(PassiveRecord(sim::DamperForce::FromCurve(curve)), {ReferenceModel::kAsymmetric});
   RecordProperty("compression_damping_Nspm", std::to_string(f.parameter("compression_damping_Nspm").value));
   RecordProperty("rebound_damping_Nspm", std::to_string(f.parameter("rebound_damping_Nspm").value));
-  EXPECT_TRUE(f.converged) << f.termination;
+  EXPECT_TRUE(f.Converged()) << damper::ToString(f.termination);
   EXPECT_NEAR(f.parameter("compression_damping_Nspm").value, 800.0, 16.0);
   EXPECT_NEAR(f.parameter("rebound_damping_Nspm").value, 2000.0, 40.0);
   EXPECT_NEAR(f.parameter("stiffness_Npm").value, 14671.0, 0.02 * 14671.0);
@@ -93,7 +93,7 @@ TEST(ReferenceFit, BilinearParametersRecoveredWithinTwoPercent) {
   const damper::Curve curve{branch(3000.0, 0.08, 800.0), branch(4000.0, 0.1, 1200.0)};
   const ReferenceFit f =
       FitReference(PassiveRecord(sim::DamperForce::FromCurve(curve, 40001)), {ReferenceModel::kBilinear});
-  EXPECT_TRUE(f.converged) << f.termination;
+  EXPECT_TRUE(f.Converged()) << damper::ToString(f.termination);
   for (const auto& [name, value] :
        std::vector<std::pair<std::string, double>>{{"compression_low_speed_damping_Nspm", 3000.0},
                                                    {"compression_high_speed_damping_Nspm", 800.0},
@@ -136,7 +136,7 @@ TEST(ReferenceFit, EmulationLoopRecordRecoversTheAchievedImpedance) {
   r.sample_rate_hz = 1.0 / dt;
   AddSensorNoise(&r, 0.01, 5);
   const ReferenceFit f = FitReference(r, {ReferenceModel::kLinear});
-  ASSERT_TRUE(f.converged) << f.termination;
+  ASSERT_TRUE(f.Converged()) << damper::ToString(f.termination);
 
   // The oracle: the road's temporal spectrum ∝ ω⁻² over 0.011–2.83 cycles/m at 20 m/s.
   std::vector<double> omega, weight;
