@@ -21,6 +21,7 @@
 #include "cli/runs.h"
 #include "cli/simulate.h"
 #include "cli/vehicles.h"
+#include "common/errors.h"
 
 namespace dampsel::cli {
 
@@ -54,6 +55,32 @@ std::string NonTextArgument(const std::vector<std::string>& args, std::size_t i)
 }
 
 }  // namespace
+
+int ReportFailure(const std::exception_ptr& error, std::ostream& err) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const std::invalid_argument& e) {
+    err << "dampsel: error: " << e.what() << '\n';
+    return kExitUsageError;
+  } catch (const InternalError& e) {
+    err << "dampsel: internal error: " << e.what()
+        << "\nThis is a defect in dampsel, not in the input: please report it with the command that gave it.\n";
+    return kExitInternalError;
+  } catch (const nlohmann::json::type_error& e) {
+    // 316: a string that is not UTF-8, which JSON cannot carry: a name that
+    // a dampsel before 2026-12-17 stored unchecked (every input is checked now).
+    if (e.id == 316) {
+      err << "dampsel: error: the JSON output would carry text that is not UTF-8 (" << e.what()
+          << "): a name stored by a dampsel before 2026-12-17; dampsel db check --db FILE finds it\n";
+    } else {
+      err << "dampsel: error: " << e.what() << '\n';
+    }
+    return kExitRuntimeError;
+  } catch (const std::exception& e) {
+    err << "dampsel: error: " << e.what() << '\n';
+    return kExitRuntimeError;
+  }
+}
 
 int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   CLI::App app{"dampsel: passive damper selection by impedance-controlled emulation"};
@@ -130,22 +157,8 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
     return kExitUsageError;
   } catch (const CLI::ParseError& e) {
     return app.exit(e, out, err) == 0 ? kExitOk : kExitUsageError;
-  } catch (const std::invalid_argument& e) {
-    err << "dampsel: error: " << e.what() << '\n';
-    return kExitUsageError;
-  } catch (const nlohmann::json::type_error& e) {
-    // 316: a string that is not UTF-8, which JSON cannot carry: a name that
-    // a dampsel before 2026-12-17 stored unchecked (every input is checked now).
-    if (e.id == 316) {
-      err << "dampsel: error: the JSON output would carry text that is not UTF-8 (" << e.what()
-          << "): a name stored by a dampsel before 2026-12-17; dampsel db check --db FILE finds it\n";
-    } else {
-      err << "dampsel: error: " << e.what() << '\n';
-    }
-    return kExitRuntimeError;
-  } catch (const std::exception& e) {
-    err << "dampsel: error: " << e.what() << '\n';
-    return kExitRuntimeError;
+  } catch (...) {
+    return ReportFailure(std::current_exception(), err);
   }
 }
 

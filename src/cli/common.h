@@ -15,7 +15,8 @@
 namespace dampsel::cli {
 
 /// Exit codes: 0 success, 1 runtime error, 2 usage or input error.
-enum ExitCode : int { kExitOk = 0, kExitRuntimeError = 1, kExitUsageError = 2 };
+/// Exit statuses; the error tiers behind them are in common/errors.h.
+enum ExitCode : int { kExitOk = 0, kExitRuntimeError = 1, kExitUsageError = 2, kExitInternalError = 70 };
 
 /// A subcommand: its CLI11 App and the function that runs it after parsing.
 struct Command {

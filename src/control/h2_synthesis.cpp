@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/errors.h"
 #include "lti/slicot.h"
 
 namespace dampsel::control {
@@ -118,7 +119,7 @@ H2Summary SynthesizeH2(const GeneralizedPlant& plant, const H2Options& options) 
 
 GeneralizedPlant AugmentMixedSensitivity(const lti::StateSpace& g, const MixedSensitivityWeights& weights) {
   g.CheckShape();
-  if (g.inputs() != 1 || g.outputs() != 1) throw std::invalid_argument("mixed sensitivity: the plant G must be SISO");
+  if (g.inputs() != 1 || g.outputs() != 1) throw InternalError("mixed sensitivity: the plant G must be SISO");
   weights.w1.Validate("W1");
   if (!weights.w1.IsStrictlyProper()) {
     throw std::invalid_argument("W1 = " + weights.w1.ToString() +

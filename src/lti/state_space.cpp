@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/errors.h"
 #include "lti/slicot.h"
 
 namespace dampsel::lti {
@@ -36,8 +37,8 @@ bool PbhFullRank(const MatrixXd& a, const MatrixXd& b, double rel_tol) {
 void StateSpace::CheckShape() const {
   const auto n = a.rows();
   if (a.cols() != n || b.rows() != n || c.cols() != n || d.rows() != c.rows() || d.cols() != b.cols()) {
-    throw std::invalid_argument("state space: inconsistent dimensions A " + Dims(a) + ", B " + Dims(b) + ", C " +
-                                Dims(c) + ", D " + Dims(d));
+    throw InternalError("state space: inconsistent dimensions A " + Dims(a) + ", B " + Dims(b) + ", C " + Dims(c) +
+                        ", D " + Dims(d));
   }
 }
 
@@ -61,8 +62,8 @@ StateSpace Subsystem(const StateSpace& g, const std::vector<int>& outputs, const
 
 StateSpace Series(const StateSpace& first, const StateSpace& second) {
   if (first.outputs() != second.inputs()) {
-    throw std::invalid_argument("Series: first has " + std::to_string(first.outputs()) + " outputs, second has " +
-                                std::to_string(second.inputs()) + " inputs");
+    throw InternalError("Series: first has " + std::to_string(first.outputs()) + " outputs, second has " +
+                        std::to_string(second.inputs()) + " inputs");
   }
   const int n1 = first.states(), n2 = second.states();
   StateSpace s;
@@ -80,7 +81,7 @@ StateSpace Series(const StateSpace& first, const StateSpace& second) {
 
 StateSpace Parallel(const StateSpace& g1, const StateSpace& g2) {
   if (g1.inputs() != g2.inputs() || g1.outputs() != g2.outputs()) {
-    throw std::invalid_argument("Parallel: the systems have different input or output counts");
+    throw InternalError("Parallel: the systems have different input or output counts");
   }
   const int n1 = g1.states(), n2 = g2.states();
   StateSpace s;
@@ -131,8 +132,8 @@ bool IsDetectable(const MatrixXd& c, const MatrixXd& a, double rel_tol) {
 
 ZeroPoleGain ToZeroPoleGain(const StateSpace& g) {
   if (g.inputs() != 1 || g.outputs() != 1) {
-    throw std::invalid_argument("ToZeroPoleGain: the system is " + std::to_string(g.outputs()) + "x" +
-                                std::to_string(g.inputs()) + ", not SISO");
+    throw InternalError("ToZeroPoleGain: the system is " + std::to_string(g.outputs()) + "x" +
+                        std::to_string(g.inputs()) + ", not SISO");
   }
   const StateSpace m = MinimalRealization(g);
   const int n = m.states();
@@ -178,9 +179,9 @@ StateSpace LowerLft(const StateSpace& p, const StateSpace& k, int ncon, int nmea
   const int n = p.states(), nk = k.states();
   const int m1 = p.inputs() - ncon, p1 = p.outputs() - nmeas;
   if (k.inputs() != nmeas || k.outputs() != ncon) {
-    throw std::invalid_argument("LowerLft: the controller is " + std::to_string(k.outputs()) + "x" +
-                                std::to_string(k.inputs()) + ", expected " + std::to_string(ncon) + "x" +
-                                std::to_string(nmeas));
+    throw InternalError("LowerLft: the controller is " + std::to_string(k.outputs()) + "x" +
+                        std::to_string(k.inputs()) + ", expected " + std::to_string(ncon) + "x" +
+                        std::to_string(nmeas));
   }
   const MatrixXd b1 = p.b.leftCols(m1), b2 = p.b.rightCols(ncon);
   const MatrixXd c1 = p.c.topRows(p1), c2 = p.c.bottomRows(nmeas);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/errors.h"
 #include "common/text.h"
 
 namespace dampsel::optimize {
@@ -57,7 +58,7 @@ MinimizeSummary MinimizeMultistart(const std::function<double(const std::vector<
                                    const std::vector<std::vector<double>>& starts, const MinimizeOptions& options) {
   options.Validate();
   const std::size_t n = lower.size();
-  if (n == 0 || upper.size() != n) throw std::invalid_argument("optimizer: bounds of different or zero size");
+  if (n == 0 || upper.size() != n) throw InternalError("optimizer: bounds of different or zero size");
   for (std::size_t i = 0; i < n; ++i) {
     if (!(std::isfinite(lower[i]) && std::isfinite(upper[i]) && lower[i] < upper[i])) {
       throw std::invalid_argument("optimizer: bounds of parameter " + std::to_string(i) +

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/errors.h"
 #include "common/text.h"
 #include "road/road.h"
 #include "sim/discretize.h"
@@ -93,7 +94,7 @@ lti::StateSpace ImpedanceOpenLoop(const model::QuarterCar& car, const control::I
   options.Validate();
   controller.CheckShape();
   if (controller.inputs() != 1 || controller.outputs() != 1) {
-    throw std::invalid_argument("ImpedanceLoop: the controller must be SISO");
+    throw InternalError("ImpedanceLoop: the controller must be SISO");
   }
   const FeedforwardSettings& ff = options.feedforward;
   const bool two_dof = options.kind == ControllerKind::kTwoDof;

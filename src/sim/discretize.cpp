@@ -5,6 +5,7 @@
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "common/errors.h"
 #include "common/text.h"
 
 namespace dampsel::sim {
@@ -81,7 +82,7 @@ void RunDynamic(const DiscreteLti& sys, const std::vector<double>& u, Eigen::Mat
 }  // namespace
 
 Eigen::MatrixXd SimulateSingleInput(const DiscreteLti& sys, const std::vector<double>& u) {
-  if (sys.gamma0.cols() != 1) throw std::invalid_argument("SimulateSingleInput: the system has more than one input");
+  if (sys.gamma0.cols() != 1) throw InternalError("SimulateSingleInput: the system has more than one input");
   Eigen::MatrixXd y(sys.c.rows(), static_cast<Eigen::Index>(u.size()));
   const int n = sys.states();
   if (n <= 2) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/errors.h"
 #include "common/text.h"
 
 namespace dampsel::sim {
@@ -18,7 +19,7 @@ DamperForce DamperForce::Linear(double c) {
 }
 
 DamperForce DamperForce::FromCurve(const damper::Curve& curve, int n) {
-  if (n < 3 || n % 2 == 0) throw std::invalid_argument("damper table: an odd number of points >= 3");
+  if (n < 3 || n % 2 == 0) throw InternalError("damper table: an odd number of points >= 3");
   DamperForce d;
   d.curve_ = curve;
   d.compression_limit_ = curve.compression.max_speed_mps();

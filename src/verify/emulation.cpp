@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/errors.h"
 #include "common/numeric.h"
 #include "common/text.h"
 #include "model/quarter_car.h"
@@ -327,14 +328,14 @@ EmulationResult Emulate(const sim::RideVehicle& vehicle, const sim::DamperForce&
   controller.feedforward.Validate();
   controller.feedback.CheckShape();
   if (controller.feedback.inputs() != 1 || controller.feedback.outputs() != 1) {
-    throw std::invalid_argument("emulation: the feedback controller must be SISO");
+    throw InternalError("emulation: the feedback controller must be SISO");
   }
   if (road.size() < 2) throw std::invalid_argument("emulation: the road needs at least two samples");
   ride::RequireComfortBand(road.time_step_s);  // the errors are also rated Wk-weighted
   // The lead needs an actuator lag to compensate; without one there is no N to choose.
   const double tau_lead = controller.feedforward.lead_time_constant_s(o.actuator.time_constant_s());
   const bool choose_lead = controller.kind == sim::ControllerKind::kTwoDof && tau_lead > 0.0;
-  if (choose_lead && controller.lead_ratios.empty()) throw std::invalid_argument("emulation: no lead ratio to try");
+  if (choose_lead && controller.lead_ratios.empty()) throw InternalError("emulation: no lead ratio to try");
   // The passive car with the candidate installed, on the same road and with
   // the emulation plant's own tyre and stops: the linear tyre of eq. (3) and
   // none, so that the error is the emulation's alone (contact loss and bump

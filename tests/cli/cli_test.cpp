@@ -3,12 +3,17 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
+#include <type_traits>
+#include <utility>
 
 #include "cli/app.h"
 #include "cli/common.h"
+#include "common/errors.h"
 #include "invoke.h"
 
 namespace dampsel::cli {
@@ -26,6 +31,27 @@ void ExpectUsageError(const std::vector<std::string>& args, const std::string& w
   EXPECT_EQ(r.code, kExitUsageError) << r.out << r.err;
   EXPECT_NE(r.err.find(words), std::string::npos) << "stderr: " << r.err;
   EXPECT_EQ(r.out.find("nan"), std::string::npos);
+}
+
+// Each tier of error (common/errors.h) has its exit status and its words: a
+// broken invariant is never reported as the user's mistake.
+TEST(Cli, EachTierOfErrorHasItsExitStatus) {
+  static_assert(!std::is_base_of_v<std::invalid_argument, InternalError>);
+  const auto report = [](auto error) {
+    std::ostringstream err;
+    const int code = ReportFailure(std::make_exception_ptr(error), err);
+    return std::make_pair(code, err.str());
+  };
+  EXPECT_EQ(report(std::invalid_argument("--top must be >= 1")),
+            std::make_pair(int{kExitUsageError}, std::string("dampsel: error: --top must be >= 1\n")));
+  EXPECT_EQ(report(std::runtime_error("SB10HD failed")),
+            std::make_pair(int{kExitRuntimeError}, std::string("dampsel: error: SB10HD failed\n")));
+  const auto [code, text] = report(InternalError("Series: first has 2 outputs, second has 1 inputs"));
+  EXPECT_EQ(code, kExitInternalError);
+  EXPECT_EQ(text,
+            "dampsel: internal error: Series: first has 2 outputs, second has 1 inputs\nThis is a defect in dampsel, "
+            "not in the input: please report it with the command that gave it.\n");
+  EXPECT_THROW(ReportFailure(std::make_exception_ptr(42), std::cerr), int);  // not a std::exception: rethrown
 }
 
 TEST(Cli, DesignJsonHasTheDocumentedKeys) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "common/errors.h"
 #include "control/rational.h"
 
 namespace dampsel::lti {
@@ -54,7 +55,8 @@ TEST(StateSpace, ZeroPoleGainOfAKnownTransferFunction) {
   EXPECT_NEAR(p1, -2.0, 1e-10);
   const StateSpace two_inputs{Eigen::MatrixXd::Constant(1, 1, -1.0), Eigen::MatrixXd::Ones(1, 2),
                               Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 2)};
-  EXPECT_THROW(ToZeroPoleGain(two_inputs), std::invalid_argument);
+  // A block of the wrong shape is a defect of the code that built it, not a bad input.
+  EXPECT_THROW(ToZeroPoleGain(two_inputs), InternalError);
 }
 
 TEST(StateSpace, H2NormOfFirstOrderSystem) {
@@ -97,7 +99,7 @@ TEST(StateSpace, CheckShapeNamesTheDimensions) {
   try {
     bad.CheckShape();
     FAIL();
-  } catch (const std::invalid_argument& e) {
+  } catch (const InternalError& e) {
     EXPECT_NE(std::string(e.what()).find("B 3x1"), std::string::npos) << e.what();
   }
 }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/errors.h"
 #include "common/text.h"
 
 namespace dampsel::optimize {
@@ -67,7 +68,7 @@ TEST(Minimize, RejectsBadOptionsAndBoundsNamingTheRule) {
   MinimizeOptions loose;
   loose.relative_tolerance = 0.0;
   EXPECT_THROW(MinimizeMultistart(Bowl, {-1, -1}, {1, 1}, {{0, 0}}, loose), std::invalid_argument);
-  EXPECT_THROW(MinimizeMultistart(Bowl, {-1}, {1, 1}, {{0, 0}}, {}), std::invalid_argument);
+  EXPECT_THROW(MinimizeMultistart(Bowl, {-1}, {1, 1}, {{0, 0}}, {}), InternalError);  // the caller's defect
   try {
     MinimizeMultistart(Bowl, {-1, 0.5}, {1, 0.5}, {{0, 0.5}}, {});
     FAIL() << "a zero-width bound was accepted";
