@@ -38,6 +38,19 @@ Command SetupEmulate(CLI::App& parent, EmulateOptions* o) {
                          "(1: no lead; default: the largest of 16, 12, 8, 6, 4, 3, 2, 1 whose command the force limit "
                          "clips in at most 0.1 % of the samples)"),
          Range::kAtLeastOne);
+  Finite(app->add_option("--assumed-damping", o->assumed_damping_Nspm,
+                         "two-dof: the installed damping Bs the feedforward's velocity estimate assumes [N·s/m at the "
+                         "wheel] (default: the vehicle's), to see what an error in it costs"),
+         Range::kPositive);
+  Finite(app->add_option("--assumed-bandwidth", o->assumed_bandwidth_hz,
+                         "two-dof: the actuator bandwidth the lead compensates [Hz] (default: --actuator-bandwidth), "
+                         "to see what an error in it costs"),
+         Range::kPositive);
+  Finite(
+      app->add_option("--feedback-gain", o->feedback_gain,
+                      "two-dof: the paper's feedback F(s) scaled by this (default 1; 0: the feedforward alone); lower "
+                      "passes less sensor noise but corrects less of an error in the assumptions"),
+      Range::kNonNegative);
   Finite(app->add_option("--sensor-noise", o->sensor_noise,
                          "White noise on the measured rel and f_r, as a fraction of each one's r.m.s."),
          Range::kFraction)
@@ -61,6 +74,18 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
   if (!std::isnan(o.linear_stiffness_Npm) && std::isnan(o.damper.linear_damping_Nspm)) {
     throw std::invalid_argument("--linear-stiffness goes with --linear-damping (a catalogue damper has no spring)");
   }
+  if (o.controller == "paper") {  // each would be ignored: the paper's controller has no feedforward
+    for (const auto& [flag, value] : {std::pair<const char*, double>{"--lead-ratio", o.lead_ratio},
+                                      {"--assumed-damping", o.assumed_damping_Nspm},
+                                      {"--assumed-bandwidth", o.assumed_bandwidth_hz},
+                                      {"--feedback-gain", o.feedback_gain}}) {
+      if (!std::isnan(value)) {
+        throw std::invalid_argument(std::string(flag) +
+                                    " applies to the two-dof controller; --controller paper is the paper's H2 "
+                                    "feedback alone, with no feedforward");
+      }
+    }
+  }
   const road::RoadSpec spec = road::RoadSpec::Parse(o.road);
   const road::SamplingOptions sampling{o.speed_mps, o.duration_s, o.dt_s};
   sampling.Validate();
@@ -81,9 +106,20 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
   }
   verify::EmulationController controller;
   controller.kind = sim::ParseControllerKind(o.controller);
-  controller.feedback = design.synthesis.controller;
+  const double feedback_gain = std::isnan(o.feedback_gain) ? 1.0 : o.feedback_gain;
+  controller.feedback = lti::Scaled(design.synthesis.controller, feedback_gain);
   if (!std::isnan(o.lead_ratio)) {
     controller.lead_ratios = {o.lead_ratio};
+  }
+  controller.feedforward.installed_damping_Nspm = o.assumed_damping_Nspm;
+  if (!std::isnan(o.assumed_bandwidth_hz)) {
+    if (!(o.actuator.bandwidth_hz > 0.0)) {
+      throw std::invalid_argument(
+          "--assumed-bandwidth: the ideal actuator (--actuator-bandwidth 0) has no lag to "
+          "compensate");
+    }
+    controller.feedforward.actuator_time_constant_s =
+        verify::ActuatorLimits{0.0, 0.0, o.assumed_bandwidth_hz}.time_constant_s();
   }
   const road::RoadSignal road = spec.Generate(sampling, o.seed);
   report::EmulateOutput output;
@@ -97,18 +133,22 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
   if (!o.html.empty()) {
     report::EmulationReportInputs in;
     in.title = chosen.description + " on " + spec.ToString() + " at " + ToText(o.speed_mps) + " m/s";
-    in.rows = {{"damper", chosen.description},
-               {"reference stiffness K̄ [N/m]", ToText(kbar)},
-               {"road", spec.ToString() + ", seed " + std::to_string(o.seed)},
-               {"speed [m/s]", ToText(o.speed_mps)},
-               {"duration [s]", ToText(o.duration_s)},
-               {"test vehicle", "Ms " + ToText(v.car.sprung_mass_kg) + " kg, Mus " + ToText(v.car.unsprung_mass_kg) +
-                                    " kg, Bs " + ToText(v.car.suspension_damping_Nspm) + " N·s/m, Ks " +
-                                    ToText(v.car.suspension_stiffness_Npm) + " N/m installed"},
-               {"controller", o.controller},
-               {"actuator", DescribeActuator(o.actuator)},
-               {"sensor noise", ToText(o.sensor_noise)},
-               {"dampsel version", DAMPSEL_VERSION}};
+    in.rows = {
+        {"damper", chosen.description},
+        {"reference stiffness K̄ [N/m]", ToText(kbar)},
+        {"road", spec.ToString() + ", seed " + std::to_string(o.seed)},
+        {"speed [m/s]", ToText(o.speed_mps)},
+        {"duration [s]", ToText(o.duration_s)},
+        {"test vehicle", "Ms " + ToText(v.car.sprung_mass_kg) + " kg, Mus " + ToText(v.car.unsprung_mass_kg) +
+                             " kg, Bs " + ToText(v.car.suspension_damping_Nspm) + " N·s/m, Ks " +
+                             ToText(v.car.suspension_stiffness_Npm) + " N/m installed"},
+        {"controller", o.controller + (controller.kind == sim::ControllerKind::kTwoDof
+                                           ? ", assuming Bs = " + ToText(controller.feedforward.damping_Nspm(v.car)) +
+                                                 " N·s/m, feedback gain " + ToText(feedback_gain)
+                                           : std::string())},
+        {"actuator", DescribeActuator(o.actuator)},
+        {"sensor noise", ToText(o.sensor_noise)},
+        {"dampsel version", DAMPSEL_VERSION}};
     in.force_limit_N = o.actuator.force_limit_N;
     WriteOutputFile("--html", o.html, [&](std::ostream& f) { report::WriteEmulationHtml(e, in, f); });
   }
@@ -122,6 +162,9 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
   output.installed_damping_Nspm = v.car.suspension_damping_Nspm;
   output.installed_stiffness_Npm = v.car.suspension_stiffness_Npm;
   output.actuator = eo.actuator;
+  output.assumed_damping_Nspm = controller.feedforward.damping_Nspm(v.car);
+  output.assumed_bandwidth_hz = std::isnan(o.assumed_bandwidth_hz) ? o.actuator.bandwidth_hz : o.assumed_bandwidth_hz;
+  output.feedback_gain = feedback_gain;
   output.sensor_noise = o.sensor_noise;
   output.csv_path = o.csv_path;
   output.html_path = o.html;

@@ -27,6 +27,10 @@ struct EmulateOptions {
   verify::ActuatorLimits actuator;  // --force-limit, --power-limit, --actuator-bandwidth
   double sensor_noise = 0.0;
   double lead_ratio = NAN;  // two-dof: N of the lead (τs + 1)/(τs/N + 1); NaN: chosen (EmulationController)
+  // two-dof: what the controller assumes, to study an error in it (NaN: the
+  // vehicle's Bs and the actuator's bandwidth), and the feedback's gain.
+  double assumed_damping_Nspm = NAN, assumed_bandwidth_hz = NAN;
+  double feedback_gain = NAN;  // NaN: 1
   bool json = false;
   std::string csv_path;
   std::string html;  // the report with the time traces

@@ -29,7 +29,12 @@ void to_json(Json& j, const EmulateOutput& o) {
                    {"bandwidth_hz", o.actuator.bandwidth_hz}};
   j["sensor_noise"] = o.sensor_noise;
   if (o.seed) j["seed"] = *o.seed;
-  if (e.controller == sim::ControllerKind::kTwoDof) j["lead_ratio"] = e.lead_ratio;
+  if (e.controller == sim::ControllerKind::kTwoDof) {
+    j["lead_ratio"] = e.lead_ratio;
+    j["assumed_damping_Nspm"] = o.assumed_damping_Nspm;
+    j["assumed_bandwidth_hz"] = o.assumed_bandwidth_hz;
+    j["feedback_gain"] = o.feedback_gain;
+  }
   if (!e.lead_trials.empty()) {
     Json trials = Json::array();
     for (const verify::LeadTrial& t : e.lead_trials) {
@@ -73,6 +78,9 @@ void from_json(const Json& j, EmulateOutput& o) {
   o.sensor_noise = Num(j, "sensor_noise");
   o.seed = Maybe<std::uint64_t>(j, "seed");
   e.lead_ratio = Get(j, "lead_ratio", 1.0);
+  o.assumed_damping_Nspm = Get(j, "assumed_damping_Nspm", double{NAN});
+  o.assumed_bandwidth_hz = Get(j, "assumed_bandwidth_hz", double{NAN});
+  o.feedback_gain = Get(j, "feedback_gain", 1.0);
   e.lead_trials.clear();
   if (j.contains("lead_trials")) {
     for (const Json& t : j.at("lead_trials")) {
@@ -98,6 +106,11 @@ void WriteText(const EmulateOutput& o, const TextOptions&, std::ostream& out) {
               " controller, actuator " + ToText(o.actuator.force_limit_N) + " N, " + ToText(o.actuator.power_limit_W) +
               " W, " + ToText(o.actuator.bandwidth_hz) + " Hz");
   if (!o.vehicle_caveat.empty()) out << Wrap("caveat: " + o.vehicle_caveat);
+  if (two_dof && (o.assumed_damping_Nspm != o.installed_damping_Nspm ||
+                  o.assumed_bandwidth_hz != o.actuator.bandwidth_hz || o.feedback_gain != 1.0)) {
+    out << Wrap("two-dof controller assuming Bs = " + ToText(o.assumed_damping_Nspm) + " N·s/m and a " +
+                ToText(o.assumed_bandwidth_hz) + " Hz actuator, feedback gain " + ToText(o.feedback_gain));
+  }
   PrintTable(out, {"quantity", "value"},
              {{"body acceleration error [%]", ToText(e.accel_error_pct, 3)},
               {"body acceleration error, Wk-weighted [%]", ToText(e.accel_error_wk_pct, 3)},

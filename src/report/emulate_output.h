@@ -22,6 +22,9 @@ struct EmulateOutput {
   double reference_stiffness_Npm = 0.0, speed_mps = 0.0, duration_s = 0.0;
   double installed_damping_Nspm = 0.0, installed_stiffness_Npm = 0.0;  // of the test vehicle
   verify::ActuatorLimits actuator;
+  /// two-dof: what the controller assumes (the vehicle's Bs and the
+  /// actuator's bandwidth unless told otherwise) and its feedback's gain.
+  double assumed_damping_Nspm = NAN, assumed_bandwidth_hz = NAN, feedback_gain = 1.0;
   double sensor_noise = 0.0;
   /// The errors and the actuator's demand; its traces are not part of the
   /// output (they go to --csv and --html).

@@ -422,6 +422,53 @@ TEST(EmulateCli, ReportsBothErrorMeasuresAndTheActuatorDemand) {
   }
 }
 
+// What the two-dof controller assumes can be set wrong on purpose, and its
+// feedback weakened: the trade of sensor noise against an error in the
+// assumed Bs, each figure from the same road. A flag the paper's controller
+// would ignore is refused.
+TEST(EmulateCli, TheTwoDofAssumptionsAndFeedbackGainTradeNoiseAgainstModelError) {
+  const auto error = [](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"emulate", "--linear-damping", "1000", "--duration", "20", "--json"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Result r = Invoke(args);
+    EXPECT_EQ(r.code, kExitOk) << r.err;
+    return nlohmann::json::parse(r.out);
+  };
+  const auto nominal = error({});
+  EXPECT_EQ(nominal.at("assumed_damping_Nspm"), 370.0);  // the vehicle's, and the actuator's bandwidth
+  EXPECT_EQ(nominal.at("assumed_bandwidth_hz"), 50.0);
+  EXPECT_EQ(nominal.at("feedback_gain"), 1.0);
+  const double base = nominal.at("accel_error_wk_pct").get<double>();
+  const auto bs_low = error({"--assumed-damping", "296"});  // Bs 20 % low
+  EXPECT_EQ(bs_low.at("assumed_damping_Nspm"), 296.0);
+  const auto tau_off = error({"--assumed-bandwidth", "40"});
+  EXPECT_GT(bs_low.at("accel_error_wk_pct").get<double>(), 3.0 * base);
+  EXPECT_GT(tau_off.at("accel_error_wk_pct").get<double>(), base);
+  // The feedback corrects most of the Bs error; a tenth of it, less; and it carries most of the noise.
+  const double corrected = bs_low.at("accel_error_wk_pct").get<double>();
+  const double weak = error({"--assumed-damping", "296", "--feedback-gain", "0.1"}).at("accel_error_wk_pct");
+  EXPECT_GT(weak, 2.0 * corrected);
+  const double noisy = error({"--sensor-noise", "0.01"}).at("accel_error_pct");
+  const double noisy_weak = error({"--sensor-noise", "0.01", "--feedback-gain", "0.1"}).at("accel_error_pct");
+  EXPECT_LT(noisy_weak, 0.5 * noisy);
+  const Result text = Invoke({"emulate", "--linear-damping", "1000", "--duration", "5", "--assumed-damping", "296"});
+  EXPECT_NE(text.out.find("two-dof controller assuming Bs = 296 N·s/m and a 50 Hz actuator, feedback gain 1\n"),
+            std::string::npos)
+      << text.out;
+  for (const char* flag : {"--lead-ratio", "--assumed-damping", "--assumed-bandwidth", "--feedback-gain"}) {
+    const Result r = Invoke({"emulate", "--linear-damping", "1000", "--controller", "paper", flag, "2"});
+    EXPECT_EQ(r.code, kExitUsageError) << flag;
+    EXPECT_NE(r.err.find(std::string(flag) + " applies to the two-dof controller"), std::string::npos) << r.err;
+  }
+  const Result ideal =
+      Invoke({"emulate", "--linear-damping", "1000", "--actuator-bandwidth", "0", "--assumed-bandwidth", "40"});
+  EXPECT_EQ(ideal.code, kExitUsageError);
+  EXPECT_NE(ideal.err.find("--assumed-bandwidth: the ideal actuator"), std::string::npos) << ideal.err;
+  EXPECT_NE(Invoke({"emulate", "--linear-damping", "1000", "--feedback-gain", "-1"})
+                .err.find("--feedback-gain: '-1' must be >= 0"),
+            std::string::npos);
+}
+
 // The paper's commands keep the paper's loop unless asked.
 // A damper too stiff for any car was accepted and ran for hours (the ride's
 // substeps grow with its rate); it is now refused at once, with the rate.
