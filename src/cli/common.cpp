@@ -56,6 +56,12 @@ static_assert(std::size(kRangeRules) == static_cast<std::size_t>(Range::kTravel)
 
 }  // namespace
 
+void RefuseGiven(std::initializer_list<std::pair<const char*, double>> options, const std::string& why) {
+  for (const auto& [flag, value] : options) {
+    if (!std::isnan(value)) throw std::invalid_argument(std::string(flag) + " applies to " + why);
+  }
+}
+
 CLI::Option* Finite(CLI::Option* opt, Range range) {
   const RangeRule& r = kRangeRules[static_cast<int>(range)];
   return opt->check(CLI::Validator(

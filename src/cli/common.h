@@ -5,9 +5,11 @@
 #include <CLI/CLI.hpp>
 #include <complex>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <ostream>
 #include <string>
+#include <utility>
 
 #include "common/text.h"
 #include "report/table.h"
@@ -51,6 +53,12 @@ enum class Range {
 /// option and the rule ("--speed: '-5' must be > 0"); a job file's value is
 /// checked the same way.
 CLI::Option* Finite(CLI::Option* opt, Range range = Range::kAny);
+
+/// Throws std::invalid_argument for the first of these options that was
+/// given (its value is not NaN, the "not given" of an option without a
+/// default): "FLAG applies to …" + `why`. For an option that would
+/// otherwise be ignored without a word.
+void RefuseGiven(std::initializer_list<std::pair<const char*, double>> options, const std::string& why);
 /// Adds the validator that rejects a negative value for an unsigned option
 /// (CLI11 takes "-1" modulo 2^64).
 CLI::Option* NotNegative(CLI::Option* opt);

@@ -98,9 +98,12 @@ Command SetupDesign(CLI::App& parent, DesignOptions* o) {
       ->check(CLI::IsMember({"paper", "two-dof"}))
       ->capture_default_str();
   Finite(app->add_option("--actuator-bandwidth", o->actuator_bandwidth_hz,
-                         "Actuator first-order bandwidth [Hz] for the two-dof margins (0: ideal)"),
-         Range::kNonNegative)
-      ->capture_default_str();
+                         "Actuator first-order bandwidth [Hz] for the two-dof margins (default 50; 0: ideal)"),
+         Range::kNonNegative);
+  Finite(app->add_option("--feedback-gain", o->feedback_gain,
+                         "The paper's feedback F(s) scaled by this in the two-dof margins (default 1), as emulate "
+                         "--feedback-gain runs it"),
+         Range::kNonNegative);
   return {app, [o](std::ostream& out) { return RunDesign(*o, out); }};
 }
 
@@ -112,6 +115,10 @@ int RunDesign(const DesignOptions& o, std::ostream& out) {
     if (!std::isfinite(w) || w < 0.0) {
       throw std::invalid_argument("--sensitivity-at: frequencies must be finite and >= 0, got " + ToText(w));
     }
+  }
+  if (o.controller == "paper") {
+    RefuseGiven({{"--actuator-bandwidth", o.actuator_bandwidth_hz}, {"--feedback-gain", o.feedback_gain}},
+                "the two-dof loop's margins (--controller two-dof); the paper's design has no actuator");
   }
   control::MixedSensitivityWeights weights;
   const auto w1 = ParseWeight(o.w1, "--w1");
@@ -148,11 +155,21 @@ int RunDesign(const DesignOptions& o, std::ostream& out) {
     sim::LoopOptions loop;
     loop.kind = sim::ControllerKind::kTwoDof;
     verify::ActuatorLimits actuator;
-    actuator.bandwidth_hz = o.actuator_bandwidth_hz;
+    if (!std::isnan(o.actuator_bandwidth_hz)) actuator.bandwidth_hz = o.actuator_bandwidth_hz;
     actuator.Validate();
     loop.actuator_time_constant_s = actuator.time_constant_s();
-    result.margins = sim::AnalyzeLoop(car, ref, s.controller, loop);
-    result.actuator_bandwidth_hz = o.actuator_bandwidth_hz;
+    result.feedback_gain = std::isnan(o.feedback_gain) ? 1.0 : o.feedback_gain;
+    // The loop as emulate and rank --verify run it: F designed once, on the
+    // nominal plant (the design above when both scales are 1), and the
+    // reference B̄, K̄ at run time.
+    const control::ImpedanceDesign once =
+        control::DesignImpedanceController(car, control::ImpedanceReference::Scaled(car, 1.0, 1.0), weights);
+    if (!once.synthesis.IsSolutionUsable()) {
+      throw std::invalid_argument("the two-dof loop's feedback, designed once on the nominal plant: " +
+                                  control::DesignFailure(car, once, weights));
+    }
+    result.margins = sim::AnalyzeLoop(car, ref, lti::Scaled(once.synthesis.controller, result.feedback_gain), loop);
+    result.actuator_bandwidth_hz = actuator.bandwidth_hz;
   }
   report::Write(result, report::FormatOf(o.json), out);
   return kExitOk;

@@ -26,7 +26,8 @@ struct DesignOptions {
   /// two-dof: also the margins of the two-dof loop on the reference, with
   /// the actuator (a first-order lag; 0: ideal).
   std::string controller = "paper";
-  double actuator_bandwidth_hz = 50.0;
+  double actuator_bandwidth_hz = NAN;  // NaN: 50 Hz
+  double feedback_gain = NAN;          // two-dof: the paper's feedback scaled by it (NaN: 1), as emulate takes it
 };
 
 Command SetupDesign(CLI::App& parent, DesignOptions* options);

@@ -74,17 +74,12 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
   if (!std::isnan(o.linear_stiffness_Npm) && std::isnan(o.damper.linear_damping_Nspm)) {
     throw std::invalid_argument("--linear-stiffness goes with --linear-damping (a catalogue damper has no spring)");
   }
-  if (o.controller == "paper") {  // each would be ignored: the paper's controller has no feedforward
-    for (const auto& [flag, value] : {std::pair<const char*, double>{"--lead-ratio", o.lead_ratio},
-                                      {"--assumed-damping", o.assumed_damping_Nspm},
-                                      {"--assumed-bandwidth", o.assumed_bandwidth_hz},
-                                      {"--feedback-gain", o.feedback_gain}}) {
-      if (!std::isnan(value)) {
-        throw std::invalid_argument(std::string(flag) +
-                                    " applies to the two-dof controller; --controller paper is the paper's H2 "
-                                    "feedback alone, with no feedforward");
-      }
-    }
+  if (o.controller == "paper") {
+    RefuseGiven({{"--lead-ratio", o.lead_ratio},
+                 {"--assumed-damping", o.assumed_damping_Nspm},
+                 {"--assumed-bandwidth", o.assumed_bandwidth_hz},
+                 {"--feedback-gain", o.feedback_gain}},
+                "the two-dof controller; --controller paper is the paper's H2 feedback alone, with no feedforward");
   }
   const road::RoadSpec spec = road::RoadSpec::Parse(o.road);
   const road::SamplingOptions sampling{o.speed_mps, o.duration_s, o.dt_s};

@@ -78,6 +78,7 @@ void to_json(Json& j, const DesignOutput& d) {
   if (d.margins) {
     const sim::LoopMargins& m = *d.margins;
     j["loop_margins"] = {{"actuator_bandwidth_hz", d.actuator_bandwidth_hz},
+                         {"feedback_gain", d.feedback_gain},
                          {"stable", m.stable},
                          {"gain_margin_dB", m.gain_margin_dB},
                          {"gain_margin_frequency_hz", m.gain_margin_frequency_hz},
@@ -113,6 +114,7 @@ void from_json(const Json& j, DesignOutput& d) {
   if (j.contains("loop_margins")) {
     const Json& m = j.at("loop_margins");
     d.actuator_bandwidth_hz = Num(m, "actuator_bandwidth_hz");
+    d.feedback_gain = Get(m, "feedback_gain", 1.0);
     d.margins = sim::LoopMargins{m.at("stable").get<bool>(),
                                  Num(m, "gain_margin_dB"),
                                  Num(m, "gain_margin_frequency_hz"),
@@ -154,8 +156,12 @@ void WriteText(const DesignOutput& d, const TextOptions&, std::ostream& out) {
     auto at = [](double v, const char* unit, double f_hz) {
       return std::isfinite(v) ? ToText(v, 4) + " " + unit + " at " + ToText(f_hz, 4) + " Hz" : std::string("none");
     };
-    out << "\nTwo-dof loop (feedback plus feedforward), broken at the actuator command, actuator "
-        << ToText(d.actuator_bandwidth_hz) << " Hz:\n";
+    out << '\n'
+        << Wrap(
+               "Two-dof loop as emulate runs it (the feedback F(s) designed once on the nominal plant, plus the "
+               "feedforward; the reference above), broken at the actuator command, actuator " +
+               ToText(d.actuator_bandwidth_hz) + " Hz" +
+               (d.feedback_gain == 1.0 ? "" : ", feedback F(s) × " + ToText(d.feedback_gain)) + ":");
     PrintTable(out, {"quantity", "value"},
                {{"closed loop", m.stable ? "stable" : "UNSTABLE"},
                 {"gain margin", at(m.gain_margin_dB, "dB", m.gain_margin_frequency_hz)},

@@ -29,6 +29,7 @@ struct DesignOutput {
   std::vector<std::pair<double, double>> sensitivity_db;  // ω [rad/s], 20·log10|S(jω)|
   std::optional<sim::LoopMargins> margins;                // two-dof
   double actuator_bandwidth_hz = 0.0;                     // of the margins
+  double feedback_gain = 1.0;                             // of the margins: F(s) scaled by it
 };
 
 void to_json(Json& j, const DesignOutput& d);

@@ -533,6 +533,34 @@ TEST(EmulateCli, SimulateAndPaperKeepThePaperLoopByDefault) {
   EXPECT_EQ(Invoke({"design", "--json"}).out.find("loop_margins"), std::string::npos);
 }
 
+// design's two-dof margins are those of the loop emulate runs: the feedback
+// designed once on the nominal plant, the reference B̄ at run time (they were
+// of a feedback redesigned for B̄: 19° at B̄ = 1000, where the emulated loop
+// keeps 36°, as sim's TwoDofLoop test finds). --feedback-gain weakens it as
+// emulate does; flags that the paper's design would ignore are refused.
+TEST(EmulateCli, DesignGivesTheMarginsOfTheLoopEmulateRuns) {
+  const auto margins = [](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"design", "--controller", "two-dof", "--damping-scale", "2.7027027", "--json"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Result r = Invoke(args);
+    EXPECT_EQ(r.code, kExitOk) << r.err;
+    return nlohmann::json::parse(r.out).at("loop_margins");
+  };
+  const auto full = margins({});
+  EXPECT_NEAR(full.at("phase_margin_deg").get<double>(), 36.5, 0.5);
+  EXPECT_NEAR(full.at("sensitivity_peak").get<double>(), 1.95, 0.01);
+  EXPECT_EQ(full.at("feedback_gain"), 1.0);
+  const auto weak = margins({"--feedback-gain", "0.1"});
+  EXPECT_EQ(weak.at("feedback_gain"), 0.1);
+  EXPECT_GT(weak.at("phase_margin_deg").get<double>(), full.at("phase_margin_deg").get<double>());
+  EXPECT_LT(weak.at("sensitivity_peak").get<double>(), full.at("sensitivity_peak").get<double>());
+  for (const char* flag : {"--actuator-bandwidth", "--feedback-gain"}) {
+    const Result r = Invoke({"design", flag, "1"});
+    EXPECT_EQ(r.code, kExitUsageError) << flag;
+    EXPECT_NE(r.err.find(std::string(flag) + " applies to the two-dof loop's margins"), std::string::npos) << r.err;
+  }
+}
+
 }  // namespace dampsel::cli
 
 namespace dampsel::cli {
