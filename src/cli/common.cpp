@@ -263,6 +263,7 @@ void ForEachConfigKey(const std::string& path, const std::string& what, const st
 }
 
 void ApplyJobFile(CLI::App* app, const std::string& path, const std::string& table) {
+  std::vector<std::pair<const CLI::Option*, std::string>> set_at;  // the keys the file set, and where, in its order
   ForEachConfigKey(path, "job file", {table}, {table}, [&](const CLI::ConfigItem& item, const std::string& where) {
     CLI::Option* opt = nullptr;
     try {
@@ -288,7 +289,19 @@ void ApplyJobFile(CLI::App* app, const std::string& path, const std::string& tab
       if (const std::string flag = "--" + item.name + ": "; what.rfind(flag, 0) == 0) what.erase(0, flag.size());
       throw std::invalid_argument(where + ": " + item.name + ": " + what);
     }
+    set_at.emplace_back(opt, where);
   });
+  // What CLI11 checks on the command line, checked for the file's keys too
+  // (`force-limit = 100` without verify changed nothing).
+  for (const auto& [opt, where] : set_at) {
+    for (const CLI::Option* needed : opt->get_needs()) {
+      if (needed->count() == 0) {
+        throw std::invalid_argument(where + ": " + opt->get_name(false, true).substr(2) + " requires " +
+                                    needed->get_name(false, true).substr(2) + " (in the file, or " +
+                                    needed->get_name(false, true) + ")");
+      }
+    }
+  }
 }
 
 }  // namespace dampsel::cli

@@ -66,6 +66,9 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
       ->check(CLI::IsMember({"two-dof", "paper", "per-candidate"}))
       ->capture_default_str();
   AddActuatorOptions(app, &o->actuator);
+  // Without --verify they would change nothing, without a word.
+  for (const char* name : {"--controller", "--force-limit", "--power-limit", "--actuator-bandwidth"})
+    app->get_option(name)->needs("--verify");
   auto* json = app->add_flag("--json", o->json, "JSON output");
   app->add_flag("--csv", o->csv, "CSV output")->excludes(json);
   WritableFile(

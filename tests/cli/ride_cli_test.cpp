@@ -242,6 +242,17 @@ TEST(RankCli, JobFileSetsOptionsAndFlagsWin) {
     EXPECT_NE(malformed.err.find(job + ":4: malformed table header '" + header + "'"), std::string::npos)
         << malformed.err;
   }
+  // The verification's options without verify changed nothing, without a word; on the command line and in a file.
+  std::ofstream(job) << "top = 1\nforce-limit = 100\n";
+  const Result unverified = Invoke({"rank", "--job", job});
+  EXPECT_EQ(unverified.code, kExitUsageError);
+  EXPECT_NE(unverified.err.find(job + ":2: force-limit requires verify (in the file, or --verify)"), std::string::npos)
+      << unverified.err;
+  for (const char* flag : {"--controller", "--force-limit", "--power-limit", "--actuator-bandwidth"}) {
+    const Result r = Invoke({"rank", flag, std::string(flag) == "--controller" ? "paper" : "100"});
+    EXPECT_EQ(r.code, kExitUsageError) << flag;
+    EXPECT_NE(r.err.find(std::string(flag) + " requires --verify"), std::string::npos) << r.err;
+  }
   std::filesystem::remove(job);
 }
 
