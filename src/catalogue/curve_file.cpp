@@ -718,6 +718,29 @@ ParsedCurveFile ParseCurveFile(const std::string& path, const std::string& text,
   }
   if (format != CurveFormat::kChronoModels && !options.row.empty())
     ctx.Fail(0, 0, "--row chooses a row of a chrono-models-csv table; this file is " + std::string(ToString(format)));
+  // Flags the format leaves nothing to do for, refused rather than ignored:
+  // a unit other than the m/s and N of the JSON and Chrono formats (the
+  // catalogue manifest states those), any unit for an Adams file, whose
+  // [UNITS] block decides.
+  const bool si_format = json_family(format) || format == CurveFormat::kChronoModels;
+  const auto overridden = [&](const std::optional<double>& factor) {
+    return factor && (format == CurveFormat::kAdamsDpr || (si_format && *factor != 1.0));
+  };
+  if (overridden(options.velocity_to_mps) || overridden(options.force_to_N)) {
+    ctx.Fail(0, 0,
+             std::string(overridden(options.velocity_to_mps) ? "--velocity-unit" : "--force-unit") + ": " +
+                 (format == CurveFormat::kAdamsDpr ? "an adams-dpr file's [UNITS] block gives its units"
+                                                   : "a " + std::string(ToString(format)) + " file is in m/s and N") +
+                 ", which the flag cannot change");
+  }
+  if (format != CurveFormat::kLong && !options.positive_velocity_is_extension) {
+    ctx.Fail(0, 0,
+             "--positive-velocity: only a long file has velocities whose sign the flag could say; this file is " +
+                 std::string(ToString(format)) +
+                 (format == CurveFormat::kTwoColumn || format == CurveFormat::kWide
+                      ? " (its speeds are magnitudes and the force's sign gives the branch)"
+                      : " (its velocities are in dampsel's convention)"));
+  }
   ParsedCurveFile out;
   out.path = path;
   out.format = format;

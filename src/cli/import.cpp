@@ -134,9 +134,18 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
     try {
       const catalogue::ParsedCurveFile parsed = catalogue::ReadCurveFile(path, fo);
       catalogue::DamperInfo info;
-      info.make = parsed.damper.make.value_or(o.make);
-      info.model = parsed.damper.model.value_or(o.model);
-      info.valving = parsed.damper.valving.value_or(o.valving);
+      // The file's own name wins over a flag (schemas/curve-files.md), and the notes say so.
+      std::vector<std::string> overridden;
+      const auto named = [&overridden](const char* flag, const std::optional<std::string>& in_file,
+                                       const std::string& given) {
+        if (in_file && !given.empty() && *in_file != given)
+          overridden.push_back(std::string(flag) + " '" + given + "' not used: the file names its own, '" + *in_file +
+                               "', which wins");
+        return in_file.value_or(given);
+      };
+      info.make = named("--make", parsed.damper.make, o.make);
+      info.model = named("--model", parsed.damper.model, o.model);
+      info.valving = named("--valving", parsed.damper.valving, o.valving);
       // Declared adjusters make a damper adjustable unless the file says otherwise (then refused).
       info.adjustable = parsed.damper.adjustable.value_or(o.adjustable || !parsed.damper.adjusters.empty());
       info.stroke_m = parsed.damper.stroke_m;
@@ -155,6 +164,7 @@ int RunImportCurves(const ImportCurvesOptions& o, std::ostream& out) {
       report::ImportedFile file = report::ImportedFileOf(path, s, info.make + " " + info.model);
       file.repairs = parsed.repairs;
       file.notes = parsed.notes;
+      file.notes.insert(file.notes.end(), overridden.begin(), overridden.end());
       file.notes.insert(file.notes.end(), parsed.findings.begin(), parsed.findings.end());
       WriteImported(std::move(file), o.json, &result, out);
     } catch (const std::exception& e) {

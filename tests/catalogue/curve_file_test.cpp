@@ -69,6 +69,39 @@ TEST(CurveFile, AUnitNobodyNamedIsSaid) {
                             "velocity read in m/s: the file names no unit for it and --velocity-unit was not given"}));
 }
 
+// A flag the format leaves nothing to do for was ignored without a word:
+// --velocity-unit mm/s on a dampsel JSON file (in m/s by its format), a unit
+// for an Adams file (its [UNITS] block decides), --positive-velocity
+// compression on a two-column file (magnitudes, the force's sign gives the
+// branch). Each is refused; the m/s and N the catalogue manifest states for
+// its Chrono files are accepted.
+TEST(CurveFile, AFlagTheFormatCannotUseIsRefused) {
+  const std::string json =
+      R"({"format": "dampsel-curves/1", "settings": [{"label": "s", "compression": [[-0.1, -100]], "rebound": [[0.1, 80]]}]})";
+  CurveFileOptions mm = Mm();
+  ExpectError(json, mm, "f.csv: --velocity-unit: a json file is in m/s and N, which the flag cannot change");
+  CurveFileOptions lbf;
+  lbf.force_to_N = 4.4482216152605;
+  ExpectError(json, lbf, "--force-unit: a json file is in m/s and N");
+  CurveFileOptions si;
+  si.velocity_to_mps = 1.0;
+  si.force_to_N = 1.0;
+  EXPECT_EQ(ParseCurveFile("f.json", json, si).settings.size(), 1u);
+  CurveFileOptions dpr_units = si;
+  dpr_units.setting = "s";
+  ExpectError(
+      "$ header\n[UNITS]\n LENGTH = 'mm'\n FORCE = 'newton'\n TIME = 'second'\n[CURVE]\n{ vel force }\n-10 -100\n10 "
+      "150\n",
+      dpr_units, "--velocity-unit: an adams-dpr file's [UNITS] block gives its units");
+  CurveFileOptions compression = Mm();
+  compression.positive_velocity_is_extension = false;
+  ExpectError("10, 50\n10, -40\n", compression,
+              "--positive-velocity: only a long file has velocities whose sign the flag could say; this file is "
+              "two-column (its speeds are magnitudes");
+  EXPECT_EQ(ParseCurveFile("f.csv", "velocity,force\n-10,-50\n10,40\n", compression).settings[0].compression.force_N,
+            (std::vector<double>{40.0}));  // a long file: the flag is read (compression positive)
+}
+
 TEST(CurveFile, WideRaggedColumns) {
   const std::string text =
       "(0-1) V-C,(0-1) C,(0-1) V-R,(0-1) R\n"

@@ -543,6 +543,20 @@ TEST_F(CatalogueCli, ReimportAskedDifferentlyIsRefused) {
 
 // Issue 13: when file 2 of 3 fails, the message says exactly what was
 // committed (file 1, in its own transaction) and what was not (2 and 3).
+// A JSON file's own damper name wins over --make and --model (as
+// schemas/curve-files.md says); the flags given were dropped without a word.
+TEST_F(CatalogueCli, AFlagTheFileOverridesIsSaid) {
+  const std::string file = Write("named.json",
+                                 R"({"format": "dampsel-curves/1", "damper": {"make": "Acme", "model": "R1"},
+          "settings": [{"label": "s", "compression": [[-0.1, -100]], "rebound": [[0.1, 80]]}]})");
+  const Result r = Invoke({"import", "curves", file, "--db", db_, "--make", "Other", "--model", "R1", "--dry-run"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("(Acme R1)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("note: --make 'Other' not used: the file names its own, 'Acme', which wins"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("--model"), std::string::npos) << r.out;  // the same name: nothing to say
+}
+
 TEST_F(CatalogueCli, MultiFileImportSaysWhatWasCommittedAndWhatNot) {
   const std::string a = Write("a.csv", "velocity_mps,force_N\n-0.1,-100\n0.1,120\n");
   const std::string b = Write("b.csv", "velocity_mps,force_N\n-0.1,-100\n0.1,oops\n");
