@@ -152,6 +152,8 @@ CLI::Option* WritableFile(CLI::Option* opt) {
   return opt->check(CLI::Validator(
       [](std::string& in) -> std::string {
         namespace fs = std::filesystem;
+        // Not standard output, as many tools read it: it would be a file named "-".
+        if (in == "-") return "'-' is not standard output here: it would write a file named '-'; give a file name";
         if (fs::is_directory(in)) return "'" + in + "' is a directory; give a file name";
         const fs::path parent = fs::path(in).parent_path();
         if (!parent.empty() && !fs::is_directory(parent))

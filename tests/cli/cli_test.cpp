@@ -134,6 +134,9 @@ TEST(Cli, AnOutputFileThatCannotBeWrittenIsRefusedBeforeAnyWork) {
   ExpectUsageError({"simulate", "--csv", dir}, "--csv: " + in_dir);
   ExpectUsageError({"export", "1", "--setting", "10-4.3", "--format", "csv", "--output", dir}, "--output: " + in_dir);
   ExpectUsageError({"db", "build", "--out", missing}, "--out: " + no_dir);
+  // "-" wrote a file named "-" (export --output -), where many tools would write to standard output.
+  ExpectUsageError({"export", "1", "--setting", "10-4.3", "--format", "csv", "--output", "-"},
+                   "--output: '-' is not standard output here: it would write a file named '-'; give a file name");
   {  // The default manifest is relative to the working directory: outside the repository it is not there.
     const std::filesystem::path here = std::filesystem::current_path();
     std::filesystem::current_path(dir);
