@@ -107,12 +107,11 @@ int RunEmulate(const EmulateOptions& o, std::ostream& out) {
     controller.lead_ratios = {o.lead_ratio};
   }
   controller.feedforward.installed_damping_Nspm = o.assumed_damping_Nspm;
+  if (!(o.actuator.bandwidth_hz > 0.0)) {
+    RefuseGiven({{"--lead-ratio", o.lead_ratio}, {"--assumed-bandwidth", o.assumed_bandwidth_hz}},
+                "an actuator lag, which the ideal actuator (--actuator-bandwidth 0) does not have");
+  }
   if (!std::isnan(o.assumed_bandwidth_hz)) {
-    if (!(o.actuator.bandwidth_hz > 0.0)) {
-      throw std::invalid_argument(
-          "--assumed-bandwidth: the ideal actuator (--actuator-bandwidth 0) has no lag to "
-          "compensate");
-    }
     controller.feedforward.actuator_time_constant_s =
         verify::ActuatorLimits{0.0, 0.0, o.assumed_bandwidth_hz}.time_constant_s();
   }

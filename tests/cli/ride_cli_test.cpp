@@ -474,7 +474,13 @@ TEST(EmulateCli, TheTwoDofAssumptionsAndFeedbackGainTradeNoiseAgainstModelError)
   const Result ideal =
       Invoke({"emulate", "--linear-damping", "1000", "--actuator-bandwidth", "0", "--assumed-bandwidth", "40"});
   EXPECT_EQ(ideal.code, kExitUsageError);
-  EXPECT_NE(ideal.err.find("--assumed-bandwidth: the ideal actuator"), std::string::npos) << ideal.err;
+  EXPECT_NE(ideal.err.find("--assumed-bandwidth applies to an actuator lag, which the ideal actuator "
+                           "(--actuator-bandwidth 0) does not have"),
+            std::string::npos)
+      << ideal.err;
+  const Result ideal_lead =
+      Invoke({"emulate", "--linear-damping", "1000", "--actuator-bandwidth", "0", "--lead-ratio", "8"});
+  EXPECT_NE(ideal_lead.err.find("--lead-ratio applies to an actuator lag"), std::string::npos) << ideal_lead.err;
   EXPECT_NE(Invoke({"emulate", "--linear-damping", "1000", "--feedback-gain", "-1"})
                 .err.find("--feedback-gain: '-1' must be >= 0"),
             std::string::npos);
