@@ -152,7 +152,7 @@ int RunMatch(const MatchOptions& o, std::ostream& out) {
   // The model a user fitted last (`fit --model bilinear`, then `match`), not silently another.
   std::string model = o.model;
   if (model.empty()) {
-    const std::optional<rig::StoredFit> stored = rig::LatestUsableFit(db, run.id);
+    const std::optional<rig::StoredRigFit> stored = rig::LatestUsableFit(db, run.id);
     model = stored ? stored->model : "asymmetric";
     result.model_source = stored ? report::MatchModelSource::kStoredFit : report::MatchModelSource::kDefault;
     if (stored) result.model_fit_id = stored->id;

@@ -44,7 +44,7 @@ struct MinimizeSummary {
   int evaluations = 0;  // over all starts
   int starts = 0;       // that finished
   MinimizeTermination termination = MinimizeTermination::kNoStart;
-  std::string failure;  // kFailure: why the first start failed (a non-finite value and its point, NLopt's message)
+  std::string failure;  // kFailure: why the last start failed (a non-finite value and its point, NLopt's message)
   /// A start finished, so x and value hold its best point.
   bool IsSolutionUsable() const { return starts > 0; }
   /// ToString(termination), with the failure for kFailure ("failure: the objective is nan at [0.6]").

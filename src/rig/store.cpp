@@ -147,13 +147,13 @@ int64_t CountRigFits(Database& db, int64_t run_id) {
   return q.ColumnInt(0);
 }
 
-std::optional<StoredFit> LatestUsableFit(Database& db, int64_t run_id) {
+std::optional<StoredRigFit> LatestUsableFit(Database& db, int64_t run_id) {
   Statement q = db.Prepare(
       "SELECT id, model FROM rig_fit WHERE run_id = ? AND json_extract(result, '$.usable') = 1 ORDER BY id DESC "
       "LIMIT 1");
   q.Bind(1, run_id);
   if (!q.Step()) return std::nullopt;
-  return StoredFit{q.ColumnInt(0), q.ColumnText(1)};
+  return StoredRigFit{q.ColumnInt(0), q.ColumnText(1)};
 }
 
 int64_t StoreRigFit(Database& db, int64_t run_id, const std::string& model, const std::string& result_json) {

@@ -44,11 +44,11 @@ int64_t CountRigFits(catalogue::Database& db, int64_t run_id);
 
 int64_t StoreRigFit(catalogue::Database& db, int64_t run_id, const std::string& model, const std::string& result_json);
 
-struct StoredFit {
+struct StoredRigFit {
   int64_t id = 0;
   std::string model;  // "linear" | "asymmetric" | "bilinear"
 };
 /// The run's latest fit that `dampsel fit` stored as usable, if any.
-std::optional<StoredFit> LatestUsableFit(catalogue::Database& db, int64_t run_id);
+std::optional<StoredRigFit> LatestUsableFit(catalogue::Database& db, int64_t run_id);
 
 }  // namespace dampsel::rig
