@@ -33,7 +33,7 @@ dampsel_add_test(ride_test ride/iso2631_test.cpp ride/measured_test.cpp ride/lin
 dampsel_add_test(verify_test verify/emulation_test.cpp LINK dampsel_verify)
 dampsel_add_test(road_test road/road_test.cpp LINK dampsel_road)
 dampsel_add_test(optimize_test optimize/minimize_test.cpp LINK dampsel_optimize)
-dampsel_add_test(rank_test rank/rank_test.cpp rank/screening_test.cpp rank/ideal_test.cpp LINK dampsel_rank dampsel_catalogue)
+dampsel_add_test(rank_test rank/rank_test.cpp rank/screening_test.cpp rank/ideal_test.cpp rank/decision_test.cpp LINK dampsel_rank dampsel_catalogue)
 dampsel_add_test(rig_test rig/fit_test.cpp rig/record_test.cpp rig/match_test.cpp LINK dampsel_rig dampsel_verify)
 
 add_subdirectory(fuzz)

@@ -35,8 +35,8 @@ std::string NowUtc() {
 
 namespace {
 
-constexpr const char* kKinds[] = {"digitized_chart", "dyno_measurement", "vehicle_model_table", "manufacturer_qc",
-                                  "user"};
+constexpr const char* kKinds[] = {
+    "digitized_chart", "dyno_measurement", "vehicle_model_table", "manufacturer_qc", "user", "target"};
 
 std::map<std::string, double> AdjustersFromLabel(const DamperInfo& d, const ParsedSetting& s) {
   std::map<std::string, double> out = s.adjusters;
@@ -217,7 +217,7 @@ void DamperInfo::Validate() const {
   if (std::none_of(std::begin(kKinds), std::end(kKinds), [&](const char* k) { return kind == k; })) {
     throw std::invalid_argument("damper kind '" + kind +
                                 "' is not one of digitized_chart, dyno_measurement, "
-                                "vehicle_model_table, manufacturer_qc, user");
+                                "vehicle_model_table, manufacturer_qc, user, target");
   }
   if (stroke_m && !(*stroke_m > 0 && std::isfinite(*stroke_m))) throw std::invalid_argument("stroke_m must be > 0");
   for (const AdjusterInfo& a : adjusters) {
@@ -558,13 +558,14 @@ std::set<std::string> KindsFromText(const std::string& text, const std::string& 
                                                               {"vehicle_model_table", "vehicle_model_table"},
                                                               {"manufacturer", "manufacturer_qc"},
                                                               {"manufacturer_qc", "manufacturer_qc"},
-                                                              {"user", "user"}};
+                                                              {"user", "user"},
+                                                              {"target", "target"}};
   std::set<std::string> kinds;
   for (const std::string& name : SplitCsv(text)) {
     const auto it = kAliases.find(name);
     if (it == kAliases.end())
       throw std::invalid_argument(option + ": '" + name +
-                                  "' is not a kind (measured, digitized, vehicle_model, manufacturer, user)");
+                                  "' is not a kind (measured, digitized, vehicle_model, manufacturer, user, target)");
     kinds.insert(it->second);
   }
   if (kinds.empty()) throw std::invalid_argument(option + ": no kind given");

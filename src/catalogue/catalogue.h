@@ -31,7 +31,9 @@ struct DamperInfo {
   std::string make, model, valving;
   bool adjustable = false;
   std::optional<double> stroke_m;
-  std::string kind = "user";  // digitized_chart | dyno_measurement | vehicle_model_table | manufacturer_qc | user
+  /// digitized_chart | dyno_measurement | vehicle_model_table | manufacturer_qc | user | target (a specified
+  /// curve: the ideal damper of a ranking, rank --spec)
+  std::string kind = "user";
   std::string source_repository, source_commit, source_path, licence, notes;
   std::vector<AdjusterInfo> adjusters;
   /// Names of the adjusters encoded in a setting label "a-b-…" (e.g. LS, HS

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "catalogue/migrations.h"
+#include "common/errors.h"
 
 namespace dampsel::catalogue {
 namespace {
@@ -169,12 +170,25 @@ void Database::Migrate() {
                              ", newer than this dampsel (" + std::to_string(migrations.size()) + ")");
   }
   if (current == static_cast<int>(migrations.size())) return;
-  Transaction t(*this);
-  for (std::size_t i = static_cast<std::size_t>(current); i < migrations.size(); ++i) {
-    Exec(migrations[i].sql);
-    Exec("PRAGMA user_version = " + std::to_string(i + 1));
+  // Foreign keys off while a migration rebuilds a table (dropping a parent
+  // with them on would cascade to its children); the keys are checked
+  // before the migrations commit. PRAGMA foreign_keys is a no-op inside a
+  // transaction, so it is set around it.
+  Exec("PRAGMA foreign_keys = OFF");
+  try {
+    Transaction t(*this);
+    for (std::size_t i = static_cast<std::size_t>(current); i < migrations.size(); ++i) {
+      Exec(migrations[i].sql);
+      Exec("PRAGMA user_version = " + std::to_string(i + 1));
+    }
+    if (Prepare("PRAGMA foreign_key_check").Step())
+      throw InternalError("database '" + path_ + "': a migration broke a foreign key; nothing was changed");
+    t.Commit();
+  } catch (...) {
+    Exec("PRAGMA foreign_keys = ON");
+    throw;
   }
-  t.Commit();
+  Exec("PRAGMA foreign_keys = ON");
 }
 
 Database::Database(Database&& o) noexcept : db_(o.db_), path_(std::move(o.path_)) { o.db_ = nullptr; }

@@ -91,7 +91,7 @@ Command SetupImportCurves(CLI::App& import, ImportCurvesOptions* o) {
   app->add_option("--label-adjusters", o->label_adjusters_text,
                   "Adjuster names encoded in labels 'a-b', comma-separated (e.g. LS,HS)");
   app->add_option("--kind", o->kind,
-                  "digitized_chart | dyno_measurement | vehicle_model_table | manufacturer_qc | user")
+                  "digitized_chart | dyno_measurement | vehicle_model_table | manufacturer_qc | user | target")
       ->capture_default_str();
   app->add_option("--licence", o->licence, "Licence of the data")->capture_default_str();
   app->add_flag("--adjustable", o->adjustable, "The damper has adjusters");

@@ -16,7 +16,7 @@ Command SetupList(CLI::App& parent, ListOptions* o) {
   app->add_flag("--adjustable", o->adjustable, "Only adjustable dampers");
   app->add_flag("--wide", o->wide, "Every column in full (the default fits 120 columns)");
   app->add_option("--kind", o->kinds,
-                  "Only these kinds, comma-separated: measured, digitized, vehicle_model, manufacturer, user");
+                  "Only these kinds, comma-separated: measured, digitized, vehicle_model, manufacturer, user, target");
   auto* json = app->add_flag("--json", o->json, "JSON output");
   app->add_flag("--csv", o->csv, "CSV output")->excludes(json);
   return {app, [o](std::ostream& out) { return RunList(*o, out); }};

@@ -42,8 +42,9 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
                       std::to_string(rank::RankOptions::kMaxParetoPoints) + ")")
       ->capture_default_str();
   app->add_option("--threads", o->threads, "Worker threads (0: one per core)")->capture_default_str();
-  app->add_option("--kind", o->kinds,
-                  "Rank only these kinds, comma-separated: measured, digitized, vehicle_model, manufacturer, user");
+  app->add_option(
+      "--kind", o->kinds,
+      "Rank only these kinds, comma-separated: measured, digitized, vehicle_model, manufacturer, user, target");
   AddMotionRatioOption(app, &o->vehicle, &o->motion_ratio);
   Finite(app->add_option("--travel", o->travel_m, "Wheel travel from static to either limit [m]"), Range::kTravel)
       ->capture_default_str();
@@ -74,13 +75,37 @@ Command SetupRank(CLI::App& parent, RankCliOptions* o) {
   WritableFile(
       app->add_option("--html", o->html, "Also write the report as one self-contained HTML file (plots in SVG)"));
   app->add_flag("--wide", o->wide, "Every column in full (the default fits 120 columns)");
+  app->add_flag("--explain", o->explain, "Also say how the costs, the decision and the verification were computed");
+  app->add_option("--spec-speeds", o->spec_speeds, "Speeds of the target's specification [m/s], comma-separated")
+      ->delimiter(',')
+      ->capture_default_str();
+  Finite(
+      app->add_option("--band", o->band_pct, "The target's tolerance band: the curves within this many % of its cost"),
+      Range::kPositive)
+      ->capture_default_str();
+  WritableFile(app->add_option("--spec", o->spec,
+                               "Write the target curve as a specification: FILE.csv, or FILE.json (a "
+                               "dampsel-curves/1 damper of kind target that import curves takes, with the spec)"));
   return {app, [o, app](std::ostream& out) {
             if (!o->job.empty()) ApplyJobFile(app, o->job, "rank");
             return RunRank(*o, out);
           }};
 }
 
+namespace {
+
+// --spec FILE: JSON by a .json extension, CSV by .csv; anything else is refused before any work.
+bool SpecIsJson(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".json") return true;
+  if (ext == ".csv") return false;
+  throw std::invalid_argument("--spec: '" + path + "' must end in .csv or .json (the format is taken from it)");
+}
+
+}  // namespace
+
 int RunRank(const RankCliOptions& o, std::ostream& out) {
+  if (!o.spec.empty()) SpecIsJson(o.spec);
   sim::RideVehicle v;
   v.car = ResolveVehicle(o.vehicle);
   RequireInstalledDamper(v.car,
@@ -106,6 +131,8 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
   ro.verify = o.verify;
   ro.controller = rank::VerificationControllerFromString(o.controller);
   ro.actuator = o.actuator;
+  ro.spec.speeds_mps = o.spec_speeds;
+  ro.spec.band = o.band_pct / 100.0;
   const std::string path = o.db.empty() ? DefaultCatalogue() : o.db;
   const bool shipped = IsShippedCatalogue(path);
   catalogue::Database db = OpenCatalogueForReading(path);
@@ -174,6 +201,11 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
                    {"catalogue SHA-256", catalogue::Sha256OfFile(path)},
                    {"dampsel version", DAMPSEL_VERSION}};
   }
+  if (!o.spec.empty()) {
+    WriteOutputFile("--spec", o.spec, [&](std::ostream& file) {
+      (SpecIsJson(o.spec) ? report::WriteTargetSpecJson : report::WriteTargetSpecCsv)(r, in, file);
+    });
+  }
   if (!o.html.empty()) {
     WriteOutputFile("--html", o.html, [&](std::ostream& file) { report::WriteRankHtml(r, in, file); });
     output.html_path = o.html;
@@ -186,7 +218,7 @@ int RunRank(const RankCliOptions& o, std::ostream& out) {
                                          "(dampsel db init) to keep runs"
                                        : path + " (or its folder) is read-only";
   }
-  report::Write(output, report::FormatOf(o.json, o.csv), out, {o.wide});
+  report::Write(output, report::FormatOf(o.json, o.csv), out, {o.wide, o.explain});
   return kExitOk;
 }
 

@@ -11,6 +11,7 @@
 #include "common/parallel.h"
 #include "common/text.h"
 #include "control/impedance.h"
+#include "damper/curve.h"
 #include "ride/metrics.h"
 
 namespace dampsel::rank {
@@ -35,8 +36,27 @@ VerificationController VerificationControllerFromString(const std::string& s) {
   throw std::invalid_argument("verification controller '" + s + "': must be two-dof, paper or per-candidate");
 }
 
+const char* ToString(Action a) {
+  switch (a) {
+    case Action::kFit:
+      return "fit";
+    case Action::kKeep:
+      return "keep";
+    case Action::kBuild:
+      return "build";
+  }
+  return "?";
+}
+
+Action ActionFromString(const std::string& s) {
+  for (const auto a : {Action::kFit, Action::kKeep, Action::kBuild})
+    if (s == ToString(a)) return a;
+  throw std::invalid_argument("decision action '" + s + "': must be fit, keep or build");
+}
+
 void RankOptions::Validate() const {
   weights.Validate();
+  spec.Validate();
   constraints.Validate();
   optimizer.Validate();
   // At least one: with none checked in the time domain, every candidate that
@@ -152,14 +172,16 @@ TimeDomainCheck CheckInTimeDomain(const sim::RideVehicle& v, const damper::Curve
 // Emulation on the ranking's scenarios, on `roads`: each random road for
 // Verification::kRoadSeconds (the time-domain check's seed), each bump as
 // screened, made once and shared by every candidate.
-Verification Verify(const sim::RideVehicle& v, const damper::Curve& curve,
-                    const verify::EmulationController& controller, const std::vector<Scenario>& scenarios,
-                    const std::vector<road::RoadSignal>& roads, const RankOptions& o) {
+Verification EmulateOnRoads(const sim::RideVehicle& v, const damper::Curve& curve,
+                            const verify::EmulationController& controller, const std::vector<Scenario>& scenarios,
+                            const std::vector<road::RoadSignal>& roads, const verify::ActuatorLimits& actuator,
+                            VerificationController kind, bool* clipped) {
   const sim::DamperForce force = sim::DamperForce::FromCurve(curve);
   verify::EmulationOptions eo;
-  eo.actuator = o.actuator;
+  eo.actuator = actuator;
   Verification out;
-  out.controller = o.controller;
+  out.controller = kind;
+  bool diverged = false;
   double sum2 = 0.0, count = 0.0;
   for (std::size_t i = 0; i < roads.size(); ++i) {
     const verify::EmulationResult e = verify::Emulate(v, force, controller, roads[i], eo);
@@ -182,10 +204,74 @@ Verification Verify(const sim::RideVehicle& v, const damper::Curve& curve,
     sum2 += e.rms_force_N * e.rms_force_N;
     count += 1.0;
     if (!e.emulatable && out.emulatable) out.emulatable = false, out.limit_broken = e.limit_broken;
+    // The force limit shaped the run: it clipped the command, or ruled out a larger lead ratio.
+    *clipped = *clipped || e.command_saturated_fraction > 0.0 || e.lead_trials.size() > 1;
+    diverged = diverged || e.diverged;
   }
   out.rms_actuator_force_N = std::sqrt(sum2 / count);
   out.emulation_error_pct = std::max(out.accel_error_pct, out.rel_error_pct);
+  // A road whose loop diverged leaves no figure to report.
+  if (diverged) out.emulation_error_pct = NAN;
   return out;
+}
+
+// The emulation against the actuator's limits, and again without them for
+// what the actuator must deliver (Verification::requirement).
+Verification Verify(const sim::RideVehicle& v, const damper::Curve& curve,
+                    const verify::EmulationController& controller, const std::vector<Scenario>& scenarios,
+                    const std::vector<road::RoadSignal>& roads, const RankOptions& o) {
+  bool clipped = false;
+  Verification out = EmulateOnRoads(v, curve, controller, scenarios, roads, o.actuator, o.controller, &clipped);
+  // The power limit is only checked, so a run the force limit did not touch,
+  // and within the target, is already the run without limits.
+  verify::ActuatorLimits unlimited = o.actuator;
+  unlimited.force_limit_N = unlimited.power_limit_W = INFINITY;
+  // Without limits nothing clips, so the lead ratio is chosen for accuracy:
+  // the largest within the target error, else the most accurate.
+  verify::EmulationController accurate = controller;
+  accurate.max_error_pct = ActuatorRequirement::kTargetErrorPct;
+  bool ignored = false;
+  const bool rerun =
+      clipped || out.emulation_error_pct > ActuatorRequirement::kTargetErrorPct || std::isnan(out.emulation_error_pct);
+  const Verification free =
+      rerun ? EmulateOnRoads(v, curve, accurate, scenarios, roads, unlimited, o.controller, &ignored) : out;
+  out.requirement = {free.peak_actuator_force_N, free.rms_actuator_force_N, free.peak_actuator_power_W,
+                     o.actuator.bandwidth_hz,    free.lead_ratio,           free.emulation_error_pct};
+  if (std::isnan(free.emulation_error_pct)) {  // the loop diverged: no actuator at this bandwidth emulates it
+    out.requirement.peak_force_N = out.requirement.rms_force_N = out.requirement.peak_power_W = NAN;
+  }
+  return out;
+}
+
+// The smallest actuator that emulates the target and the verified feasible
+// candidates within the target error, over those that any actuator at this
+// bandwidth can emulate so.
+RankResult::Requirement RequirementOf(const RankResult& r) {
+  RankResult::Requirement q;
+  auto take = [&q](const Verification& v) {
+    q.bandwidth_hz = v.requirement.bandwidth_hz;
+    if (!v.requirement.within_target()) return false;
+    q.force_N = std::max(q.force_N, v.requirement.peak_force_N);
+    q.power_W = std::max(q.power_W, v.requirement.peak_power_W);
+    return true;
+  };
+  if (r.ideal_verification) q.target_included = take(*r.ideal_verification);
+  for (const Candidate& c : r.candidates) {
+    if (!c.verification || !c.score.feasible) continue;
+    ++q.verified;
+    q.covered += take(*c.verification) ? 1 : 0;
+  }
+  return q;
+}
+
+// Tie: a feasible candidate within the margin of `cost`, other than `self`.
+std::vector<Tie> TiesWith(const RankResult& r, double cost, const Candidate* self) {
+  std::vector<Tie> ties;
+  for (const Candidate& c : r.candidates) {
+    if (&c == self || !c.score.feasible || std::abs(c.score.cost - cost) > Decision::kTieMargin * cost) continue;
+    ties.push_back({c.damper, c.damper_name, c.setting, c.score.cost});
+  }
+  return ties;
 }
 
 struct DamperTask {
@@ -275,6 +361,52 @@ std::vector<ParetoPoint> ParetoFront(std::vector<ParetoPoint> points) {
 
 }  // namespace
 
+Decision Decide(const RankResult& r) {
+  Decision d;
+  const Candidate* best = r.best_feasible();
+  const bool installed_ok = !r.installed || r.installed->feasible;
+  const bool ideal_ok = r.ideal && r.ideal->score.feasible;
+  if (best && (best->score.cost < 1.0 - Decision::kTieMargin || !installed_ok)) {
+    d.action = Action::kFit;
+    d.damper = best->damper;
+    d.damper_name = best->damper_name;
+    d.setting = best->setting;
+    d.position = best->position;
+    d.cost = best->score.cost;
+    d.reason = installed_ok ? "it beats the installed damper by more than the tie margin"
+                            : "the installed damper breaks a constraint, and this one meets them all";
+  } else if (installed_ok) {
+    d.action = Action::kKeep;
+    d.setting = "installed";
+    d.cost = 1.0;
+    d.reason = best ? "no feasible candidate beats it by more than the tie margin"
+                    : "no catalogue candidate meets the constraints";
+  } else {
+    d.action = Action::kBuild;
+    d.reason = "the installed damper breaks a constraint, and no catalogue candidate meets them all";
+  }
+  if (ideal_ok && d.action != Action::kBuild && r.ideal->score.cost < (1.0 - Decision::kBuildThreshold) * d.cost) {
+    d.action = Action::kBuild;
+    d.reason = "a damper built to the target beats " +
+               std::string(best && installed_ok ? "the best candidate and the installed damper"
+                           : best               ? "the best candidate"
+                                                : "the installed damper") +
+               " by more than the build threshold";
+  }
+  if (d.action == Action::kBuild) {
+    d.damper.reset();
+    d.damper_name.clear();
+    d.position.clear();
+    d.setting = "target";
+    d.cost = r.ideal ? r.ideal->score.cost : NAN;
+    if (r.ideal && !ideal_ok) d.reason += "; the target breaks a constraint too: the limits may be out of reach";
+  }
+  d.improvement_pct = 100.0 * (1.0 - d.cost);
+  d.headroom_pct = ideal_ok ? 100.0 * (d.cost - r.ideal->score.cost) / d.cost : NAN;
+  d.ties = TiesWith(r, d.cost, d.action == Action::kFit ? best : nullptr);
+  return d;
+}
+
 RankResult RankDampers(const std::vector<damper::CatalogueDamper>& dampers, const sim::RideVehicle& vehicle,
                        const std::vector<Scenario>& scenarios, const RankOptions& options,
                        const std::function<void(int, int)>& progress) {
@@ -358,10 +490,8 @@ RankResult RankDampers(const std::vector<damper::CatalogueDamper>& dampers, cons
     result.ideal_front = ParetoFront(std::move(result.ideal_front));
   }
   std::stable_sort(entries.begin(), entries.end(), [](const Candidate& a, const Candidate& b) {
-    const Score& x = a.score;
-    const Score& y = b.score;
-    if (x.feasible != y.feasible) return x.feasible;
-    return x.feasible ? x.cost < y.cost : x.penalized < y.penalized;
+    if (a.score.feasible != b.score.feasible) return a.score.feasible;
+    return a.score.cost < b.score.cost;
   });
   // An adjuster extrapolation is recommended only when allowed, and then
   // said; otherwise OptimizeAdjusters never picks one.
@@ -409,9 +539,18 @@ RankResult RankDampers(const std::vector<damper::CatalogueDamper>& dampers, cons
   result.unchecked_candidates = static_cast<int>(screened_feasible - last);
   entries.erase(entries.begin() + static_cast<std::ptrdiff_t>(last),
                 entries.begin() + static_cast<std::ptrdiff_t>(screened_feasible));
-  std::stable_sort(entries.begin(), entries.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.score.feasible && !b.score.feasible; });
-  const std::size_t top = std::min(entries.size(), static_cast<std::size_t>(options.top));
+  // Feasible first, each part in cost order (the time domain moved some).
+  std::stable_sort(entries.begin(), entries.end(), [](const Candidate& a, const Candidate& b) {
+    if (a.score.feasible != b.score.feasible) return a.score.feasible;
+    return a.score.cost < b.score.cost;
+  });
+  // The verification emulates the best feasible candidates: fitting one
+  // that breaks a constraint is not on the table.
+  const auto feasible = static_cast<std::size_t>(
+      std::count_if(entries.begin(), entries.end(), [](const Candidate& c) { return c.score.feasible; }));
+  const std::size_t top = std::min(feasible, static_cast<std::size_t>(options.top));
+  if (result.ideal)
+    result.spec = SpecifyTarget(evaluator, *result.ideal, IdealDamperOptions{}, options.spec, options.threads);
   if (options.verify) {
     // The test vehicle: the car with its installed suspension. The paper
     // designs the feedback once, on the nominal plant (section 5), and the
@@ -424,12 +563,18 @@ RankResult RankDampers(const std::vector<damper::CatalogueDamper>& dampers, cons
       throw std::invalid_argument("--verify: the paper's feedback, designed once on the nominal plant: " +
                                   control::DesignFailure(vehicle.car, nominal));
     const std::vector<road::RoadSignal> verification_roads = Roads(scenarios, Verification::kRoadSeconds, options.seed);
-    ParallelFor(top, options.threads, [&](std::size_t i) {
+    // The target first (index `top`), with the nominal controller.
+    ParallelFor(top + (result.ideal ? 1 : 0), options.threads, [&](std::size_t i) {
       verify::EmulationController controller;
-      std::string fallback;  // per-candidate: why the nominal feedback is used
       controller.kind = options.controller == VerificationController::kTwoDof ? sim::ControllerKind::kTwoDof
                                                                               : sim::ControllerKind::kPaper;
       controller.feedback = nominal.synthesis.controller;
+      if (i == top) {
+        result.ideal_verification =
+            Verify(vehicle, result.ideal->parameters.ToCurve(), controller, scenarios, verification_roads, options);
+        return;
+      }
+      std::string fallback;  // per-candidate: why the nominal feedback is used
       if (options.controller == VerificationController::kPerCandidate) {
         double rate = 0.0, n = 0.0;
         for (const auto& x : entries[i].score.scenarios)
@@ -453,10 +598,18 @@ RankResult RankDampers(const std::vector<damper::CatalogueDamper>& dampers, cons
       entries[i].verification->controller_note = fallback;
     });
   }
+  const double wheel_rate = vehicle.car.suspension_stiffness_Npm, mass = vehicle.car.sprung_mass_kg;
   for (std::size_t i = 0; i < entries.size(); ++i) {
-    entries[i].rank = static_cast<int>(i) + 1;
-    result.candidates.push_back(std::move(entries[i]));
+    Candidate& c = entries[i];
+    c.rank = c.score.feasible ? static_cast<int>(i) + 1 : 0;
+    c.zeta_compression = damper::CriticalDampingRatio(damper::EquivalentDamping(c.curve, -Candidate::kZetaSpeed_mps),
+                                                      vehicle.motion_ratio, wheel_rate, mass);
+    c.zeta_rebound = damper::CriticalDampingRatio(damper::EquivalentDamping(c.curve, Candidate::kZetaSpeed_mps),
+                                                  vehicle.motion_ratio, wheel_rate, mass);
+    result.candidates.push_back(std::move(c));
   }
+  if (options.verify) result.actuator_requirement = RequirementOf(result);
+  result.decision = Decide(result);
   return result;
 }
 

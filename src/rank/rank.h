@@ -38,8 +38,10 @@ struct RankOptions {
   int top = 10;  // candidates that must pass the time-domain check, >= 1 (see RankDampers)
   double time_domain_duration_s = 60.0;
   uint64_t seed = 1;
-  /// Emulate the top candidates on the test vehicle (the vehicle with its
-  /// installed Bs, Ks and an impedance controller, verify/emulation.h).
+  /// Emulate the target (the ideal damper) and the `top` best feasible
+  /// candidates on the test vehicle (the vehicle with its installed Bs, Ks
+  /// and an impedance controller, verify/emulation.h), each also without
+  /// force and power limits for what the actuator must deliver.
   bool verify = false;
   verify::ActuatorLimits actuator;
   VerificationController controller = VerificationController::kTwoDof;
@@ -49,7 +51,8 @@ struct RankOptions {
   bool ideal = true;      // optimize the ideal parametric damper as the reference
   int pareto_points = 0;  // weights in the comfort/road sweep (0: no Pareto view; else 2 to kMaxParetoPoints)
   static constexpr int kMaxParetoPoints = 101;
-  int threads = 0;  // 0: one per hardware thread
+  int threads = 0;         // 0: one per hardware thread
+  TargetSpecOptions spec;  // the ideal damper's specification and band (with ideal)
   void Validate() const;
 };
 
@@ -57,6 +60,21 @@ struct TimeDomainCheck {
   double aw_mps2 = 0, dlc = 0, rel_peak_m = 0, liftoff_fraction = 0;  // worst over the random roads
   double bump_rel_peak_m = 0, bump_aw_mps2 = 0;                       // 50 mm bump at 10 m/s
   bool within_travel = true;
+};
+
+/// What an actuator must deliver for a curve to be emulated: the same
+/// emulation with no force or power limit (Verification::requirement).
+struct ActuatorRequirement {
+  /// The emulation error the requirement is for: the target, the
+  /// two-dof loop's accuracy on linear references being 0.2 %.
+  static constexpr double kTargetErrorPct = 3.0;
+  double peak_force_N = 0, rms_force_N = 0, peak_power_W = 0;
+  double bandwidth_hz = 0;  // the actuator lag it was emulated with (0: ideal)
+  double lead_ratio = 0;    // two-dof: the N kept without limits (the largest tried); 0 otherwise
+  /// Verification::emulation_error_pct without limits; NaN when the loop
+  /// diverged there (then the forces and power are NaN too).
+  double error_pct = 0;
+  bool within_target() const { return error_pct <= kTargetErrorPct; }
 };
 
 struct Verification {
@@ -86,10 +104,12 @@ struct Verification {
     std::vector<double> reference_accel_mps2, emulated_accel_mps2, actuator_force_N;
   };
   std::optional<Traces> traces;
+  /// The same emulation with no force or power limit.
+  ActuatorRequirement requirement;
 };
 
 struct Candidate {
-  int rank = 0;
+  int rank = 0;  // 1, 2, … over the feasible candidates; 0 for an infeasible one
   DamperId damper;
   std::string damper_name;
   std::string setting;  // a measured label, or the recommended position in the manufacturer's notation "LS 3 / HS 4.1"
@@ -110,6 +130,11 @@ struct Candidate {
   double best_measured_cost = NAN;
   bool best_measured_feasible = false;
   Score score;
+  /// Low-speed damping ratio at the wheel on the ranked vehicle, per branch:
+  /// the equivalent rate at kZetaSpeed_mps through MR², against
+  /// 2·√(Ks·Ms) (damper::CriticalDampingRatio).
+  double zeta_compression = NAN, zeta_rebound = NAN;
+  static constexpr double kZetaSpeed_mps = 0.1;
   int evaluations = 0;  // screening evaluations spent on it (the optimizer's, for an optimized position)
   int starts = 0;       // NLopt starts (optimized positions)
   // NLopt's result of the best start (optimized positions; kNoStart at a measured setting)
@@ -134,6 +159,52 @@ struct ParetoPoint {
   double comfort_weight = 0.0;  // of the sweep that found it (NaN: a measured setting, weight-free)
 };
 
+/// What rank advises, the first thing it says.
+///   fit:   the best feasible catalogue candidate beats the installed damper
+///          (cost 1) by more than kTieMargin (or the installed one breaks a
+///          limit);
+///   keep:  the installed damper is feasible and nothing feasible beats it
+///          by more than kTieMargin;
+///   build: otherwise, or when the ideal damper (the target curve,
+///          RankResult::ideal) beats both by more than kBuildThreshold.
+enum class Action { kFit, kKeep, kBuild };
+const char* ToString(Action a);  // "fit" | "keep" | "build"
+/// The inverse of ToString; throws std::invalid_argument naming the value.
+Action ActionFromString(const std::string& s);
+
+struct Tie {
+  DamperId damper;
+  std::string damper_name, setting;
+  double cost = 0.0;
+};
+
+struct Decision {
+  /// Two costs whose difference is below this fraction of the advised
+  /// one's are a tie. The screening's cost differs from the time domain's
+  /// by up to 1.85 % (road seed 7) and 2.02 % (seed 99) on the 41 shipped
+  /// curves and ideal-family curves with cost below 2 on the paper's car
+  /// (tests/rank/decision_test, TieMarginCoversTheScreeningsCostError,
+  /// 300 s roads): a smaller difference is not a finding.
+  static constexpr double kTieMargin = 0.025;
+  /// A damper built to the target is advised over one that exists only when
+  /// it is better by more than this fraction of the other's cost: about the
+  /// smallest change in whole-body vibration magnitude that people notice
+  /// (difference thresholds of about 10 %, Griffin, Handbook of Human
+  /// Vibration, 1990, ch. 3). A smaller gain does not pay for a new valving.
+  static constexpr double kBuildThreshold = 0.10;
+  Action action = Action::kKeep;
+  std::optional<DamperId> damper;     // fit
+  std::string damper_name, setting;   // fit: the candidate; keep: "installed"; build: "target"
+  damper::AdjusterPosition position;  // fit: an adjustable damper's position (clicks, turns)
+  double cost = 1.0;                  // of what is advised
+  double improvement_pct = 0.0;       // 100·(1 − cost): over the installed damper
+  /// 100·(cost − ideal cost)/cost: what a damper built to the target would
+  /// gain further; NaN without a feasible ideal damper.
+  double headroom_pct = NAN;
+  std::vector<Tie> ties;  // feasible candidates within kTieMargin·cost of `cost`, best first
+  std::string reason;     // one sentence: why this action
+};
+
 struct RankResult {
   std::vector<Candidate> candidates;
   int evaluations = 0;  // screening evaluations, the ideal damper's and the sweep's included
@@ -151,11 +222,30 @@ struct RankResult {
   /// candidate either, the limit may be out of reach on this vehicle. Empty
   /// in a run stored by an older dampsel.
   std::optional<Score> installed;
+  Decision decision;  // Decide(*this)
+  /// The ideal damper as a specification (RankOptions::spec): set with ideal.
+  std::optional<TargetSpec> spec;
+  /// --verify: the ideal damper emulated first, as the curve to try on the
+  /// test vehicle before anyone builds it.
+  std::optional<Verification> ideal_verification;
+  /// --verify: the smallest actuator that emulates the target and every
+  /// verified feasible candidate within ActuatorRequirement::kTargetErrorPct
+  /// (those that any actuator at this bandwidth can; `covered` counts them).
+  struct Requirement {
+    double force_N = 0, power_W = 0, bandwidth_hz = 0;
+    bool target_included = false;
+    int covered = 0, verified = 0;  // feasible candidates within the target without limits, of those verified
+  };
+  std::optional<Requirement> actuator_requirement;
   /// The candidates that meet every constraint, and the best of them (the
   /// first feasible one of the list; null when there is none).
   int feasible_candidates() const;
   const Candidate* best_feasible() const;
 };
+
+/// The decision on a ranking (Decision); RankDampers sets it, and a stored
+/// run read back without one gets it from here.
+Decision Decide(const RankResult& r);
 
 /// Ranks the dampers (catalogue::LoadCandidates loads them). The list:
 /// every candidate that passed the screening and then the time domain, down

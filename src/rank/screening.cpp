@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -77,9 +78,7 @@ std::string Scenario::ToSpec() const {
   return s;
 }
 
-std::vector<Scenario> DefaultScenarios() {
-  return ParseScenarios("iso8608:B@30,iso8608:C@20,iso8608:D@10,bump:0.05@10");
-}
+std::vector<Scenario> DefaultScenarios() { return ParseScenarios(kDefaultScenarioSpec); }
 
 std::vector<Scenario> ParseScenarios(const std::string& text, bool allow_repeats) {
   std::vector<Scenario> out;
@@ -260,23 +259,48 @@ PositionResult OptimizeAdjusters(const damper::AdjustableDamper& damper, const S
   for (const damper::MeasuredSetting& s : damper.settings()) candidates.push_back(s.position);
   // Ordered by: inside the envelope (or allowed), feasible, penalized cost.
   auto key = [](bool extrapolation, const Score& s) { return std::tuple(extrapolation, !s.feasible, s.penalized); };
+  std::set<damper::AdjusterPosition> seen;
   bool have = false, have_measured = false;
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    const damper::Curve curve = damper.At(candidates[i]);
+  // Evaluates `p` and keeps it when it beats the best; true when it did.
+  const auto consider = [&](const damper::AdjusterPosition& p, std::size_t measured_index) {
+    seen.insert(p);
+    const damper::Curve curve = damper.At(p);
     const Score score = evaluator.Evaluate(curve);
     ++best.evaluations;
     const bool extrapolation = damper.LeavesEnvelope(curve);
+    bool better = false;
     if (!have || key(extrapolation && !allow_adjuster_extrapolation, score) <
                      key(best.adjuster_extrapolation && !allow_adjuster_extrapolation, best.score)) {
-      best.position = candidates[i];
+      best.position = p;
       best.score = score;
       best.adjuster_extrapolation = extrapolation;
-      have = true;
+      have = better = true;
     }
-    if (i >= neighbours && (!have_measured || key(false, score) < key(false, best.best_measured_score))) {
-      best.best_measured = damper.settings()[i - neighbours].label;
+    if (measured_index < damper.settings().size() &&
+        (!have_measured || key(false, score) < key(false, best.best_measured_score))) {
+      best.best_measured = damper.settings()[measured_index].label;
       best.best_measured_score = score;
       have_measured = true;
+    }
+    return better;
+  };
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    consider(candidates[i], i >= neighbours ? i - neighbours : damper.settings().size());
+  // Then a descent over the grid, one click of one adjuster at a time: when
+  // the continuous optimum lies just past a constraint's boundary (the
+  // penalty is soft there), the best feasible position can be several clicks
+  // from it, beyond the positions around it.
+  for (bool moved = true; moved;) {
+    moved = false;
+    const damper::AdjusterPosition from = best.position;
+    for (const damper::AdjusterRange& r : damper.ranges()) {
+      const auto at = std::lower_bound(r.grid.begin(), r.grid.end(), from.at(r.name) - 1e-9);
+      for (const auto next : {at == r.grid.begin() ? r.grid.end() : at - 1, at == r.grid.end() ? at : at + 1}) {
+        if (next == r.grid.end()) continue;
+        damper::AdjusterPosition p = from;
+        p[r.name] = *next;
+        if (!seen.count(p)) moved = consider(p, damper.settings().size()) || moved;
+      }
     }
   }
   return best;

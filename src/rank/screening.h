@@ -58,9 +58,17 @@ struct Scenario {
   }
 };
 
-/// ISO 8608 B at 30 m/s, C at 20 m/s, D at 10 m/s and a 50 mm bump at
-/// 10 m/s, equally weighted.
-std::vector<Scenario> DefaultScenarios();
+/// The default ride test: roads production cars are built for, ISO 8608 B
+/// at 30 m/s, C at 20 m/s and a 50 mm bump at 10 m/s, equally weighted.
+/// ISO 8608 D (a poor road) is left out: at 10 m/s it takes 8 of the 11
+/// shipped vehicles past their own limits as delivered (the paper's car
+/// needs 80.2 mm of working space against 80 mm, the BMW E90 front lifts its
+/// wheel 0.88 % of the time against 0.1 %), so every candidate would be
+/// judged against a car that fails its own test. `iso8608:D@10` adds it.
+/// tests/cli/ride_cli_test (PresetsAsDeliveredAreFeasible) holds every
+/// preset without placeholder values to it.
+inline constexpr const char* kDefaultScenarioSpec = "iso8608:B@30,iso8608:C@20,bump:0.05@10";
+std::vector<Scenario> DefaultScenarios();  // ParseScenarios(kDefaultScenarioSpec)
 /// "iso8608:B@30,iso8608:C@20*2,bump:0.05@10" (ISO class or bump height in
 /// m, @ speed in m/s, optional *weight), or the name of a file holding one
 /// such item per line (`#` comments). Throws std::invalid_argument naming
@@ -143,8 +151,10 @@ struct PositionResult {
 /// measured settings are the natural spread of starts. Unless
 /// allow_adjuster_extrapolation, leaving the measured envelope is penalized
 /// like a constraint. Then the realizable positions around the optimum and
-/// every measured setting are evaluated, and the best realizable one is
-/// recommended: inside the envelope (unless allowed), feasible, least cost.
+/// every measured setting are evaluated, and from the best a descent over
+/// the grid (one click of one adjuster at a time) goes on while it improves;
+/// the best realizable position is recommended: inside the envelope (unless
+/// allowed), feasible, least cost.
 PositionResult OptimizeAdjusters(const damper::AdjustableDamper& damper, const ScreeningEvaluator& evaluator,
                                  const OptimizerOptions& options = {}, bool allow_adjuster_extrapolation = false);
 

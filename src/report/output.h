@@ -37,7 +37,8 @@ inline std::string OneBranchLine(const std::string& verb, const std::vector<std:
 }
 
 struct TextOptions {
-  bool wide = false;  ///< every column whole, lines may pass 120 columns
+  bool wide = false;     ///< every column whole, lines may pass 120 columns
+  bool explain = false;  ///< also how the figures were computed (rank --explain)
 };
 
 template <class Result>

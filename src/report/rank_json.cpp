@@ -110,6 +110,13 @@ void to_json(Json& j, const Verification& v) {
   if (!v.emulatable) j["limit_broken"] = v.limit_broken;
   if (v.lead_ratio > 0.0) j["lead_ratio"] = v.lead_ratio;
   if (!v.controller_note.empty()) j["controller_note"] = v.controller_note;
+  const ActuatorRequirement& q = v.requirement;
+  j["required_peak_force_N"] = q.peak_force_N;
+  j["required_rms_force_N"] = q.rms_force_N;
+  j["required_peak_power_W"] = q.peak_power_W;
+  j["required_bandwidth_hz"] = q.bandwidth_hz;
+  if (q.lead_ratio > 0.0) j["required_lead_ratio"] = q.lead_ratio;
+  j["unlimited_emulation_error_pct"] = q.error_pct;
 }
 
 void from_json(const Json& j, Verification& v) {
@@ -125,11 +132,22 @@ void from_json(const Json& j, Verification& v) {
   v.limit_broken = Get<std::string>(j, "limit_broken", "");
   v.lead_ratio = Get(j, "lead_ratio", 0.0);
   v.controller_note = Get<std::string>(j, "controller_note", "");
+  ActuatorRequirement& q = v.requirement;
+  q.peak_force_N = Num(j, "required_peak_force_N");
+  q.rms_force_N = Num(j, "required_rms_force_N");
+  q.peak_power_W = Num(j, "required_peak_power_W");
+  q.bandwidth_hz = Num(j, "required_bandwidth_hz");
+  q.lead_ratio = Get(j, "required_lead_ratio", 0.0);
+  q.error_pct = Num(j, "unlimited_emulation_error_pct");
 }
 
 void to_json(Json& j, const Candidate& c) {
-  j = {{"rank", c.rank},       {"damper_id", c.damper.value}, {"damper", c.damper_name},
-       {"setting", c.setting}, {"position", c.position},      {"optimized", c.optimized}};
+  j = {{"rank", c.rank > 0 ? Json(c.rank) : Json(nullptr)},
+       {"damper_id", c.damper.value},
+       {"damper", c.damper_name},
+       {"setting", c.setting},
+       {"position", c.position},
+       {"optimized", c.optimized}};
   if (c.optimized) {
     j["evaluations"] = c.evaluations;
     j["starts"] = c.starts;
@@ -149,6 +167,8 @@ void to_json(Json& j, const Candidate& c) {
   j["aw_mps2"] = c.mean_aw_mps2();
   j["dlc"] = c.mean_dlc();
   j["rel_rms_m"] = c.max_rel_rms_m();
+  j["zeta_compression"] = c.zeta_compression;
+  j["zeta_rebound"] = c.zeta_rebound;
   j["feasible"] = c.score.feasible;
   if (!c.score.feasible) j["infeasible_reason"] = j["violated"] = c.score.violated;
   j["score"] = c.score;
@@ -158,7 +178,9 @@ void to_json(Json& j, const Candidate& c) {
 }
 
 void from_json(const Json& j, Candidate& c) {
-  c.rank = j.at("rank").get<int>();
+  c.rank = j.at("rank").is_null() ? 0 : j.at("rank").get<int>();
+  c.zeta_compression = Num(j, "zeta_compression");
+  c.zeta_rebound = Num(j, "zeta_rebound");
   c.damper.value = j.at("damper_id").get<int64_t>();
   c.damper_name = j.at("damper").get<std::string>();
   c.setting = j.at("setting").get<std::string>();
@@ -223,14 +245,125 @@ void from_json(const Json& j, IdealDamperResult& r) {
   r.score = j.at("score").get<Score>();
 }
 
+void to_json(Json& j, const TargetSpec& s) {
+  Json corners = Json::array();
+  for (const TargetSpec::Corner& c : s.tolerance) {
+    corners.push_back({{"compression_scale", c.compression_scale},
+                       {"rebound_scale", c.rebound_scale},
+                       {"cost", c.cost},
+                       {"feasible", c.feasible}});
+  }
+  j = {{"speeds_mps", s.speeds_mps},
+       {"compression_N", s.compression_N},
+       {"rebound_N", s.rebound_N},
+       {"compression_min_N", s.compression_min_N},
+       {"compression_max_N", s.compression_max_N},
+       {"rebound_min_N", s.rebound_min_N},
+       {"rebound_max_N", s.rebound_max_N},
+       {"band_pct", s.band_pct},
+       {"family_samples", s.family_samples},
+       {"family_within_band", s.family_within_band},
+       {"rounds", s.rounds},
+       {"band_reaches_box", s.band_reaches_box},
+       {"sampling", s.sampling},
+       {"tolerance_pct", s.tolerance_pct},
+       {"tolerance", corners},
+       {"tolerance_10pct_worst_cost", s.tolerance_worst_cost}};
+}
+
+void from_json(const Json& j, TargetSpec& s) {
+  using V = std::vector<double>;
+  s.speeds_mps = j.at("speeds_mps").get<V>();
+  s.compression_N = j.at("compression_N").get<V>();
+  s.rebound_N = j.at("rebound_N").get<V>();
+  s.compression_min_N = j.at("compression_min_N").get<V>();
+  s.compression_max_N = j.at("compression_max_N").get<V>();
+  s.rebound_min_N = j.at("rebound_min_N").get<V>();
+  s.rebound_max_N = j.at("rebound_max_N").get<V>();
+  s.band_pct = Num(j, "band_pct");
+  s.family_samples = Get(j, "family_samples", 0);
+  s.family_within_band = Get(j, "family_within_band", 0);
+  s.rounds = Get(j, "rounds", 0);
+  s.band_reaches_box = Get(j, "band_reaches_box", false);
+  s.sampling = Get<std::string>(j, "sampling", "");
+  s.tolerance_pct = Num(j, "tolerance_pct");
+  s.tolerance.clear();
+  for (const Json& c : Get(j, "tolerance", Json::array())) {
+    s.tolerance.push_back(
+        {Num(c, "compression_scale"), Num(c, "rebound_scale"), Num(c, "cost"), Get(c, "feasible", false)});
+  }
+  s.tolerance_worst_cost = Num(j, "tolerance_10pct_worst_cost");
+}
+
+void to_json(Json& j, const Decision& d) {
+  Json ties = Json::array();
+  for (const Tie& t : d.ties)
+    ties.push_back(
+        {{"damper_id", t.damper.value}, {"damper", t.damper_name}, {"setting", t.setting}, {"cost", t.cost}});
+  j = {{"action", ToString(d.action)},
+       {"damper_id", d.damper ? Json(d.damper->value) : Json(nullptr)},
+       {"damper", d.damper ? Json(d.damper_name) : Json(nullptr)},
+       {"setting", d.setting},
+       {"position", d.position},
+       {"cost", d.cost},
+       {"improvement_pct", d.improvement_pct},
+       {"headroom_pct", d.headroom_pct},
+       {"tie_margin", Decision::kTieMargin},
+       {"build_threshold", Decision::kBuildThreshold},
+       {"ties", ties},
+       {"reason", d.reason}};
+}
+
+void from_json(const Json& j, Decision& d) {
+  d.action = ActionFromString(j.at("action").get<std::string>());
+  d.damper.reset();
+  if (!j.at("damper_id").is_null()) d.damper = DamperId{j.at("damper_id").get<int64_t>()};
+  d.damper_name = j.at("damper").is_null() ? std::string() : j.at("damper").get<std::string>();
+  d.setting = Get<std::string>(j, "setting", "");
+  d.position = Get(j, "position", damper::AdjusterPosition{});
+  d.cost = Num(j, "cost");
+  d.improvement_pct = Num(j, "improvement_pct");
+  d.headroom_pct = Num(j, "headroom_pct");
+  d.ties.clear();
+  for (const Json& t : j.at("ties"))
+    d.ties.push_back({DamperId{t.at("damper_id").get<int64_t>()}, t.at("damper").get<std::string>(),
+                      t.at("setting").get<std::string>(), Num(t, "cost")});
+  d.reason = Get<std::string>(j, "reason", "");
+}
+
+void to_json(Json& j, const RankResult::Requirement& q) {
+  j = {{"force_N", q.force_N},
+       {"power_W", q.power_W},
+       {"bandwidth_hz", q.bandwidth_hz},
+       {"target_error_pct", ActuatorRequirement::kTargetErrorPct},
+       {"target_included", q.target_included},
+       {"candidates_covered", q.covered},
+       {"candidates_verified", q.verified}};
+}
+
+void from_json(const Json& j, RankResult::Requirement& q) {
+  q.force_N = Num(j, "force_N");
+  q.power_W = Num(j, "power_W");
+  q.bandwidth_hz = Num(j, "bandwidth_hz");
+  q.target_included = Get(j, "target_included", false);
+  q.covered = Get(j, "candidates_covered", 0);
+  q.verified = Get(j, "candidates_verified", 0);
+}
+
 void to_json(Json& j, const RankResult& r) {
   j = {{"scenarios", r.scenario_names},
        {"evaluations", r.evaluations},
        {"feasible_candidates", r.feasible_candidates()},
        {"unchecked_candidates", r.unchecked_candidates},
        {"threads", r.threads},
+       {"decision", r.decision},
        {"candidates", r.candidates}};
-  if (r.ideal) j["ideal"] = *r.ideal;
+  if (r.ideal) {
+    j["ideal"] = *r.ideal;
+    if (r.spec) j["ideal"]["spec"] = *r.spec;
+    if (r.ideal_verification) j["ideal"]["verification"] = *r.ideal_verification;
+  }
+  if (r.actuator_requirement) j["actuator_requirement"] = *r.actuator_requirement;
   if (!r.pareto.empty()) j["pareto"] = r.pareto;
   if (!r.ideal_front.empty()) j["ideal_front"] = r.ideal_front;
   if (r.installed) j["installed"] = *r.installed;
@@ -242,10 +375,18 @@ void from_json(const Json& j, RankResult& r) {
   r.unchecked_candidates = Get(j, "unchecked_candidates", 0);
   r.threads = Get(j, "threads", 1);
   r.candidates = j.at("candidates").get<std::vector<Candidate>>();
-  if (j.contains("ideal")) r.ideal = j.at("ideal").get<IdealDamperResult>();
+  if (j.contains("ideal")) {
+    const Json& ideal = j.at("ideal");
+    r.ideal = ideal.get<IdealDamperResult>();
+    if (ideal.contains("spec")) r.spec = ideal.at("spec").get<TargetSpec>();
+    if (ideal.contains("verification")) r.ideal_verification = ideal.at("verification").get<Verification>();
+  }
+  if (j.contains("actuator_requirement"))
+    r.actuator_requirement = j.at("actuator_requirement").get<RankResult::Requirement>();
   r.pareto = Get(j, "pareto", std::vector<ParetoPoint>{});
   r.ideal_front = Get(j, "ideal_front", std::vector<ParetoPoint>{});
   if (j.contains("installed")) r.installed = j.at("installed").get<Score>();
+  r.decision = j.contains("decision") ? j.at("decision").get<Decision>() : Decide(r);
 }
 
 }  // namespace rank

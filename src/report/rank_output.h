@@ -69,6 +69,23 @@ void from_json(const Json& j, RankOutput& r);
 std::string InstalledVerdict(const rank::RankResult& r, const RankRunInputs& in);
 /// The line on RankRunInputs::settings_only; text and HTML report give it when there are any.
 std::string SettingsOnlyLine(const RankRunInputs& in);
+/// The decision (rank::Decision) and its ties, the first lines of text and report.
+std::vector<std::string> DecisionParagraphs(const rank::RankResult& r, const RankRunInputs& in);
+/// The line over the target curve's table, and the supplier's tolerance and band below it.
+std::string SpecParagraph(const rank::TargetSpec& spec, const rank::IdealDamperResult& ideal);
+std::string ToleranceParagraph(const rank::TargetSpec& spec);
+/// --verify: the target on the test vehicle and the actuator requirement.
+std::vector<std::string> VerificationParagraphs(const rank::RankResult& r);
+/// rank --spec FILE: the target curve as a specification for a supplier.
+/// CSV: a row per speed (speed_mps, compression_N, compression_min_N,
+/// compression_max_N, rebound_N, rebound_min_N, rebound_max_N) under `#`
+/// lines naming the target, its cost, the band and the tolerance. JSON: a
+/// dampsel-curves/1 file holding the target curve as a damper of kind
+/// `target` (so `import curves` takes it, and `export` makes Chrono JSON or
+/// Adams .dpr of it), with the specification under "spec" (the keys of JSON
+/// ideal.spec). Throws std::invalid_argument when the run has no target.
+void WriteTargetSpecCsv(const rank::RankResult& r, const RankRunInputs& in, std::ostream& out);
+void WriteTargetSpecJson(const rank::RankResult& r, const RankRunInputs& in, std::ostream& out);
 /// 120 columns, or every column whole with text.wide.
 void WriteText(const RankOutput& r, const TextOptions& text, std::ostream& out);
 /// A row per candidate: rank, damper id, setting, cost, aw, DLC, r.m.s. working space, feasible.

@@ -12,9 +12,12 @@ namespace dampsel::report {
 namespace {
 
 std::string Label(const rank::Candidate& c) {
-  std::string s = "#";  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on "#" + std::to_string(...)
-  s += std::to_string(c.rank);
-  s += ' ';
+  std::string s;
+  if (c.rank > 0) {
+    s = "#";  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on "#" + std::to_string(...)
+    s += std::to_string(c.rank);
+    s += ' ';
+  }
   s += c.damper_name;
   s += ' ';
   s += c.setting;
@@ -74,6 +77,24 @@ void WriteRankHtml(const rank::RankResult& r, const RankRunInputs& in, std::ostr
   }
   const int feasible = r.feasible_candidates();
 
+  page.Heading("Decision");
+  for (const std::string& line : DecisionParagraphs(r, in)) page.Paragraph(line);
+  for (const std::string& line : VerificationParagraphs(r)) page.Paragraph(line);
+  if (r.spec && r.ideal) {
+    const rank::TargetSpec& spec = *r.spec;
+    std::vector<std::vector<std::string>> rows;
+    for (std::size_t i = 0; i < spec.speeds_mps.size(); ++i) {
+      rows.push_back({ToText(spec.speeds_mps[i], 4), ToText(spec.compression_N[i], 4),
+                      ToText(spec.compression_min_N[i], 4), ToText(spec.compression_max_N[i], 4),
+                      ToText(spec.rebound_N[i], 4), ToText(spec.rebound_min_N[i], 4),
+                      ToText(spec.rebound_max_N[i], 4)});
+    }
+    page.Heading("Target curve");
+    page.Paragraph(SpecParagraph(spec, *r.ideal));
+    page.Table({"speed [m/s]", "compression [N]", "min [N]", "max [N]", "rebound [N]", "min [N]", "max [N]"}, rows);
+    page.Paragraph(ToleranceParagraph(spec));
+  }
+
   page.Heading("Inputs");
   std::vector<std::vector<std::string>> rows;
   for (auto* f = model::QuarterCarFieldsBegin(); f != model::QuarterCarFieldsEnd(); ++f)
@@ -100,22 +121,40 @@ void WriteRankHtml(const rank::RankResult& r, const RankRunInputs& in, std::ostr
     page.Paragraph(std::to_string(r.unchecked_candidates) +
                    " more candidates passed the screening below these and were not checked in the time domain.");
   }
-  rows.clear();
-  for (const auto& c : r.candidates) {
-    std::string ver = "-";
-    if (c.verification) {
-      ver = c.verification->emulatable
-                ? ToText(c.verification->accel_error_pct, 3) + " % / " + ToText(c.verification->rel_error_pct, 3) + " %"
-                : "not emulatable: " + c.verification->limit_broken;
+  for (const bool feasible_part : {true, false}) {
+    rows.clear();
+    for (const auto& c : r.candidates) {
+      if (c.score.feasible != feasible_part) continue;
+      std::string ver = "-";
+      if (c.verification) {
+        const rank::Verification& v = *c.verification;
+        ver = ToText(v.accel_error_pct, 3) + " % / " + ToText(v.rel_error_pct, 3) + " %" +
+              (v.emulatable ? "" : " (not emulatable: " + v.limit_broken + ")") + "; needs " +
+              ToText(v.requirement.peak_force_N, 4) + " N, " + ToText(v.requirement.peak_power_W, 4) + " W";
+      }
+      const std::string interp =
+          std::isnan(c.interpolation_error_pct) ? "unknown" : ToText(c.interpolation_error_pct, 2);
+      std::vector<std::string> row{c.damper_name,
+                                   c.setting,
+                                   ToText(c.score.cost, 4),
+                                   ToText(c.score.comfort_index, 4),
+                                   ToText(c.score.road_index, 4),
+                                   ToText(c.zeta_compression, 2) + " / " + ToText(c.zeta_rebound, 2),
+                                   Pct(c.score.extrapolated_fraction),
+                                   interp,
+                                   feasible_part ? ver : c.score.violated};
+      if (feasible_part) row.insert(row.begin(), std::to_string(c.rank));
+      rows.push_back(std::move(row));
     }
-    const std::string interp = std::isnan(c.interpolation_error_pct) ? "unknown" : ToText(c.interpolation_error_pct, 2);
-    rows.push_back({std::to_string(c.rank), c.damper_name, c.setting, ToText(c.score.cost, 4),
-                    ToText(c.score.comfort_index, 4), ToText(c.score.road_index, 4), Pct(c.score.extrapolated_fraction),
-                    interp, c.score.feasible ? "feasible" : c.score.violated, ver});
+    if (rows.empty()) continue;
+    std::vector<std::string> header{
+        "damper",          "setting",           "cost",
+        "comfort index",   "road index",        "ζ C / R",
+        "beyond data [%]", "interp. error [%]", feasible_part ? "emulation error acc / ws" : "why infeasible"};
+    if (feasible_part) header.insert(header.begin(), "rank");
+    page.Paragraph(feasible_part ? "Feasible candidates, best first:" : "Infeasible candidates, in cost order:");
+    page.Table(header, rows);
   }
-  page.Table({"rank", "damper", "setting", "cost", "comfort index", "road index", "beyond data [%]",
-              "interp. error [%]", "verdict", "emulation error acc / ws"},
-             rows);
 
   // Force–velocity curves of the candidates shown, at a common speed range.
   // To 3σ of the fastest scenario, or 2.5× the longest measured range if that is shorter.
@@ -151,8 +190,34 @@ void WriteRankHtml(const rank::RankResult& r, const RankRunInputs& in, std::ostr
   }
   if (r.ideal) {
     const damper::Curve ideal = r.ideal->parameters.ToCurve();
-    AddBranch(fv, ideal.compression, -1.0, limit, color, "ideal " + r.ideal->Describe());
+    AddBranch(fv, ideal.compression, -1.0, limit, color, "target " + r.ideal->Describe());
     AddBranch(fv, ideal.rebound, 1.0, limit, color, "");
+    if (r.spec) {  // the band at the spec's speeds
+      PlotSeries lo{"target band (" + ToText(r.spec->band_pct) + " % of its cost): lowest",
+                    {},
+                    {},
+                    PlotSeries::Style::kPoints,
+                    color},
+          hi{"target band: highest", {}, {}, PlotSeries::Style::kPoints, color + 1};
+      for (std::size_t i = 0; i < r.spec->speeds_mps.size(); ++i) {
+        const double v = r.spec->speeds_mps[i];
+        lo.x.insert(lo.x.end(), {-v, v}),
+            lo.y.insert(lo.y.end(), {-r.spec->compression_min_N[i], r.spec->rebound_min_N[i]});
+        hi.x.insert(hi.x.end(), {-v, v}),
+            hi.y.insert(hi.y.end(), {-r.spec->compression_max_N[i], r.spec->rebound_max_N[i]});
+      }
+      fv.series.push_back(std::move(lo));
+      fv.series.push_back(std::move(hi));
+    }
+    color += 2;
+  }
+  {  // the installed damper: linear at the damper
+    const double c = in.vehicle.car.suspension_damping_Nspm / (in.vehicle.motion_ratio * in.vehicle.motion_ratio);
+    fv.series.push_back({"installed " + ToText(in.vehicle.car.suspension_damping_Nspm) + " N·s/m at the wheel",
+                         {-limit, limit},
+                         {-c * limit, c * limit},
+                         PlotSeries::Style::kLine,
+                         color});
   }
   page.Figure(fv,
               "Solid: inside the measured speeds; dashed: the extrapolation rule (the high-speed rate continued); "
@@ -300,6 +365,15 @@ void WriteRankHtml(const rank::RankResult& r, const RankRunInputs& in, std::ostr
             {},
             {}};
   color = 0;
+  {
+    const double installed =
+        in.vehicle.car.suspension_damping_Nspm / (in.vehicle.motion_ratio * in.vehicle.motion_ratio);
+    const ride::Transmissibility t = ride::PassiveTransmissibility(in.vehicle, installed);
+    const std::string name = "installed (" + ToText(installed, 4) + " N·s/m)";
+    body.series.push_back({name, t.frequency_hz, t.body_accel_per_road_velocity, PlotSeries::Style::kDashed, 0});
+    tyre.series.push_back({name, t.frequency_hz, t.tyre_force_per_road_velocity_Nspm, PlotSeries::Style::kDashed, 0});
+    color = 1;
+  }
   for (const auto* c : shown) {
     double rate = 0.0, n = 0.0;
     for (const auto& s : c->score.scenarios)
@@ -311,7 +385,7 @@ void WriteRankHtml(const rank::RankResult& r, const RankRunInputs& in, std::ostr
     tyre.series.push_back({name, t.frequency_hz, t.tyre_force_per_road_velocity_Nspm, PlotSeries::Style::kLine, color});
     ++color;
   }
-  if (!body.series.empty()) {
+  if (body.series.size() > 1) {
     page.Heading("Transmissibility");
     page.Paragraph("The linear car with each candidate's statistical linearization, averaged over the random roads.");
     page.Figure(body);

@@ -366,6 +366,13 @@ EmulationResult Emulate(const sim::RideVehicle& vehicle, const sim::DamperForce&
   EmulationResult r;
   Run run;
   LeadTrial kept;
+  // With an error bound, the run of least error is kept when none meets it.
+  const bool bounded = std::isfinite(controller.max_error_pct);
+  const auto error = [](const LeadTrial& t) {
+    return t.stable() ? std::max(t.accel_error_pct, t.rel_error_pct) : static_cast<double>(INFINITY);
+  };
+  Run best_run;
+  LeadTrial best;
   for (std::size_t i = 0; i < (choose_lead ? controller.lead_ratios.size() : 1); ++i) {
     if (choose_lead) c.feedforward.lead_ratio = controller.lead_ratios[i];
     c.feedforward.Validate();
@@ -376,7 +383,14 @@ EmulationResult Emulate(const sim::RideVehicle& vehicle, const sim::DamperForce&
     }
     kept = score(run, c.feedforward.lead_ratio);
     if (choose_lead) r.lead_trials.push_back(kept);
-    if (EmulationController::ClippingAllowed(kept.command_saturated_fraction)) break;
+    if (EmulationController::ClippingAllowed(kept.command_saturated_fraction) && kept.stable() &&
+        (!bounded || error(kept) <= controller.max_error_pct))
+      break;
+    if (bounded && (i == 0 || error(kept) < error(best))) best = kept, best_run = run;
+  }
+  if (bounded && choose_lead && !(error(kept) <= controller.max_error_pct) && error(best) < error(kept)) {
+    kept = best;
+    run = std::move(best_run);
   }
   r.lead_ratio = kept.lead_ratio;
   r.controller = controller.kind;
@@ -393,7 +407,11 @@ EmulationResult Emulate(const sim::RideVehicle& vehicle, const sim::DamperForce&
   r.peak_power_W = kept.peak_power_W;
   r.rms_force_N = Rms(r.emulated.actuator_force_N);
   const double flim = o.actuator.force_limit_N;
-  if (r.peak_force_N >= flim * (1.0 - 1e-9)) {
+  if (!kept.stable()) {
+    r.emulatable = false;
+    r.diverged = true;
+    r.limit_broken = "the loop diverged (error " + ToText(kept.accel_error_pct, 3) + " %)";
+  } else if (r.peak_force_N >= flim * (1.0 - 1e-9)) {
     r.emulatable = false;
     r.limit_broken = "actuator force limit " + ToText(flim) + " N";
   } else if (r.peak_power_W > o.actuator.power_limit_W) {

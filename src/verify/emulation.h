@@ -49,6 +49,10 @@ struct EmulationController {
   /// larger N follows the reference's force more closely (the error falls
   /// about as 1/N), but raises the command's high-frequency part N-fold.
   std::vector<double> lead_ratios = {16, 12, 8, 6, 4, 3, 2, 1};
+  /// A ratio is kept only when its errors (body acceleration and working
+  /// space) are also at most this; when none is, the one of least error.
+  /// Infinite by default; sizing a rig without limits sets it to the target.
+  double max_error_pct = INFINITY;
   static constexpr double kMaxClippedFraction = 1e-3;
   /// The search's rule: a ratio whose command is clipped in this share of the samples may be kept.
   static bool ClippingAllowed(double saturated_fraction) { return saturated_fraction <= kMaxClippedFraction; }
@@ -126,6 +130,17 @@ struct LeadTrial {
   double command_saturated_fraction = 0.0;  // the share of samples the force limit clipped the command in
   double accel_error_pct = 0, accel_error_wk_pct = 0, rel_error_pct = 0;  // as in EmulationResult
   double peak_force_N = 0, peak_power_W = 0;                              // the actuator's
+  /// An error above this means the loop diverged: the emulated response is
+  /// ten times the reference's r.m.s. or more, no emulation at all.
+  static constexpr double kDivergedErrorPct = 1000.0;
+  /// False when the run diverged (an error at or above kDivergedErrorPct, or
+  /// an error, force or power not finite): a ratio whose run diverges is not
+  /// kept, whatever its clipping. Without a force limit a stiff reference can
+  /// drive the loop unstable at a large N.
+  bool stable() const {
+    return accel_error_pct < kDivergedErrorPct && accel_error_wk_pct < kDivergedErrorPct &&
+           rel_error_pct < kDivergedErrorPct && std::isfinite(peak_force_N) && std::isfinite(peak_power_W);
+  }
 };
 
 struct EmulationResult {
@@ -148,6 +163,7 @@ struct EmulationResult {
   /// last is the one kept (empty when there was no ratio to choose).
   std::vector<LeadTrial> lead_trials;
   bool emulatable = true;
+  bool diverged = false;  // the loop went unstable (LeadTrial::stable), with every lead ratio tried
   std::string limit_broken;
 };
 

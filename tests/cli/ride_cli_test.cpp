@@ -9,7 +9,10 @@
 #include "cli/app.h"
 #include "cli/common.h"
 #include "cli/emulate.h"
+#include "cli/rank.h"
+#include "cli/vehicle_options.h"
 #include "invoke.h"
+#include "rank/screening.h"
 #include "report/emulate_output.h"
 
 namespace dampsel::cli {
@@ -128,17 +131,104 @@ TEST(RideCli, AnOutputFileTheSystemRefusesIsAFailure) {
   }
 }
 
+// A default is a claim: every shipped vehicle without a placeholder value
+// meets every limit of the default scenarios as delivered (rank's default
+// travel and lift-off limit). With ISO 8608 D at 10 m/s in the defaults, 8 of
+// the 11 failed their own test. The placeholder presets (the Jeep Cherokee's
+// springs and dampers, the BMW E90 rear's unsprung mass) are not held to it.
+TEST(RankCli, PresetsAsDeliveredAreFeasibleUnderTheDefaults) {
+  const RankCliOptions defaults;
+  int held = 0;
+  for (const model::VehiclePreset& p : ListVehiclePresets()) {
+    if (!p.placeholders.empty()) continue;
+    sim::RideVehicle v;
+    v.car = p.car;
+    v.motion_ratio = p.motion_ratio;
+    v.travel_compression_m = v.travel_extension_m = defaults.travel_m;
+    rank::Constraints limits;
+    limits.liftoff_probability_max = defaults.liftoff_max;
+    const rank::ScreeningEvaluator e(v, rank::ParseScenarios(defaults.scenarios), rank::CostWeights{}, limits);
+    const rank::Score installed =
+        e.Evaluate(sim::DamperForce::Linear(p.car.suspension_damping_Nspm / (p.motion_ratio * p.motion_ratio)));
+    EXPECT_TRUE(installed.feasible) << p.name << ": " << installed.violated;
+    ++held;
+  }
+  EXPECT_EQ(held, 8);  // the paper's car, CommonRoad's six corners, the BMW E90 front
+}
+
+// rank --spec writes the target as a specification: CSV for a supplier, and
+// JSON that import curves takes as a damper of kind target, whose points
+// export gives back (here as Chrono JSON), with the spec beside them.
+TEST(RankCli, TheTargetIsWrittenAsASpecificationAndImportedAsATarget) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "dampsel_rank_spec_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string csv = (dir / "target.csv").string(), json = (dir / "target.json").string();
+  const std::string db = (dir / "c.sqlite").string();
+  const Result r = Invoke({"rank", "--top", "1", "--kind", "measured", "--spec", csv, "--spec-speeds", "0.05,0.2,0.6",
+                           "--band", "1", "--json"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  const Json spec = Json::parse(r.out).at("ideal").at("spec");
+  EXPECT_EQ(spec.at("speeds_mps"), Json({0.05, 0.2, 0.6}));
+  EXPECT_EQ(spec.at("band_pct"), 1.0);
+  std::ifstream in(csv);
+  std::string line, header;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("#", 0) == 0) continue;
+    if (header.empty()) {
+      header = line;
+      continue;
+    }
+    ++rows;
+  }
+  EXPECT_EQ(header,
+            "speed_mps,compression_N,compression_min_N,compression_max_N,rebound_N,rebound_min_N,rebound_max_N");
+  EXPECT_EQ(rows, 3);
+  ASSERT_EQ(Invoke({"rank", "--top", "1", "--kind", "measured", "--spec", json}).code, kExitOk);
+  ASSERT_EQ(Invoke({"db", "init", "--db", db}).code, kExitOk);
+  const Result imported = Invoke({"import", "curves", json, "--db", db});
+  ASSERT_EQ(imported.code, kExitOk) << imported.err;
+  const Json listed = Json::parse(Invoke({"list", "--kind", "target", "--db", db, "--json"}).out);
+  ASSERT_EQ(listed.at("dampers").size(), 1u) << listed;
+  const Json& target = listed.at("dampers").at(0);
+  EXPECT_EQ(target.at("kind"), "target");
+  const Result exported =
+      Invoke({"export", std::to_string(target.at("id").get<int>()), "--format", "chrono-json", "--db", db});
+  ASSERT_EQ(exported.code, kExitOk) << exported.err;
+  EXPECT_NE(exported.out.find("Damping Curve Data"), std::string::npos);
+  std::ifstream file(json);
+  const Json written = Json::parse(file);
+  EXPECT_EQ(written.at("format"), "dampsel-curves/1");
+  EXPECT_EQ(written.at("spec").at("speeds_mps").size(), 5u);  // the default speeds this time
+  EXPECT_EQ(written.at("damper").at("kind"), "target");
+  // The format comes from the name; another is refused before any work.
+  const Result bad = Invoke({"rank", "--spec", (dir / "target.txt").string()});
+  EXPECT_EQ(bad.code, kExitUsageError);
+  EXPECT_NE(bad.err.find("--spec: '"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("' must end in .csv or .json"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "target.txt"));
+  std::filesystem::remove_all(dir);
+}
+
 // The text names the weights it ranked by: "--weights comfort=1" (road 0)
 // and a scenario's "*2" were in the JSON only.
 TEST(RankCli, TheTextNamesTheWeights) {
   const Result r = Invoke({"rank", "--scenarios", "bump:0.05@10*2,iso8608:C@20", "--weights", "comfort=1", "--top", "1",
                            "--kind", "measured"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
-  EXPECT_EQ(r.out.rfind("Dampers ranked on 50 mm bump at 10 m/s (weight 2) | ISO 8608 C at 20 m/s\n", 0), 0u) << r.out;
-  EXPECT_NE(r.out.find("cost: comfort (Wk aw) and road holding (DLC), weighted comfort=1, each relative"),
+  EXPECT_NE(r.out.find("\nRanked on 50 mm bump at 10 m/s (weight 2) | ISO 8608 C at 20 m/s; cost 1 = the installed"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("until 1 candidate passes it."), std::string::npos) << r.out;  // "1 candidates pass it"
+  EXPECT_NE(r.out.find("comfort=1 (--explain says how).\n"), std::string::npos) << r.out;
+  // How it was ranked: behind --explain, below the tables.
+  EXPECT_EQ(r.out.find("Method:"), std::string::npos) << r.out;
+  const Result e = Invoke({"rank", "--scenarios", "bump:0.05@10*2,iso8608:C@20", "--weights", "comfort=1", "--top", "1",
+                           "--kind", "measured", "--explain"});
+  ASSERT_EQ(e.code, kExitOk) << e.err;
+  ASSERT_NE(e.out.find("candidates, "), std::string::npos) << e.out;
+  EXPECT_GT(e.out.find("\nMethod:\n"), e.out.find("candidates, ")) << e.out;
+  EXPECT_NE(e.out.find("until 1 candidate passes it."), std::string::npos) << e.out;  // "1 candidates pass it"
 }
 
 TEST(RankCli, RanksTheShippedCatalogue) {
@@ -150,13 +240,39 @@ TEST(RankCli, RanksTheShippedCatalogue) {
   }
   const Result v = Invoke({"rank", "--top", "1", "--verify", "--json"});
   ASSERT_EQ(v.code, kExitOk) << v.err;
+  {  // the decision, the target as a spec and verified, the actuator it needs, ζ; no rank for the infeasible
+    const Json j = Json::parse(v.out);
+    const Json& d = j.at("decision");
+    for (const char* key :
+         {"action", "damper_id", "setting", "position", "cost", "improvement_pct", "headroom_pct", "ties"})
+      EXPECT_TRUE(d.contains(key)) << key;
+    EXPECT_EQ(d.at("action"), "keep");  // the paper's car: nothing in the catalogue beats its soft damper
+    EXPECT_TRUE(d.at("damper_id").is_null());
+    const Json& spec = j.at("ideal").at("spec");
+    for (const char* key : {"speeds_mps", "compression_N", "rebound_N", "compression_min_N", "compression_max_N",
+                            "rebound_min_N", "rebound_max_N", "band_pct", "tolerance_10pct_worst_cost"})
+      EXPECT_TRUE(spec.contains(key)) << key;
+    EXPECT_EQ(spec.at("speeds_mps"), Json({0.052, 0.131, 0.262, 0.524, 1.047}));
+    for (const char* key : {"emulation_error_pct", "required_peak_force_N", "required_rms_force_N",
+                            "required_peak_power_W", "emulatable"})
+      EXPECT_TRUE(j.at("ideal").at("verification").contains(key)) << key;
+    EXPECT_TRUE(j.at("actuator_requirement").contains("force_N"));
+    int infeasible = 0;
+    for (const Json& c : j.at("candidates")) {
+      EXPECT_TRUE(c.at("zeta_compression").is_number());
+      if (c.at("feasible").get<bool>()) continue;
+      EXPECT_TRUE(c.at("rank").is_null());
+      ++infeasible;
+    }
+    EXPECT_GT(infeasible, 0);
+  }
   for (const char* key :
        {"\"verification\":", "\"emulation_error\":", "\"peak_actuator_force_N\":", "\"emulatable\":"}) {
     EXPECT_NE(v.out.find(key), std::string::npos) << key;
   }
   const Result weak = Invoke({"rank", "--top", "1", "--verify", "--force-limit", "10", "--wide"});
   ASSERT_EQ(weak.code, kExitOk) << weak.err;
-  EXPECT_NE(weak.out.find("not emulatable on this rig: actuator force limit 10 N"), std::string::npos) << weak.out;
+  EXPECT_NE(weak.out.find(", not on this rig: actuator force limit 10 N; needs ≥ "), std::string::npos) << weak.out;
   EXPECT_NE(Invoke({"rank", "--top", "1", "--verify", "--force-limit", "10"}).out.find("force limit"),
             std::string::npos);
   for (const auto& [args, words] : std::vector<std::pair<std::vector<std::string>, std::string>>{
@@ -259,9 +375,13 @@ TEST(RankCli, JobFileSetsOptionsAndFlagsWin) {
 TEST(RankCli, NoFeasibleDamperNamesTheBestAndItsConstraint) {
   const Result r = Invoke({"rank", "--travel", "0.005", "--top", "1", "--scenarios", "iso8608:D@10"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
-  EXPECT_NE(r.out.find("No feasible damper: every candidate breaks a constraint. The best infeasible one is "),
+  EXPECT_NE(r.out.find("No feasible catalogue candidate: every one breaks a constraint (below); the best of them is "),
             std::string::npos)
       << r.out;
+  // Nothing is feasible, the target included: the decision says the limits may be out of reach.
+  EXPECT_EQ(r.out.rfind("Decision: BUILD the target curve below. Cost ", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("the target breaks a constraint too"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" worse than the installed 370 N·s/m damper"), std::string::npos) << r.out;
   const bool named = r.out.find("working space 3σ beyond the travel (ISO 8608 D at 10 m/s).") != std::string::npos ||
                      r.out.find("lift-off probability above its limit (ISO 8608 D at 10 m/s).") != std::string::npos;
   EXPECT_TRUE(named) << r.out;
@@ -274,11 +394,12 @@ TEST(RankCli, NoFeasibleDamperNamesTheBestAndItsConstraint) {
 // per-candidate designs the feedback on each candidate's reference; when that
 // design fails, the candidate is emulated with the nominal plant's feedback,
 // and the ranking says so (it used it without a word). B̄ here is the strut's
-// linearized rate through a motion ratio of 30: 3.8 MN·s/m.
+// linearized rate through a motion ratio of 30: 3.8 MN·s/m (the limits are
+// relaxed so that it is feasible: only feasible candidates are verified).
 TEST(RankCli, APerCandidateDesignThatFailsIsNamed) {
-  const std::vector<std::string> args = {"rank",          "--verify",       "--controller", "per-candidate", "--kind",
-                                         "vehicle_model", "--motion-ratio", "30",           "--top",         "1",
-                                         "--scenarios",   "iso8608:C@20"};
+  const std::vector<std::string> args = {
+      "rank",  "--verify", "--controller", "per-candidate", "--kind",        "vehicle_model", "--motion-ratio", "30",
+      "--top", "1",        "--scenarios",  "iso8608:C@20",  "--liftoff-max", "0.9",           "--travel",       "1"};
   std::vector<std::string> json = args;
   json.push_back("--json");
   const Result r = Invoke(json);
@@ -289,7 +410,7 @@ TEST(RankCli, APerCandidateDesignThatFailsIsNamed) {
   EXPECT_NE(note.find("; emulated with the nominal plant's feedback"), std::string::npos) << note;
   const Result text = Invoke(args);
   ASSERT_EQ(text.code, kExitOk) << text.err;
-  EXPECT_NE(text.out.find("#1: its own H2 design failed"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find(" at modelled: its own H2 design failed"), std::string::npos) << text.out;
 }
 
 TEST(RankCli, DefaultJobFitsOneHundredTwentyColumns) {
@@ -314,9 +435,9 @@ TEST(RankCli, RunsAreStoredInYourOwnCatalogueAndShownAgain) {
   const Result r = Invoke({"rank", "--db", db, "--top", "1"});
   ASSERT_EQ(r.code, kExitOk) << r.err;
   EXPECT_NE(r.out.find("Stored as run #1"), std::string::npos) << r.out;
-  // On the paper's car the feasible candidates (two Chrono laws) are worse than the installed damper, and rank says so.
-  EXPECT_NE(r.out.find("No feasible candidate improves on the installed 370 N·s/m damper: the best, "),
-            std::string::npos)
+  // On the paper's car the feasible candidates are worse than the installed damper, and rank says to keep it.
+  EXPECT_EQ(r.out.rfind("Decision: KEEP the installed 370 N·s/m damper (cost 1): no feasible candidate beats it", 0),
+            0u)
       << r.out;
   // The list says what each run ranked and found; a run stored without what
   // the report needs says so (the list gave only ids and dates).
@@ -331,19 +452,19 @@ TEST(RankCli, RunsAreStoredInYourOwnCatalogueAndShownAgain) {
   const Result list = Invoke({"runs", "--db", db});
   ASSERT_EQ(list.code, kExitOk) << list.err;
   EXPECT_LE(testing::WidestLine(list.out), 120u) << list.out;
-  for (const std::string row : {"B@30 C@20 D@10 bump:0.05@10 ", "C@20*2 ", " all ", " measured ", "1 of 35",
+  for (const std::string row : {"B@30 C@20 bump:0.05@10 ", "C@20*2 ", " all ", " measured ", "1 of 31",
                                 "0 of 6    none", "3    2026", "stored by dampsel 0.0.9 without a summary"}) {
     EXPECT_NE(list.out.find(row), std::string::npos) << row << "\n" << list.out;
   }
   const Json runs = Json::parse(Invoke({"runs", "--db", db, "--json"}).out).at("rank_runs");
   ASSERT_EQ(runs.size(), 3u);
-  EXPECT_EQ(runs[0].at("scenarios"), Json({"iso8608:B@30", "iso8608:C@20", "iso8608:D@10", "bump:0.05@10"}));
+  EXPECT_EQ(runs[0].at("scenarios"), Json({"iso8608:B@30", "iso8608:C@20", "bump:0.05@10"}));
   EXPECT_EQ(runs[0].at("kinds"), "");
   EXPECT_EQ(runs[0].at("dampsel_version"), "0.1.0");
   ASSERT_TRUE(runs[0].at("best").is_object()) << runs[0];
   EXPECT_EQ(runs[0].at("best").at("damper_id"), 27);  // the BMW E90 front law, which rank named above
   EXPECT_EQ(runs[0].at("best").at("setting"), "modelled");
-  EXPECT_NE(r.out.find("costs " + ToText(runs[0].at("best").at("cost").get<double>(), 4)), std::string::npos);
+  EXPECT_NE(r.out.find("  " + ToText(runs[0].at("best").at("cost").get<double>(), 4) + "  "), std::string::npos);
   EXPECT_TRUE(runs[1].at("best").is_null());
   EXPECT_EQ(runs[1].at("kinds"), "measured");
   EXPECT_EQ(runs[2].at("unreadable"), "stored by dampsel 0.0.9 without a summary");

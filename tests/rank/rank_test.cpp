@@ -166,6 +166,10 @@ TEST(Rank, ThreadsDoNotChangeTheResult) {
 // Whatever decides feasibility runs on every candidate the screening passes,
 // so a damper's verdict does not depend on --top (issue: the USC s1 run was
 // feasible with --top 3 and beyond the travel with --top 10).
+// The default scenarios with ISO 8608 D at 10 m/s, a road on which the time
+// domain rules candidates out that the screening let through.
+std::vector<Scenario> WithPoorRoad() { return ParseScenarios("iso8608:B@30,iso8608:C@20,iso8608:D@10,bump:0.05@10"); }
+
 TEST(Rank, VerdictsDoNotDependOnTop) {
   catalogue::Database db = catalogue::Database::Open(":memory:");
   catalogue::BuildFromManifest(db, std::string(DAMPSEL_SOURCE_DIR) + "/db/catalogue.json");
@@ -178,7 +182,7 @@ TEST(Rank, VerdictsDoNotDependOnTop) {
   int checked_infeasible = 0;
   for (const int top : {10, 3, 1}) {
     o.top = top;
-    const RankResult r = RankDampers(catalogue::LoadCandidates(db), vehicle, DefaultScenarios(), o);
+    const RankResult r = RankDampers(catalogue::LoadCandidates(db), vehicle, WithPoorRoad(), o);
     int feasible = 0;
     for (const Candidate& c : r.candidates) {
       const std::string key = std::to_string(c.damper.value) + " " + c.setting;
@@ -208,10 +212,8 @@ TEST(Rank, VerdictsDoNotDependOnTop) {
 // feasible on the paper's car, and infeasible, with the constraint named,
 // when a limit is one the vehicle as delivered cannot meet.
 TEST(Rank, TheInstalledDamperIsScoredAndItsBrokenConstraintNamed) {
-  // The paper's car as delivered needs 80.2 mm of travel (3σ on ISO 8608 D
-  // at 10 m/s) against its 80 mm: with 10 mm more it meets every limit.
-  sim::RideVehicle car;
-  car.travel_compression_m = car.travel_extension_m = 0.09;
+  // The paper's car as delivered meets every limit of the default scenarios.
+  const sim::RideVehicle car;
   const ScreeningEvaluator e(car, DefaultScenarios(), CostWeights{});
   catalogue::Database db = LinearCatalogue({1.0}, BestLinearRate(e));
   RankOptions o;
@@ -230,6 +232,56 @@ TEST(Rank, TheInstalledDamperIsScoredAndItsBrokenConstraintNamed) {
   EXPECT_FALSE(tight.installed->feasible);
   EXPECT_EQ(tight.installed->violated.rfind("lift-off probability above its limit", 0), 0u)
       << tight.installed->violated;
+}
+
+// --verify emulates the target first, and every verified curve again
+// without the actuator's limits: a rig too weak for it learns what it would
+// need. The candidates verified are feasible ones, and the rank numbers run
+// over them only.
+TEST(Rank, VerificationSizesTheActuator) {
+  const ScreeningEvaluator e(sim::RideVehicle{}, DefaultScenarios(), CostWeights{});
+  catalogue::Database db = LinearCatalogue({1.0, 1.6, 30.0}, BestLinearRate(e));
+  RankOptions o;
+  o.top = 3;
+  o.verify = true;
+  o.actuator.force_limit_N = 50.0;  // far below what any of them needs
+  const RankResult r = RankDampers(catalogue::LoadCandidates(db), sim::RideVehicle{}, DefaultScenarios(), o);
+  ASSERT_TRUE(r.ideal_verification);
+  int rank = 0;
+  for (const Candidate& c : r.candidates) {
+    if (!c.score.feasible) {
+      EXPECT_EQ(c.rank, 0);
+      EXPECT_FALSE(c.verification) << c.damper_name;
+      continue;
+    }
+    EXPECT_EQ(c.rank, ++rank);
+    ASSERT_TRUE(c.verification) << c.damper_name;
+    const Verification& v = *c.verification;
+    EXPECT_FALSE(v.emulatable);
+    EXPECT_GT(v.requirement.peak_force_N, o.actuator.force_limit_N);
+    EXPECT_GE(v.requirement.peak_force_N, v.requirement.rms_force_N);
+    EXPECT_GT(v.requirement.peak_power_W, 0.0);
+    EXPECT_EQ(v.requirement.bandwidth_hz, o.actuator.bandwidth_hz);
+    EXPECT_LT(v.requirement.error_pct, v.emulation_error_pct);  // the limit was what made it worse
+    EXPECT_TRUE(v.requirement.within_target()) << v.requirement.error_pct;
+  }
+  EXPECT_GE(rank, 2);
+  ASSERT_TRUE(r.actuator_requirement);
+  const RankResult::Requirement& q = *r.actuator_requirement;
+  EXPECT_TRUE(q.target_included);
+  EXPECT_EQ(q.verified, rank);
+  EXPECT_EQ(q.covered, rank);
+  double force = r.ideal_verification->requirement.peak_force_N;
+  for (const Candidate& c : r.candidates)
+    if (c.verification) force = std::max(force, c.verification->requirement.peak_force_N);
+  EXPECT_EQ(q.force_N, force);
+  // With a rig that can, the limited run is the run without limits.
+  o.actuator.force_limit_N = o.actuator.power_limit_W = 1e6;
+  const RankResult strong = RankDampers(catalogue::LoadCandidates(db), sim::RideVehicle{}, DefaultScenarios(), o);
+  const Verification& v = *strong.candidates.front().verification;
+  EXPECT_TRUE(v.emulatable);
+  EXPECT_EQ(v.requirement.peak_force_N, v.peak_actuator_force_N);
+  EXPECT_EQ(v.requirement.error_pct, v.emulation_error_pct);
 }
 
 TEST(Rank, EmptyCatalogueAndBadOptionsAreErrors) {
@@ -256,26 +308,29 @@ TEST(Rank, EmptyCatalogueAndBadOptionsAreErrors) {
 namespace dampsel::rank {
 namespace {
 
-// Issue 11: the default job's candidates verified with each controller. The
-// paper's keeps its figures (its errors reach 48–120 % here); the two-dof
-// one must bring every emulatable candidate within 2 % Wk-weighted and
-// 1.5 % working space on every scenario. The issue's 3 % unweighted target
-// is missed by one candidate: the USC t1_2_2_24_24 run, whose compression
-// force rises to 430 N within 0.02 m/s, reaches 3.13 % on ISO D at 10 m/s
-// (the lead ratio there is 8, the largest the 2 kN limit allows).
+// Issue 11: the real curves verified with each controller, on the default
+// scenarios and ISO 8608 D at 10 m/s, with the data-range limit off so that
+// they are feasible (only feasible candidates are verified). The paper's
+// controller keeps its figures (its errors reach 48–120 % here); the
+// two-dof one must bring every emulatable candidate within 2 % Wk-weighted
+// and 1.5 % working space on every scenario. The issue's 3 % unweighted
+// target is missed by one candidate: the USC t1_2_2_24_24 run, whose
+// compression force rises to 430 N within 0.02 m/s, reaches 3.13 % on ISO D
+// at 10 m/s (the lead ratio there is 8, the largest the 2 kN limit allows).
 TEST(Rank, TwoDofVerificationOfTheDefaultJob) {
   catalogue::Database db = catalogue::Database::Open(":memory:");
   catalogue::BuildFromManifest(db, std::string(DAMPSEL_SOURCE_DIR) + "/db/catalogue.json");
   RankOptions o;
   o.verify = true;
   o.ideal = false;
+  o.constraints.extrapolated_fraction_max = 1.0;
   catalogue::ListFilter filter;
   filter.kinds = catalogue::KindsFromText("measured,digitized", "--kind");  // the truck models exceed the actuator
   const std::vector<damper::CatalogueDamper> dampers = catalogue::LoadCandidates(db, filter);
   o.controller = VerificationController::kPaper;
-  const RankResult paper = RankDampers(dampers, sim::RideVehicle{}, DefaultScenarios(), o);
+  const RankResult paper = RankDampers(dampers, sim::RideVehicle{}, WithPoorRoad(), o);
   o.controller = VerificationController::kTwoDof;
-  const RankResult two = RankDampers(dampers, sim::RideVehicle{}, DefaultScenarios(), o);
+  const RankResult two = RankDampers(dampers, sim::RideVehicle{}, WithPoorRoad(), o);
   ASSERT_EQ(paper.candidates.size(), two.candidates.size());
   int emulatable = 0;
   for (std::size_t i = 0; i < two.candidates.size(); ++i) {

@@ -54,7 +54,9 @@ TEST(Screening, LinearDampersAroundTheOptimumRankInOrder) {
 // The recommendation is a realizable position inside the measured envelope,
 // and no realizable position inside the envelope is better: checked by brute
 // force over all 1144 of them, with the extrapolation limit off (so that the
-// optimum is interior) and on (the default 5 %).
+// optimum is interior) and on (the default 5 %: there the continuous optimum
+// lies past the limit, and the best feasible position is four clicks of HS
+// away from it).
 TEST(Screening, RecommendationIsTheBestRealizablePositionInsideTheEnvelope) {
   catalogue::Database db = catalogue::Database::Open(":memory:");
   catalogue::BuildFromManifest(db, std::string(DAMPSEL_SOURCE_DIR) + "/db/catalogue.json");
@@ -73,17 +75,20 @@ TEST(Screening, RecommendationIsTheBestRealizablePositionInsideTheEnvelope) {
       EXPECT_TRUE(std::any_of(range.grid.begin(), range.grid.end(), [&](double g) { return std::abs(g - x) < 1e-9; }))
           << range.name << " = " << x << " is not on the grid";
     }
-    double grid_best = INFINITY;
+    // Better: feasible where the other is not, else less penalized cost.
+    std::pair<bool, double> grid_best{true, INFINITY};
     int inside = 0;
     for (const auto& p : adj->RealizablePositions()) {
       if (adj->IsAdjusterExtrapolation(p)) continue;
       ++inside;
-      grid_best = std::min(grid_best, e.Evaluate(adj->At(p)).penalized);
+      const Score sc = e.Evaluate(adj->At(p));
+      grid_best = std::min(grid_best, std::pair(!sc.feasible, sc.penalized));
     }
+    EXPECT_EQ(r.score.feasible, !grid_best.first) << "limit " << limit;
     RecordProperty("limit_" + ToText(limit) + "_recommended_cost", ToText(r.score.penalized, 8));
-    RecordProperty("limit_" + ToText(limit) + "_brute_force_cost", ToText(grid_best, 8));
+    RecordProperty("limit_" + ToText(limit) + "_brute_force_cost", ToText(grid_best.second, 8));
     EXPECT_GT(inside, 200);
-    EXPECT_LE(r.score.penalized, grid_best * (1.0 + 2e-3)) << "limit " << limit;
+    EXPECT_LE(r.score.penalized, grid_best.second * (1.0 + 2e-3)) << "limit " << limit;
     // The best measured setting is among the candidates, so the recommendation is never worse.
     EXPECT_LE(r.score.penalized, r.best_measured_score.penalized + 1e-12);
   }
@@ -103,7 +108,8 @@ TEST(Screening, ScenarioParsing) {
   EXPECT_EQ(b[0].bump_height_m, 0.08);
   EXPECT_EQ(b[0].name, "80 mm bump at 12 m/s");
   EXPECT_THROW(ParseScenarios("bump:-1@10"), std::invalid_argument);
-  EXPECT_EQ(DefaultScenarios().size(), 4u);
+  EXPECT_EQ(DefaultScenarios().size(), 3u);
+  EXPECT_EQ(ParseScenarios(kDefaultScenarioSpec).size(), 3u);
   // The class in either case; "iso8608:c@20" was refused.
   EXPECT_EQ(ParseScenarios("iso8608:c@20")[0].road.road_class, 'C');
   EXPECT_EQ(ParseScenarios("iso8608:c@20")[0].name, ParseScenarios("iso8608:C@20")[0].name);

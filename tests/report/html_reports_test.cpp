@@ -86,9 +86,9 @@ TEST_F(HtmlReports, RankReportRendersEveryPlotInChromium) {
   const auto r =
       cli::testing::Invoke({"rank", "--max-extrapolation", "1", "--pareto", "3", "--top", "3", "--html", html});
   ASSERT_EQ(r.code, 0) << r.err;
-  // F–v, the Pareto front, three velocity distributions of the random roads,
+  // F–v, the Pareto front, two velocity distributions of the random roads,
   // the bump's velocity histogram, two transmissibilities.
-  EXPECT_EQ(RenderedPlots(dir_, html), 8);
+  EXPECT_EQ(RenderedPlots(dir_, html), 7);
   std::ifstream page(html);
   const std::string text((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("Damper velocity over 50 mm bump at 10 m/s"), std::string::npos);
@@ -96,8 +96,8 @@ TEST_F(HtmlReports, RankReportRendersEveryPlotInChromium) {
   const auto v = cli::testing::Invoke(
       {"rank", "--max-extrapolation", "1", "--top", "2", "--kind", "measured,digitized", "--verify", "--html", html});
   ASSERT_EQ(v.code, 0) << v.err;
-  // No --pareto this time: 8 − 1 plots, then the reference against the emulated acceleration and the actuator force.
-  EXPECT_EQ(RenderedPlots(dir_, html), 9);
+  // No --pareto this time: 7 − 1 plots, then the reference against the emulated acceleration and the actuator force.
+  EXPECT_EQ(RenderedPlots(dir_, html), 8);
   std::ifstream verified(html);
   const std::string vtext((std::istreambuf_iterator<char>(verified)), std::istreambuf_iterator<char>());
   EXPECT_NE(vtext.find("Verification: the emulation on the test vehicle"), std::string::npos);
