@@ -185,17 +185,17 @@ Verification EmulateOnRoads(const sim::RideVehicle& v, const damper::Curve& curv
   double sum2 = 0.0, count = 0.0;
   for (std::size_t i = 0; i < roads.size(); ++i) {
     const verify::EmulationResult e = verify::Emulate(v, force, controller, roads[i], eo);
-    if (!out.traces || e.accel_error_pct > out.accel_error_pct) {
-      const auto n =
-          std::min<std::size_t>(e.reference.body_accel_mps2.size(),
-                                static_cast<std::size_t>(Verification::Traces::kTraceSeconds / e.time_step_s) + 1);
-      auto head = [n](const std::vector<double>& x) {
-        return std::vector<double>(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(std::min(n, x.size())));
-      };
-      out.traces = Verification::Traces{scenarios[i].name, e.time_step_s, head(e.reference.body_accel_mps2),
-                                        head(e.emulated.body_accel_mps2), head(e.emulated.actuator_force_N)};
+    const auto n =
+        std::min<std::size_t>(e.reference.body_accel_mps2.size(),
+                              static_cast<std::size_t>(Verification::Traces::kTraceSeconds / e.time_step_s) + 1);
+    auto head = [n](const std::vector<double>& x) {
+      return std::vector<double>(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(std::min(n, x.size())));
+    };
+    out.traces.push_back({scenarios[i].name, e.time_step_s, head(e.reference.body_accel_mps2),
+                          head(e.emulated.body_accel_mps2), head(e.emulated.actuator_force_N)});
+    // The lead ratio N kept on the scenario with the largest body-acceleration error.
+    if (i == 0 || e.accel_error_pct > out.accel_error_pct)
       out.lead_ratio = e.controller == sim::ControllerKind::kTwoDof ? e.lead_ratio : 0.0;
-    }
     out.accel_error_pct = std::max(out.accel_error_pct, e.accel_error_pct);
     out.accel_error_wk_pct = std::max(out.accel_error_wk_pct, e.accel_error_wk_pct);
     out.rel_error_pct = std::max(out.rel_error_pct, e.rel_error_pct);

@@ -94,16 +94,16 @@ struct Verification {
   /// per-candidate: why the candidate was emulated with the nominal plant's
   /// feedback instead of its own (its design failed); empty otherwise.
   std::string controller_note;
-  /// The scenario with the largest body-acceleration error, its first
-  /// kTraceSeconds, for the report: reference against emulated body
-  /// acceleration and the actuator's force. Not stored with a rank run.
+  /// Every scenario's first kTraceSeconds, for the report: reference
+  /// against emulated body acceleration and the actuator's force, one per
+  /// scenario in order. Not stored with a rank run.
   struct Traces {
     static constexpr double kTraceSeconds = 5.0;
     std::string scenario;
     double time_step_s = 0.0;
     std::vector<double> reference_accel_mps2, emulated_accel_mps2, actuator_force_N;
   };
-  std::optional<Traces> traces;
+  std::vector<Traces> traces;
   /// The same emulation with no force or power limit.
   ActuatorRequirement requirement;
 };

@@ -2,6 +2,7 @@
 
 #include "common/text.h"
 #include "report/html.h"
+#include "report/table.h"
 
 namespace dampsel::report {
 
@@ -49,7 +50,7 @@ void WriteDamperHtml(const DamperReportInputs& in, std::ostream& out) {
                    "): dots are measured settings, lines the adjuster model between them.");
     for (const damper::AdjusterRange& r : a.ranges()) {
       Plot map{"Force against " + r.name,
-               {r.name + " [" + r.unit + "] (softer " +
+               {WithUnit(r.name, r.unit) + " (softer " +
                 (r.softer == damper::Softer::kIncreasing ? "upwards" : "downwards") + ")"},
                {"force magnitude [N]"},
                {},

@@ -48,6 +48,19 @@ void WriteFitHtml(const rig::RigRecord& record, const rig::ReferenceFit& f, cons
     rel.series = {std::move(measured), std::move(fitted)};
     page.Figure(rel, "The middle " + ToText(in.window_s) + " s of the record.");
 
+    // The residual over the whole record: what the reference does not explain.
+    Plot residual;
+    residual.title = "Deflection residual: measured − fitted";
+    residual.x.label = "time [s]";
+    residual.y.label = "residual [mm]";
+    PlotSeries res{"measured − fitted reference", {}, {}, PlotSeries::Style::kLine, 0};
+    const std::size_t every = std::max<std::size_t>(1, n / 3000);
+    for (std::size_t k = 0; k < n; k += every)
+      res.x.push_back(record.t_s[k]), res.y.push_back(1e3 * (record.rel_m[k] - f.reference_rel_m[k]));
+    residual.series = {std::move(res)};
+    page.Figure(residual, "The whole record (every " + std::to_string(every) +
+                              ". sample); its r.m.s. is the fit's deflection error above.");
+
     // The measured force less the fitted spring and offset, against the
     // measured deflection velocity (central differences of rel), beside the
     // fitted damper law D̄(v): both from the record, so the scatter is the

@@ -209,7 +209,7 @@ void WriteRankHtml(const rank::RankResult& r, const RankRunInputs& in, std::ostr
       fv.series.push_back(std::move(lo));
       fv.series.push_back(std::move(hi));
     }
-    color += 2;
+    color += 3;
   }
   {  // the installed damper: linear at the damper
     const double c = in.vehicle.car.suspension_damping_Nspm / (in.vehicle.motion_ratio * in.vehicle.motion_ratio);
@@ -392,37 +392,56 @@ void WriteRankHtml(const rank::RankResult& r, const RankRunInputs& in, std::ostr
     page.Figure(tyre);
   }
 
-  // The verified candidates' emulation on the test vehicle: each one's worst
-  // scenario for body acceleration (rank --verify; a stored run has no traces).
-  Plot accel{"Body acceleration: reference (dashed) and emulated (solid)", {"time [s]"}, {"z̈s [m/s²]"}, {}, {}};
-  Plot force{"Actuator force", {"time [s]"}, {"force [N]"}, {}, {}};
-  std::vector<std::vector<std::string>> traced;
-  color = 0;
+  // The emulation on the test vehicle, one panel per scenario: the target
+  // and the first verified candidates (rank --verify; a stored run has no traces).
+  struct Traced {
+    std::string name;
+    const rank::Verification* v;
+  };
+  std::vector<Traced> traced;
+  if (r.ideal_verification && !r.ideal_verification->traces.empty())
+    traced.push_back({"target", &*r.ideal_verification});
   for (const rank::Candidate& c : r.candidates) {
-    if (!c.verification || !c.verification->traces || color >= 3) continue;
-    const rank::Verification& v = *c.verification;
-    const rank::Verification::Traces& t = *v.traces;
-    std::vector<double> time(t.reference_accel_mps2.size());
-    for (std::size_t k = 0; k < time.size(); ++k) time[k] = static_cast<double>(k) * t.time_step_s;
-    accel.series.push_back({Label(c), time, t.emulated_accel_mps2, PlotSeries::Style::kLine, color});
-    accel.series.push_back({"", time, t.reference_accel_mps2, PlotSeries::Style::kDashed, color});
-    force.series.push_back({Label(c), time, t.actuator_force_N, PlotSeries::Style::kLine, color});
-    traced.push_back({Label(c), t.scenario, ToText(v.accel_error_pct, 3), ToText(v.accel_error_wk_pct, 3),
-                      ToText(v.rel_error_pct, 3), ToText(v.peak_actuator_force_N, 4),
-                      ToText(v.peak_actuator_power_W, 4), v.lead_ratio > 0.0 ? ToText(v.lead_ratio) : "-",
-                      v.emulatable ? "yes" : "no: " + v.limit_broken});
-    ++color;
+    if (c.verification && !c.verification->traces.empty() && traced.size() < 4)
+      traced.push_back({Label(c), &*c.verification});
   }
-  if (!accel.series.empty()) {
+  if (!traced.empty()) {
     page.Heading("Verification: the emulation on the test vehicle");
     page.Paragraph("The first " + ToText(rank::Verification::Traces::kTraceSeconds) +
-                   " s of each verified candidate's worst scenario for body acceleration (up to three candidates). "
-                   "The errors are the worst over every scenario.");
-    page.Figure(accel);
-    page.Figure(force);
-    page.Table({"candidate", "traced scenario", "acc error [%]", "acc error Wk [%]", "ws error [%]", "peak force [N]",
-                "peak power [W]", "lead ratio N", "emulatable"},
-               traced);
+                   " s of each scenario: the target and up to three verified candidates. The errors are the worst over "
+                   "every scenario; 'needs' is the actuator the curve needs without limits.");
+    for (std::size_t k = 0; k < traced.front().v->traces.size(); ++k) {
+      const std::string& scenario = traced.front().v->traces[k].scenario;
+      Plot accel{"Body acceleration on " + scenario + ": reference (dashed) and emulated (solid)",
+                 {"time [s]"},
+                 {"z̈s [m/s²]"},
+                 {},
+                 {}};
+      Plot force{"Actuator force on " + scenario, {"time [s]"}, {"force [N]"}, {}, {}};
+      for (std::size_t c = 0; c < traced.size(); ++c) {
+        if (k >= traced[c].v->traces.size()) continue;
+        const rank::Verification::Traces& t = traced[c].v->traces[k];
+        std::vector<double> time(t.reference_accel_mps2.size());
+        for (std::size_t i = 0; i < time.size(); ++i) time[i] = static_cast<double>(i) * t.time_step_s;
+        const int color = static_cast<int>(c);
+        accel.series.push_back({traced[c].name, time, t.emulated_accel_mps2, PlotSeries::Style::kLine, color});
+        accel.series.push_back({"", time, t.reference_accel_mps2, PlotSeries::Style::kDashed, color});
+        force.series.push_back({traced[c].name, time, t.actuator_force_N, PlotSeries::Style::kLine, color});
+      }
+      page.Figure(accel);
+      page.Figure(force);
+    }
+    std::vector<std::vector<std::string>> rows;
+    for (const Traced& t : traced) {
+      const rank::Verification& v = *t.v;
+      rows.push_back({t.name, ToText(v.accel_error_pct, 3), ToText(v.accel_error_wk_pct, 3), ToText(v.rel_error_pct, 3),
+                      ToText(v.peak_actuator_force_N, 4), ToText(v.peak_actuator_power_W, 4),
+                      v.lead_ratio > 0.0 ? ToText(v.lead_ratio) : "-", v.emulatable ? "yes" : "no: " + v.limit_broken,
+                      ToText(v.requirement.peak_force_N, 4) + " N, " + ToText(v.requirement.peak_power_W, 4) + " W"});
+    }
+    page.Table({"curve", "acc error [%]", "acc error Wk [%]", "ws error [%]", "peak force [N]", "peak power [W]",
+                "lead ratio N", "emulatable", "needs"},
+               rows);
   }
   page.Write(out);
 }

@@ -369,7 +369,7 @@ void WriteText(const ShowOutput& s, const TextOptions& text, std::ostream& out) 
   line("licence: " + info.licence);
   line("notes: " + info.notes);
   for (const auto& a : info.adjusters) {
-    std::string t = "adjuster " + a.name + " [" + a.unit + "]: " + a.meaning;
+    std::string t = "adjuster " + WithUnit(a.name, a.unit) + ": " + a.meaning;
     if (const damper::AdjusterRange* r = RangeOf(s, a.name)) {
       t += "; " + ToText(r->min) + " to " + ToText(r->max) + " in steps of " + ToText(r->step) +
            (r->step_from_measured

@@ -9,11 +9,22 @@
 namespace dampsel::report {
 namespace {
 
-constexpr const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
-                                    "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+// Twelve colours that can be told apart (Tableau's ten, olive-dark and
+// navy); past twelve, the same colours again with a dotted line.
+constexpr const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
+                                    "#e377c2", "#17becf", "#7f7f7f", "#bcbd22", "#393b79", "#637939"};
 constexpr int kMarginLeft = 70, kMarginRight = 20, kMarginTop = 34, kMarginBottom = 48;
+constexpr int kLegendRow = 15;  // px per legend entry, below the plot
 
 const char* Color(int i) { return kPalette[static_cast<std::size_t>(std::abs(i)) % std::size(kPalette)]; }
+
+// The stroke-dasharray attribute of a series: dashed for kDashed (the
+// plots' "beyond the data"), dotted for a colour's second use.
+std::string Dash(const PlotSeries& s, bool legend) {
+  const bool second = static_cast<std::size_t>(std::abs(s.color)) >= std::size(kPalette);
+  if (s.style == PlotSeries::Style::kDashed) return legend ? " stroke-dasharray=\"4,3\"" : " stroke-dasharray=\"6,4\"";
+  return second ? " stroke-dasharray=\"1.5,2.5\"" : "";
+}
 
 bool Drawable(double v, bool log) { return std::isfinite(v) && (!log || v > 0.0); }
 
@@ -107,10 +118,14 @@ std::string EscapeXml(const std::string& text) {
 std::string RenderSvg(const Plot& p) {
   std::ostringstream o;
   const int w = p.width_px, h = p.height_px;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" width=\"" << w << "\" height=\"" << h
-    << "\" viewBox=\"0 0 " << w << ' ' << h << "\" role=\"img\" aria-label=\"" << EscapeXml(p.title) << "\">";
+  // The legend goes below the plot, never over the data: the image grows by a row per named series.
+  const auto named =
+      std::count_if(p.series.begin(), p.series.end(), [](const PlotSeries& s) { return !s.name.empty(); });
+  const int total_h = h + (named > 0 ? 6 + kLegendRow * static_cast<int>(named) : 0);
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" width=\"" << w << "\" height=\"" << total_h
+    << "\" viewBox=\"0 0 " << w << ' ' << total_h << "\" role=\"img\" aria-label=\"" << EscapeXml(p.title) << "\">";
   o << "<title>" << EscapeXml(p.title) << "</title>";
-  o << "<rect width=\"" << w << "\" height=\"" << h << "\" fill=\"#fff\"/>";
+  o << "<rect width=\"" << w << "\" height=\"" << total_h << "\" fill=\"#fff\"/>";
   o << "<text x=\"" << w / 2 << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\" font-weight=\"bold\">"
     << EscapeXml(p.title) << "</text>";
   const auto [x0, x1] = Bounds(p, true);
@@ -152,9 +167,7 @@ std::string RenderSvg(const Plot& p) {
     std::string points;
     auto flush = [&] {
       if (!points.empty()) {
-        o << "<polyline stroke=\"" << Color(s.color) << "\""
-          << (s.style == PlotSeries::Style::kDashed ? " stroke-dasharray=\"6,4\"" : "") << " points=\"" << points
-          << "\"/>";
+        o << "<polyline stroke=\"" << Color(s.color) << "\"" << Dash(s, false) << " points=\"" << points << "\"/>";
       }
       points.clear();
     };
@@ -174,15 +187,19 @@ std::string RenderSvg(const Plot& p) {
     o << "</g>";
   }
   o << "</g>";
-  // Legend: one entry per named series, top left inside the plot.
+  // Legend: one entry per named series, below the plot.
   int row = 0;
-  o << "<g font-size=\"11\">";
+  o << "<g font-size=\"11\" class=\"legend\">";
   for (const PlotSeries& s : p.series) {
     if (s.name.empty()) continue;
-    const int y = kMarginTop + 14 + 14 * row++;
-    o << "<line x1=\"" << kMarginLeft + 8 << "\" x2=\"" << kMarginLeft + 26 << "\" y1=\"" << y - 4 << "\" y2=\""
-      << y - 4 << "\" stroke=\"" << Color(s.color) << "\" stroke-width=\"2\""
-      << (s.style == PlotSeries::Style::kDashed ? " stroke-dasharray=\"4,3\"" : "") << "/>";
+    const int y = h + 6 + kLegendRow * row++ + 10;
+    if (s.style == PlotSeries::Style::kPoints) {
+      o << "<circle cx=\"" << kMarginLeft + 17 << "\" cy=\"" << y - 4 << "\" r=\"3\" fill=\"" << Color(s.color)
+        << "\"/>";
+    } else {
+      o << "<line x1=\"" << kMarginLeft + 8 << "\" x2=\"" << kMarginLeft + 26 << "\" y1=\"" << y - 4 << "\" y2=\""
+        << y - 4 << "\" stroke=\"" << Color(s.color) << "\" stroke-width=\"2\"" << Dash(s, true) << "/>";
+    }
     o << "<text x=\"" << kMarginLeft + 30 << "\" y=\"" << y << "\">" << EscapeXml(s.name) << "</text>";
   }
   o << "</g></svg>";

@@ -62,6 +62,10 @@ std::string Wrap(const std::string& text, std::size_t width, const std::string& 
   return out;
 }
 
+std::string WithUnit(const std::string& name, const std::string& unit) {
+  return name + (unit.empty() ? " (unit not given)" : " [" + unit + "]");
+}
+
 std::string CsvField(const std::string& text) {
   std::string out = "\"";
   for (const char c : text) {

@@ -24,6 +24,10 @@ std::string Truncate(const std::string& text, std::size_t width, bool middle = f
 /// (a longer word stands alone), continuation lines indented; ends in '\n'.
 std::string Wrap(const std::string& text, std::size_t width = 120, const std::string& indent = "");
 
+/// "HS [clicks]", or "HS (unit not given)" when the unit is empty: never an
+/// empty bracket.
+std::string WithUnit(const std::string& name, const std::string& unit);
+
 /// A CSV field: `text` in double quotes, its own quotes doubled (RFC 4180).
 std::string CsvField(const std::string& text);
 

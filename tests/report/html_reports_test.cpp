@@ -96,8 +96,9 @@ TEST_F(HtmlReports, RankReportRendersEveryPlotInChromium) {
   const auto v = cli::testing::Invoke(
       {"rank", "--max-extrapolation", "1", "--top", "2", "--kind", "measured,digitized", "--verify", "--html", html});
   ASSERT_EQ(v.code, 0) << v.err;
-  // No --pareto this time: 7 − 1 plots, then the reference against the emulated acceleration and the actuator force.
-  EXPECT_EQ(RenderedPlots(dir_, html), 8);
+  // No --pareto this time: 7 − 1 plots, then for each of the three scenarios the reference against the
+  // emulated acceleration and the actuator force.
+  EXPECT_EQ(RenderedPlots(dir_, html), 12);
   std::ifstream verified(html);
   const std::string vtext((std::istreambuf_iterator<char>(verified)), std::istreambuf_iterator<char>());
   EXPECT_NE(vtext.find("Verification: the emulation on the test vehicle"), std::string::npos);
@@ -145,7 +146,7 @@ TEST_F(HtmlReports, FitReportRendersDeflectionAndForceInChromium) {
   ASSERT_EQ(cli::testing::Invoke({"import", "rig", rec, "--db", db, "--name", "ride"}).code, 0);
   const auto r = cli::testing::Invoke({"fit", "ride", "--db", db, "--model", "linear", "--html", html});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(RenderedPlots(dir_, html), 2);  // deflection over time, force against velocity
+  EXPECT_EQ(RenderedPlots(dir_, html), 3);  // deflection over time, its residual, force against velocity
 }
 
 TEST_F(HtmlReports, MatchReportRendersTheLawsAndTheWeightsInChromium) {

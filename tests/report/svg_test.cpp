@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <string>
 
 #include "report/html.h"
@@ -27,11 +28,35 @@ TEST(Svg, SeriesBecomeLinesDashesAndPoints) {
   EXPECT_EQ(svg.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
   EXPECT_EQ(Count(svg, "<polyline"), 3);
   EXPECT_EQ(Count(svg, "stroke-dasharray=\"6,4\""), 2);
-  EXPECT_EQ(Count(svg, "<circle"), 2);
+  EXPECT_EQ(Count(svg, "<circle"), 3);  // two points and the legend's mark
   EXPECT_NE(svg.find("F–v &lt;test&gt;"), std::string::npos);
   EXPECT_NE(svg.find("solid &amp; named"), std::string::npos);
   EXPECT_NE(svg.find("data end"), std::string::npos);
   EXPECT_EQ(svg.find("nan"), std::string::npos);
+}
+
+// The legend sits below the plot area, never over the data, and twelve
+// series can be told apart by colour; a thirteenth reuses a colour dotted.
+TEST(Svg, LegendBelowThePlotAndTwelveColours) {
+  Plot p{"many", {"x"}, {"y"}, {}, {}};
+  for (int i = 0; i < 13; ++i) {
+    std::string name = "s";  // appended: GCC 12 warns falsely (-Wrestrict) on "s" + std::to_string(i)
+    name += std::to_string(i);
+    p.series.push_back({name, {0, 1}, {0, static_cast<double>(i)}, PlotSeries::Style::kLine, i});
+  }
+  const std::string svg = RenderSvg(p);
+  const std::string legend = svg.substr(svg.find("class=\"legend\""));
+  // Each entry's text baseline is below the plot's own height.
+  for (auto at = legend.find("<text x="); at != std::string::npos; at = legend.find("<text x=", at + 1)) {
+    const auto y = legend.find(" y=\"", at) + 4;
+    EXPECT_GT(std::stod(legend.substr(y)), p.height_px) << legend.substr(at, 60);
+  }
+  EXPECT_NE(svg.find("height=\"" + std::to_string(p.height_px + 6 + 15 * 13) + "\""), std::string::npos);
+  std::set<std::string> colours;
+  for (auto at = svg.find("<polyline stroke=\""); at != std::string::npos; at = svg.find("<polyline stroke=\"", at + 1))
+    colours.insert(svg.substr(at + 18, 7));
+  EXPECT_EQ(colours.size(), 12u);
+  EXPECT_EQ(Count(svg, "stroke-dasharray=\"1.5,2.5\""), 2);  // the thirteenth, in the plot and in the legend
 }
 
 TEST(Svg, LogAxesTickDecadesAndDropNonPositivePoints) {
