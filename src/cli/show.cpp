@@ -133,7 +133,10 @@ int RunShow(const ShowOptions& o, std::ostream& out) {
   if (adj) result.ranges = adj->ranges();
   if (!adj && info.adjustable) result.no_adjuster_model = no_model;
   result.validate = o.validate;
-  if (o.validate && adj) result.leave_one_out = damper::LeaveOneOut(measured, info.AdjusterSpecs());
+  if (o.validate && adj) {
+    result.leave_one_out = damper::LeaveOneOut(measured, info.AdjusterSpecs());
+    result.representation = damper::RepresentationError(*adj);
+  }
   result.settings = std::move(settings);
   result.cross_checks = catalogue::LoadCrossChecks(db, damper->id);
   result.dyno_runs = catalogue::LoadDynoRuns(db, damper->id);

@@ -156,17 +156,31 @@ AdjustableDamper::AdjustableDamper(std::vector<MeasuredSetting> settings, const 
     throw std::invalid_argument(
         "adjustable damper: the settings do not form one sweep per adjuster through a common base");
   }
-  // Common speed grid: where every setting was measured.
-  double clo = 0, chi = INFINITY, rlo = 0, rhi = INFINITY;
+  // The speed grid, log-spaced: from the slowest measured point of any
+  // setting, so that a setting measured to lower speeds than the others is
+  // reproduced there (below a setting's own first point its force is its
+  // own curve's, towards the origin, as for the setting alone), to the
+  // fastest speed every setting reaches. Above that the model's curve ends
+  // and the extrapolation rule takes over (damper/curve.h), so that no
+  // position claims data some of its settings lack. The envelope is judged
+  // where every setting was measured only.
+  double clo = INFINITY, chi = INFINITY, rlo = INFINITY, rhi = INFINITY, clo_common = 0, rlo_common = 0;
   for (const MeasuredSetting& s : settings_) {
-    clo = std::max(clo, s.curve.compression.speed_mps().front());
+    clo = std::min(clo, s.curve.compression.speed_mps().front());
+    clo_common = std::max(clo_common, s.curve.compression.speed_mps().front());
     chi = std::min(chi, s.curve.compression.max_speed_mps());
-    rlo = std::max(rlo, s.curve.rebound.speed_mps().front());
+    rlo = std::min(rlo, s.curve.rebound.speed_mps().front());
+    rlo_common = std::max(rlo_common, s.curve.rebound.speed_mps().front());
     rhi = std::min(rhi, s.curve.rebound.max_speed_mps());
   }
-  if (!(chi > clo) || !(rhi > rlo)) throw std::invalid_argument("adjustable damper: the settings share no speed range");
+  if (!(chi > clo_common) || !(rhi > rlo_common))
+    throw std::invalid_argument("adjustable damper: the settings share no speed range");
   comp_grid_ = LogGrid(clo, chi, grid_points);
   reb_grid_ = LogGrid(rlo, rhi, grid_points);
+  comp_common_ = static_cast<std::size_t>(
+      std::lower_bound(comp_grid_.begin(), comp_grid_.end(), clo_common * (1.0 - 1e-12)) - comp_grid_.begin());
+  reb_common_ = static_cast<std::size_t>(
+      std::lower_bound(reb_grid_.begin(), reb_grid_.end(), rlo_common * (1.0 - 1e-12)) - reb_grid_.begin());
   // Every force the model combines must be positive (a ln).
   for (const MeasuredSetting& s : settings_) {
     for (int b = 0; b < 2; ++b) {
@@ -175,7 +189,7 @@ AdjustableDamper::AdjustableDamper(std::vector<MeasuredSetting> settings, const 
         if (!(br.At(v).force_N > 0.0)) {
           throw std::invalid_argument("adjustable damper: setting '" + s.label + "' has no force in " +
                                       (b == 0 ? "compression" : "rebound") + " at " + ToText(v, 3) +
-                                      " m/s, inside the common measured range");
+                                      " m/s, inside the model's speed range");
         }
       }
     }
@@ -310,14 +324,14 @@ Curve AdjustableDamper::At(const AdjusterPosition& position) const {
 double AdjustableDamper::EnvelopeExcursion(const Curve& curve) const {
   double worst = 0.0;
   auto check = [&](const Branch& b, const std::vector<double>& grid, const std::vector<double>& lo,
-                   const std::vector<double>& hi) {
-    for (std::size_t g = 0; g < grid.size(); ++g) {
+                   const std::vector<double>& hi, std::size_t from) {
+    for (std::size_t g = from; g < grid.size(); ++g) {
       const double f = std::max(b.At(grid[g]).force_N, 1e-9);
       worst = std::max({worst, std::log(lo[g] / f), std::log(f / hi[g])});
     }
   };
-  check(curve.compression, comp_grid_, env_comp_lo_, env_comp_hi_);
-  check(curve.rebound, reb_grid_, env_reb_lo_, env_reb_hi_);
+  check(curve.compression, comp_grid_, env_comp_lo_, env_comp_hi_, comp_common_);
+  check(curve.rebound, reb_grid_, env_reb_lo_, env_reb_hi_, reb_common_);
   return worst;
 }
 
@@ -411,6 +425,33 @@ std::vector<LeaveOneOutRow> LeaveOneOut(const std::vector<MeasuredSetting>& sett
         }
       }
       row.rms_error_N = std::sqrt(sum2 / n);
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+std::vector<RepresentationRow> RepresentationError(const AdjustableDamper& damper) {
+  std::vector<RepresentationRow> rows;
+  for (const MeasuredSetting& s : damper.settings()) {
+    const Curve model = damper.At(s.position);
+    for (const BranchKind kind : {BranchKind::kCompression, BranchKind::kRebound}) {
+      const Branch& measured = s.curve.branch(kind);
+      const Branch& m = model.branch(kind);
+      RepresentationRow row{s.label, kind};
+      const double fmax = *std::max_element(measured.force_N().begin(), measured.force_N().end());
+      for (std::size_t i = 0; i < measured.speed_mps().size(); ++i) {
+        const double v = measured.speed_mps()[i], f = measured.force_N()[i];
+        if (v > m.max_speed_mps() * (1.0 + 1e-12)) {
+          ++row.beyond_model_range;
+          continue;
+        }
+        if (f < RepresentationRow::kSignificantShare * fmax) continue;
+        ++row.points;
+        const double err = std::abs(m.At(v).force_N - f);
+        if (100.0 * err / f > row.max_error_pct) row.max_error_pct = 100.0 * err / f, row.at_speed_mps = v;
+        row.max_error_N = std::max(row.max_error_N, err);
+      }
       rows.push_back(row);
     }
   }

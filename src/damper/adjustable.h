@@ -90,9 +90,10 @@ class AdjustableDamper {
   /// it does not name follow, alphabetically). Throws std::invalid_argument
   /// saying what is missing or wrong.
   /// grid_points: speeds per branch of the interpolated curves (log-spaced
-  /// over the range every setting measured).
+  /// from the slowest measured point of any setting to the fastest speed
+  /// every setting reaches).
   explicit AdjustableDamper(std::vector<MeasuredSetting> settings, const std::vector<AdjusterSpec>& specs = {},
-                            int grid_points = 96);
+                            int grid_points = 320);
 
   /// In the manufacturer's order.
   const std::vector<AdjusterRange>& ranges() const { return ranges_; }
@@ -109,7 +110,8 @@ class AdjustableDamper {
   void RequireSettable(const AdjusterPosition& position) const;
 
   /// How far a curve leaves the measured envelope: the largest
-  /// |ln(F/F_envelope)| over the grid speeds where F is outside it, 0 inside.
+  /// |ln(F/F_envelope)| over the grid speeds every setting measured where F
+  /// is outside it, 0 inside.
   double EnvelopeExcursion(const Curve& curve) const;
   /// EnvelopeExcursion(curve) beyond round-off: an extrapolation in adjuster space.
   bool LeavesEnvelope(const Curve& curve) const;
@@ -136,7 +138,8 @@ class AdjustableDamper {
   std::vector<AdjusterRange> ranges_;
   std::vector<Sweep> sweeps_;  // one per adjuster, same order as ranges_
   std::vector<double> comp_grid_, reb_grid_;
-  std::vector<double> base_comp_, base_reb_;  // ln F of the base setting at the grid speeds
+  std::size_t comp_common_ = 0, reb_common_ = 0;  // the first grid speed every setting measured
+  std::vector<double> base_comp_, base_reb_;      // ln F of the base setting at the grid speeds
   std::vector<double> env_comp_lo_, env_comp_hi_, env_reb_lo_, env_reb_hi_;
 };
 
@@ -150,7 +153,24 @@ struct LeaveOneOutRow {
   double max_error_N = 0, rms_error_N = 0, max_error_pct = 0;  // pct: points >= 10 % of the branch max
 };
 std::vector<LeaveOneOutRow> LeaveOneOut(const std::vector<MeasuredSetting>& settings,
-                                        const std::vector<AdjusterSpec>& specs = {}, int grid_points = 96);
+                                        const std::vector<AdjusterSpec>& specs = {}, int grid_points = 320);
+
+/// The model at each measured setting against that setting's own measured
+/// points (its representation error): per setting and branch, the largest
+/// relative error over the points at or above kSignificantShare of the
+/// branch's largest measured force and within the model's speed range (to
+/// the fastest speed every setting reaches; past it the extrapolation rule
+/// speaks, and the points there are counted).
+struct RepresentationRow {
+  static constexpr double kSignificantShare = 0.1;
+  std::string label;
+  BranchKind branch = BranchKind::kCompression;
+  double max_error_pct = 0, max_error_N = 0;
+  double at_speed_mps = 0;     // where the largest relative error is
+  int points = 0;              // judged
+  int beyond_model_range = 0;  // measured points faster than the model's range
+};
+std::vector<RepresentationRow> RepresentationError(const AdjustableDamper& damper);
 
 /// The interpolation error to expect at a position [%]: 0 at a measured
 /// setting; elsewhere, for each adjuster whose value lies between two

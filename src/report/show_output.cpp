@@ -259,6 +259,16 @@ void to_json(Json& j, const ShowOutput& s) {
                      {"rms_error_N", r.rms_error_N},
                      {"max_error_pct", r.max_error_pct}});
     }
+    Json& rep_err = j["representation"] = Json::array();
+    for (const auto& r : s.representation) {
+      rep_err.push_back({{"setting", r.label},
+                         {"branch", damper::ToString(r.branch)},
+                         {"max_error_pct", r.max_error_pct},
+                         {"max_error_N", r.max_error_N},
+                         {"at_speed_mps", r.at_speed_mps},
+                         {"points", r.points},
+                         {"beyond_model_range", r.beyond_model_range}});
+    }
   }
 }
 
@@ -317,6 +327,14 @@ void from_json(const Json& j, ShowOutput& s) {
         {r.at("file").get<std::string>(), r.at("rule").get<std::string>(), r.at("detail").get<std::string>()});
   s.validate = j.at("validate").get<bool>();
   s.no_adjuster_model = Get(j, "no_adjuster_model", std::string());
+  if (j.contains("representation")) {
+    for (const Json& r : j.at("representation")) {
+      s.representation.push_back({r.at("setting").get<std::string>(),
+                                  damper::BranchKindFromString(r.at("branch").get<std::string>()),
+                                  Num(r, "max_error_pct"), Num(r, "max_error_N"), Num(r, "at_speed_mps"),
+                                  Get(r, "points", 0), Get(r, "beyond_model_range", 0)});
+    }
+  }
   if (j.contains("leave_one_out")) {
     for (const Json& r : j.at("leave_one_out")) {
       s.leave_one_out.push_back({r.at("setting").get<std::string>(), r.at("adjuster").get<std::string>(),
@@ -491,6 +509,17 @@ void WriteText(const ShowOutput& s, const TextOptions& text, std::ostream& out) 
           {r.label, r.adjuster, ToText(r.max_error_N, 4), ToText(r.rms_error_N, 4), ToText(r.max_error_pct, 3)});
     }
     PrintTable(out, {"setting", "sweep", "max error [N]", "rms [N]", "max [%]"}, t);
+    out << '\n'
+        << Wrap("The model at each measured setting against its own points (at or above " +
+                ToText(100.0 * damper::RepresentationRow::kSignificantShare) +
+                " % of the branch's largest force; points faster than the speed every setting reaches are past "
+                "the model's range and counted):");
+    t.clear();
+    for (const auto& r : s.representation) {
+      t.push_back({r.label, damper::ToString(r.branch), ToText(r.max_error_pct, 3), ToText(r.max_error_N, 4),
+                   ToText(r.at_speed_mps, 3), std::to_string(r.points), std::to_string(r.beyond_model_range)});
+    }
+    PrintTable(out, {"setting", "branch", "max [%]", "max [N]", "at [m/s]", "points", "past range"}, t);
   }
   if (!s.repairs.empty()) out << "\n" << s.repairs.size() << " repair-rule applications logged (--json lists them)\n";
 }

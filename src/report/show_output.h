@@ -37,9 +37,10 @@ struct ShowOutput {
   std::vector<catalogue::StoredDynoRun> dyno_runs;  // their loops are for the HTML report only
   std::vector<catalogue::StoredFit> fits;
   std::vector<catalogue::RepairLogRow> repairs;
-  bool validate = false;                              // --validate
-  std::vector<damper::LeaveOneOutRow> leave_one_out;  // with a sweep model
-  std::string no_adjuster_model;                      // adjustable without one: why (catalogue::LoadAdjustable)
+  bool validate = false;                                  // --validate
+  std::vector<damper::LeaveOneOutRow> leave_one_out;      // with a sweep model
+  std::vector<damper::RepresentationRow> representation;  // with a sweep model: the model at the measured settings
+  std::string no_adjuster_model;                          // adjustable without one: why (catalogue::LoadAdjustable)
 };
 
 void to_json(Json& j, const ShowOutput& s);

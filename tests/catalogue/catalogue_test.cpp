@@ -207,9 +207,10 @@ TEST(Catalogue, AdjusterModelIsPhysicallyHonestAtEveryRealizablePosition) {
         }
       }
     }
-    // Measured at 96 grid speeds: 3.9 % (c12/r12, LS 25 at 0.06 m/s, 1 N),
-    // 0 (DSD 11, sparse points).
-    EXPECT_LT(representation, 0.05) << row.info.model;
+    // Measured at 320 grid speeds from the slowest measured point: 1.82 %
+    // (c12/r12), 0 (DSD 11, sparse points); 96 speeds over the common range
+    // gave 3.9 %, and 96 over the wider one 7.3 %.
+    EXPECT_LT(representation, 0.025) << row.info.model;
     EXPECT_LE(worst_outside_unflagged, representation + 1e-9) << row.info.model;
     EXPECT_GT(flagged, 0) << row.info.model << ": the corners of the cross leave the envelope";
     EXPECT_GT(inside, 200) << row.info.model;

@@ -46,6 +46,35 @@ TEST(Adjustable, ExactAtMeasuredSettingsAndMultiplicativeOffTheSweeps) {
 
 // Two runs at one position (a dyno's runs at two gas pressures) are named; the
 // model failed deep in its interpolation with "Pchip: x must be strictly increasing".
+// A chart whose settings start at different speeds (a digitization that
+// begins LS 10's compression at 0.0865 m/s, the others far lower): the model
+// reproduces every measured setting at every measured point, below the
+// slowest speed all settings share too. It started its grid there, so that
+// HS 0 at 0.0159 m/s came out as the straight line from the origin.
+TEST(Adjustable, EveryMeasuredPointOfSettingsThatStartAtDifferentSpeeds) {
+  const auto make = [](double ls, double hs, double first_mps) {
+    std::vector<double> v, f;
+    for (int i = 0; i <= 24; ++i) v.push_back(first_mps * std::pow(0.3 / first_mps, i / 24.0));
+    for (double x : v) f.push_back(Rate(ls, hs) * 0.1 * std::pow(x / 0.1, 0.6));  // digressive
+    return MeasuredSetting{ToText(ls) + "-" + ToText(hs), {{"HS", hs}, {"LS", ls}}, {Branch(v, f), Branch(v, f)}};
+  };
+  const std::vector<MeasuredSetting> settings = {make(0, 2, 0.005), make(5, 2, 0.01), make(10, 2, 0.0865),
+                                                 make(0, 0, 0.004), make(0, 1, 0.02)};
+  const AdjustableDamper d(settings, kSpecs);
+  const Curve hs0 = d.At({{"HS", 0}, {"LS", 0}});
+  EXPECT_NEAR(hs0.compression.At(0.0159).force_N, settings[3].curve.compression.At(0.0159).force_N,
+              0.02 * settings[3].curve.compression.At(0.0159).force_N);
+  const std::vector<RepresentationRow> rows = RepresentationError(d);
+  ASSERT_EQ(rows.size(), 2 * settings.size());
+  for (const RepresentationRow& r : rows) {
+    EXPECT_LE(r.max_error_pct, 2.0) << r.label << " " << ToString(r.branch) << " at " << r.at_speed_mps;
+    EXPECT_GT(r.points, 10) << r.label;
+    EXPECT_EQ(r.beyond_model_range, 0) << r.label;  // every setting reaches 0.3 m/s
+  }
+  // The envelope is judged where every setting was measured: the measured settings are inside it.
+  for (const MeasuredSetting& s : settings) EXPECT_FALSE(d.IsAdjusterExtrapolation(s.position)) << s.label;
+}
+
 TEST(Adjustable, TwoSettingsAtOnePositionAreNamed) {
   std::vector<MeasuredSetting> settings = Cross();
   settings.push_back(Make(5, 2));
