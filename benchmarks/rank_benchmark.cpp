@@ -34,7 +34,7 @@ void BM_DefaultJobWithVerification(benchmark::State& state) {
 }
 BENCHMARK(BM_DefaultJobWithVerification)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
-// One screening evaluation of a tabulated curve on the four default scenarios.
+// One screening evaluation of a tabulated curve on the default scenarios.
 void BM_ScreeningEvaluation(benchmark::State& state) {
   const rank::ScreeningEvaluator e(sim::RideVehicle{}, rank::DefaultScenarios(), rank::CostWeights{});
   const rank::IdealDamperParameters p{800.0, 1600.0, 0.1, 0.4};
@@ -46,9 +46,12 @@ BENCHMARK(BM_ScreeningEvaluation)->Unit(benchmark::kMicrosecond);
 // 10,000 dampers, 20 makes: 9,800 fixed (one asymmetric digressive curve,
 // 8 + 8 points) and 200 adjustable (LS and HS sweeps of 4 settings each
 // through a common base, 7 settings), rates log-uniform over 300–5000 N·s/m.
-const std::string& ScaleCatalogue() {
-  static const std::string path = [] {
-    const std::string p = TempFile("dampsel_bench_rank_scale.sqlite");
+// settings_per_damper = 1: the 10k job; 10: 10⁵ curves (every fixed damper
+// has ten settings at rates spread ±50 %, every adjustable one a cross of
+// LS 0–5 at HS 0 and HS 1–4 at LS 0).
+std::string BuildScaleCatalogue(int settings_per_damper) {
+  {
+    const std::string p = TempFile("dampsel_bench_rank_scale_" + std::to_string(settings_per_damper) + ".sqlite");
     for (const char* s : {"", "-wal", "-shm"}) fs::remove(p + s);
     catalogue::Database db = catalogue::Database::Open(p);
     catalogue::Transaction t(db);
@@ -81,12 +84,18 @@ const std::string& ScaleCatalogue() {
       const int64_t did = db.LastInsertRowId();
       const double c = std::exp(log_rate(rng)), r = ratio(rng), k = knee(rng);
       if (!adjustable) {
-        add_setting(did, "fixed", c, r, k);
+        for (int k_set = 0; k_set < settings_per_damper; ++k_set) {
+          const double spread = settings_per_damper == 1 ? 1.0 : 0.5 + k_set / (settings_per_damper - 1.0);
+          std::string label = settings_per_damper == 1 ? "fixed" : "s";  // appended: GCC 12's false -Wrestrict
+          if (settings_per_damper > 1) label += std::to_string(k_set);
+          add_setting(did, label, c * spread, r, k);
+        }
         continue;
       }
       for (const char* a : {"LS", "HS"}) adjuster.Bind(1, did).Bind(2, a).Run();
-      for (int ls = 0; ls <= 3; ++ls) {
-        for (int hs = 0; hs <= 3; ++hs) {
+      const int sweep = settings_per_damper == 1 ? 3 : 5;
+      for (int ls = 0; ls <= sweep; ++ls) {
+        for (int hs = 0; hs <= (settings_per_damper == 1 ? 3 : 4); ++hs) {
           if (ls != 0 && hs != 0) continue;  // a cross through (0, 0)
           const int64_t sid = add_setting(did, std::to_string(ls) + "-" + std::to_string(hs), c * (1.0 + 0.5 * ls), r,
                                           k * (1.0 + 0.3 * hs));
@@ -97,7 +106,11 @@ const std::string& ScaleCatalogue() {
     }
     t.Commit();
     return p;
-  }();
+  }
+}
+
+const std::string& ScaleCatalogue() {
+  static const std::string path = BuildScaleCatalogue(1);
   return path;
 }
 
@@ -117,6 +130,27 @@ void BM_RankTenThousandDampers(benchmark::State& state) {
   state.counters["evaluations"] = evaluations;
 }
 BENCHMARK(BM_RankTenThousandDampers)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+// 10⁵ curves: 10⁴ dampers of ten settings each, the same job.
+void BM_RankHundredThousandCurves(benchmark::State& state) {
+  static const std::string path = BuildScaleCatalogue(10);
+  catalogue::Database db = catalogue::Database::Open(path);
+  rank::RankOptions o;
+  o.verify = true;
+  int evaluations = 0;
+  std::size_t curves = 0;
+  for (auto _ : state) {
+    const std::vector<damper::CatalogueDamper> dampers = catalogue::LoadCandidates(db);
+    curves = 0;
+    for (const auto& d : dampers) curves += d.measured.size();
+    const rank::RankResult r = rank::RankDampers(dampers, sim::RideVehicle{}, rank::DefaultScenarios(), o);
+    evaluations = r.evaluations;
+    benchmark::DoNotOptimize(r.candidates.data());
+  }
+  state.counters["evaluations"] = evaluations;
+  state.counters["curves"] = static_cast<double>(curves);
+}
+BENCHMARK(BM_RankHundredThousandCurves)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 

@@ -51,7 +51,11 @@ RoadResponse PassiveRoadResponse(const model::QuarterCar& car, double c, double 
   const std::complex<double> a11 = -w * w * ms + jw * c + ks, a12 = -(jw * c + ks);
   const std::complex<double> a22 = -w * w * mu + jw * (c + bt) + ks + kt, rhs2 = kt + jw * bt;
   const std::complex<double> det = a11 * a22 - a12 * a12;
-  const std::complex<double> xs = -a12 * rhs2 / det, xu = a11 * rhs2 / det;
+  // 1/det as conj(det)/|det|²: one real division in place of two complex
+  // ones (libgcc's __divdc3 took 14 % of a screening evaluation). det is
+  // far from overflow and underflow for any car the vehicle checks admit.
+  const std::complex<double> inv_det = std::conj(det) / std::norm(det);
+  const std::complex<double> xs = -a12 * rhs2 * inv_det, xu = a11 * rhs2 * inv_det;
   return {xs, xu, xs - xu, (kt + jw * bt) * (1.0 - xu)};
 }
 
