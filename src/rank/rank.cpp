@@ -246,8 +246,8 @@ Verification Verify(const sim::RideVehicle& v, const damper::Curve& curve,
 // The smallest actuator that emulates the target and the verified feasible
 // candidates within the target error, over those that any actuator at this
 // bandwidth can emulate so.
-RankResult::Requirement RequirementOf(const RankResult& r) {
-  RankResult::Requirement q;
+RigRequirement RequirementOf(const RankResult& r) {
+  RigRequirement q;
   auto take = [&q](const Verification& v) {
     q.bandwidth_hz = v.requirement.bandwidth_hz;
     if (!v.requirement.within_target()) return false;

@@ -205,6 +205,15 @@ struct Decision {
   std::string reason;     // one sentence: why this action
 };
 
+/// --verify: the smallest actuator that emulates the target and every
+/// verified feasible candidate within ActuatorRequirement::kTargetErrorPct
+/// (those that any actuator at this bandwidth can; `covered` counts them).
+struct RigRequirement {
+  double force_N = 0, power_W = 0, bandwidth_hz = 0;
+  bool target_included = false;
+  int covered = 0, verified = 0;  // feasible candidates within the target without limits, of those verified
+};
+
 struct RankResult {
   std::vector<Candidate> candidates;
   int evaluations = 0;  // screening evaluations, the ideal damper's and the sweep's included
@@ -228,15 +237,7 @@ struct RankResult {
   /// --verify: the ideal damper emulated first, as the curve to try on the
   /// test vehicle before anyone builds it.
   std::optional<Verification> ideal_verification;
-  /// --verify: the smallest actuator that emulates the target and every
-  /// verified feasible candidate within ActuatorRequirement::kTargetErrorPct
-  /// (those that any actuator at this bandwidth can; `covered` counts them).
-  struct Requirement {
-    double force_N = 0, power_W = 0, bandwidth_hz = 0;
-    bool target_included = false;
-    int covered = 0, verified = 0;  // feasible candidates within the target without limits, of those verified
-  };
-  std::optional<Requirement> actuator_requirement;
+  std::optional<RigRequirement> actuator_requirement;  // --verify
   /// The candidates that meet every constraint, and the best of them (the
   /// first feasible one of the list; null when there is none).
   int feasible_candidates() const;

@@ -331,7 +331,7 @@ void from_json(const Json& j, Decision& d) {
   d.reason = Get<std::string>(j, "reason", "");
 }
 
-void to_json(Json& j, const RankResult::Requirement& q) {
+void to_json(Json& j, const RigRequirement& q) {
   j = {{"force_N", q.force_N},
        {"power_W", q.power_W},
        {"bandwidth_hz", q.bandwidth_hz},
@@ -341,7 +341,7 @@ void to_json(Json& j, const RankResult::Requirement& q) {
        {"candidates_verified", q.verified}};
 }
 
-void from_json(const Json& j, RankResult::Requirement& q) {
+void from_json(const Json& j, RigRequirement& q) {
   q.force_N = Num(j, "force_N");
   q.power_W = Num(j, "power_W");
   q.bandwidth_hz = Num(j, "bandwidth_hz");
@@ -382,7 +382,7 @@ void from_json(const Json& j, RankResult& r) {
     if (ideal.contains("verification")) r.ideal_verification = ideal.at("verification").get<Verification>();
   }
   if (j.contains("actuator_requirement"))
-    r.actuator_requirement = j.at("actuator_requirement").get<RankResult::Requirement>();
+    r.actuator_requirement = j.at("actuator_requirement").get<RigRequirement>();
   r.pareto = Get(j, "pareto", std::vector<ParetoPoint>{});
   r.ideal_front = Get(j, "ideal_front", std::vector<ParetoPoint>{});
   if (j.contains("installed")) r.installed = j.at("installed").get<Score>();

@@ -38,8 +38,8 @@ void to_json(Json& j, const TargetSpec& s);
 void from_json(const Json& j, TargetSpec& s);
 void to_json(Json& j, const Decision& d);
 void from_json(const Json& j, Decision& d);
-void to_json(Json& j, const RankResult::Requirement& q);
-void from_json(const Json& j, RankResult::Requirement& q);
+void to_json(Json& j, const RigRequirement& q);
+void from_json(const Json& j, RigRequirement& q);
 void to_json(Json& j, const RankResult& r);
 void from_json(const Json& j, RankResult& r);
 

@@ -192,7 +192,7 @@ std::string RequirementText(const rank::ActuatorRequirement& q) {
 
 std::string RequirementLine(const rank::RankResult& r) {
   if (!r.actuator_requirement) return {};
-  const rank::RankResult::Requirement& q = *r.actuator_requirement;
+  const rank::RigRequirement& q = *r.actuator_requirement;
   const std::string target = ToText(rank::ActuatorRequirement::kTargetErrorPct) + " %";
   if (!q.target_included && q.covered == 0)
     return "No actuator at " + ToText(q.bandwidth_hz) + " Hz emulates the target or a verified candidate within " +

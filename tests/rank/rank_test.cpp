@@ -267,7 +267,7 @@ TEST(Rank, VerificationSizesTheActuator) {
   }
   EXPECT_GE(rank, 2);
   ASSERT_TRUE(r.actuator_requirement);
-  const RankResult::Requirement& q = *r.actuator_requirement;
+  const RigRequirement& q = *r.actuator_requirement;
   EXPECT_TRUE(q.target_included);
   EXPECT_EQ(q.verified, rank);
   EXPECT_EQ(q.covered, rank);
