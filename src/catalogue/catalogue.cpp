@@ -42,20 +42,22 @@ std::map<std::string, double> AdjustersFromLabel(const DamperInfo& d, const Pars
   std::map<std::string, double> out = s.adjusters;
   if (d.label_adjusters.empty() || !out.empty()) return out;
   std::stringstream ss(s.label);
-  std::string part;
-  std::size_t i = 0;
-  while (std::getline(ss, part, '-')) {
-    if (i >= d.label_adjusters.size()) break;
-    const std::optional<double> v = ParseDouble(part);  // std::stod took " 3", "nan" and "inf"
+  std::vector<std::string> parts;
+  for (std::string part; std::getline(ss, part, '-');) parts.push_back(part);
+  // One value per named adjuster, no more: "1-2-3" for LS, HS was taken as LS 1, HS 2 without a word.
+  if (parts.size() != d.label_adjusters.size()) {
+    std::string names;
+    for (const std::string& n : d.label_adjusters) names += (names.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("setting label '" + s.label + "' must give " +
+                                std::to_string(d.label_adjusters.size()) + " adjuster values separated by '-' (" +
+                                names + "), not " + std::to_string(parts.size()));
+  }
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::optional<double> v = ParseDouble(parts[i]);  // std::stod took " 3", "nan" and "inf"
     if (!v)
-      throw std::invalid_argument("setting label '" + s.label + "': '" + part + "' is not a value of adjuster " +
+      throw std::invalid_argument("setting label '" + s.label + "': '" + parts[i] + "' is not a value of adjuster " +
                                   d.label_adjusters[i]);
     out[d.label_adjusters[i]] = *v;
-    ++i;
-  }
-  if (i != d.label_adjusters.size()) {
-    throw std::invalid_argument("setting label '" + s.label + "' must give " +
-                                std::to_string(d.label_adjusters.size()) + " adjuster values separated by '-'");
   }
   return out;
 }

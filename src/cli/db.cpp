@@ -103,7 +103,7 @@ int RunDbDelete(const DbOptions& o, std::ostream& out) {
   }
   result.plan = o.yes ? catalogue::Delete(db, kind, *id) : catalogue::PlanDelete(db, kind, *id);
   report::Write(result, report::FormatOf(o.json), out);
-  return o.yes ? kExitOk : kExitUsageError;
+  return kExitOk;  // a preview is not an error: it did what was asked
 }
 
 }  // namespace dampsel::cli

@@ -95,6 +95,9 @@ Command SetupImportCurves(CLI::App& import, ImportCurvesOptions* o) {
       ->capture_default_str();
   app->add_option("--licence", o->licence, "Licence of the data")->capture_default_str();
   app->add_flag("--adjustable", o->adjustable, "The damper has adjusters");
+  // Labels that carry adjuster values are a damper's with adjusters: without --adjustable they were accepted and
+  // unused.
+  app->get_option("--label-adjusters")->needs("--adjustable");
   app->add_option("--repair", o->repairs, "Enable a named repair rule (logged; see schemas/curve-files.md)")
       ->check(CLI::IsMember(catalogue::AllRepairRuleNames()));
   app->add_flag("--cross-check-duplicates", o->cross_check_duplicates,

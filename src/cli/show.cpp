@@ -57,7 +57,8 @@ Command SetupShow(CLI::App& parent, ShowOptions* o) {
              ->delimiter(','),
          Range::kPositive);
   app->add_flag("--validate", o->validate, "Leave-one-out check of the adjuster interpolation (adjustable dampers)");
-  app->add_option("--at", o->at, "Interpolated curve at an adjuster position, e.g. LS=3,HS=4.3 (adjustable dampers)");
+  app->add_option("--at", o->at, "Interpolated curve at an adjuster position, e.g. LS=3,HS=4.3 (adjustable dampers)")
+      ->excludes("--setting");  // a measured setting or a position: with both, --setting was ignored
   auto* json = app->add_flag("--json", o->json, "JSON output (all points)");
   app->add_flag("--csv", o->csv, "CSV of the points: setting,branch,velocity_mps,force_N")->excludes(json);
   app->add_flag("--wide", o->wide, "Every column and line in full (the default fits 120 columns)");

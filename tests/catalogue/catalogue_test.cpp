@@ -52,6 +52,43 @@ TEST(Catalogue, EveryShippedRealCurveImportsWithProvenance) {
   EXPECT_TRUE(check.ok()) << check.integrity;
 }
 
+// A label that gives more (or fewer) values than the adjusters named for
+// labels is refused, and nothing is stored: "1-2-3" for LS, HS was taken as
+// LS 1, HS 2, the 3 dropped without a word.
+TEST(Catalogue, ALabelWithAnotherNumberOfAdjusterValuesIsRefused) {
+  Database db = Database::Open(":memory:");
+  ParsedCurveFile f;
+  f.path = "chart.csv";
+  ParsedSetting s;
+  for (double v : {0.05, 0.1, 0.2}) {
+    s.compression.speed_mps.push_back(v), s.compression.force_N.push_back(1000.0 * v);
+    s.rebound.speed_mps.push_back(v), s.rebound.force_N.push_back(2000.0 * v);
+  }
+  DamperInfo info;
+  info.make = "Acme";
+  info.model = "A1";
+  info.adjustable = true;
+  info.label_adjusters = {"LS", "HS"};
+  for (const char* label : {"1-2-3", "1"}) {
+    s.label = label;
+    f.settings = {s};
+    try {
+      ImportCurves(db, {&f, "sha", "", info, false});
+      ADD_FAILURE() << label << ": imported";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("setting label '" + std::string(label) +
+                                           "' must give 2 adjuster values separated by '-' (LS, HS), not "),
+                std::string::npos)
+          << e.what();
+    }
+    EXPECT_TRUE(ListDampers(db).empty()) << label;
+  }
+  s.label = "1-2";
+  f.settings = {s};
+  ImportCurves(db, {&f, "sha", "", info, false});
+  ASSERT_EQ(ListDampers(db).size(), 1u);
+}
+
 TEST(Catalogue, OhlinsSettingsCarryTheirAdjusterValues) {
   Database db = Shipped();
   const auto id = FindDamperByName(db, "Öhlins", "TTX25", "c12/r12");

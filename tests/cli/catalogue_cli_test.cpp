@@ -573,12 +573,24 @@ TEST_F(CatalogueCli, MultiFileImportSaysWhatWasCommittedAndWhatNot) {
 
 // Issue 13: an import can be undone, with its dependants, after a
 // confirmation; the file can then be imported again (its SHA-256 is freed).
+// Options that changed nothing are refused, naming the one they need or exclude.
+TEST_F(CatalogueCli, OptionsThatWouldBeIgnoredAreRefused) {
+  const Result both = Invoke({"show", "1", "--setting", "0-0", "--at", "LS=1,HS=0.9"});
+  EXPECT_EQ(both.code, kExitUsageError);
+  EXPECT_NE(both.err.find("--setting excludes --at"), std::string::npos) << both.err;
+  const std::string f = Write("acme.json", kGoodJson);
+  const Result labels = Invoke({"import", "curves", f, "--label-adjusters", "LS,HS", "--db", db_});
+  EXPECT_EQ(labels.code, kExitUsageError);
+  EXPECT_NE(labels.err.find("--label-adjusters requires --adjustable"), std::string::npos) << labels.err;
+  EXPECT_FALSE(std::filesystem::exists(db_));  // refused before the catalogue was opened
+}
+
 TEST_F(CatalogueCli, DeleteUndoesAnImportAfterConfirmation) {
   const std::string f = Write("acme.json", kGoodJson);
   ASSERT_EQ(Invoke({"import", "curves", f, "--db", db_}).code, kExitOk);
   const std::string before = ContentHash();
   const Result ask = Invoke({"db", "delete", "damper", "1", "--db", db_});
-  EXPECT_EQ(ask.code, kExitUsageError);
+  EXPECT_EQ(ask.code, kExitOk);  // a preview is what was asked for, not an error
   EXPECT_NE(ask.out.find("Would delete damper 1 (Acme"), std::string::npos) << ask.out;
   EXPECT_NE(ask.out.find("with 4 curve points"), std::string::npos) << ask.out;
   EXPECT_NE(ask.out.find("Nothing deleted: add --yes"), std::string::npos) << ask.out;
@@ -819,11 +831,12 @@ TEST_F(CatalogueCli, DynoImportAndItsBadInputs) {
   // A list option must not take the file that follows it for an adjuster name.
   const Result names = Invoke({"import", "curves", "--label-adjusters", "LS,HS",
                                Write("ab.csv", "velocity_mps,force_N\n-0.1,-100\n0.1,120\n"), "--db", db_, "--make",
-                               "Acme", "--model", "E", "--setting", "1-2", "--dry-run"});
+                               "Acme", "--model", "E", "--setting", "1-2", "--adjustable", "--dry-run"});
   EXPECT_EQ(names.code, kExitOk) << names.err;
   // A label part that is not a finite number is no adjuster value (std::stod read "nan-2" as LS = NaN).
-  const Result nan_label = Invoke({"import", "curves", "--label-adjusters", "LS,HS", (dir_ / "ab.csv").string(), "--db",
-                                   db_, "--make", "Acme", "--model", "E", "--setting", "nan-2", "--dry-run"});
+  const Result nan_label =
+      Invoke({"import", "curves", "--label-adjusters", "LS,HS", (dir_ / "ab.csv").string(), "--db", db_, "--make",
+              "Acme", "--model", "E", "--setting", "nan-2", "--adjustable", "--dry-run"});
   EXPECT_EQ(nan_label.code, kExitUsageError);
   EXPECT_NE(nan_label.err.find("setting label 'nan-2': 'nan' is not a value of adjuster LS"), std::string::npos)
       << nan_label.err;

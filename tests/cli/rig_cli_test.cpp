@@ -97,7 +97,7 @@ TEST_F(RigCli, GeneratedRecordImportFitMatch) {
   EXPECT_NE(ask.out.find("Would delete rig run 1 ('test ride')\n  with 5 channels\n  with 2 fits\n"), std::string::npos)
       << ask.out;
   const Result ask_json = Invoke({"db", "delete", "rig-run", "1", "--db", db_, "--json"});
-  EXPECT_EQ(ask_json.code, kExitUsageError);
+  EXPECT_EQ(ask_json.code, kExitOk);  // a preview
   EXPECT_NE(ask_json.out.find("\"deleted\":false,\"what\":\"rig run 1 ('test ride')\",\"dependants\":[\"5 channels\""),
             std::string::npos)
       << ask_json.out;
