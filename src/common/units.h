@@ -81,6 +81,33 @@ inline std::optional<double> UnitToSi(Quantity q, std::string_view unit) {
   return std::nullopt;
 }
 
+/// "time", "length", "velocity", "force", "acceleration".
+inline const char* ToString(Quantity q) {
+  switch (q) {
+    case Quantity::kTime:
+      return "time";
+    case Quantity::kLength:
+      return "length";
+    case Quantity::kVelocity:
+      return "velocity";
+    case Quantity::kForce:
+      return "force";
+    case Quantity::kAcceleration:
+      break;
+  }
+  return "acceleration";
+}
+
+/// The quantity other than `q` that `unit` is a unit of, if any: a column
+/// named "body_speed_mps" mapped to an acceleration says it holds a velocity.
+inline std::optional<Quantity> OtherQuantityOf(std::string_view unit, Quantity q) {
+  if (unit.empty() || UnitToSi(q, unit)) return std::nullopt;
+  for (const Quantity other :
+       {Quantity::kTime, Quantity::kLength, Quantity::kVelocity, Quantity::kForce, Quantity::kAcceleration})
+    if (other != q && UnitToSi(other, unit)) return other;
+  return std::nullopt;
+}
+
 /// The temperature unit spelled `unit` ("C", "degf", "°C", "K"), in any
 /// case; nullptr for one dampsel does not know.
 inline const TemperatureUnit* FindTemperatureUnit(std::string_view unit) {

@@ -73,6 +73,15 @@ ColumnMapping ColumnMapping::Parse(const std::string& text) {
   // Without :UNIT, the unit the name ends in, else the canonical's own (SI).
   const std::string named = SuffixUnit(m.canonical, source);
   const bool given = colon != std::string::npos;
+  // A name that ends in another quantity's unit holds that quantity (comfort refuses the same).
+  if (!given) {
+    if (const auto other = OtherQuantityOf(UnitSuffix(source), QuantityOf(m.canonical))) {
+      throw std::invalid_argument(what + ": column '" + source + "' is named in " + UnitSuffix(source) +
+                                  ", a unit of " + ToString(*other) + ", not of " + ToString(QuantityOf(m.canonical)) +
+                                  " (" + m.canonical +
+                                  "); map a column that holds it, or give its unit with :UNIT if the name misleads");
+    }
+  }
   if (given || !named.empty()) m.scale *= UnitScale(m.canonical, given ? unit : named, what);
   if (given && !named.empty() && UnitScale(m.canonical, named, what) != std::abs(m.scale))
     m.note = "column '" + source + "' is read in " + unit + " (--column " + Trim(text) + "), not in the " + named +

@@ -104,7 +104,19 @@ TEST(RigRecord, ColumnMappingParsesUnitsAndSign) {
   EXPECT_EQ(against.note,
             "column 'stroke_mm' is read in in (--column rel_m=-stroke_mm:in), not in the mm its name ends in");
   EXPECT_EQ(ColumnMapping::Parse("rel_m=stroke_mm:mm").note, "");
-  EXPECT_THROW(ColumnMapping::Parse("rel_m=stroke:"), std::invalid_argument);  // an empty unit is not none
+  // A name in another quantity's unit holds that quantity: a velocity taken as an acceleration was imported.
+  try {
+    ColumnMapping::Parse("acc_mps2=body_speed_mps");
+    ADD_FAILURE() << "a velocity column mapped to acc_mps2 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--column 'acc_mps2=body_speed_mps': column 'body_speed_mps' is named in mps, a unit of velocity, not "
+              "of acceleration (acc_mps2); map a column that holds it, or give its unit with :UNIT if the name "
+              "misleads");
+  }
+  EXPECT_THROW(ColumnMapping::Parse("rel_m=load_kN"), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(ColumnMapping::Parse("acc_mps2=body_speed_mps:mps2").scale, 1.0);  // the user's word
+  EXPECT_THROW(ColumnMapping::Parse("rel_m=stroke:"), std::invalid_argument);         // an empty unit is not none
   EXPECT_THROW(ColumnMapping::Parse("rel_m"), std::invalid_argument);
   EXPECT_THROW(ColumnMapping::Parse("t_s=time:h"), std::invalid_argument);
   RigReadOptions twice;
