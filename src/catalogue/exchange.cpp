@@ -120,7 +120,15 @@ bool LooksLikeChronoJson(const std::string& text) {
 
 bool LooksLikeAdamsDpr(const std::string& text) {
   const auto first = text.find_first_not_of(" \t\r\n");
-  return first != std::string::npos && (text[first] == '$' || text.compare(first, 12, "[MDI_HEADER]") == 0);
+  if (first == std::string::npos) return false;
+  if (text[first] == '$' || text.compare(first, 12, "[MDI_HEADER]") == 0) return true;
+  // A TeimOrbit file cut to its blocks (no header, no [UNITS]) still has its
+  // [CURVE] block header on a line of its own; it was read as a long CSV.
+  for (std::size_t at = text.find("[CURVE]"); at != std::string::npos; at = text.find("[CURVE]", at + 1)) {
+    const std::size_t line = text.rfind('\n', at);
+    if (text.find_first_not_of(" \t", line == std::string::npos ? 0 : line + 1) == at) return true;
+  }
+  return false;
 }
 
 ExchangeCurve ParseChronoJson(const std::string& path, const std::string& text) {

@@ -46,7 +46,8 @@ ExchangeCurve ParseChronoModelRow(const std::string& path, const std::string& te
 /// Throws std::invalid_argument "path:line: …".
 ExchangeCurve ParseAdamsDpr(const std::string& path, const std::string& text);
 
-/// Whether text looks like each format (for --format auto).
+/// Whether text looks like each format (for --format auto). A .dpr: it
+/// starts with '$' or [MDI_HEADER], or has a [CURVE] block header on a line.
 bool LooksLikeChronoJson(const std::string& text);
 bool LooksLikeAdamsDpr(const std::string& text);
 bool LooksLikeChronoModelTable(const std::string& text);

@@ -144,6 +144,11 @@ TEST(Exchange, AdamsUnitsAreHonouredAndNeverAssumed) {
   EXPECT_NE(f.notes.front().find("converted from [UNITS]"), std::string::npos);
   ExpectError("$ header\n[UNITS]\n LENGTH = 'furlong'\n" + body, "x:3: [UNITS] LENGTH = 'furlong' is not a unit");
   ExpectError("$ header\n[UNITS]\n LENGTH = 'mm'\n FORCE = 'newton'\n" + body, "[UNITS] gives no TIME");
+  // Without a header or [UNITS], its [CURVE] block still makes it a .dpr: it was
+  // read as a long CSV ("long format needs a velocity column").
+  ExpectError(body, "[UNITS] gives no LENGTH: the curve's units are unknown");
+  ExpectError("! cut from a property file\n  [CURVE]\n{ vel force }\n-10 -100\n10 150\n", "[UNITS] gives no LENGTH");
+  EXPECT_FALSE(LooksLikeAdamsDpr("velocity_mps,force_N\n-0.1,-100\n# [CURVE] in a comment\n"));
   ExpectError("$ header\n[UNITS]\n LENGTH = 'mm'\n FORCE = 'newton'\n TIME = 's'\n[CURVE]\n{ vel force }\n1 2 3\n",
               "x:8: expected 'velocity force' in [CURVE]");
 }
