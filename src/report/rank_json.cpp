@@ -381,8 +381,7 @@ void from_json(const Json& j, RankResult& r) {
     if (ideal.contains("spec")) r.spec = ideal.at("spec").get<TargetSpec>();
     if (ideal.contains("verification")) r.ideal_verification = ideal.at("verification").get<Verification>();
   }
-  if (j.contains("actuator_requirement"))
-    r.actuator_requirement = j.at("actuator_requirement").get<RigRequirement>();
+  if (j.contains("actuator_requirement")) r.actuator_requirement = j.at("actuator_requirement").get<RigRequirement>();
   r.pareto = Get(j, "pareto", std::vector<ParetoPoint>{});
   r.ideal_front = Get(j, "ideal_front", std::vector<ParetoPoint>{});
   if (j.contains("installed")) r.installed = j.at("installed").get<Score>();
