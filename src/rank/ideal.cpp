@@ -63,6 +63,9 @@ void TargetSpecOptions::Validate() const {
 
 namespace {
 
+// The parameters at the search's coordinates x = [ln c_comp, ln c_reb, knee, ratio].
+IdealDamperParameters AtCoordinates(const double* x) { return {std::exp(x[0]), std::exp(x[1]), x[2], x[3]}; }
+
 // The i-th point of the Halton sequence in base b, in [0, 1).
 double Halton(int i, int b) {
   double f = 1.0, r = 0.0;
@@ -122,12 +125,13 @@ TargetSpec SpecifyTarget(const ScreeningEvaluator& evaluator, const IdealDamperR
     const auto n = static_cast<std::size_t>(o.samples);
     std::vector<std::array<double, 4>> x(n);
     std::vector<Score> score(n);
+    std::vector<damper::Curve> curve(n);
     for (std::size_t i = 0; i < n; ++i)
       for (int k = 0; k < 4; ++k) x[i][k] = lo[k] + (hi[k] - lo[k]) * Halton(index + static_cast<int>(i), kBases[k]);
     index += o.samples;
     ParallelFor(n, threads, [&](std::size_t i) {
-      score[i] =
-          evaluator.Evaluate(IdealDamperParameters{std::exp(x[i][0]), std::exp(x[i][1]), x[i][2], x[i][3]}.ToCurve());
+      curve[i] = AtCoordinates(x[i].data()).ToCurve();
+      score[i] = evaluator.Evaluate(curve[i]);
     });
     spec.family_samples += o.samples;
     ++spec.rounds;
@@ -135,7 +139,7 @@ TargetSpec SpecifyTarget(const ScreeningEvaluator& evaluator, const IdealDamperR
     for (std::size_t i = 0; i < n; ++i) {
       if (!(score[i].penalized <= limit) || (ideal.score.feasible && !score[i].feasible)) continue;
       ++spec.family_within_band;
-      const damper::Curve c = IdealDamperParameters{std::exp(x[i][0]), std::exp(x[i][1]), x[i][2], x[i][3]}.ToCurve();
+      const damper::Curve& c = curve[i];
       for (std::size_t s = 0; s < o.speeds_mps.size(); ++s) {
         const double fc = c.compression.At(o.speeds_mps[s]).force_N, fr = c.rebound.At(o.speeds_mps[s]).force_N;
         spec.compression_min_N[s] = std::min(spec.compression_min_N[s], fc);
@@ -183,9 +187,7 @@ IdealDamperResult OptimizeIdealDamper(const ScreeningEvaluator& evaluator, doubl
                                      options.min_knee_mps, options.min_high_speed_ratio};
   const std::vector<double> upper = {std::log(options.max_damping_Nspm), std::log(options.max_damping_Nspm),
                                      options.max_knee_mps, options.max_high_speed_ratio};
-  auto parameters = [](const std::vector<double>& x) {
-    return IdealDamperParameters{std::exp(x[0]), std::exp(x[1]), x[2], x[3]};
-  };
+  auto parameters = [](const std::vector<double>& x) { return AtCoordinates(x.data()); };
   std::vector<std::vector<double>> starts;
   for (double scale : {0.5, 1.0, 2.0}) {
     const double c = std::log(scale * installed_damper_rate_Nspm);
